@@ -1,0 +1,86 @@
+cmake_minimum_required(VERSION 3.16)
+project(nbv_explore VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless the user asks otherwise: the simulator and benchmarks are meaningless in Debug.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(NBV_BUILD_TESTS "Build the unit tests" ON)
+option(NBV_BUILD_BENCHMARKS "Build the micro-benchmarks" ON)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(octomap REQUIRED)
+find_package(fcl REQUIRED)
+find_package(ompl REQUIRED)
+find_package(PNG REQUIRED)
+
+set(NBV_WARNINGS -Wall -Wextra -Wpedantic)
+
+# Core library: map, world, sensor, collision, navigation, episode, metrics, rendering. No OMPL.
+add_library(nbv_core
+    src/AStarPlanner.cpp
+    src/BitmapFont.cpp
+    src/ClearanceMap.cpp
+    src/DwaController.cpp
+    src/Episode.cpp
+    src/EpisodeOutput.cpp
+    src/ExplorationMetrics.cpp
+    src/FootprintChecker.cpp
+    src/GridGeometry.cpp
+    src/Image.cpp
+    src/LaserScanner.cpp
+    src/MapRenderer.cpp
+    src/MapServerLoader.cpp
+    src/Navigator.cpp
+    src/OccupancyMap.cpp
+    src/Robot.cpp
+    src/World.cpp
+)
+target_include_directories(nbv_core PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+target_include_directories(nbv_core SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(nbv_core PUBLIC Eigen3::Eigen octomap octomath fcl PRIVATE PNG::PNG)
+target_compile_options(nbv_core PRIVATE ${NBV_WARNINGS})
+
+# Everything that includes OMPL: planners, gain objective, validity checker, registry, episode adapter.
+add_library(nbv_ompl_plugins SHARED
+    ompl_plugins/src/ExplorationGainObjective.cpp
+    ompl_plugins/src/ExplorationPlanner.cpp
+    ompl_plugins/src/FrontierGoal.cpp
+    ompl_plugins/src/MapValidityChecker.cpp
+    ompl_plugins/src/OmplGoalPlanner.cpp
+    ompl_plugins/src/OvershootRRT.cpp
+    ompl_plugins/src/PlannerRegistry.cpp
+    ompl_plugins/src/StatePosition.cpp
+)
+target_include_directories(nbv_ompl_plugins PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/ompl_plugins/include>
+    $<INSTALL_INTERFACE:include>)
+target_include_directories(nbv_ompl_plugins SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(nbv_ompl_plugins PUBLIC nbv_core ${OMPL_LIBRARIES})
+target_compile_options(nbv_ompl_plugins PRIVATE ${NBV_WARNINGS})
+set_target_properties(nbv_ompl_plugins PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+add_executable(nbv_explore apps/nbv_explore.cpp apps/CommandLine.cpp)
+target_link_libraries(nbv_explore PRIVATE nbv_ompl_plugins)
+target_compile_definitions(nbv_explore PRIVATE NBV_DEFAULT_MAP="${CMAKE_CURRENT_SOURCE_DIR}/maps/maze_20x20.yaml")
+target_compile_options(nbv_explore PRIVATE ${NBV_WARNINGS})
+
+if(NBV_BUILD_BENCHMARKS)
+    add_subdirectory(benchmarks)
+endif()
+
+if(NBV_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

@@ -1,0 +1,123 @@
+// nbv_explore: one exploration episode of a simulated robot, with its pictures and figures.
+
+#include <ompl/util/Console.h>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <unistd.h>
+
+#include "CommandLine.hpp"
+#include "nbv/Episode.hpp"
+#include "nbv/EpisodeOutput.hpp"
+#include "nbv/MapServerLoader.hpp"
+#include "nbv_ompl/OmplGoalPlanner.hpp"
+#include "nbv_ompl/PlannerRegistry.hpp"
+
+#ifndef NBV_DEFAULT_MAP
+#define NBV_DEFAULT_MAP "maps/maze_20x20.yaml"
+#endif
+
+namespace
+{
+void listPlanners()
+{
+    for (const nbv_ompl::PlannerEntry &entry : nbv_ompl::plannerRegistry())
+    {
+        std::cout << entry.name << ": " << entry.description << "\n";
+        nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{entry.name, {}, 0.2, 1.0, 1});
+        for (const auto &[name, value] : planner.parameterValues())
+            std::cout << "    " << name << " = " << value << "\n";
+    }
+}
+
+void printProgress(const nbv::CoverageSample &sample, double time_limit_s, bool terminal)
+{
+    const bool every_minute = static_cast<long>(sample.time_s) % 60 == 0;
+    if (!terminal && !every_minute)
+        return;
+    std::fprintf(stderr, "%s t = %4.0f / %.0f s   explored %6.1f m^2 (%5.1f %%)   path %6.1f m   planning %6.2f s%s",
+                 terminal ? "\r" : "", sample.time_s, time_limit_s, sample.explored_m2, 100.0 * sample.coverage,
+                 sample.path_length_m, sample.computation_s, terminal ? "" : "\n");
+}
+
+int run(const nbv_apps::ExploreOptions &options)
+{
+    const nbv::WorldFile world = nbv::loadMapServerWorld(options.map_path);
+    nbv::EpisodeConfig config;
+    config.time_limit_s = options.time_limit_s;
+    config.seed = options.seed;
+    config.charge_planning_time = options.charge_planning_time;
+    if (options.start)
+        config.start = *options.start;
+    else if (world.start_pose)
+        config.start = *world.start_pose;
+    else
+        throw std::invalid_argument("map '" + options.map_path + "' has no start_pose: give --start X,Y,YAW");
+    config.thresholds_m2 = options.thresholds_m2.empty() ? world.coverage_thresholds_m2 : options.thresholds_m2;
+
+    nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{
+        options.planner, options.parameters, config.robot.radius_m, options.planner_time_limit_s, options.seed});
+    nbv::Episode episode(world.world, planner, config);
+    const bool terminal = isatty(STDERR_FILENO) != 0;
+    const nbv::EpisodeResult result = episode.run([&](const nbv::CoverageSample &sample) {
+        if (!options.quiet)
+            printProgress(sample, options.time_limit_s, terminal);
+    });
+    if (!options.quiet && terminal)
+        std::fprintf(stderr, "\n");
+
+    const nbv::EpisodeInfo info{options.map_path, options.planner, options.seed, options.time_limit_s,
+                                planner.parameterValues()};
+    nbv::writeEpisodeOutputs(options.out_dir, info, episode.map(), result);
+
+    std::printf("%s on %s, seed %u: %s after %.0f s simulated (%.2f s wall)\n", options.planner.c_str(),
+                options.map_path.c_str(), options.seed, nbv::toString(result.outcome), result.simulated_time_s,
+                result.wall_time_s);
+    std::printf("  explored %.1f of %.1f m^2 (%.1f %%), path %.1f m, planning %.2f s over %d decisions, %d failed goals\n",
+                result.explored_area_m2, result.observable_area_m2, 100.0 * result.coverage, result.path_length_m,
+                result.computation_s, result.decisions, result.failed_goals);
+    for (const nbv::ThresholdResult &threshold : result.thresholds)
+    {
+        if (threshold.reached)
+            std::printf("  %6.0f m^2 reached at %6.1f s, path %6.1f m, planning %5.2f s, %.2f m/s\n",
+                        threshold.area_m2, threshold.time_s, threshold.path_length_m, threshold.computation_s,
+                        threshold.averageSpeed());
+        else
+            std::printf("  %6.0f m^2 not reached\n", threshold.area_m2);
+    }
+    std::printf("  outputs in %s/\n", options.out_dir.c_str());
+    if (result.outcome == nbv::EpisodeOutcome::Collision)
+    {
+        std::fprintf(stderr, "nbv_explore: episode failed: %s\n", result.message.c_str());
+        return 2;
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    try
+    {
+        const nbv_apps::ExploreOptions options = nbv_apps::parseExploreOptions(argc, argv, NBV_DEFAULT_MAP);
+        if (options.help)
+        {
+            std::cout << nbv_apps::exploreUsage(NBV_DEFAULT_MAP);
+            return 0;
+        }
+        if (options.list_planners)
+        {
+            listPlanners();
+            return 0;
+        }
+        return run(options);
+    }
+    catch (const std::exception &error)
+    {
+        std::cerr << "nbv_explore: " << error.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,53 @@
+#pragma once
+
+#include "nbv/ClearanceMap.hpp"
+#include "nbv/OccupancyMap.hpp"
+#include "nbv/Robot.hpp"
+
+namespace nbv
+{
+/// Settings of the Dynamic Window Approach local planner (Fox, Burgard and Thrun, 1997).
+struct DwaConfig
+{
+    double predict_time_s{1.5};
+    double predict_step_s{0.1};
+    int linear_samples{7};
+    int angular_samples{15};
+    /// A trajectory whose centre comes closer than this to an occupied cell is not admissible.
+    double safety_clearance_m{0.26};
+    double target_weight{1.0};
+    double heading_weight{0.3};
+    double clearance_weight{0.5};
+    double speed_weight{0.5};
+    /// Clearance above this earns no more reward.
+    double clearance_reward_cap_m{0.6};
+    /// With the target more than this off the heading, the robot turns on the spot first.
+    double turn_in_place_threshold_rad{1.0};
+};
+
+/// Picks the velocity command, within what the robot can reach in one control period, whose short constant-twist
+/// trajectory gets closest to a target point while staying clear of the map's obstacles.
+class DwaController
+{
+public:
+    DwaController(const OccupancyMap &map, const ClearanceMap &clearance, const RobotConfig &robot,
+                  const DwaConfig &config = {});
+
+    const DwaConfig &config() const { return config_; }
+    /// The command for the next `control_period_s`. Turning on the spot is always safe for a round robot, so when
+    /// no trajectory is admissible the robot stops and turns towards the target.
+    Twist computeCommand(const Pose2 &pose, const Twist &current, const Position &target_m,
+                         double control_period_s) const;
+
+private:
+    /// Cost of one candidate (lower is better), or +infinity if it is not admissible.
+    double score(const Pose2 &pose, const Twist &candidate, const Position &target_m, double start_clearance) const;
+    Twist turnTowards(const Pose2 &pose, const Position &target_m) const;
+
+    const OccupancyMap &map_;
+    const ClearanceMap &clearance_;
+    RobotConfig robot_;
+    DwaConfig config_;
+};
+
+}  // namespace nbv

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "nbv/OccupancyMap.hpp"
+#include "nbv/World.hpp"
+
+namespace nbv
+{
+/// What the robot could ever see: the ground-truth free cells connected to the start, plus the wall cells that touch
+/// them, expressed on the grid of the robot's map. Explored area counts the observable cells that the map knows.
+class ObservableArea
+{
+public:
+    /// Throws std::invalid_argument if the start is not on a free cell of the world.
+    ObservableArea(const World &world, const GridGeometry &map_grid, const Position &start_m);
+
+    bool isObservable(const Index &map_cell) const;
+    std::size_t cellCount() const { return cell_count_; }
+    double area() const { return static_cast<double>(cell_count_) * map_grid_.cellArea(); }
+
+private:
+    GridGeometry map_grid_;
+    std::vector<std::uint8_t> observable_;
+    std::size_t cell_count_{0};
+};
+
+/// Keeps the explored area up to date from the cells each scan changed.
+class ExploredAreaCounter
+{
+public:
+    ExploredAreaCounter(const ObservableArea &observable, const GridGeometry &map_grid);
+    /// Counts the cells among `changed_cells` that have become known for the first time.
+    void update(const OccupancyMap &map, const std::vector<Index> &changed_cells);
+    double exploredArea() const { return static_cast<double>(explored_cells_) * cell_area_m2_; }
+
+private:
+    const ObservableArea &observable_;
+    GridGeometry map_grid_;
+    double cell_area_m2_;
+    std::vector<std::uint8_t> counted_;
+    std::size_t explored_cells_{0};
+};
+
+/// The metrics of DESIGN.md at one coverage threshold: values when the explored area first reached it.
+struct ThresholdResult
+{
+    double area_m2{0.0};
+    bool reached{false};
+    double time_s{0.0};
+    double path_length_m{0.0};
+    double computation_s{0.0};
+    double averageSpeed() const { return time_s > 0.0 ? path_length_m / time_s : 0.0; }
+};
+
+}  // namespace nbv

@@ -1,0 +1,82 @@
+#pragma once
+
+#include <vector>
+
+#include "nbv/AStarPlanner.hpp"
+#include "nbv/ClearanceMap.hpp"
+#include "nbv/DwaController.hpp"
+#include "nbv/OccupancyMap.hpp"
+#include "nbv/Robot.hpp"
+
+namespace nbv
+{
+/// Settings of the navigation stack: the global planner, the local planner and how the two are tied together.
+struct NavigatorConfig
+{
+    AStarConfig global;
+    DwaConfig local;
+    /// The local planner steers towards the path point this far ahead of the robot.
+    double lookahead_m{0.6};
+    /// The goal counts as reached when the robot's centre is this close to the end of the path.
+    double goal_tolerance_m{0.25};
+    /// A goal is given up when the robot has not come `progress_distance_m` closer to it for this long.
+    double progress_timeout_s{20.0};
+    double progress_distance_m{0.2};
+    /// Distances in the clearance field are exact up to this value.
+    double clearance_range_m{1.0};
+};
+
+enum class NavigationStatus
+{
+    Idle,
+    Driving,
+    Reached,
+    /// No path through known free space (at the start or after the path became blocked).
+    Unreachable,
+    /// The robot made no progress for the progress timeout.
+    Stalled
+};
+
+const char *toString(NavigationStatus status);
+
+/// Drives the robot to a goal as the paper's system does: an A* path on the slice, followed by DWA, replanned when
+/// newly seen obstacles block it. A goal that cannot be reached is reported, never chased forever.
+class Navigator
+{
+public:
+    /// `map` must outlive the navigator.
+    Navigator(const OccupancyMap &map, const RobotConfig &robot, const NavigatorConfig &config = {});
+
+    /// Plans to a new goal; returns Driving or Unreachable.
+    NavigationStatus setGoal(const Position &goal_m, const Pose2 &pose, double time_s);
+    /// Folds in the cells a scan changed, and replans if they block the current path.
+    void onMapUpdate(const std::vector<Index> &changed_cells, const Pose2 &pose);
+    /// The command for the next control period; updates status().
+    Twist computeCommand(const Pose2 &pose, const Twist &twist, double time_s, double control_period_s);
+
+    NavigationStatus status() const { return status_; }
+    const std::vector<Position> &path() const { return path_; }
+    const ClearanceMap &clearance() const { return clearance_; }
+    const AStarPlanner &globalPlanner() const { return global_planner_; }
+
+private:
+    bool replan(const Pose2 &pose);
+    bool pathBlocked(const Pose2 &pose) const;
+    void advanceAlongPath(const Position &robot_m);
+    Position lookaheadTarget(const Position &robot_m) const;
+
+    const OccupancyMap &map_;
+    NavigatorConfig config_;
+    ClearanceMap clearance_;
+    AStarPlanner global_planner_;
+    DwaController local_planner_;
+
+    NavigationStatus status_{NavigationStatus::Idle};
+    Position goal_m_{0.0, 0.0};
+    std::vector<Position> path_;
+    std::size_t path_index_{0};
+    double best_goal_distance_m_{0.0};
+    double last_progress_time_s_{0.0};
+};
+
+}  // namespace nbv

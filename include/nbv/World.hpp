@@ -1,0 +1,35 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "nbv/GridGeometry.hpp"
+#include "nbv/Types.hpp"
+
+namespace nbv
+{
+/// The simulated ground truth: a 2D grid in which every cell is either free or a wall. Everything outside the grid
+/// counts as wall, so a robot can never leave the world.
+class World
+{
+public:
+    World() = default;
+    /// `walls` holds one flag per cell, row-major, row 0 at the bottom (smallest y).
+    World(const GridGeometry &geometry, std::vector<std::uint8_t> walls);
+
+    const GridGeometry &geometry() const { return geometry_; }
+    bool isWall(const Index &cell) const { return !geometry_.contains(cell) || walls_[geometry_.linear(cell)] != 0; }
+    bool isWallAt(const Position &position_m) const { return isWall(geometry_.indexOf(position_m)); }
+    /// True when a disk of `radius_m` about `center_m` overlaps a wall cell (exact disk-square test).
+    bool diskCollides(const Position &center_m, double radius_m) const;
+    /// Distance from `origin_m` along `angle_rad` to the first wall, or +infinity if there is none within
+    /// `max_range_m`. Exact for the grid's square cells.
+    double castRay(const Position &origin_m, double angle_rad, double max_range_m) const;
+    std::size_t freeCellCount() const;
+
+private:
+    GridGeometry geometry_;
+    std::vector<std::uint8_t> walls_;
+};
+
+}  // namespace nbv

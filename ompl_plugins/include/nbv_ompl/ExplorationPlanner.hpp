@@ -1,0 +1,48 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <ompl/base/Planner.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "nbv/OccupancyMap.hpp"
+#include "nbv_ompl/StatePosition.hpp"
+
+namespace nbv_ompl
+{
+/// What the exploration planners share: the map they explore, a generator that can be seeded for reproducible
+/// decisions, and how they say that exploration is over.
+///
+/// An exploration query is an ordinary OMPL query: the start state is the robot's pose, the goal a FrontierGoal,
+/// and the solution path runs from the start to the chosen next-best view (the path's last state). When nothing
+/// reachable is left to explore, solve() returns kExplorationComplete.
+class ExplorationPlanner : public ompl::base::Planner
+{
+public:
+    /// No state satisfies the goal: OMPL's INVALID_GOAL, read by the episode as "exploration complete".
+    static constexpr ompl::base::PlannerStatus::StatusType kExplorationComplete =
+        ompl::base::PlannerStatus::INVALID_GOAL;
+    static bool isExplorationComplete(const ompl::base::PlannerStatus &status)
+    {
+        return status == kExplorationComplete;
+    }
+
+    ExplorationPlanner(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
+                       const std::string &name);
+
+    /// Seeds this planner's random number generator; the same seed, map and start give the same answer.
+    void setSeed(std::uint_fast32_t seed) { rng_.setLocalSeed(seed); }
+    const nbv::OccupancyMap &map() const { return *map_; }
+
+protected:
+    /// Throws std::invalid_argument naming the parameter when `value` is outside [low, high].
+    static void requireInRange(const char *name, double value, double low, double high);
+
+    std::shared_ptr<const nbv::OccupancyMap> map_;
+    StatePosition statePosition_;
+    ompl::RNG rng_;
+};
+
+}  // namespace nbv_ompl

@@ -1,0 +1,115 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <ompl/datastructures/NearestNeighbors.h>
+
+#include "nbv_ompl/ExplorationGainObjective.hpp"
+#include "nbv_ompl/ExplorationPlanner.hpp"
+
+namespace nbv_ompl
+{
+/**
+   @anchor gOvershootRRT
+   @par Short description
+   The overshoot RRT grows a tree through the known free space of an occupancy map from the robot's pose, scores
+   every node with an exploration gain accumulated along its branch, and returns the next-best view: the first node
+   of the branch that leads to the best node. Each extension looks `alpha` beyond the new node (the "overshoot"), so
+   no edge ends just short of an obstacle, and a branch that reaches unknown space ends there as a frontier leaf.
+   The gain is the problem definition's optimization objective (an ExplorationGainObjective built from this
+   planner's parameters when the problem has none), so other OMPL code can swap it.
+   @par External documentation
+   An Enhanced Sampling-Based Method With Modified Next-Best View Strategy For 2D Autonomous Robot Exploration,
+   Algorithm 1 and eqs. 2 to 6; defaults from its Table I.
+*/
+class OvershootRRT : public ExplorationPlanner
+{
+public:
+    OvershootRRT(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map);
+    ~OvershootRRT() override;
+
+    ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+    void clear() override;
+    void setup() override;
+    /// The tree: one vertex per node (tag 1 marks frontier leaves), edges from parent to child weighted with the
+    /// child's accumulated gain g; the start vertex is the root and the goal vertex the best node.
+    void getPlannerData(ompl::base::PlannerData &data) const override;
+
+    /// Maximum edge length epsilon (m). The paper uses 1.5.
+    void setRange(double range_m);
+    double getRange() const { return range_m_; }
+    /// Overshoot alpha (m): how far beyond a new node the way must be clear. The paper uses 0.3.
+    void setOvershoot(double overshoot_m);
+    double getOvershoot() const { return overshoot_m_; }
+    /// N_max: the tree grows to at least this many nodes (more while the best gain is still 0). The paper uses 15.
+    void setMinNodes(unsigned int nodes);
+    unsigned int getMinNodes() const { return min_nodes_; }
+    /// Distance weight lambda of eq. 4. The paper uses 0.5.
+    void setLambda(double lambda);
+    double getLambda() const { return gain_params_.lambda; }
+    /// Occupancy weight gamma of eq. 5. The paper uses 4.
+    void setGamma(double gamma);
+    double getGamma() const { return gain_params_.gamma; }
+    /// Radius r_max^gain (m) of the disk that eq. 6 samples. The paper uses 0.3.
+    void setGainRadius(double radius_m);
+    double getGainRadius() const { return gain_params_.radius_m; }
+    /// Number n of cells eq. 6 samples per node. The paper does not give it; 32 keeps the standard error of the
+    /// estimated unknown fraction of the disk (about 113 cells at 0.05 m) under 0.09 at a cost of a few
+    /// microseconds per node.
+    void setGainSamples(unsigned int samples);
+    unsigned int getGainSamples() const { return gain_params_.samples; }
+    /// Cell weighting of eq. 5: "paper" (as written) or "unknown_peak" (see CellWeighting).
+    void setCellWeighting(const std::string &name) { gain_params_.weighting = parseCellWeighting(name); }
+    std::string getCellWeighting() const { return toString(gain_params_.weighting); }
+    /// Hard cap on loop iterations per solve(), successful or not. Typical: 2000.
+    void setMaxIterations(unsigned int iterations);
+    unsigned int getMaxIterations() const { return max_iterations_; }
+    /// When set, the next-best view is the best node itself rather than the first node of its branch.
+    void setReturnBestNode(bool best_node) { return_best_node_ = best_node; }
+    bool getReturnBestNode() const { return return_best_node_; }
+
+    /// The outcome of one steerOvershoot() call (eq. 3).
+    enum class Steer
+    {
+        /// No new node: x_new = x_near.
+        Rejected,
+        Node,
+        /// A node at the edge of known space; the tree does not grow from it.
+        FrontierLeaf
+    };
+    /// Eq. 3 with the filter of section III: moves from `near` towards `random` and writes the new node to `out`.
+    Steer steerOvershoot(const ompl::base::State *near, const ompl::base::State *random, ompl::base::State *out);
+    /// The random model: a uniform sample over the map bounds, kept only where the map is known. False when none was
+    /// found in a bounded number of attempts.
+    bool sampleKnown(ompl::base::State *out);
+
+protected:
+    struct Motion
+    {
+        ompl::base::State *state{nullptr};
+        Motion *parent{nullptr};
+        ompl::base::Cost gain{0.0};
+        bool frontier_leaf{false};
+    };
+
+    void freeMemory();
+    Motion *addMotion(Motion *parent, const ompl::base::State *state, bool frontier_leaf);
+    Motion *extractNextBestView(Motion *best) const;
+    bool treeReachesFrontier() const;
+    ompl::base::PlannerStatus finish(Motion *best, bool reached_frontier, bool complete);
+
+    std::shared_ptr<ompl::NearestNeighbors<Motion *>> nn_;
+    std::vector<std::unique_ptr<Motion>> motions_;
+    ompl::base::OptimizationObjectivePtr objective_;
+    Motion *best_{nullptr};
+
+    double range_m_{1.5};
+    double overshoot_m_{0.3};
+    unsigned int min_nodes_{15};
+    ExplorationGainObjective::Params gain_params_;
+    unsigned int max_iterations_{2000};
+    bool return_best_node_{false};
+};
+
+}  // namespace nbv_ompl

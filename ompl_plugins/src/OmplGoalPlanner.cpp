@@ -1,0 +1,112 @@
+#include "nbv_ompl/OmplGoalPlanner.hpp"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <stdexcept>
+
+#include "nbv_ompl/ExplorationPlanner.hpp"
+#include "nbv_ompl/FrontierGoal.hpp"
+#include "nbv_ompl/MapValidityChecker.hpp"
+#include "nbv_ompl/PlannerRegistry.hpp"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace nbv_ompl
+{
+namespace
+{
+/// A frontier is within this distance of the footprint's edge.
+constexpr double kFrontierMargin_m = 0.1;
+
+ob::SpaceInformationPtr makeSpaceInformation(std::shared_ptr<const nbv::OccupancyMap> map, double robot_radius_m)
+{
+    auto space = std::make_shared<ob::SE2StateSpace>();
+    ob::RealVectorBounds bounds(2);
+    const nbv::GridGeometry &grid = map->geometry();
+    bounds.setLow(0, grid.minCorner().x());
+    bounds.setLow(1, grid.minCorner().y());
+    bounds.setHigh(0, grid.maxCorner().x());
+    bounds.setHigh(1, grid.maxCorner().y());
+    space->setBounds(bounds);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(std::make_shared<MapValidityChecker>(si, map, robot_radius_m));
+    // Motions are checked at least once per map cell.
+    si->setStateValidityCheckingResolution(grid.resolution() / space->getMaximumExtent());
+    si->setup();
+    return si;
+}
+
+/// A tiny all-unknown map to validate a configuration before the first real decision.
+std::shared_ptr<const nbv::OccupancyMap> probeMap()
+{
+    return std::make_shared<nbv::OccupancyMap>(nbv::GridGeometry(nbv::Position(0.0, 0.0), 0.05, 20, 20));
+}
+
+}  // namespace
+
+OmplGoalPlanner::OmplGoalPlanner(const OmplPlannerConfig &config) : config_(config)
+{
+    if (!(config.time_limit_s > 0.0))
+        throw std::invalid_argument("planner time limit must be positive, got " + std::to_string(config.time_limit_s));
+    const auto map = probeMap();
+    ob::PlannerPtr probe = createPlanner(config.planner, makeSpaceInformation(map, config.robot_radius_m), map);
+    applyParameters(*probe, config.parameters);
+    parameter_values_ = nbv_ompl::parameterValues(*probe);
+}
+
+OmplGoalPlanner::~OmplGoalPlanner() = default;
+
+void OmplGoalPlanner::setUpFor(const nbv::OccupancyMap &map)
+{
+    if (map_ == &map)
+        return;
+    // The episode owns the map and outlives this decision: share it without taking ownership.
+    const std::shared_ptr<const nbv::OccupancyMap> shared(std::shared_ptr<const nbv::OccupancyMap>(), &map);
+    si_ = makeSpaceInformation(shared, config_.robot_radius_m);
+    planner_ = createPlanner(config_.planner, si_, shared);
+    applyParameters(*planner_, config_.parameters);
+    planner_->setup();
+    map_ = &map;
+}
+
+nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const nbv::Pose2 &robot)
+{
+    setUpFor(map);
+    const std::shared_ptr<const nbv::OccupancyMap> shared(std::shared_ptr<const nbv::OccupancyMap>(), &map);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
+    ob::ScopedState<ob::SE2StateSpace> start(si_);
+    start->setXY(robot.x_m, robot.y_m);
+    start->setYaw(robot.yaw_rad);
+    pdef->addStartState(start);
+    pdef->setGoal(std::make_shared<FrontierGoal>(si_, shared, config_.robot_radius_m + kFrontierMargin_m));
+
+    planner_->clear();
+    planner_->setProblemDefinition(pdef);
+    if (auto *exploration = dynamic_cast<ExplorationPlanner *>(planner_.get()))
+        exploration->setSeed(config_.seed * 1000003u + decisions_);
+    ++decisions_;
+    const ob::PlannerStatus status = planner_->solve(ob::timedPlannerTerminationCondition(config_.time_limit_s));
+
+    nbv::GoalDecision decision;
+    decision.message = status.asString();
+    if (ExplorationPlanner::isExplorationComplete(status))
+    {
+        decision.status = nbv::GoalDecision::Status::ExplorationComplete;
+        decision.message = "no frontier within reach";
+        return decision;
+    }
+    const ob::PathPtr path = pdef->getSolutionPath();
+    if (!status || !path)
+        return decision;
+    const auto &geometric = static_cast<const og::PathGeometric &>(*path);
+    const auto *view = geometric.getState(geometric.getStateCount() - 1)->as<ob::SE2StateSpace::StateType>();
+    decision.status = nbv::GoalDecision::Status::Goal;
+    decision.goal_m = nbv::Position(view->getX(), view->getY());
+    return decision;
+}
+
+}  // namespace nbv_ompl

@@ -1,0 +1,78 @@
+#include "nbv_ompl/PlannerRegistry.hpp"
+
+#include <stdexcept>
+
+#include "nbv_ompl/OvershootRRT.hpp"
+
+namespace ob = ompl::base;
+
+namespace nbv_ompl
+{
+namespace
+{
+template <typename PlannerType>
+PlannerEntry entry(const char *name, const char *description)
+{
+    return {name, description, [](const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map) {
+                return std::make_shared<PlannerType>(si, std::move(map));
+            }};
+}
+
+}  // namespace
+
+const std::vector<PlannerEntry> &plannerRegistry()
+{
+    static const std::vector<PlannerEntry> registry = {
+        entry<OvershootRRT>("overshoot_rrt",
+                            "the paper's overshoot RRT: next-best view from a gain-scored tree in known space"),
+    };
+    return registry;
+}
+
+const PlannerEntry &findPlanner(const std::string &name)
+{
+    std::string known;
+    for (const PlannerEntry &planner : plannerRegistry())
+    {
+        if (planner.name == name)
+            return planner;
+        known += (known.empty() ? "" : ", ") + planner.name;
+    }
+    throw std::invalid_argument("unknown planner '" + name + "' (available: " + known + ")");
+}
+
+ob::PlannerPtr createPlanner(const std::string &name, const ob::SpaceInformationPtr &si,
+                             std::shared_ptr<const nbv::OccupancyMap> map)
+{
+    return findPlanner(name).create(si, std::move(map));
+}
+
+void applyParameters(ob::Planner &planner, const std::map<std::string, std::string> &parameters)
+{
+    ob::ParamSet &params = planner.params();
+    for (const auto &[name, value] : parameters)
+    {
+        if (!params.hasParam(name))
+        {
+            std::vector<std::string> names;
+            params.getParamNames(names);
+            std::string known;
+            for (const std::string &candidate : names)
+                known += (known.empty() ? "" : ", ") + candidate;
+            throw std::invalid_argument("planner " + planner.getName() + " has no parameter '" + name +
+                                        "' (parameters: " + known + ")");
+        }
+        if (!params.setParam(name, value))
+            throw std::invalid_argument("invalid value '" + value + "' for parameter '" + name + "' of planner " +
+                                        planner.getName() + " (range " + params[name].getRangeSuggestion() + ")");
+    }
+}
+
+std::map<std::string, std::string> parameterValues(const ob::Planner &planner)
+{
+    std::map<std::string, std::string> values;
+    planner.params().getParams(values);
+    return values;
+}
+
+}  // namespace nbv_ompl

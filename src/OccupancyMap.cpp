@@ -1,0 +1,247 @@
+#include "nbv/OccupancyMap.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "nbv/RayTraversal.hpp"
+
+namespace nbv
+{
+namespace
+{
+bool hasExtension(const std::string &path, const std::string &extension)
+{
+    return path.size() >= extension.size() && path.compare(path.size() - extension.size(), extension.size(), extension) == 0;
+}
+
+std::shared_ptr<octomap::OcTree> makeTree(double resolution_m, const SensorModel &model)
+{
+    auto tree = std::make_shared<octomap::OcTree>(resolution_m);
+    tree->setProbHit(model.probability_hit);
+    tree->setProbMiss(model.probability_miss);
+    tree->setClampingThresMin(model.clamping_min);
+    tree->setClampingThresMax(model.clamping_max);
+    tree->setOccupancyThres(model.occupancy_threshold);
+    return tree;
+}
+
+std::shared_ptr<octomap::OcTree> readTree(const std::string &path)
+{
+    if (hasExtension(path, ".bt"))
+    {
+        auto tree = std::make_shared<octomap::OcTree>(0.05);
+        if (!tree->readBinary(path))
+            throw std::runtime_error("cannot read OctoMap binary file '" + path + "': missing or not a .bt octree");
+        return tree;
+    }
+    if (hasExtension(path, ".ot"))
+    {
+        std::unique_ptr<octomap::AbstractOcTree> abstract(octomap::AbstractOcTree::read(path));
+        auto *tree = dynamic_cast<octomap::OcTree *>(abstract.get());
+        if (tree == nullptr)
+            throw std::runtime_error("cannot read OctoMap file '" + path + "': missing or not an OcTree");
+        abstract.release();
+        return std::shared_ptr<octomap::OcTree>(tree);
+    }
+    throw std::runtime_error("cannot read map '" + path + "': expected a .bt or .ot OctoMap file");
+}
+
+SensorModel modelOf(const octomap::OcTree &tree)
+{
+    SensorModel model;
+    model.probability_hit = tree.getProbHit();
+    model.probability_miss = tree.getProbMiss();
+    model.clamping_min = tree.getClampingThresMin();
+    model.clamping_max = tree.getClampingThresMax();
+    model.occupancy_threshold = tree.getOccupancyThres();
+    return model;
+}
+
+}  // namespace
+
+octomap::OcTreeKey OccupancyMap::keyOf(const Index &cell) const
+{
+    return octomap::OcTreeKey(static_cast<octomap::key_type>(key_offset_.x() + cell.x()),
+                              static_cast<octomap::key_type>(key_offset_.y() + cell.y()), slice_key_z_);
+}
+
+OccupancyMap::OccupancyMap(const GridGeometry &bounds, const SensorModel &model)
+  : OccupancyMap(bounds, makeTree(bounds.resolution(), model), model)
+{
+}
+
+OccupancyMap::OccupancyMap(const GridGeometry &bounds, std::shared_ptr<octomap::OcTree> tree, const SensorModel &model)
+  : geometry_(bounds), model_(model), tree_(std::move(tree))
+{
+    const octomap::OcTreeKey origin_key = tree_->coordToKey(bounds.centerOf(Index(0, 0)).x(),
+                                                            bounds.centerOf(Index(0, 0)).y(), 0.5 * bounds.resolution());
+    key_offset_ = Eigen::Vector2i(origin_key[0], origin_key[1]);
+    slice_key_z_ = origin_key[2];
+    hit_log_ = tree_->getProbHitLog();
+    miss_log_ = tree_->getProbMissLog();
+    clamp_min_log_ = tree_->getClampingThresMinLog();
+    clamp_max_log_ = tree_->getClampingThresMaxLog();
+    threshold_log_ = tree_->getOccupancyThresLog();
+
+    const std::size_t cells = geometry_.cellCount();
+    log_odds_.assign(cells, 0.f);
+    state_.assign(cells, static_cast<std::uint8_t>(CellState::Unknown));
+    touched_in_scan_.assign(cells, 0);
+    hit_in_scan_.assign(cells, 0);
+}
+
+OccupancyMap::~OccupancyMap() = default;
+OccupancyMap::OccupancyMap(OccupancyMap &&) noexcept = default;
+OccupancyMap &OccupancyMap::operator=(OccupancyMap &&) noexcept = default;
+
+OccupancyMap OccupancyMap::load(const std::string &path)
+{
+    std::shared_ptr<octomap::OcTree> tree = readTree(path);
+    if (tree->size() == 0)
+        throw std::runtime_error("map '" + path + "' holds an empty octree");
+    double min_x, min_y, min_z, max_x, max_y, max_z;
+    tree->getMetricMin(min_x, min_y, min_z);
+    tree->getMetricMax(max_x, max_y, max_z);
+    const GridGeometry bounds =
+        GridGeometry::covering(Position(min_x, min_y), Position(max_x, max_y), tree->getResolution());
+    OccupancyMap map(bounds, tree, modelOf(*tree));
+    map.rebuildSliceFromTree();
+    return map;
+}
+
+void OccupancyMap::save(const std::string &path) const
+{
+    bool written = false;
+    if (hasExtension(path, ".bt"))
+        written = tree_->writeBinaryConst(path);
+    else if (hasExtension(path, ".ot"))
+        written = tree_->write(path);
+    else
+        throw std::runtime_error("cannot write map '" + path + "': expected a .bt or .ot file name");
+    if (!written)
+        throw std::runtime_error("cannot write map '" + path + "'");
+}
+
+std::shared_ptr<const octomap::OcTree> OccupancyMap::octree() const { return tree_; }
+
+void OccupancyMap::rebuildSliceFromTree()
+{
+    known_cells_ = 0;
+    for (std::size_t cell = 0; cell < geometry_.cellCount(); ++cell)
+    {
+        const octomap::OcTreeNode *node = tree_->search(keyOf(geometry_.indexOfLinear(cell)));
+        if (node == nullptr)
+            continue;
+        log_odds_[cell] = node->getLogOdds();
+        state_[cell] = static_cast<std::uint8_t>(log_odds_[cell] > threshold_log_ ? CellState::Occupied : CellState::Free);
+        ++known_cells_;
+    }
+}
+
+double OccupancyMap::probability(const Index &cell) const
+{
+    if (state(cell) == CellState::Unknown)
+        return 0.5;
+    return 1.0 / (1.0 + std::exp(-static_cast<double>(log_odds_[geometry_.linear(cell)])));
+}
+
+float OccupancyMap::logOdds(const Index &cell) const
+{
+    return state(cell) == CellState::Unknown ? 0.f : log_odds_[geometry_.linear(cell)];
+}
+
+bool OccupancyMap::isFrontier(const Index &cell) const
+{
+    if (state(cell) != CellState::Free)
+        return false;
+    static const Index kNeighbours[4] = {Index(1, 0), Index(-1, 0), Index(0, 1), Index(0, -1)};
+    for (const Index &offset : kNeighbours)
+    {
+        const Index neighbour = cell + offset;
+        if (geometry_.contains(neighbour) && state(neighbour) == CellState::Unknown)
+            return true;
+    }
+    return false;
+}
+
+std::vector<Index> OccupancyMap::frontierCells() const
+{
+    std::vector<Index> frontier;
+    for (int row = 0; row < geometry_.height(); ++row)
+        for (int column = 0; column < geometry_.width(); ++column)
+            if (isFrontier(Index(column, row)))
+                frontier.emplace_back(column, row);
+    return frontier;
+}
+
+const std::vector<Index> &OccupancyMap::insertScan(const Pose2 &T_world_sensor, const LaserScan &scan)
+{
+    changed_cells_.clear();
+    touched_cells_.clear();
+    if (++scan_id_ == 0)  // the stamp wrapped: forget every old stamp once
+    {
+        std::fill(touched_in_scan_.begin(), touched_in_scan_.end(), 0);
+        scan_id_ = 1;
+    }
+
+    const Position origin = T_world_sensor.position();
+    for (std::size_t beam = 0; beam < scan.ranges_m.size(); ++beam)
+    {
+        const bool hit = scan.isReturn(beam);
+        const double range = hit ? scan.ranges_m[beam] : scan.range_max_m;
+        const double angle = T_world_sensor.yaw_rad + scan.beamAngle(beam);
+        markBeam(origin, origin + range * Position(std::cos(angle), std::sin(angle)), hit);
+    }
+    for (std::size_t cell : touched_cells_)
+        applyUpdate(cell, hit_in_scan_[cell] != 0);
+    return changed_cells_;
+}
+
+void OccupancyMap::markBeam(const Position &origin_m, const Position &end_m, bool hit)
+{
+    const Index end_cell = geometry_.indexOf(end_m);
+    traverseRay(geometry_, origin_m, end_m, [&](const Index &cell) {
+        if (!geometry_.contains(cell))
+            return false;
+        touch(cell, hit && cell == end_cell);
+        return true;
+    });
+}
+
+void OccupancyMap::touch(const Index &index, bool hit)
+{
+    const std::size_t cell = geometry_.linear(index);
+    if (touched_in_scan_[cell] != scan_id_)
+    {
+        touched_in_scan_[cell] = scan_id_;
+        hit_in_scan_[cell] = 0;
+        touched_cells_.push_back(cell);
+    }
+    if (hit)
+        hit_in_scan_[cell] = 1;
+}
+
+void OccupancyMap::applyUpdate(std::size_t cell, bool hit)
+{
+    const CellState old_state = static_cast<CellState>(state_[cell]);
+    const float old_value = old_state == CellState::Unknown ? 0.f : log_odds_[cell];
+    // The same float arithmetic as OcTree::updateNodeLogOdds, so the slice and the tree agree bit for bit.
+    const float new_value = std::clamp(old_value + (hit ? hit_log_ : miss_log_), clamp_min_log_, clamp_max_log_);
+    if (old_state != CellState::Unknown && new_value == old_value)
+        return;  // saturated: nothing to write
+
+    log_odds_[cell] = new_value;
+    const CellState new_state = new_value > threshold_log_ ? CellState::Occupied : CellState::Free;
+    state_[cell] = static_cast<std::uint8_t>(new_state);
+    if (old_state == CellState::Unknown)
+        ++known_cells_;
+    const Index index = geometry_.indexOfLinear(cell);
+    if (new_state != old_state)
+        changed_cells_.push_back(index);
+    tree_->setNodeValue(keyOf(index), new_value);
+}
+
+}  // namespace nbv
