@@ -26,11 +26,12 @@ find_package(PNG REQUIRED)
 set(NBV_WARNINGS -Wall -Wextra -Wpedantic)
 
 # Core library: map, world, sensor, collision, navigation, episode, metrics, rendering. No OMPL.
-add_library(nbv_core
+add_library(nbv_core SHARED
     src/AStarPlanner.cpp
     src/BitmapFont.cpp
     src/ClearanceMap.cpp
     src/DwaController.cpp
+    src/DistanceTransform.cpp
     src/Episode.cpp
     src/EpisodeOutput.cpp
     src/ExplorationMetrics.cpp
@@ -43,6 +44,7 @@ add_library(nbv_core
     src/Navigator.cpp
     src/OccupancyMap.cpp
     src/Robot.cpp
+    src/SliceOctreeWriter.cpp
     src/World.cpp
 )
 target_include_directories(nbv_core PUBLIC
@@ -51,6 +53,7 @@ target_include_directories(nbv_core PUBLIC
 target_include_directories(nbv_core SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(nbv_core PUBLIC Eigen3::Eigen octomap octomath fcl PRIVATE PNG::PNG)
 target_compile_options(nbv_core PRIVATE ${NBV_WARNINGS})
+set_target_properties(nbv_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # Everything that includes OMPL: planners, gain objective, validity checker, registry, episode adapter.
 add_library(nbv_ompl_plugins SHARED

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "nbv/RayTraversal.hpp"
+#include "SliceOctreeWriter.hpp"
 
 namespace nbv
 {
@@ -86,11 +87,11 @@ OccupancyMap::OccupancyMap(const GridGeometry &bounds, std::shared_ptr<octomap::
     clamp_max_log_ = tree_->getClampingThresMaxLog();
     threshold_log_ = tree_->getOccupancyThresLog();
 
+    writer_ = std::make_unique<SliceOctreeWriter>(*tree_, key_offset_, slice_key_z_, bounds.width(), bounds.height());
     const std::size_t cells = geometry_.cellCount();
     log_odds_.assign(cells, 0.f);
     state_.assign(cells, static_cast<std::uint8_t>(CellState::Unknown));
     touched_in_scan_.assign(cells, 0);
-    hit_in_scan_.assign(cells, 0);
 }
 
 OccupancyMap::~OccupancyMap() = default;
@@ -181,7 +182,7 @@ const std::vector<Index> &OccupancyMap::insertScan(const Pose2 &T_world_sensor, 
 {
     changed_cells_.clear();
     touched_cells_.clear();
-    if (++scan_id_ == 0)  // the stamp wrapped: forget every old stamp once
+    if (++scan_id_ >= (1u << 31))  // the stamp would wrap: forget every old stamp once
     {
         std::fill(touched_in_scan_.begin(), touched_in_scan_.end(), 0);
         scan_id_ = 1;
@@ -196,32 +197,28 @@ const std::vector<Index> &OccupancyMap::insertScan(const Pose2 &T_world_sensor, 
         markBeam(origin, origin + range * Position(std::cos(angle), std::sin(angle)), hit);
     }
     for (std::size_t cell : touched_cells_)
-        applyUpdate(cell, hit_in_scan_[cell] != 0);
+        applyUpdate(cell, (touched_in_scan_[cell] & 1u) != 0);
+    writer_->flush();
     return changed_cells_;
 }
 
 void OccupancyMap::markBeam(const Position &origin_m, const Position &end_m, bool hit)
 {
-    const Index end_cell = geometry_.indexOf(end_m);
-    traverseRay(geometry_, origin_m, end_m, [&](const Index &cell) {
-        if (!geometry_.contains(cell))
-            return false;
-        touch(cell, hit && cell == end_cell);
+    // Stamps carry the scan id shifted left by one, with the lowest bit set when the cell was hit.
+    const std::uint32_t free_stamp = scan_id_ << 1;
+    std::uint32_t *stamps = touched_in_scan_.data();
+    std::size_t last_cell = 0;
+    const bool reached_end = traverseRayInGrid(geometry_, origin_m, end_m, [&](std::size_t cell) {
+        if ((stamps[cell] | 1u) != (free_stamp | 1u))
+        {
+            stamps[cell] = free_stamp;
+            touched_cells_.push_back(cell);
+        }
+        last_cell = cell;
         return true;
     });
-}
-
-void OccupancyMap::touch(const Index &index, bool hit)
-{
-    const std::size_t cell = geometry_.linear(index);
-    if (touched_in_scan_[cell] != scan_id_)
-    {
-        touched_in_scan_[cell] = scan_id_;
-        hit_in_scan_[cell] = 0;
-        touched_cells_.push_back(cell);
-    }
-    if (hit)
-        hit_in_scan_[cell] = 1;
+    if (reached_end && hit)
+        stamps[last_cell] = free_stamp | 1u;
 }
 
 void OccupancyMap::applyUpdate(std::size_t cell, bool hit)
@@ -241,7 +238,7 @@ void OccupancyMap::applyUpdate(std::size_t cell, bool hit)
     const Index index = geometry_.indexOfLinear(cell);
     if (new_state != old_state)
         changed_cells_.push_back(index);
-    tree_->setNodeValue(keyOf(index), new_value);
+    writer_->write(index, new_value);
 }
 
 }  // namespace nbv

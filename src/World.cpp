@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "nbv/DistanceTransform.hpp"
 #include "nbv/GridDisk.hpp"
 #include "nbv/RayTraversal.hpp"
 
@@ -36,6 +37,25 @@ World::World(const GridGeometry &geometry, std::vector<std::uint8_t> walls) : ge
     if (walls_.size() != geometry_.cellCount())
         throw std::invalid_argument("world grid holds " + std::to_string(walls_.size()) + " cells, expected " +
                                     std::to_string(geometry_.cellCount()));
+    wall_distance_m_.resize(walls_.size());
+    for (std::size_t cell = 0; cell < walls_.size(); ++cell)
+        wall_distance_m_[cell] = walls_[cell] ? 0.f : std::numeric_limits<float>::infinity();
+    squaredDistanceTransform(wall_distance_m_, geometry_.width(), geometry_.height());
+    for (float &distance : wall_distance_m_)
+        distance = std::sqrt(distance) * static_cast<float>(geometry_.resolution());
+}
+
+double World::freeRadius(const Position &point_m) const
+{
+    const Index cell = geometry_.indexOf(point_m);
+    if (!geometry_.contains(cell))
+        return 0.0;
+    // From any point of this cell to any point of the nearest wall cell is at least the distance between their
+    // centres less two half diagonals; the world ends at the grid's edge.
+    const double to_wall = wall_distance_m_[geometry_.linear(cell)] - M_SQRT2 * geometry_.resolution();
+    const Position low = point_m - geometry_.minCorner();
+    const Position high = geometry_.maxCorner() - point_m;
+    return std::max(0.0, std::min({to_wall, low.minCoeff(), high.minCoeff()}));
 }
 
 bool World::diskCollides(const Position &center_m, double radius_m) const
@@ -45,15 +65,42 @@ bool World::diskCollides(const Position &center_m, double radius_m) const
 
 double World::castRay(const Position &origin_m, double angle_rad, double max_range_m) const
 {
+    // Sphere tracing: leap by the free radius of the current point through open space, and walk cell by cell
+    // (exactly) only near walls.
     const Position direction(std::cos(angle_rad), std::sin(angle_rad));
-    double range = std::numeric_limits<double>::infinity();
-    traverseRay(geometry_, origin_m, origin_m + max_range_m * direction, [&](const Index &cell) {
-        if (!isWall(cell))
+    const Position end = origin_m + max_range_m * direction;
+    const double resolution = geometry_.resolution();
+    double travelled = 0.0;
+    while (travelled <= max_range_m)
+    {
+        const Position point = origin_m + travelled * direction;
+        const double leap = freeRadius(point);
+        if (leap > resolution)
+        {
+            travelled += leap;
+            continue;
+        }
+        double hit = std::numeric_limits<double>::infinity();
+        bool open_again = false;
+        traverseRay(geometry_, point, end, [&](const Index &cell) {
+            if (isWall(cell))
+            {
+                hit = entryDistance(geometry_, cell, origin_m, direction);
+                return false;
+            }
+            const double cell_entry = entryDistance(geometry_, cell, origin_m, direction);
+            if (freeRadius(origin_m + cell_entry * direction) > 2.0 * resolution)
+            {
+                travelled = cell_entry;
+                open_again = true;
+                return false;
+            }
             return true;
-        range = entryDistance(geometry_, cell, origin_m, direction);
-        return false;
-    });
-    return range <= max_range_m ? range : std::numeric_limits<double>::infinity();
+        });
+        if (!open_again)
+            return hit <= max_range_m ? hit : std::numeric_limits<double>::infinity();
+    }
+    return std::numeric_limits<double>::infinity();
 }
 
 std::size_t World::freeCellCount() const { return static_cast<std::size_t>(std::count(walls_.begin(), walls_.end(), 0)); }

@@ -17,6 +17,8 @@ class OcTreeKey;
 
 namespace nbv
 {
+class SliceOctreeWriter;
+
 /// OctoMap's sensor model (the defaults are OctoMap's own).
 struct SensorModel
 {
@@ -85,12 +87,12 @@ private:
     octomap::OcTreeKey keyOf(const Index &cell) const;
     void rebuildSliceFromTree();
     void markBeam(const Position &origin_m, const Position &end_m, bool hit);
-    void touch(const Index &cell, bool hit);
     void applyUpdate(std::size_t cell, bool hit);
 
     GridGeometry geometry_;
     SensorModel model_;
     std::shared_ptr<octomap::OcTree> tree_;
+    std::unique_ptr<SliceOctreeWriter> writer_;
     Eigen::Vector2i key_offset_{0, 0};  // octree key of slice cell (0, 0)
     std::uint16_t slice_key_z_{0};
 
@@ -99,10 +101,9 @@ private:
     std::size_t known_cells_{0};
     float hit_log_{0.f}, miss_log_{0.f}, clamp_min_log_{0.f}, clamp_max_log_{0.f}, threshold_log_{0.f};
 
-    // Per-scan de-duplication: a cell touched by the current scan carries its id and whether it was hit.
+    // Per-scan de-duplication: a cell touched by the current scan carries (scan id << 1) | hit.
     std::uint32_t scan_id_{0};
     std::vector<std::uint32_t> touched_in_scan_;
-    std::vector<std::uint8_t> hit_in_scan_;
     std::vector<std::size_t> touched_cells_;
     std::vector<Index> changed_cells_;
 };

@@ -26,10 +26,13 @@ public:
     /// `max_range_m`. Exact for the grid's square cells.
     double castRay(const Position &origin_m, double angle_rad, double max_range_m) const;
     std::size_t freeCellCount() const;
+    /// A lower bound on the distance from a point to the nearest wall (0 inside a wall or outside the grid).
+    double freeRadius(const Position &point_m) const;
 
 private:
     GridGeometry geometry_;
     std::vector<std::uint8_t> walls_;
+    std::vector<float> wall_distance_m_;  // from each cell centre to the nearest wall cell centre
 };
 
 }  // namespace nbv

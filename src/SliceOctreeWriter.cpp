@@ -1,0 +1,92 @@
+#include "SliceOctreeWriter.hpp"
+
+namespace nbv
+{
+SliceOctreeWriter::SliceOctreeWriter(octomap::OcTree &tree, const Eigen::Vector2i &key_offset, octomap::key_type key_z,
+                                     int width, int height)
+  : tree_(tree), key_offset_(key_offset), key_z_(key_z), tree_depth_(static_cast<int>(tree.getTreeDepth()))
+{
+    levels_.resize(static_cast<std::size_t>(tree_depth_) + 1);
+    for (int level = 1; level <= tree_depth_; ++level)
+    {
+        Level &blocks = levels_[level];
+        blocks.base_x = key_offset.x() >> level;
+        blocks.base_y = key_offset.y() >> level;
+        blocks.width = ((key_offset.x() + width - 1) >> level) - blocks.base_x + 1;
+        const int rows = ((key_offset.y() + height - 1) >> level) - blocks.base_y + 1;
+        blocks.stamp.assign(static_cast<std::size_t>(blocks.width) * rows, 0);
+    }
+}
+
+void SliceOctreeWriter::write(const Index &cell, float log_odds)
+{
+    const auto key_x = static_cast<std::uint32_t>(key_offset_.x() + cell.x());
+    const auto key_y = static_cast<std::uint32_t>(key_offset_.y() + cell.y());
+    tree_.setNodeValue(octomap::OcTreeKey(static_cast<octomap::key_type>(key_x), static_cast<octomap::key_type>(key_y),
+                                          key_z_),
+                       log_odds, true);
+    markDirty(key_x, key_y);
+    pending_ = true;
+}
+
+void SliceOctreeWriter::markDirty(std::uint32_t key_x, std::uint32_t key_y)
+{
+    for (int level = 1; level <= tree_depth_; ++level)
+    {
+        Level &blocks = levels_[level];
+        const std::size_t index = static_cast<std::size_t>((static_cast<int>(key_y >> level) - blocks.base_y)) *
+                                      blocks.width +
+                                  (static_cast<int>(key_x >> level) - blocks.base_x);
+        if (blocks.stamp[index] == batch_)
+            return;  // this block, and so every block above it, is already dirty
+        blocks.stamp[index] = batch_;
+    }
+}
+
+bool SliceOctreeWriter::isDirty(int level, std::uint32_t block_x, std::uint32_t block_y) const
+{
+    const Level &blocks = levels_[level];
+    const int x = static_cast<int>(block_x) - blocks.base_x;
+    const int y = static_cast<int>(block_y) - blocks.base_y;
+    if (x < 0 || y < 0 || x >= blocks.width || static_cast<std::size_t>(y) * blocks.width + x >= blocks.stamp.size())
+        return false;
+    return blocks.stamp[static_cast<std::size_t>(y) * blocks.width + x] == batch_;
+}
+
+void SliceOctreeWriter::refresh(octomap::OcTreeNode *node, int level, std::uint32_t block_x, std::uint32_t block_y)
+{
+    const int child_level = level - 1;
+    if (child_level >= 1)
+    {
+        // OctoMap numbers children by key bits: bit 0 for x, bit 1 for y, bit 2 for z.
+        const unsigned int z_bit = (key_z_ >> child_level) & 1u;
+        for (unsigned int xy = 0; xy < 4; ++xy)
+        {
+            const unsigned int child = xy | (z_bit << 2);
+            if (!tree_.nodeChildExists(node, child))
+                continue;
+            const std::uint32_t child_x = (block_x << 1) | (xy & 1u);
+            const std::uint32_t child_y = (block_y << 1) | (xy >> 1);
+            if (isDirty(child_level, child_x, child_y))
+                refresh(tree_.getNodeChild(node, child), child_level, child_x, child_y);
+        }
+    }
+    node->updateOccupancyChildren();
+}
+
+void SliceOctreeWriter::flush()
+{
+    if (!pending_)
+        return;
+    if (octomap::OcTreeNode *root = tree_.getRoot())
+        refresh(root, tree_depth_, 0, 0);
+    pending_ = false;
+    if (++batch_ == 0)
+    {
+        for (Level &blocks : levels_)
+            std::fill(blocks.stamp.begin(), blocks.stamp.end(), 0);
+        batch_ = 1;
+    }
+}
+
+}  // namespace nbv
