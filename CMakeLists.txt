@@ -59,6 +59,7 @@ set_target_properties(nbv_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION $
 add_library(nbv_ompl_plugins SHARED
     ompl_plugins/src/ExplorationGainObjective.cpp
     ompl_plugins/src/ExplorationPlanner.cpp
+    ompl_plugins/src/ExplorationSpace.cpp
     ompl_plugins/src/FrontierGoal.cpp
     ompl_plugins/src/MapValidityChecker.cpp
     ompl_plugins/src/OmplGoalPlanner.cpp

@@ -60,7 +60,9 @@ std::optional<std::vector<Position>> AStarPlanner::plan(const Position &start_m,
         search_id_ = 1;
     }
     const double resolution = grid.resolution();
-    const double tolerance_cells = config_.goal_tolerance_m / resolution;
+    // The goal's own cell when the robot may stand there; the nearest passable cell within the tolerance if not.
+    const bool goal_passable = isTraversable(goal);
+    const double tolerance_cells = goal_passable ? 0.0 : config_.goal_tolerance_m / resolution;
     const double escape_cells = config_.escape_radius_m / resolution;
     const auto heuristic = [&](const Index &cell) {
         return static_cast<float>(std::max(0.0, octileDistance(cell, goal) - tolerance_cells));
@@ -126,6 +128,8 @@ std::optional<std::vector<Position>> AStarPlanner::plan(const Position &start_m,
         path.push_back(grid.centerOf(grid.indexOfLinear(static_cast<std::size_t>(cell))));
     std::reverse(path.begin(), path.end());
     path.front() = start_m;
+    if (goal_passable && path.size() > 1)
+        path.back() = goal_m;
     return path;
 }
 

@@ -63,12 +63,6 @@ SensorModel modelOf(const octomap::OcTree &tree)
 
 }  // namespace
 
-octomap::OcTreeKey OccupancyMap::keyOf(const Index &cell) const
-{
-    return octomap::OcTreeKey(static_cast<octomap::key_type>(key_offset_.x() + cell.x()),
-                              static_cast<octomap::key_type>(key_offset_.y() + cell.y()), slice_key_z_);
-}
-
 OccupancyMap::OccupancyMap(const GridGeometry &bounds, const SensorModel &model)
   : OccupancyMap(bounds, makeTree(bounds.resolution(), model), model)
 {
@@ -133,13 +127,35 @@ void OccupancyMap::rebuildSliceFromTree()
     known_cells_ = 0;
     for (std::size_t cell = 0; cell < geometry_.cellCount(); ++cell)
     {
-        const octomap::OcTreeNode *node = tree_->search(keyOf(geometry_.indexOfLinear(cell)));
+        const octomap::OcTreeNode *node = tree_->search(writer_->keyOf(geometry_.indexOfLinear(cell)));
         if (node == nullptr)
             continue;
         log_odds_[cell] = node->getLogOdds();
         state_[cell] = static_cast<std::uint8_t>(log_odds_[cell] > threshold_log_ ? CellState::Occupied : CellState::Free);
         ++known_cells_;
     }
+}
+
+void OccupancyMap::setCellState(const Index &cell, CellState state)
+{
+    if (!geometry_.contains(cell))
+        throw std::out_of_range("cell (" + std::to_string(cell.x()) + ", " + std::to_string(cell.y()) +
+                                ") lies outside the map");
+    const std::size_t linear = geometry_.linear(cell);
+    const bool was_known = state_[linear] != static_cast<std::uint8_t>(CellState::Unknown);
+    state_[linear] = static_cast<std::uint8_t>(state);
+    if (state == CellState::Unknown)
+    {
+        log_odds_[linear] = 0.f;
+        known_cells_ -= was_known ? 1 : 0;
+        writer_->erase(cell);
+        writer_->flush();
+        return;
+    }
+    known_cells_ += was_known ? 0 : 1;
+    log_odds_[linear] = state == CellState::Free ? clamp_min_log_ : clamp_max_log_;
+    writer_->write(cell, log_odds_[linear]);
+    writer_->flush();
 }
 
 double OccupancyMap::probability(const Index &cell) const

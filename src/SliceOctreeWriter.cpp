@@ -18,25 +18,34 @@ SliceOctreeWriter::SliceOctreeWriter(octomap::OcTree &tree, const Eigen::Vector2
     }
 }
 
-void SliceOctreeWriter::write(const Index &cell, float log_odds)
+octomap::OcTreeKey SliceOctreeWriter::keyOf(const Index &cell) const
 {
-    const auto key_x = static_cast<std::uint32_t>(key_offset_.x() + cell.x());
-    const auto key_y = static_cast<std::uint32_t>(key_offset_.y() + cell.y());
-    tree_.setNodeValue(octomap::OcTreeKey(static_cast<octomap::key_type>(key_x), static_cast<octomap::key_type>(key_y),
-                                          key_z_),
-                       log_odds, true);
-    markDirty(key_x, key_y);
-    pending_ = true;
+    return octomap::OcTreeKey(static_cast<octomap::key_type>(key_offset_.x() + cell.x()),
+                              static_cast<octomap::key_type>(key_offset_.y() + cell.y()), key_z_);
 }
 
-void SliceOctreeWriter::markDirty(std::uint32_t key_x, std::uint32_t key_y)
+void SliceOctreeWriter::write(const Index &cell, float log_odds)
 {
+    const octomap::OcTreeKey key = keyOf(cell);
+    tree_.setNodeValue(key, log_odds, true);
+    markDirty(key);
+}
+
+void SliceOctreeWriter::erase(const Index &cell)
+{
+    const octomap::OcTreeKey key = keyOf(cell);
+    tree_.deleteNode(key);
+    markDirty(key);
+}
+
+void SliceOctreeWriter::markDirty(const octomap::OcTreeKey &key)
+{
+    pending_ = true;
     for (int level = 1; level <= tree_depth_; ++level)
     {
         Level &blocks = levels_[level];
-        const std::size_t index = static_cast<std::size_t>((static_cast<int>(key_y >> level) - blocks.base_y)) *
-                                      blocks.width +
-                                  (static_cast<int>(key_x >> level) - blocks.base_x);
+        const std::size_t index =
+            static_cast<std::size_t>((key[1] >> level) - blocks.base_y) * blocks.width + ((key[0] >> level) - blocks.base_x);
         if (blocks.stamp[index] == batch_)
             return;  // this block, and so every block above it, is already dirty
         blocks.stamp[index] = batch_;

@@ -23,6 +23,10 @@ public:
                       int height);
 
     void write(const Index &cell, float log_odds);
+    /// Removes a cell from the tree (it becomes unknown).
+    void erase(const Index &cell);
+    /// The octree key of a slice cell: slice cells map one to one onto the octree's voxels at the slice height.
+    octomap::OcTreeKey keyOf(const Index &cell) const;
     /// Refreshes the inner nodes above this batch's writes; the next write starts a new batch.
     void flush();
 
@@ -32,7 +36,7 @@ private:
         int base_x{0}, base_y{0}, width{0};
         std::vector<std::uint32_t> stamp;
     };
-    void markDirty(std::uint32_t key_x, std::uint32_t key_y);
+    void markDirty(const octomap::OcTreeKey &key);
     bool isDirty(int level, std::uint32_t block_x, std::uint32_t block_y) const;
     void refresh(octomap::OcTreeNode *node, int level, std::uint32_t block_x, std::uint32_t block_y);
 

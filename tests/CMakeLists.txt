@@ -1,1 +1,44 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+set(NBV_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+function(nbv_add_test name)
+    add_executable(${name} ${name}.cpp TestMaps.cpp)
+    target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
+    target_compile_options(${name} PRIVATE ${NBV_WARNINGS})
+    target_compile_definitions(${name} PRIVATE NBV_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps"
+                                               NBV_TEST_DATA_DIR="${NBV_TEST_DATA_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(core_test
+        AStarPlannerTest
+        ClearanceMapTest
+        DwaControllerTest
+        EpisodeTest
+        ExplorationMetricsTest
+        FootprintCheckerTest
+        GridGeometryTest
+        LaserScannerTest
+        MapServerLoaderTest
+        OccupancyMapTest
+        RayTraversalTest
+        RobotTest
+        WorldTest)
+    nbv_add_test(${core_test} nbv_core)
+endforeach()
+
+foreach(ompl_test
+        ExplorationGainObjectiveTest
+        OvershootRRTTest
+        PlannerRegistryTest)
+    nbv_add_test(${ompl_test} nbv_ompl_plugins)
+endforeach()
+
+# The command-line tool, as a user runs it.
+add_test(NAME nbv_explore.help COMMAND nbv_explore --help)
+add_test(NAME nbv_explore.rejects_unknown_planner COMMAND nbv_explore --planner no_such_planner --out ${CMAKE_BINARY_DIR}/test_out)
+set_tests_properties(nbv_explore.rejects_unknown_planner PROPERTIES WILL_FAIL TRUE)
+add_test(NAME nbv_explore.short_episode
+         COMMAND nbv_explore --time-limit 60 --quiet --out ${CMAKE_BINARY_DIR}/test_out/short_episode)

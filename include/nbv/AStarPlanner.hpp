@@ -18,7 +18,7 @@ struct AStarConfig
     double comfort_clearance_m{0.6};
     /// Extra cost per metre at zero clearance margin, relative to the plain distance.
     double clearance_cost_weight{3.0};
-    /// The search ends at any cell this close to the goal.
+    /// When the goal's cell is not traversable, the search ends at the first traversable cell this close to it.
     double goal_tolerance_m{0.3};
     /// Near the start the robot may be closer to a wall than lethal_clearance_m; it may leave through cells with
     /// at least this clearance (the robot radius plus a hair) within escape_radius_m of the start.
@@ -33,8 +33,9 @@ public:
     AStarPlanner(const OccupancyMap &map, const ClearanceMap &clearance, const AStarConfig &config = {});
 
     const AStarConfig &config() const { return config_; }
-    /// A path of cell centres from the start's cell to a cell within the goal tolerance, or nothing if the goal
-    /// cannot be reached through known free space.
+    /// A path from the start through cell centres to the goal (or, when the goal's cell is not traversable, to the
+    /// nearest traversable cell within the goal tolerance), or nothing if the goal cannot be reached through known
+    /// free space.
     std::optional<std::vector<Position>> plan(const Position &start_m, const Position &goal_m) const;
     /// Whether a cell may lie on a path (ignoring the escape allowance at the start).
     bool isTraversable(const Index &cell) const;

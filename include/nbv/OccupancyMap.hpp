@@ -12,7 +12,6 @@
 namespace octomap
 {
 class OcTree;
-class OcTreeKey;
 }  // namespace octomap
 
 namespace nbv
@@ -56,6 +55,11 @@ public:
     /// and a hit wins over a miss (as in OctoMap's insertPointCloud). Returns the cells whose state changed.
     const std::vector<Index> &insertScan(const Pose2 &T_world_sensor, const LaserScan &scan);
 
+    /// Sets one cell outright: Free and Occupied take the clamping values of the sensor model, Unknown removes the
+    /// cell from the octree. For maps that come from elsewhere (a grid in memory, a hand-made test map); scans go
+    /// through insertScan(). Throws std::out_of_range for a cell outside the map.
+    void setCellState(const Index &cell, CellState state);
+
     const GridGeometry &geometry() const { return geometry_; }
     double resolution() const { return geometry_.resolution(); }
     const SensorModel &sensorModel() const { return model_; }
@@ -83,8 +87,6 @@ public:
 
 private:
     OccupancyMap(const GridGeometry &bounds, std::shared_ptr<octomap::OcTree> tree, const SensorModel &model);
-    /// The octree key of a slice cell: slice cells map one to one onto the octree's voxels at the slice height.
-    octomap::OcTreeKey keyOf(const Index &cell) const;
     void rebuildSliceFromTree();
     void markBeam(const Position &origin_m, const Position &end_m, bool hit);
     void applyUpdate(std::size_t cell, bool hit);

@@ -8,8 +8,8 @@
 #include <stdexcept>
 
 #include "nbv_ompl/ExplorationPlanner.hpp"
+#include "nbv_ompl/ExplorationSpace.hpp"
 #include "nbv_ompl/FrontierGoal.hpp"
-#include "nbv_ompl/MapValidityChecker.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
 
 namespace ob = ompl::base;
@@ -21,24 +21,6 @@ namespace
 {
 /// A frontier is within this distance of the footprint's edge.
 constexpr double kFrontierMargin_m = 0.1;
-
-ob::SpaceInformationPtr makeSpaceInformation(std::shared_ptr<const nbv::OccupancyMap> map, double robot_radius_m)
-{
-    auto space = std::make_shared<ob::SE2StateSpace>();
-    ob::RealVectorBounds bounds(2);
-    const nbv::GridGeometry &grid = map->geometry();
-    bounds.setLow(0, grid.minCorner().x());
-    bounds.setLow(1, grid.minCorner().y());
-    bounds.setHigh(0, grid.maxCorner().x());
-    bounds.setHigh(1, grid.maxCorner().y());
-    space->setBounds(bounds);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker(std::make_shared<MapValidityChecker>(si, map, robot_radius_m));
-    // Motions are checked at least once per map cell.
-    si->setStateValidityCheckingResolution(grid.resolution() / space->getMaximumExtent());
-    si->setup();
-    return si;
-}
 
 /// A tiny all-unknown map to validate a configuration before the first real decision.
 std::shared_ptr<const nbv::OccupancyMap> probeMap()
@@ -53,7 +35,7 @@ OmplGoalPlanner::OmplGoalPlanner(const OmplPlannerConfig &config) : config_(conf
     if (!(config.time_limit_s > 0.0))
         throw std::invalid_argument("planner time limit must be positive, got " + std::to_string(config.time_limit_s));
     const auto map = probeMap();
-    ob::PlannerPtr probe = createPlanner(config.planner, makeSpaceInformation(map, config.robot_radius_m), map);
+    ob::PlannerPtr probe = createPlanner(config.planner, makeExplorationSpaceInformation(map, config.robot_radius_m), map);
     applyParameters(*probe, config.parameters);
     parameter_values_ = nbv_ompl::parameterValues(*probe);
 }
@@ -66,7 +48,7 @@ void OmplGoalPlanner::setUpFor(const nbv::OccupancyMap &map)
         return;
     // The episode owns the map and outlives this decision: share it without taking ownership.
     const std::shared_ptr<const nbv::OccupancyMap> shared(std::shared_ptr<const nbv::OccupancyMap>(), &map);
-    si_ = makeSpaceInformation(shared, config_.robot_radius_m);
+    si_ = makeExplorationSpaceInformation(shared, config_.robot_radius_m);
     planner_ = createPlanner(config_.planner, si_, shared);
     applyParameters(*planner_, config_.parameters);
     planner_->setup();

@@ -62,7 +62,16 @@ void applyParameters(ob::Planner &planner, const std::map<std::string, std::stri
             throw std::invalid_argument("planner " + planner.getName() + " has no parameter '" + name +
                                         "' (parameters: " + known + ")");
         }
-        if (!params.setParam(name, value))
+        bool accepted = false;
+        try
+        {
+            accepted = params.setParam(name, value);
+        }
+        catch (const std::exception &)
+        {
+            accepted = false;  // OMPL's own conversions throw for text that is not a number
+        }
+        if (!accepted)
             throw std::invalid_argument("invalid value '" + value + "' for parameter '" + name + "' of planner " +
                                         planner.getName() + " (range " + params[name].getRangeSuggestion() + ")");
     }
