@@ -151,18 +151,37 @@ TEST(OvershootRRT, SteerEndsABranchAtUnknownSpaceAsAFrontierLeaf)
 
 TEST(OvershootRRT, TheNextBestViewIsKnownFreeAndCollisionFree)
 {
-    Corridor corridor({}, 80);
+    for (const bool best_node : {true, false})
+    {
+        Corridor corridor({}, 80);
+        corridor.setStart(Position(0.5, 1.5));
+        corridor.planner->setSeed(3);
+        corridor.planner->setReturnBestNode(best_node);
+        const ob::PlannerStatus status = corridor.planner->solve(ob::timedPlannerTerminationCondition(1.0));
+        ASSERT_TRUE(status) << status.asString();
+        const auto &path = static_cast<const og::PathGeometric &>(*corridor.pdef->getSolutionPath());
+        if (!best_node)
+        {
+            EXPECT_EQ(path.getStateCount(), 2u);  // the root and the first node of the best branch
+        }
+        ASSERT_GE(path.getStateCount(), 2u);
+        const auto *view = path.getState(path.getStateCount() - 1)->as<ob::SE2StateSpace::StateType>();
+        const nbv::FootprintChecker footprint(*corridor.map, 0.2);
+        EXPECT_TRUE(footprint.isKnownFree(Position(view->getX(), view->getY())));
+        EXPECT_FALSE(footprint.collidesWithOctree(Position(view->getX(), view->getY())));
+        EXPECT_TRUE(path.check());
+    }
+}
+
+TEST(OvershootRRT, PicksTheBestNodeAmongFrontierNodes)
+{
+    Corridor corridor({}, 80);  // unknown from x = 4 m on
     corridor.setStart(Position(0.5, 1.5));
-    corridor.planner->setSeed(3);
-    const ob::PlannerStatus status = corridor.planner->solve(ob::timedPlannerTerminationCondition(1.0));
-    ASSERT_TRUE(status) << status.asString();
+    corridor.planner->setSeed(4);
+    ASSERT_TRUE(corridor.planner->solve(ob::timedPlannerTerminationCondition(1.0)));
     const auto &path = static_cast<const og::PathGeometric &>(*corridor.pdef->getSolutionPath());
-    ASSERT_EQ(path.getStateCount(), 2u);  // root and the first node of the best branch
-    const auto *view = path.getState(1)->as<ob::SE2StateSpace::StateType>();
-    const nbv::FootprintChecker footprint(*corridor.map, 0.2);
-    EXPECT_TRUE(footprint.isKnownFree(Position(view->getX(), view->getY())));
-    EXPECT_FALSE(footprint.collidesWithOctree(Position(view->getX(), view->getY())));
-    EXPECT_TRUE(corridor.si->checkMotion(path.getState(0), path.getState(1)));
+    EXPECT_TRUE(corridor.pdef->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
+    EXPECT_FALSE(corridor.pdef->hasApproximateSolution());
 }
 
 TEST(OvershootRRT, AccumulatesTheGainAlongEachBranch)

@@ -48,6 +48,8 @@ OvershootRRT::OvershootRRT(const ob::SpaceInformationPtr &si, std::shared_ptr<co
                                         &OvershootRRT::getMaxIterations, "1:100:100000");
     Planner::declareParam<bool>("return_best_node", this, &OvershootRRT::setReturnBestNode,
                                 &OvershootRRT::getReturnBestNode, "0,1");
+    Planner::declareParam<bool>("frontier_best", this, &OvershootRRT::setFrontierBest, &OvershootRRT::getFrontierBest,
+                                "0,1");
 }
 
 OvershootRRT::~OvershootRRT() { freeMemory(); }
@@ -242,7 +244,10 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
 
     // The robot's own pose is the root even when its footprint touches unknown space: it is where the robot is.
     if (motions_.empty())
+    {
         best_ = addMotion(nullptr, pdef_->getStartState(0), false);
+        best_on_frontier_ = false;
+    }
 
     ob::State *random = si_->allocState();
     ob::State *candidate = si_->allocState();
@@ -267,15 +272,28 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
             continue;
         Motion *added = addMotion(near, candidate, steer == Steer::FrontierLeaf);
         ++nodes;
-        reached_frontier = reached_frontier || goal->isSatisfied(added->state);
-        if (objective_->isCostBetterThan(added->gain, best_->gain))
+        const bool on_frontier = goal->isSatisfied(added->state);
+        reached_frontier = reached_frontier || on_frontier;
+        if (isBetterThanBest(added, on_frontier))
+        {
             best_ = added;
+            best_on_frontier_ = on_frontier;
+        }
     }
     si_->freeState(random);
     si_->freeState(candidate);
 
     const bool complete = !reached_frontier && nodes > 0 && iterations >= max_iterations_;
-    return finish(best_, goal->isSatisfied(best_->state), complete);
+    return finish(best_, best_on_frontier_, complete);
+}
+
+bool OvershootRRT::isBetterThanBest(const Motion *candidate, bool candidate_on_frontier) const
+{
+    // "The RRT vertex with the highest gain in the final node": once a branch has reached a frontier, only
+    // frontier nodes compete for x_best.
+    if (frontier_best_ && candidate_on_frontier != best_on_frontier_)
+        return candidate_on_frontier;
+    return objective_->isCostBetterThan(candidate->gain, best_->gain);
 }
 
 bool OvershootRRT::treeReachesFrontier() const

@@ -65,9 +65,17 @@ public:
     /// Hard cap on loop iterations per solve(), successful or not. Typical: 2000.
     void setMaxIterations(unsigned int iterations);
     unsigned int getMaxIterations() const { return max_iterations_; }
-    /// When set, the next-best view is the best node itself rather than the first node of its branch.
+    /// When set (the default), the next-best view is the best node x_best itself; when cleared, the first node of
+    /// the branch from the root to x_best, as Algorithm 1's extractNextBestView reads literally. In closed-loop runs
+    /// on the maze the literal reading makes the robot dither between branches of successive trees (see
+    /// docs/overshoot_rrt.md), so the default is the best node.
     void setReturnBestNode(bool best_node) { return_best_node_ = best_node; }
     bool getReturnBestNode() const { return return_best_node_; }
+    /// When set (the default), once a branch has reached a frontier only frontier nodes compete for x_best, as in
+    /// the paper's "the RRT vertex with the highest gain in the final node is selected"; when cleared, every node
+    /// competes.
+    void setFrontierBest(bool frontier_best) { frontier_best_ = frontier_best; }
+    bool getFrontierBest() const { return frontier_best_; }
 
     /// The outcome of one steerOvershoot() call (eq. 3).
     enum class Steer
@@ -96,6 +104,7 @@ protected:
     void freeMemory();
     Motion *addMotion(Motion *parent, const ompl::base::State *state, bool frontier_leaf);
     Motion *extractNextBestView(Motion *best) const;
+    bool isBetterThanBest(const Motion *candidate, bool candidate_on_frontier) const;
     bool treeReachesFrontier() const;
     ompl::base::PlannerStatus finish(Motion *best, bool reached_frontier, bool complete);
 
@@ -103,13 +112,15 @@ protected:
     std::vector<std::unique_ptr<Motion>> motions_;
     ompl::base::OptimizationObjectivePtr objective_;
     Motion *best_{nullptr};
+    bool best_on_frontier_{false};
 
     double range_m_{1.5};
     double overshoot_m_{0.3};
     unsigned int min_nodes_{15};
     ExplorationGainObjective::Params gain_params_;
     unsigned int max_iterations_{2000};
-    bool return_best_node_{false};
+    bool return_best_node_{true};
+    bool frontier_best_{true};
 };
 
 }  // namespace nbv_ompl
