@@ -1,11 +1,13 @@
 #include "nbv/FootprintChecker.hpp"
 
 #include <fcl/geometry/octree/octree.h>
+#include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <octomap/OcTree.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -18,6 +20,7 @@ struct FootprintChecker::FclObjects
     fcl::CollisionObjectd octree;
     fcl::CollisionObjectd footprint;
     double slice_center_z_m;
+    double height_m;
 };
 
 namespace
@@ -34,8 +37,8 @@ FootprintChecker::FootprintChecker(const OccupancyMap &map, double radius_m) : m
     const double resolution = map.resolution();
     auto tree = std::make_shared<fcl::OcTreed>(map.octree());
     auto cylinder = std::make_shared<fcl::Cylinderd>(radius_m, kFootprintHeightFraction * resolution);
-    fcl_ = std::unique_ptr<FclObjects>(
-        new FclObjects{fcl::CollisionObjectd(tree), fcl::CollisionObjectd(cylinder), 0.5 * resolution});
+    fcl_ = std::unique_ptr<FclObjects>(new FclObjects{fcl::CollisionObjectd(tree), fcl::CollisionObjectd(cylinder),
+                                                      0.5 * resolution, kFootprintHeightFraction * resolution});
 }
 
 FootprintChecker::~FootprintChecker() = default;
@@ -57,6 +60,23 @@ bool FootprintChecker::collidesWithOctree(const Position &center_m) const
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     fcl::collide(&fcl_->footprint, &fcl_->octree, request, result);
+    return result.isCollision();
+}
+
+bool FootprintChecker::sweepCollidesWithOctree(const Position &from_m, const Position &to_m) const
+{
+    const Position delta = to_m - from_m;
+    const double length = delta.norm();
+    if (length < 1e-9)
+        return false;
+    const Position middle = 0.5 * (from_m + to_m);
+    fcl::Transform3d pose = fcl::Transform3d::Identity();
+    pose.translate(fcl::Vector3d(middle.x(), middle.y(), fcl_->slice_center_z_m));
+    pose.rotate(Eigen::AngleAxisd(std::atan2(delta.y(), delta.x()), fcl::Vector3d::UnitZ()));
+    fcl::CollisionObjectd sweep(std::make_shared<fcl::Boxd>(length, 2.0 * radius_m_, fcl_->height_m), pose);
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(&sweep, &fcl_->octree, request, result);
     return result.isCollision();
 }
 

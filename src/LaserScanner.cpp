@@ -28,14 +28,13 @@ LaserScan LaserScanner::scan(const World &world, const Pose2 &T_world_sensor)
     scan.angle_increment_rad = config_.field_of_view_rad / (config_.beam_count - 1);
     scan.ranges_m.resize(static_cast<std::size_t>(config_.beam_count));
     std::normal_distribution<double> noise(0.0, config_.range_noise_std_m);
-    for (std::size_t beam = 0; beam < scan.ranges_m.size(); ++beam)
-    {
-        double range = world.castRay(T_world_sensor.position(), T_world_sensor.yaw_rad + scan.beamAngle(beam),
-                                     config_.range_max_m);
-        if (config_.range_noise_std_m > 0.0 && std::isfinite(range))
-            range = std::max(0.0, range + noise(noise_rng_));
-        scan.ranges_m[beam] = range;
-    }
+    forEachBeamDirection(scan.ranges_m.size(), T_world_sensor.yaw_rad, scan.angle_min_rad, scan.angle_increment_rad,
+                         [&](std::size_t beam, const Position &direction) {
+                             double range = world.castRay(T_world_sensor.position(), direction, config_.range_max_m);
+                             if (config_.range_noise_std_m > 0.0 && std::isfinite(range))
+                                 range = std::max(0.0, range + noise(noise_rng_));
+                             scan.ranges_m[beam] = range;
+                         });
     return scan;
 }
 

@@ -205,13 +205,12 @@ const std::vector<Index> &OccupancyMap::insertScan(const Pose2 &T_world_sensor, 
     }
 
     const Position origin = T_world_sensor.position();
-    for (std::size_t beam = 0; beam < scan.ranges_m.size(); ++beam)
-    {
-        const bool hit = scan.isReturn(beam);
-        const double range = hit ? scan.ranges_m[beam] : scan.range_max_m;
-        const double angle = T_world_sensor.yaw_rad + scan.beamAngle(beam);
-        markBeam(origin, origin + range * Position(std::cos(angle), std::sin(angle)), hit);
-    }
+    forEachBeamDirection(scan.ranges_m.size(), T_world_sensor.yaw_rad, scan.angle_min_rad, scan.angle_increment_rad,
+                         [&](std::size_t beam, const Position &direction) {
+                             const bool hit = scan.isReturn(beam);
+                             const double range = hit ? scan.ranges_m[beam] : scan.range_max_m;
+                             markBeam(origin, origin + range * direction, hit);
+                         });
     for (std::size_t cell : touched_cells_)
         applyUpdate(cell, (touched_in_scan_[cell] & 1u) != 0);
     writer_->flush();

@@ -65,9 +65,13 @@ bool World::diskCollides(const Position &center_m, double radius_m) const
 
 double World::castRay(const Position &origin_m, double angle_rad, double max_range_m) const
 {
+    return castRay(origin_m, Position(std::cos(angle_rad), std::sin(angle_rad)), max_range_m);
+}
+
+double World::castRay(const Position &origin_m, const Position &direction, double max_range_m) const
+{
     // Sphere tracing: leap by the free radius of the current point through open space, and walk cell by cell
     // (exactly) only near walls.
-    const Position direction(std::cos(angle_rad), std::sin(angle_rad));
     const Position end = origin_m + max_range_m * direction;
     const double resolution = geometry_.resolution();
     double travelled = 0.0;

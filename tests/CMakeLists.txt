@@ -31,6 +31,7 @@ endforeach()
 
 foreach(ompl_test
         ExplorationGainObjectiveTest
+        MapMotionValidatorTest
         OvershootRRTTest
         PlannerRegistryTest)
     nbv_add_test(${ompl_test} nbv_ompl_plugins)
@@ -42,3 +43,9 @@ add_test(NAME nbv_explore.rejects_unknown_planner COMMAND nbv_explore --planner 
 set_tests_properties(nbv_explore.rejects_unknown_planner PROPERTIES WILL_FAIL TRUE)
 add_test(NAME nbv_explore.short_episode
          COMMAND nbv_explore --time-limit 60 --quiet --out ${CMAKE_BINARY_DIR}/test_out/short_episode)
+
+# The micro-benchmark builds and runs (figures come from running it by hand, see benchmarks/README.md).
+if(TARGET scan_integration_benchmark)
+    add_test(NAME scan_integration_benchmark.smoke
+             COMMAND scan_integration_benchmark --benchmark_min_time=0.01 --benchmark_filter=Steady)
+endif()

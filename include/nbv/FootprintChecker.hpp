@@ -26,6 +26,10 @@ public:
     bool isKnownFree(const Position &center_m) const;
     /// (3) only: FCL collision of the footprint with the octree.
     bool collidesWithOctree(const Position &center_m) const;
+    /// (3) for the straight sweep of the footprint from `from_m` to `to_m`, less the disks at the two ends: one FCL
+    /// query with a box as long as the segment and as wide as the footprint. With the end disks (checked as states)
+    /// it covers the whole swept footprint.
+    bool sweepCollidesWithOctree(const Position &from_m, const Position &to_m) const;
     /// The full test (1), (2) and (3).
     bool isFree(const Position &center_m) const { return isKnownFree(center_m) && !collidesWithOctree(center_m); }
 

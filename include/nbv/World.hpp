@@ -25,6 +25,8 @@ public:
     /// Distance from `origin_m` along `angle_rad` to the first wall, or +infinity if there is none within
     /// `max_range_m`. Exact for the grid's square cells.
     double castRay(const Position &origin_m, double angle_rad, double max_range_m) const;
+    /// The same along a unit direction vector.
+    double castRay(const Position &origin_m, const Position &direction, double max_range_m) const;
     std::size_t freeCellCount() const;
     /// A lower bound on the distance from a point to the nearest wall (0 inside a wall or outside the grid).
     double freeRadius(const Position &point_m) const;

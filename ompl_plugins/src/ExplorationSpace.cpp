@@ -2,6 +2,7 @@
 
 #include <ompl/base/spaces/SE2StateSpace.h>
 
+#include "nbv_ompl/MapMotionValidator.hpp"
 #include "nbv_ompl/MapValidityChecker.hpp"
 
 namespace ob = ompl::base;
@@ -21,6 +22,7 @@ ob::SpaceInformationPtr makeExplorationSpaceInformation(std::shared_ptr<const nb
     space->setBounds(bounds);
     auto si = std::make_shared<ob::SpaceInformation>(space);
     si->setStateValidityChecker(std::make_shared<MapValidityChecker>(si, map, robot_radius_m));
+    si->setMotionValidator(std::make_shared<MapMotionValidator>(si));
     si->setStateValidityCheckingResolution(grid.resolution() / space->getMaximumExtent());
     si->setup();
     return si;

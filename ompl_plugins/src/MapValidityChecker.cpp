@@ -19,6 +19,11 @@ bool MapValidityChecker::isValid(const ob::State *state) const
     return footprint_.isFree(position_.position(state));
 }
 
+bool MapValidityChecker::isKnownFree(const ob::State *state) const
+{
+    return footprint_.isKnownFree(position_.position(state));
+}
+
 bool MapValidityChecker::isBlockedByUnknownOnly(const ob::State *state) const
 {
     const nbv::Position center = position_.position(state);

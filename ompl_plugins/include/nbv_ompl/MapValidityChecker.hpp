@@ -23,7 +23,11 @@ public:
     /// cell, stays inside the map and FCL finds no contact), that is, the state lies at the edge of known space.
     bool isBlockedByUnknownOnly(const ompl::base::State *state) const;
 
+    /// The slice part of isValid() only: footprint inside the map and on known-free cells.
+    bool isKnownFree(const ompl::base::State *state) const;
+
     const nbv::OccupancyMap &map() const { return *map_; }
+    const nbv::FootprintChecker &footprint() const { return footprint_; }
     double robotRadius() const { return footprint_.radius(); }
     const StatePosition &statePosition() const { return position_; }
 

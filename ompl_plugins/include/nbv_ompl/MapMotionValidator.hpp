@@ -1,0 +1,36 @@
+#pragma once
+
+#include <ompl/base/MotionValidator.h>
+
+#include "nbv_ompl/MapValidityChecker.hpp"
+
+namespace nbv_ompl
+{
+/// Checks motions against the map with the same answer as OMPL's DiscreteMotionValidator over a
+/// MapValidityChecker, in fewer FCL queries.
+///
+/// In spaces whose motions are straight in the plane (RealVectorStateSpace, SE2StateSpace) the slice test runs at
+/// every interpolated state, as the discrete validator does, but FCL runs once for the end state and once for a box
+/// swept along the segment instead of once per state. In spaces with curved motions (Dubins, Reeds-Shepp) every
+/// interpolated state gets the full test. The state validity checker must be a MapValidityChecker.
+class MapMotionValidator : public ompl::base::MotionValidator
+{
+public:
+    explicit MapMotionValidator(const ompl::base::SpaceInformationPtr &si);
+
+    bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+    bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                     std::pair<ompl::base::State *, double> &last_valid) const override;
+
+private:
+    /// Index of the first interpolated state (1..segments) that fails `test`, or segments + 1 if none does.
+    template <typename Test>
+    unsigned int firstFailure(const ompl::base::State *s1, const ompl::base::State *s2, unsigned int segments,
+                              Test &&test) const;
+    bool isStraight() const { return straight_; }
+
+    const MapValidityChecker *checker_;
+    bool straight_;
+};
+
+}  // namespace nbv_ompl
