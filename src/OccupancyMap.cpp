@@ -205,10 +205,13 @@ const std::vector<Index> &OccupancyMap::insertScan(const Pose2 &T_world_sensor, 
     }
 
     const Position origin = T_world_sensor.position();
+    // A return lies on the surface of an obstacle, often exactly on a cell boundary; the occupied cell is the one
+    // just behind that point, never the free cell in front of it.
+    const double surface_depth_m = 1e-6 * geometry_.resolution();
     forEachBeamDirection(scan.ranges_m.size(), T_world_sensor.yaw_rad, scan.angle_min_rad, scan.angle_increment_rad,
                          [&](std::size_t beam, const Position &direction) {
                              const bool hit = scan.isReturn(beam);
-                             const double range = hit ? scan.ranges_m[beam] : scan.range_max_m;
+                             const double range = hit ? scan.ranges_m[beam] + surface_depth_m : scan.range_max_m;
                              markBeam(origin, origin + range * direction, hit);
                          });
     for (std::size_t cell : touched_cells_)

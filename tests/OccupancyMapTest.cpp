@@ -90,6 +90,16 @@ TEST(OccupancyMap, BeamClearsTheCellsItPassesAndMarksItsEnd)
     EXPECT_NEAR(map.knownArea(), 11 * 0.0025, 1e-12);
 }
 
+TEST(OccupancyMap, AReturnOnACellBoundaryMarksTheCellBehindIt)
+{
+    OccupancyMap map(smallGrid());
+    // Looking along -x from x = 0.575, a return at 0.175 m lies exactly on the boundary x = 0.40 between cell 8
+    // (in front, free) and cell 7 (behind: the obstacle's surface).
+    map.insertScan(Pose2{0.575, 0.525, M_PI}, singleBeam(0.175));
+    EXPECT_EQ(map.state(Index(7, 10)), CellState::Occupied);
+    EXPECT_EQ(map.state(Index(8, 10)), CellState::Free);
+}
+
 TEST(OccupancyMap, BeamWithoutReturnClearsToMaximumRangeAndMarksNothing)
 {
     OccupancyMap map(smallGrid());
