@@ -36,6 +36,7 @@ add_library(nbv_core SHARED
     src/EpisodeOutput.cpp
     src/ExplorationMetrics.cpp
     src/FootprintChecker.cpp
+    src/FrontierReachability.cpp
     src/GridGeometry.cpp
     src/Image.cpp
     src/LaserScanner.cpp

@@ -2,6 +2,7 @@
 
 #include "TestMaps.hpp"
 #include "nbv/FootprintChecker.hpp"
+#include "nbv/FrontierReachability.hpp"
 
 using nbv::FootprintChecker;
 using nbv::Index;
@@ -31,4 +32,22 @@ TEST(FootprintChecker, FclSeesTheOccupiedVoxelsOfTheOctree)
     EXPECT_TRUE(checker.collidesWithOctree(Position(1.4, 0.97)));
     EXPECT_FALSE(checker.collidesWithOctree(Position(1.2, 0.97)));
     EXPECT_FALSE(checker.collidesWithOctree(Position(0.5, 0.5)));
+}
+
+TEST(FrontierReachability, FindsAFrontierOnlyThroughSpaceTheFootprintFits)
+{
+    // A 2 m x 1 m room; a wall with a 0.3 m gap (too narrow for a 0.4 m robot) separates the robot from unknown.
+    std::vector<std::string> rows = nbv_test::filledRows(40, 20, '.');
+    for (int row = 0; row < 20; ++row)
+    {
+        rows[row][20] = (row >= 8 && row < 14) ? '.' : '#';
+        for (int column = 30; column < 40; ++column)
+            rows[row][column] = '?';
+    }
+    const nbv::OccupancyMap narrow = nbv_test::mapFromRows(rows);
+    EXPECT_FALSE(nbv::isFrontierReachable(FootprintChecker(narrow, 0.2), Position(0.4, 0.5), 0.3));
+    for (int row = 2; row < 18; ++row)
+        rows[row][20] = '.';
+    const nbv::OccupancyMap wide = nbv_test::mapFromRows(rows);
+    EXPECT_TRUE(nbv::isFrontierReachable(FootprintChecker(wide, 0.2), Position(0.4, 0.5), 0.3));
 }

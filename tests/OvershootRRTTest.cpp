@@ -253,3 +253,12 @@ TEST(OvershootRRT, SaysExplorationIsCompleteWhenNoFrontierIsLeft)
     const ob::PlannerStatus status = corridor.planner->solve(ob::timedPlannerTerminationCondition(5.0));
     EXPECT_TRUE(OvershootRRT::isExplorationComplete(status)) << status.asString();
 }
+
+TEST(OvershootRRT, DoesNotClaimCompletionWhileAFrontierIsReachable)
+{
+    Corridor corridor({}, 95);  // a frontier 4.5 m away, far more than a handful of iterations can reach
+    corridor.setStart(Position(0.5, 1.5));
+    corridor.planner->setMaxIterations(3);
+    const ob::PlannerStatus status = corridor.planner->solve(ob::timedPlannerTerminationCondition(1.0));
+    EXPECT_FALSE(OvershootRRT::isExplorationComplete(status)) << status.asString();
+}

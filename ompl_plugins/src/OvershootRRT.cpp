@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "nbv/FrontierReachability.hpp"
 #include "nbv_ompl/FrontierGoal.hpp"
 #include "nbv_ompl/MapValidityChecker.hpp"
 
@@ -283,7 +284,9 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
     si_->freeState(random);
     si_->freeState(candidate);
 
-    const bool complete = !reached_frontier && nodes > 0 && iterations >= max_iterations_;
+    // Out of iterations without a frontier: complete only if no frontier is reachable at all (a flood fill says so
+    // for certain, where the tree only failed to find one).
+    const bool complete = !reached_frontier && iterations >= max_iterations_ && !frontierReachable(goal);
     return finish(best_, best_on_frontier_, complete);
 }
 
@@ -294,6 +297,16 @@ bool OvershootRRT::isBetterThanBest(const Motion *candidate, bool candidate_on_f
     if (frontier_best_ && candidate_on_frontier != best_on_frontier_)
         return candidate_on_frontier;
     return objective_->isCostBetterThan(candidate->gain, best_->gain);
+}
+
+bool OvershootRRT::frontierReachable(const ob::GoalPtr &goal) const
+{
+    const auto *checker = dynamic_cast<const MapValidityChecker *>(si_->getStateValidityChecker().get());
+    const auto *frontier = dynamic_cast<const FrontierGoal *>(goal.get());
+    if (checker == nullptr || frontier == nullptr)
+        return true;  // without our checker and goal there is no way to tell: never claim completion
+    return nbv::isFrontierReachable(checker->footprint(), statePosition_.position(motions_.front()->state),
+                                    frontier->radius());
 }
 
 bool OvershootRRT::treeReachesFrontier() const

@@ -106,6 +106,7 @@ protected:
     Motion *extractNextBestView(Motion *best) const;
     bool isBetterThanBest(const Motion *candidate, bool candidate_on_frontier) const;
     bool treeReachesFrontier() const;
+    bool frontierReachable(const ompl::base::GoalPtr &goal) const;
     ompl::base::PlannerStatus finish(Motion *best, bool reached_frontier, bool complete);
 
     std::shared_ptr<ompl::NearestNeighbors<Motion *>> nn_;
