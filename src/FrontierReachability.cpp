@@ -6,32 +6,33 @@
 
 namespace nbv
 {
-namespace
-{
-/// Cells within `radius_m` of a frontier cell.
-std::vector<std::uint8_t> nearFrontierMask(const OccupancyMap &map, double radius_m)
+std::vector<std::uint16_t> frontierCellsWithin(const OccupancyMap &map, double radius_m)
 {
     const GridGeometry &grid = map.geometry();
-    std::vector<std::uint8_t> near(grid.cellCount(), 0);
+    std::vector<std::uint16_t> count(grid.cellCount(), 0);
+    const double radius_squared = radius_m * radius_m;
     for (const Index &frontier : map.frontierCells())
-        forEachCellInDisk(grid, grid.centerOf(frontier), radius_m + 0.5 * grid.resolution(), [&](const Index &cell) {
-            if (grid.contains(cell))
-                near[grid.linear(cell)] = 1;
+    {
+        // Cell centres within the radius of this frontier cell's square, as FrontierGoal measures.
+        forEachCellInDisk(grid, grid.centerOf(frontier), radius_m + grid.resolution(), [&](const Index &cell) {
+            if (grid.contains(cell) && squaredDistanceToCell(grid, frontier, grid.centerOf(cell)) < radius_squared &&
+                count[grid.linear(cell)] < UINT16_MAX)
+                ++count[grid.linear(cell)];
             return true;
         });
-    return near;
+    }
+    return count;
 }
 
-}  // namespace
-
-bool isFrontierReachable(const FootprintChecker &footprint, const Position &start_m, double frontier_radius_m)
+bool isFrontierReachable(const FootprintChecker &footprint, const Position &start_m, double frontier_radius_m,
+                         unsigned int min_frontier_cells)
 {
     const OccupancyMap &map = footprint.map();
     const GridGeometry &grid = map.geometry();
     const Index start = grid.indexOf(start_m);
     if (!grid.contains(start))
         return false;
-    const std::vector<std::uint8_t> near_frontier = nearFrontierMask(map, frontier_radius_m);
+    const std::vector<std::uint16_t> near_frontier = frontierCellsWithin(map, frontier_radius_m);
     std::vector<std::uint8_t> visited(grid.cellCount(), 0);
     std::vector<Index> open{start};
     visited[grid.linear(start)] = 1;
@@ -40,7 +41,7 @@ bool isFrontierReachable(const FootprintChecker &footprint, const Position &star
     {
         const Index cell = open.back();
         open.pop_back();
-        if (near_frontier[grid.linear(cell)])
+        if (near_frontier[grid.linear(cell)] >= min_frontier_cells)
             return true;
         for (const Index &step : kSteps)
         {

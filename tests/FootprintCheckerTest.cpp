@@ -45,9 +45,9 @@ TEST(FrontierReachability, FindsAFrontierOnlyThroughSpaceTheFootprintFits)
             rows[row][column] = '?';
     }
     const nbv::OccupancyMap narrow = nbv_test::mapFromRows(rows);
-    EXPECT_FALSE(nbv::isFrontierReachable(FootprintChecker(narrow, 0.2), Position(0.4, 0.5), 0.3));
+    EXPECT_FALSE(nbv::isFrontierReachable(FootprintChecker(narrow, 0.2), Position(0.4, 0.5), 0.3, 3));
     for (int row = 2; row < 18; ++row)
         rows[row][20] = '.';
     const nbv::OccupancyMap wide = nbv_test::mapFromRows(rows);
-    EXPECT_TRUE(nbv::isFrontierReachable(FootprintChecker(wide, 0.2), Position(0.4, 0.5), 0.3));
+    EXPECT_TRUE(nbv::isFrontierReachable(FootprintChecker(wide, 0.2), Position(0.4, 0.5), 0.3, 3));
 }

@@ -306,7 +306,7 @@ bool OvershootRRT::frontierReachable(const ob::GoalPtr &goal) const
     if (checker == nullptr || frontier == nullptr)
         return true;  // without our checker and goal there is no way to tell: never claim completion
     return nbv::isFrontierReachable(checker->footprint(), statePosition_.position(motions_.front()->state),
-                                    frontier->radius());
+                                    frontier->radius(), frontier->minCells());
 }
 
 bool OvershootRRT::treeReachesFrontier() const

@@ -9,8 +9,9 @@
 
 namespace nbv_ompl
 {
-/// The goal of an exploration query: a state lies on a frontier when a frontier cell of the map (a known-free cell
-/// with an unknown 4-neighbour) lies within `radius_m` of its position. Valid states keep the robot's footprint in
+/// The goal of an exploration query: a state lies on a frontier when at least `min_cells` frontier cells of the map
+/// (known-free cells with an unknown 4-neighbour) lie within `radius_m` of its position; a lone frontier cell is a
+/// speck of sensing, not a place worth a trip. Valid states keep the robot's footprint in
 /// known free space, so a radius a little larger than the robot's (0.3 m by default) marks the states at the edge
 /// of known space. Unknown cells alone do not make a frontier: the far side of a wall stays unknown until it is
 /// seen from the other side, and no robot can see it from here.
@@ -18,17 +19,19 @@ class FrontierGoal : public ompl::base::Goal
 {
 public:
     FrontierGoal(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
-                 double radius_m = 0.3);
+                 double radius_m = 0.3, unsigned int min_cells = 3);
 
     bool isSatisfied(const ompl::base::State *state) const override;
     /// Also reports the distance from the position to the nearest frontier cell within the radius (the radius
     /// when there is none).
     bool isSatisfied(const ompl::base::State *state, double *distance) const override;
     double radius() const { return radius_m_; }
+    unsigned int minCells() const { return min_cells_; }
 
 private:
     std::shared_ptr<const nbv::OccupancyMap> map_;
     double radius_m_;
+    unsigned int min_cells_;
     StatePosition position_;
 };
 
