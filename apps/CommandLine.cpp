@@ -66,7 +66,8 @@ ExploreOptions parseExploreOptions(int argc, char **argv, const std::string &def
     for (int i = 1; i < argc; ++i)
     {
         const std::string option = argv[i];
-        const auto value = [&]() -> std::string {
+        const auto value = [&]() -> std::string
+        {
             if (i + 1 >= argc)
                 throw std::invalid_argument(option + " needs a value");
             return argv[++i];

@@ -2,10 +2,10 @@
 
 #include <ompl/util/Console.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <exception>
 #include <iostream>
-#include <unistd.h>
 
 #include "CommandLine.hpp"
 #include "nbv/Episode.hpp"
@@ -60,10 +60,12 @@ int run(const nbv_apps::ExploreOptions &options)
         options.planner, options.parameters, config.robot.radius_m, options.planner_time_limit_s, options.seed});
     nbv::Episode episode(world.world, planner, config);
     const bool terminal = isatty(STDERR_FILENO) != 0;
-    const nbv::EpisodeResult result = episode.run([&](const nbv::CoverageSample &sample) {
-        if (!options.quiet)
-            printProgress(sample, options.time_limit_s, terminal);
-    });
+    const nbv::EpisodeResult result = episode.run(
+        [&](const nbv::CoverageSample &sample)
+        {
+            if (!options.quiet)
+                printProgress(sample, options.time_limit_s, terminal);
+        });
     if (!options.quiet && terminal)
         std::fprintf(stderr, "\n");
 
@@ -74,15 +76,15 @@ int run(const nbv_apps::ExploreOptions &options)
     std::printf("%s on %s, seed %u: %s after %.0f s simulated (%.2f s wall)\n", options.planner.c_str(),
                 options.map_path.c_str(), options.seed, nbv::toString(result.outcome), result.simulated_time_s,
                 result.wall_time_s);
-    std::printf("  explored %.1f of %.1f m^2 (%.1f %%), path %.1f m, planning %.2f s over %d decisions, %d failed goals\n",
-                result.explored_area_m2, result.observable_area_m2, 100.0 * result.coverage, result.path_length_m,
-                result.computation_s, result.decisions, result.failed_goals);
+    std::printf(
+        "  explored %.1f of %.1f m^2 (%.1f %%), path %.1f m, planning %.2f s over %d decisions, %d failed goals\n",
+        result.explored_area_m2, result.observable_area_m2, 100.0 * result.coverage, result.path_length_m,
+        result.computation_s, result.decisions, result.failed_goals);
     for (const nbv::ThresholdResult &threshold : result.thresholds)
     {
         if (threshold.reached)
-            std::printf("  %6.0f m^2 reached at %6.1f s, path %6.1f m, planning %5.2f s, %.2f m/s\n",
-                        threshold.area_m2, threshold.time_s, threshold.path_length_m, threshold.computation_s,
-                        threshold.averageSpeed());
+            std::printf("  %6.0f m^2 reached at %6.1f s, path %6.1f m, planning %5.2f s, %.2f m/s\n", threshold.area_m2,
+                        threshold.time_s, threshold.path_length_m, threshold.computation_s, threshold.averageSpeed());
         else
             std::printf("  %6.0f m^2 not reached\n", threshold.area_m2);
     }

@@ -53,11 +53,13 @@ public:
             const double angle = pose.yaw_rad + scan.beamAngle(beam);
             const nbv::Position end = origin + range * nbv::Position(std::cos(angle), std::sin(angle));
             std::size_t last = 0;
-            const bool reached = nbv::traverseRayInGrid(grid_, origin, end, [&](std::size_t cell) {
-                log_odds_[cell] = std::max(kMin, log_odds_[cell] + kMiss);
-                last = cell;
-                return true;
-            });
+            const bool reached = nbv::traverseRayInGrid(grid_, origin, end,
+                                                        [&](std::size_t cell)
+                                                        {
+                                                            log_odds_[cell] = std::max(kMin, log_odds_[cell] + kMiss);
+                                                            last = cell;
+                                                            return true;
+                                                        });
             if (reached && hit)
                 log_odds_[last] = std::min(kMax, log_odds_[last] - kMiss + kHit);
         }
@@ -179,11 +181,12 @@ public:
                 !seconds_.count("OctoMapPointCloud" + suffix))
                 continue;
             const double ours = seconds_.at("OccupancyMap" + suffix);
-            std::printf("%-6s OccupancyMap / PlainGrid (floor) = %5.2fx (target <= 3x);  OctoMap insertPointCloud / "
-                        "PlainGrid = %5.1fx;  OctoMap / OccupancyMap = %5.1fx\n",
-                        phase, ours / seconds_.at("PlainGrid" + suffix),
-                        seconds_.at("OctoMapPointCloud" + suffix) / seconds_.at("PlainGrid" + suffix),
-                        seconds_.at("OctoMapPointCloud" + suffix) / ours);
+            std::printf(
+                "%-6s OccupancyMap / PlainGrid (floor) = %5.2fx (target <= 3x);  OctoMap insertPointCloud / "
+                "PlainGrid = %5.1fx;  OctoMap / OccupancyMap = %5.1fx\n",
+                phase, ours / seconds_.at("PlainGrid" + suffix),
+                seconds_.at("OctoMapPointCloud" + suffix) / seconds_.at("PlainGrid" + suffix),
+                seconds_.at("OctoMapPointCloud" + suffix) / ours);
         }
     }
 

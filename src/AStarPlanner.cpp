@@ -64,10 +64,10 @@ std::optional<std::vector<Position>> AStarPlanner::plan(const Position &start_m,
     const bool goal_passable = isTraversable(goal);
     const double tolerance_cells = goal_passable ? 0.0 : config_.goal_tolerance_m / resolution;
     const double escape_cells = config_.escape_radius_m / resolution;
-    const auto heuristic = [&](const Index &cell) {
-        return static_cast<float>(std::max(0.0, octileDistance(cell, goal) - tolerance_cells));
-    };
-    const auto passable = [&](const Index &cell) {
+    const auto heuristic = [&](const Index &cell)
+    { return static_cast<float>(std::max(0.0, octileDistance(cell, goal) - tolerance_cells)); };
+    const auto passable = [&](const Index &cell)
+    {
         if (isTraversable(cell))
             return true;
         return map_.state(cell) == CellState::Free && (cell - start).cast<double>().norm() <= escape_cells &&
@@ -82,8 +82,8 @@ std::optional<std::vector<Position>> AStarPlanner::plan(const Position &start_m,
     closed_[start_linear] = 0;
     open.push({heuristic(start), start_linear});
 
-    static const Index kSteps[8] = {Index(1, 0),  Index(-1, 0), Index(0, 1),  Index(0, -1),
-                                    Index(1, 1),  Index(1, -1), Index(-1, 1), Index(-1, -1)};
+    static const Index kSteps[8] = {Index(1, 0), Index(-1, 0), Index(0, 1),  Index(0, -1),
+                                    Index(1, 1), Index(1, -1), Index(-1, 1), Index(-1, -1)};
     std::int32_t reached = -1;
     while (!open.empty())
     {

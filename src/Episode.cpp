@@ -83,13 +83,15 @@ struct Episode::Loop
         result.explored_area_m2 = explored.exploredArea();
         for (ThresholdResult &threshold : result.thresholds)
             if (!threshold.reached && result.explored_area_m2 >= threshold.area_m2)
-                threshold = ThresholdResult{threshold.area_m2, true, time_s, result.path_length_m, result.computation_s};
+                threshold =
+                    ThresholdResult{threshold.area_m2, true, time_s, result.path_length_m, result.computation_s};
     }
 
     void record(const Episode::ProgressCallback &progress)
     {
-        const CoverageSample sample{time_s, result.explored_area_m2, result.explored_area_m2 / result.observable_area_m2,
-                                    result.path_length_m, result.computation_s};
+        const CoverageSample sample{time_s, result.explored_area_m2,
+                                    result.explored_area_m2 / result.observable_area_m2, result.path_length_m,
+                                    result.computation_s};
         result.coverage_log.push_back(sample);
         if (progress)
             progress(sample);
@@ -150,7 +152,8 @@ struct Episode::Loop
     /// Moves the robot for one control period; returns false on a collision with the world.
     bool drive(const Twist &twist)
     {
-        const int substeps = std::max(1, static_cast<int>(std::lround(config.control_period_s / config.physics_step_s)));
+        const int substeps =
+            std::max(1, static_cast<int>(std::lround(config.control_period_s / config.physics_step_s)));
         const double dt = config.control_period_s / substeps;
         for (int i = 0; i < substeps; ++i)
         {
@@ -180,8 +183,8 @@ Episode::Episode(const World &world, GoalPlanner &planner, const EpisodeConfig &
     if (world.diskCollides(config.start.position(), config.robot.radius_m))
         throw std::invalid_argument("start pose (" + std::to_string(config.start.x_m) + ", " +
                                     std::to_string(config.start.y_m) + ") puts the robot inside or against a wall");
-    const GridGeometry bounds = GridGeometry::covering(world.geometry().minCorner(), world.geometry().maxCorner(),
-                                                       config.map_resolution_m);
+    const GridGeometry bounds =
+        GridGeometry::covering(world.geometry().minCorner(), world.geometry().maxCorner(), config.map_resolution_m);
     map_ = std::make_unique<OccupancyMap>(bounds);
 }
 

@@ -48,7 +48,10 @@ std::string jsonNumber(double value)
     return out.str();
 }
 
-std::string jsonNumberIf(bool present, double value) { return present ? jsonNumber(value) : "null"; }
+std::string jsonNumberIf(bool present, double value)
+{
+    return present ? jsonNumber(value) : "null";
+}
 
 }  // namespace
 
@@ -111,8 +114,8 @@ void writeEpisodeOutputs(const std::string &directory, const EpisodeInfo &info, 
     std::filesystem::create_directories(directory, error);
     if (error)
         throw std::runtime_error("cannot create output directory '" + directory + "': " + error.message());
-    const std::string title = info.planner + " on " + std::filesystem::path(info.map).stem().string() + ", seed " +
-                              std::to_string(info.seed);
+    const std::string title =
+        info.planner + " on " + std::filesystem::path(info.map).stem().string() + ", seed " + std::to_string(info.seed);
     renderEpisodeMap(map, result, title).writePng(directory + "/map.png");
     renderCoveragePlot(result, title).writePng(directory + "/coverage.png");
     writeCoverageCsv(directory + "/coverage.csv", result);

@@ -14,12 +14,15 @@ std::vector<std::uint16_t> frontierCellsWithin(const OccupancyMap &map, double r
     for (const Index &frontier : map.frontierCells())
     {
         // Cell centres within the radius of this frontier cell's square, as FrontierGoal measures.
-        forEachCellInDisk(grid, grid.centerOf(frontier), radius_m + grid.resolution(), [&](const Index &cell) {
-            if (grid.contains(cell) && squaredDistanceToCell(grid, frontier, grid.centerOf(cell)) < radius_squared &&
-                count[grid.linear(cell)] < UINT16_MAX)
-                ++count[grid.linear(cell)];
-            return true;
-        });
+        forEachCellInDisk(grid, grid.centerOf(frontier), radius_m + grid.resolution(),
+                          [&](const Index &cell)
+                          {
+                              if (grid.contains(cell) &&
+                                  squaredDistanceToCell(grid, frontier, grid.centerOf(cell)) < radius_squared &&
+                                  count[grid.linear(cell)] < UINT16_MAX)
+                                  ++count[grid.linear(cell)];
+                              return true;
+                          });
     }
     return count;
 }

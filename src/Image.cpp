@@ -13,7 +13,9 @@
 namespace nbv
 {
 Image::Image(int width, int height, Rgb background)
-  : width_(width), height_(height), pixels_(static_cast<std::size_t>(std::max(width, 0)) * std::max(height, 0), background)
+  : width_(width)
+  , height_(height)
+  , pixels_(static_cast<std::size_t>(std::max(width, 0)) * std::max(height, 0), background)
 {
     if (width <= 0 || height <= 0)
         throw std::invalid_argument("image size must be positive, got " + std::to_string(width) + " x " +

@@ -29,7 +29,8 @@ LaserScan LaserScanner::scan(const World &world, const Pose2 &T_world_sensor)
     scan.ranges_m.resize(static_cast<std::size_t>(config_.beam_count));
     std::normal_distribution<double> noise(0.0, config_.range_noise_std_m);
     forEachBeamDirection(scan.ranges_m.size(), T_world_sensor.yaw_rad, scan.angle_min_rad, scan.angle_increment_rad,
-                         [&](std::size_t beam, const Position &direction) {
+                         [&](std::size_t beam, const Position &direction)
+                         {
                              double range = world.castRay(T_world_sensor.position(), direction, config_.range_max_m);
                              if (config_.range_noise_std_m > 0.0 && std::isfinite(range))
                                  range = std::max(0.0, range + noise(noise_rng_));

@@ -63,8 +63,8 @@ void drawLegend(Image &image, int left, int top)
         Rgb colour;
         int kind;  // 0 swatch, 1 line, 2 dot, 3 marker
     };
-    const Entry entries[] = {{"free", kFree, 0},       {"occupied", kOccupied, 0}, {"unknown", kUnknown, 0},
-                             {"path", kPath, 1},       {"NBV goal", kGoal, 2},     {"start", kStart, 3},
+    const Entry entries[] = {{"free", kFree, 0},           {"occupied", kOccupied, 0}, {"unknown", kUnknown, 0},
+                             {"path", kPath, 1},           {"NBV goal", kGoal, 2},     {"start", kStart, 3},
                              {"end (final pose)", kEnd, 3}};
     int y = top;
     for (const Entry &entry : entries)

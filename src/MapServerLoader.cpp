@@ -163,8 +163,8 @@ GreyImage readPgm(const std::string &path)
         {
             const std::string token = nextPgmToken(file);
             if (token.empty())
-                fail(path, "image data is truncated (" + std::to_string(i) + " of " + std::to_string(pixels) +
-                               " pixels)");
+                fail(path,
+                     "image data is truncated (" + std::to_string(i) + " of " + std::to_string(pixels) + " pixels)");
             if (token.find_first_not_of("0123456789") != std::string::npos || token.size() > 5 ||
                 std::stoi(token) > max_value)
                 fail(path, "pixel " + std::to_string(i) + " ('" + token + "') is not a value in 0.." +
@@ -180,7 +180,8 @@ GreyImage readPgm(const std::string &path)
 WorldFile loadMapServerWorld(const std::string &yaml_path)
 {
     const auto keys = readYamlKeys(yaml_path);
-    const auto require = [&](const std::string &key) -> const std::string & {
+    const auto require = [&](const std::string &key) -> const std::string &
+    {
         const auto it = keys.find(key);
         if (it == keys.end())
             fail(yaml_path, "missing key '" + key + "'");

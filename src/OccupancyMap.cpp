@@ -6,8 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "nbv/RayTraversal.hpp"
 #include "SliceOctreeWriter.hpp"
+#include "nbv/RayTraversal.hpp"
 
 namespace nbv
 {
@@ -15,7 +15,8 @@ namespace
 {
 bool hasExtension(const std::string &path, const std::string &extension)
 {
-    return path.size() >= extension.size() && path.compare(path.size() - extension.size(), extension.size(), extension) == 0;
+    return path.size() >= extension.size() &&
+           path.compare(path.size() - extension.size(), extension.size(), extension) == 0;
 }
 
 std::shared_ptr<octomap::OcTree> makeTree(double resolution_m, const SensorModel &model)
@@ -71,8 +72,8 @@ OccupancyMap::OccupancyMap(const GridGeometry &bounds, const SensorModel &model)
 OccupancyMap::OccupancyMap(const GridGeometry &bounds, std::shared_ptr<octomap::OcTree> tree, const SensorModel &model)
   : geometry_(bounds), model_(model), tree_(std::move(tree))
 {
-    const octomap::OcTreeKey origin_key = tree_->coordToKey(bounds.centerOf(Index(0, 0)).x(),
-                                                            bounds.centerOf(Index(0, 0)).y(), 0.5 * bounds.resolution());
+    const octomap::OcTreeKey origin_key = tree_->coordToKey(
+        bounds.centerOf(Index(0, 0)).x(), bounds.centerOf(Index(0, 0)).y(), 0.5 * bounds.resolution());
     key_offset_ = Eigen::Vector2i(origin_key[0], origin_key[1]);
     slice_key_z_ = origin_key[2];
     hit_log_ = tree_->getProbHitLog();
@@ -120,7 +121,10 @@ void OccupancyMap::save(const std::string &path) const
         throw std::runtime_error("cannot write map '" + path + "'");
 }
 
-std::shared_ptr<const octomap::OcTree> OccupancyMap::octree() const { return tree_; }
+std::shared_ptr<const octomap::OcTree> OccupancyMap::octree() const
+{
+    return tree_;
+}
 
 void OccupancyMap::rebuildSliceFromTree()
 {
@@ -131,7 +135,8 @@ void OccupancyMap::rebuildSliceFromTree()
         if (node == nullptr)
             continue;
         log_odds_[cell] = node->getLogOdds();
-        state_[cell] = static_cast<std::uint8_t>(log_odds_[cell] > threshold_log_ ? CellState::Occupied : CellState::Free);
+        state_[cell] =
+            static_cast<std::uint8_t>(log_odds_[cell] > threshold_log_ ? CellState::Occupied : CellState::Free);
         ++known_cells_;
     }
 }
@@ -209,7 +214,8 @@ const std::vector<Index> &OccupancyMap::insertScan(const Pose2 &T_world_sensor, 
     // just behind that point, never the free cell in front of it.
     const double surface_depth_m = 1e-6 * geometry_.resolution();
     forEachBeamDirection(scan.ranges_m.size(), T_world_sensor.yaw_rad, scan.angle_min_rad, scan.angle_increment_rad,
-                         [&](std::size_t beam, const Position &direction) {
+                         [&](std::size_t beam, const Position &direction)
+                         {
                              const bool hit = scan.isReturn(beam);
                              const double range = hit ? scan.ranges_m[beam] + surface_depth_m : scan.range_max_m;
                              markBeam(origin, origin + range * direction, hit);
@@ -226,15 +232,17 @@ void OccupancyMap::markBeam(const Position &origin_m, const Position &end_m, boo
     const std::uint32_t free_stamp = scan_id_ << 1;
     std::uint32_t *stamps = touched_in_scan_.data();
     std::size_t last_cell = 0;
-    const bool reached_end = traverseRayInGrid(geometry_, origin_m, end_m, [&](std::size_t cell) {
-        if ((stamps[cell] | 1u) != (free_stamp | 1u))
-        {
-            stamps[cell] = free_stamp;
-            touched_cells_.push_back(cell);
-        }
-        last_cell = cell;
-        return true;
-    });
+    const bool reached_end = traverseRayInGrid(geometry_, origin_m, end_m,
+                                               [&](std::size_t cell)
+                                               {
+                                                   if ((stamps[cell] | 1u) != (free_stamp | 1u))
+                                                   {
+                                                       stamps[cell] = free_stamp;
+                                                       touched_cells_.push_back(cell);
+                                                   }
+                                                   last_cell = cell;
+                                                   return true;
+                                               });
     if (reached_end && hit)
         stamps[last_cell] = free_stamp | 1u;
 }

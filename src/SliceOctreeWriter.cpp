@@ -44,8 +44,8 @@ void SliceOctreeWriter::markDirty(const octomap::OcTreeKey &key)
     for (int level = 1; level <= tree_depth_; ++level)
     {
         Level &blocks = levels_[level];
-        const std::size_t index =
-            static_cast<std::size_t>((key[1] >> level) - blocks.base_y) * blocks.width + ((key[0] >> level) - blocks.base_x);
+        const std::size_t index = static_cast<std::size_t>((key[1] >> level) - blocks.base_y) * blocks.width +
+                                  ((key[0] >> level) - blocks.base_x);
         if (blocks.stamp[index] == batch_)
             return;  // this block, and so every block above it, is already dirty
         blocks.stamp[index] = batch_;

@@ -32,7 +32,8 @@ double entryDistance(const GridGeometry &grid, const Index &cell, const Position
 
 }  // namespace
 
-World::World(const GridGeometry &geometry, std::vector<std::uint8_t> walls) : geometry_(geometry), walls_(std::move(walls))
+World::World(const GridGeometry &geometry, std::vector<std::uint8_t> walls)
+  : geometry_(geometry), walls_(std::move(walls))
 {
     if (walls_.size() != geometry_.cellCount())
         throw std::invalid_argument("world grid holds " + std::to_string(walls_.size()) + " cells, expected " +
@@ -86,27 +87,32 @@ double World::castRay(const Position &origin_m, const Position &direction, doubl
         }
         double hit = std::numeric_limits<double>::infinity();
         bool open_again = false;
-        traverseRay(geometry_, point, end, [&](const Index &cell) {
-            if (isWall(cell))
-            {
-                hit = entryDistance(geometry_, cell, origin_m, direction);
-                return false;
-            }
-            const double cell_entry = entryDistance(geometry_, cell, origin_m, direction);
-            if (freeRadius(origin_m + cell_entry * direction) > 2.0 * resolution)
-            {
-                travelled = cell_entry;
-                open_again = true;
-                return false;
-            }
-            return true;
-        });
+        traverseRay(geometry_, point, end,
+                    [&](const Index &cell)
+                    {
+                        if (isWall(cell))
+                        {
+                            hit = entryDistance(geometry_, cell, origin_m, direction);
+                            return false;
+                        }
+                        const double cell_entry = entryDistance(geometry_, cell, origin_m, direction);
+                        if (freeRadius(origin_m + cell_entry * direction) > 2.0 * resolution)
+                        {
+                            travelled = cell_entry;
+                            open_again = true;
+                            return false;
+                        }
+                        return true;
+                    });
         if (!open_again)
             return hit <= max_range_m ? hit : std::numeric_limits<double>::infinity();
     }
     return std::numeric_limits<double>::infinity();
 }
 
-std::size_t World::freeCellCount() const { return static_cast<std::size_t>(std::count(walls_.begin(), walls_.end(), 0)); }
+std::size_t World::freeCellCount() const
+{
+    return static_cast<std::size_t>(std::count(walls_.begin(), walls_.end(), 0));
+}
 
 }  // namespace nbv

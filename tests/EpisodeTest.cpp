@@ -94,7 +94,8 @@ TEST(Episode, ReportsAnUnreachableGoalAndGoesOn)
 TEST(Episode, IsReproducibleBitForBit)
 {
     const nbv::World world = twoRooms();
-    const auto run = [&] {
+    const auto run = [&]
+    {
         WaypointPlanner planner({Position(2.0, 1.0), Position(3.0, 0.8), Position(4.5, 3.0), Position(1.0, 3.0)});
         Episode episode(world, planner, config());
         return episode.run();

@@ -21,7 +21,10 @@ std::shared_ptr<const nbv::OccupancyMap> threePatches()
     return std::make_shared<nbv::OccupancyMap>(nbv_test::mapFromRows(rows));
 }
 
-double weight(double gamma, double p) { return std::exp(-gamma * (1.0 - 2.0 * p)); }
+double weight(double gamma, double p)
+{
+    return std::exp(-gamma * (1.0 - 2.0 * p));
+}
 
 }  // namespace
 

@@ -8,12 +8,14 @@ using nbv::Position;
 
 TEST(ObservableArea, IsTheConnectedFreeSpaceAndTheWallsTouchingIt)
 {
-    const nbv::World world = nbv_test::worldFromRows({
-        "#######",
-        "#..#..#",
-        "#..#..#",
-        "#######",
-    }, 1.0);
+    const nbv::World world = nbv_test::worldFromRows(
+        {
+            "#######",
+            "#..#..#",
+            "#..#..#",
+            "#######",
+        },
+        1.0);
     const nbv::ObservableArea observable(world, world.geometry(), Position(1.5, 1.5));
     // Left room: 4 free cells; walls touching them (8-connected): the 4 x 4 block around, 12 cells.
     EXPECT_EQ(observable.cellCount(), 16u);

@@ -17,10 +17,10 @@ TEST(FootprintChecker, AcceptsOnlyKnownFreeFootprints)
     const nbv::OccupancyMap map = nbv_test::mapFromRows(rows);
     const FootprintChecker checker(map, 0.2);
     EXPECT_TRUE(checker.isFree(Position(0.5, 0.5)));
-    EXPECT_FALSE(checker.isFree(Position(1.3, 0.97)));   // 0.2 m from the wall cell: touches it
-    EXPECT_TRUE(checker.isFree(Position(1.25, 0.97)));   // 0.25 m away
-    EXPECT_FALSE(checker.isFree(Position(1.0, 1.8)));    // reaches into the unknown row
-    EXPECT_FALSE(checker.isFree(Position(0.1, 0.5)));    // sticks out of the map
+    EXPECT_FALSE(checker.isFree(Position(1.3, 0.97)));  // 0.2 m from the wall cell: touches it
+    EXPECT_TRUE(checker.isFree(Position(1.25, 0.97)));  // 0.25 m away
+    EXPECT_FALSE(checker.isFree(Position(1.0, 1.8)));   // reaches into the unknown row
+    EXPECT_FALSE(checker.isFree(Position(0.1, 0.5)));   // sticks out of the map
 }
 
 TEST(FootprintChecker, FclSeesTheOccupiedVoxelsOfTheOctree)

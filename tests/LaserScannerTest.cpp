@@ -24,13 +24,15 @@ TEST(LaserScanner, HasThePapersGeometry)
 
 TEST(LaserScanner, MeasuresTheDistanceToAWallInTheSensorFrame)
 {
-    const nbv::World world = nbv_test::worldFromRows({
-        "#####",
-        "#...#",
-        "#...#",
-        "#...#",
-        "#####",
-    }, 1.0);
+    const nbv::World world = nbv_test::worldFromRows(
+        {
+            "#####",
+            "#...#",
+            "#...#",
+            "#...#",
+            "#####",
+        },
+        1.0);
     LaserConfig config;
     config.beam_count = 3;
     config.field_of_view_rad = M_PI;

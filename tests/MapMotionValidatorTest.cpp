@@ -45,7 +45,7 @@ TEST(MapMotionValidator, AgreesWithTheDiscreteValidator)
         }
         valid += discrete_ok ? 1 : 0;
     }
-    EXPECT_GT(valid, 100);   // both kinds of answer were exercised
+    EXPECT_GT(valid, 100);  // both kinds of answer were exercised
     EXPECT_LT(valid, 2900);
 }
 

@@ -41,10 +41,11 @@ void expectLoadError(const std::string &yaml_path, const std::string &fragment)
 TEST(MapServerLoader, ReadsBinaryPgmWithCommentsTopRowFirst)
 {
     // 3 x 2 image: top row free, free, black; bottom row grey (unknown), free, free.
-    const std::string pgm = std::string("P5\n# a comment\n3 2\n# another\n255\n") +
-                            std::string("\xfe\xfe\x00\xcd\xfe\xfe", 6);
+    const std::string pgm =
+        std::string("P5\n# a comment\n3 2\n# another\n255\n") + std::string("\xfe\xfe\x00\xcd\xfe\xfe", 6);
     writeFile("tiny.pgm", pgm);
-    const nbv::WorldFile file = loadMapServerWorld(writeFile("tiny.yaml", yamlFor("tiny.pgm", "start_pose: [1.5, -1.5, 0.25]\n")));
+    const nbv::WorldFile file =
+        loadMapServerWorld(writeFile("tiny.yaml", yamlFor("tiny.pgm", "start_pose: [1.5, -1.5, 0.25]\n")));
     const nbv::World &world = file.world;
     EXPECT_EQ(world.geometry().width(), 3);
     EXPECT_EQ(world.geometry().height(), 2);

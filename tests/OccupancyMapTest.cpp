@@ -19,7 +19,10 @@ using nbv::Position;
 
 namespace
 {
-GridGeometry smallGrid() { return GridGeometry(Position(0.0, 0.0), 0.05, 40, 40); }
+GridGeometry smallGrid()
+{
+    return GridGeometry(Position(0.0, 0.0), 0.05, 40, 40);
+}
 
 LaserScan singleBeam(double range_m, double range_max_m = 8.0)
 {

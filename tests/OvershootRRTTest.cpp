@@ -206,9 +206,9 @@ TEST(OvershootRRT, AccumulatesTheGainAlongEachBranch)
             std::vector<unsigned int> grandparents;
             if (data.getIncomingEdges(parent, grandparents) == 1)
                 data.getEdgeWeight(grandparents[0], parent, &parent_gain);
-            const double expected = parent_gain.value() + objective->motionCost(data.getVertex(parent).getState(),
-                                                                                  data.getVertex(child).getState())
-                                                              .value();
+            const double expected =
+                parent_gain.value() +
+                objective->motionCost(data.getVertex(parent).getState(), data.getVertex(child).getState()).value();
             EXPECT_NEAR(child_gain.value(), expected, 1e-9);
             ++checked;
         }
@@ -230,7 +230,8 @@ TEST(OvershootRRT, ReturnsWithinItsTerminationCondition)
 
 TEST(OvershootRRT, TheSameSeedGivesTheSameTree)
 {
-    const auto grow = [](unsigned int seed) {
+    const auto grow = [](unsigned int seed)
+    {
         Corridor corridor({}, 80);
         corridor.setStart(Position(0.5, 1.5));
         corridor.planner->setSeed(seed);

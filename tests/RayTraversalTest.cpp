@@ -14,10 +14,12 @@ namespace
 std::vector<Index> cellsOnRay(const GridGeometry &grid, const Position &from, const Position &to)
 {
     std::vector<Index> cells;
-    nbv::traverseRay(grid, from, to, [&](const Index &cell) {
-        cells.push_back(cell);
-        return true;
-    });
+    nbv::traverseRay(grid, from, to,
+                     [&](const Index &cell)
+                     {
+                         cells.push_back(cell);
+                         return true;
+                     });
     return cells;
 }
 
@@ -45,9 +47,8 @@ TEST(RayTraversal, StopsWhenTheVisitorSaysSo)
 {
     const GridGeometry grid(Position(0, 0), 1.0, 10, 10);
     int visited = 0;
-    const bool finished = nbv::traverseRay(grid, Position(0.5, 0.5), Position(8.5, 0.5), [&](const Index &) {
-        return ++visited < 3;
-    });
+    const bool finished =
+        nbv::traverseRay(grid, Position(0.5, 0.5), Position(8.5, 0.5), [&](const Index &) { return ++visited < 3; });
     EXPECT_FALSE(finished);
     EXPECT_EQ(visited, 3);
 }
@@ -63,22 +64,26 @@ TEST(RayTraversal, InGridWalkEqualsTheGeneralWalkClippedToTheGrid)
         std::vector<std::size_t> expected;
         bool left_grid = false;
         // The general walk, cut to the cells it visits inside the grid before it first leaves it.
-        nbv::traverseRay(grid, from, to, [&](const Index &cell) {
-            if (grid.contains(cell))
-            {
-                if (left_grid)
-                    return false;
-                expected.push_back(grid.linear(cell));
-            }
-            else if (!expected.empty())
-                left_grid = true;
-            return true;
-        });
+        nbv::traverseRay(grid, from, to,
+                         [&](const Index &cell)
+                         {
+                             if (grid.contains(cell))
+                             {
+                                 if (left_grid)
+                                     return false;
+                                 expected.push_back(grid.linear(cell));
+                             }
+                             else if (!expected.empty())
+                                 left_grid = true;
+                             return true;
+                         });
         std::vector<std::size_t> actual;
-        const bool reached = nbv::traverseRayInGrid(grid, from, to, [&](std::size_t cell) {
-            actual.push_back(cell);
-            return true;
-        });
+        const bool reached = nbv::traverseRayInGrid(grid, from, to,
+                                                    [&](std::size_t cell)
+                                                    {
+                                                        actual.push_back(cell);
+                                                        return true;
+                                                    });
         ASSERT_EQ(actual, expected) << "ray " << from.transpose() << " -> " << to.transpose();
         EXPECT_EQ(reached, grid.containsPoint(to) && !left_grid && !expected.empty());
     }

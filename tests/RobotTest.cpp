@@ -13,7 +13,7 @@ TEST(DiffDriveRobot, RespectsAccelerationAndSpeedLimits)
 {
     DiffDriveRobot robot(RobotConfig{}, Pose2{});
     robot.step(Twist{1.0, 5.0}, 0.1);
-    EXPECT_NEAR(robot.twist().linear_mps, 0.05, 1e-12);   // 0.5 m/s^2 for 0.1 s
+    EXPECT_NEAR(robot.twist().linear_mps, 0.05, 1e-12);    // 0.5 m/s^2 for 0.1 s
     EXPECT_NEAR(robot.twist().angular_radps, 0.2, 1e-12);  // 2 rad/s^2 for 0.1 s
     for (int i = 0; i < 100; ++i)
         robot.step(Twist{1.0, 5.0}, 0.1);

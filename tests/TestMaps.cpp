@@ -42,7 +42,8 @@ nbv::World worldFromRows(const std::vector<std::string> &rows, double resolution
 
 std::vector<std::string> filledRows(int columns, int rows, char cell)
 {
-    return std::vector<std::string>(static_cast<std::size_t>(rows), std::string(static_cast<std::size_t>(columns), cell));
+    return std::vector<std::string>(static_cast<std::size_t>(rows),
+                                    std::string(static_cast<std::size_t>(columns), cell));
 }
 
 }  // namespace nbv_test

@@ -21,19 +21,21 @@ double bruteForceRay(const World &world, const Position &origin, double angle, d
     const Position direction(std::cos(angle), std::sin(angle));
     const nbv::GridGeometry &grid = world.geometry();
     double range = std::numeric_limits<double>::infinity();
-    nbv::traverseRay(grid, origin, origin + max_range * direction, [&](const Index &cell) {
-        if (!world.isWall(cell))
-            return true;
-        const Position low = grid.origin() + cell.cast<double>() * grid.resolution();
-        const Position high = low + Position::Constant(grid.resolution());
-        double t = 0.0;
-        for (int axis = 0; axis < 2; ++axis)
-            if (direction[axis] != 0.0)
-                t = std::max(t, std::min((low[axis] - origin[axis]) / direction[axis],
-                                         (high[axis] - origin[axis]) / direction[axis]));
-        range = t;
-        return false;
-    });
+    nbv::traverseRay(grid, origin, origin + max_range * direction,
+                     [&](const Index &cell)
+                     {
+                         if (!world.isWall(cell))
+                             return true;
+                         const Position low = grid.origin() + cell.cast<double>() * grid.resolution();
+                         const Position high = low + Position::Constant(grid.resolution());
+                         double t = 0.0;
+                         for (int axis = 0; axis < 2; ++axis)
+                             if (direction[axis] != 0.0)
+                                 t = std::max(t, std::min((low[axis] - origin[axis]) / direction[axis],
+                                                          (high[axis] - origin[axis]) / direction[axis]));
+                         range = t;
+                         return false;
+                     });
     return range <= max_range ? range : std::numeric_limits<double>::infinity();
 }
 
@@ -41,13 +43,15 @@ double bruteForceRay(const World &world, const Position &origin, double angle, d
 
 TEST(World, CastsRaysExactlyAgainstSquareCells)
 {
-    const World world = nbv_test::worldFromRows({
-        "##########",
-        "#........#",
-        "#........#",
-        "#........#",
-        "##########",
-    }, 1.0);
+    const World world = nbv_test::worldFromRows(
+        {
+            "##########",
+            "#........#",
+            "#........#",
+            "#........#",
+            "##########",
+        },
+        1.0);
     EXPECT_NEAR(world.castRay(Position(2.5, 2.5), 0.0, 20.0), 6.5, 1e-12);
     EXPECT_NEAR(world.castRay(Position(2.5, 2.5), M_PI / 2.0, 20.0), 1.5, 1e-12);
     EXPECT_NEAR(world.castRay(Position(2.5, 2.5), M_PI, 20.0), 1.5, 1e-12);
@@ -86,16 +90,18 @@ TEST(World, OutsideTheGridIsWall)
 
 TEST(World, DiskCollisionIsExactForSquareCells)
 {
-    const World world = nbv_test::worldFromRows({
-        ".....",
-        ".....",
-        "..#..",
-        ".....",
-        ".....",
-    }, 1.0);
+    const World world = nbv_test::worldFromRows(
+        {
+            ".....",
+            ".....",
+            "..#..",
+            ".....",
+            ".....",
+        },
+        1.0);
     // The wall cell spans [2, 3] x [2, 3].
     EXPECT_TRUE(world.diskCollides(Position(1.5, 2.5), 0.6));
     EXPECT_FALSE(world.diskCollides(Position(1.5, 2.5), 0.49));
-    EXPECT_FALSE(world.diskCollides(Position(1.5, 1.5), 0.7));   // corner at distance sqrt(0.5) = 0.707
+    EXPECT_FALSE(world.diskCollides(Position(1.5, 1.5), 0.7));  // corner at distance sqrt(0.5) = 0.707
     EXPECT_TRUE(world.diskCollides(Position(1.5, 1.5), 0.71));
 }

@@ -29,7 +29,8 @@ bool forEachCellInDisk(const GridGeometry &grid, const Position &center_m, doubl
         for (int column = low.x(); column <= high.x(); ++column)
         {
             const Index cell(column, row);
-            if (squaredDistanceToCell(grid, cell, center_m) < radius_squared && !visit(static_cast<const Index &>(cell)))
+            if (squaredDistanceToCell(grid, cell, center_m) < radius_squared &&
+                !visit(static_cast<const Index &>(cell)))
                 return false;
         }
     return true;

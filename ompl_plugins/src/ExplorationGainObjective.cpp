@@ -22,7 +22,10 @@ std::uint64_t nextRandom(std::uint64_t &state)
     return z ^ (z >> 31);
 }
 
-double nextUnit(std::uint64_t &state) { return static_cast<double>(nextRandom(state) >> 11) * 0x1.0p-53; }
+double nextUnit(std::uint64_t &state)
+{
+    return static_cast<double>(nextRandom(state) >> 11) * 0x1.0p-53;
+}
 
 }  // namespace
 
@@ -70,8 +73,8 @@ double ExplorationGainObjective::cellWeight(double probability) const
 double ExplorationGainObjective::cellGain(const nbv::Position &position_m) const
 {
     const nbv::Index cell = map_->geometry().indexOf(position_m);
-    std::uint64_t state = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(cell.x())) << 32) ^
-                          static_cast<std::uint32_t>(cell.y());
+    std::uint64_t state =
+        (static_cast<std::uint64_t>(static_cast<std::uint32_t>(cell.x())) << 32) ^ static_cast<std::uint32_t>(cell.y());
     double gain = 0.0;
     for (unsigned int i = 0; i < params_.samples; ++i)
     {

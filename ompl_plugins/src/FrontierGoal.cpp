@@ -23,7 +23,10 @@ FrontierGoal::FrontierGoal(const ob::SpaceInformationPtr &si, std::shared_ptr<co
         throw std::invalid_argument("frontier goal needs at least one frontier cell");
 }
 
-bool FrontierGoal::isSatisfied(const ob::State *state) const { return isSatisfied(state, nullptr); }
+bool FrontierGoal::isSatisfied(const ob::State *state) const
+{
+    return isSatisfied(state, nullptr);
+}
 
 bool FrontierGoal::isSatisfied(const ob::State *state, double *distance) const
 {
@@ -31,14 +34,17 @@ bool FrontierGoal::isSatisfied(const ob::State *state, double *distance) const
     const nbv::GridGeometry &grid = map_->geometry();
     double nearest_squared = radius_m_ * radius_m_;
     unsigned int found = 0;
-    nbv::forEachCellInDisk(grid, center, radius_m_, [&](const nbv::Index &cell) {
-        if (map_->isFrontier(cell))
-        {
-            ++found;
-            nearest_squared = std::min(nearest_squared, nbv::squaredDistanceToCell(grid, cell, center));
-        }
-        return true;
-    });
+    nbv::forEachCellInDisk(grid, center, radius_m_,
+                           [&](const nbv::Index &cell)
+                           {
+                               if (map_->isFrontier(cell))
+                               {
+                                   ++found;
+                                   nearest_squared =
+                                       std::min(nearest_squared, nbv::squaredDistanceToCell(grid, cell, center));
+                               }
+                               return true;
+                           });
     if (distance != nullptr)
         *distance = std::sqrt(nearest_squared);
     return found >= min_cells_;

@@ -60,11 +60,12 @@ bool MapMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2,
     if (straight_)
     {
         // The cheap slice test at every step, then FCL for the swept box and the end disk.
-        failure = firstFailure(s1, s2, segments, [&](const ob::State *state) {
-            return si_->satisfiesBounds(state) && checker_->isKnownFree(state);
-        });
+        failure = firstFailure(s1, s2, segments,
+                               [&](const ob::State *state)
+                               { return si_->satisfiesBounds(state) && checker_->isKnownFree(state); });
         const bool slice_clear = failure > segments;
-        if (slice_clear && !checker_->footprint().sweepCollidesWithOctree(position.position(s1), position.position(s2)) &&
+        if (slice_clear &&
+            !checker_->footprint().sweepCollidesWithOctree(position.position(s1), position.position(s2)) &&
             !checker_->footprint().collidesWithOctree(position.position(s2)))
         {
             valid_++;

@@ -10,7 +10,10 @@ namespace nbv_ompl
 {
 MapValidityChecker::MapValidityChecker(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
                                        double robot_radius_m)
-  : ob::StateValidityChecker(si), map_(std::move(map)), footprint_(*map_, robot_radius_m), position_(si->getStateSpace())
+  : ob::StateValidityChecker(si)
+  , map_(std::move(map))
+  , footprint_(*map_, robot_radius_m)
+  , position_(si->getStateSpace())
 {
 }
 
@@ -32,11 +35,14 @@ bool MapValidityChecker::isBlockedByUnknownOnly(const ob::State *state) const
     if (!grid.containsPoint(center - margin) || !grid.containsPoint(center + margin))
         return false;
     bool touches_unknown = false;
-    const bool no_obstacle = nbv::forEachCellInDisk(grid, center, footprint_.radius(), [&](const nbv::Index &cell) {
-        const nbv::CellState state_of_cell = map_->state(cell);
-        touches_unknown = touches_unknown || state_of_cell == nbv::CellState::Unknown;
-        return state_of_cell != nbv::CellState::Occupied;
-    });
+    const bool no_obstacle = nbv::forEachCellInDisk(grid, center, footprint_.radius(),
+                                                    [&](const nbv::Index &cell)
+                                                    {
+                                                        const nbv::CellState state_of_cell = map_->state(cell);
+                                                        touches_unknown =
+                                                            touches_unknown || state_of_cell == nbv::CellState::Unknown;
+                                                        return state_of_cell != nbv::CellState::Occupied;
+                                                    });
     return no_obstacle && touches_unknown && !footprint_.collidesWithOctree(center);
 }
 

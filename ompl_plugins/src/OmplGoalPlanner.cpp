@@ -35,7 +35,8 @@ OmplGoalPlanner::OmplGoalPlanner(const OmplPlannerConfig &config) : config_(conf
     if (!(config.time_limit_s > 0.0))
         throw std::invalid_argument("planner time limit must be positive, got " + std::to_string(config.time_limit_s));
     const auto map = probeMap();
-    ob::PlannerPtr probe = createPlanner(config.planner, makeExplorationSpaceInformation(map, config.robot_radius_m), map);
+    ob::PlannerPtr probe =
+        createPlanner(config.planner, makeExplorationSpaceInformation(map, config.robot_radius_m), map);
     applyParameters(*probe, config.parameters);
     parameter_values_ = nbv_ompl::parameterValues(*probe);
 }

@@ -53,7 +53,10 @@ OvershootRRT::OvershootRRT(const ob::SpaceInformationPtr &si, std::shared_ptr<co
                                 "0,1");
 }
 
-OvershootRRT::~OvershootRRT() { freeMemory(); }
+OvershootRRT::~OvershootRRT()
+{
+    freeMemory();
+}
 
 void OvershootRRT::setRange(double range_m)
 {
@@ -109,9 +112,9 @@ void OvershootRRT::setup()
     if (!nn_)
         nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion *>(this));
     // Eq. 2 measures the Euclidean distance between positions, whatever else the state holds.
-    nn_->setDistanceFunction([this](const Motion *a, const Motion *b) {
-        return (statePosition_.position(a->state) - statePosition_.position(b->state)).norm();
-    });
+    nn_->setDistanceFunction(
+        [this](const Motion *a, const Motion *b)
+        { return (statePosition_.position(a->state) - statePosition_.position(b->state)).norm(); });
 }
 
 void OvershootRRT::freeMemory()
@@ -206,8 +209,9 @@ OvershootRRT::Motion *OvershootRRT::addMotion(Motion *parent, const ob::State *s
     motion->parent = parent;
     motion->frontier_leaf = frontier_leaf;
     // Eq. 4: g_new = g_near + G(x_new) exp(-lambda |x_new - x_near|).
-    motion->gain = parent == nullptr ? objective_->identityCost() :
-                                       objective_->combineCosts(parent->gain, objective_->motionCost(parent->state, state));
+    motion->gain = parent == nullptr
+                       ? objective_->identityCost()
+                       : objective_->combineCosts(parent->gain, objective_->motionCost(parent->state, state));
     Motion *raw = motion.get();
     motions_.push_back(std::move(motion));
     if (!frontier_leaf)

@@ -13,7 +13,8 @@ StatePosition::StatePosition(const ob::StateSpacePtr &space)
 {
     if (std::dynamic_pointer_cast<ob::SE2StateSpace>(space))
         kind_ = Kind::SE2;
-    else if (auto vector = std::dynamic_pointer_cast<ob::RealVectorStateSpace>(space); vector && vector->getDimension() >= 2)
+    else if (auto vector = std::dynamic_pointer_cast<ob::RealVectorStateSpace>(space);
+             vector && vector->getDimension() >= 2)
         kind_ = Kind::RealVector;
     else
         throw std::invalid_argument("state space '" + (space ? space->getName() : std::string("null")) +
