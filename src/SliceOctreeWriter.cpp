@@ -1,5 +1,7 @@
 #include "SliceOctreeWriter.hpp"
 
+#include <algorithm>
+
 namespace nbv
 {
 SliceOctreeWriter::SliceOctreeWriter(octomap::OcTree &tree, const Eigen::Vector2i &key_offset, octomap::key_type key_z,
@@ -7,6 +9,7 @@ SliceOctreeWriter::SliceOctreeWriter(octomap::OcTree &tree, const Eigen::Vector2
   : tree_(tree), key_offset_(key_offset), key_z_(key_z), tree_depth_(static_cast<int>(tree.getTreeDepth()))
 {
     levels_.resize(static_cast<std::size_t>(tree_depth_) + 1);
+    path_.assign(static_cast<std::size_t>(tree_depth_) + 1, nullptr);
     for (int level = 1; level <= tree_depth_; ++level)
     {
         Level &blocks = levels_[level];
@@ -27,14 +30,52 @@ octomap::OcTreeKey SliceOctreeWriter::keyOf(const Index &cell) const
 void SliceOctreeWriter::write(const Index &cell, float log_odds)
 {
     const octomap::OcTreeKey key = keyOf(cell);
-    tree_.setNodeValue(key, log_odds, true);
+    if (tree_.getRoot() == nullptr)
+        tree_.setNodeValue(key, log_odds, true);  // creates the root
+    else
+        descend(key)->setLogOdds(log_odds);
     markDirty(key);
+}
+
+octomap::OcTreeNode *SliceOctreeWriter::descend(const octomap::OcTreeKey &key)
+{
+    path_[0] = tree_.getRoot();
+    // Start at the deepest node the new key shares with the cached path: above its highest differing key bit.
+    const unsigned int differing = (key[0] ^ last_key_[0]) | (key[1] ^ last_key_[1]) | (key[2] ^ last_key_[2]);
+    int depth = tree_depth_;
+    for (unsigned int bits = differing; bits != 0; bits >>= 1)
+        --depth;
+    depth = std::min(depth, cached_depth_);
+    bool created = false;
+    for (; depth < tree_depth_; ++depth)
+    {
+        octomap::OcTreeNode *node = path_[depth];
+        const int bit = tree_depth_ - depth - 1;
+        const unsigned int child =
+            ((key[0] >> bit) & 1u) | (((key[1] >> bit) & 1u) << 1) | (((key[2] >> bit) & 1u) << 2);
+        if (!tree_.nodeChildExists(node, child))
+        {
+            // An existing inner node without children is pruned: it stands for eight equal children.
+            if (!created && depth > 0 && !tree_.nodeHasChildren(node))
+                tree_.expandNode(node);
+            if (!tree_.nodeChildExists(node, child))
+            {
+                tree_.createNodeChild(node, child);
+                created = true;
+            }
+        }
+        path_[depth + 1] = tree_.getNodeChild(node, child);
+    }
+    last_key_ = key;
+    cached_depth_ = tree_depth_;
+    return path_[tree_depth_];
 }
 
 void SliceOctreeWriter::erase(const Index &cell)
 {
     const octomap::OcTreeKey key = keyOf(cell);
     tree_.deleteNode(key);
+    cached_depth_ = 0;  // deletion may have freed nodes of the cached path
     markDirty(key);
 }
 

@@ -14,7 +14,8 @@ namespace nbv
 /// OcTree::setNodeValue refreshes every ancestor of the leaf it writes, reading all eight children at each of the
 /// sixteen levels. Here each write is lazy and marks the leaf's ancestors dirty (one stamp per level); flush() then
 /// refreshes each dirty inner node once, bottom-up, by a walk that enters only dirty subtrees. A batch of n leaf
-/// writes costs about n/3 inner-node refreshes instead of 16 n.
+/// writes costs about n/3 inner-node refreshes instead of 16 n. Writes also reuse the path to the previous leaf:
+/// cells written one after another along a beam share all but the last few levels of it.
 class SliceOctreeWriter
 {
 public:
@@ -40,12 +41,18 @@ private:
     bool isDirty(int level, std::uint32_t block_x, std::uint32_t block_y) const;
     void refresh(octomap::OcTreeNode *node, int level, std::uint32_t block_x, std::uint32_t block_y);
 
+    octomap::OcTreeNode *descend(const octomap::OcTreeKey &key);
+
     octomap::OcTree &tree_;
     Eigen::Vector2i key_offset_;
     octomap::key_type key_z_;
     int tree_depth_;
     std::vector<Level> levels_;  // levels_[l]: blocks of 2^l x 2^l leaves; l = tree depth is the root
     std::uint32_t batch_{1};
+    // The nodes from the root (depth 0) to the last leaf written, valid down to cached_depth_, and that leaf's key.
+    std::vector<octomap::OcTreeNode *> path_;
+    int cached_depth_{0};
+    octomap::OcTreeKey last_key_;
     bool pending_{false};
 };
 
