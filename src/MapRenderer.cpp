@@ -100,12 +100,23 @@ void drawScaleBar(Image &image, const MapView &view, int left, int bottom)
     image.drawText(left, bottom - 26, label, kInk, kTextScale);
 }
 
+/// A round tick spacing (1, 2 or 5 times a power of ten) that gives four to ten ticks up to `range`.
+double niceStep(double range)
+{
+    const double magnitude = std::pow(10.0, std::floor(std::log10(range / 5.0)));
+    for (double factor : {1.0, 2.0, 5.0, 10.0})
+        if (range / (factor * magnitude) <= 10.0)
+            return factor * magnitude;
+    return 10.0 * magnitude;
+}
+
 }  // namespace
 
 Image renderEpisodeMap(const OccupancyMap &map, const EpisodeResult &result, const std::string &title)
 {
     const GridGeometry &grid = map.geometry();
-    const int pixels_per_cell = std::max(1, 800 / std::max(grid.width(), grid.height()));
+    const int longest_side = std::max(grid.width(), grid.height());
+    const int pixels_per_cell = std::max(1, (800 + longest_side - 1) / longest_side);
     const int map_width = grid.width() * pixels_per_cell;
     const int map_height = grid.height() * pixels_per_cell;
     const int legend_width = 260;
@@ -133,23 +144,26 @@ Image renderEpisodeMap(const OccupancyMap &map, const EpisodeResult &result, con
 
 Image renderCoveragePlot(const EpisodeResult &result, const std::string &title)
 {
-    constexpr int kWidth = 900, kHeight = 520, kLeft = 90, kRight = 30, kTop = 50, kBottom = 60;
+    constexpr int kWidth = 900, kHeight = 540, kLeft = 90, kRight = 30, kTop = 80, kBottom = 60;
     Image image(kWidth, kHeight);
     const double max_time = std::max(1.0, result.coverage_log.empty() ? 1.0 : result.coverage_log.back().time_s);
     const double max_area = std::max(1.0, result.observable_area_m2);
     const auto px = [&](double t) { return kLeft + t / max_time * (kWidth - kLeft - kRight); };
     const auto py = [&](double a) { return kHeight - kBottom - a / max_area * (kHeight - kTop - kBottom); };
 
-    image.drawText(kLeft, 15, title, kInk, kTextScale);
-    for (int i = 0; i <= 5; ++i)
+    image.drawText(kLeft, 12, title, kInk, kTextScale);
+    image.drawText(kLeft - 60, kTop - 30, "explored area (m^2)", kInk, kTextScale);
+    char label[32];
+    for (double area = 0.0; area <= max_area; area += niceStep(max_area))
     {
-        const double area = max_area * i / 5.0, time = max_time * i / 5.0;
         image.drawLine(kLeft, py(area), kWidth - kRight, py(area), kGrid);
-        image.drawLine(px(time), kTop, px(time), kHeight - kBottom, kGrid);
-        char label[32];
         std::snprintf(label, sizeof label, "%.0f", area);
         image.drawText(kLeft - 10 - Image::textWidth(label, kTextScale), static_cast<int>(py(area)) - 7, label, kInk,
                        kTextScale);
+    }
+    for (double time = 0.0; time <= max_time; time += niceStep(max_time))
+    {
+        image.drawLine(px(time), kTop, px(time), kHeight - kBottom, kGrid);
         std::snprintf(label, sizeof label, "%.0f", time);
         image.drawText(static_cast<int>(px(time)) - Image::textWidth(label, kTextScale) / 2, kHeight - kBottom + 10,
                        label, kInk, kTextScale);
@@ -163,8 +177,7 @@ Image renderCoveragePlot(const EpisodeResult &result, const std::string &title)
                        px(result.coverage_log[i].time_s), py(result.coverage_log[i].explored_m2), kPath, 3);
     image.drawLine(kLeft, kTop, kLeft, kHeight - kBottom, kInk, 2);
     image.drawLine(kLeft, kHeight - kBottom, kWidth - kRight, kHeight - kBottom, kInk, 2);
-    image.drawText(kWidth / 2 - 150, kHeight - 25, "simulated time (s)", kInk, kTextScale);
-    image.drawText(8, kTop - 30, "explored area (m^2)", kInk, kTextScale);
+    image.drawText(kWidth / 2 - 100, kHeight - 25, "simulated time (s)", kInk, kTextScale);
     return image;
 }
 
