@@ -3,7 +3,8 @@
 //                     changed cells only)
 //   PlainGrid         the floor: a bare 2D log-odds grid updated by ray casting, no octree, no de-duplication
 //   OctoMapPointCloud the reference: OctoMap's own OcTree::insertPointCloud
-// and prints OccupancyMap's time relative to the other two. Target: OccupancyMap within 3x the floor.
+//   BresenhamGrid     a second floor: the bare grid with integer Bresenham lines (fewer cells per beam)
+// and prints OccupancyMap's time relative to the others. Target: OccupancyMap within 3x the floor.
 // "Fresh" integrates into an empty map (every cell is new); "Steady" integrates the same scan again and again
 // (cells saturate, as they do when a robot scans the same room for a while).
 
@@ -72,6 +73,62 @@ private:
     std::vector<float> log_odds_;
 };
 
+/// A second floor: the same bare grid with integer Bresenham lines, which visit one cell per step of the longer
+/// axis and so skip the cells a beam only clips at a corner (fewer cells than a beam really passes).
+class BresenhamGrid
+{
+public:
+    explicit BresenhamGrid(const nbv::GridGeometry &grid) : grid_(grid), log_odds_(grid.cellCount(), 0.f) {}
+
+    void insertScan(const nbv::Pose2 &pose, const nbv::LaserScan &scan)
+    {
+        const nbv::Index origin = grid_.indexOf(pose.position());
+        for (std::size_t beam = 0; beam < scan.ranges_m.size(); ++beam)
+        {
+            const bool hit = scan.isReturn(beam);
+            const double range = hit ? scan.ranges_m[beam] : scan.range_max_m;
+            const double angle = pose.yaw_rad + scan.beamAngle(beam);
+            const nbv::Index end =
+                grid_.indexOf(pose.position() + range * nbv::Position(std::cos(angle), std::sin(angle)));
+            line(origin, end, hit);
+        }
+    }
+    float value(std::size_t cell) const { return log_odds_[cell]; }
+
+private:
+    void line(nbv::Index from, const nbv::Index &to, bool hit)
+    {
+        const int dx = std::abs(to.x() - from.x()), sx = from.x() < to.x() ? 1 : -1;
+        const int dy = -std::abs(to.y() - from.y()), sy = from.y() < to.y() ? 1 : -1;
+        int error = dx + dy;
+        while (grid_.contains(from))
+        {
+            float &cell = log_odds_[grid_.linear(from)];
+            if (from == to)
+            {
+                cell = hit ? std::min(kMax, cell + kHit) : std::max(kMin, cell + kMiss);
+                return;
+            }
+            cell = std::max(kMin, cell + kMiss);
+            const int doubled = 2 * error;
+            if (doubled >= dy)
+            {
+                error += dy;
+                from.x() += sx;
+            }
+            if (doubled <= dx)
+            {
+                error += dx;
+                from.y() += sy;
+            }
+        }
+    }
+
+    static constexpr float kHit = 0.847298f, kMiss = -0.405465f, kMin = -2.0f, kMax = 3.5f;
+    nbv::GridGeometry grid_;
+    std::vector<float> log_odds_;
+};
+
 octomap::Pointcloud endpoints(const nbv::Pose2 &pose, const nbv::LaserScan &scan, double z_m)
 {
     octomap::Pointcloud cloud;
@@ -129,6 +186,17 @@ void PlainGridSteady(benchmark::State &state)
     }
 }
 
+void BresenhamGridSteady(benchmark::State &state)
+{
+    const Fixture &f = fixture();
+    BresenhamGrid grid(f.bounds);
+    for (auto _ : state)
+    {
+        grid.insertScan(f.pose, f.scan);
+        benchmark::DoNotOptimize(grid.value(0));
+    }
+}
+
 void OctoMapPointCloudFresh(benchmark::State &state)
 {
     const Fixture &f = fixture();
@@ -161,6 +229,7 @@ BENCHMARK(OctoMapPointCloudFresh)->Unit(benchmark::kMicrosecond);
 BENCHMARK(OccupancyMapSteady)->Unit(benchmark::kMicrosecond);
 BENCHMARK(PlainGridSteady)->Unit(benchmark::kMicrosecond);
 BENCHMARK(OctoMapPointCloudSteady)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BresenhamGridSteady)->Unit(benchmark::kMicrosecond);
 
 /// Keeps each benchmark's time per iteration so that main() can print the ratios.
 class RatioReporter : public benchmark::ConsoleReporter

@@ -32,6 +32,7 @@ endforeach()
 foreach(ompl_test
         ExplorationGainObjectiveTest
         MapMotionValidatorTest
+        OmplGoalPlannerTest
         OvershootRRTTest
         PlannerRegistryTest)
     nbv_add_test(${ompl_test} nbv_ompl_plugins)

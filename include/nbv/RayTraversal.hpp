@@ -11,58 +11,68 @@ namespace nbv
 {
 namespace detail
 {
-/// The state of an Amanatides & Woo walk in cell units: the current cell, the last cell, and per axis the step
-/// direction, the ray parameter of the next boundary and the parameter between two boundaries.
+/// The state of an Amanatides & Woo walk in cell units: the current cell, how many boundaries are left to cross
+/// along each axis (known in advance, so that the walk never drifts past its last cell), the step directions, the
+/// ray parameters of the next boundaries and the parameter between two boundaries.
 struct DdaWalk
 {
-    int cell[2];
-    int last[2];
-    int step[2];
-    double t_max[2];
-    double t_delta[2];
+    int x, y;
+    int remaining_x, remaining_y;
+    int step_x, step_y;
+    double t_max_x, t_max_y;
+    double t_delta_x, t_delta_y;
 
     /// `start` is the walk's first point and `direction` the whole segment, both in cell units.
     DdaWalk(const Eigen::Vector2d &start, const Eigen::Vector2d &direction, const Index &first_cell,
             const Index &last_cell)
+      : x(first_cell.x())
+      , y(first_cell.y())
+      , remaining_x(std::abs(last_cell.x() - first_cell.x()))
+      , remaining_y(std::abs(last_cell.y() - first_cell.y()))
     {
-        for (int axis = 0; axis < 2; ++axis)
-        {
-            cell[axis] = first_cell[axis];
-            last[axis] = last_cell[axis];
-            if (direction[axis] > 0.0)
-            {
-                step[axis] = 1;
-                t_delta[axis] = 1.0 / direction[axis];
-                t_max[axis] = (cell[axis] + 1.0 - start[axis]) * t_delta[axis];
-            }
-            else if (direction[axis] < 0.0)
-            {
-                step[axis] = -1;
-                t_delta[axis] = -1.0 / direction[axis];
-                t_max[axis] = (start[axis] - cell[axis]) * t_delta[axis];
-            }
-            else
-            {
-                step[axis] = 0;
-                t_delta[axis] = std::numeric_limits<double>::infinity();
-                t_max[axis] = std::numeric_limits<double>::infinity();
-            }
-        }
+        initAxis(start.x(), direction.x(), x, step_x, t_max_x, t_delta_x);
+        initAxis(start.y(), direction.y(), y, step_y, t_max_y, t_delta_y);
     }
 
-    /// The number of cell boundaries between the first and the last cell: known in advance, so that counting them
-    /// keeps the walk from drifting past the end.
-    int boundaries() const { return std::abs(last[0] - cell[0]) + std::abs(last[1] - cell[1]); }
+    bool done() const { return remaining_x == 0 && remaining_y == 0; }
 
-    /// Crosses the next boundary; returns the axis it crossed.
-    int advance()
+    /// Crosses the next boundary; returns true when it was one along x.
+    bool advance()
     {
-        int axis = t_max[0] < t_max[1] ? 0 : 1;
-        if (cell[axis] == last[axis])  // rounding must never carry the walk past the end cell on one axis
-            axis = 1 - axis;
-        cell[axis] += step[axis];
-        t_max[axis] += t_delta[axis];
-        return axis;
+        if (remaining_y == 0 || (remaining_x != 0 && t_max_x < t_max_y))
+        {
+            x += step_x;
+            t_max_x += t_delta_x;
+            --remaining_x;
+            return true;
+        }
+        y += step_y;
+        t_max_y += t_delta_y;
+        --remaining_y;
+        return false;
+    }
+
+private:
+    static void initAxis(double start, double direction, int cell, int &step, double &t_max, double &t_delta)
+    {
+        if (direction > 0.0)
+        {
+            step = 1;
+            t_delta = 1.0 / direction;
+            t_max = (cell + 1.0 - start) * t_delta;
+        }
+        else if (direction < 0.0)
+        {
+            step = -1;
+            t_delta = -1.0 / direction;
+            t_max = (start - cell) * t_delta;
+        }
+        else
+        {
+            step = 0;
+            t_delta = std::numeric_limits<double>::infinity();
+            t_max = std::numeric_limits<double>::infinity();
+        }
     }
 };
 
@@ -83,13 +93,12 @@ bool traverseRay(const GridGeometry &grid, const Position &from_m, const Positio
     const Eigen::Vector2d start = (from_m - grid.origin()) / grid.resolution();
     const Eigen::Vector2d end = (to_m - grid.origin()) / grid.resolution();
     detail::DdaWalk walk(start, end - start, detail::floorIndex(start), detail::floorIndex(end));
-    int remaining = walk.boundaries();
-    if (!visit(Index(walk.cell[0], walk.cell[1])))
+    if (!visit(Index(walk.x, walk.y)))
         return false;
-    while (remaining-- > 0)
+    while (!walk.done())
     {
         walk.advance();
-        if (!visit(Index(walk.cell[0], walk.cell[1])))
+        if (!visit(Index(walk.x, walk.y)))
             return false;
     }
     return true;
@@ -135,15 +144,13 @@ bool traverseRayInGrid(const GridGeometry &grid, const Position &from_m, const P
     const Index last_cell = detail::floorIndex(start + t_out * direction).cwiseMax(Index::Zero()).cwiseMin(limit);
     detail::DdaWalk walk(first, direction, first_cell, last_cell);
 
-    const std::ptrdiff_t stride[2] = {1, static_cast<std::ptrdiff_t>(grid.width())};
-    std::ptrdiff_t linear = walk.cell[1] * stride[1] + walk.cell[0];
-    int remaining = walk.boundaries();
+    const std::ptrdiff_t row_step = static_cast<std::ptrdiff_t>(walk.step_y) * grid.width();
+    std::ptrdiff_t linear = static_cast<std::ptrdiff_t>(walk.y) * grid.width() + walk.x;
     if (!visit(static_cast<std::size_t>(linear)))
         return false;
-    while (remaining-- > 0)
+    while (!walk.done())
     {
-        const int axis = walk.advance();
-        linear += walk.step[axis] * stride[axis];
+        linear += walk.advance() ? walk.step_x : row_step;
         if (!visit(static_cast<std::size_t>(linear)))
             return false;
     }
