@@ -176,29 +176,38 @@ OvershootRRT::Steer OvershootRRT::steerOvershoot(const ob::State *near, const ob
     // The way must be clear up to x_new + alpha.
     ob::State *overshoot = si_->allocState();
     statePosition_.set(overshoot, target + overshoot_m_ * direction, yaw);
+    const double target_fraction = (target - from).norm() / ((target - from).norm() + overshoot_m_);
+    const Steer outcome =
+        si_->satisfiesBounds(overshoot) ? checkWayToOvershoot(near, overshoot, target_fraction, out) : Steer::Rejected;
+    si_->freeState(overshoot);
+    return outcome;
+}
+
+OvershootRRT::Steer OvershootRRT::checkWayToOvershoot(const ob::State *near, const ob::State *overshoot,
+                                                      double target_fraction, ob::State *out)
+{
     std::pair<ob::State *, double> last_valid(si_->allocState(), 0.0);
-    const bool clear = si_->satisfiesBounds(overshoot) && si_->checkMotion(near, overshoot, last_valid);
-    Steer outcome = clear ? Steer::Node : Steer::Rejected;
-    if (!clear && si_->satisfiesBounds(overshoot))
+    Steer outcome = Steer::Node;
+    if (!si_->checkMotion(near, overshoot, last_valid))
     {
         // Stopped by unknown space only: the branch ends at the last valid state (or at x_new, if that came first).
-        const auto *checker = dynamic_cast<const MapValidityChecker *>(si_->getStateValidityChecker().get());
         const unsigned int segments = std::max(1u, si_->getStateSpace()->validSegmentCount(near, overshoot));
         ob::State *first_invalid = si_->allocState();
         si_->getStateSpace()->interpolate(near, overshoot, std::min(1.0, last_valid.second + 1.0 / segments),
                                           first_invalid);
-        const double target_fraction = (target - from).norm() / ((target - from).norm() + overshoot_m_);
+        const auto *checker = dynamic_cast<const MapValidityChecker *>(si_->getStateValidityChecker().get());
+        outcome = Steer::Rejected;
         if (checker != nullptr && checker->isBlockedByUnknownOnly(first_invalid))
         {
             if (last_valid.second < target_fraction)
                 si_->copyState(out, last_valid.first);
-            const bool long_enough = (statePosition_.position(out) - from).norm() >= 2.0 * map_->resolution();
-            outcome = long_enough ? Steer::FrontierLeaf : Steer::Rejected;
+            const double length = (statePosition_.position(out) - statePosition_.position(near)).norm();
+            if (length >= 2.0 * map_->resolution())
+                outcome = Steer::FrontierLeaf;
         }
         si_->freeState(first_invalid);
     }
     si_->freeState(last_valid.first);
-    si_->freeState(overshoot);
     return outcome;
 }
 

@@ -101,6 +101,10 @@ protected:
         bool frontier_leaf{false};
     };
 
+    /// The filter part of eq. 3: checks the way from `near` to the overshoot point; when only unknown space blocks
+    /// it, moves `out` (x_new) back to the last valid state, where the branch ends as a frontier leaf.
+    Steer checkWayToOvershoot(const ompl::base::State *near, const ompl::base::State *overshoot, double target_fraction,
+                              ompl::base::State *out);
     void freeMemory();
     Motion *addMotion(Motion *parent, const ompl::base::State *state, bool frontier_leaf);
     Motion *extractNextBestView(Motion *best) const;
