@@ -41,7 +41,15 @@ endforeach()
 # The command-line tool, as a user runs it.
 add_test(NAME nbv_explore.help COMMAND nbv_explore --help)
 add_test(NAME nbv_explore.rejects_unknown_planner COMMAND nbv_explore --planner no_such_planner --out ${CMAKE_BINARY_DIR}/test_out)
-set_tests_properties(nbv_explore.rejects_unknown_planner PROPERTIES WILL_FAIL TRUE)
+add_test(NAME nbv_explore.rejects_bad_parameter COMMAND nbv_explore --param range=-1 --out ${CMAKE_BINARY_DIR}/test_out)
+add_test(NAME nbv_explore.rejects_missing_map COMMAND nbv_explore --map /nonexistent.yaml --out ${CMAKE_BINARY_DIR}/test_out)
+# Bad input must be refused with a message that names it (a crash would not print it).
+set_tests_properties(nbv_explore.rejects_unknown_planner PROPERTIES
+                     PASS_REGULAR_EXPRESSION "unknown planner 'no_such_planner' \\(available: overshoot_rrt")
+set_tests_properties(nbv_explore.rejects_bad_parameter PROPERTIES
+                     PASS_REGULAR_EXPRESSION "invalid value '-1' for parameter 'range'")
+set_tests_properties(nbv_explore.rejects_missing_map PROPERTIES
+                     PASS_REGULAR_EXPRESSION "cannot load map '/nonexistent.yaml': file not found")
 add_test(NAME nbv_explore.short_episode
          COMMAND nbv_explore --time-limit 60 --quiet --out ${CMAKE_BINARY_DIR}/test_out/short_episode)
 

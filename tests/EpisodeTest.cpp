@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "TestMaps.hpp"
 #include "nbv/Episode.hpp"
@@ -111,6 +113,41 @@ TEST(Episode, IsReproducibleBitForBit)
     }
     EXPECT_EQ(first.explored_area_m2, second.explored_area_m2);
     EXPECT_EQ(first.path_length_m, second.path_length_m);
+}
+
+TEST(Episode, ChargesPlanningTimeOnlyWhenAsked)
+{
+    /// Takes 30 ms per decision and sends the robot where it stands; done after three decisions.
+    class SlowPlanner : public nbv::GoalPlanner
+    {
+    public:
+        std::string name() const override { return "slow"; }
+        GoalDecision nextGoal(const nbv::OccupancyMap &, const nbv::Pose2 &robot) override
+        {
+            std::this_thread::sleep_for(std::chrono::milliseconds(30));
+            GoalDecision decision;
+            decision.status = ++calls_ > 3 ? GoalDecision::Status::ExplorationComplete : GoalDecision::Status::Goal;
+            decision.goal_m = robot.position();
+            return decision;
+        }
+
+    private:
+        int calls_{0};
+    };
+    const nbv::World world = twoRooms();
+    const auto simulatedTime = [&](bool charge)
+    {
+        SlowPlanner planner;
+        EpisodeConfig with = config();
+        with.charge_planning_time = charge;
+        Episode episode(world, planner, with);
+        return episode.run();
+    };
+    const nbv::EpisodeResult free_planning = simulatedTime(false);
+    const nbv::EpisodeResult charged = simulatedTime(true);
+    EXPECT_NEAR(free_planning.simulated_time_s, 0.3, 1e-9);  // one control period per decision
+    EXPECT_GE(charged.simulated_time_s, free_planning.simulated_time_s + 4 * 0.03);
+    EXPECT_GE(free_planning.computation_s, 4 * 0.03);
 }
 
 TEST(Episode, RefusesAStartInsideAWall)
