@@ -7,7 +7,7 @@ packages=(
     build-essential cmake pkg-config git clang-format
     libompl-dev ompl-demos
     liboctomap-dev libfcl-dev libeigen3-dev
-    libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libboost-program-options-dev
+    libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     libgtest-dev libbenchmark-dev
     libpng-dev zlib1g-dev
     python3
