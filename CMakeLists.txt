@@ -37,6 +37,7 @@ add_library(nbv_core SHARED
     src/ExplorationMetrics.cpp
     src/FootprintChecker.cpp
     src/FrontierReachability.cpp
+    src/FrontierSearch.cpp
     src/GridGeometry.cpp
     src/Image.cpp
     src/LaserScanner.cpp
@@ -64,6 +65,7 @@ add_library(nbv_ompl_plugins SHARED
     ompl_plugins/src/FrontierGoal.cpp
     ompl_plugins/src/MapMotionValidator.cpp
     ompl_plugins/src/MapValidityChecker.cpp
+    ompl_plugins/src/NearestFrontier.cpp
     ompl_plugins/src/OmplGoalPlanner.cpp
     ompl_plugins/src/OvershootRRT.cpp
     ompl_plugins/src/PlannerRegistry.cpp

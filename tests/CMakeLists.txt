@@ -19,6 +19,7 @@ foreach(core_test
         EpisodeTest
         ExplorationMetricsTest
         FootprintCheckerTest
+        FrontierSearchTest
         GridGeometryTest
         LaserScannerTest
         MapServerLoaderTest
@@ -32,6 +33,7 @@ endforeach()
 foreach(ompl_test
         ExplorationGainObjectiveTest
         MapMotionValidatorTest
+        NearestFrontierTest
         OmplGoalPlannerTest
         OvershootRRTTest
         PlannerRegistryTest)

@@ -1,9 +1,12 @@
 #include "nbv_ompl/ExplorationPlanner.hpp"
 
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 
 #include <sstream>
 #include <stdexcept>
+
+#include "nbv_ompl/FrontierGoal.hpp"
 
 namespace nbv_ompl
 {
@@ -13,6 +16,14 @@ ExplorationPlanner::ExplorationPlanner(const ompl::base::SpaceInformationPtr &si
 {
     if (!map_)
         throw std::invalid_argument(name + ": the map must not be null");
+}
+
+ompl::base::GoalPtr ExplorationPlanner::prepareQuery()
+{
+    if (pdef_ && !pdef_->getGoal())
+        pdef_->setGoal(std::make_shared<FrontierGoal>(si_, map_));
+    checkValidity();
+    return pdef_->getGoal();
 }
 
 void ExplorationPlanner::requireInRange(const char *name, double value, double low, double high)

@@ -92,4 +92,10 @@ nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const 
     return decision;
 }
 
+void OmplGoalPlanner::onGoalFailed(const nbv::Position &goal_m)
+{
+    if (auto *exploration = dynamic_cast<ExplorationPlanner *>(planner_.get()))
+        exploration->reportFailedGoal(goal_m);
+}
+
 }  // namespace nbv_ompl

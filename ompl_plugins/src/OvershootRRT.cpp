@@ -240,17 +240,11 @@ OvershootRRT::Motion *OvershootRRT::extractNextBestView(Motion *best) const
 
 ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc)
 {
-    checkValidity();
+    const ob::GoalPtr goal = prepareQuery();
     if (pdef_->getStartStateCount() == 0)
     {
         OMPL_ERROR("%s: there is no start state", getName().c_str());
         return ob::PlannerStatus::INVALID_START;
-    }
-    ob::GoalPtr goal = pdef_->getGoal();
-    if (!goal)
-    {
-        goal = std::make_shared<FrontierGoal>(si_, map_, gain_params_.radius_m);
-        pdef_->setGoal(goal);
     }
     if (!pdef_->hasOptimizationObjective())
         pdef_->setOptimizationObjective(std::make_shared<ExplorationGainObjective>(si_, map_, gain_params_));

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "nbv_ompl/NearestFrontier.hpp"
 #include "nbv_ompl/OvershootRRT.hpp"
 
 namespace ob = ompl::base;
@@ -25,6 +26,8 @@ const std::vector<PlannerEntry> &plannerRegistry()
     static const std::vector<PlannerEntry> registry = {
         entry<OvershootRRT>("overshoot_rrt",
                             "the paper's overshoot RRT: next-best view from a gain-scored tree in known space"),
+        entry<NearestFrontier>("nearest_frontier",
+                               "classic frontier exploration (Yamauchi 1997, explore_lite): the cheapest frontier"),
     };
     return registry;
 }

@@ -32,11 +32,18 @@ public:
     ExplorationPlanner(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
                        const std::string &name);
 
+    /// Told when the robot could not reach a goal this planner chose (navigation found no path, or made no progress),
+    /// so that a planner may avoid it; the default ignores it.
+    virtual void reportFailedGoal(const nbv::Position & /*goal_m*/) {}
+
     /// Seeds this planner's random number generator; the same seed, map and start give the same answer.
     void setSeed(std::uint_fast32_t seed) { rng_.setLocalSeed(seed); }
     const nbv::OccupancyMap &map() const { return *map_; }
 
 protected:
+    /// Gives the problem a FrontierGoal when it has no goal (an exploration query needs none from the user), then
+    /// runs OMPL's checkValidity(). Returns the goal.
+    ompl::base::GoalPtr prepareQuery();
     /// Throws std::invalid_argument naming the parameter when `value` is outside [low, high].
     static void requireInRange(const char *name, double value, double low, double high);
 
