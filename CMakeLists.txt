@@ -47,6 +47,7 @@ add_library(nbv_core SHARED
     src/OccupancyMap.cpp
     src/Robot.cpp
     src/SliceOctreeWriter.cpp
+    src/VisibilityGain.cpp
     src/World.cpp
 )
 target_include_directories(nbv_core PUBLIC
@@ -69,6 +70,7 @@ add_library(nbv_ompl_plugins SHARED
     ompl_plugins/src/OmplGoalPlanner.cpp
     ompl_plugins/src/OvershootRRT.cpp
     ompl_plugins/src/PlannerRegistry.cpp
+    ompl_plugins/src/RhNbv.cpp
     ompl_plugins/src/StatePosition.cpp
 )
 target_include_directories(nbv_ompl_plugins PUBLIC

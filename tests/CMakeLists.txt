@@ -26,6 +26,7 @@ foreach(core_test
         OccupancyMapTest
         RayTraversalTest
         RobotTest
+        VisibilityGainTest
         WorldTest)
     nbv_add_test(${core_test} nbv_core)
 endforeach()
@@ -36,7 +37,8 @@ foreach(ompl_test
         NearestFrontierTest
         OmplGoalPlannerTest
         OvershootRRTTest
-        PlannerRegistryTest)
+        PlannerRegistryTest
+        RhNbvTest)
     nbv_add_test(${ompl_test} nbv_ompl_plugins)
 endforeach()
 

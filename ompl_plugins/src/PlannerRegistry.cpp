@@ -4,6 +4,7 @@
 
 #include "nbv_ompl/NearestFrontier.hpp"
 #include "nbv_ompl/OvershootRRT.hpp"
+#include "nbv_ompl/RhNbv.hpp"
 
 namespace ob = ompl::base;
 
@@ -26,6 +27,9 @@ const std::vector<PlannerEntry> &plannerRegistry()
     static const std::vector<PlannerEntry> registry = {
         entry<OvershootRRT>("overshoot_rrt",
                             "the paper's overshoot RRT: next-best view from a gain-scored tree in known space"),
+        entry<RhNbv>("rh_nbv",
+                     "receding-horizon next-best view (Bircher et al. 2016) in 2D: visibility gain, "
+                     "first edge of the best branch"),
         entry<NearestFrontier>("nearest_frontier",
                                "classic frontier exploration (Yamauchi 1997, explore_lite): the cheapest frontier"),
     };
