@@ -71,6 +71,7 @@ add_library(nbv_ompl_plugins SHARED
     ompl_plugins/src/OvershootRRT.cpp
     ompl_plugins/src/PlannerRegistry.cpp
     ompl_plugins/src/RhNbv.cpp
+    ompl_plugins/src/RrtFrontier.cpp
     ompl_plugins/src/StatePosition.cpp
 )
 target_include_directories(nbv_ompl_plugins PUBLIC

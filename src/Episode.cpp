@@ -105,6 +105,15 @@ struct Episode::Loop
         recovery_until_s = time_s + config.recovery_turn_s;
     }
 
+    /// Lets the planner work while the robot moves. Its wall time counts as computation; it never passes on the
+    /// simulated clock, since on a robot it runs beside the controller.
+    void observe()
+    {
+        const auto start = Clock::now();
+        planner.observe(map, robot.pose());
+        result.computation_s += secondsSince(start);
+    }
+
     /// Asks the planner for the next goal; returns false when the episode is over.
     bool decide()
     {
@@ -203,6 +212,7 @@ EpisodeResult Episode::run(const ProgressCallback &progress)
 
     while (loop.time_s < config_.time_limit_s)
     {
+        loop.observe();
         if (loop.needs_goal && loop.time_s >= loop.recovery_until_s && !loop.decide())
             break;
         if (!loop.drive(loop.command()))

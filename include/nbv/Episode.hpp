@@ -68,7 +68,7 @@ struct EpisodeResult
     double observable_area_m2{0.0};
     double coverage{0.0};
     double path_length_m{0.0};
-    /// Wall time spent inside the planner.
+    /// Wall time spent inside the planner: its decisions and its work between them.
     double computation_s{0.0};
     /// Wall time of the whole episode.
     double wall_time_s{0.0};

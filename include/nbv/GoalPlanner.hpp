@@ -34,6 +34,9 @@ public:
     virtual std::string name() const = 0;
     /// Chooses the next goal from the current map and robot pose. The robot stands still meanwhile.
     virtual GoalDecision nextGoal(const OccupancyMap &map, const Pose2 &robot) = 0;
+    /// Called at every control step with the current map and pose, for planners that work while the robot moves
+    /// (its wall time counts as computation time, but never passes on the simulated clock).
+    virtual void observe(const OccupancyMap & /*map*/, const Pose2 & /*robot*/) {}
     /// Told when navigation gave up on a goal, so that a planner may avoid it next time.
     virtual void onGoalFailed(const Position & /*goal_m*/) {}
 };

@@ -55,7 +55,7 @@ void NearestFrontier::setMinFrontierSize(double size_m)
 void NearestFrontier::setBlacklistRadius(double radius_m)
 {
     requireInRange("blacklist_radius", radius_m, 0.0, 10.0);
-    blacklist_radius_m_ = radius_m;
+    blacklist_.setRadius(radius_m);
 }
 
 void NearestFrontier::clear()
@@ -70,15 +70,7 @@ void NearestFrontier::clear()
 
 void NearestFrontier::reportFailedGoal(const nbv::Position &goal_m)
 {
-    blacklist_.push_back(goal_m);
-}
-
-bool NearestFrontier::isBlacklisted(const nbv::Position &goal_m) const
-{
-    for (const nbv::Position &failed : blacklist_)
-        if ((failed - goal_m).norm() <= blacklist_radius_m_)
-            return true;
-    return false;
+    blacklist_.add(goal_m);
 }
 
 ob::PlannerStatus NearestFrontier::solve(const ob::PlannerTerminationCondition &ptc)
@@ -95,7 +87,7 @@ ob::PlannerStatus NearestFrontier::solve(const ob::PlannerTerminationCondition &
     {
         if (ptc)
             return ob::PlannerStatus::TIMEOUT;
-        if (frontier.size_m() < min_frontier_size_m_ || isBlacklisted(frontier.middle_m))
+        if (frontier.size_m() < min_frontier_size_m_ || blacklist_.contains(frontier.middle_m))
             continue;
         const nbv::Position heading = frontier.middle_m - robot;
         ob::State *goal = si_->allocState();

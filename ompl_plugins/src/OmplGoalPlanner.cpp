@@ -53,6 +53,9 @@ void OmplGoalPlanner::setUpFor(const nbv::OccupancyMap &map)
     planner_ = createPlanner(config_.planner, si_, shared);
     applyParameters(*planner_, config_.parameters);
     planner_->setup();
+    // Work between decisions (update()) draws random numbers too: seed the planner before any of it happens.
+    if (auto *exploration = dynamic_cast<ExplorationPlanner *>(planner_.get()))
+        exploration->setSeed(config_.seed * 1000003u + 999983u);
     map_ = &map;
 }
 
@@ -90,6 +93,13 @@ nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const 
     decision.status = nbv::GoalDecision::Status::Goal;
     decision.goal_m = nbv::Position(view->getX(), view->getY());
     return decision;
+}
+
+void OmplGoalPlanner::observe(const nbv::OccupancyMap &map, const nbv::Pose2 &robot)
+{
+    setUpFor(map);
+    if (auto *exploration = dynamic_cast<ExplorationPlanner *>(planner_.get()))
+        exploration->update(robot.position());
 }
 
 void OmplGoalPlanner::onGoalFailed(const nbv::Position &goal_m)

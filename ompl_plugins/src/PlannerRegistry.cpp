@@ -5,6 +5,7 @@
 #include "nbv_ompl/NearestFrontier.hpp"
 #include "nbv_ompl/OvershootRRT.hpp"
 #include "nbv_ompl/RhNbv.hpp"
+#include "nbv_ompl/RrtFrontier.hpp"
 
 namespace ob = ompl::base;
 
@@ -30,6 +31,9 @@ const std::vector<PlannerEntry> &plannerRegistry()
         entry<RhNbv>("rh_nbv",
                      "receding-horizon next-best view (Bircher et al. 2016) in 2D: visibility gain, "
                      "first edge of the best branch"),
+        entry<RrtFrontier>("rrt_frontier",
+                           "RRT frontier detection (Umari and Mukhopadhyay 2017): global and local "
+                           "detectors, mean-shift filter, revenue assigner"),
         entry<NearestFrontier>("nearest_frontier",
                                "classic frontier exploration (Yamauchi 1997, explore_lite): the cheapest frontier"),
     };

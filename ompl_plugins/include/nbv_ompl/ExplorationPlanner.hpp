@@ -36,6 +36,10 @@ public:
     /// so that a planner may avoid it; the default ignores it.
     virtual void reportFailedGoal(const nbv::Position & /*goal_m*/) {}
 
+    /// Called between queries (every control step of an episode) with the robot's position, for planners that work
+    /// in the background while the robot moves; the default does nothing.
+    virtual void update(const nbv::Position & /*robot_m*/) {}
+
     /// Seeds this planner's random number generator; the same seed, map and start give the same answer.
     void setSeed(std::uint_fast32_t seed) { rng_.setLocalSeed(seed); }
     const nbv::OccupancyMap &map() const { return *map_; }

@@ -3,6 +3,7 @@
 #include <memory>
 #include <vector>
 
+#include "nbv/GoalBlacklist.hpp"
 #include "nbv_ompl/ExplorationPlanner.hpp"
 
 namespace nbv_ompl
@@ -45,19 +46,16 @@ public:
     double getMinFrontierSize() const { return min_frontier_size_m_; }
     /// A frontier whose goal lies this close (m) to a failed goal is skipped. Typical: 0.5.
     void setBlacklistRadius(double radius_m);
-    double getBlacklistRadius() const { return blacklist_radius_m_; }
+    double getBlacklistRadius() const { return blacklist_.radius(); }
     /// Forgets the blacklist (clear() keeps it: it outlives one query).
     void clearBlacklist() { blacklist_.clear(); }
-    const std::vector<nbv::Position> &blacklist() const { return blacklist_; }
+    const nbv::GoalBlacklist &blacklist() const { return blacklist_; }
 
 private:
-    bool isBlacklisted(const nbv::Position &goal_m) const;
-
     double potential_scale_{3.0};
     double gain_scale_{1.0};
     double min_frontier_size_m_{0.5};
-    double blacklist_radius_m_{0.5};
-    std::vector<nbv::Position> blacklist_;
+    nbv::GoalBlacklist blacklist_{0.5};
     // The last query's frontier goals and their cell counts, for getPlannerData.
     std::vector<ompl::base::State *> frontier_states_;
     std::vector<int> frontier_cells_;

@@ -37,6 +37,7 @@ public:
 
     std::string name() const override { return config_.planner; }
     nbv::GoalDecision nextGoal(const nbv::OccupancyMap &map, const nbv::Pose2 &robot) override;
+    void observe(const nbv::OccupancyMap &map, const nbv::Pose2 &robot) override;
     void onGoalFailed(const nbv::Position &goal_m) override;
     /// The planner's parameters with their values (defaults and the configured ones).
     const std::map<std::string, std::string> &parameterValues() const { return parameter_values_; }

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <vector>
+
+#include "nbv/Types.hpp"
+
+namespace nbv
+{
+/// Goals that navigation gave up on, and the places near them that a planner should not choose again.
+class GoalBlacklist
+{
+public:
+    explicit GoalBlacklist(double radius_m = 0.5) : radius_m_(radius_m) {}
+
+    void add(const Position &goal_m) { goals_.push_back(goal_m); }
+    /// True when `position_m` lies within the radius of a blacklisted goal.
+    bool contains(const Position &position_m) const
+    {
+        for (const Position &goal : goals_)
+            if ((goal - position_m).norm() <= radius_m_)
+                return true;
+        return false;
+    }
+    void clear() { goals_.clear(); }
+    double radius() const { return radius_m_; }
+    void setRadius(double radius_m) { radius_m_ = radius_m; }
+    const std::vector<Position> &goals() const { return goals_; }
+
+private:
+    double radius_m_;
+    std::vector<Position> goals_;
+};
+
+}  // namespace nbv
