@@ -38,7 +38,8 @@ foreach(ompl_test
         OmplGoalPlannerTest
         OvershootRRTTest
         PlannerRegistryTest
-        RhNbvTest)
+        RhNbvTest
+        RrtFrontierTest)
     nbv_add_test(${ompl_test} nbv_ompl_plugins)
 endforeach()
 

@@ -42,6 +42,7 @@ struct Corridor
         auto pdef = std::make_shared<ob::ProblemDefinition>(si);
         ob::ScopedState<ob::SE2StateSpace> start(si);
         start->setXY(3.0, 1.5);
+        start->setYaw(0.0);
         pdef->addStartState(start);
         planner->setProblemDefinition(pdef);
         const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(1.0));

@@ -47,6 +47,7 @@ struct Room
         pdef = std::make_shared<ob::ProblemDefinition>(si);
         ob::ScopedState<ob::SE2StateSpace> start(si);
         start->setXY(start_m.x(), start_m.y());
+        start->setYaw(0.0);
         pdef->addStartState(start);
         planner->clear();
         planner->setProblemDefinition(pdef);

@@ -3,6 +3,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace ob = ompl::base;
@@ -39,7 +40,11 @@ void StatePosition::set(ob::State *state, const nbv::Position &position_m, doubl
     {
         auto *se2 = state->as<ob::SE2StateSpace::StateType>();
         se2->setXY(position_m.x(), position_m.y());
-        se2->setYaw(yaw_rad);
+        // OMPL's SO2 holds [-pi, pi): atan2 may return pi itself.
+        double yaw = std::remainder(yaw_rad, 2.0 * M_PI);
+        if (yaw >= M_PI)
+            yaw -= 2.0 * M_PI;
+        se2->setYaw(yaw);
         return;
     }
     auto *vector = state->as<ob::RealVectorStateSpace::StateType>();

@@ -81,6 +81,8 @@ public:
     void setMinInfoGain(double area_m2);
     double getMinInfoGain() const { return min_info_gain_m2_; }
 
+    /// Adds a detected frontier point (one per map cell). The detectors call it; so may a detector of the user's.
+    void addFrontierPoint(const nbv::Position &point_m);
     /// The detected frontier points not yet filtered out.
     const std::vector<nbv::Position> &frontierPoints() const { return frontier_points_; }
     /// Unknown area (m^2) within info_radius of a point.
@@ -99,7 +101,6 @@ private:
     struct Detector;
     void grow(Detector &detector, unsigned int iterations, bool reset_on_frontier, const nbv::Position &robot_m);
     bool isStillFrontier(const nbv::Position &point_m) const;
-    void addFrontierPoint(const nbv::Position &point_m);
     void freeClusterStates();
 
     std::unique_ptr<Detector> global_;
