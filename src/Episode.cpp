@@ -136,6 +136,12 @@ struct Episode::Loop
             return true;
         }
         result.goals.push_back(decision.goal_m);
+        if ((decision.goal_m - robot.pose().position()).norm() <= config.navigation.goal_tolerance_m)
+        {
+            // A goal under the robot's feet: what is left to see there lies behind the laser's blind sector.
+            recovery_until_s = time_s + config.recovery_turn_s;
+            return true;
+        }
         if (navigator.setGoal(decision.goal_m, robot.pose(), time_s) == NavigationStatus::Unreachable)
             startRecovery(decision.goal_m);
         else

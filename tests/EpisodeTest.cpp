@@ -117,25 +117,21 @@ TEST(Episode, IsReproducibleBitForBit)
 
 TEST(Episode, ChargesPlanningTimeOnlyWhenAsked)
 {
-    /// Takes 30 ms per decision and sends the robot where it stands; done after three decisions.
+    /// Thinks for 50 ms, then finds nothing to explore.
     class SlowPlanner : public nbv::GoalPlanner
     {
     public:
         std::string name() const override { return "slow"; }
-        GoalDecision nextGoal(const nbv::OccupancyMap &, const nbv::Pose2 &robot) override
+        GoalDecision nextGoal(const nbv::OccupancyMap &, const nbv::Pose2 &) override
         {
-            std::this_thread::sleep_for(std::chrono::milliseconds(30));
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
             GoalDecision decision;
-            decision.status = ++calls_ > 3 ? GoalDecision::Status::ExplorationComplete : GoalDecision::Status::Goal;
-            decision.goal_m = robot.position();
+            decision.status = GoalDecision::Status::ExplorationComplete;
             return decision;
         }
-
-    private:
-        int calls_{0};
     };
     const nbv::World world = twoRooms();
-    const auto simulatedTime = [&](bool charge)
+    const auto run = [&](bool charge)
     {
         SlowPlanner planner;
         EpisodeConfig with = config();
@@ -143,11 +139,12 @@ TEST(Episode, ChargesPlanningTimeOnlyWhenAsked)
         Episode episode(world, planner, with);
         return episode.run();
     };
-    const nbv::EpisodeResult free_planning = simulatedTime(false);
-    const nbv::EpisodeResult charged = simulatedTime(true);
-    EXPECT_NEAR(free_planning.simulated_time_s, 0.3, 1e-9);  // one control period per decision
-    EXPECT_GE(charged.simulated_time_s, free_planning.simulated_time_s + 4 * 0.03);
-    EXPECT_GE(free_planning.computation_s, 4 * 0.03);
+    const nbv::EpisodeResult free_planning = run(false);
+    const nbv::EpisodeResult charged = run(true);
+    EXPECT_EQ(free_planning.simulated_time_s, 0.0);  // planning takes no simulated time by default
+    EXPECT_GE(free_planning.computation_s, 0.05);    // but it is measured
+    EXPECT_GE(charged.simulated_time_s, 0.05);
+    EXPECT_NEAR(charged.simulated_time_s, charged.computation_s, 1e-3);
 }
 
 TEST(Episode, RefusesAStartInsideAWall)

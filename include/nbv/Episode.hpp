@@ -31,7 +31,8 @@ struct EpisodeConfig
     /// Off (the default): planning takes no simulated time, so a seed gives the same episode on any machine.
     /// On: the planner's measured wall time passes on the simulated clock, with the robot standing still.
     bool charge_planning_time{false};
-    /// After navigation gives up on a goal, the robot turns on the spot this long, scanning, before it asks again.
+    /// After navigation gives up on a goal, or when a goal lies where the robot already stands, the robot turns on
+    /// the spot this long, scanning, before it asks again.
     double recovery_turn_s{1.0};
     unsigned seed{1};
     RobotConfig robot;
