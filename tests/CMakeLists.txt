@@ -57,6 +57,11 @@ set_tests_properties(nbv_explore.rejects_missing_map PROPERTIES
                      PASS_REGULAR_EXPRESSION "cannot load map '/nonexistent.yaml': file not found")
 add_test(NAME nbv_explore.short_episode
          COMMAND nbv_explore --time-limit 60 --quiet --out ${CMAKE_BINARY_DIR}/test_out/short_episode)
+foreach(planner rh_nbv rrt_frontier nearest_frontier)
+    add_test(NAME nbv_explore.short_episode.${planner}
+             COMMAND nbv_explore --planner ${planner} --time-limit 60 --quiet
+                     --out ${CMAKE_BINARY_DIR}/test_out/short_episode_${planner})
+endforeach()
 
 # The micro-benchmark builds and runs (figures come from running it by hand, see benchmarks/README.md).
 if(TARGET scan_integration_benchmark)
