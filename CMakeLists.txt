@@ -63,6 +63,7 @@ add_library(nbv_ompl_plugins SHARED
     ompl_plugins/src/ExplorationGainObjective.cpp
     ompl_plugins/src/ExplorationPlanner.cpp
     ompl_plugins/src/ExplorationSpace.cpp
+    ompl_plugins/src/ExplorationTreePlanner.cpp
     ompl_plugins/src/FrontierGoal.cpp
     ompl_plugins/src/MapMotionValidator.cpp
     ompl_plugins/src/MapValidityChecker.cpp

@@ -26,17 +26,12 @@ constexpr int kSampleAttempts = 200;
 }  // namespace
 
 OvershootRRT::OvershootRRT(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map)
-  : ExplorationPlanner(si, std::move(map), "OvershootRRT")
+  : ExplorationTreePlanner(si, std::move(map), "OvershootRRT")
 {
     specs_.approximateSolutions = true;
     specs_.optimizingPaths = true;
     specs_.directed = true;
 
-    Planner::declareParam<double>("range", this, &OvershootRRT::setRange, &OvershootRRT::getRange, "0.1:0.1:10.");
-    Planner::declareParam<double>("overshoot", this, &OvershootRRT::setOvershoot, &OvershootRRT::getOvershoot,
-                                  "0.:0.05:2.");
-    Planner::declareParam<unsigned int>("min_nodes", this, &OvershootRRT::setMinNodes, &OvershootRRT::getMinNodes,
-                                        "1:1:1000");
     Planner::declareParam<double>("lambda", this, &OvershootRRT::setLambda, &OvershootRRT::getLambda, "0.:0.05:10.");
     Planner::declareParam<double>("gamma", this, &OvershootRRT::setGamma, &OvershootRRT::getGamma, "0.:0.5:20.");
     Planner::declareParam<double>("gain_radius", this, &OvershootRRT::setGainRadius, &OvershootRRT::getGainRadius,
@@ -45,8 +40,6 @@ OvershootRRT::OvershootRRT(const ob::SpaceInformationPtr &si, std::shared_ptr<co
                                         &OvershootRRT::getGainSamples, "1:1:1024");
     Planner::declareParam<std::string>("cell_weighting", this, &OvershootRRT::setCellWeighting,
                                        &OvershootRRT::getCellWeighting, "paper,unknown_peak");
-    Planner::declareParam<unsigned int>("max_iterations", this, &OvershootRRT::setMaxIterations,
-                                        &OvershootRRT::getMaxIterations, "1:100:100000");
     Planner::declareParam<bool>("return_best_node", this, &OvershootRRT::setReturnBestNode,
                                 &OvershootRRT::getReturnBestNode, "0,1");
     Planner::declareParam<bool>("frontier_best", this, &OvershootRRT::setFrontierBest, &OvershootRRT::getFrontierBest,
@@ -56,24 +49,6 @@ OvershootRRT::OvershootRRT(const ob::SpaceInformationPtr &si, std::shared_ptr<co
 OvershootRRT::~OvershootRRT()
 {
     freeMemory();
-}
-
-void OvershootRRT::setRange(double range_m)
-{
-    requireInRange("range", range_m, 0.1, 10.0);
-    range_m_ = range_m;
-}
-
-void OvershootRRT::setOvershoot(double overshoot_m)
-{
-    requireInRange("overshoot", overshoot_m, 0.0, 2.0);
-    overshoot_m_ = overshoot_m;
-}
-
-void OvershootRRT::setMinNodes(unsigned int nodes)
-{
-    requireInRange("min_nodes", nodes, 1, 1000);
-    min_nodes_ = nodes;
 }
 
 void OvershootRRT::setLambda(double lambda)
@@ -98,12 +73,6 @@ void OvershootRRT::setGainSamples(unsigned int samples)
 {
     requireInRange("gain_samples", samples, 1, 1024);
     gain_params_.samples = samples;
-}
-
-void OvershootRRT::setMaxIterations(unsigned int iterations)
-{
-    requireInRange("max_iterations", iterations, 1, 100000);
-    max_iterations_ = iterations;
 }
 
 void OvershootRRT::setup()

@@ -12,18 +12,13 @@ namespace og = ompl::geometric;
 namespace nbv_ompl
 {
 RhNbv::RhNbv(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map)
-  : ExplorationPlanner(si, std::move(map), "RhNbv")
+  : ExplorationTreePlanner(si, std::move(map), "RhNbv")
 {
     specs_.approximateSolutions = false;
     specs_.directed = true;
-    Planner::declareParam<double>("range", this, &RhNbv::setRange, &RhNbv::getRange, "0.1:0.1:10.");
-    Planner::declareParam<double>("overshoot", this, &RhNbv::setOvershoot, &RhNbv::getOvershoot, "0.:0.05:2.");
-    Planner::declareParam<unsigned int>("min_nodes", this, &RhNbv::setMinNodes, &RhNbv::getMinNodes, "1:1:1000");
     Planner::declareParam<double>("lambda", this, &RhNbv::setLambda, &RhNbv::getLambda, "0.:0.05:10.");
     Planner::declareParam<unsigned int>("cutoff_iterations", this, &RhNbv::setCutoffIterations,
                                         &RhNbv::getCutoffIterations, "1:10:100000");
-    Planner::declareParam<unsigned int>("max_iterations", this, &RhNbv::setMaxIterations, &RhNbv::getMaxIterations,
-                                        "1:100:100000");
     Planner::declareParam<double>("sample_box_size", this, &RhNbv::setSampleBoxSize, &RhNbv::getSampleBoxSize,
                                   "0.:1.:1000.");
     Planner::declareParam<double>("sensor_range", this, &RhNbv::setSensorRange, &RhNbv::getSensorRange, "0.1:0.5:100.");
@@ -42,24 +37,6 @@ RhNbv::~RhNbv()
     clearHistory();
 }
 
-void RhNbv::setRange(double range_m)
-{
-    requireInRange("range", range_m, 0.1, 10.0);
-    range_m_ = range_m;
-}
-
-void RhNbv::setOvershoot(double overshoot_m)
-{
-    requireInRange("overshoot", overshoot_m, 0.0, 2.0);
-    overshoot_m_ = overshoot_m;
-}
-
-void RhNbv::setMinNodes(unsigned int nodes)
-{
-    requireInRange("min_nodes", nodes, 1, 1000);
-    min_nodes_ = nodes;
-}
-
 void RhNbv::setLambda(double lambda)
 {
     requireInRange("lambda", lambda, 0.0, 10.0);
@@ -70,12 +47,6 @@ void RhNbv::setCutoffIterations(unsigned int iterations)
 {
     requireInRange("cutoff_iterations", iterations, 1, 100000);
     cutoff_iterations_ = iterations;
-}
-
-void RhNbv::setMaxIterations(unsigned int iterations)
-{
-    requireInRange("max_iterations", iterations, 1, 100000);
-    max_iterations_ = iterations;
 }
 
 void RhNbv::setSampleBoxSize(double size_m)

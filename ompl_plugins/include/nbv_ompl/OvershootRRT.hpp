@@ -6,7 +6,7 @@
 #include <ompl/datastructures/NearestNeighbors.h>
 
 #include "nbv_ompl/ExplorationGainObjective.hpp"
-#include "nbv_ompl/ExplorationPlanner.hpp"
+#include "nbv_ompl/ExplorationTreePlanner.hpp"
 
 namespace nbv_ompl
 {
@@ -23,7 +23,7 @@ namespace nbv_ompl
    An Enhanced Sampling-Based Method With Modified Next-Best View Strategy For 2D Autonomous Robot Exploration,
    Algorithm 1 and eqs. 2 to 6; defaults from its Table I.
 */
-class OvershootRRT : public ExplorationPlanner
+class OvershootRRT : public ExplorationTreePlanner
 {
 public:
     OvershootRRT(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map);
@@ -32,19 +32,11 @@ public:
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
     void clear() override;
     void setup() override;
+    // range (epsilon), overshoot (alpha), min_nodes (N_max) and max_iterations: see ExplorationTreePlanner.
     /// The tree: one vertex per node (tag 1 marks frontier leaves), edges from parent to child weighted with the
     /// child's accumulated gain g; the start vertex is the root and the goal vertex the best node.
     void getPlannerData(ompl::base::PlannerData &data) const override;
 
-    /// Maximum edge length epsilon (m). The paper uses 1.5.
-    void setRange(double range_m);
-    double getRange() const { return range_m_; }
-    /// Overshoot alpha (m): how far beyond a new node the way must be clear. The paper uses 0.3.
-    void setOvershoot(double overshoot_m);
-    double getOvershoot() const { return overshoot_m_; }
-    /// N_max: the tree grows to at least this many nodes (more while the best gain is still 0). The paper uses 15.
-    void setMinNodes(unsigned int nodes);
-    unsigned int getMinNodes() const { return min_nodes_; }
     /// Distance weight lambda of eq. 4. The paper uses 0.5.
     void setLambda(double lambda);
     double getLambda() const { return gain_params_.lambda; }
@@ -62,9 +54,6 @@ public:
     /// Cell weighting of eq. 5: "paper" (as written) or "unknown_peak" (see CellWeighting).
     void setCellWeighting(const std::string &name) { gain_params_.weighting = parseCellWeighting(name); }
     std::string getCellWeighting() const { return toString(gain_params_.weighting); }
-    /// Hard cap on loop iterations per solve(), successful or not. Typical: 2000.
-    void setMaxIterations(unsigned int iterations);
-    unsigned int getMaxIterations() const { return max_iterations_; }
     /// When set (the default), the next-best view is the best node x_best itself; when cleared, the first node of
     /// the branch from the root to x_best, as Algorithm 1's extractNextBestView reads literally. In closed-loop runs
     /// on the maze the literal reading makes the robot dither between branches of successive trees (see
@@ -119,11 +108,7 @@ protected:
     Motion *best_{nullptr};
     bool best_on_frontier_{false};
 
-    double range_m_{1.5};
-    double overshoot_m_{0.3};
-    unsigned int min_nodes_{15};
     ExplorationGainObjective::Params gain_params_;
-    unsigned int max_iterations_{2000};
     bool return_best_node_{true};
     bool frontier_best_{true};
 };

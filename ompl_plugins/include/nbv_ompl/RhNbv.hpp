@@ -6,7 +6,7 @@
 #include <ompl/datastructures/NearestNeighbors.h>
 
 #include "nbv/VisibilityGain.hpp"
-#include "nbv_ompl/ExplorationPlanner.hpp"
+#include "nbv_ompl/ExplorationTreePlanner.hpp"
 
 namespace nbv_ompl
 {
@@ -26,7 +26,7 @@ namespace nbv_ompl
    Exploration, ICRA 2016 (ethz-asl/nbvplanner). Gain weights 1 / 0 / 0 and lambda 0.5 as there; range, overshoot
    and min_nodes the paper's Table I values, shared with OvershootRRT.
 */
-class RhNbv : public ExplorationPlanner
+class RhNbv : public ExplorationTreePlanner
 {
 public:
     RhNbv(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map);
@@ -39,25 +39,14 @@ public:
     /// The tree: vertices tagged 1 for re-inserted nodes, edges weighted with the child's branch gain g.
     void getPlannerData(ompl::base::PlannerData &data) const override;
     void clearHistory();
+    // range, overshoot, min_nodes and max_iterations: see ExplorationTreePlanner.
 
-    /// Maximum edge length (m). Typical: 1.5 (the paper's epsilon).
-    void setRange(double range_m);
-    double getRange() const { return range_m_; }
-    /// The extension of each segment that must be free too (m). Typical: 0.3.
-    void setOvershoot(double overshoot_m);
-    double getOvershoot() const { return overshoot_m_; }
-    /// Minimum tree size. Typical: 15.
-    void setMinNodes(unsigned int nodes);
-    unsigned int getMinNodes() const { return min_nodes_; }
     /// Path-length discount of the branch gain. nbvplanner uses 0.5.
     void setLambda(double lambda);
     double getLambda() const { return lambda_; }
     /// Iterations without any gain after which exploration is complete. nbvplanner's cutoff: 200.
     void setCutoffIterations(unsigned int iterations);
     unsigned int getCutoffIterations() const { return cutoff_iterations_; }
-    /// Hard cap on iterations per solve(). Typical: 2000.
-    void setMaxIterations(unsigned int iterations);
-    unsigned int getMaxIterations() const { return max_iterations_; }
     /// Side of the square sampling box centred on the robot (m); 0 samples the whole map.
     void setSampleBoxSize(double size_m);
     double getSampleBoxSize() const { return sample_box_m_; }
@@ -100,12 +89,8 @@ protected:
     std::vector<ompl::base::State *> kept_branch_;
     std::unique_ptr<nbv::VisibilityGain> gain_;
 
-    double range_m_{1.5};
-    double overshoot_m_{0.3};
-    unsigned int min_nodes_{15};
     double lambda_{0.5};
     unsigned int cutoff_iterations_{200};
-    unsigned int max_iterations_{2000};
     double sample_box_m_{0.0};
     nbv::VisibilityGain::Params gain_params_;
 };
