@@ -22,6 +22,7 @@ find_package(octomap REQUIRED)
 find_package(fcl REQUIRED)
 find_package(ompl REQUIRED)
 find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
 
 set(NBV_WARNINGS -Wall -Wextra -Wpedantic)
 
@@ -45,6 +46,7 @@ add_library(nbv_core SHARED
     src/MapServerLoader.cpp
     src/Navigator.cpp
     src/OccupancyMap.cpp
+    src/OmplBenchmarkLog.cpp
     src/Robot.cpp
     src/SliceOctreeWriter.cpp
     src/VisibilityGain.cpp
@@ -82,6 +84,11 @@ target_include_directories(nbv_ompl_plugins SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(nbv_ompl_plugins PUBLIC nbv_core ${OMPL_LIBRARIES})
 target_compile_options(nbv_ompl_plugins PRIVATE ${NBV_WARNINGS})
 set_target_properties(nbv_ompl_plugins PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+add_executable(nbv_benchmark apps/nbv_benchmark.cpp apps/BenchmarkOptions.cpp)
+target_link_libraries(nbv_benchmark PRIVATE nbv_ompl_plugins Threads::Threads)
+target_compile_options(nbv_benchmark PRIVATE ${NBV_WARNINGS})
+target_compile_definitions(nbv_benchmark PRIVATE NBV_DEFAULT_MAP="${CMAKE_CURRENT_SOURCE_DIR}/maps/maze_20x20.yaml")
 
 add_executable(nbv_explore apps/nbv_explore.cpp apps/CommandLine.cpp)
 target_link_libraries(nbv_explore PRIVATE nbv_ompl_plugins)

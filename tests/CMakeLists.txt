@@ -68,3 +68,8 @@ if(TARGET scan_integration_benchmark)
     add_test(NAME scan_integration_benchmark.smoke
              COMMAND scan_integration_benchmark --benchmark_min_time=0.01 --benchmark_filter=Steady)
 endif()
+
+# nbv_benchmark end to end: OMPL logs into ompl_benchmark_statistics' SQLite tables, -j independence, shards.
+add_test(NAME nbv_benchmark.smoke
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_smoke.py $<TARGET_FILE:nbv_benchmark>
+                 ${CMAKE_BINARY_DIR}/test_out/benchmark_smoke)

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace nbv_apps
+{
+/// The options of nbv_benchmark.
+struct BenchmarkOptions
+{
+    std::vector<std::string> maps;
+    std::vector<std::string> planners{"overshoot_rrt", "rh_nbv", "rrt_frontier", "nearest_frontier"};
+    /// Per planner name, OMPL parameters by name.
+    std::map<std::string, std::map<std::string, std::string>> parameters;
+    unsigned int trials{20};
+    double time_limit_s{900.0};
+    unsigned int base_seed{1};
+    unsigned int jobs{0};  // 0: all cores
+    unsigned int shard_index{1};
+    unsigned int shard_count{1};
+    std::string out_dir{"results/benchmark"};
+    bool quiet{false};
+    bool help{false};
+};
+
+/// Throws std::invalid_argument naming the option and the reason on bad input.
+BenchmarkOptions parseBenchmarkOptions(int argc, char **argv, const std::string &default_map);
+std::string benchmarkUsage(const std::string &default_map);
+
+}  // namespace nbv_apps

@@ -1,0 +1,367 @@
+// nbv_benchmark: many exploration episodes per planner and map, in parallel, logged in OMPL's benchmark format.
+
+#include <ompl/util/Console.h>
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "BenchmarkOptions.hpp"
+#include "nbv/Episode.hpp"
+#include "nbv/MapServerLoader.hpp"
+#include "nbv/OmplBenchmarkLog.hpp"
+#include "nbv_ompl/OmplGoalPlanner.hpp"
+
+#ifndef NBV_DEFAULT_MAP
+#define NBV_DEFAULT_MAP "maps/maze_20x20.yaml"
+#endif
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+struct Trial
+{
+    std::size_t map;
+    std::size_t planner;
+    unsigned int seed;
+};
+
+std::string number(double value)
+{
+    if (!std::isfinite(value))
+        return "nan";
+    std::ostringstream out;
+    out.precision(10);
+    out << value;
+    return out.str();
+}
+
+std::string thresholdLabel(double area_m2)
+{
+    std::ostringstream out;
+    out << area_m2;
+    std::string label = out.str();
+    for (char &c : label)
+        if (c == '.')
+            c = '_';
+    return label;
+}
+
+std::string hostName()
+{
+    char name[256] = {0};
+    if (gethostname(name, sizeof name - 1) != 0 || name[0] == '\0')
+        return "unknown";
+    std::string host(name);
+    for (char &c : host)
+        if (c == ' ')
+            c = '_';
+    return host;
+}
+
+std::string cpuInfo()
+{
+    std::ifstream cpuinfo("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(cpuinfo, line))
+        if (line.rfind("model name", 0) == 0)
+            return line.substr(line.find(':') + 2) + " x " + std::to_string(std::thread::hardware_concurrency());
+    return "unknown";
+}
+
+std::string now()
+{
+    const std::time_t t = std::time(nullptr);
+    char text[64];
+    std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S", std::localtime(&t));
+    return text;
+}
+
+nbv::EpisodeConfig episodeConfig(const nbv::WorldFile &world, unsigned int seed, double time_limit_s)
+{
+    if (!world.start_pose)
+        throw std::invalid_argument("map '" + world.path + "' has no start_pose");
+    nbv::EpisodeConfig config;
+    config.start = *world.start_pose;
+    config.time_limit_s = time_limit_s;
+    config.thresholds_m2 = world.coverage_thresholds_m2;
+    config.seed = seed;
+    return config;
+}
+
+nbv::EpisodeResult runTrial(const nbv::WorldFile &world, const std::string &planner_name,
+                            const std::map<std::string, std::string> &parameters, unsigned int seed,
+                            double time_limit_s)
+{
+    const nbv::EpisodeConfig config = episodeConfig(world, seed, time_limit_s);
+    nbv_ompl::OmplGoalPlanner planner(
+        nbv_ompl::OmplPlannerConfig{planner_name, parameters, config.robot.radius_m, 5.0, seed});
+    nbv::Episode episode(world.world, planner, config);
+    return episode.run();
+}
+
+std::vector<nbv::LogColumn> runColumns(const std::vector<double> &thresholds)
+{
+    std::vector<nbv::LogColumn> columns = {
+        {"seed", "INTEGER"},       {"time", "REAL"},         {"outcome", "VARCHAR(32)"}, {"complete", "BOOLEAN"},
+        {"explored area", "REAL"}, {"coverage", "REAL"},     {"path length", "REAL"},    {"computation time", "REAL"},
+        {"wall time", "REAL"},     {"decisions", "INTEGER"}, {"failed goals", "INTEGER"}};
+    for (double area : thresholds)
+    {
+        const std::string label = thresholdLabel(area);
+        columns.push_back({"reached " + label, "BOOLEAN"});
+        columns.push_back({"time to " + label, "REAL"});
+        columns.push_back({"path length to " + label, "REAL"});
+        columns.push_back({"computation time to " + label, "REAL"});
+        columns.push_back({"average speed to " + label, "REAL"});
+    }
+    return columns;
+}
+
+std::vector<std::string> runRow(unsigned int seed, const nbv::EpisodeResult &result)
+{
+    std::vector<std::string> row = {std::to_string(seed),
+                                    number(result.simulated_time_s),
+                                    nbv::toString(result.outcome),
+                                    result.outcome == nbv::EpisodeOutcome::ExplorationComplete ? "1" : "0",
+                                    number(result.explored_area_m2),
+                                    number(result.coverage),
+                                    number(result.path_length_m),
+                                    number(result.computation_s),
+                                    number(result.wall_time_s),
+                                    std::to_string(result.decisions),
+                                    std::to_string(result.failed_goals)};
+    for (const nbv::ThresholdResult &threshold : result.thresholds)
+    {
+        const double missing = std::nan("");
+        row.push_back(threshold.reached ? "1" : "0");
+        row.push_back(number(threshold.reached ? threshold.time_s : missing));
+        row.push_back(number(threshold.reached ? threshold.path_length_m : missing));
+        row.push_back(number(threshold.reached ? threshold.computation_s : missing));
+        row.push_back(number(threshold.reached ? threshold.averageSpeed() : missing));
+    }
+    return row;
+}
+
+std::vector<std::vector<std::string>> progressSeries(const nbv::EpisodeResult &result)
+{
+    std::vector<std::vector<std::string>> series;
+    for (const nbv::CoverageSample &sample : result.coverage_log)
+        series.push_back({number(sample.time_s), number(sample.explored_m2), number(sample.coverage),
+                          number(sample.path_length_m), number(sample.computation_s)});
+    return series;
+}
+
+void printProgress(std::size_t done, std::size_t total, double elapsed_s)
+{
+    constexpr int kWidth = 30;
+    const int filled = total == 0 ? kWidth : static_cast<int>(kWidth * done / total);
+    const double remaining_s = done == 0 ? 0.0 : elapsed_s * static_cast<double>(total - done) / done;
+    std::fprintf(stderr, "\r[%s%s] %zu/%zu trials, %.0f s elapsed, about %.0f s left ",
+                 std::string(filled, '#').c_str(), std::string(kWidth - filled, '-').c_str(), done, total, elapsed_s,
+                 remaining_s);
+}
+
+int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_line)
+{
+    std::vector<nbv::WorldFile> worlds;
+    for (const std::string &map : options.maps)
+    {
+        worlds.push_back(nbv::loadMapServerWorld(map));
+        episodeConfig(worlds.back(), 1, options.time_limit_s);  // fails now, not in a worker, without a start pose
+    }
+    // Every planner and its parameters are checked before any trial runs; their values go into the log.
+    std::vector<std::map<std::string, std::string>> parameter_values;
+    for (const std::string &planner : options.planners)
+    {
+        const auto parameters =
+            options.parameters.count(planner) ? options.parameters.at(planner) : std::map<std::string, std::string>{};
+        parameter_values.push_back(
+            nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{planner, parameters, 0.2, 5.0, 1}).parameterValues());
+    }
+    for (const auto &[planner, parameters] : options.parameters)
+        if (std::find(options.planners.begin(), options.planners.end(), planner) == options.planners.end())
+            throw std::invalid_argument("--param names planner '" + planner + "', which is not in --planners");
+
+    std::vector<Trial> trials;
+    std::size_t index = 0;
+    for (std::size_t map = 0; map < worlds.size(); ++map)
+        for (std::size_t planner = 0; planner < options.planners.size(); ++planner)
+            for (unsigned int k = 0; k < options.trials; ++k, ++index)
+                if (index % options.shard_count == options.shard_index - 1)
+                    trials.push_back(Trial{map, planner, options.base_seed + k});
+
+    std::vector<std::optional<nbv::EpisodeResult>> results(trials.size());
+    std::vector<std::string> errors(trials.size());
+    std::atomic<std::size_t> next{0}, done{0};
+    const unsigned int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+    const auto start = Clock::now();
+    std::vector<std::thread> workers;
+    for (unsigned int j = 0; j < std::min<std::size_t>(jobs, trials.size()); ++j)
+        workers.emplace_back(
+            [&]
+            {
+                for (std::size_t t = next++; t < trials.size(); t = next++)
+                {
+                    const Trial &trial = trials[t];
+                    const std::string &planner = options.planners[trial.planner];
+                    try
+                    {
+                        results[t] = runTrial(worlds[trial.map], planner,
+                                              options.parameters.count(planner) ? options.parameters.at(planner)
+                                                                                : std::map<std::string, std::string>{},
+                                              trial.seed, options.time_limit_s);
+                    }
+                    catch (const std::exception &error)
+                    {
+                        errors[t] = error.what();
+                    }
+                    ++done;
+                }
+            });
+    // On a terminal the bar redraws in place; in a log file it gets a line per tenth of the trials.
+    const bool terminal = isatty(STDERR_FILENO) != 0;
+    std::size_t reported = 0;
+    while (done < trials.size())
+    {
+        const std::size_t finished = done;
+        if (!options.quiet && (terminal || finished * 10 / trials.size() > reported * 10 / trials.size()))
+        {
+            printProgress(finished, trials.size(), std::chrono::duration<double>(Clock::now() - start).count());
+            if (!terminal)
+                std::fprintf(stderr, "\n");
+            reported = finished;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    }
+    for (std::thread &worker : workers)
+        worker.join();
+    const double total_s = std::chrono::duration<double>(Clock::now() - start).count();
+    if (!options.quiet)
+    {
+        printProgress(done, trials.size(), total_s);
+        std::fprintf(stderr, "\n");
+    }
+    for (std::size_t t = 0; t < trials.size(); ++t)
+        if (!errors[t].empty())
+            throw std::runtime_error("trial of " + options.planners[trials[t].planner] + " on " +
+                                     options.maps[trials[t].map] + " with seed " + std::to_string(trials[t].seed) +
+                                     " failed: " + errors[t]);
+
+    std::filesystem::create_directories(options.out_dir);
+    const std::string shard_suffix = options.shard_count > 1 ? ".shard" + std::to_string(options.shard_index) + "-of-" +
+                                                                   std::to_string(options.shard_count)
+                                                             : "";
+    for (std::size_t map = 0; map < worlds.size(); ++map)
+    {
+        const nbv::WorldFile &world = worlds[map];
+        const nbv::LaserConfig laser;
+        nbv::LogExperiment experiment;
+        experiment.name = std::filesystem::path(options.maps[map]).stem().string();
+        experiment.properties = {{{"map", "VARCHAR(512)"}, options.maps[map]},
+                                 {{"resolution", "REAL"}, number(world.world.geometry().resolution())},
+                                 {{"laser beams", "INTEGER"}, std::to_string(laser.beam_count)},
+                                 {{"laser field of view", "REAL"}, number(laser.field_of_view_rad * 180.0 / M_PI)},
+                                 {{"laser range", "REAL"}, number(laser.range_max_m)},
+                                 {{"scan rate", "REAL"}, number(laser.scan_rate_hz)},
+                                 {{"shard", "VARCHAR(32)"},
+                                  std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count)}};
+        for (std::size_t i = 0; i < world.coverage_thresholds_m2.size(); ++i)
+            experiment.properties.push_back(
+                {{"threshold " + std::to_string(i + 1), "REAL"}, number(world.coverage_thresholds_m2[i])});
+        experiment.hostname = hostName();
+        experiment.date = now();
+        experiment.setup = command_line;
+        experiment.cpu_info = cpuInfo();
+        experiment.seed = std::to_string(options.base_seed);
+        experiment.time_limit_s = options.time_limit_s;
+        experiment.run_count = static_cast<int>(options.trials);
+        experiment.total_time_s = total_s;
+        for (std::size_t planner = 0; planner < options.planners.size(); ++planner)
+        {
+            nbv::LogPlanner block;
+            block.name = options.planners[planner];
+            for (const auto &[name, value] : parameter_values[planner])
+                block.settings.push_back(name + " = " + value);
+            block.run_columns = runColumns(world.coverage_thresholds_m2);
+            block.progress_columns = {{"time", "REAL"},
+                                      {"explored area", "REAL"},
+                                      {"coverage", "REAL"},
+                                      {"path length", "REAL"},
+                                      {"computation time", "REAL"}};
+            for (std::size_t t = 0; t < trials.size(); ++t)
+                if (trials[t].map == map && trials[t].planner == planner)
+                {
+                    block.runs.push_back(runRow(trials[t].seed, *results[t]));
+                    block.progress.push_back(progressSeries(*results[t]));
+                }
+            if (!block.runs.empty())
+                experiment.planners.push_back(std::move(block));
+        }
+        const std::string path = options.out_dir + "/" + experiment.name + shard_suffix + ".log";
+        std::ofstream log(path);
+        if (!log)
+            throw std::runtime_error("cannot write benchmark log '" + path + "'");
+        nbv::writeOmplBenchmarkLog(log, experiment);
+        std::printf("%s: %zu planners, written to %s\n", experiment.name.c_str(), experiment.planners.size(),
+                    path.c_str());
+        for (const nbv::LogPlanner &block : experiment.planners)
+        {
+            std::printf("  %-18s", block.name.c_str());
+            for (std::size_t i = 0; i < world.coverage_thresholds_m2.size(); ++i)
+            {
+                int reached = 0;
+                double time_sum = 0.0;
+                for (std::size_t t = 0; t < trials.size(); ++t)
+                    if (trials[t].map == map && options.planners[trials[t].planner] == block.name &&
+                        results[t]->thresholds[i].reached)
+                    {
+                        ++reached;
+                        time_sum += results[t]->thresholds[i].time_s;
+                    }
+                std::printf("  %g m^2: %d/%zu reached", world.coverage_thresholds_m2[i], reached, block.runs.size());
+                if (reached > 0)
+                    std::printf(" (mean %.0f s)", time_sum / reached);
+            }
+            std::printf("\n");
+        }
+    }
+    std::printf("%zu trials in %.1f s of wall time on %u threads\n", trials.size(), total_s, jobs);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    try
+    {
+        const nbv_apps::BenchmarkOptions options = nbv_apps::parseBenchmarkOptions(argc, argv, NBV_DEFAULT_MAP);
+        if (options.help)
+        {
+            std::cout << nbv_apps::benchmarkUsage(NBV_DEFAULT_MAP);
+            return 0;
+        }
+        std::string command_line;
+        for (int i = 0; i < argc; ++i)
+            command_line += (i ? " " : "") + std::string(argv[i]);
+        return run(options, command_line);
+    }
+    catch (const std::exception &error)
+    {
+        std::cerr << "nbv_benchmark: " << error.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+"""End-to-end check of nbv_benchmark: its logs load with ompl_benchmark_statistics into the usual SQLite tables,
+a trial's result does not depend on -j, and the shards of a sweep merge into the whole sweep.
+
+usage: benchmark_smoke.py NBV_BENCHMARK OUT_DIR
+"""
+import os
+import shutil
+import sqlite3
+import subprocess
+import sys
+
+benchmark, out = sys.argv[1], sys.argv[2]
+shutil.rmtree(out, ignore_errors=True)
+common = ["--planners", "overshoot_rrt,nearest_frontier", "--trials", "2", "--time-limit", "40", "--quiet"]
+
+
+def run(args):
+    subprocess.run([benchmark] + common + args, check=True, stdout=subprocess.DEVNULL)
+
+
+def load(logs, database, append=False):
+    if not append and os.path.exists(database):
+        os.remove(database)
+    result = subprocess.run(["ompl_benchmark_statistics"] + logs + ["-d", database] + (["-a"] if append else []),
+                            capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    assert "warn" not in (result.stdout + result.stderr).lower(), result.stdout + result.stderr
+    return sqlite3.connect(database).cursor()
+
+
+def runs(cursor):
+    # Everything a trial decides, without the wall-clock columns.
+    return sorted(cursor.execute(
+        "SELECT plannerConfigs.name, seed, time, outcome, explored_area, path_length, decisions, time_to_120 "
+        "FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id").fetchall())
+
+
+run(["-j", "2", "--out", out + "/j2"])
+c = load([out + "/j2/maze_20x20.log"], out + "/j2.db")
+assert c.execute("SELECT COUNT(*) FROM runs").fetchone()[0] == 4
+columns = {row[1] for row in c.execute("PRAGMA table_info(runs)")}
+for column in ["seed", "explored_area", "coverage", "path_length", "computation_time", "time_to_120",
+               "path_length_to_360", "average_speed_to_240", "reached_360"]:
+    assert column in columns, column
+progress_columns = {row[1] for row in c.execute("PRAGMA table_info(progress)")}
+assert {"time", "explored_area", "coverage", "path_length", "computation_time"} <= progress_columns
+# One sample per simulated second, from 0 s to 40 s, for each of the 4 runs.
+assert c.execute("SELECT COUNT(*) FROM progress").fetchone()[0] == 4 * 41, c.execute(
+    "SELECT COUNT(*) FROM progress").fetchone()
+assert c.execute("SELECT COUNT(*) FROM plannerConfigs").fetchone()[0] == 2
+whole = runs(c)
+
+run(["-j", "1", "--out", out + "/j1"])
+assert runs(load([out + "/j1/maze_20x20.log"], out + "/j1.db")) == whole, "results depend on -j"
+
+run(["--shard", "1/2", "--out", out + "/shards"])
+run(["--shard", "2/2", "--out", out + "/shards"])
+load([out + "/shards/maze_20x20.shard1-of-2.log"], out + "/shards.db")
+merged = load([out + "/shards/maze_20x20.shard2-of-2.log"], out + "/shards.db", append=True)
+assert runs(merged) == whole, "the shards do not add up to the sweep"
+print("benchmark smoke test passed:", len(whole), "runs")
