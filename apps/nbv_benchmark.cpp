@@ -271,16 +271,16 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
         nbv::LogExperiment experiment;
         experiment.name = std::filesystem::path(options.maps[map]).stem().string();
         experiment.properties = {{{"map", "VARCHAR(512)"}, options.maps[map]},
-                                 {{"resolution", "REAL"}, number(world.world.geometry().resolution())},
-                                 {{"laser beams", "INTEGER"}, std::to_string(laser.beam_count)},
-                                 {{"laser field of view", "REAL"}, number(laser.field_of_view_rad * 180.0 / M_PI)},
-                                 {{"laser range", "REAL"}, number(laser.range_max_m)},
-                                 {{"scan rate", "REAL"}, number(laser.scan_rate_hz)},
+                                 {{"resolution_m", "REAL"}, number(world.world.geometry().resolution())},
+                                 {{"laser_beams", "INTEGER"}, std::to_string(laser.beam_count)},
+                                 {{"laser_field_of_view_deg", "REAL"}, number(laser.field_of_view_rad * 180.0 / M_PI)},
+                                 {{"laser_range_m", "REAL"}, number(laser.range_max_m)},
+                                 {{"scan_rate_hz", "REAL"}, number(laser.scan_rate_hz)},
                                  {{"shard", "VARCHAR(32)"},
                                   std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count)}};
         for (std::size_t i = 0; i < world.coverage_thresholds_m2.size(); ++i)
             experiment.properties.push_back(
-                {{"threshold " + std::to_string(i + 1), "REAL"}, number(world.coverage_thresholds_m2[i])});
+                {{"threshold_" + std::to_string(i + 1), "REAL"}, number(world.coverage_thresholds_m2[i])});
         experiment.hostname = hostName();
         experiment.date = now();
         experiment.setup = command_line;

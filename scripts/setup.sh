@@ -10,7 +10,7 @@ packages=(
     libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     libgtest-dev libbenchmark-dev
     libpng-dev zlib1g-dev
-    python3
+    python3 python3-matplotlib
 )
 
 missing=()

@@ -33,6 +33,7 @@ struct LogPlanner
 struct LogExperiment
 {
     std::string name;  // no spaces
+    /// Experiment property names become column names with their spaces dropped: use one_word_names.
     std::vector<std::pair<LogColumn, std::string>> properties;
     std::string hostname;
     std::string date;

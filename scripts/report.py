@@ -1,0 +1,190 @@
+#!/usr/bin/python3
+"""Turns an nbv_benchmark database (ompl_benchmark_statistics' SQLite) into the paper's Table II and figures.
+
+usage: report.py DATABASE OUT_DIR [--explore NBV_EXPLORE] [--seed N]
+
+Writes to OUT_DIR:
+  table2.md        per map: rows method x threshold; successful iterations, path length, execution time,
+                   computation time (mean +- std over the trials that reached the threshold), average speed
+  fig4_<map>.png   time, distance and computation to 70 % coverage per method (mean, std error bars)
+  coverage_<map>.png  explored area over simulated time per method (mean, with a +- std band)
+  montage_<map>.png   each method's final map for one seed, side by side (with --explore: runs nbv_explore)
+"""
+import argparse
+import os
+import sqlite3
+import statistics
+import subprocess
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def mean_std(values):
+    if not values:
+        return None
+    return statistics.mean(values), statistics.stdev(values) if len(values) > 1 else 0.0
+
+
+def fmt(pair, unit):
+    return "NaN" if pair is None else f"{pair[0]:.2f} +- {pair[1]:.2f} {unit}"
+
+
+def experiments(cursor):
+    columns = [row[1] for row in cursor.execute("PRAGMA table_info(experiments)")]
+    threshold_columns = sorted(c for c in columns if c.startswith("threshold_"))
+    result = []
+    for row in cursor.execute("SELECT id, name, timelimit, runcount, " + ", ".join(threshold_columns or ["NULL"]) +
+                              " FROM experiments").fetchall():
+        thresholds = [t for t in row[4:] if t is not None]
+        result.append({"id": row[0], "name": row[1], "timelimit": row[2], "runcount": row[3],
+                       "thresholds": thresholds})
+    return result
+
+
+def planners(cursor, experiment_id):
+    return [row[0] for row in cursor.execute(
+        "SELECT DISTINCT plannerConfigs.name FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+        "WHERE runs.experimentid = ? ORDER BY plannerConfigs.id", (experiment_id,))]
+
+
+def label(area):
+    return ("%g" % area).replace(".", "_")
+
+
+def table(cursor, experiment):
+    lines = [f"### {experiment['name']}", "",
+             "| method | covered area | successful iterations | path length | execution time | computation time | "
+             "average speed |", "|---|---|---|---|---|---|---|"]
+    for planner in planners(cursor, experiment["id"]):
+        runs = cursor.execute("SELECT COUNT(*) FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+                              "WHERE experimentid = ? AND plannerConfigs.name = ?",
+                              (experiment["id"], planner)).fetchone()[0]
+        for area in experiment["thresholds"]:
+            t = label(area)
+            rows = cursor.execute(
+                f"SELECT path_length_to_{t}, time_to_{t}, computation_time_to_{t}, average_speed_to_{t} FROM runs "
+                "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+                f"WHERE experimentid = ? AND plannerConfigs.name = ? AND reached_{t} = 1",
+                (experiment["id"], planner)).fetchall()
+            speed = mean_std([r[3] for r in rows])
+            lines.append(f"| {planner} | {area:g} m^2 | {len(rows)} / {runs} | {fmt(mean_std([r[0] for r in rows]), 'm')} "
+                         f"| {fmt(mean_std([r[1] for r in rows]), 's')} | {fmt(mean_std([r[2] for r in rows]), 's')} "
+                         f"| {'NaN' if speed is None else f'{speed[0]:.2f} m/s'} |")
+    return "\n".join(lines) + "\n"
+
+
+def progress_by_run(cursor, experiment_id, planner):
+    runs = {}
+    for runid, time, explored, coverage, path, computation in cursor.execute(
+            "SELECT progress.runid, progress.time, progress.explored_area, progress.coverage, progress.path_length, "
+            "progress.computation_time FROM progress JOIN runs ON progress.runid = runs.id "
+            "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+            "WHERE runs.experimentid = ? AND plannerConfigs.name = ? ORDER BY progress.runid, progress.time",
+            (experiment_id, planner)):
+        runs.setdefault(runid, []).append((time, explored, coverage, path, computation))
+    return list(runs.values())
+
+
+def first_reaching(series, coverage):
+    for time, _, reached, path, computation in series:
+        if reached >= coverage:
+            return time, path, computation
+    return None
+
+
+def figure4(cursor, experiment, out):
+    names, values = [], {"time (s)": [], "distance (m)": [], "computation (s)": []}
+    for planner in planners(cursor, experiment["id"]):
+        hits = [h for h in (first_reaching(s, 0.7) for s in progress_by_run(cursor, experiment["id"], planner)) if h]
+        names.append(f"{planner}\n({len(hits)} reached)")
+        for key, index in (("time (s)", 0), ("distance (m)", 1), ("computation (s)", 2)):
+            values[key].append(mean_std([h[index] for h in hits]) or (0.0, 0.0))
+    figure, axes = plt.subplots(1, 3, figsize=(13, 4))
+    for axis, (key, series) in zip(axes, values.items()):
+        axis.bar(range(len(names)), [m for m, _ in series], yerr=[s for _, s in series], capsize=4,
+                 color=["#d62728", "#1f77b4", "#2ca02c", "#9467bd"][:len(names)])
+        axis.set_xticks(range(len(names)))
+        axis.set_xticklabels(names, fontsize=8)
+        axis.set_title(key + " to 70 % coverage")
+    figure.suptitle(experiment["name"])
+    figure.tight_layout()
+    figure.savefig(os.path.join(out, f"fig4_{experiment['name']}.png"), dpi=110)
+    plt.close(figure)
+
+
+def coverage_plot(cursor, experiment, out):
+    figure, axis = plt.subplots(figsize=(8, 5))
+    limit = int(experiment["timelimit"])
+    for planner in planners(cursor, experiment["id"]):
+        runs = progress_by_run(cursor, experiment["id"], planner)
+        # A run that ended early (exploration complete) keeps its last explored area to the time limit.
+        grid = []
+        for series in runs:
+            by_second = {int(round(s[0])): s[1] for s in series}
+            last, row = 0.0, []
+            for second in range(limit + 1):
+                last = by_second.get(second, last)
+                row.append(last)
+            grid.append(row)
+        means = [statistics.mean(column) for column in zip(*grid)]
+        stds = [statistics.stdev(column) if len(column) > 1 else 0.0 for column in zip(*grid)]
+        axis.plot(range(limit + 1), means, label=f"{planner} ({len(runs)} runs)")
+        axis.fill_between(range(limit + 1), [m - s for m, s in zip(means, stds)],
+                          [m + s for m, s in zip(means, stds)], alpha=0.2)
+    for area in experiment["thresholds"]:
+        axis.axhline(area, color="grey", linestyle="--", linewidth=0.8)
+    axis.set_xlabel("simulated time (s)")
+    axis.set_ylabel("explored area (m^2)")
+    axis.set_title(f"{experiment['name']}: explored area, mean +- std")
+    axis.legend()
+    figure.tight_layout()
+    figure.savefig(os.path.join(out, f"coverage_{experiment['name']}.png"), dpi=110)
+    plt.close(figure)
+
+
+def montage(cursor, experiment, out, explore, seed):
+    map_path = cursor.execute("SELECT map FROM experiments WHERE id = ?", (experiment["id"],)).fetchone()[0]
+    names = planners(cursor, experiment["id"])
+    figure, axes = plt.subplots(1, len(names), figsize=(5 * len(names), 4.6))
+    for axis, planner in zip(axes if len(names) > 1 else [axes], names):
+        directory = os.path.join(out, "maps", experiment["name"], planner)
+        subprocess.run([explore, "--map", map_path, "--planner", planner, "--seed", str(seed), "--time-limit",
+                        str(experiment["timelimit"]), "--quiet", "--out", directory], check=True,
+                       stdout=subprocess.DEVNULL)
+        axis.imshow(plt.imread(os.path.join(directory, "map.png")))
+        axis.set_title(planner)
+        axis.axis("off")
+    figure.suptitle(f"{experiment['name']}, seed {seed}, after {experiment['timelimit']:g} s")
+    figure.tight_layout()
+    figure.savefig(os.path.join(out, f"montage_{experiment['name']}.png"), dpi=110)
+    plt.close(figure)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("database")
+    parser.add_argument("out")
+    parser.add_argument("--explore", help="nbv_explore binary, for the montage of final maps")
+    parser.add_argument("--seed", type=int, default=1)
+    arguments = parser.parse_args()
+    if not os.path.exists(arguments.database):
+        parser.error(f"database '{arguments.database}' does not exist")
+    os.makedirs(arguments.out, exist_ok=True)
+    cursor = sqlite3.connect(arguments.database).cursor()
+    tables = []
+    for experiment in experiments(cursor):
+        tables.append(table(cursor, experiment))
+        figure4(cursor, experiment, arguments.out)
+        coverage_plot(cursor, experiment, arguments.out)
+        if arguments.explore:
+            montage(cursor, experiment, arguments.out, arguments.explore, arguments.seed)
+    with open(os.path.join(arguments.out, "table2.md"), "w") as out:
+        out.write("## Table II, reproduced\n\n" + "\n".join(tables))
+    print(f"report written to {arguments.out}")
+
+
+if __name__ == "__main__":
+    main()
