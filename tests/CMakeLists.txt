@@ -72,4 +72,4 @@ endif()
 # nbv_benchmark end to end: OMPL logs into ompl_benchmark_statistics' SQLite tables, -j independence, shards.
 add_test(NAME nbv_benchmark.smoke
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_smoke.py $<TARGET_FILE:nbv_benchmark>
-                 ${CMAKE_BINARY_DIR}/test_out/benchmark_smoke)
+                 ${PROJECT_SOURCE_DIR}/scripts/report.py ${CMAKE_BINARY_DIR}/test_out/benchmark_smoke)

@@ -2,7 +2,7 @@
 """End-to-end check of nbv_benchmark: its logs load with ompl_benchmark_statistics into the usual SQLite tables,
 a trial's result does not depend on -j, and the shards of a sweep merge into the whole sweep.
 
-usage: benchmark_smoke.py NBV_BENCHMARK OUT_DIR
+usage: benchmark_smoke.py NBV_BENCHMARK REPORT_SCRIPT OUT_DIR
 """
 import os
 import shutil
@@ -10,7 +10,7 @@ import sqlite3
 import subprocess
 import sys
 
-benchmark, out = sys.argv[1], sys.argv[2]
+benchmark, report, out = sys.argv[1], sys.argv[2], sys.argv[3]
 shutil.rmtree(out, ignore_errors=True)
 common = ["--planners", "overshoot_rrt,nearest_frontier", "--trials", "2", "--time-limit", "40", "--quiet"]
 
@@ -50,6 +50,13 @@ assert c.execute("SELECT COUNT(*) FROM progress").fetchone()[0] == 4 * 41, c.exe
     "SELECT COUNT(*) FROM progress").fetchone()
 assert c.execute("SELECT COUNT(*) FROM plannerConfigs").fetchone()[0] == 2
 whole = runs(c)
+
+# The report step reads the database (Debian's Python, which has matplotlib).
+subprocess.run(["/usr/bin/python3", report, out + "/j2.db", out + "/report"], check=True, stdout=subprocess.DEVNULL)
+table = open(out + "/report/table2.md").read()
+assert table.count("| overshoot_rrt |") == 3 and table.count("| nearest_frontier |") == 3, table
+for figure in ["fig4_maze_20x20.png", "coverage_maze_20x20.png"]:
+    assert os.path.getsize(os.path.join(out, "report", figure)) > 10000, figure
 
 run(["-j", "1", "--out", out + "/j1"])
 assert runs(load([out + "/j1/maze_20x20.log"], out + "/j1.db")) == whole, "results depend on -j"
