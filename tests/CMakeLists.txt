@@ -73,3 +73,12 @@ endif()
 add_test(NAME nbv_benchmark.smoke
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_smoke.py $<TARGET_FILE:nbv_benchmark>
                  ${PROJECT_SOURCE_DIR}/scripts/report.py ${CMAKE_BINARY_DIR}/test_out/benchmark_smoke)
+
+# The decision benchmark: every planner solves one decision on a shipped partial map; the log loads into SQLite.
+add_test(NAME nbv_decision_benchmark.smoke
+         COMMAND sh -c "$<TARGET_FILE:nbv_decision_benchmark> ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.bt \
+10.5475 12.4575 0.0435714 --runs 2 --time 1 --out ${CMAKE_BINARY_DIR}/test_out/decision.log && \
+rm -f ${CMAKE_BINARY_DIR}/test_out/decision.db && \
+ompl_benchmark_statistics ${CMAKE_BINARY_DIR}/test_out/decision.log -d ${CMAKE_BINARY_DIR}/test_out/decision.db")
+set_tests_properties(nbv_decision_benchmark.smoke PROPERTIES
+                     PASS_REGULAR_EXPRESSION "Parsing data for geometric_OvershootRRT.*Parsing data for geometric_NearestFrontier")

@@ -1,0 +1,153 @@
+// nbv_decision_benchmark: one next-best-view decision, solved many times by every planner from the same pose of a
+// saved partial map, with ompl::tools::Benchmark (time, memory, tree size, best gain), logged in OMPL's format.
+//
+//   nbv_decision_benchmark --make-snapshots DIR     explore the maze and save maps at about 10, 50 and 80 % coverage
+//   nbv_decision_benchmark SNAPSHOT.bt X Y YAW [--runs N] [--time S] [--out LOG]
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "nbv/Episode.hpp"
+#include "nbv/MapServerLoader.hpp"
+#include "nbv_ompl/ExplorationGainObjective.hpp"
+#include "nbv_ompl/ExplorationSpace.hpp"
+#include "nbv_ompl/FrontierGoal.hpp"
+#include "nbv_ompl/OmplGoalPlanner.hpp"
+#include "nbv_ompl/PlannerRegistry.hpp"
+#include "nbv_ompl/RhNbv.hpp"
+#include "nbv_ompl/RrtFrontier.hpp"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+/// Explores the maze with the overshoot RRT (seed 1) and saves the map when coverage first passes each level,
+/// with the robot's pose in `<level>.pose` beside `<level>.bt`.
+int makeSnapshots(const std::string &directory)
+{
+    const nbv::WorldFile maze = nbv::loadMapServerWorld(NBV_MAZE);
+    nbv::EpisodeConfig config;
+    config.start = *maze.start_pose;
+    nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{});
+    nbv::Episode episode(maze.world, planner, config);
+    const double levels[] = {0.1, 0.5, 0.8};
+    std::size_t next = 0;
+    std::vector<double> times;
+    const nbv::EpisodeResult result = episode.run(
+        [&](const nbv::CoverageSample &sample)
+        {
+            if (next < 3 && sample.coverage >= levels[next])
+            {
+                episode.map().save(directory + "/maze_coverage_" + std::to_string(int(levels[next] * 100)) + ".bt");
+                times.push_back(sample.time_s);
+                ++next;
+            }
+        });
+    for (std::size_t i = 0; i < times.size(); ++i)
+    {
+        const auto step = static_cast<std::size_t>(std::lround(times[i] / config.control_period_s));
+        const nbv::Pose2 &pose = result.trajectory[std::min(step, result.trajectory.size() - 1)];
+        std::ofstream(directory + "/maze_coverage_" + std::to_string(int(levels[i] * 100)) + ".pose")
+            << pose.x_m << ' ' << pose.y_m << ' ' << pose.yaw_rad << '\n';
+        std::cout << "coverage " << levels[i] << " at " << times[i] << " s, pose " << pose.x_m << " " << pose.y_m << " "
+                  << pose.yaw_rad << "\n";
+    }
+    return 0;
+}
+
+int benchmarkDecision(const std::string &snapshot, const nbv::Pose2 &pose, unsigned int runs, double time_s,
+                      const std::string &log)
+{
+    const auto map = std::make_shared<nbv::OccupancyMap>(nbv::OccupancyMap::load(snapshot));
+    og::SimpleSetup setup(nbv_ompl::makeExplorationSpaceInformation(map, 0.2));
+    ob::ScopedState<ob::SE2StateSpace> start(setup.getSpaceInformation());
+    start->setXY(pose.x_m, pose.y_m);
+    start->setYaw(pose.yaw_rad);
+    setup.setStartState(start);
+    setup.setGoal(std::make_shared<nbv_ompl::FrontierGoal>(setup.getSpaceInformation(), map));
+    // The paper's gain as the common yardstick for the solutions of all planners.
+    setup.setOptimizationObjective(
+        std::make_shared<nbv_ompl::ExplorationGainObjective>(setup.getSpaceInformation(), map));
+
+    ompl::tools::Benchmark benchmark(setup, "decision_" + std::filesystem::path(snapshot).stem().string());
+    for (const nbv_ompl::PlannerEntry &entry : nbv_ompl::plannerRegistry())
+        benchmark.addPlanner(entry.create(setup.getSpaceInformation(), map));
+    // Every run is one decision from scratch: no detector or kept branch from the previous run.
+    benchmark.setPreRunEvent(
+        [](const ob::PlannerPtr &planner)
+        {
+            if (auto *frontier = dynamic_cast<nbv_ompl::RrtFrontier *>(planner.get()))
+                frontier->clearDetectors();
+            if (auto *rh_nbv = dynamic_cast<nbv_ompl::RhNbv *>(planner.get()))
+                rh_nbv->clearHistory();
+        });
+    // The solution's gain under the paper's objective, for every planner alike.
+    benchmark.setPostRunEvent(
+        [](const ob::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
+        {
+            const ob::ProblemDefinitionPtr &pdef = planner->getProblemDefinition();
+            double gain = std::nan("");
+            if (pdef->hasSolution() && pdef->hasOptimizationObjective())
+                gain = pdef->getSolutionPath()->cost(pdef->getOptimizationObjective()).value();
+            run["best gain REAL"] = std::isfinite(gain) ? std::to_string(gain) : "nan";
+        });
+    ompl::tools::Benchmark::Request request(time_s, 4096.0, runs, 0.05, false, false, false);
+    benchmark.benchmark(request);
+    if (!benchmark.saveResultsToFile(log.c_str()))
+        throw std::runtime_error("cannot write benchmark log '" + log + "'");
+    std::cout << "decision benchmark of " << snapshot << ": " << runs << " runs per planner, written to " << log
+              << "\n";
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    ompl::RNG::setSeed(1);
+    try
+    {
+        const std::vector<std::string> args(argv + 1, argv + argc);
+        if (args.size() == 2 && args[0] == "--make-snapshots")
+            return makeSnapshots(args[1]);
+        if (args.size() < 4)
+        {
+            std::cerr << "usage: nbv_decision_benchmark --make-snapshots DIR\n"
+                         "       nbv_decision_benchmark SNAPSHOT.bt X Y YAW [--runs N] [--time S] [--out LOG]\n";
+            return 1;
+        }
+        const nbv::Pose2 pose{std::stod(args[1]), std::stod(args[2]), std::stod(args[3])};
+        unsigned int runs = 50;
+        double time_s = 5.0;
+        std::string log = "decision.log";
+        for (std::size_t i = 4; i + 1 < args.size(); i += 2)
+        {
+            if (args[i] == "--runs")
+                runs = static_cast<unsigned int>(std::stoul(args[i + 1]));
+            else if (args[i] == "--time")
+                time_s = std::stod(args[i + 1]);
+            else if (args[i] == "--out")
+                log = args[i + 1];
+            else
+                throw std::invalid_argument("unknown option '" + args[i] + "'");
+        }
+        return benchmarkDecision(args[0], pose, runs, time_s, log);
+    }
+    catch (const std::exception &error)
+    {
+        std::cerr << "nbv_decision_benchmark: " << error.what() << "\n";
+        return 1;
+    }
+}
