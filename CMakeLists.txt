@@ -62,6 +62,7 @@ set_target_properties(nbv_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION $
 
 # Everything that includes OMPL: planners, gain objective, validity checker, registry, episode adapter.
 add_library(nbv_ompl_plugins SHARED
+    ompl_plugins/src/CandidateGoals.cpp
     ompl_plugins/src/ExplorationGainObjective.cpp
     ompl_plugins/src/ExplorationPlanner.cpp
     ompl_plugins/src/ExplorationSpace.cpp

@@ -103,7 +103,7 @@ TEST(RrtFrontier, DropsPointsThatAreNoLongerFrontiers)
 
 TEST(RrtFrontier, AssignsTheFrontierOfHighestRevenue)
 {
-    Hall hall(20, 180);  // frontiers at x = 1 m and x = 9 m, the same unknown area behind each
+    Hall hall(20, 180);                       // frontiers at x = 1 m and x = 9 m, the same unknown area behind each
     hall.planner->setIterationsPerUpdate(0);  // only the two points below, no detector output
     const Position left(1.025, 1.5), right(8.975, 1.5);
     hall.planner->addFrontierPoint(left);

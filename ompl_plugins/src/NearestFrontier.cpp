@@ -14,7 +14,7 @@ namespace og = ompl::geometric;
 namespace nbv_ompl
 {
 NearestFrontier::NearestFrontier(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map)
-  : ExplorationPlanner(si, std::move(map), "NearestFrontier")
+  : ExplorationPlanner(si, std::move(map), "NearestFrontier"), candidates_(si)
 {
     specs_.approximateSolutions = false;
     specs_.directed = true;
@@ -26,12 +26,6 @@ NearestFrontier::NearestFrontier(const ob::SpaceInformationPtr &si, std::shared_
                                   &NearestFrontier::getMinFrontierSize, "0.:0.05:10.");
     Planner::declareParam<double>("blacklist_radius", this, &NearestFrontier::setBlacklistRadius,
                                   &NearestFrontier::getBlacklistRadius, "0.:0.1:10.");
-}
-
-NearestFrontier::~NearestFrontier()
-{
-    for (ob::State *state : frontier_states_)
-        si_->freeState(state);
 }
 
 void NearestFrontier::setPotentialScale(double scale)
@@ -61,11 +55,7 @@ void NearestFrontier::setBlacklistRadius(double radius_m)
 void NearestFrontier::clear()
 {
     Planner::clear();
-    for (ob::State *state : frontier_states_)
-        si_->freeState(state);
-    frontier_states_.clear();
-    frontier_cells_.clear();
-    chosen_ = -1;
+    candidates_.clear();
 }
 
 void NearestFrontier::reportFailedGoal(const nbv::Position &goal_m)
@@ -79,8 +69,7 @@ ob::PlannerStatus NearestFrontier::solve(const ob::PlannerTerminationCondition &
     if (pdef_->getStartStateCount() == 0)
         return ob::PlannerStatus::INVALID_START;
     clear();
-    const ob::State *start = pdef_->getStartState(0);
-    const nbv::Position robot = statePosition_.position(start);
+    const nbv::Position robot = statePosition_.position(pdef_->getStartState(0));
 
     double best_cost = std::numeric_limits<double>::infinity();
     for (const nbv::Frontier &frontier : nbv::searchFrontiers(*map_, robot))
@@ -89,41 +78,25 @@ ob::PlannerStatus NearestFrontier::solve(const ob::PlannerTerminationCondition &
             return ob::PlannerStatus::TIMEOUT;
         if (frontier.size_m() < min_frontier_size_m_ || blacklist_.contains(frontier.middle_m))
             continue;
-        const nbv::Position heading = frontier.middle_m - robot;
-        ob::State *goal = si_->allocState();
-        statePosition_.set(goal, frontier.middle_m, std::atan2(heading.y(), heading.x()));
-        frontier_states_.push_back(goal);
-        frontier_cells_.push_back(static_cast<int>(frontier.cells.size()));
+        const std::size_t candidate =
+            candidates_.add(frontier.middle_m, robot, static_cast<int>(frontier.cells.size()));
         const double cost = potential_scale_ * frontier.min_distance_m - gain_scale_ * frontier.size_m();
         if (cost < best_cost)
         {
             best_cost = cost;
-            chosen_ = static_cast<int>(frontier_states_.size()) - 1;
+            candidates_.choose(candidate);
         }
     }
-    if (chosen_ < 0)
+    if (!candidates_.hasChoice())
         return kExplorationComplete;
-
-    auto path = std::make_shared<og::PathGeometric>(si_, start, frontier_states_[chosen_]);
-    ob::PlannerSolution solution(path);
-    solution.setPlannerName(getName());
-    pdef_->addSolutionPath(solution);
+    candidates_.publish(pdef_, getName());
     return ob::PlannerStatus::EXACT_SOLUTION;
 }
 
 void NearestFrontier::getPlannerData(ob::PlannerData &data) const
 {
     Planner::getPlannerData(data);
-    if (pdef_ && pdef_->getStartStateCount() > 0)
-        data.addStartVertex(ob::PlannerDataVertex(pdef_->getStartState(0)));
-    for (std::size_t i = 0; i < frontier_states_.size(); ++i)
-    {
-        const ob::PlannerDataVertex vertex(frontier_states_[i], frontier_cells_[i]);
-        if (static_cast<int>(i) == chosen_)
-            data.addGoalVertex(vertex);
-        else
-            data.addVertex(vertex);
-    }
+    candidates_.exportTo(data, pdef_);
 }
 
 }  // namespace nbv_ompl

@@ -89,7 +89,7 @@ struct RrtFrontier::Detector
 };
 
 RrtFrontier::RrtFrontier(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map)
-  : ExplorationPlanner(si, std::move(map), "RrtFrontier")
+  : ExplorationPlanner(si, std::move(map), "RrtFrontier"), candidates_(si)
 {
     specs_.approximateSolutions = false;
     specs_.directed = true;
@@ -121,19 +121,7 @@ RrtFrontier::RrtFrontier(const ob::SpaceInformationPtr &si, std::shared_ptr<cons
                                   "0.:0.05:100.");
 }
 
-RrtFrontier::~RrtFrontier()
-{
-    freeClusterStates();
-}
-
-void RrtFrontier::freeClusterStates()
-{
-    for (ob::State *state : cluster_states_)
-        si_->freeState(state);
-    cluster_states_.clear();
-    cluster_of_state_.clear();
-    chosen_state_ = -1;
-}
+RrtFrontier::~RrtFrontier() = default;
 
 void RrtFrontier::setGlobalEta(double eta_m)
 {
@@ -205,7 +193,7 @@ void RrtFrontier::clear()
 {
     Planner::clear();
     clusters_.clear();
-    freeClusterStates();
+    candidates_.clear();
 }
 
 void RrtFrontier::clearDetectors()
@@ -364,8 +352,7 @@ ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
     if (pdef_->getStartStateCount() == 0)
         return ob::PlannerStatus::INVALID_START;
     clear();
-    const ob::State *start = pdef_->getStartState(0);
-    const nbv::Position robot = statePosition_.position(start);
+    const nbv::Position robot = statePosition_.position(pdef_->getStartState(0));
     if (!global_)
         update(robot);
     filterFrontierPoints();
@@ -397,42 +384,27 @@ ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
     }
     if (chosen_cluster < 0)
         return ob::PlannerStatus::TIMEOUT;  // every frontier is under the robot's feet: look around first
-    // The goal is the chosen cluster's point nearest its centre; every cluster point is kept for getPlannerData.
+    // The goal is the chosen cluster's point nearest its centre; every cluster point is a candidate.
     double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < clusters_.size(); ++i)
         for (const nbv::Position &point : clusters_[i].points)
         {
-            ob::State *state = si_->allocState();
-            statePosition_.set(state, point, std::atan2(point.y() - robot.y(), point.x() - robot.x()));
-            cluster_states_.push_back(state);
-            cluster_of_state_.push_back(static_cast<int>(i));
+            const std::size_t candidate = candidates_.add(point, robot, static_cast<int>(i));
             const double to_center = (point - clusters_[i].center_m).norm();
             if (static_cast<int>(i) == chosen_cluster && to_center < nearest)
             {
                 nearest = to_center;
-                chosen_state_ = static_cast<int>(cluster_states_.size()) - 1;
+                candidates_.choose(candidate);
             }
         }
-    auto path = std::make_shared<og::PathGeometric>(si_, start, cluster_states_[chosen_state_]);
-    ob::PlannerSolution solution(path);
-    solution.setPlannerName(getName());
-    pdef_->addSolutionPath(solution);
+    candidates_.publish(pdef_, getName());
     return ob::PlannerStatus::EXACT_SOLUTION;
 }
 
 void RrtFrontier::getPlannerData(ob::PlannerData &data) const
 {
     Planner::getPlannerData(data);
-    if (pdef_ && pdef_->getStartStateCount() > 0)
-        data.addStartVertex(ob::PlannerDataVertex(pdef_->getStartState(0)));
-    for (std::size_t i = 0; i < cluster_states_.size(); ++i)
-    {
-        const ob::PlannerDataVertex vertex(cluster_states_[i], cluster_of_state_[i]);
-        if (static_cast<int>(i) == chosen_state_)
-            data.addGoalVertex(vertex);
-        else
-            data.addVertex(vertex);
-    }
+    candidates_.exportTo(data, pdef_);
 }
 
 }  // namespace nbv_ompl

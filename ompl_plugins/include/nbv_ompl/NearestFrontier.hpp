@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "nbv/GoalBlacklist.hpp"
+#include "nbv_ompl/CandidateGoals.hpp"
 #include "nbv_ompl/ExplorationPlanner.hpp"
 
 namespace nbv_ompl
@@ -26,7 +27,6 @@ class NearestFrontier : public ExplorationPlanner
 {
 public:
     NearestFrontier(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map);
-    ~NearestFrontier() override;
 
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
     void clear() override;
@@ -56,10 +56,8 @@ private:
     double gain_scale_{1.0};
     double min_frontier_size_m_{0.5};
     nbv::GoalBlacklist blacklist_{0.5};
-    // The last query's frontier goals and their cell counts, for getPlannerData.
-    std::vector<ompl::base::State *> frontier_states_;
-    std::vector<int> frontier_cells_;
-    int chosen_{-1};
+    // The last query's frontier goals, tagged with their cell counts.
+    CandidateGoals candidates_;
 };
 
 }  // namespace nbv_ompl

@@ -7,6 +7,7 @@
 #include <ompl/datastructures/NearestNeighbors.h>
 
 #include "nbv/GoalBlacklist.hpp"
+#include "nbv_ompl/CandidateGoals.hpp"
 #include "nbv_ompl/ExplorationPlanner.hpp"
 
 namespace nbv_ompl
@@ -101,17 +102,14 @@ private:
     struct Detector;
     void grow(Detector &detector, unsigned int iterations, bool reset_on_frontier, const nbv::Position &robot_m);
     bool isStillFrontier(const nbv::Position &point_m) const;
-    void freeClusterStates();
 
     std::unique_ptr<Detector> global_;
     std::unique_ptr<Detector> local_;
     std::vector<nbv::Position> frontier_points_;
     std::vector<std::uint8_t> point_cells_;  // cells that hold a frontier point
     std::vector<Cluster> clusters_;
-    // The last query's cluster points as states, the cluster of each, and the chosen one (for getPlannerData).
-    std::vector<ompl::base::State *> cluster_states_;
-    std::vector<int> cluster_of_state_;
-    int chosen_state_{-1};
+    // The last query's cluster points, tagged with their cluster.
+    CandidateGoals candidates_;
 
     double eta_global_m_{15.0};
     double eta_local_m_{1.5};
