@@ -1,44 +1,11 @@
 #include "BenchmarkOptions.hpp"
 
-#include <cmath>
-#include <sstream>
+#include "OptionParsing.hpp"
+
 #include <stdexcept>
 
 namespace nbv_apps
 {
-namespace
-{
-std::vector<std::string> splitList(const std::string &text)
-{
-    std::vector<std::string> items;
-    std::stringstream stream(text);
-    std::string item;
-    while (std::getline(stream, item, ','))
-        if (!item.empty())
-            items.push_back(item);
-    return items;
-}
-
-unsigned int parseCount(const std::string &option, const std::string &text, unsigned int minimum)
-{
-    std::size_t used = 0;
-    long value = -1;
-    try
-    {
-        value = std::stol(text, &used);
-    }
-    catch (const std::exception &)
-    {
-        used = 0;
-    }
-    if (used != text.size() || value < static_cast<long>(minimum) || value > 1000000000L)
-        throw std::invalid_argument(option + " expects a whole number of at least " + std::to_string(minimum) +
-                                    ", got '" + text + "'");
-    return static_cast<unsigned int>(value);
-}
-
-}  // namespace
-
 std::string benchmarkUsage(const std::string &default_map)
 {
     return "usage: nbv_benchmark [options]\n"
@@ -62,15 +29,11 @@ std::string benchmarkUsage(const std::string &default_map)
 BenchmarkOptions parseBenchmarkOptions(int argc, char **argv, const std::string &default_map)
 {
     BenchmarkOptions options;
-    for (int i = 1; i < argc; ++i)
+    ArgumentCursor arguments(argc, argv);
+    while (arguments.advance())
     {
-        const std::string option = argv[i];
-        const auto value = [&]() -> std::string
-        {
-            if (i + 1 >= argc)
-                throw std::invalid_argument(option + " needs a value");
-            return argv[++i];
-        };
+        const std::string option = arguments.option();
+        const auto value = [&] { return arguments.value(); };
         if (option == "--help" || option == "-h")
             options.help = true;
         else if (option == "--quiet")
@@ -89,20 +52,9 @@ BenchmarkOptions parseBenchmarkOptions(int argc, char **argv, const std::string 
             options.out_dir = value();
         else if (option == "--time-limit")
         {
-            const std::string text = value();
-            std::size_t used = 0;
-            double seconds = 0.0;
-            try
-            {
-                seconds = std::stod(text, &used);
-            }
-            catch (const std::exception &)
-            {
-                used = 0;
-            }
-            if (used != text.size() || !(seconds > 0.0) || !std::isfinite(seconds))
-                throw std::invalid_argument("--time-limit expects a positive number of seconds, got '" + text + "'");
-            options.time_limit_s = seconds;
+            options.time_limit_s = parseNumber(option, value());
+            if (!(options.time_limit_s > 0.0))
+                throw std::invalid_argument("--time-limit must be positive");
         }
         else if (option == "--shard")
         {

@@ -1,42 +1,11 @@
 #include "CommandLine.hpp"
 
-#include <cmath>
-#include <sstream>
+#include "OptionParsing.hpp"
+
 #include <stdexcept>
 
 namespace nbv_apps
 {
-namespace
-{
-double parseDouble(const std::string &option, const std::string &text)
-{
-    std::size_t used = 0;
-    double value = 0.0;
-    try
-    {
-        value = std::stod(text, &used);
-    }
-    catch (const std::exception &)
-    {
-        used = 0;
-    }
-    if (used != text.size() || text.empty() || !std::isfinite(value))
-        throw std::invalid_argument(option + " expects a number, got '" + text + "'");
-    return value;
-}
-
-std::vector<double> parseList(const std::string &option, const std::string &text)
-{
-    std::vector<double> values;
-    std::stringstream items(text);
-    std::string item;
-    while (std::getline(items, item, ','))
-        values.push_back(parseDouble(option, item));
-    return values;
-}
-
-}  // namespace
-
 std::string exploreUsage(const std::string &default_map)
 {
     return "usage: nbv_explore [options]\n"
@@ -63,15 +32,11 @@ ExploreOptions parseExploreOptions(int argc, char **argv, const std::string &def
 {
     ExploreOptions options;
     options.map_path = default_map;
-    for (int i = 1; i < argc; ++i)
+    ArgumentCursor arguments(argc, argv);
+    while (arguments.advance())
     {
-        const std::string option = argv[i];
-        const auto value = [&]() -> std::string
-        {
-            if (i + 1 >= argc)
-                throw std::invalid_argument(option + " needs a value");
-            return argv[++i];
-        };
+        const std::string option = arguments.option();
+        const auto value = [&] { return arguments.value(); };
         if (option == "--help" || option == "-h")
             options.help = true;
         else if (option == "--list-planners")
@@ -87,21 +52,16 @@ ExploreOptions parseExploreOptions(int argc, char **argv, const std::string &def
         else if (option == "--out")
             options.out_dir = value();
         else if (option == "--seed")
-        {
-            const double seed = parseDouble(option, value());
-            if (seed < 0 || seed > 4294967295.0 || seed != std::floor(seed))
-                throw std::invalid_argument("--seed expects a whole number in 0..4294967295");
-            options.seed = static_cast<unsigned int>(seed);
-        }
+            options.seed = parseCount(option, value(), 0);
         else if (option == "--time-limit")
         {
-            options.time_limit_s = parseDouble(option, value());
+            options.time_limit_s = parseNumber(option, value());
             if (options.time_limit_s <= 0.0)
                 throw std::invalid_argument("--time-limit must be positive");
         }
         else if (option == "--planner-time-limit")
         {
-            options.planner_time_limit_s = parseDouble(option, value());
+            options.planner_time_limit_s = parseNumber(option, value());
             if (options.planner_time_limit_s <= 0.0)
                 throw std::invalid_argument("--planner-time-limit must be positive");
         }
@@ -115,13 +75,13 @@ ExploreOptions parseExploreOptions(int argc, char **argv, const std::string &def
         }
         else if (option == "--start")
         {
-            const std::vector<double> pose = parseList(option, value());
+            const std::vector<double> pose = parseNumbers(option, value());
             if (pose.size() != 3)
                 throw std::invalid_argument("--start expects X,Y,YAW");
             options.start = nbv::Pose2{pose[0], pose[1], pose[2]};
         }
         else if (option == "--thresholds")
-            options.thresholds_m2 = parseList(option, value());
+            options.thresholds_m2 = parseNumbers(option, value());
         else
             throw std::invalid_argument("unknown option '" + option + "' (see --help)");
     }
