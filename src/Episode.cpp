@@ -97,12 +97,15 @@ struct Episode::Loop
             progress(sample);
     }
 
+    /// The robot turns on the spot for a while, scanning, before the next decision.
+    void turnOnTheSpot() { recovery_until_s = time_s + config.recovery_turn_s; }
+
     void startRecovery(const Position &failed_goal)
     {
         ++result.failed_goals;
         planner.onGoalFailed(failed_goal);
         needs_goal = true;
-        recovery_until_s = time_s + config.recovery_turn_s;
+        turnOnTheSpot();
     }
 
     /// Lets the planner work while the robot moves. Its wall time counts as computation; it never passes on the
@@ -132,14 +135,14 @@ struct Episode::Loop
         }
         if (decision.status == GoalDecision::Status::NoGoal)
         {
-            recovery_until_s = time_s + config.recovery_turn_s;
+            turnOnTheSpot();
             return true;
         }
         result.goals.push_back(decision.goal_m);
         if ((decision.goal_m - robot.pose().position()).norm() <= config.navigation.goal_tolerance_m)
         {
             // A goal under the robot's feet: what is left to see there lies behind the laser's blind sector.
-            recovery_until_s = time_s + config.recovery_turn_s;
+            turnOnTheSpot();
             return true;
         }
         if (navigator.setGoal(decision.goal_m, robot.pose(), time_s) == NavigationStatus::Unreachable)
