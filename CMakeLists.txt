@@ -51,6 +51,7 @@ add_library(nbv_core SHARED
     src/SliceOctreeWriter.cpp
     src/VisibilityGain.cpp
     src/World.cpp
+    src/WorldLoader.cpp
 )
 target_include_directories(nbv_core PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -11,9 +11,10 @@ std::string exploreUsage(const std::string &default_map)
     return "usage: nbv_explore [options]\n"
            "Explores a map with a simulated robot and writes map.png, coverage.png, coverage.csv, map.bt and\n"
            "summary.json.\n\n"
-           "  --map FILE               world map (map_server YAML); default " +
+           "  --map FILE               world map: map_server .yaml or MovingAI .map; default " +
            default_map +
            "\n"
+           "  --cell-size M            cell size of a MovingAI map; default 0.05\n"
            "  --planner NAME           exploration planner; default overshoot_rrt (--list-planners)\n"
            "  --seed N                 seed of the episode; default 1\n"
            "  --time-limit S           simulated seconds; default 900\n"
@@ -47,6 +48,12 @@ ExploreOptions parseExploreOptions(int argc, char **argv, const std::string &def
             options.charge_planning_time = true;
         else if (option == "--map")
             options.map_path = value();
+        else if (option == "--cell-size")
+        {
+            options.cell_size_m = parseNumber(option, value());
+            if (!(options.cell_size_m > 0.0))
+                throw std::invalid_argument("--cell-size must be positive");
+        }
         else if (option == "--planner")
             options.planner = value();
         else if (option == "--out")

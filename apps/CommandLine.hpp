@@ -13,6 +13,8 @@ namespace nbv_apps
 struct ExploreOptions
 {
     std::string map_path;
+    /// Cell size of formats without their own scale (MovingAI).
+    double cell_size_m{0.05};
     std::string planner{"overshoot_rrt"};
     unsigned int seed{1};
     double time_limit_s{900.0};

@@ -19,8 +19,8 @@
 
 #include "BenchmarkOptions.hpp"
 #include "nbv/Episode.hpp"
-#include "nbv/MapServerLoader.hpp"
 #include "nbv/OmplBenchmarkLog.hpp"
+#include "nbv/WorldLoader.hpp"
 #include "nbv_ompl/OmplGoalPlanner.hpp"
 
 #ifndef NBV_DEFAULT_MAP
@@ -179,7 +179,7 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
     std::vector<nbv::WorldFile> worlds;
     for (const std::string &map : options.maps)
     {
-        worlds.push_back(nbv::loadMapServerWorld(map));
+        worlds.push_back(nbv::loadWorld(map));
         episodeConfig(worlds.back(), 1, options.time_limit_s);  // fails now, not in a worker, without a start pose
     }
     // Every planner and its parameters are checked before any trial runs; their values go into the log.

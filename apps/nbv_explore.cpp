@@ -10,7 +10,7 @@
 #include "CommandLine.hpp"
 #include "nbv/Episode.hpp"
 #include "nbv/EpisodeOutput.hpp"
-#include "nbv/MapServerLoader.hpp"
+#include "nbv/WorldLoader.hpp"
 #include "nbv_ompl/OmplGoalPlanner.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
 
@@ -43,7 +43,7 @@ void printProgress(const nbv::CoverageSample &sample, double time_limit_s, bool 
 
 int run(const nbv_apps::ExploreOptions &options)
 {
-    const nbv::WorldFile world = nbv::loadMapServerWorld(options.map_path);
+    const nbv::WorldFile world = nbv::loadWorld(options.map_path, nbv::WorldLoadOptions{options.cell_size_m});
     nbv::EpisodeConfig config;
     config.time_limit_s = options.time_limit_s;
     config.seed = options.seed;

@@ -27,6 +27,7 @@ foreach(core_test
         RayTraversalTest
         RobotTest
         VisibilityGainTest
+        WorldLoaderTest
         WorldTest)
     nbv_add_test(${core_test} nbv_core)
 endforeach()
