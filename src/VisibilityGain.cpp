@@ -40,7 +40,7 @@ double VisibilityGain::gain(const Pose2 &pose) const
                              traverseRayInGrid(grid, origin, origin + params_.range_m * direction,
                                                [&](std::size_t cell)
                                                {
-                                                   const CellState state = map_.state(grid.indexOfLinear(cell));
+                                                   const CellState state = map_.stateOfLinear(cell);
                                                    if (stamp_[cell] != call_)
                                                    {
                                                        stamp_[cell] = call_;

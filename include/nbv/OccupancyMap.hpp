@@ -75,6 +75,8 @@ public:
         return geometry_.contains(cell) ? static_cast<CellState>(state_[geometry_.linear(cell)]) : CellState::Unknown;
     }
     CellState stateAt(const Position &position_m) const { return state(geometry_.indexOf(position_m)); }
+    /// State of a cell by its row-major index inside the map (for ray walks that already have it).
+    CellState stateOfLinear(std::size_t cell) const { return static_cast<CellState>(state_[cell]); }
     /// Clamped log-odds of a known cell (0 for unknown cells).
     float logOdds(const Index &cell) const;
     /// A known-free cell with at least one unknown 4-neighbour inside the map.

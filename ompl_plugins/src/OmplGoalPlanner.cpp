@@ -45,7 +45,7 @@ OmplGoalPlanner::~OmplGoalPlanner() = default;
 
 void OmplGoalPlanner::setUpFor(const nbv::OccupancyMap &map)
 {
-    if (map_ == &map)
+    if (map_.get() == &map)
         return;
     // The episode owns the map and outlives this decision: share it without taking ownership.
     const std::shared_ptr<const nbv::OccupancyMap> shared(std::shared_ptr<const nbv::OccupancyMap>(), &map);
@@ -56,19 +56,18 @@ void OmplGoalPlanner::setUpFor(const nbv::OccupancyMap &map)
     // Work between decisions (update()) draws random numbers too: seed the planner before any of it happens.
     if (auto *exploration = dynamic_cast<ExplorationPlanner *>(planner_.get()))
         exploration->setSeed(config_.seed * 1000003u + 999983u);
-    map_ = &map;
+    map_ = shared;  // only once everything above succeeded
 }
 
 nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const nbv::Pose2 &robot)
 {
     setUpFor(map);
-    const std::shared_ptr<const nbv::OccupancyMap> shared(std::shared_ptr<const nbv::OccupancyMap>(), &map);
     auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
     ob::ScopedState<ob::SE2StateSpace> start(si_);
     start->setXY(robot.x_m, robot.y_m);
     start->setYaw(robot.yaw_rad);
     pdef->addStartState(start);
-    pdef->setGoal(std::make_shared<FrontierGoal>(si_, shared, config_.robot_radius_m + kFrontierMargin_m));
+    pdef->setGoal(std::make_shared<FrontierGoal>(si_, map_, config_.robot_radius_m + kFrontierMargin_m));
 
     planner_->clear();
     planner_->setProblemDefinition(pdef);

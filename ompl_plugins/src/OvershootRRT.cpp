@@ -80,10 +80,7 @@ void OvershootRRT::setup()
     Planner::setup();
     if (!nn_)
         nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion *>(this));
-    // Eq. 2 measures the Euclidean distance between positions, whatever else the state holds.
-    nn_->setDistanceFunction(
-        [this](const Motion *a, const Motion *b)
-        { return (statePosition_.position(a->state) - statePosition_.position(b->state)).norm(); });
+    nn_->setDistanceFunction([this](const Motion *a, const Motion *b) { return positionDistance(a->state, b->state); });
 }
 
 void OvershootRRT::freeMemory()

@@ -72,9 +72,7 @@ void RhNbv::setup()
     Planner::setup();
     if (!nn_)
         nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion *>(this));
-    nn_->setDistanceFunction(
-        [this](const Motion *a, const Motion *b)
-        { return (statePosition_.position(a->state) - statePosition_.position(b->state)).norm(); });
+    nn_->setDistanceFunction([this](const Motion *a, const Motion *b) { return positionDistance(a->state, b->state); });
 }
 
 void RhNbv::freeTree()

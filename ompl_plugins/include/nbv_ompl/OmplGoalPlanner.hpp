@@ -49,7 +49,8 @@ private:
 
     OmplPlannerConfig config_;
     std::map<std::string, std::string> parameter_values_;
-    const nbv::OccupancyMap *map_{nullptr};
+    // The episode's map, shared without ownership: the episode outlives its decisions.
+    std::shared_ptr<const nbv::OccupancyMap> map_;
     ompl::base::SpaceInformationPtr si_;
     ompl::base::PlannerPtr planner_;
     unsigned int decisions_{0};
