@@ -31,8 +31,8 @@ add_library(nbv_core SHARED
     src/AStarPlanner.cpp
     src/BitmapFont.cpp
     src/ClearanceMap.cpp
-    src/DwaController.cpp
     src/DistanceTransform.cpp
+    src/DwaController.cpp
     src/Episode.cpp
     src/EpisodeOutput.cpp
     src/ExplorationMetrics.cpp
@@ -40,15 +40,26 @@ add_library(nbv_core SHARED
     src/FrontierReachability.cpp
     src/FrontierSearch.cpp
     src/GridGeometry.cpp
+    src/HouseExpoWorld.cpp
     src/Image.cpp
+    src/Json.cpp
     src/LaserScanner.cpp
+    src/LoaderSupport.cpp
+    src/MapDefaults.cpp
+    src/MapDefaultsParsing.cpp
     src/MapRenderer.cpp
     src/MapServerLoader.cpp
+    src/MovingAiWorld.cpp
     src/Navigator.cpp
     src/OccupancyMap.cpp
+    src/OctoMapWorld.cpp
+    src/OctreeFile.cpp
     src/OmplBenchmarkLog.cpp
+    src/PgmReader.cpp
+    src/PngReader.cpp
     src/Robot.cpp
     src/SliceOctreeWriter.cpp
+    src/StartPose.cpp
     src/VisibilityGain.cpp
     src/World.cpp
     src/WorldLoader.cpp
@@ -87,12 +98,12 @@ target_link_libraries(nbv_ompl_plugins PUBLIC nbv_core ${OMPL_LIBRARIES})
 target_compile_options(nbv_ompl_plugins PRIVATE ${NBV_WARNINGS})
 set_target_properties(nbv_ompl_plugins PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
-add_executable(nbv_benchmark apps/nbv_benchmark.cpp apps/BenchmarkOptions.cpp apps/OptionParsing.cpp)
+add_executable(nbv_benchmark apps/nbv_benchmark.cpp apps/BenchmarkOptions.cpp apps/EpisodeSetup.cpp apps/OptionParsing.cpp)
 target_link_libraries(nbv_benchmark PRIVATE nbv_ompl_plugins Threads::Threads)
 target_compile_options(nbv_benchmark PRIVATE ${NBV_WARNINGS})
 target_compile_definitions(nbv_benchmark PRIVATE NBV_DEFAULT_MAP="${CMAKE_CURRENT_SOURCE_DIR}/maps/maze_20x20.yaml")
 
-add_executable(nbv_explore apps/nbv_explore.cpp apps/CommandLine.cpp apps/OptionParsing.cpp)
+add_executable(nbv_explore apps/nbv_explore.cpp apps/CommandLine.cpp apps/EpisodeSetup.cpp apps/OptionParsing.cpp)
 target_link_libraries(nbv_explore PRIVATE nbv_ompl_plugins)
 target_compile_definitions(nbv_explore PRIVATE NBV_DEFAULT_MAP="${CMAKE_CURRENT_SOURCE_DIR}/maps/maze_20x20.yaml")
 target_compile_options(nbv_explore PRIVATE ${NBV_WARNINGS})

@@ -11,13 +11,15 @@ std::string benchmarkUsage(const std::string &default_map)
     return "usage: nbv_benchmark [options]\n"
            "Runs exploration episodes for every planner and map, in parallel, and writes one OMPL benchmark log per\n"
            "map (load them with ompl_benchmark_statistics).\n\n"
-           "  --maps A.yaml,B.yaml       maps; default " +
+           "  --maps A.yaml,B.bt,...     maps (any format nbv_explore reads); default " +
            default_map +
            "\n"
            "  --planners P1,P2           planners; default overshoot_rrt,rh_nbv,rrt_frontier,nearest_frontier\n"
            "  --param PLANNER.NAME=VALUE planner parameter, repeatable\n"
            "  --trials N                 trials per planner and map; default 20\n"
-           "  --time-limit S             simulated seconds per trial; default 900\n"
+           "  --time-limit S             simulated seconds per trial; default each map's time_limit_s, or 900\n"
+           "  --cell-size M              cell size of MovingAI and HouseExpo maps; default the sidecar's, or 0.05\n"
+           "  --slice-z MIN,MAX          height band of OctoMap worlds; default the sidecar's, or 0.2,0.5\n"
            "  --seed N                   trial k uses seed N + k; default 1\n"
            "  -j N                       parallel trials; default all cores\n"
            "  --shard K/N                run only the K-th of N slices of the trial list (K from 1)\n"
@@ -51,11 +53,11 @@ BenchmarkOptions parseBenchmarkOptions(int argc, char **argv, const std::string 
         else if (option == "--out")
             options.out_dir = value();
         else if (option == "--time-limit")
-        {
-            options.time_limit_s = parseNumber(option, value());
-            if (!(options.time_limit_s > 0.0))
-                throw std::invalid_argument("--time-limit must be positive");
-        }
+            options.time_limit_s = parsePositive(option, value());
+        else if (option == "--cell-size")
+            options.load.cell_size_m = parsePositive(option, value());
+        else if (option == "--slice-z")
+            options.load.height_band = parseHeightBand(option, value());
         else if (option == "--shard")
         {
             const std::string text = value();

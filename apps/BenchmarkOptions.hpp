@@ -1,8 +1,11 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "nbv/WorldLoader.hpp"
 
 namespace nbv_apps
 {
@@ -13,8 +16,11 @@ struct BenchmarkOptions
     std::vector<std::string> planners{"overshoot_rrt", "rh_nbv", "rrt_frontier", "nearest_frontier"};
     /// Per planner name, OMPL parameters by name.
     std::map<std::string, std::map<std::string, std::string>> parameters;
+    /// Cell size and height band for formats without their own.
+    nbv::WorldLoadOptions load;
     unsigned int trials{20};
-    double time_limit_s{900.0};
+    /// Simulated seconds per trial; unset: each map's own time_limit_s, or 900.
+    std::optional<double> time_limit_s;
     unsigned int base_seed{1};
     unsigned int jobs{0};  // 0: all cores
     unsigned int shard_index{1};

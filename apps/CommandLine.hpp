@@ -5,7 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "nbv/Types.hpp"
+#include "EpisodeSetup.hpp"
+#include "nbv/WorldLoader.hpp"
 
 namespace nbv_apps
 {
@@ -13,15 +14,17 @@ namespace nbv_apps
 struct ExploreOptions
 {
     std::string map_path;
-    /// Cell size of formats without their own scale (MovingAI).
-    double cell_size_m{0.05};
+    /// Cell size and height band for formats without their own (MovingAI, HouseExpo, OctoMap).
+    nbv::WorldLoadOptions load;
     std::string planner{"overshoot_rrt"};
     unsigned int seed{1};
-    double time_limit_s{900.0};
+
     std::string out_dir{"results/explore"};
     std::map<std::string, std::string> parameters;
-    std::optional<nbv::Pose2> start;
-    std::vector<double> thresholds_m2;
+    /// Start, time limit and thresholds when given; otherwise the map's.
+    EpisodeOverrides episode;
+    /// A .bt / .ot partial map to start from.
+    std::string initial_map;
     bool charge_planning_time{false};
     double planner_time_limit_s{5.0};
     bool quiet{false};

@@ -52,6 +52,45 @@ std::vector<double> parseNumbers(const std::string &option, const std::string &t
     return values;
 }
 
+double parsePositive(const std::string &option, const std::string &text)
+{
+    const double value = parseNumber(option, text);
+    if (!(value > 0.0))
+        throw std::invalid_argument(option + " must be positive, got '" + text + "'");
+    return value;
+}
+
+nbv::CoverageThresholds parseThresholds(const std::string &option, const std::string &text)
+{
+    std::vector<std::string> items = splitList(text);
+    std::size_t percent = 0;
+    for (std::string &item : items)
+        if (!item.empty() && item.back() == '%')
+        {
+            item.pop_back();
+            ++percent;
+        }
+    if (items.empty() || (percent != 0 && percent != items.size()))
+        throw std::invalid_argument(option + " expects A,B,... (m^2) or A%,B%,... (percent), got '" + text + "'");
+    std::vector<double> values;
+    for (const std::string &item : items)
+        values.push_back(parsePositive(option, item));
+    if (percent == 0)
+        return nbv::CoverageThresholds::squareMetres(values);
+    for (double value : values)
+        if (value > 100.0)
+            throw std::invalid_argument(option + " percentages must not exceed 100, got '" + text + "'");
+    return nbv::CoverageThresholds::percent(values);
+}
+
+nbv::HeightBand parseHeightBand(const std::string &option, const std::string &text)
+{
+    const std::vector<double> heights = parseNumbers(option, text);
+    if (heights.size() != 2 || !(heights[0] < heights[1]))
+        throw std::invalid_argument(option + " expects MIN,MAX with MIN below MAX, got '" + text + "'");
+    return nbv::HeightBand{heights[0], heights[1]};
+}
+
 std::string ArgumentCursor::value()
 {
     if (index_ + 1 >= argc_)

@@ -3,6 +3,9 @@
 #include <string>
 #include <vector>
 
+#include "nbv/MapDefaults.hpp"
+#include "nbv/OctoMapWorld.hpp"
+
 namespace nbv_apps
 {
 /// Parsers for command-line values; each throws std::invalid_argument naming the option and the text it got.
@@ -15,6 +18,13 @@ unsigned int parseCount(const std::string &option, const std::string &text, unsi
 std::vector<std::string> splitList(const std::string &text);
 /// Comma-separated numbers.
 std::vector<double> parseNumbers(const std::string &option, const std::string &text);
+
+/// Coverage thresholds: `A,B,...` in square metres, or `A%,B%,...` in percent of the observable area.
+nbv::CoverageThresholds parseThresholds(const std::string &option, const std::string &text);
+/// `MIN,MAX` heights in metres, MIN below MAX.
+nbv::HeightBand parseHeightBand(const std::string &option, const std::string &text);
+/// A number above zero.
+double parsePositive(const std::string &option, const std::string &text);
 
 /// Walks argv: next() gives the value that follows the current option, or throws naming the option.
 class ArgumentCursor

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "BenchmarkOptions.hpp"
+#include "EpisodeSetup.hpp"
 #include "nbv/Episode.hpp"
 #include "nbv/OmplBenchmarkLog.hpp"
 #include "nbv/WorldLoader.hpp"
@@ -46,17 +47,6 @@ std::string number(double value)
     out.precision(10);
     out << value;
     return out.str();
-}
-
-std::string thresholdLabel(double area_m2)
-{
-    std::ostringstream out;
-    out << area_m2;
-    std::string label = out.str();
-    for (char &c : label)
-        if (c == '.')
-            c = '_';
-    return label;
 }
 
 std::string hostName()
@@ -89,38 +79,27 @@ std::string now()
     return text;
 }
 
-nbv::EpisodeConfig episodeConfig(const nbv::WorldFile &world, unsigned int seed, double time_limit_s)
-{
-    if (!world.start_pose)
-        throw std::invalid_argument("map '" + world.path + "' has no start_pose");
-    nbv::EpisodeConfig config;
-    config.start = *world.start_pose;
-    config.time_limit_s = time_limit_s;
-    config.thresholds_m2 = world.coverage_thresholds_m2;
-    config.seed = seed;
-    return config;
-}
-
 nbv::EpisodeResult runTrial(const nbv::WorldFile &world, const std::string &planner_name,
                             const std::map<std::string, std::string> &parameters, unsigned int seed,
-                            double time_limit_s)
+                            const nbv_apps::EpisodeOverrides &overrides)
 {
-    const nbv::EpisodeConfig config = episodeConfig(world, seed, time_limit_s);
+    const nbv::EpisodeConfig config = nbv_apps::episodeConfigFor(world, seed, overrides);
     nbv_ompl::OmplGoalPlanner planner(
         nbv_ompl::OmplPlannerConfig{planner_name, parameters, config.robot.radius_m, 5.0, seed});
     nbv::Episode episode(world.world, planner, config);
     return episode.run();
 }
 
-std::vector<nbv::LogColumn> runColumns(const std::vector<double> &thresholds)
+std::vector<nbv::LogColumn> runColumns(const nbv::CoverageThresholds &thresholds)
 {
     std::vector<nbv::LogColumn> columns = {
-        {"seed", "INTEGER"},       {"time", "REAL"},         {"outcome", "VARCHAR(32)"}, {"complete", "BOOLEAN"},
-        {"explored area", "REAL"}, {"coverage", "REAL"},     {"path length", "REAL"},    {"computation time", "REAL"},
-        {"wall time", "REAL"},     {"decisions", "INTEGER"}, {"failed goals", "INTEGER"}};
-    for (double area : thresholds)
+        {"seed", "INTEGER"},      {"start x", "REAL"},        {"start y", "REAL"},          {"start yaw", "REAL"},
+        {"time", "REAL"},         {"outcome", "VARCHAR(32)"}, {"complete", "BOOLEAN"},      {"explored area", "REAL"},
+        {"coverage", "REAL"},     {"path length", "REAL"},    {"computation time", "REAL"}, {"wall time", "REAL"},
+        {"decisions", "INTEGER"}, {"failed goals", "INTEGER"}};
+    for (std::size_t i = 0; i < thresholds.values.size(); ++i)
     {
-        const std::string label = thresholdLabel(area);
+        const std::string label = thresholds.columnLabel(i);
         columns.push_back({"reached " + label, "BOOLEAN"});
         columns.push_back({"time to " + label, "REAL"});
         columns.push_back({"path length to " + label, "REAL"});
@@ -130,9 +109,12 @@ std::vector<nbv::LogColumn> runColumns(const std::vector<double> &thresholds)
     return columns;
 }
 
-std::vector<std::string> runRow(unsigned int seed, const nbv::EpisodeResult &result)
+std::vector<std::string> runRow(unsigned int seed, const nbv::Pose2 &start, const nbv::EpisodeResult &result)
 {
     std::vector<std::string> row = {std::to_string(seed),
+                                    number(start.x_m),
+                                    number(start.y_m),
+                                    number(start.yaw_rad),
                                     number(result.simulated_time_s),
                                     nbv::toString(result.outcome),
                                     result.outcome == nbv::EpisodeOutcome::ExplorationComplete ? "1" : "0",
@@ -177,10 +159,12 @@ void printProgress(std::size_t done, std::size_t total, double elapsed_s)
 int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_line)
 {
     std::vector<nbv::WorldFile> worlds;
+    std::vector<nbv_apps::EpisodeOverrides> overrides;
     for (const std::string &map : options.maps)
     {
-        worlds.push_back(nbv::loadWorld(map));
-        episodeConfig(worlds.back(), 1, options.time_limit_s);  // fails now, not in a worker, without a start pose
+        worlds.push_back(nbv::loadWorld(map, options.load));
+        overrides.push_back(nbv_apps::EpisodeOverrides{std::nullopt, options.time_limit_s, std::nullopt});
+        nbv_apps::episodeConfigFor(worlds.back(), options.base_seed, overrides.back());  // a bad map fails here
     }
     // Every planner and its parameters are checked before any trial runs; their values go into the log.
     std::vector<std::map<std::string, std::string>> parameter_values;
@@ -222,7 +206,7 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
                         results[t] = runTrial(worlds[trial.map], planner,
                                               options.parameters.count(planner) ? options.parameters.at(planner)
                                                                                 : std::map<std::string, std::string>{},
-                                              trial.seed, options.time_limit_s);
+                                              trial.seed, overrides[trial.map]);
                     }
                     catch (const std::exception &error)
                     {
@@ -267,6 +251,8 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
     for (std::size_t map = 0; map < worlds.size(); ++map)
     {
         const nbv::WorldFile &world = worlds[map];
+        const nbv::EpisodeConfig config = nbv_apps::episodeConfigFor(world, options.base_seed, overrides[map]);
+        const nbv::CoverageThresholds &thresholds = config.thresholds;
         const nbv::LaserConfig laser;
         nbv::LogExperiment experiment;
         experiment.name = std::filesystem::path(options.maps[map]).stem().string();
@@ -278,15 +264,18 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
                                  {{"scan_rate_hz", "REAL"}, number(laser.scan_rate_hz)},
                                  {{"shard", "VARCHAR(32)"},
                                   std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count)}};
-        for (std::size_t i = 0; i < world.coverage_thresholds_m2.size(); ++i)
+        experiment.properties.push_back(
+            {{"threshold_unit", "VARCHAR(16)"},
+             thresholds.unit == nbv::CoverageThresholds::Unit::SquareMetres ? "m2" : "percent"});
+        for (std::size_t i = 0; i < thresholds.values.size(); ++i)
             experiment.properties.push_back(
-                {{"threshold_" + std::to_string(i + 1), "REAL"}, number(world.coverage_thresholds_m2[i])});
+                {{"threshold_" + std::to_string(i + 1), "REAL"}, number(thresholds.values[i])});
         experiment.hostname = hostName();
         experiment.date = now();
         experiment.setup = command_line;
         experiment.cpu_info = cpuInfo();
         experiment.seed = std::to_string(options.base_seed);
-        experiment.time_limit_s = options.time_limit_s;
+        experiment.time_limit_s = config.time_limit_s;
         experiment.run_count = static_cast<int>(options.trials);
         experiment.total_time_s = total_s;
         for (std::size_t planner = 0; planner < options.planners.size(); ++planner)
@@ -295,7 +284,7 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
             block.name = options.planners[planner];
             for (const auto &[name, value] : parameter_values[planner])
                 block.settings.push_back(name + " = " + value);
-            block.run_columns = runColumns(world.coverage_thresholds_m2);
+            block.run_columns = runColumns(thresholds);
             block.progress_columns = {{"time", "REAL"},
                                       {"explored area", "REAL"},
                                       {"coverage", "REAL"},
@@ -304,7 +293,7 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
             for (std::size_t t = 0; t < trials.size(); ++t)
                 if (trials[t].map == map && trials[t].planner == planner)
                 {
-                    block.runs.push_back(runRow(trials[t].seed, *results[t]));
+                    block.runs.push_back(runRow(trials[t].seed, results[t]->trajectory.front(), *results[t]));
                     block.progress.push_back(progressSeries(*results[t]));
                 }
             if (!block.runs.empty())
@@ -320,7 +309,7 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
         for (const nbv::LogPlanner &block : experiment.planners)
         {
             std::printf("  %-18s", block.name.c_str());
-            for (std::size_t i = 0; i < world.coverage_thresholds_m2.size(); ++i)
+            for (std::size_t i = 0; i < thresholds.values.size(); ++i)
             {
                 int reached = 0;
                 double time_sum = 0.0;
@@ -331,7 +320,7 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
                         ++reached;
                         time_sum += results[t]->thresholds[i].time_s;
                     }
-                std::printf("  %g m^2: %d/%zu reached", world.coverage_thresholds_m2[i], reached, block.runs.size());
+                std::printf("  %s: %d/%zu reached", thresholds.label(i).c_str(), reached, block.runs.size());
                 if (reached > 0)
                     std::printf(" (mean %.0f s)", time_sum / reached);
             }

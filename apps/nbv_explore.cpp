@@ -41,20 +41,23 @@ void printProgress(const nbv::CoverageSample &sample, double time_limit_s, bool 
                  sample.path_length_m, sample.computation_s, terminal ? "" : "\n");
 }
 
+/// "120 m^2", or "90 % (363.2 m^2)" for a relative threshold.
+std::string describe(const nbv::ThresholdResult &threshold)
+{
+    if (threshold.label.back() != '%')
+        return threshold.label;
+    char area[32];
+    std::snprintf(area, sizeof area, " (%.1f m^2)", threshold.area_m2);
+    return threshold.label + area;
+}
+
 int run(const nbv_apps::ExploreOptions &options)
 {
-    const nbv::WorldFile world = nbv::loadWorld(options.map_path, nbv::WorldLoadOptions{options.cell_size_m});
-    nbv::EpisodeConfig config;
-    config.time_limit_s = options.time_limit_s;
-    config.seed = options.seed;
+    const nbv::WorldFile world = nbv::loadWorld(options.map_path, options.load);
+    nbv::EpisodeConfig config = nbv_apps::episodeConfigFor(world, options.seed, options.episode);
     config.charge_planning_time = options.charge_planning_time;
-    if (options.start)
-        config.start = *options.start;
-    else if (world.start_pose)
-        config.start = *world.start_pose;
-    else
-        throw std::invalid_argument("map '" + options.map_path + "' has no start_pose: give --start X,Y,YAW");
-    config.thresholds_m2 = options.thresholds_m2.empty() ? world.coverage_thresholds_m2 : options.thresholds_m2;
+    if (!options.initial_map.empty())
+        config.initial_map = std::make_shared<nbv::OccupancyMap>(nbv::OccupancyMap::load(options.initial_map));
 
     nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{
         options.planner, options.parameters, config.robot.radius_m, options.planner_time_limit_s, options.seed});
@@ -64,18 +67,18 @@ int run(const nbv_apps::ExploreOptions &options)
         [&](const nbv::CoverageSample &sample)
         {
             if (!options.quiet)
-                printProgress(sample, options.time_limit_s, terminal);
+                printProgress(sample, config.time_limit_s, terminal);
         });
     if (!options.quiet && terminal)
         std::fprintf(stderr, "\n");
 
-    const nbv::EpisodeInfo info{options.map_path, options.planner, options.seed, options.time_limit_s,
+    const nbv::EpisodeInfo info{options.map_path, options.planner, options.seed, config.time_limit_s,
                                 planner.parameterValues()};
     nbv::writeEpisodeOutputs(options.out_dir, info, episode.map(), result);
 
-    std::printf("%s on %s, seed %u: %s after %.0f s simulated (%.2f s wall)\n", options.planner.c_str(),
-                options.map_path.c_str(), options.seed, nbv::toString(result.outcome), result.simulated_time_s,
-                result.wall_time_s);
+    std::printf("%s on %s, seed %u, start (%.2f, %.2f, %.2f): %s after %.0f s simulated (%.2f s wall)\n",
+                options.planner.c_str(), options.map_path.c_str(), options.seed, config.start.x_m, config.start.y_m,
+                config.start.yaw_rad, nbv::toString(result.outcome), result.simulated_time_s, result.wall_time_s);
     std::printf(
         "  explored %.1f of %.1f m^2 (%.1f %%), path %.1f m, planning %.2f s over %d decisions, %d failed goals\n",
         result.explored_area_m2, result.observable_area_m2, 100.0 * result.coverage, result.path_length_m,
@@ -83,10 +86,11 @@ int run(const nbv_apps::ExploreOptions &options)
     for (const nbv::ThresholdResult &threshold : result.thresholds)
     {
         if (threshold.reached)
-            std::printf("  %6.0f m^2 reached at %6.1f s, path %6.1f m, planning %5.2f s, %.2f m/s\n", threshold.area_m2,
-                        threshold.time_s, threshold.path_length_m, threshold.computation_s, threshold.averageSpeed());
+            std::printf("  %s reached at %6.1f s, path %6.1f m, planning %5.2f s, %.2f m/s\n",
+                        describe(threshold).c_str(), threshold.time_s, threshold.path_length_m, threshold.computation_s,
+                        threshold.averageSpeed());
         else
-            std::printf("  %6.0f m^2 not reached\n", threshold.area_m2);
+            std::printf("  %s not reached\n", describe(threshold).c_str());
     }
     std::printf("  outputs in %s/\n", options.out_dir.c_str());
     if (result.outcome == nbv::EpisodeOutcome::Collision)

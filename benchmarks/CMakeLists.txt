@@ -9,3 +9,7 @@ add_executable(nbv_decision_benchmark DecisionBenchmark.cpp)
 target_link_libraries(nbv_decision_benchmark PRIVATE nbv_ompl_plugins)
 target_compile_options(nbv_decision_benchmark PRIVATE ${NBV_WARNINGS})
 target_compile_definitions(nbv_decision_benchmark PRIVATE NBV_MAZE="${PROJECT_SOURCE_DIR}/maps/maze_20x20.yaml")
+
+add_executable(map_load_benchmark MapLoadBenchmark.cpp)
+target_link_libraries(map_load_benchmark PRIVATE nbv_ompl_plugins)
+target_compile_options(map_load_benchmark PRIVATE ${NBV_WARNINGS})

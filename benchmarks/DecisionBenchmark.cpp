@@ -38,7 +38,7 @@ int makeSnapshots(const std::string &directory)
 {
     const nbv::WorldFile maze = nbv::loadMapServerWorld(NBV_MAZE);
     nbv::EpisodeConfig config;
-    config.start = *maze.start_pose;
+    config.start = *maze.defaults.start_pose;
     nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{});
     nbv::Episode episode(maze.world, planner, config);
     const double levels[] = {0.1, 0.5, 0.8};

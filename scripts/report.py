@@ -5,7 +5,8 @@ usage: report.py DATABASE OUT_DIR [--explore NBV_EXPLORE] [--seed N]
 
 Writes to OUT_DIR:
   table2.md        per map: rows method x threshold; successful iterations, path length, execution time,
-                   computation time (mean +- std over the trials that reached the threshold), average speed
+                   computation time (mean +- std over the trials that reached the threshold), average speed;
+                   with several maps, a summary across them: runs reaching 90 % coverage, time and path to it
   fig4_<map>.png   time, distance and computation to 70 % coverage per method (mean, std error bars)
   coverage_<map>.png  explored area over simulated time per method (mean, with a +- std band)
   montage_<map>.png   each method's final map for one seed, side by side (with --explore: runs nbv_explore)
@@ -34,13 +35,15 @@ def fmt(pair, unit):
 
 def experiments(cursor):
     columns = [row[1] for row in cursor.execute("PRAGMA table_info(experiments)")]
-    threshold_columns = sorted(c for c in columns if c.startswith("threshold_"))
+    threshold_columns = sorted((c for c in columns if c.startswith("threshold_") and c[10:].isdigit()),
+                               key=lambda c: int(c[10:]))
+    unit_column = "threshold_unit" if "threshold_unit" in columns else "'m2'"
     result = []
-    for row in cursor.execute("SELECT id, name, timelimit, runcount, " + ", ".join(threshold_columns or ["NULL"]) +
-                              " FROM experiments").fetchall():
-        thresholds = [t for t in row[4:] if t is not None]
+    for row in cursor.execute(f"SELECT id, name, timelimit, runcount, {unit_column}, " +
+                              ", ".join(threshold_columns or ["NULL"]) + " FROM experiments").fetchall():
+        thresholds = [t for t in row[5:] if t is not None]
         result.append({"id": row[0], "name": row[1], "timelimit": row[2], "runcount": row[3],
-                       "thresholds": thresholds})
+                       "percent": row[4] == "percent", "thresholds": thresholds})
     return result
 
 
@@ -50,27 +53,34 @@ def planners(cursor, experiment_id):
         "WHERE runs.experimentid = ? ORDER BY plannerConfigs.id", (experiment_id,))]
 
 
-def label(area):
-    return ("%g" % area).replace(".", "_")
+def column_label(experiment, value):
+    return ("%g" % value).replace(".", "_") + ("pct" if experiment["percent"] else "")
+
+
+def threshold_text(experiment, value):
+    return f"{value:g} %" if experiment["percent"] else f"{value:g} m^2"
+
+
+def run_count(cursor, experiment_id, planner):
+    return cursor.execute("SELECT COUNT(*) FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+                          "WHERE experimentid = ? AND plannerConfigs.name = ?", (experiment_id, planner)).fetchone()[0]
 
 
 def table(cursor, experiment):
-    lines = [f"### {experiment['name']}", "",
+    lines = [f"### {experiment['name']} ({experiment['timelimit']:g} s per trial)", "",
              "| method | covered area | successful iterations | path length | execution time | computation time | "
              "average speed |", "|---|---|---|---|---|---|---|"]
     for planner in planners(cursor, experiment["id"]):
-        runs = cursor.execute("SELECT COUNT(*) FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
-                              "WHERE experimentid = ? AND plannerConfigs.name = ?",
-                              (experiment["id"], planner)).fetchone()[0]
-        for area in experiment["thresholds"]:
-            t = label(area)
+        runs = run_count(cursor, experiment["id"], planner)
+        for value in experiment["thresholds"]:
+            t = column_label(experiment, value)
             rows = cursor.execute(
                 f"SELECT path_length_to_{t}, time_to_{t}, computation_time_to_{t}, average_speed_to_{t} FROM runs "
                 "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
                 f"WHERE experimentid = ? AND plannerConfigs.name = ? AND reached_{t} = 1",
                 (experiment["id"], planner)).fetchall()
             speed = mean_std([r[3] for r in rows])
-            lines.append(f"| {planner} | {area:g} m^2 | {len(rows)} / {runs} | {fmt(mean_std([r[0] for r in rows]), 'm')} "
+            lines.append(f"| {planner} | {threshold_text(experiment, value)} | {len(rows)} / {runs} | {fmt(mean_std([r[0] for r in rows]), 'm')} "
                          f"| {fmt(mean_std([r[1] for r in rows]), 's')} | {fmt(mean_std([r[2] for r in rows]), 's')} "
                          f"| {'NaN' if speed is None else f'{speed[0]:.2f} m/s'} |")
     return "\n".join(lines) + "\n"
@@ -134,8 +144,9 @@ def coverage_plot(cursor, experiment, out):
         axis.plot(range(limit + 1), means, label=f"{planner} ({len(runs)} runs)")
         axis.fill_between(range(limit + 1), [m - s for m, s in zip(means, stds)],
                           [m + s for m, s in zip(means, stds)], alpha=0.2)
-    for area in experiment["thresholds"]:
-        axis.axhline(area, color="grey", linestyle="--", linewidth=0.8)
+    if not experiment["percent"]:
+        for area in experiment["thresholds"]:
+            axis.axhline(area, color="grey", linestyle="--", linewidth=0.8)
     axis.set_xlabel("simulated time (s)")
     axis.set_ylabel("explored area (m^2)")
     axis.set_title(f"{experiment['name']}: explored area, mean +- std")
@@ -163,6 +174,23 @@ def montage(cursor, experiment, out, explore, seed):
     plt.close(figure)
 
 
+def summary(cursor, all_experiments, coverage=0.9):
+    """One row per map and planner: how many runs reached the coverage, and how fast."""
+    lines = [f"## Across maps: time to {coverage:.0%} of the observable area", "",
+             "| map | time limit | method | reached | time to %d %% | path length to %d %% | final coverage |"
+             % (coverage * 100, coverage * 100), "|---|---|---|---|---|---|---|"]
+    for experiment in all_experiments:
+        for planner in planners(cursor, experiment["id"]):
+            series = progress_by_run(cursor, experiment["id"], planner)
+            hits = [h for h in (first_reaching(s, coverage) for s in series) if h]
+            final = mean_std([s[-1][2] * 100 for s in series if s])
+            lines.append(f"| {experiment['name']} | {experiment['timelimit']:g} s | {planner} | {len(hits)} / "
+                         f"{len(series)} | {fmt(mean_std([h[0] for h in hits]), 's')} | "
+                         f"{fmt(mean_std([h[1] for h in hits]), 'm')} | "
+                         f"{'NaN' if final is None else f'{final[0]:.1f} +- {final[1]:.1f} %'} |")
+    return "\n".join(lines) + "\n"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("database")
@@ -175,14 +203,16 @@ def main():
     os.makedirs(arguments.out, exist_ok=True)
     cursor = sqlite3.connect(arguments.database).cursor()
     tables = []
-    for experiment in experiments(cursor):
+    all_experiments = experiments(cursor)
+    for experiment in all_experiments:
         tables.append(table(cursor, experiment))
         figure4(cursor, experiment, arguments.out)
         coverage_plot(cursor, experiment, arguments.out)
         if arguments.explore:
             montage(cursor, experiment, arguments.out, arguments.explore, arguments.seed)
     with open(os.path.join(arguments.out, "table2.md"), "w") as out:
-        out.write("## Table II, reproduced\n\n" + "\n".join(tables))
+        out.write("## Table II, reproduced, one section per map\n\n" + "\n".join(tables))
+        out.write("\n" + summary(cursor, all_experiments))
     print(f"report written to {arguments.out}")
 
 

@@ -23,6 +23,29 @@ void requirePositive(double value, const char *name)
                                     std::to_string(value));
 }
 
+std::vector<Index> knownCells(const OccupancyMap &map)
+{
+    std::vector<Index> cells;
+    for (std::size_t cell = 0; cell < map.geometry().cellCount(); ++cell)
+        if (map.stateOfLinear(cell) != CellState::Unknown)
+            cells.push_back(map.geometry().indexOfLinear(cell));
+    return cells;
+}
+
+/// Copies the known cells of `source` that lie inside `target`; the grids must share their cell size.
+void copyKnownCells(const OccupancyMap &source, OccupancyMap &target)
+{
+    if (std::abs(source.resolution() - target.resolution()) > 1e-9)
+        throw std::invalid_argument("initial_map has cells of " + std::to_string(source.resolution()) +
+                                    " m, the episode's map " + std::to_string(target.resolution()) + " m");
+    for (const Index &cell : knownCells(source))
+    {
+        const Index into = target.geometry().indexOf(source.geometry().centerOf(cell));
+        if (target.geometry().contains(into))
+            target.setCellState(into, source.state(cell));
+    }
+}
+
 }  // namespace
 
 const char *toString(EpisodeOutcome outcome)
@@ -71,8 +94,15 @@ struct Episode::Loop
       , explored(observable, map_in.geometry())
     {
         result.observable_area_m2 = observable.area();
-        for (double area : config.thresholds_m2)
-            result.thresholds.push_back(ThresholdResult{area, false, 0.0, 0.0, 0.0});
+        const std::vector<Index> known = knownCells(map);
+        if (!known.empty())
+        {
+            navigator.onMapUpdate(known, robot.pose());
+            explored.update(map, known);
+        }
+        const std::vector<double> areas = config.thresholds.areas(result.observable_area_m2);
+        for (std::size_t i = 0; i < areas.size(); ++i)
+            result.thresholds.push_back(ThresholdResult{config.thresholds.label(i), areas[i]});
     }
 
     void scanAndIntegrate()
@@ -83,8 +113,8 @@ struct Episode::Loop
         result.explored_area_m2 = explored.exploredArea();
         for (ThresholdResult &threshold : result.thresholds)
             if (!threshold.reached && result.explored_area_m2 >= threshold.area_m2)
-                threshold =
-                    ThresholdResult{threshold.area_m2, true, time_s, result.path_length_m, result.computation_s};
+                threshold = ThresholdResult{threshold.label, threshold.area_m2,    true,
+                                            time_s,          result.path_length_m, result.computation_s};
     }
 
     void record(const Episode::ProgressCallback &progress)
@@ -204,6 +234,8 @@ Episode::Episode(const World &world, GoalPlanner &planner, const EpisodeConfig &
     const GridGeometry bounds =
         GridGeometry::covering(world.geometry().minCorner(), world.geometry().maxCorner(), config.map_resolution_m);
     map_ = std::make_unique<OccupancyMap>(bounds);
+    if (config.initial_map)
+        copyKnownCells(*config.initial_map, *map_);
 }
 
 Episode::~Episode() = default;

@@ -35,10 +35,4 @@ GridGeometry GridGeometry::covering(const Position &min_m, const Position &max_m
     return GridGeometry(first * resolution_m, resolution_m, size.x(), size.y());
 }
 
-Index GridGeometry::indexOf(const Position &position_m) const
-{
-    const Eigen::Vector2d cell = ((position_m - origin_m_) / resolution_m_).array().floor();
-    return cell.cast<int>();
-}
-
 }  // namespace nbv

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "LoaderSupport.hpp"
+#include "OctreeFile.hpp"
 #include "SliceOctreeWriter.hpp"
 #include "nbv/RayTraversal.hpp"
 
@@ -13,12 +15,6 @@ namespace nbv
 {
 namespace
 {
-bool hasExtension(const std::string &path, const std::string &extension)
-{
-    return path.size() >= extension.size() &&
-           path.compare(path.size() - extension.size(), extension.size(), extension) == 0;
-}
-
 std::shared_ptr<octomap::OcTree> makeTree(double resolution_m, const SensorModel &model)
 {
     auto tree = std::make_shared<octomap::OcTree>(resolution_m);
@@ -28,27 +24,6 @@ std::shared_ptr<octomap::OcTree> makeTree(double resolution_m, const SensorModel
     tree->setClampingThresMax(model.clamping_max);
     tree->setOccupancyThres(model.occupancy_threshold);
     return tree;
-}
-
-std::shared_ptr<octomap::OcTree> readTree(const std::string &path)
-{
-    if (hasExtension(path, ".bt"))
-    {
-        auto tree = std::make_shared<octomap::OcTree>(0.05);
-        if (!tree->readBinary(path))
-            throw std::runtime_error("cannot read OctoMap binary file '" + path + "': missing or not a .bt octree");
-        return tree;
-    }
-    if (hasExtension(path, ".ot"))
-    {
-        std::unique_ptr<octomap::AbstractOcTree> abstract(octomap::AbstractOcTree::read(path));
-        auto *tree = dynamic_cast<octomap::OcTree *>(abstract.get());
-        if (tree == nullptr)
-            throw std::runtime_error("cannot read OctoMap file '" + path + "': missing or not an OcTree");
-        abstract.release();
-        return std::shared_ptr<octomap::OcTree>(tree);
-    }
-    throw std::runtime_error("cannot read map '" + path + "': expected a .bt or .ot OctoMap file");
 }
 
 SensorModel modelOf(const octomap::OcTree &tree)
@@ -95,9 +70,7 @@ OccupancyMap &OccupancyMap::operator=(OccupancyMap &&) noexcept = default;
 
 OccupancyMap OccupancyMap::load(const std::string &path)
 {
-    std::shared_ptr<octomap::OcTree> tree = readTree(path);
-    if (tree->size() == 0)
-        throw std::runtime_error("map '" + path + "' holds an empty octree");
+    std::shared_ptr<octomap::OcTree> tree = loader::readOctreeFile(path);
     double min_x, min_y, min_z, max_x, max_y, max_z;
     tree->getMetricMin(min_x, min_y, min_z);
     tree->getMetricMax(max_x, max_y, max_z);
@@ -111,9 +84,9 @@ OccupancyMap OccupancyMap::load(const std::string &path)
 void OccupancyMap::save(const std::string &path) const
 {
     bool written = false;
-    if (hasExtension(path, ".bt"))
+    if (loader::endsWith(path, ".bt"))
         written = tree_->writeBinaryConst(path);
-    else if (hasExtension(path, ".ot"))
+    else if (loader::endsWith(path, ".ot"))
         written = tree_->write(path);
     else
         throw std::runtime_error("cannot write map '" + path + "': expected a .bt or .ot file name");

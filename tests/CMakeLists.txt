@@ -21,11 +21,15 @@ foreach(core_test
         FootprintCheckerTest
         FrontierSearchTest
         GridGeometryTest
+        HouseExpoWorldTest
         LaserScannerTest
         MapServerLoaderTest
+        MapDefaultsTest
         OccupancyMapTest
+        OctoMapWorldTest
         RayTraversalTest
         RobotTest
+        StartPoseTest
         VisibilityGainTest
         WorldLoaderTest
         WorldTest)
@@ -64,6 +68,20 @@ foreach(planner rh_nbv rrt_frontier nearest_frontier)
                      --out ${CMAKE_BINARY_DIR}/test_out/short_episode_${planner})
 endforeach()
 
+# Every bundled real map runs from its sidecar's defaults (seeded start pose, relative thresholds).
+foreach(map willow-full.yaml tb3_world.yaml nav2_depot.yaml geb079.bt houseexpo_room_0000.json)
+    add_test(NAME nbv_explore.bundled_map.${map}
+             COMMAND nbv_explore --map ${PROJECT_SOURCE_DIR}/maps/${map} --time-limit 30 --quiet
+                     --out ${CMAKE_BINARY_DIR}/test_out/bundled_${map})
+    set_tests_properties(nbv_explore.bundled_map.${map} PROPERTIES
+                         PASS_REGULAR_EXPRESSION "50 % \\([0-9.]+ m\\^2\\)")
+endforeach()
+add_test(NAME nbv_explore.relative_thresholds
+         COMMAND nbv_explore --time-limit 30 --thresholds 1%,2% --quiet --out ${CMAKE_BINARY_DIR}/test_out/relative)
+set_tests_properties(nbv_explore.relative_thresholds PROPERTIES PASS_REGULAR_EXPRESSION "2 % \\([0-9.]+ m\\^2\\) reached")
+add_test(NAME nbv_explore.rejects_mixed_thresholds COMMAND nbv_explore --thresholds 10%,20 --out ${CMAKE_BINARY_DIR}/test_out)
+set_tests_properties(nbv_explore.rejects_mixed_thresholds PROPERTIES PASS_REGULAR_EXPRESSION "--thresholds expects")
+
 # The micro-benchmark builds and runs (figures come from running it by hand, see benchmarks/README.md).
 if(TARGET scan_integration_benchmark)
     add_test(NAME scan_integration_benchmark.smoke
@@ -73,7 +91,8 @@ endif()
 # nbv_benchmark end to end: OMPL logs into ompl_benchmark_statistics' SQLite tables, -j independence, shards.
 add_test(NAME nbv_benchmark.smoke
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_smoke.py $<TARGET_FILE:nbv_benchmark>
-                 ${PROJECT_SOURCE_DIR}/scripts/report.py ${CMAKE_BINARY_DIR}/test_out/benchmark_smoke)
+                 ${PROJECT_SOURCE_DIR}/scripts/report.py ${CMAKE_BINARY_DIR}/test_out/benchmark_smoke
+                 ${PROJECT_SOURCE_DIR}/maps)
 
 # The decision benchmark: every planner solves one decision on a shipped partial map; the log loads into SQLite.
 add_test(NAME nbv_decision_benchmark.smoke

@@ -56,7 +56,7 @@ EpisodeConfig config()
     EpisodeConfig episode;
     episode.start = nbv::Pose2{1.0, 1.0, 0.0};
     episode.time_limit_s = 120.0;
-    episode.thresholds_m2 = {5.0, 20.0, 1000.0};
+    episode.thresholds = nbv::CoverageThresholds::squareMetres({5.0, 20.0, 1000.0});
     return episode;
 }
 
@@ -157,4 +157,25 @@ TEST(Episode, RefusesAStartInsideAWall)
     bad = config();
     bad.control_period_s = 0.0;
     EXPECT_THROW(Episode(world, planner, bad), std::invalid_argument);
+}
+
+TEST(Episode, AnInitialMapCountsAsExploredFromTheStart)
+{
+    const nbv::World world = twoRooms();
+    auto initial = std::make_shared<nbv::OccupancyMap>(
+        nbv::GridGeometry::covering(world.geometry().minCorner(), world.geometry().maxCorner(), 0.05));
+    for (int column = 10; column < 50; ++column)  // a 2 x 2 m known-free patch of the left room
+        for (int row = 10; row < 50; ++row)
+            initial->setCellState(nbv::Index(column, row), nbv::CellState::Free);
+    EpisodeConfig with_map = config();
+    with_map.time_limit_s = 1.0;
+    with_map.initial_map = initial;
+    WaypointPlanner planner({});
+    const nbv::EpisodeResult result = Episode(world, planner, with_map).run();
+    ASSERT_FALSE(result.coverage_log.empty());
+    EXPECT_GE(result.coverage_log.front().explored_m2, 4.0);
+
+    EpisodeConfig coarse = with_map;
+    coarse.initial_map = std::make_shared<nbv::OccupancyMap>(nbv::GridGeometry(Position(0, 0), 0.1, 10, 10));
+    EXPECT_THROW(Episode(world, planner, coarse), std::invalid_argument);
 }

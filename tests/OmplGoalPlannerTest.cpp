@@ -11,9 +11,9 @@ nbv::EpisodeResult exploreMaze(unsigned int seed, double time_limit_s)
     const nbv::WorldFile maze = nbv::loadMapServerWorld(std::string(NBV_MAPS_DIR) + "/maze_20x20.yaml");
     nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{"overshoot_rrt", {}, 0.2, 5.0, seed});
     nbv::EpisodeConfig config;
-    config.start = *maze.start_pose;
+    config.start = *maze.defaults.start_pose;
     config.time_limit_s = time_limit_s;
-    config.thresholds_m2 = maze.coverage_thresholds_m2;
+    config.thresholds = *maze.defaults.thresholds;
     config.seed = seed;
     nbv::Episode episode(maze.world, planner, config);
     return episode.run();

@@ -34,7 +34,7 @@ void expectLoadError(const std::string &path, const std::string &fragment)
 TEST(WorldLoader, ReadsMovingAiGridsTopRowFirst)
 {
     const std::string path = writeFile("tiny.map", "type octile\nheight 2\nwidth 4\nmap\n@.GS\nOTW.\n");
-    const nbv::WorldFile file = nbv::loadWorld(path, nbv::WorldLoadOptions{0.5});
+    const nbv::WorldFile file = nbv::loadWorld(path, nbv::WorldLoadOptions{0.5, std::nullopt});
     const nbv::World &world = file.world;
     EXPECT_EQ(world.geometry().width(), 4);
     EXPECT_EQ(world.geometry().height(), 2);
@@ -47,7 +47,7 @@ TEST(WorldLoader, ReadsMovingAiGridsTopRowFirst)
     EXPECT_TRUE(world.isWall(Index(1, 0)));   // 'T'
     EXPECT_TRUE(world.isWall(Index(2, 0)));   // 'W'
     EXPECT_FALSE(world.isWall(Index(3, 0)));  // '.'
-    EXPECT_FALSE(file.start_pose.has_value());
+    EXPECT_FALSE(file.defaults.start_pose.has_value());
 }
 
 TEST(WorldLoader, PicksTheLoaderByExtension)
@@ -67,7 +67,7 @@ TEST(WorldLoader, NamesTheFileAndTheReasonForABadMovingAiMap)
     expectLoadError(writeFile("short.map", "type octile\nheight 3\nwidth 2\nmap\n..\n..\n"), "truncated");
     expectLoadError(writeFile("wide.map", "type octile\nheight 1\nwidth 2\nmap\n...\n"), "has 3 cells");
     expectLoadError(writeFile("char.map", "type octile\nheight 1\nwidth 2\nmap\n.x\n"), "unknown cell 'x'");
-    EXPECT_THROW(
-        nbv::loadWorld(writeFile("ok.map", "type octile\nheight 1\nwidth 1\nmap\n.\n"), nbv::WorldLoadOptions{0.0}),
-        std::invalid_argument);
+    EXPECT_THROW(nbv::loadWorld(writeFile("ok.map", "type octile\nheight 1\nwidth 1\nmap\n.\n"),
+                                nbv::WorldLoadOptions{0.0, std::nullopt}),
+                 std::invalid_argument);
 }

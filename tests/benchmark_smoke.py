@@ -2,7 +2,7 @@
 """End-to-end check of nbv_benchmark: its logs load with ompl_benchmark_statistics into the usual SQLite tables,
 a trial's result does not depend on -j, and the shards of a sweep merge into the whole sweep.
 
-usage: benchmark_smoke.py NBV_BENCHMARK REPORT_SCRIPT OUT_DIR
+usage: benchmark_smoke.py NBV_BENCHMARK REPORT_SCRIPT OUT_DIR MAPS_DIR
 """
 import os
 import shutil
@@ -10,7 +10,7 @@ import sqlite3
 import subprocess
 import sys
 
-benchmark, report, out = sys.argv[1], sys.argv[2], sys.argv[3]
+benchmark, report, out, maps = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
 shutil.rmtree(out, ignore_errors=True)
 common = ["--planners", "overshoot_rrt,nearest_frontier", "--trials", "2", "--time-limit", "40", "--quiet"]
 
@@ -53,8 +53,10 @@ whole = runs(c)
 
 # The report step reads the database (Debian's Python, which has matplotlib).
 subprocess.run(["/usr/bin/python3", report, out + "/j2.db", out + "/report"], check=True, stdout=subprocess.DEVNULL)
-table = open(out + "/report/table2.md").read()
+report_text = open(out + "/report/table2.md").read()
+table, summary = report_text.split("## Across maps")
 assert table.count("| overshoot_rrt |") == 3 and table.count("| nearest_frontier |") == 3, table
+assert summary.count("| maze_20x20 |") == 2, summary
 for figure in ["fig4_maze_20x20.png", "coverage_maze_20x20.png"]:
     assert os.path.getsize(os.path.join(out, "report", figure)) > 10000, figure
 
@@ -66,4 +68,19 @@ run(["--shard", "2/2", "--out", out + "/shards"])
 load([out + "/shards/maze_20x20.shard1-of-2.log"], out + "/shards.db")
 merged = load([out + "/shards/maze_20x20.shard2-of-2.log"], out + "/shards.db", append=True)
 assert runs(merged) == whole, "the shards do not add up to the sweep"
+# Several maps, each with its sidecar's time limit and relative thresholds, and a summary across them.
+plan, depot = maps + "/houseexpo_room_0000.json", maps + "/tb3_world.yaml"
+subprocess.run([benchmark, "--maps", plan + "," + depot, "--planners", "nearest_frontier", "--trials", "1", "--quiet",
+                "--out", out + "/maps"], check=True, stdout=subprocess.DEVNULL)
+c = load([out + "/maps/houseexpo_room_0000.log", out + "/maps/tb3_world.log"], out + "/maps.db")
+assert sorted(c.execute("SELECT name, timelimit, threshold_unit FROM experiments").fetchall()) == [
+    ("houseexpo_room_0000", 600.0, "percent"), ("tb3_world", 300.0, "percent")]
+assert c.execute("SELECT COUNT(*) FROM runs WHERE reached_90pct = 1").fetchone()[0] == 2
+subprocess.run(["/usr/bin/python3", report, out + "/maps.db", out + "/maps_report"], check=True,
+               stdout=subprocess.DEVNULL)
+summary = open(out + "/maps_report/table2.md").read().split("## Across maps")[1]
+assert "| houseexpo_room_0000 | 600 s | nearest_frontier | 1 / 1 |" in summary, summary
+assert "| tb3_world | 300 s | nearest_frontier | 1 / 1 |" in summary, summary
+for figure in ["coverage_houseexpo_room_0000.png", "coverage_tb3_world.png"]:
+    assert os.path.getsize(os.path.join(out, "maps_report", figure)) > 10000, figure
 print("benchmark smoke test passed:", len(whole), "runs")

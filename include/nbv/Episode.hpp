@@ -8,6 +8,7 @@
 #include "nbv/ExplorationMetrics.hpp"
 #include "nbv/GoalPlanner.hpp"
 #include "nbv/LaserScanner.hpp"
+#include "nbv/MapDefaults.hpp"
 #include "nbv/Navigator.hpp"
 #include "nbv/OccupancyMap.hpp"
 #include "nbv/Robot.hpp"
@@ -20,8 +21,8 @@ struct EpisodeConfig
 {
     Pose2 start;
     double time_limit_s{900.0};
-    /// Coverage thresholds in square metres; the paper's maze uses 120, 240 and 360.
-    std::vector<double> thresholds_m2;
+    /// Coverage levels whose metrics are recorded; the paper's maze uses 120, 240 and 360 m^2.
+    CoverageThresholds thresholds;
     double map_resolution_m{0.05};
     double control_period_s{0.1};
     /// The robot's motion is integrated, and checked against the walls, at this step.
@@ -35,6 +36,9 @@ struct EpisodeConfig
     /// the spot this long, scanning, before it asks again.
     double recovery_turn_s{1.0};
     unsigned seed{1};
+    /// A partial map the robot starts with (for example a `.bt` from an earlier run), or none. Its known cells are
+    /// copied into the episode's map, which must have the same resolution, and count as explored from the start.
+    std::shared_ptr<const OccupancyMap> initial_map;
     RobotConfig robot;
     LaserConfig laser;
     NavigatorConfig navigation;

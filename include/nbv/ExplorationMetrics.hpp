@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "nbv/OccupancyMap.hpp"
@@ -46,6 +47,8 @@ private:
 /// The metrics of DESIGN.md at one coverage threshold: values when the explored area first reached it.
 struct ThresholdResult
 {
+    /// The threshold as configured: "120 m^2" or "90 %".
+    std::string label;
     double area_m2{0.0};
     bool reached{false};
     double time_s{0.0};

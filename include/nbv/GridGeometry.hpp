@@ -34,7 +34,10 @@ public:
     bool containsPoint(const Position &position_m) const { return contains(indexOf(position_m)); }
 
     /// The cell holding a position; may lie outside the grid (check with contains()).
-    Index indexOf(const Position &position_m) const;
+    Index indexOf(const Position &position_m) const
+    {
+        return ((position_m - origin_m_) / resolution_m_).array().floor().cast<int>();
+    }
     Position centerOf(const Index &index) const
     {
         return origin_m_ + (index.cast<double>() + Position(0.5, 0.5)) * resolution_m_;

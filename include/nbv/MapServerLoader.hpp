@@ -1,28 +1,28 @@
 #pragma once
 
-#include <optional>
 #include <string>
-#include <vector>
 
-#include "nbv/Types.hpp"
+#include "nbv/MapDefaults.hpp"
 #include "nbv/World.hpp"
 
 namespace nbv
 {
-/// A world read from a map file, with the defaults that the file's sidecar keys carry.
+/// A world read from a map file, with the exploration defaults that come with it.
 struct WorldFile
 {
     std::string path;
     World world;
-    /// `start_pose: [x, y, yaw]` in the YAML, if present.
-    std::optional<Pose2> start_pose;
-    /// `coverage_thresholds_m2: [a, b, ...]` in the YAML, if present.
-    std::vector<double> coverage_thresholds_m2;
+    MapDefaults defaults;
 };
 
-/// Reads a ROS map_server map (YAML + PGM, P5 or P2) as ground truth: a cell is free when its occupancy
-/// p = (255 - v) / 255 (v / 255 with `negate: 1`) lies below `free_thresh`; every other cell is a wall.
-/// Image row 0 is the top of the map; `origin` is the world position of the bottom-left pixel.
+/// Reads a ROS map_server map (YAML naming a PGM, P5 or P2, or a PNG image) as ground truth. Every map_server key
+/// is honoured: `mode` (`trinary`, `scale`, `raw`), `negate`, `occupied_thresh`, `free_thresh`, `origin` with a
+/// yaw (the image is resampled into the world's axes), an image path relative to the YAML.
+///
+/// A cell is free when map_server would call it free: p = (255 - v) / 255 (v / 255 with `negate: 1`) below
+/// `free_thresh`; in `raw` mode the pixel value v is the occupancy in percent, free when v / 100 < `free_thresh`.
+/// Every other cell, occupied or unknown, is a wall. Image row 0 is the top of the map; `origin` is the world pose
+/// of the bottom-left pixel. Sidecar keys in the YAML (MapDefaults) are read too.
 /// Throws std::runtime_error naming the file and the reason for any file it cannot read.
 WorldFile loadMapServerWorld(const std::string &yaml_path);
 

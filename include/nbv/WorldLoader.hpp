@@ -1,26 +1,29 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
+#include "nbv/HouseExpoWorld.hpp"
+#include "nbv/MapDefaults.hpp"
 #include "nbv/MapServerLoader.hpp"
+#include "nbv/MovingAiWorld.hpp"
+#include "nbv/OctoMapWorld.hpp"
 
 namespace nbv
 {
-/// Settings for map formats that do not carry their own scale.
+/// Settings for formats that do not carry them; each falls back to the map's sidecar, then to the default here.
 struct WorldLoadOptions
 {
-    /// Size of one MovingAI grid cell (m).
-    double cell_size_m{0.05};
+    /// Cell size of MovingAI and HouseExpo maps (m); default 0.05.
+    std::optional<double> cell_size_m;
+    /// Height band of OctoMap worlds; default z 0.2 .. 0.5 m.
+    std::optional<HeightBand> height_band;
 };
 
-/// Reads a MovingAI benchmark grid (`type`, `height`, `width`, `map`, then one text row per line, the first row the
-/// top of the map): `.`, `G` and `S` are passable, `@`, `O`, `T` and `W` blocked. Throws std::runtime_error naming
-/// the file and the reason for a file it cannot read (bad header, absurd size, short or long rows, an unknown
-/// character) and std::invalid_argument for a cell size that is not positive.
-WorldFile loadMovingAiWorld(const std::string &path, double cell_size_m);
-
 /// One entry point for every supported world format, picked by the file's extension: `.yaml` / `.yml`
-/// (map_server), `.map` (MovingAI). Throws std::runtime_error naming the file for any other.
+/// (map_server), `.map` (MovingAI), `.bt` / `.ot` (OctoMap, sliced), `.json` (HouseExpo). The map's sidecar
+/// (sidecarPathFor) is read when it exists; its keys override those in a map_server YAML.
+/// Throws std::runtime_error naming the file for an unknown format or a file that cannot be read.
 WorldFile loadWorld(const std::string &path, const WorldLoadOptions &options = {});
 
 }  // namespace nbv

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <optional>
+
+#include "nbv/Episode.hpp"
+#include "nbv/WorldLoader.hpp"
+
+namespace nbv_apps
+{
+/// Used where neither the command line nor the map's sidecar sets a time limit.
+constexpr double kDefaultTimeLimit_s = 900.0;
+/// A seeded start pose keeps this much room between the robot's body and the nearest wall.
+constexpr double kStartClearanceMargin_m = 0.15;
+
+/// What the command line may set for an episode; anything unset comes from the map's defaults.
+struct EpisodeOverrides
+{
+    std::optional<nbv::Pose2> start;
+    std::optional<double> time_limit_s;
+    std::optional<nbv::CoverageThresholds> thresholds;
+};
+
+/// The start pose: the override, else the map's `start_pose`, else one drawn from the seed (nbv::chooseStartPose).
+nbv::Pose2 startPoseFor(const nbv::WorldFile &world, const nbv::EpisodeConfig &config,
+                        const std::optional<nbv::Pose2> &start, unsigned seed);
+double timeLimitFor(const nbv::WorldFile &world, const std::optional<double> &time_limit_s);
+
+/// An episode's configuration on `world` with `seed`, the overrides applied.
+nbv::EpisodeConfig episodeConfigFor(const nbv::WorldFile &world, unsigned seed, const EpisodeOverrides &overrides);
+
+}  // namespace nbv_apps

@@ -1,0 +1,105 @@
+// Times what a tool does before an episode can start, for each map given: reading the file into its ground truth
+// (loadWorld, with the sidecar), drawing a start pose (chooseStartPose) and building the observable area from it;
+// then, with --episode S, runs one overshoot-RRT episode of S simulated seconds and reports its speed against real
+// time. Target (issue "Real environments"): well under a second for the Willow Garage map, and episodes at least
+// 100x faster than real time.
+//
+//   map_load_benchmark [--repeat N] [--episode S] MAP...
+
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "nbv/Episode.hpp"
+#include "nbv/StartPose.hpp"
+#include "nbv/WorldLoader.hpp"
+#include "nbv_ompl/OmplGoalPlanner.hpp"
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+template <typename Work>
+double medianSeconds(int repeat, Work &&work)
+{
+    std::vector<double> seconds;
+    for (int i = 0; i < repeat; ++i)
+    {
+        const auto start = Clock::now();
+        work();
+        seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    }
+    std::sort(seconds.begin(), seconds.end());
+    return seconds[seconds.size() / 2];
+}
+
+void measureMap(const std::string &path, int repeat, double episode_s)
+{
+    nbv::WorldFile file;
+    const double load_s = medianSeconds(repeat, [&] { file = nbv::loadWorld(path); });
+    const nbv::EpisodeConfig defaults;
+    const double clearance_m = defaults.robot.radius_m + 0.15;
+    nbv::Pose2 start;
+    const double start_s = medianSeconds(repeat, [&] { start = nbv::chooseStartPose(file.world, clearance_m, 1); });
+    const nbv::GridGeometry map_grid = nbv::GridGeometry::covering(
+        file.world.geometry().minCorner(), file.world.geometry().maxCorner(), defaults.map_resolution_m);
+    double observable_m2 = 0.0;
+    const double observable_s = medianSeconds(
+        repeat, [&] { observable_m2 = nbv::ObservableArea(file.world, map_grid, start.position()).area(); });
+    const nbv::GridGeometry &grid = file.world.geometry();
+    std::printf("%s\n  world %d x %d cells of %.3f m (%.1f x %.1f m), %.1f m^2 free, observable %.1f m^2\n",
+                path.c_str(), grid.width(), grid.height(), grid.resolution(), grid.width() * grid.resolution(),
+                grid.height() * grid.resolution(), file.world.freeCellCount() * grid.cellArea(), observable_m2);
+    std::printf("  load %.1f ms, start pose %.1f ms, observable area %.1f ms: total %.1f ms (median of %d)\n",
+                1e3 * load_s, 1e3 * start_s, 1e3 * observable_s, 1e3 * (load_s + start_s + observable_s), repeat);
+    if (episode_s <= 0.0)
+        return;
+    nbv::EpisodeConfig config;
+    config.start = start;
+    config.time_limit_s = episode_s;
+    nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{"overshoot_rrt", {}, config.robot.radius_m, 5.0, 1});
+    nbv::Episode episode(file.world, planner, config);
+    const nbv::EpisodeResult result = episode.run();
+    std::printf("  episode: %.0f s simulated in %.2f s of wall time = %.0fx real time (%s, %.1f %% explored)\n",
+                result.simulated_time_s, result.wall_time_s, result.simulated_time_s / result.wall_time_s,
+                nbv::toString(result.outcome), 100.0 * result.coverage);
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    int repeat = 5;
+    double episode_s = 0.0;
+    std::vector<std::string> maps;
+    try
+    {
+        for (int i = 1; i < argc; ++i)
+        {
+            const std::string argument = argv[i];
+            if ((argument == "--repeat" || argument == "--episode") && i + 1 < argc)
+                (argument == "--repeat" ? repeat = std::max(1, std::stoi(argv[++i]))
+                                        : episode_s = std::stod(argv[++i]));
+            else if (argument.rfind("--", 0) == 0)
+                throw std::invalid_argument("unknown option '" + argument + "'");
+            else
+                maps.push_back(argument);
+        }
+        if (maps.empty())
+            throw std::invalid_argument("usage: map_load_benchmark [--repeat N] [--episode S] MAP...");
+        for (const std::string &map : maps)
+            measureMap(map, repeat, episode_s);
+        return 0;
+    }
+    catch (const std::exception &error)
+    {
+        std::cerr << "map_load_benchmark: " << error.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "nbv/Types.hpp"
+
+namespace nbv
+{
+/// Coverage levels at which an episode records its metrics: absolute areas, as the paper gives for its maze, or
+/// percentages of the observable area, which carry over to maps of any size.
+struct CoverageThresholds
+{
+    enum class Unit
+    {
+        SquareMetres,
+        PercentOfObservable
+    };
+    Unit unit{Unit::PercentOfObservable};
+    std::vector<double> values{50.0, 70.0, 90.0};
+
+    static CoverageThresholds squareMetres(std::vector<double> areas_m2);
+    static CoverageThresholds percent(std::vector<double> percentages);
+
+    /// The thresholds as areas, given the observable area of the episode.
+    std::vector<double> areas(double observable_area_m2) const;
+    /// "120 m^2" or "90 %".
+    std::string label(std::size_t i) const;
+    /// The same as a column-name fragment: "120" or "90pct".
+    std::string columnLabel(std::size_t i) const;
+};
+
+/// What a map's sidecar says about exploring it. Every field is optional; the tools fall back to their defaults.
+struct MapDefaults
+{
+    std::optional<Pose2> start_pose;
+    std::optional<CoverageThresholds> thresholds;
+    std::optional<double> time_limit_s;
+    /// Cell size of formats without a scale of their own (MovingAI, HouseExpo).
+    std::optional<double> cell_size_m;
+    /// Height band of an OctoMap world.
+    std::optional<double> slice_min_z_m;
+    std::optional<double> slice_max_z_m;
+
+    /// Fields set in `other` replace ours.
+    void update(const MapDefaults &other);
+};
+
+/// The sidecar of a map file: the same path with its extension replaced by `.exploration.yaml`
+/// (`maps/geb079.bt` -> `maps/geb079.exploration.yaml`).
+std::string sidecarPathFor(const std::string &map_path);
+
+/// Reads a sidecar: flat YAML with the keys `start_pose: [x, y, yaw]`, `coverage_thresholds_m2: [..]` or
+/// `coverage_thresholds_percent: [..]`, `time_limit_s`, `cell_size_m`, `slice_min_z_m`, `slice_max_z_m`.
+/// Throws std::runtime_error naming the file for an unknown key or a bad value.
+MapDefaults loadMapDefaults(const std::string &sidecar_path);
+
+/// The sidecar of `map_path` if it exists, else no defaults.
+MapDefaults loadMapDefaultsFor(const std::string &map_path);
+
+}  // namespace nbv

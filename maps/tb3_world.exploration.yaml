@@ -1,0 +1,3 @@
+# nbv_explore's defaults for the TurtleBot3 world (see maps/README.md). Start poses are drawn from the seed.
+coverage_thresholds_percent: [50, 70, 90]
+time_limit_s: 300

@@ -1,0 +1,89 @@
+#include "nbv/MapDefaults.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+#include "LoaderSupport.hpp"
+#include "MapDefaultsParsing.hpp"
+
+namespace nbv
+{
+namespace
+{
+std::string formatValue(double value)
+{
+    std::ostringstream out;
+    out << value;
+    return out.str();
+}
+
+}  // namespace
+
+CoverageThresholds CoverageThresholds::squareMetres(std::vector<double> areas_m2)
+{
+    return CoverageThresholds{Unit::SquareMetres, std::move(areas_m2)};
+}
+
+CoverageThresholds CoverageThresholds::percent(std::vector<double> percentages)
+{
+    return CoverageThresholds{Unit::PercentOfObservable, std::move(percentages)};
+}
+
+std::vector<double> CoverageThresholds::areas(double observable_area_m2) const
+{
+    std::vector<double> result;
+    for (double value : values)
+        result.push_back(unit == Unit::SquareMetres ? value : value / 100.0 * observable_area_m2);
+    return result;
+}
+
+std::string CoverageThresholds::label(std::size_t i) const
+{
+    return formatValue(values.at(i)) + (unit == Unit::SquareMetres ? " m^2" : " %");
+}
+
+std::string CoverageThresholds::columnLabel(std::size_t i) const
+{
+    std::string text = formatValue(values.at(i));
+    for (char &c : text)
+        if (c == '.')
+            c = '_';
+    return unit == Unit::SquareMetres ? text : text + "pct";
+}
+
+void MapDefaults::update(const MapDefaults &other)
+{
+    const auto take = [](auto &mine, const auto &theirs)
+    {
+        if (theirs)
+            mine = theirs;
+    };
+    take(start_pose, other.start_pose);
+    take(thresholds, other.thresholds);
+    take(time_limit_s, other.time_limit_s);
+    take(cell_size_m, other.cell_size_m);
+    take(slice_min_z_m, other.slice_min_z_m);
+    take(slice_max_z_m, other.slice_max_z_m);
+}
+
+std::string sidecarPathFor(const std::string &map_path)
+{
+    return std::filesystem::path(map_path).replace_extension(".exploration.yaml").string();
+}
+
+MapDefaults loadMapDefaults(const std::string &sidecar_path)
+{
+    const loader::FlatYaml keys = loader::readFlatYaml(sidecar_path);
+    for (const auto &[key, value] : keys)
+        if (!loader::isMapDefaultsKey(key))
+            loader::fail(sidecar_path, "unknown key '" + key + "'");
+    return loader::parseMapDefaults(keys, sidecar_path);
+}
+
+MapDefaults loadMapDefaultsFor(const std::string &map_path)
+{
+    const std::string sidecar = sidecarPathFor(map_path);
+    return std::filesystem::exists(sidecar) ? loadMapDefaults(sidecar) : MapDefaults{};
+}
+
+}  // namespace nbv

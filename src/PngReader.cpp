@@ -1,0 +1,37 @@
+#include <png.h>
+
+#include "GreyImage.hpp"
+#include "LoaderSupport.hpp"
+
+namespace nbv::loader
+{
+GreyImage readPng(const std::string &path)
+{
+    png_image png{};
+    png.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_file(&png, path.c_str()))
+        fail(path, std::string("not a readable PNG image (") + png.message + ")");
+    const std::size_t pixels = static_cast<std::size_t>(png.width) * static_cast<std::size_t>(png.height);
+    if (pixels == 0 || pixels > kMaxImagePixels)
+    {
+        png_image_free(&png);
+        fail(path, "PNG of " + std::to_string(png.width) + " x " + std::to_string(png.height) +
+                       " pixels is empty or too large");
+    }
+    // RGB, not libpng's grey conversion: map_server takes the plain mean of the colour channels.
+    png.format = PNG_FORMAT_RGB;
+    std::vector<png_byte> rgb(PNG_IMAGE_SIZE(png));
+    if (!png_image_finish_read(&png, nullptr, rgb.data(), 0, nullptr))
+        fail(path, std::string("PNG image data is broken (") + png.message + ")");
+
+    GreyImage image;
+    image.width = static_cast<int>(png.width);
+    image.height = static_cast<int>(png.height);
+    image.max_value = 255;
+    image.samples.resize(pixels);
+    for (std::size_t i = 0; i < pixels; ++i)
+        image.samples[i] = static_cast<std::uint16_t>((rgb[3 * i] + rgb[3 * i + 1] + rgb[3 * i + 2]) / 3);
+    return image;
+}
+
+}  // namespace nbv::loader
