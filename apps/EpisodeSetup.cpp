@@ -14,6 +14,11 @@ nbv::Pose2 startPoseFor(const nbv::WorldFile &world, const nbv::EpisodeConfig &c
     return nbv::chooseStartPose(world.world, config.robot.radius_m + kStartClearanceMargin_m, seed);
 }
 
+double plannerFootprintRadius(const nbv::EpisodeConfig &config)
+{
+    return config.navigation.global.lethal_clearance_m - 0.5 * config.map_resolution_m;
+}
+
 double timeLimitFor(const nbv::WorldFile &world, const std::optional<double> &time_limit_s)
 {
     return time_limit_s.value_or(world.defaults.time_limit_s.value_or(kDefaultTimeLimit_s));

@@ -20,6 +20,11 @@ struct EpisodeOverrides
     std::optional<nbv::CoverageThresholds> thresholds;
 };
 
+/// The footprint radius the exploration planner checks its states with: the navigation stack's, not the bare
+/// robot's. A* keeps cell centres `lethal_clearance_m` from occupied cell centres, which is a gap of that less half a
+/// cell to the cells' faces; a planner that chose views in tighter places would pick goals A* cannot reach.
+double plannerFootprintRadius(const nbv::EpisodeConfig &config);
+
 /// The start pose: the override, else the map's `start_pose`, else one drawn from the seed (nbv::chooseStartPose).
 nbv::Pose2 startPoseFor(const nbv::WorldFile &world, const nbv::EpisodeConfig &config,
                         const std::optional<nbv::Pose2> &start, unsigned seed);

@@ -64,6 +64,11 @@ std::optional<std::vector<Position>> AStarPlanner::plan(const Position &start_m,
     const bool goal_passable = isTraversable(goal);
     const double tolerance_cells = goal_passable ? 0.0 : config_.goal_tolerance_m / resolution;
     const double escape_cells = config_.escape_radius_m / resolution;
+    // A robot that already stands closer to a wall than the lethal clearance may leave through cells at most half a
+    // cell closer than it is, never below the escape clearance (the local planner holds it to the same rule).
+    const double escape_clearance =
+        std::min(config_.lethal_clearance_m,
+                 std::max(config_.escape_clearance_m, clearance_.clearance(start) - 0.5 * resolution));
     const auto heuristic = [&](const Index &cell)
     { return static_cast<float>(std::max(0.0, octileDistance(cell, goal) - tolerance_cells)); };
     const auto passable = [&](const Index &cell)
@@ -71,7 +76,7 @@ std::optional<std::vector<Position>> AStarPlanner::plan(const Position &start_m,
         if (isTraversable(cell))
             return true;
         return map_.state(cell) == CellState::Free && (cell - start).cast<double>().norm() <= escape_cells &&
-               clearance_.clearance(cell) >= config_.escape_clearance_m;
+               clearance_.clearance(cell) >= escape_clearance;
     };
 
     std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open;

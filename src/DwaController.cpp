@@ -1,5 +1,7 @@
 #include "nbv/DwaController.hpp"
 
+#include <optional>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -25,6 +27,14 @@ DwaController::DwaController(const OccupancyMap &map, const ClearanceMap &cleara
                              const DwaConfig &config)
   : map_(map), clearance_(clearance), robot_(robot), config_(config)
 {
+}
+
+double DwaController::requiredClearance(double start_clearance) const
+{
+    // Near a wall the robot may still move, as long as it gets at most half a cell closer (clearance comes in steps:
+    // "not any closer" pins it where the next cell is a hair nearer) and never below the floor.
+    return std::min(config_.safety_clearance_m,
+                    std::max(config_.minimum_clearance_m, start_clearance - 0.5 * map_.resolution()));
 }
 
 Twist DwaController::turnTowards(const Pose2 &pose, const Position &target_m) const
@@ -63,15 +73,44 @@ Twist DwaController::computeCommand(const Pose2 &pose, const Twist &current, con
             }
         }
     if (!std::isfinite(best_cost))
-        return turnTowards(pose, target_m);
+        return escape(pose, start_clearance).value_or(turnTowards(pose, target_m));
+    return best;
+}
+
+std::optional<Twist> DwaController::escape(const Pose2 &pose, double start_clearance) const
+{
+    const double hard_limit = std::min(config_.minimum_clearance_m, start_clearance - 0.5 * map_.resolution());
+    const double v_max = config_.escape_speed_fraction * robot_.max_linear_speed_mps;
+    std::optional<Twist> best;
+    double best_clearance = start_clearance;
+    for (int i = 0; i < config_.linear_samples; ++i)
+        for (int j = 0; j < config_.angular_samples; ++j)
+        {
+            const Twist candidate{
+                sampleAt(-v_max, v_max, i, config_.linear_samples),
+                sampleAt(-robot_.max_angular_speed_radps, robot_.max_angular_speed_radps, j, config_.angular_samples)};
+            Pose2 predicted = pose;
+            bool admissible = true;
+            for (double t = 0.0; t < config_.predict_time_s && admissible; t += config_.predict_step_s)
+            {
+                predicted = integrateUnicycle(predicted, candidate, config_.predict_step_s);
+                const Index cell = map_.geometry().indexOf(predicted.position());
+                admissible = map_.state(cell) == CellState::Free && clearance_.clearance(cell) >= hard_limit;
+            }
+            const double end_clearance = clearance_.clearanceAt(predicted.position());
+            if (admissible && end_clearance > best_clearance)
+            {
+                best_clearance = end_clearance;
+                best = candidate;
+            }
+        }
     return best;
 }
 
 double DwaController::score(const Pose2 &pose, const Twist &candidate, const Position &target_m,
                             double start_clearance) const
 {
-    // Near a wall the robot may still move, as long as it does not get any closer.
-    const double required = std::min(config_.safety_clearance_m, start_clearance - 1e-3);
+    const double required = requiredClearance(start_clearance);
     double min_clearance = std::numeric_limits<double>::infinity();
     Pose2 predicted = pose;
     const int steps = static_cast<int>(std::ceil(config_.predict_time_s / config_.predict_step_s));

@@ -41,7 +41,6 @@ Navigator::Navigator(const OccupancyMap &map, const RobotConfig &robot, const Na
 NavigationStatus Navigator::setGoal(const Position &goal_m, const Pose2 &pose, double time_s)
 {
     goal_m_ = goal_m;
-    best_goal_distance_m_ = (goal_m - pose.position()).norm();
     last_progress_time_s_ = time_s;
     clearance_.rebuildIfStale();
     status_ = replan(pose) ? NavigationStatus::Driving : NavigationStatus::Unreachable;
@@ -58,6 +57,10 @@ bool Navigator::replan(const Pose2 &pose)
     }
     path_ = std::move(*path);
     path_index_ = 0;
+    length_after_.assign(path_.size(), 0.0);
+    for (std::size_t i = path_.size(); i-- > 1;)
+        length_after_[i - 1] = length_after_[i] + (path_[i] - path_[i - 1]).norm();
+    best_remaining_m_ = remainingPathLength(pose.position());
     return true;
 }
 
@@ -101,6 +104,11 @@ void Navigator::advanceAlongPath(const Position &robot_m)
     }
 }
 
+double Navigator::remainingPathLength(const Position &robot_m) const
+{
+    return (path_[path_index_] - robot_m).norm() + length_after_[path_index_];
+}
+
 Position Navigator::lookaheadTarget(const Position &robot_m) const
 {
     for (std::size_t i = path_index_; i < path_.size(); ++i)
@@ -119,10 +127,12 @@ Twist Navigator::computeCommand(const Pose2 &pose, const Twist &twist, double ti
         status_ = NavigationStatus::Reached;
         return {};
     }
-    const double goal_distance = (path_.back() - robot).norm();
-    if (goal_distance < best_goal_distance_m_ - config_.progress_distance_m)
+    advanceAlongPath(robot);
+    // Progress is measured along the path, not as the crow flies: a detour around a wall is progress.
+    const double remaining = remainingPathLength(robot);
+    if (remaining < best_remaining_m_ - config_.progress_distance_m)
     {
-        best_goal_distance_m_ = goal_distance;
+        best_remaining_m_ = remaining;
         last_progress_time_s_ = time_s;
     }
     else if (time_s - last_progress_time_s_ > config_.progress_timeout_s)
@@ -130,7 +140,6 @@ Twist Navigator::computeCommand(const Pose2 &pose, const Twist &twist, double ti
         status_ = NavigationStatus::Stalled;
         return {};
     }
-    advanceAlongPath(robot);
     return local_planner_.computeCommand(pose, twist, lookaheadTarget(robot), control_period_s);
 }
 

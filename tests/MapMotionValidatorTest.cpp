@@ -29,24 +29,35 @@ TEST(MapMotionValidator, AgreesWithTheDiscreteValidator)
 
     std::uniform_real_distribution<double> x(0.25, 3.75), y(0.25, 2.75);
     ob::ScopedState<ob::SE2StateSpace> from(si), to(si), ours_last(si), discrete_last(si);
-    int valid = 0;
+    int valid = 0, invalid = 0, verdicts_differ = 0, same_last_valid = 0;
     for (int trial = 0; trial < 3000; ++trial)
     {
-        from->setXY(x(rng), y(rng));
+        do  // checkMotion's contract: the motion starts at a valid state
+            from->setXY(x(rng), y(rng));
+        while (!si->isValid(from.get()));
         to->setXY(x(rng), y(rng));
         std::pair<ob::State *, double> ours_pair(ours_last.get(), 0.0), discrete_pair(discrete_last.get(), 0.0);
         const bool ours_ok = ours.checkMotion(from.get(), to.get(), ours_pair);
         const bool discrete_ok = discrete.checkMotion(from.get(), to.get(), discrete_pair);
-        ASSERT_EQ(ours_ok, discrete_ok) << "trial " << trial;
-        ASSERT_EQ(ours.checkMotion(from.get(), to.get()), discrete_ok);
-        if (!discrete_ok)
+        ASSERT_EQ(ours.checkMotion(from.get(), to.get()), ours_ok) << "trial " << trial;
+        // FCL sweeps the whole way where the discrete validator samples it: ours may only be the stricter.
+        ASSERT_TRUE(!ours_ok || discrete_ok) << "trial " << trial;
+        verdicts_differ += ours_ok != discrete_ok ? 1 : 0;
+        if (!ours_ok && !discrete_ok)
         {
-            ASSERT_DOUBLE_EQ(ours_pair.second, discrete_pair.second) << "trial " << trial;
+            ASSERT_LE(ours_pair.second, discrete_pair.second + 1e-12) << "trial " << trial;
+            same_last_valid += ours_pair.second == discrete_pair.second ? 1 : 0;
+            ++invalid;
         }
         valid += discrete_ok ? 1 : 0;
     }
     EXPECT_GT(valid, 100);  // both kinds of answer were exercised
-    EXPECT_LT(valid, 2900);
+    EXPECT_GT(invalid, 100);
+    RecordProperty("verdicts_differ", verdicts_differ);
+    RecordProperty("same_last_valid", same_last_valid);
+    RecordProperty("invalid", invalid);
+    EXPECT_LE(verdicts_differ, 30);                  // the sweep's extra strictness is a sliver along the way
+    EXPECT_GE(same_last_valid, invalid * 95 / 100);  // and the last valid state is nearly always the same
 }
 
 TEST(MapMotionValidator, NeedsAMapValidityChecker)

@@ -20,9 +20,10 @@ struct AStarConfig
     double clearance_cost_weight{3.0};
     /// When the goal's cell is not traversable, the search ends at the first traversable cell this close to it.
     double goal_tolerance_m{0.3};
-    /// Near the start the robot may be closer to a wall than lethal_clearance_m; it may leave through cells with
-    /// at least this clearance (the robot radius plus a hair) within escape_radius_m of the start.
-    double escape_clearance_m{0.21};
+    /// Near the start the robot may be closer to a wall than lethal_clearance_m; it may leave through cells within
+    /// escape_radius_m of the start that are at most half a cell closer to a wall than it is, and never closer than
+    /// this (DwaConfig::minimum_clearance_m explains the value).
+    double escape_clearance_m{0.245};
     double escape_radius_m{0.5};
 };
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include "nbv/ClearanceMap.hpp"
 #include "nbv/OccupancyMap.hpp"
 #include "nbv/Robot.hpp"
@@ -15,6 +17,11 @@ struct DwaConfig
     int angular_samples{15};
     /// A trajectory whose centre comes closer than this to an occupied cell is not admissible.
     double safety_clearance_m{0.26};
+    /// Below the safety clearance the robot may come at most half a cell closer, and never closer than this (the
+    /// A* planner's escape clearance). Clearance is measured between cell centres, so the true gap can be some
+    /// 0.07 m smaller at 5 cm cells; on that grid no centre distance lies between 0.224 and 0.25 m, so 0.245 means
+    /// "0.25 m or more".
+    double minimum_clearance_m{0.245};
     double target_weight{1.0};
     double heading_weight{0.3};
     double clearance_weight{0.5};
@@ -23,6 +30,8 @@ struct DwaConfig
     double clearance_reward_cap_m{0.6};
     /// With the target more than this off the heading, the robot turns on the spot first.
     double turn_in_place_threshold_rad{1.0};
+    /// When boxed in, the robot may creep forwards or backwards at up to this fraction of its top speed.
+    double escape_speed_fraction{0.5};
 };
 
 /// Picks the velocity command, within what the robot can reach in one control period, whose short constant-twist
@@ -34,15 +43,21 @@ public:
                   const DwaConfig &config = {});
 
     const DwaConfig &config() const { return config_; }
-    /// The command for the next `control_period_s`. Turning on the spot is always safe for a round robot, so when
-    /// no trajectory is admissible the robot stops and turns towards the target.
+    /// The command for the next `control_period_s`. When no trajectory is admissible (the robot has come closer to
+    /// an obstacle than the safety clearance and every way on gets closer still), it creeps, forwards or backwards,
+    /// along the short motion that gains the most clearance; failing that it turns towards the target on the spot,
+    /// which is always safe for a round robot.
     Twist computeCommand(const Pose2 &pose, const Twist &current, const Position &target_m,
                          double control_period_s) const;
 
 private:
+    /// The clearance a trajectory from a pose with `start_clearance` must keep.
+    double requiredClearance(double start_clearance) const;
     /// Cost of one candidate (lower is better), or +infinity if it is not admissible.
     double score(const Pose2 &pose, const Twist &candidate, const Position &target_m, double start_clearance) const;
     Twist turnTowards(const Pose2 &pose, const Position &target_m) const;
+    /// The motion, reverse allowed, that ends farthest from the obstacles without touching one, if any gains.
+    std::optional<Twist> escape(const Pose2 &pose, double start_clearance) const;
 
     const OccupancyMap &map_;
     const ClearanceMap &clearance_;

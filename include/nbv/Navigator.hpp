@@ -19,7 +19,7 @@ struct NavigatorConfig
     double lookahead_m{0.6};
     /// The goal counts as reached when the robot's centre is this close to the end of the path.
     double goal_tolerance_m{0.25};
-    /// A goal is given up when the robot has not come `progress_distance_m` closer to it for this long.
+    /// A goal is given up when the path left to drive has not shrunk by `progress_distance_m` for this long.
     double progress_timeout_s{20.0};
     double progress_distance_m{0.2};
     /// Distances in the clearance field are exact up to this value.
@@ -64,6 +64,8 @@ private:
     bool pathBlocked(const Pose2 &pose) const;
     void advanceAlongPath(const Position &robot_m);
     Position lookaheadTarget(const Position &robot_m) const;
+    /// From the robot to the path point it is at, then along the rest of the path.
+    double remainingPathLength(const Position &robot_m) const;
 
     const OccupancyMap &map_;
     NavigatorConfig config_;
@@ -75,7 +77,8 @@ private:
     Position goal_m_{0.0, 0.0};
     std::vector<Position> path_;
     std::size_t path_index_{0};
-    double best_goal_distance_m_{0.0};
+    std::vector<double> length_after_;  // path length from each path point to the end
+    double best_remaining_m_{0.0};
     double last_progress_time_s_{0.0};
 };
 

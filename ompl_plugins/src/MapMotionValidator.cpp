@@ -4,6 +4,7 @@
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace ob = ompl::base;
@@ -45,6 +46,35 @@ unsigned int MapMotionValidator::firstFailure(const ob::State *s1, const ob::Sta
     return step;
 }
 
+unsigned int MapMotionValidator::lastClearStep(const ob::State *s1, const ob::State *s2, unsigned int segments,
+                                               unsigned int limit) const
+{
+    // The way to step k is clear when FCL finds nothing in the box swept from s1 to it nor in the disk at it: with
+    // s1 valid, that covers the disk at every step before k, so clearness only ever turns off along the way and
+    // a bisection finds where, in a handful of FCL queries instead of one per step.
+    const StatePosition &position = checker_->statePosition();
+    const nbv::Position from = position.position(s1);
+    ob::State *state = si_->allocState();
+    const auto clear = [&](unsigned int step)
+    {
+        si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(step) / segments, state);
+        const nbv::Position to = position.position(state);
+        return !checker_->footprint().sweepCollidesWithOctree(from, to) &&
+               !checker_->footprint().collidesWithOctree(to);
+    };
+    unsigned int last_clear = 0;
+    if (limit > 0 && clear(limit))
+        last_clear = limit;
+    else
+        for (unsigned int blocked = limit; blocked - last_clear > 1;)
+        {
+            const unsigned int middle = last_clear + (blocked - last_clear) / 2;
+            (clear(middle) ? last_clear : blocked) = middle;
+        }
+    si_->freeState(state);
+    return last_clear;
+}
+
 bool MapMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
 {
     std::pair<ob::State *, double> unused(nullptr, 0.0);
@@ -55,24 +85,14 @@ bool MapMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2,
                                      std::pair<ob::State *, double> &last_valid) const
 {
     const unsigned int segments = std::max(1u, si_->getStateSpace()->validSegmentCount(s1, s2));
-    const StatePosition &position = checker_->statePosition();
     unsigned int failure = 0;
     if (straight_)
     {
-        // The cheap slice test at every step, then FCL for the swept box and the end disk.
+        // The cheap slice test at every step, then FCL only for the part of the way the slice lets through.
         failure = firstFailure(s1, s2, segments,
                                [&](const ob::State *state)
                                { return si_->satisfiesBounds(state) && checker_->isKnownFree(state); });
-        const bool slice_clear = failure > segments;
-        if (slice_clear &&
-            !checker_->footprint().sweepCollidesWithOctree(position.position(s1), position.position(s2)) &&
-            !checker_->footprint().collidesWithOctree(position.position(s2)))
-        {
-            valid_++;
-            return true;
-        }
-        if (slice_clear || checker_->footprint().sweepCollidesWithOctree(position.position(s1), position.position(s2)))
-            failure = firstFailure(s1, s2, segments, [&](const ob::State *state) { return si_->isValid(state); });
+        failure = std::min(failure, lastClearStep(s1, s2, segments, failure - 1) + 1);
     }
     else
         failure = firstFailure(s1, s2, segments, [&](const ob::State *state) { return si_->isValid(state); });
