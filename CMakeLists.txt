@@ -49,11 +49,13 @@ add_library(nbv_core SHARED
     src/MapDefaultsParsing.cpp
     src/MapRenderer.cpp
     src/MapServerLoader.cpp
+    src/MapsFromMemory.cpp
     src/MovingAiWorld.cpp
     src/Navigator.cpp
     src/OccupancyMap.cpp
     src/OctoMapWorld.cpp
     src/OctreeFile.cpp
+    src/OctreeSlice.cpp
     src/OmplBenchmarkLog.cpp
     src/PgmReader.cpp
     src/PngReader.cpp

@@ -25,6 +25,7 @@ foreach(core_test
         LaserScannerTest
         MapServerLoaderTest
         MapDefaultsTest
+        MapsFromMemoryTest
         OccupancyMapTest
         OctoMapWorldTest
         RayTraversalTest
@@ -44,7 +45,8 @@ foreach(ompl_test
         OvershootRRTTest
         PlannerRegistryTest
         RhNbvTest
-        RrtFrontierTest)
+        RrtFrontierTest
+        StateSpacesTest)
     nbv_add_test(${ompl_test} nbv_ompl_plugins)
 endforeach()
 

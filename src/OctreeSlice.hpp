@@ -1,0 +1,23 @@
+#pragma once
+
+#include <vector>
+
+#include "nbv/GridGeometry.hpp"
+#include "nbv/OctoMapWorld.hpp"
+#include "nbv/Types.hpp"
+
+namespace nbv
+{
+/// A height band of a 3D OctoMap seen from above, at the tree's resolution over its horizontal extent.
+struct OctreeSlice
+{
+    GridGeometry grid;
+    /// Per cell, row-major: Occupied if any occupied voxel of the band lies over it, Free if only free voxels do,
+    /// Unknown if none is known.
+    std::vector<CellState> cells;
+};
+
+/// Throws std::invalid_argument for an empty band, an empty tree, or a band outside the tree's heights.
+OctreeSlice sliceOctree(const octomap::OcTree &tree, const HeightBand &band);
+
+}  // namespace nbv
