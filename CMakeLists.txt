@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(nbv_explore VERSION 0.1.0 LANGUAGES CXX)
+project(nbv_explore VERSION 0.1.0 LANGUAGES C CXX)
 
 # Release unless the user asks otherwise: the simulator and benchmarks are meaningless in Debug.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -88,6 +88,7 @@ add_library(nbv_ompl_plugins SHARED
     ompl_plugins/src/OmplGoalPlanner.cpp
     ompl_plugins/src/OvershootRRT.cpp
     ompl_plugins/src/PlannerRegistry.cpp
+    ompl_plugins/src/Plugin.cpp
     ompl_plugins/src/RhNbv.cpp
     ompl_plugins/src/RrtFrontier.cpp
     ompl_plugins/src/StatePosition.cpp
@@ -98,6 +99,7 @@ target_include_directories(nbv_ompl_plugins PUBLIC
 target_include_directories(nbv_ompl_plugins SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(nbv_ompl_plugins PUBLIC nbv_core ${OMPL_LIBRARIES})
 target_compile_options(nbv_ompl_plugins PRIVATE ${NBV_WARNINGS})
+target_compile_definitions(nbv_ompl_plugins PRIVATE NBV_EXPLORE_VERSION="${PROJECT_VERSION}")
 set_target_properties(nbv_ompl_plugins PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 add_executable(nbv_benchmark apps/nbv_benchmark.cpp apps/BenchmarkOptions.cpp apps/EpisodeSetup.cpp apps/OptionParsing.cpp)

@@ -25,9 +25,9 @@ void listPlanners()
     for (const nbv_ompl::PlannerEntry &entry : nbv_ompl::plannerRegistry())
     {
         std::cout << entry.name << ": " << entry.description << "\n";
-        nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{entry.name, {}, 0.2, 1.0, 1});
-        for (const auto &[name, value] : planner.parameterValues())
-            std::cout << "    " << name << " = " << value << "\n";
+        for (const nbv_ompl::PlannerParameter &parameter : nbv_ompl::plannerParameters(entry.name))
+            std::cout << "    " << parameter.name << " = " << parameter.default_value << "  (range " << parameter.range
+                      << ")\n";
     }
 }
 

@@ -104,3 +104,21 @@ rm -f ${CMAKE_BINARY_DIR}/test_out/decision.db && \
 ompl_benchmark_statistics ${CMAKE_BINARY_DIR}/test_out/decision.log -d ${CMAKE_BINARY_DIR}/test_out/decision.db")
 set_tests_properties(nbv_decision_benchmark.smoke PROPERTIES
                      PASS_REGULAR_EXPRESSION "Parsing data for geometric_OvershootRRT.*Parsing data for geometric_NearestFrontier")
+
+# The plugin loaded by path: a C++ host that links nbv_core and OMPL but not the plugin, and a plain C host.
+add_executable(PluginLoaderTest PluginLoaderTest.cpp TestMaps.cpp)
+target_include_directories(PluginLoaderTest PRIVATE ${PROJECT_SOURCE_DIR}/ompl_plugins/include)
+target_include_directories(PluginLoaderTest SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(PluginLoaderTest PRIVATE nbv_core ${OMPL_LIBRARIES} ${CMAKE_DL_LIBS} GTest::gtest_main)
+target_compile_options(PluginLoaderTest PRIVATE ${NBV_WARNINGS})
+target_compile_definitions(PluginLoaderTest PRIVATE NBV_PLUGIN_PATH="$<TARGET_FILE:nbv_ompl_plugins>"
+                                                    NBV_CORE_PATH="$<TARGET_FILE:nbv_core>")
+add_dependencies(PluginLoaderTest nbv_ompl_plugins)
+gtest_discover_tests(PluginLoaderTest DISCOVERY_TIMEOUT 60)
+
+add_executable(plugin_c_host plugin_c_host.c)
+target_include_directories(plugin_c_host PRIVATE ${PROJECT_SOURCE_DIR}/ompl_plugins/include)
+target_link_libraries(plugin_c_host PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME plugin.c_host COMMAND plugin_c_host $<TARGET_FILE:nbv_ompl_plugins>)
+set_tests_properties(plugin.c_host PROPERTIES PASS_REGULAR_EXPRESSION
+                     "4 planners.*overshoot_rrt: .*rh_nbv: .*rrt_frontier: .*nearest_frontier: ")

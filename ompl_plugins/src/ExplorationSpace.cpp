@@ -81,8 +81,8 @@ ob::SpaceInformationPtr makeExplorationSpaceInformation(const ob::StateSpacePtr 
 ob::SpaceInformationPtr makeExplorationSpaceInformation(std::shared_ptr<const nbv::OccupancyMap> map,
                                                         double robot_radius_m)
 {
-    return makeExplorationSpaceInformation(makeExplorationStateSpace(ExplorationSpaceType::SE2, map->geometry()),
-                                           std::move(map), robot_radius_m);
+    const ob::StateSpacePtr space = makeExplorationStateSpace(ExplorationSpaceType::SE2, map->geometry());
+    return makeExplorationSpaceInformation(space, std::move(map), robot_radius_m);
 }
 
 }  // namespace nbv_ompl

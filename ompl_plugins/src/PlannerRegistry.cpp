@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "nbv_ompl/ExplorationSpace.hpp"
 #include "nbv_ompl/NearestFrontier.hpp"
 #include "nbv_ompl/OvershootRRT.hpp"
 #include "nbv_ompl/RhNbv.hpp"
@@ -86,6 +87,17 @@ void applyParameters(ob::Planner &planner, const std::map<std::string, std::stri
             throw std::invalid_argument("invalid value '" + value + "' for parameter '" + name + "' of planner " +
                                         planner.getName() + " (range " + params[name].getRangeSuggestion() + ")");
     }
+}
+
+std::vector<PlannerParameter> plannerParameters(const std::string &name)
+{
+    // Parameters belong to planner instances: make one on a tiny map, read them, let it go.
+    const auto map = std::make_shared<const nbv::OccupancyMap>(nbv::GridGeometry(nbv::Position(0, 0), 0.05, 8, 8));
+    const ob::PlannerPtr planner = createPlanner(name, makeExplorationSpaceInformation(map, 0.1), map);
+    std::vector<PlannerParameter> result;
+    for (const auto &[parameter, value] : planner->params().getParams())
+        result.push_back({parameter, value->getValue(), value->getRangeSuggestion()});
+    return result;
 }
 
 std::map<std::string, std::string> parameterValues(const ob::Planner &planner)

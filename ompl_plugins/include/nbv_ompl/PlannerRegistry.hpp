@@ -29,6 +29,18 @@ const PlannerEntry &findPlanner(const std::string &name);
 ompl::base::PlannerPtr createPlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si,
                                      std::shared_ptr<const nbv::OccupancyMap> map);
 
+/// One OMPL parameter of a planner: its name, its default value and OMPL's range suggestion ("lo:step:hi" or
+/// "0,1" for booleans).
+struct PlannerParameter
+{
+    std::string name;
+    std::string default_value;
+    std::string range;
+};
+
+/// The parameters of the planner called `name`, with their defaults and ranges, sorted by name.
+std::vector<PlannerParameter> plannerParameters(const std::string &name);
+
 /// Sets OMPL parameters by name; throws std::invalid_argument naming the parameter when it is unknown to the planner
 /// or its value is rejected (with the parameter's range).
 void applyParameters(ompl::base::Planner &planner, const std::map<std::string, std::string> &parameters);
