@@ -13,6 +13,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
+# Installed tools find the installed libraries wherever the prefix is.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 option(NBV_BUILD_TESTS "Build the unit tests" ON)
 option(NBV_BUILD_BENCHMARKS "Build the micro-benchmarks" ON)
@@ -72,7 +75,9 @@ target_include_directories(nbv_core PUBLIC
 target_include_directories(nbv_core SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(nbv_core PUBLIC Eigen3::Eigen octomap octomath fcl PRIVATE PNG::PNG)
 target_compile_options(nbv_core PRIVATE ${NBV_WARNINGS})
-set_target_properties(nbv_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+set_target_properties(nbv_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                                          EXPORT_NAME core)
+add_library(nbv_explore::core ALIAS nbv_core)
 
 # Everything that includes OMPL: planners, gain objective, validity checker, registry, episode adapter.
 add_library(nbv_ompl_plugins SHARED
@@ -100,17 +105,24 @@ target_include_directories(nbv_ompl_plugins SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(nbv_ompl_plugins PUBLIC nbv_core ${OMPL_LIBRARIES})
 target_compile_options(nbv_ompl_plugins PRIVATE ${NBV_WARNINGS})
 target_compile_definitions(nbv_ompl_plugins PRIVATE NBV_EXPLORE_VERSION="${PROJECT_VERSION}")
-set_target_properties(nbv_ompl_plugins PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+set_target_properties(nbv_ompl_plugins PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                                                  EXPORT_NAME ompl_plugins)
+target_link_libraries(nbv_ompl_plugins PUBLIC ${CMAKE_DL_LIBS})  # for hosts of nbv_ompl/PluginLoader.hpp
+add_library(nbv_explore::ompl_plugins ALIAS nbv_ompl_plugins)
 
 add_executable(nbv_benchmark apps/nbv_benchmark.cpp apps/BenchmarkOptions.cpp apps/EpisodeSetup.cpp apps/OptionParsing.cpp)
 target_link_libraries(nbv_benchmark PRIVATE nbv_ompl_plugins Threads::Threads)
 target_compile_options(nbv_benchmark PRIVATE ${NBV_WARNINGS})
-target_compile_definitions(nbv_benchmark PRIVATE NBV_DEFAULT_MAP="${CMAKE_CURRENT_SOURCE_DIR}/maps/maze_20x20.yaml")
+target_compile_definitions(nbv_benchmark PRIVATE NBV_DEFAULT_MAP="${CMAKE_CURRENT_SOURCE_DIR}/maps/maze_20x20.yaml"
+                                                 NBV_INSTALLED_MAPS="${CMAKE_INSTALL_DATADIR}/nbv_explore/maps")
 
 add_executable(nbv_explore apps/nbv_explore.cpp apps/CommandLine.cpp apps/EpisodeSetup.cpp apps/OptionParsing.cpp)
 target_link_libraries(nbv_explore PRIVATE nbv_ompl_plugins)
-target_compile_definitions(nbv_explore PRIVATE NBV_DEFAULT_MAP="${CMAKE_CURRENT_SOURCE_DIR}/maps/maze_20x20.yaml")
+target_compile_definitions(nbv_explore PRIVATE NBV_DEFAULT_MAP="${CMAKE_CURRENT_SOURCE_DIR}/maps/maze_20x20.yaml"
+                                               NBV_INSTALLED_MAPS="${CMAKE_INSTALL_DATADIR}/nbv_explore/maps")
 target_compile_options(nbv_explore PRIVATE ${NBV_WARNINGS})
+
+include(cmake/Install.cmake)
 
 if(NBV_BUILD_BENCHMARKS)
     add_subdirectory(benchmarks)

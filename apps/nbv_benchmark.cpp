@@ -18,15 +18,12 @@
 #include <thread>
 
 #include "BenchmarkOptions.hpp"
+#include "DefaultMap.hpp"
 #include "EpisodeSetup.hpp"
 #include "nbv/Episode.hpp"
 #include "nbv/OmplBenchmarkLog.hpp"
 #include "nbv/WorldLoader.hpp"
 #include "nbv_ompl/OmplGoalPlanner.hpp"
-
-#ifndef NBV_DEFAULT_MAP
-#define NBV_DEFAULT_MAP "maps/maze_20x20.yaml"
-#endif
 
 namespace
 {
@@ -338,10 +335,11 @@ int main(int argc, char **argv)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     try
     {
-        const nbv_apps::BenchmarkOptions options = nbv_apps::parseBenchmarkOptions(argc, argv, NBV_DEFAULT_MAP);
+        const nbv_apps::BenchmarkOptions options =
+            nbv_apps::parseBenchmarkOptions(argc, argv, nbv_apps::defaultMapPath());
         if (options.help)
         {
-            std::cout << nbv_apps::benchmarkUsage(NBV_DEFAULT_MAP);
+            std::cout << nbv_apps::benchmarkUsage(nbv_apps::defaultMapPath());
             return 0;
         }
         std::string command_line;

@@ -8,15 +8,12 @@
 #include <iostream>
 
 #include "CommandLine.hpp"
+#include "DefaultMap.hpp"
 #include "nbv/Episode.hpp"
 #include "nbv/EpisodeOutput.hpp"
 #include "nbv/WorldLoader.hpp"
 #include "nbv_ompl/OmplGoalPlanner.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
-
-#ifndef NBV_DEFAULT_MAP
-#define NBV_DEFAULT_MAP "maps/maze_20x20.yaml"
-#endif
 
 namespace
 {
@@ -109,10 +106,10 @@ int main(int argc, char **argv)
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     try
     {
-        const nbv_apps::ExploreOptions options = nbv_apps::parseExploreOptions(argc, argv, NBV_DEFAULT_MAP);
+        const nbv_apps::ExploreOptions options = nbv_apps::parseExploreOptions(argc, argv, nbv_apps::defaultMapPath());
         if (options.help)
         {
-            std::cout << nbv_apps::exploreUsage(NBV_DEFAULT_MAP);
+            std::cout << nbv_apps::exploreUsage(nbv_apps::defaultMapPath());
             return 0;
         }
         if (options.list_planners)

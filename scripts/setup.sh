@@ -11,6 +11,7 @@ packages=(
     libgtest-dev libbenchmark-dev
     libpng-dev zlib1g-dev
     python3 python3-matplotlib
+    doxygen
 )
 
 missing=()

@@ -122,3 +122,9 @@ target_link_libraries(plugin_c_host PRIVATE ${CMAKE_DL_LIBS})
 add_test(NAME plugin.c_host COMMAND plugin_c_host $<TARGET_FILE:nbv_ompl_plugins>)
 set_tests_properties(plugin.c_host PROPERTIES PASS_REGULAR_EXPRESSION
                      "4 planners.*overshoot_rrt: .*rh_nbv: .*rrt_frontier: .*nearest_frontier: ")
+
+# cmake --install into a temporary prefix; the examples build against it alone and run.
+add_test(NAME install.examples
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/install_and_examples.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/test_out/install)
+set_tests_properties(install.examples PROPERTIES TIMEOUT 600)

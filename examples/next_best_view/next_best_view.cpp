@@ -1,0 +1,67 @@
+// The smallest complete use of the library from another project: your own SimpleSetup with an SE2 space, your
+// own OctoMap (here read from geb079.bt), and our overshoot RRT asked for by name. Prints the next-best view.
+//
+//   next_best_view [MAP.bt [X Y]]
+
+#include <octomap/OcTree.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "nbv/MapsFromMemory.hpp"
+#include "nbv_ompl/ExplorationGainObjective.hpp"
+#include "nbv_ompl/ExplorationSpace.hpp"
+#include "nbv_ompl/FrontierGoal.hpp"
+#include "nbv_ompl/PlannerRegistry.hpp"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+int main(int argc, char **argv)
+{
+    const std::string path = argc > 1 ? argv[1] : NBV_MAPS_DIR "/geb079.bt";
+    const double start_x = argc > 3 ? std::stod(argv[2]) : 21.5, start_y = argc > 3 ? std::stod(argv[3]) : 0.3;
+
+    // The 3D map, as your system holds it, cut at the robot's height into the planners' 2D map.
+    octomap::OcTree tree(0.1);
+    if (!tree.readBinary(path))
+    {
+        std::cerr << "next_best_view: cannot read OctoMap '" << path << "'\n";
+        return 1;
+    }
+    const auto map = std::make_shared<const nbv::OccupancyMap>(nbv::occupancyMapFromOctree(tree, {0.2, 0.5}));
+
+    // Your own state space and SimpleSetup; the library checks states and motions against the map.
+    auto space = std::make_shared<ob::SE2StateSpace>();
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0, map->geometry().minCorner().x());
+    bounds.setLow(1, map->geometry().minCorner().y());
+    bounds.setHigh(0, map->geometry().maxCorner().x());
+    bounds.setHigh(1, map->geometry().maxCorner().y());
+    space->setBounds(bounds);
+    og::SimpleSetup setup(space);
+    nbv_ompl::useMapForValidity(setup.getSpaceInformation(), map, 0.2);
+
+    ob::ScopedState<ob::SE2StateSpace> start(space);
+    start->setXY(start_x, start_y);
+    start->setYaw(0.0);
+    setup.setStartState(start);
+    setup.setGoal(std::make_shared<nbv_ompl::FrontierGoal>(setup.getSpaceInformation(), map));
+    setup.setOptimizationObjective(
+        std::make_shared<nbv_ompl::ExplorationGainObjective>(setup.getSpaceInformation(), map));
+    setup.setPlanner(nbv_ompl::createPlanner("overshoot_rrt", setup.getSpaceInformation(), map));
+
+    if (!setup.solve(2.0))
+    {
+        std::cerr << "next_best_view: no view found from (" << start_x << ", " << start_y << ")\n";
+        return 1;
+    }
+    const auto *view = setup.getSolutionPath().getStates().back()->as<ob::SE2StateSpace::StateType>();
+    std::cout << "next-best view from (" << start_x << ", " << start_y << "): x " << view->getX() << " y "
+              << view->getY() << " yaw " << view->getYaw() << ", gain "
+              << setup.getSolutionPath().cost(setup.getOptimizationObjective()).value() << "\n";
+    return 0;
+}

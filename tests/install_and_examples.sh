@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs the build into a temporary prefix, then builds and runs the downstream examples against it alone:
+# the CMake package (find_package(nbv_explore)) for both, the pkg-config file for one more build of the first.
+#   install_and_examples.sh BUILD_DIR SOURCE_DIR WORK_DIR
+set -euo pipefail
+build=$1 source=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+prefix="$work/prefix"
+cmake --install "$build" --prefix "$prefix" > "$work/install.log"
+test -f "$prefix/lib/cmake/nbv_explore/nbv_exploreConfigVersion.cmake"
+test -L "$prefix/lib/libnbv_ompl_plugins.so.0"
+
+for example in next_best_view benchmark; do
+    cmake -S "$source/examples/$example" -B "$work/$example" -DCMAKE_PREFIX_PATH="$prefix" \
+          -DCMAKE_BUILD_TYPE=Release > "$work/$example.configure.log"
+    cmake --build "$work/$example" -j 2 > "$work/$example.build.log"
+done
+
+"$work/next_best_view/next_best_view" | tee "$work/next_best_view.out"
+grep -q "next-best view from" "$work/next_best_view.out"
+
+(cd "$work" && "$work/benchmark/decision_benchmark" "$work/decision.log" 3)
+ompl_benchmark_statistics "$work/decision.log" -d "$work/decision.db" > "$work/statistics.log"
+python3 - "$work/decision.db" <<'PY'
+import sqlite3, sys
+names = {row[0] for row in sqlite3.connect(sys.argv[1]).execute(
+    "SELECT plannerConfigs.name FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id")}
+expected = {"geometric_OvershootRRT", "geometric_RhNbv", "geometric_RrtFrontier", "geometric_NearestFrontier",
+            "geometric_RRT"}
+assert expected <= names, names
+print("benchmark log loaded:", sorted(names))
+PY
+
+# The pkg-config file alone is enough to build against the package too. OMPL's and OctoMap's .pc files add older
+# -std flags, so the C++17 flag goes last.
+export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
+g++ -std=c++17 -O1 "$source/examples/next_best_view/next_best_view.cpp" -DNBV_MAPS_DIR="\"$prefix/share/nbv_explore/maps\"" \
+    $(pkg-config --cflags --libs nbv_explore) -std=c++17 -Wl,-rpath,"$prefix/lib" -o "$work/next_best_view_pkgconfig"
+"$work/next_best_view_pkgconfig" | grep -q "next-best view from"
+echo "install and examples passed"
