@@ -128,3 +128,16 @@ add_test(NAME install.examples
          COMMAND ${PROJECT_SOURCE_DIR}/tests/install_and_examples.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR}/test_out/install)
 set_tests_properties(install.examples PROPERTIES TIMEOUT 600)
+
+# The API reference builds without a single warning (scripts/setup.sh installs doxygen).
+find_program(NBV_DOXYGEN doxygen)
+if(NBV_DOXYGEN)
+    add_test(NAME docs.doxygen
+             COMMAND sh -c "rm -rf \"$NBV_DOCS_OUT\" && mkdir -p \"$NBV_DOCS_OUT\" && ${NBV_DOXYGEN} docs/Doxyfile && \
+                            if [ -s \"$NBV_DOCS_OUT/warnings.log\" ]; then cat \"$NBV_DOCS_OUT/warnings.log\"; exit 1; fi && \
+                            test -f \"$NBV_DOCS_OUT/html/index.html\""
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(docs.doxygen PROPERTIES ENVIRONMENT "NBV_DOCS_OUT=${CMAKE_BINARY_DIR}/docs")
+else()
+    add_test(NAME docs.doxygen COMMAND sh -c "echo 'doxygen not found: run scripts/setup.sh' && exit 1")
+endif()

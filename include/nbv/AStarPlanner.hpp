@@ -24,6 +24,7 @@ struct AStarConfig
     /// escape_radius_m of the start that are at most half a cell closer to a wall than it is, and never closer than
     /// this (DwaConfig::minimum_clearance_m explains the value).
     double escape_clearance_m{0.245};
+    /// How far from the start (m) the escape allowance holds.
     double escape_radius_m{0.5};
 };
 
@@ -31,8 +32,10 @@ struct AStarConfig
 class AStarPlanner
 {
 public:
+    /// A planner over `map`, inflated through `clearance`; both must outlive it.
     AStarPlanner(const OccupancyMap &map, const ClearanceMap &clearance, const AStarConfig &config = {});
 
+    /// The settings in use.
     const AStarConfig &config() const { return config_; }
     /// A path from the start through cell centres to the goal (or, when the goal's cell is not traversable, to the
     /// nearest traversable cell within the goal tolerance), or nothing if the goal cannot be reached through known

@@ -16,6 +16,7 @@ namespace nbv
 class ClearanceMap
 {
 public:
+    /// The field of `map` (which must outlive it), exact up to `max_distance_m`; built at once.
     ClearanceMap(const OccupancyMap &map, double max_distance_m);
 
     /// Distance in metres, max_distance() when nothing occupied is nearer; 0 outside the map.
@@ -23,13 +24,16 @@ public:
     {
         return map_.geometry().contains(cell) ? distance_m_[map_.geometry().linear(cell)] : 0.0;
     }
+    /// The clearance of the cell holding a position.
     double clearanceAt(const Position &position_m) const { return clearance(map_.geometry().indexOf(position_m)); }
+    /// The cap on distances (m).
     double maxDistance() const { return max_distance_m_; }
 
     /// Folds in the cells whose state a scan changed (OccupancyMap::insertScan's answer).
     void update(const std::vector<Index> &changed_cells);
     /// Recomputes the whole field if a cell stopped being occupied since the last rebuild.
     void rebuildIfStale();
+    /// Recomputes the whole field now.
     void rebuild();
 
 private:

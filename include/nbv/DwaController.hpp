@@ -11,10 +11,10 @@ namespace nbv
 /// Settings of the Dynamic Window Approach local planner (Fox, Burgard and Thrun, 1997).
 struct DwaConfig
 {
-    double predict_time_s{1.5};
-    double predict_step_s{0.1};
-    int linear_samples{7};
-    int angular_samples{15};
+    double predict_time_s{1.5};  ///< how far ahead each candidate trajectory is simulated (s)
+    double predict_step_s{0.1};  ///< integration step of the simulated trajectories (s)
+    int linear_samples{7};       ///< forward speeds sampled across the dynamic window
+    int angular_samples{15};     ///< turn rates sampled across the dynamic window
     /// A trajectory whose centre comes closer than this to an occupied cell is not admissible.
     double safety_clearance_m{0.26};
     /// Below the safety clearance the robot may come at most half a cell closer, and never closer than this (the
@@ -22,10 +22,10 @@ struct DwaConfig
     /// 0.07 m smaller at 5 cm cells; on that grid no centre distance lies between 0.224 and 0.25 m, so 0.245 means
     /// "0.25 m or more".
     double minimum_clearance_m{0.245};
-    double target_weight{1.0};
-    double heading_weight{0.3};
-    double clearance_weight{0.5};
-    double speed_weight{0.5};
+    double target_weight{1.0};     ///< cost per metre between a trajectory's end and the target
+    double heading_weight{0.3};    ///< cost per radian of heading error at the trajectory's end
+    double clearance_weight{0.5};  ///< reward per metre of the trajectory's smallest clearance
+    double speed_weight{0.5};      ///< reward per m/s of forward speed
     /// Clearance above this earns no more reward.
     double clearance_reward_cap_m{0.6};
     /// With the target more than this off the heading, the robot turns on the spot first.
@@ -39,9 +39,11 @@ struct DwaConfig
 class DwaController
 {
 public:
+    /// A controller for `robot` on `map` and its `clearance` field (both must outlive it).
     DwaController(const OccupancyMap &map, const ClearanceMap &clearance, const RobotConfig &robot,
                   const DwaConfig &config = {});
 
+    /// The settings in use.
     const DwaConfig &config() const { return config_; }
     /// The command for the next `control_period_s`. When no trajectory is admissible (the robot has come closer to
     /// an obstacle than the safety clearance and every way on gets closer still), it creeps, forwards or backwards,

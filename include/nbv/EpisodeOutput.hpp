@@ -10,10 +10,10 @@ namespace nbv
 /// What identifies an episode in its outputs.
 struct EpisodeInfo
 {
-    std::string map;
-    std::string planner;
-    unsigned seed{1};
-    double time_limit_s{900.0};
+    std::string map;             ///< the map file
+    std::string planner;         ///< the planner's registry name
+    unsigned seed{1};            ///< the episode's seed
+    double time_limit_s{900.0};  ///< simulated seconds
     /// Planner parameters as the planner reports them.
     std::map<std::string, std::string> parameters;
 };

@@ -17,8 +17,11 @@ public:
     /// Throws std::invalid_argument if the start is not on a free cell of the world.
     ObservableArea(const World &world, const GridGeometry &map_grid, const Position &start_m);
 
+    /// True for an observable cell of the map grid.
     bool isObservable(const Index &map_cell) const;
+    /// The number of observable cells.
     std::size_t cellCount() const { return cell_count_; }
+    /// The observable area (m^2).
     double area() const { return static_cast<double>(cell_count_) * map_grid_.cellArea(); }
 
 private:
@@ -31,9 +34,11 @@ private:
 class ExploredAreaCounter
 {
 public:
+    /// Counts known cells of `map_grid` among those `observable` holds (which must outlive the counter).
     ExploredAreaCounter(const ObservableArea &observable, const GridGeometry &map_grid);
     /// Counts the cells among `changed_cells` that have become known for the first time.
     void update(const OccupancyMap &map, const std::vector<Index> &changed_cells);
+    /// The explored area so far (m^2).
     double exploredArea() const { return static_cast<double>(explored_cells_) * cell_area_m2_; }
 
 private:
@@ -49,11 +54,12 @@ struct ThresholdResult
 {
     /// The threshold as configured: "120 m^2" or "90 %".
     std::string label;
-    double area_m2{0.0};
-    bool reached{false};
-    double time_s{0.0};
-    double path_length_m{0.0};
-    double computation_s{0.0};
+    double area_m2{0.0};        ///< the threshold as an area (m^2)
+    bool reached{false};        ///< whether the episode got there
+    double time_s{0.0};         ///< simulated time when it did (s)
+    double path_length_m{0.0};  ///< distance driven by then (m)
+    double computation_s{0.0};  ///< planner wall time by then (s)
+    /// Distance over time to the threshold (m/s).
     double averageSpeed() const { return time_s > 0.0 ? path_length_m / time_s : 0.0; }
 };
 

@@ -20,7 +20,9 @@ public:
     FootprintChecker(const OccupancyMap &map, double radius_m);
     ~FootprintChecker();
 
+    /// The footprint radius (m).
     double radius() const { return radius_m_; }
+    /// The map checked against.
     const OccupancyMap &map() const { return map_; }
     /// (1) and (2) only: the cheap test on the slice.
     bool isKnownFree(const Position &center_m) const;

@@ -10,15 +10,15 @@ namespace nbv
 /// One frontier: a connected group of frontier cells (8-connected), as explore_lite builds them.
 struct Frontier
 {
-    std::vector<Index> cells;
-    Position centroid_m{0.0, 0.0};
+    std::vector<Index> cells;       ///< its frontier cells
+    Position centroid_m{0.0, 0.0};  ///< their mean position
     /// The frontier cell nearest to the centroid: a known-free place on the frontier to drive to.
     Position middle_m{0.0, 0.0};
     /// Euclidean distance from the robot to the frontier's nearest cell.
     double min_distance_m{0.0};
     /// Length of the frontier: number of cells times the cell size.
     double size_m() const { return static_cast<double>(cells.size()) * resolution_m; }
-    double resolution_m{0.05};
+    double resolution_m{0.05};  ///< cell size of the map it was found in
 };
 
 /// Breadth-first frontier search (Yamauchi 1997, as in explore_lite): from the robot's cell through known-free

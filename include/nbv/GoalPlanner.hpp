@@ -11,6 +11,7 @@ namespace nbv
 /// What an exploration planner answers when asked where to go next.
 struct GoalDecision
 {
+    /// What kind of answer it is.
     enum class Status
     {
         /// `goal` holds the next view to drive to.
@@ -20,8 +21,8 @@ struct GoalDecision
         /// No goal this time (for example the time budget ran out); the episode may ask again.
         NoGoal
     };
-    Status status{Status::NoGoal};
-    Position goal_m{0.0, 0.0};
+    Status status{Status::NoGoal};  ///< what kind of answer it is
+    Position goal_m{0.0, 0.0};      ///< the goal, when status is Goal
     /// Free-form, for logs: why there is no goal, or what the planner found.
     std::string message;
 };
@@ -31,6 +32,7 @@ class GoalPlanner
 {
 public:
     virtual ~GoalPlanner() = default;
+    /// The planner's name, for logs and outputs.
     virtual std::string name() const = 0;
     /// Chooses the next goal from the current map and robot pose. The robot stands still meanwhile.
     virtual GoalDecision nextGoal(const OccupancyMap &map, const Pose2 &robot) = 0;

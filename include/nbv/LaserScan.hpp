@@ -12,12 +12,14 @@ namespace nbv
 /// means "no return": the beam saw free space up to range_max_m and no obstacle.
 struct LaserScan
 {
-    double angle_min_rad{0.0};
-    double angle_increment_rad{0.0};
-    double range_max_m{8.0};
-    std::vector<double> ranges_m;
+    double angle_min_rad{0.0};        ///< angle of beam 0 from the sensor's heading
+    double angle_increment_rad{0.0};  ///< angle between neighbouring beams
+    double range_max_m{8.0};          ///< the sensor's range
+    std::vector<double> ranges_m;     ///< one range per beam
 
+    /// The angle of a beam from the sensor's heading.
     double beamAngle(std::size_t beam) const { return angle_min_rad + static_cast<double>(beam) * angle_increment_rad; }
+    /// True when the beam hit something within range.
     bool isReturn(std::size_t beam) const { return std::isfinite(ranges_m[beam]) && ranges_m[beam] <= range_max_m; }
 };
 

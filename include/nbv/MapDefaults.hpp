@@ -12,15 +12,18 @@ namespace nbv
 /// percentages of the observable area, which carry over to maps of any size.
 struct CoverageThresholds
 {
+    /// What the values mean.
     enum class Unit
     {
         SquareMetres,
         PercentOfObservable
     };
-    Unit unit{Unit::PercentOfObservable};
-    std::vector<double> values{50.0, 70.0, 90.0};
+    Unit unit{Unit::PercentOfObservable};          ///< what the values mean
+    std::vector<double> values{50.0, 70.0, 90.0};  ///< in increasing order, as a rule
 
+    /// Thresholds in square metres.
     static CoverageThresholds squareMetres(std::vector<double> areas_m2);
+    /// Thresholds in percent of the observable area.
     static CoverageThresholds percent(std::vector<double> percentages);
 
     /// The thresholds as areas, given the observable area of the episode.
@@ -34,14 +37,14 @@ struct CoverageThresholds
 /// What a map's sidecar says about exploring it. Every field is optional; the tools fall back to their defaults.
 struct MapDefaults
 {
-    std::optional<Pose2> start_pose;
-    std::optional<CoverageThresholds> thresholds;
-    std::optional<double> time_limit_s;
+    std::optional<Pose2> start_pose;               ///< where episodes start
+    std::optional<CoverageThresholds> thresholds;  ///< where metrics are recorded
+    std::optional<double> time_limit_s;            ///< simulated seconds of an episode
     /// Cell size of formats without a scale of their own (MovingAI, HouseExpo).
     std::optional<double> cell_size_m;
     /// Height band of an OctoMap world.
     std::optional<double> slice_min_z_m;
-    std::optional<double> slice_max_z_m;
+    std::optional<double> slice_max_z_m;  ///< (see slice_min_z_m)
 
     /// Fields set in `other` replace ours.
     void update(const MapDefaults &other);

@@ -10,9 +10,9 @@ namespace nbv
 /// A world read from a map file, with the exploration defaults that come with it.
 struct WorldFile
 {
-    std::string path;
-    World world;
-    MapDefaults defaults;
+    std::string path;      ///< the file it was read from
+    World world;           ///< the ground truth
+    MapDefaults defaults;  ///< the exploration defaults of its sidecar (and of a map_server YAML's own keys)
 };
 
 /// Reads a ROS map_server map (YAML naming a PGM, P5 or P2, or a PNG image) as ground truth. Every map_server key

@@ -13,15 +13,15 @@ namespace nbv
 /// Settings of the navigation stack: the global planner, the local planner and how the two are tied together.
 struct NavigatorConfig
 {
-    AStarConfig global;
-    DwaConfig local;
+    AStarConfig global;  ///< the global path planner
+    DwaConfig local;     ///< the local controller
     /// The local planner steers towards the path point this far ahead of the robot.
     double lookahead_m{0.6};
     /// The goal counts as reached when the robot's centre is this close to the end of the path.
     double goal_tolerance_m{0.25};
     /// A goal is given up when the path left to drive has not shrunk by `progress_distance_m` for this long.
     double progress_timeout_s{20.0};
-    double progress_distance_m{0.2};
+    double progress_distance_m{0.2};  ///< (see progress_timeout_s)
     /// Distances in the clearance field are exact up to this value.
     double clearance_range_m{1.0};
 };
@@ -54,9 +54,13 @@ public:
     /// The command for the next control period; updates status().
     Twist computeCommand(const Pose2 &pose, const Twist &twist, double time_s, double control_period_s);
 
+    /// Where navigation to the current goal stands.
     NavigationStatus status() const { return status_; }
+    /// The current A* path, start first.
     const std::vector<Position> &path() const { return path_; }
+    /// The clearance field both planners use.
     const ClearanceMap &clearance() const { return clearance_; }
+    /// The A* planner.
     const AStarPlanner &globalPlanner() const { return global_planner_; }
 
 private:

@@ -21,11 +21,11 @@ class SliceOctreeWriter;
 /// OctoMap's sensor model (the defaults are OctoMap's own).
 struct SensorModel
 {
-    double probability_hit{0.7};
-    double probability_miss{0.4};
-    double clamping_min{0.1192};
-    double clamping_max{0.971};
-    double occupancy_threshold{0.5};
+    double probability_hit{0.7};      ///< occupancy probability a beam's end cell gets from one hit
+    double probability_miss{0.4};     ///< the same for a cell a beam passes through
+    double clamping_min{0.1192};      ///< probabilities are clamped to [clamping_min, clamping_max]
+    double clamping_max{0.971};       ///< (see clamping_min)
+    double occupancy_threshold{0.5};  ///< above it a known cell is occupied, at or below it free
 };
 
 /// The robot's map: an octomap::OcTree is the source of truth (it is what gets saved, and what FCL collides with),
@@ -40,7 +40,9 @@ public:
     /// An empty (all unknown) map over `bounds`, whose resolution is also the octree's.
     explicit OccupancyMap(const GridGeometry &bounds, const SensorModel &model = {});
     ~OccupancyMap();
+    /// Maps move (the octree goes along); they do not copy.
     OccupancyMap(OccupancyMap &&) noexcept;
+    /// (see the move constructor)
     OccupancyMap &operator=(OccupancyMap &&) noexcept;
 
     /// Reads a map written by save(): `.bt` (OctoMap binary: free / occupied only) or `.ot` (full probabilities).
@@ -60,20 +62,25 @@ public:
     /// through insertScan(). Throws std::out_of_range for a cell outside the map.
     void setCellState(const Index &cell, CellState state);
 
+    /// The slice's grid.
     const GridGeometry &geometry() const { return geometry_; }
+    /// Its cell size, also the octree's (m).
     double resolution() const { return geometry_.resolution(); }
+    /// The sensor model scans are integrated with.
     const SensorModel &sensorModel() const { return model_; }
     /// The octree behind the map, shared so that FCL can collide with it without a copy.
     std::shared_ptr<const octomap::OcTree> octree() const;
 
     /// Occupancy probability of a cell; 0.5 for unknown cells and for cells outside the map.
     double probability(const Index &cell) const;
+    /// The probability of the cell holding a position.
     double probabilityAt(const Position &position_m) const { return probability(geometry_.indexOf(position_m)); }
     /// State of a cell; Unknown outside the map.
     CellState state(const Index &cell) const
     {
         return geometry_.contains(cell) ? static_cast<CellState>(state_[geometry_.linear(cell)]) : CellState::Unknown;
     }
+    /// The state of the cell holding a position.
     CellState stateAt(const Position &position_m) const { return state(geometry_.indexOf(position_m)); }
     /// State of a cell by its row-major index inside the map (for ray walks that already have it).
     CellState stateOfLinear(std::size_t cell) const { return static_cast<CellState>(state_[cell]); }
@@ -85,6 +92,7 @@ public:
     std::vector<Index> frontierCells() const;
     /// Number of known (free or occupied) cells, and their area in square metres.
     std::size_t knownCellCount() const { return known_cells_; }
+    /// (see knownCellCount)
     double knownArea() const { return static_cast<double>(known_cells_) * geometry_.cellArea(); }
 
 private:

@@ -15,8 +15,8 @@ namespace nbv
 /// The heights (m) at which a 3D map is cut into the robot's 2D world: the band its laser and body occupy.
 struct HeightBand
 {
-    double min_z_m{0.2};
-    double max_z_m{0.5};
+    double min_z_m{0.2};  ///< bottom of the band
+    double max_z_m{0.5};  ///< top of the band
 };
 
 /// Cuts a 3D OctoMap into a 2D ground truth at its own resolution, over its horizontal extent: a cell is a wall if

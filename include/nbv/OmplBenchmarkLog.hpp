@@ -10,20 +10,20 @@ namespace nbv
 /// VARCHAR(n), ...); ompl_benchmark_statistics turns it into a column of its SQLite tables.
 struct LogColumn
 {
-    std::string name;
-    std::string type;
+    std::string name;  ///< as ompl_benchmark_statistics should show it
+    std::string type;  ///< its SQL type
 };
 
 /// One planner block: its name, its settings (free-form "name = value" lines), the per-run properties, and
 /// optionally the per-run progress series (the first progress column must be "time REAL").
 struct LogPlanner
 {
-    std::string name;
-    std::vector<std::string> settings;
-    std::vector<LogColumn> run_columns;
+    std::string name;                    ///< the planner's name
+    std::vector<std::string> settings;   ///< "name = value" lines
+    std::vector<LogColumn> run_columns;  ///< the per-run properties
     /// One row per run, one value per run column; "nan" for a missing value.
     std::vector<std::vector<std::string>> runs;
-    std::vector<LogColumn> progress_columns;
+    std::vector<LogColumn> progress_columns;  ///< the per-sample properties, "time REAL" first (none: no progress)
     /// Per run, a series of samples, one value per progress column.
     std::vector<std::vector<std::vector<std::string>>> progress;
 };
@@ -32,19 +32,19 @@ struct LogPlanner
 /// ompl_benchmark_statistics reads.
 struct LogExperiment
 {
-    std::string name;  // no spaces
+    std::string name;  ///< the experiment's name, without spaces
     /// Experiment property names become column names with their spaces dropped: use one_word_names.
     std::vector<std::pair<LogColumn, std::string>> properties;
-    std::string hostname;
-    std::string date;
-    std::string setup;
-    std::string cpu_info;
-    std::string seed;
-    double time_limit_s{0.0};
-    double memory_limit_mb{0.0};
-    int run_count{0};
-    double total_time_s{0.0};
-    std::vector<LogPlanner> planners;
+    std::string hostname;              ///< the machine it ran on
+    std::string date;                  ///< when it ran
+    std::string setup;                 ///< how it ran (the command line)
+    std::string cpu_info;              ///< the processor
+    std::string seed;                  ///< the random seed
+    double time_limit_s{0.0};          ///< the time limit of one run (s)
+    double memory_limit_mb{0.0};       ///< the memory limit of one run (MB)
+    int run_count{0};                  ///< runs per planner
+    double total_time_s{0.0};          ///< wall time of the whole experiment (s)
+    std::vector<LogPlanner> planners;  ///< one block per planner
 };
 
 /// Writes the experiment; throws std::invalid_argument naming what would break the grammar (a name with spaces, a

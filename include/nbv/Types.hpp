@@ -12,10 +12,11 @@ using Index = Eigen::Vector2i;
 /// A planar pose in the world frame: position in metres, heading in radians.
 struct Pose2
 {
-    double x_m{0.0};
-    double y_m{0.0};
-    double yaw_rad{0.0};
+    double x_m{0.0};      ///< x (m)
+    double y_m{0.0};      ///< y (m)
+    double yaw_rad{0.0};  ///< heading, counter-clockwise from +x (rad)
 
+    /// x and y.
     Position position() const { return {x_m, y_m}; }
 };
 

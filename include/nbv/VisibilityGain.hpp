@@ -15,18 +15,20 @@ namespace nbv
 class VisibilityGain
 {
 public:
+    /// The sensor and the cell weights; the defaults are the paper's laser and nbvplanner's weights.
     struct Params
     {
-        double range_m{8.0};
-        double field_of_view_rad{240.0 * M_PI / 180.0};
-        double unknown_weight{1.0};
-        double free_weight{0.0};
-        double occupied_weight{0.0};
+        double range_m{8.0};                             ///< sensor range (m)
+        double field_of_view_rad{240.0 * M_PI / 180.0};  ///< centred on the heading
+        double unknown_weight{1.0};                      ///< weight of an unknown cell
+        double free_weight{0.0};                         ///< weight of a free cell
+        double occupied_weight{0.0};                     ///< weight of an occupied cell
     };
 
     /// `map` must outlive this object. Throws std::invalid_argument naming a parameter that is out of range.
     VisibilityGain(const OccupancyMap &map, const Params &params);
 
+    /// The parameters in use.
     const Params &params() const { return params_; }
     /// The gain of a sensor at `pose` looking along its heading, in weighted square metres.
     double gain(const Pose2 &pose) const;

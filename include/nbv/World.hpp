@@ -17,8 +17,11 @@ public:
     /// `walls` holds one flag per cell, row-major, row 0 at the bottom (smallest y).
     World(const GridGeometry &geometry, std::vector<std::uint8_t> walls);
 
+    /// The grid of the ground truth.
     const GridGeometry &geometry() const { return geometry_; }
+    /// True for a wall cell and for any cell outside the grid.
     bool isWall(const Index &cell) const { return !geometry_.contains(cell) || walls_[geometry_.linear(cell)] != 0; }
+    /// True when the cell holding a position is a wall.
     bool isWallAt(const Position &position_m) const { return isWall(geometry_.indexOf(position_m)); }
     /// True when a disk of `radius_m` about `center_m` overlaps a wall cell (exact disk-square test).
     bool diskCollides(const Position &center_m, double radius_m) const;
@@ -27,6 +30,7 @@ public:
     double castRay(const Position &origin_m, double angle_rad, double max_range_m) const;
     /// The same along a unit direction vector.
     double castRay(const Position &origin_m, const Position &direction, double max_range_m) const;
+    /// The number of free cells.
     std::size_t freeCellCount() const;
     /// A lower bound on the distance from a point to the nearest wall (0 inside a wall or outside the grid).
     double freeRadius(const Position &point_m) const;

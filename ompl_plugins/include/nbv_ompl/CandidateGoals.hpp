@@ -15,6 +15,7 @@ namespace nbv_ompl
 class CandidateGoals
 {
 public:
+    /// An empty set of candidates, states allocated from `si`.
     explicit CandidateGoals(const ompl::base::SpaceInformationPtr &si);
     ~CandidateGoals();
     CandidateGoals(const CandidateGoals &) = delete;
@@ -22,8 +23,11 @@ public:
 
     /// Adds a candidate at `position_m`, heading away from `from_m`, with a tag for getPlannerData; returns its index.
     std::size_t add(const nbv::Position &position_m, const nbv::Position &from_m, int tag);
+    /// Makes candidate `index` the chosen goal.
     void choose(std::size_t index) { chosen_ = static_cast<int>(index); }
+    /// True once a candidate was chosen.
     bool hasChoice() const { return chosen_ >= 0; }
+    /// Drops every candidate and the choice.
     void clear();
 
     /// Adds [start, chosen goal] to the problem definition as an exact solution of `planner_name`.

@@ -36,17 +36,20 @@ public:
     /// The defaults are the paper's Table I; `samples` is ours (see OvershootRRT::setGainSamples).
     struct Params
     {
-        double lambda{0.5};
-        double gamma{4.0};
-        double radius_m{0.3};
-        unsigned int samples{32};
-        CellWeighting weighting{CellWeighting::Paper};
+        double lambda{0.5};                             ///< distance weight of eq. 4
+        double gamma{4.0};                              ///< occupancy weight of eq. 5
+        double radius_m{0.3};                           ///< radius of the disk eq. 6 samples (m)
+        unsigned int samples{32};                       ///< cells eq. 6 samples per state
+        CellWeighting weighting{CellWeighting::Paper};  ///< eq. 5 as written, or the named variant
     };
 
+    /// The gain over `map` for states of `si`, with `params`.
     ExplorationGainObjective(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
                              const Params &params);
+    /// The same with the paper's parameters.
     ExplorationGainObjective(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map);
 
+    /// The parameters in use.
     const Params &params() const { return params_; }
 
     /// G of eq. 5 at a position.
@@ -54,14 +57,20 @@ public:
     /// The weight of one cell of occupancy probability p.
     double cellWeight(double probability) const;
 
+    /// A larger gain is better.
     bool isCostBetterThan(ompl::base::Cost a, ompl::base::Cost b) const override { return a.value() > b.value(); }
+    /// G (eq. 5) at the state's position.
     ompl::base::Cost stateCost(const ompl::base::State *state) const override;
+    /// G(to) exp(-lambda |to - from|) (eq. 4).
     ompl::base::Cost motionCost(const ompl::base::State *from, const ompl::base::State *to) const override;
+    /// Gains add along a path.
     ompl::base::Cost combineCosts(ompl::base::Cost a, ompl::base::Cost b) const override
     {
         return ompl::base::Cost(a.value() + b.value());
     }
+    /// No gain: 0.
     ompl::base::Cost identityCost() const override { return ompl::base::Cost(0.0); }
+    /// The worst value a gain can have: minus infinity.
     ompl::base::Cost infiniteCost() const override;
 
 private:

@@ -24,11 +24,14 @@ public:
     /// No state satisfies the goal: OMPL's INVALID_GOAL, read by the episode as "exploration complete".
     static constexpr ompl::base::PlannerStatus::StatusType kExplorationComplete =
         ompl::base::PlannerStatus::INVALID_GOAL;
+    /// True when `status` says exploration is complete.
     static bool isExplorationComplete(const ompl::base::PlannerStatus &status)
     {
         return status == kExplorationComplete;
     }
 
+    /// A planner called `name` over `si` that explores `map` (the map `si`'s validity checker uses). Throws
+    /// std::invalid_argument when `si`'s state space is not one StatePosition reads.
     ExplorationPlanner(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
                        const std::string &name);
 
@@ -42,6 +45,7 @@ public:
 
     /// Seeds this planner's random number generator; the same seed, map and start give the same answer.
     void setSeed(std::uint_fast32_t seed) { rng_.setLocalSeed(seed); }
+    /// The map being explored.
     const nbv::OccupancyMap &map() const { return *map_; }
 
 protected:
@@ -51,9 +55,9 @@ protected:
     /// Throws std::invalid_argument naming the parameter when `value` is outside [low, high].
     static void requireInRange(const char *name, double value, double low, double high);
 
-    std::shared_ptr<const nbv::OccupancyMap> map_;
-    StatePosition statePosition_;
-    ompl::RNG rng_;
+    std::shared_ptr<const nbv::OccupancyMap> map_;  ///< the map being explored
+    StatePosition statePosition_;                   ///< reads positions from states of the space
+    ompl::RNG rng_;                                 ///< this planner's generator (setSeed())
 };
 
 }  // namespace nbv_ompl

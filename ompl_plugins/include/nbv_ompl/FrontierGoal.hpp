@@ -18,14 +18,18 @@ namespace nbv_ompl
 class FrontierGoal : public ompl::base::Goal
 {
 public:
+    /// A frontier goal over `map`: at least `min_cells` frontier cells within `radius_m` of the state's position.
     FrontierGoal(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
                  double radius_m = 0.3, unsigned int min_cells = 3);
 
+    /// True when the state lies at a frontier.
     bool isSatisfied(const ompl::base::State *state) const override;
     /// Also reports the distance from the position to the nearest frontier cell within the radius (the radius
     /// when there is none).
     bool isSatisfied(const ompl::base::State *state, double *distance) const override;
+    /// The radius (m) within which frontier cells count.
     double radius() const { return radius_m_; }
+    /// The number of frontier cells a goal state needs within the radius.
     unsigned int minCells() const { return min_cells_; }
 
 private:

@@ -11,14 +11,18 @@ namespace nbv_ompl
 ///
 /// In spaces whose motions are straight in the plane (RealVectorStateSpace, SE2StateSpace) the slice test runs at
 /// every interpolated state, as the discrete validator does, but FCL runs once for the end state and once for a box
-/// swept along the segment instead of once per state. In spaces with curved motions (Dubins, Reeds-Shepp) every
+/// swept along the segment instead of once per state (and, when the way is blocked, a bisection of such queries
+/// finds the last clear state). In spaces with curved motions (Dubins, Reeds-Shepp) every
 /// interpolated state gets the full test. The state validity checker must be a MapValidityChecker.
 class MapMotionValidator : public ompl::base::MotionValidator
 {
 public:
+    /// Throws std::invalid_argument unless `si`'s state validity checker is a MapValidityChecker.
     explicit MapMotionValidator(const ompl::base::SpaceInformationPtr &si);
 
+    /// True when the motion from the valid state `s1` to `s2`, along the space's interpolation, is valid.
     bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+    /// The same; when it is not valid, `last_valid` gets the last valid state and its fraction of the way.
     bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                      std::pair<ompl::base::State *, double> &last_valid) const override;
 

@@ -15,9 +15,11 @@ namespace nbv_ompl
 class MapValidityChecker : public ompl::base::StateValidityChecker
 {
 public:
+    /// Checks states of `si` for a round robot of `robot_radius_m` against `map` and its octree.
     MapValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
                        double robot_radius_m);
 
+    /// Footprint on known-free cells and no FCL contact with the octree.
     bool isValid(const ompl::base::State *state) const override;
     /// Why a state is invalid: true when its footprint is blocked by unknown cells only (it touches no occupied
     /// cell, stays inside the map and FCL finds no contact), that is, the state lies at the edge of known space.
@@ -26,9 +28,13 @@ public:
     /// The slice part of isValid() only: footprint inside the map and on known-free cells.
     bool isKnownFree(const ompl::base::State *state) const;
 
+    /// The map states are checked against.
     const nbv::OccupancyMap &map() const { return *map_; }
+    /// The footprint tests (slice and FCL) behind isValid().
     const nbv::FootprintChecker &footprint() const { return footprint_; }
+    /// The robot's radius (m).
     double robotRadius() const { return footprint_.radius(); }
+    /// Reads positions from states of the space.
     const StatePosition &statePosition() const { return position_; }
 
 private:

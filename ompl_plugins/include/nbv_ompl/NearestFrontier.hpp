@@ -26,38 +26,52 @@ namespace nbv_ompl
 class NearestFrontier : public ExplorationPlanner
 {
 public:
+    /// A planner over `si` that explores `map`; the map must be the one `si`'s validity checker uses.
     NearestFrontier(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map);
 
+    /// One decision: searches the frontiers of the map and returns the path to the cheapest one's goal point.
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+    /// Forgets the last query's frontiers; the blacklist stays.
     void clear() override;
     /// The frontiers of the last solve(): one vertex per frontier goal (tag: its cell count), the start vertex the
     /// robot, the goal vertex the chosen frontier.
     void getPlannerData(ompl::base::PlannerData &data) const override;
     void reportFailedGoal(const nbv::Position &goal_m) override;
 
+    ///@{
     /// Weight of the distance to a frontier in its cost. explore_lite uses 3.
     void setPotentialScale(double scale);
     double getPotentialScale() const { return potential_scale_; }
+    ///@}
+    ///@{
     /// Weight of a frontier's size in its cost. explore_lite uses 1.
     void setGainScale(double scale);
     double getGainScale() const { return gain_scale_; }
+    ///@}
+    ///@{
     /// Frontiers shorter than this (m) are ignored. explore_lite uses 0.5.
     void setMinFrontierSize(double size_m);
     double getMinFrontierSize() const { return min_frontier_size_m_; }
+    ///@}
+    ///@{
     /// A frontier whose goal lies this close (m) to a failed goal is skipped. Typical: 0.5.
     void setBlacklistRadius(double radius_m);
     double getBlacklistRadius() const { return blacklist_.radius(); }
+    ///@}
     /// Forgets the blacklist (clear() keeps it: it outlives one query).
     void clearBlacklist() { blacklist_.clear(); }
+    /// The goals navigation gave up on.
     const nbv::GoalBlacklist &blacklist() const { return blacklist_; }
 
 private:
+    /// @cond IMPLEMENTATION
     double potential_scale_{3.0};
     double gain_scale_{1.0};
     double min_frontier_size_m_{0.5};
     nbv::GoalBlacklist blacklist_{0.5};
     // The last query's frontier goals, tagged with their cell counts.
     CandidateGoals candidates_;
+    /// @endcond
 };
 
 }  // namespace nbv_ompl

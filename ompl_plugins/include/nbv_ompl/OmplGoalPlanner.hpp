@@ -18,6 +18,7 @@ struct OmplPlannerConfig
     std::string planner{"overshoot_rrt"};
     /// OMPL parameters of the planner, by name.
     std::map<std::string, std::string> parameters;
+    /// Radius (m) of the footprint the planner checks states with.
     double robot_radius_m{0.2};
     /// Wall-time budget of one decision; the planner returns within it.
     double time_limit_s{5.0};
@@ -35,6 +36,7 @@ public:
     explicit OmplGoalPlanner(const OmplPlannerConfig &config);
     ~OmplGoalPlanner() override;
 
+    /// The planner's registry name.
     std::string name() const override { return config_.planner; }
     nbv::GoalDecision nextGoal(const nbv::OccupancyMap &map, const nbv::Pose2 &robot) override;
     void observe(const nbv::OccupancyMap &map, const nbv::Pose2 &robot) override;

@@ -26,45 +26,64 @@ namespace nbv_ompl
 class OvershootRRT : public ExplorationTreePlanner
 {
 public:
+    /// A planner over `si` that explores `map`; the map must be the one `si`'s validity checker uses.
     OvershootRRT(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map);
     ~OvershootRRT() override;
 
+    /// Algorithm 1: grows the overshoot tree in known space and returns the path to the next-best view, or
+    /// kExplorationComplete when no frontier is reachable.
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+    /// Forgets the tree.
     void clear() override;
+    /// Checks the parameters and the state space and makes the gain objective.
     void setup() override;
     // range (epsilon), overshoot (alpha), min_nodes (N_max) and max_iterations: see ExplorationTreePlanner.
     /// The tree: one vertex per node (tag 1 marks frontier leaves), edges from parent to child weighted with the
     /// child's accumulated gain g; the start vertex is the root and the goal vertex the best node.
     void getPlannerData(ompl::base::PlannerData &data) const override;
 
+    ///@{
     /// Distance weight lambda of eq. 4. The paper uses 0.5.
     void setLambda(double lambda);
     double getLambda() const { return gain_params_.lambda; }
+    ///@}
+    ///@{
     /// Occupancy weight gamma of eq. 5. The paper uses 4.
     void setGamma(double gamma);
     double getGamma() const { return gain_params_.gamma; }
+    ///@}
+    ///@{
     /// Radius r_max^gain (m) of the disk that eq. 6 samples. The paper uses 0.3.
     void setGainRadius(double radius_m);
     double getGainRadius() const { return gain_params_.radius_m; }
+    ///@}
+    ///@{
     /// Number n of cells eq. 6 samples per node. The paper does not give it; 32 keeps the standard error of the
     /// estimated unknown fraction of the disk (about 113 cells at 0.05 m) under 0.09 at a cost of a few
     /// microseconds per node.
     void setGainSamples(unsigned int samples);
     unsigned int getGainSamples() const { return gain_params_.samples; }
+    ///@}
+    ///@{
     /// Cell weighting of eq. 5: "paper" (as written) or "unknown_peak" (see CellWeighting).
     void setCellWeighting(const std::string &name) { gain_params_.weighting = parseCellWeighting(name); }
     std::string getCellWeighting() const { return toString(gain_params_.weighting); }
+    ///@}
+    ///@{
     /// When set (the default), the next-best view is the best node x_best itself; when cleared, the first node of
     /// the branch from the root to x_best, as Algorithm 1's extractNextBestView reads literally. In closed-loop runs
     /// on the maze the literal reading makes the robot dither between branches of successive trees (see
     /// docs/overshoot_rrt.md), so the default is the best node.
     void setReturnBestNode(bool best_node) { return_best_node_ = best_node; }
     bool getReturnBestNode() const { return return_best_node_; }
+    ///@}
+    ///@{
     /// When set (the default), once a branch has reached a frontier only frontier nodes compete for x_best, as in
     /// the paper's "the RRT vertex with the highest gain in the final node is selected"; when cleared, every node
     /// competes.
     void setFrontierBest(bool frontier_best) { frontier_best_ = frontier_best; }
     bool getFrontierBest() const { return frontier_best_; }
+    ///@}
 
     /// The outcome of one steerOvershoot() call (eq. 3).
     enum class Steer
@@ -82,6 +101,7 @@ public:
     bool sampleKnown(ompl::base::State *out);
 
 protected:
+    /// @cond IMPLEMENTATION
     struct Motion
     {
         ompl::base::State *state{nullptr};
@@ -111,6 +131,7 @@ protected:
     ExplorationGainObjective::Params gain_params_;
     bool return_best_node_{true};
     bool frontier_best_{true};
+    /// @endcond
 };
 
 }  // namespace nbv_ompl

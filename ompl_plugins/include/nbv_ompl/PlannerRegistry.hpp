@@ -15,8 +15,9 @@ namespace nbv_ompl
 /// One exploration planner that can be created by name.
 struct PlannerEntry
 {
-    std::string name;
-    std::string description;
+    std::string name;         ///< the name createPlanner() takes
+    std::string description;  ///< one line
+    /// Makes the planner for a SpaceInformation and a map.
     std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &,
                                          std::shared_ptr<const nbv::OccupancyMap>)>
         create;
@@ -33,9 +34,9 @@ ompl::base::PlannerPtr createPlanner(const std::string &name, const ompl::base::
 /// "0,1" for booleans).
 struct PlannerParameter
 {
-    std::string name;
-    std::string default_value;
-    std::string range;
+    std::string name;           ///< OMPL parameter name
+    std::string default_value;  ///< its value in a new planner
+    std::string range;          ///< OMPL's range suggestion
 };
 
 /// The parameters of the planner called `name`, with their defaults and ranges, sorted by name.

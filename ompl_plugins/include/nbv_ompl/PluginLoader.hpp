@@ -45,7 +45,9 @@ public:
     PluginLoader(const PluginLoader &) = delete;
     PluginLoader &operator=(const PluginLoader &) = delete;
 
+    /// The plugin's C description: versions, planner names and descriptions.
     const nbv_plugin &plugin() const { return *plugin_; }
+    /// The planner factory behind it.
     const PlannerFactory &factory() const { return *static_cast<const PlannerFactory *>(plugin_->factory()); }
 
 private:

@@ -29,44 +29,68 @@ namespace nbv_ompl
 class RhNbv : public ExplorationTreePlanner
 {
 public:
+    /// A planner over `si` that explores `map`; the map must be the one `si`'s validity checker uses.
     RhNbv(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map);
     ~RhNbv() override;
 
+    /// One decision: grows the tree (with the kept branch re-inserted) and returns its best branch's first edge.
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
     /// Clears the tree; the kept best branch survives (it belongs to the next query). clearHistory() drops it too.
     void clear() override;
+    /// Checks the parameters and the state space.
     void setup() override;
     /// The tree: vertices tagged 1 for re-inserted nodes, edges weighted with the child's branch gain g.
     void getPlannerData(ompl::base::PlannerData &data) const override;
+    /// Drops the kept branch too, as at the start of an episode.
     void clearHistory();
     // range, overshoot, min_nodes and max_iterations: see ExplorationTreePlanner.
 
+    ///@{
     /// Path-length discount of the branch gain. nbvplanner uses 0.5.
     void setLambda(double lambda);
     double getLambda() const { return lambda_; }
+    ///@}
+    ///@{
     /// Iterations without any gain after which exploration is complete. nbvplanner's cutoff: 200.
     void setCutoffIterations(unsigned int iterations);
     unsigned int getCutoffIterations() const { return cutoff_iterations_; }
+    ///@}
+    ///@{
     /// Side of the square sampling box centred on the robot (m); 0 samples the whole map.
     void setSampleBoxSize(double size_m);
     double getSampleBoxSize() const { return sample_box_m_; }
+    ///@}
+    ///@{
     /// Sensor range (m) and field of view (degrees) of the gain. The paper's laser: 8 m, 240 degrees.
     void setSensorRange(double range_m);
     double getSensorRange() const { return gain_params_.range_m; }
+    ///@}
+    ///@{
+    /// Field of view of the gain's sensor (degrees).
     void setSensorFieldOfView(double degrees);
     double getSensorFieldOfView() const { return gain_params_.field_of_view_rad * 180.0 / M_PI; }
+    ///@}
+    ///@{
     /// Weights of unknown, free and occupied cells in the gain. nbvplanner: 1, 0, 0.
     void setUnknownWeight(double weight) { gain_params_.unknown_weight = weight; }
     double getUnknownWeight() const { return gain_params_.unknown_weight; }
+    ///@}
+    ///@{
+    /// Weight of a free cell in the gain. nbvplanner: 0.
     void setFreeWeight(double weight) { gain_params_.free_weight = weight; }
     double getFreeWeight() const { return gain_params_.free_weight; }
+    ///@}
+    ///@{
+    /// Weight of an occupied cell in the gain. nbvplanner: 0.
     void setOccupiedWeight(double weight) { gain_params_.occupied_weight = weight; }
     double getOccupiedWeight() const { return gain_params_.occupied_weight; }
+    ///@}
 
     /// The branch kept for the next query (its states, from the second node of the last best branch on).
     const std::vector<ompl::base::State *> &keptBranch() const { return kept_branch_; }
 
 protected:
+    /// @cond IMPLEMENTATION
     struct Motion
     {
         ompl::base::State *state{nullptr};
@@ -93,6 +117,7 @@ protected:
     unsigned int cutoff_iterations_{200};
     double sample_box_m_{0.0};
     nbv::VisibilityGain::Params gain_params_;
+    /// @endcond
 };
 
 }  // namespace nbv_ompl

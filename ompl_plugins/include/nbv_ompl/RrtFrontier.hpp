@@ -36,9 +36,12 @@ namespace nbv_ompl
 class RrtFrontier : public ExplorationPlanner
 {
 public:
+    /// A planner over `si` that explores `map`; the map must be the one `si`'s validity checker uses.
     RrtFrontier(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map);
     ~RrtFrontier() override;
 
+    /// One decision: filters, clusters and assigns the detected frontier points (growing the detectors more when
+    /// there are none); the solution path runs from the start to the chosen point.
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
     /// Forgets the last query's clusters; the detectors and their frontier points live on (they belong to the
     /// episode). clearDetectors() resets them too.
@@ -51,36 +54,70 @@ public:
     /// Drops the frontier points near a goal navigation gave up on, and keeps new ones away from it (within
     /// `blacklist_radius`). Ours: the reference leaves failures to move_base's recovery behaviours.
     void reportFailedGoal(const nbv::Position &goal_m) override;
+    /// Resets both detectors and forgets their frontier points, as at the start of an episode.
     void clearDetectors();
 
+    ///@{
+    /// Growth step of the global detector (m). The reference's single-robot launch: 15.
     void setGlobalEta(double eta_m);
     double getGlobalEta() const { return eta_global_m_; }
+    ///@}
+    ///@{
+    /// Growth step of the local detector (m); the paper's epsilon, 1.5.
     void setLocalEta(double eta_m);
     double getLocalEta() const { return eta_local_m_; }
+    ///@}
+    ///@{
+    /// Iterations each detector grows by per update() call.
     void setIterationsPerUpdate(unsigned int iterations);
     unsigned int getIterationsPerUpdate() const { return iterations_per_update_; }
+    ///@}
+    ///@{
     /// Detector iterations a query may add when it finds no frontier point, before it says exploration is complete.
     void setQueryIterations(unsigned int iterations);
     unsigned int getQueryIterations() const { return query_iterations_; }
+    ///@}
+    ///@{
+    /// Radius (m) within which a point's information gain counts unknown area. The reference: 1.
     void setInfoRadius(double radius_m);
     double getInfoRadius() const { return info_radius_m_; }
+    ///@}
+    ///@{
+    /// Weight of the information gain against the distance in the revenue. The reference: 3.
     void setInfoMultiplier(double multiplier);
     double getInfoMultiplier() const { return info_multiplier_; }
+    ///@}
+    ///@{
+    /// Clusters within this distance (m) of the robot get the hysteresis gain. The reference: 3.
     void setHysteresisRadius(double radius_m);
     double getHysteresisRadius() const { return hysteresis_radius_m_; }
+    ///@}
+    ///@{
+    /// Factor on the information gain of clusters near the robot. The reference: 2.
     void setHysteresisGain(double gain);
     double getHysteresisGain() const { return hysteresis_gain_; }
+    ///@}
+    ///@{
+    /// Mean-shift bandwidth (m), also the distance within which a point must still see a frontier cell. 0.3.
     void setClusterBandwidth(double bandwidth_m);
     double getClusterBandwidth() const { return bandwidth_m_; }
+    ///@}
+    ///@{
     /// Clusters closer than this (m) to the robot are not assigned: the robot is there already. Ours, not the
     /// reference's (whose robot turns on the spot between goals); typical 0.5.
     void setMinGoalDistance(double distance_m);
     double getMinGoalDistance() const { return min_goal_distance_m_; }
+    ///@}
+    ///@{
+    /// Radius (m) around a failed goal within which frontier points are dropped.
     void setBlacklistRadius(double radius_m);
     double getBlacklistRadius() const { return blacklist_.radius(); }
+    ///@}
+    ///@{
     /// Points that see less unknown area than this (m^2) within info_radius are dropped. Typical: 0.05.
     void setMinInfoGain(double area_m2);
     double getMinInfoGain() const { return min_info_gain_m2_; }
+    ///@}
 
     /// Adds a detected frontier point (one per map cell). The detectors call it; so may a detector of the user's.
     void addFrontierPoint(const nbv::Position &point_m);
@@ -93,12 +130,14 @@ public:
     /// Mean-shift modes of the frontier points, each with its member points.
     struct Cluster
     {
-        nbv::Position center_m{0.0, 0.0};
-        std::vector<nbv::Position> points;
+        nbv::Position center_m{0.0, 0.0};   ///< the mode
+        std::vector<nbv::Position> points;  ///< the frontier points that converged to it
     };
+    /// The clusters of the current frontier points.
     std::vector<Cluster> clusterFrontierPoints() const;
 
 private:
+    /// @cond IMPLEMENTATION
     struct Detector;
     void grow(Detector &detector, unsigned int iterations, bool reset_on_frontier, const nbv::Position &robot_m);
     bool isStillFrontier(const nbv::Position &point_m) const;
@@ -124,6 +163,7 @@ private:
     nbv::GoalBlacklist blacklist_{0.5};
     double min_info_gain_m2_{0.05};
     double robot_radius_m_{0.2};
+    /// @endcond
 };
 
 }  // namespace nbv_ompl
