@@ -49,8 +49,14 @@ void measureMap(const std::string &path, int repeat, double episode_s)
     const nbv::GridGeometry map_grid = nbv::GridGeometry::covering(
         file.world.geometry().minCorner(), file.world.geometry().maxCorner(), defaults.map_resolution_m);
     double observable_m2 = 0.0;
-    const double observable_s = medianSeconds(
-        repeat, [&] { observable_m2 = nbv::ObservableArea(file.world, map_grid, start.position()).area(); });
+    const double observable_s = medianSeconds(repeat,
+                                              [&]
+                                              {
+                                                  observable_m2 =
+                                                      nbv::ObservableArea(file.world, map_grid, start.position(),
+                                                                          nbv::observabilityModelFor(defaults))
+                                                          .area();
+                                              });
     const nbv::GridGeometry &grid = file.world.geometry();
     std::printf("%s\n  world %d x %d cells of %.3f m (%.1f x %.1f m), %.1f m^2 free, observable %.1f m^2\n",
                 path.c_str(), grid.width(), grid.height(), grid.resolution(), grid.width() * grid.resolution(),

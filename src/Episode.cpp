@@ -1,5 +1,6 @@
 #include "nbv/Episode.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -90,7 +91,7 @@ struct Episode::Loop
       , laser(config_in.laser, config_in.seed)
       , robot(config_in.robot, config_in.start)
       , navigator(map_in, config_in.robot, config_in.navigation)
-      , observable(world_in, map_in.geometry(), config_in.start.position())
+      , observable(world_in, map_in.geometry(), config_in.start.position(), observabilityModelFor(config_in))
       , explored(observable, map_in.geometry())
     {
         result.observable_area_m2 = observable.area();
@@ -219,6 +220,17 @@ struct Episode::Loop
         return true;
     }
 };
+
+ObservabilityModel observabilityModelFor(const EpisodeConfig &config)
+{
+    // The robot reaches what navigation can drive to: A* keeps cell centres its lethal clearance from occupied cell
+    // centres, a gap of that less half a cell to the walls themselves.
+    ObservabilityModel model;
+    model.robot_radius_m =
+        std::max(config.robot.radius_m, config.navigation.global.lethal_clearance_m - 0.5 * config.map_resolution_m);
+    model.sensor_range_m = config.laser.range_max_m;
+    return model;
+}
 
 Episode::Episode(const World &world, GoalPlanner &planner, const EpisodeConfig &config)
   : world_(world), planner_(planner), config_(config)

@@ -90,6 +90,10 @@ struct EpisodeResult
     std::vector<Position> goals;               ///< every goal the planner chose, in order
 };
 
+/// What the episode counts as observable: the navigation stack's footprint (the robot cannot drive where A* will
+/// not) and the laser's range.
+ObservabilityModel observabilityModelFor(const EpisodeConfig &config);
+
 /// The closed loop of the paper's system: scan, map, ask the planner for the next view when the last one is done,
 /// drive there with A* and DWA, until the time limit or until the planner says nothing is left to explore.
 class Episode

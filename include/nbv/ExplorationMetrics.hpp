@@ -9,13 +9,30 @@
 
 namespace nbv
 {
-/// What the robot could ever see: the ground-truth free cells connected to the start, plus the wall cells that touch
-/// them, expressed on the grid of the robot's map. Explored area counts the observable cells that the map knows.
+/// What decides which part of a world a robot could ever see.
+struct ObservabilityModel
+{
+    /// Where the robot's centre can be: world cells at least this far from every wall (m).
+    double robot_radius_m{0.2};
+    /// The laser's range (m); it sees all around, since the robot can turn.
+    double sensor_range_m{8.0};
+    /// Rays cast from each viewpoint.
+    int ray_count{180};
+    /// Viewpoints lie on a lattice of this spacing (m) over the reachable cells.
+    double viewpoint_spacing_m{0.5};
+};
+
+/// What the robot could ever see: the cells in line of sight, within the sensor's range, of some place its body fits
+/// and it can drive to from the start (found from a lattice of such places), expressed on the grid of the robot's
+/// map. Free space the robot can neither enter nor look into (a room behind a gap narrower than the robot, a
+/// scanning artefact) is not observable, so a percentage of this area is reachable on any map. Explored area counts
+/// the observable cells that the map knows.
 class ObservableArea
 {
 public:
-    /// Throws std::invalid_argument if the start is not on a free cell of the world.
-    ObservableArea(const World &world, const GridGeometry &map_grid, const Position &start_m);
+    /// Throws std::invalid_argument if the start is not on a free cell of the world or the model is not usable.
+    ObservableArea(const World &world, const GridGeometry &map_grid, const Position &start_m,
+                   const ObservabilityModel &model = {});
 
     /// True for an observable cell of the map grid.
     bool isObservable(const Index &map_cell) const;
