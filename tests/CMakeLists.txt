@@ -78,6 +78,11 @@ foreach(map willow-full.yaml tb3_world.yaml nav2_depot.yaml geb079.bt houseexpo_
     set_tests_properties(nbv_explore.bundled_map.${map} PROPERTIES
                          PASS_REGULAR_EXPRESSION "50 % \\([0-9.]+ m\\^2\\)")
 endforeach()
+# Starting from the shipped half-explored maze map, the robot knows some 200 m^2 at once.
+add_test(NAME nbv_explore.initial_map
+         COMMAND nbv_explore --initial-map ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.bt --start 10.5,12.45,0
+                 --time-limit 5 --quiet --out ${CMAKE_BINARY_DIR}/test_out/initial_map)
+set_tests_properties(nbv_explore.initial_map PROPERTIES PASS_REGULAR_EXPRESSION "explored 2[0-9][0-9]\\.[0-9] of 40")
 add_test(NAME nbv_explore.relative_thresholds
          COMMAND nbv_explore --time-limit 30 --thresholds 1%,2% --quiet --out ${CMAKE_BINARY_DIR}/test_out/relative)
 set_tests_properties(nbv_explore.relative_thresholds PROPERTIES PASS_REGULAR_EXPRESSION "2 % \\([0-9.]+ m\\^2\\) reached")
