@@ -64,11 +64,10 @@ std::optional<std::vector<Position>> AStarPlanner::plan(const Position &start_m,
     const bool goal_passable = isTraversable(goal);
     const double tolerance_cells = goal_passable ? 0.0 : config_.goal_tolerance_m / resolution;
     const double escape_cells = config_.escape_radius_m / resolution;
-    // A robot that already stands closer to a wall than the lethal clearance may leave through cells at most half a
-    // cell closer than it is, never below the escape clearance (the local planner holds it to the same rule).
+    // A robot that already stands closer to a wall than the lethal clearance may leave through cells no closer to a
+    // wall than it is (the local planner holds it to the same rule), never below the escape clearance.
     const double escape_clearance =
-        std::min(config_.lethal_clearance_m,
-                 std::max(config_.escape_clearance_m, clearance_.clearance(start) - 0.5 * resolution));
+        std::min(config_.lethal_clearance_m, std::max(config_.escape_clearance_m, clearance_.clearance(start) - 1e-3));
     const auto heuristic = [&](const Index &cell)
     { return static_cast<float>(std::max(0.0, octileDistance(cell, goal) - tolerance_cells)); };
     const auto passable = [&](const Index &cell)

@@ -29,14 +29,6 @@ DwaController::DwaController(const OccupancyMap &map, const ClearanceMap &cleara
 {
 }
 
-double DwaController::requiredClearance(double start_clearance) const
-{
-    // Near a wall the robot may still move, as long as it gets at most half a cell closer (clearance comes in steps:
-    // "not any closer" pins it where the next cell is a hair nearer) and never below the floor.
-    return std::min(config_.safety_clearance_m,
-                    std::max(config_.minimum_clearance_m, start_clearance - 0.5 * map_.resolution()));
-}
-
 Twist DwaController::turnTowards(const Pose2 &pose, const Position &target_m) const
 {
     const double error = headingError(pose, target_m);
@@ -57,7 +49,11 @@ Twist DwaController::computeCommand(const Pose2 &pose, const Twist &current, con
     const double w_low = std::max(-robot_.max_angular_speed_radps, current.angular_radps - dw);
     const double w_high = std::min(robot_.max_angular_speed_radps, current.angular_radps + dw);
 
+    // Closer to a wall than the safety clearance (a wall just seen, or a start in a tight spot), only a motion that
+    // gains clearance will do.
     const double start_clearance = clearance_.clearanceAt(pose.position());
+    if (start_clearance < config_.safety_clearance_m)
+        return escape(pose, start_clearance).value_or(turnTowards(pose, target_m));
     Twist best{0.0, 0.0};
     double best_cost = std::numeric_limits<double>::infinity();
     for (int i = 0; i < config_.linear_samples; ++i)
@@ -65,7 +61,7 @@ Twist DwaController::computeCommand(const Pose2 &pose, const Twist &current, con
         {
             const Twist candidate{sampleAt(v_low, v_high, i, config_.linear_samples),
                                   sampleAt(w_low, w_high, j, config_.angular_samples)};
-            const double cost = score(pose, candidate, target_m, start_clearance);
+            const double cost = score(pose, candidate, target_m);
             if (cost < best_cost)
             {
                 best_cost = cost;
@@ -73,13 +69,13 @@ Twist DwaController::computeCommand(const Pose2 &pose, const Twist &current, con
             }
         }
     if (!std::isfinite(best_cost))
-        return escape(pose, start_clearance).value_or(turnTowards(pose, target_m));
+        return turnTowards(pose, target_m);
     return best;
 }
 
 std::optional<Twist> DwaController::escape(const Pose2 &pose, double start_clearance) const
 {
-    const double hard_limit = std::min(config_.minimum_clearance_m, start_clearance - 0.5 * map_.resolution());
+    const double never_closer = start_clearance - 1e-3;
     const double v_max = config_.escape_speed_fraction * robot_.max_linear_speed_mps;
     std::optional<Twist> best;
     double best_clearance = start_clearance;
@@ -95,7 +91,7 @@ std::optional<Twist> DwaController::escape(const Pose2 &pose, double start_clear
             {
                 predicted = integrateUnicycle(predicted, candidate, config_.predict_step_s);
                 const Index cell = map_.geometry().indexOf(predicted.position());
-                admissible = map_.state(cell) == CellState::Free && clearance_.clearance(cell) >= hard_limit;
+                admissible = map_.state(cell) == CellState::Free && clearance_.clearance(cell) >= never_closer;
             }
             const double end_clearance = clearance_.clearanceAt(predicted.position());
             if (admissible && end_clearance > best_clearance)
@@ -107,10 +103,8 @@ std::optional<Twist> DwaController::escape(const Pose2 &pose, double start_clear
     return best;
 }
 
-double DwaController::score(const Pose2 &pose, const Twist &candidate, const Position &target_m,
-                            double start_clearance) const
+double DwaController::score(const Pose2 &pose, const Twist &candidate, const Position &target_m) const
 {
-    const double required = requiredClearance(start_clearance);
     double min_clearance = std::numeric_limits<double>::infinity();
     Pose2 predicted = pose;
     const int steps = static_cast<int>(std::ceil(config_.predict_time_s / config_.predict_step_s));
@@ -119,7 +113,7 @@ double DwaController::score(const Pose2 &pose, const Twist &candidate, const Pos
         predicted = integrateUnicycle(predicted, candidate, config_.predict_step_s);
         const Index cell = map_.geometry().indexOf(predicted.position());
         const double clearance = clearance_.clearance(cell);
-        if (clearance < required || map_.state(cell) != CellState::Free)
+        if (clearance < config_.safety_clearance_m || map_.state(cell) != CellState::Free)
             return std::numeric_limits<double>::infinity();
         min_clearance = std::min(min_clearance, clearance);
     }

@@ -23,6 +23,8 @@ HeightBand heightBand(const WorldLoadOptions &options, const MapDefaults &sideca
 WorldFile loadByFormat(const std::string &path, const WorldLoadOptions &options, const MapDefaults &sidecar)
 {
     const double cell_size_m = options.cell_size_m.value_or(sidecar.cell_size_m.value_or(kDefaultCellSize_m));
+    if (endsWith(path, ".exploration.yaml"))
+        loader::fail(path, "this is a map's sidecar of exploration defaults, not a map: pass the map beside it");
     if (endsWith(path, ".yaml") || endsWith(path, ".yml"))
         return loadMapServerWorld(path);
     if (endsWith(path, ".map"))

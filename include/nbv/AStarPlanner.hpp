@@ -21,9 +21,9 @@ struct AStarConfig
     /// When the goal's cell is not traversable, the search ends at the first traversable cell this close to it.
     double goal_tolerance_m{0.3};
     /// Near the start the robot may be closer to a wall than lethal_clearance_m; it may leave through cells within
-    /// escape_radius_m of the start that are at most half a cell closer to a wall than it is, and never closer than
-    /// this (DwaConfig::minimum_clearance_m explains the value).
-    double escape_clearance_m{0.245};
+    /// escape_radius_m of the start that are no closer to a wall than it is, and never closer than this (the robot
+    /// radius plus a hair).
+    double escape_clearance_m{0.21};
     /// How far from the start (m) the escape allowance holds.
     double escape_radius_m{0.5};
 };

@@ -15,13 +15,11 @@ struct DwaConfig
     double predict_step_s{0.1};  ///< integration step of the simulated trajectories (s)
     int linear_samples{7};       ///< forward speeds sampled across the dynamic window
     int angular_samples{15};     ///< turn rates sampled across the dynamic window
-    /// A trajectory whose centre comes closer than this to an occupied cell is not admissible.
-    double safety_clearance_m{0.26};
-    /// Below the safety clearance the robot may come at most half a cell closer, and never closer than this (the
-    /// A* planner's escape clearance). Clearance is measured between cell centres, so the true gap can be some
-    /// 0.07 m smaller at 5 cm cells; on that grid no centre distance lies between 0.224 and 0.25 m, so 0.245 means
-    /// "0.25 m or more".
-    double minimum_clearance_m{0.245};
+    /// A trajectory that passes a cell closer than this to an occupied cell (centre to centre) is not admissible.
+    /// The robot's centre may lie anywhere in its cell and the obstacle fills its own, so the gap between body and
+    /// obstacle can be a cell diagonal less than the clearance: the robot radius (0.2 m) plus the diagonal of a
+    /// 5 cm cell (0.071 m), rounded up, keeps it positive.
+    double safety_clearance_m{0.275};
     double target_weight{1.0};     ///< cost per metre between a trajectory's end and the target
     double heading_weight{0.3};    ///< cost per radian of heading error at the trajectory's end
     double clearance_weight{0.5};  ///< reward per metre of the trajectory's smallest clearance
@@ -45,20 +43,18 @@ public:
 
     /// The settings in use.
     const DwaConfig &config() const { return config_; }
-    /// The command for the next `control_period_s`. When no trajectory is admissible (the robot has come closer to
-    /// an obstacle than the safety clearance and every way on gets closer still), it creeps, forwards or backwards,
-    /// along the short motion that gains the most clearance; failing that it turns towards the target on the spot,
-    /// which is always safe for a round robot.
+    /// The command for the next `control_period_s`. Closer to an obstacle than the safety clearance, the robot
+    /// creeps, forwards or backwards, along the short motion that gains the most clearance without ever coming
+    /// closer; when no trajectory is admissible it turns towards the target on the spot, which is always safe for a
+    /// round robot.
     Twist computeCommand(const Pose2 &pose, const Twist &current, const Position &target_m,
                          double control_period_s) const;
 
 private:
-    /// The clearance a trajectory from a pose with `start_clearance` must keep.
-    double requiredClearance(double start_clearance) const;
     /// Cost of one candidate (lower is better), or +infinity if it is not admissible.
-    double score(const Pose2 &pose, const Twist &candidate, const Position &target_m, double start_clearance) const;
+    double score(const Pose2 &pose, const Twist &candidate, const Position &target_m) const;
     Twist turnTowards(const Pose2 &pose, const Position &target_m) const;
-    /// The motion, reverse allowed, that ends farthest from the obstacles without touching one, if any gains.
+    /// The motion, reverse allowed, that ends farthest from the obstacles without ever coming closer, if any gains.
     std::optional<Twist> escape(const Pose2 &pose, double start_clearance) const;
 
     const OccupancyMap &map_;
