@@ -55,8 +55,8 @@ TEST(WorldLoader, PicksTheLoaderByExtension)
     EXPECT_EQ(nbv::loadWorld(std::string(NBV_MAPS_DIR) + "/maze_20x20.yaml").world.geometry().width(), 406);
     expectLoadError(writeFile("map.txt", "anything"), "unknown map format");
     expectLoadError(std::string(NBV_MAPS_DIR) + "/geb079.exploration.yaml", "sidecar");
-    for (const char *map : {"willow-full.yaml", "tb3_world.yaml", "nav2_depot.yaml", "geb079.bt",
-                            "houseexpo_room_0000.json"})
+    for (const char *map :
+         {"willow-full.yaml", "tb3_world.yaml", "nav2_depot.yaml", "geb079.bt", "houseexpo_room_0000.json"})
         EXPECT_GT(nbv::loadWorld(std::string(NBV_MAPS_DIR) + "/" + map).world.freeCellCount(), 1000u) << map;
 }
 
