@@ -42,6 +42,7 @@ add_library(nbv_core SHARED
     src/FootprintChecker.cpp
     src/FrontierReachability.cpp
     src/FrontierSearch.cpp
+    src/GreyImage.cpp
     src/GridGeometry.cpp
     src/HouseExpoWorld.cpp
     src/Image.cpp

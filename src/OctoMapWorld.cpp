@@ -11,15 +11,6 @@
 
 namespace nbv
 {
-namespace
-{
-std::string describe(const HeightBand &band)
-{
-    return "z " + std::to_string(band.min_z_m) + " .. " + std::to_string(band.max_z_m) + " m";
-}
-
-}  // namespace
-
 World sliceOctreeWorld(const octomap::OcTree &tree, const HeightBand &band)
 {
     const OctreeSlice slice = sliceOctree(tree, band);

@@ -10,11 +10,6 @@ namespace nbv
 {
 namespace
 {
-std::string describe(const HeightBand &band)
-{
-    return "z " + std::to_string(band.min_z_m) + " .. " + std::to_string(band.max_z_m) + " m";
-}
-
 /// The order in which a cell's voxels override each other: any occupied one wins, then any free one.
 int rank(CellState state)
 {
@@ -38,6 +33,11 @@ void markLeaf(const GridGeometry &grid, const Position &center, double size, Cel
 }
 
 }  // namespace
+
+std::string describe(const HeightBand &band)
+{
+    return "z " + std::to_string(band.min_z_m) + " .. " + std::to_string(band.max_z_m) + " m";
+}
 
 OctreeSlice sliceOctree(const octomap::OcTree &tree, const HeightBand &band)
 {

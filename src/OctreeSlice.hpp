@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "nbv/GridGeometry.hpp"
@@ -16,6 +17,9 @@ struct OctreeSlice
     /// Unknown if none is known.
     std::vector<CellState> cells;
 };
+
+/// "z 0.2 .. 0.5 m", for messages.
+std::string describe(const HeightBand &band);
 
 /// Throws std::invalid_argument for an empty band, an empty tree, or a band outside the tree's heights.
 OctreeSlice sliceOctree(const octomap::OcTree &tree, const HeightBand &band);
