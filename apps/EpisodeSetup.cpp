@@ -11,12 +11,7 @@ nbv::Pose2 startPoseFor(const nbv::WorldFile &world, const nbv::EpisodeConfig &c
         return *start;
     if (world.defaults.start_pose)
         return *world.defaults.start_pose;
-    return nbv::chooseStartPose(world.world, config.robot.radius_m + kStartClearanceMargin_m, seed);
-}
-
-double plannerFootprintRadius(const nbv::EpisodeConfig &config)
-{
-    return config.navigation.global.lethal_clearance_m - 0.5 * config.map_resolution_m;
+    return nbv::chooseStartPose(world.world, nbv::startClearance(config.robot), seed);
 }
 
 double timeLimitFor(const nbv::WorldFile &world, const std::optional<double> &time_limit_s)

@@ -9,8 +9,6 @@ namespace nbv_apps
 {
 /// Used where neither the command line nor the map's sidecar sets a time limit.
 constexpr double kDefaultTimeLimit_s = 900.0;
-/// A seeded start pose keeps this much room between the robot's body and the nearest wall.
-constexpr double kStartClearanceMargin_m = 0.15;
 
 /// What the command line may set for an episode; anything unset comes from the map's defaults.
 struct EpisodeOverrides
@@ -20,12 +18,8 @@ struct EpisodeOverrides
     std::optional<nbv::CoverageThresholds> thresholds;
 };
 
-/// The footprint radius the exploration planner checks its states with: the navigation stack's, not the bare
-/// robot's. A* keeps cell centres `lethal_clearance_m` from occupied cell centres, which is a gap of that less half a
-/// cell to the cells' faces; a planner that chose views in tighter places would pick goals A* cannot reach.
-double plannerFootprintRadius(const nbv::EpisodeConfig &config);
-
-/// The start pose: the override, else the map's `start_pose`, else one drawn from the seed (nbv::chooseStartPose).
+/// The start pose: the override, else the map's `start_pose`, else one drawn from the seed
+/// (nbv::chooseStartPose with nbv::startClearance).
 nbv::Pose2 startPoseFor(const nbv::WorldFile &world, const nbv::EpisodeConfig &config,
                         const std::optional<nbv::Pose2> &start, unsigned seed);
 double timeLimitFor(const nbv::WorldFile &world, const std::optional<double> &time_limit_s);

@@ -221,13 +221,15 @@ struct Episode::Loop
     }
 };
 
+double navigationFootprintRadius(const EpisodeConfig &config)
+{
+    return std::max(config.robot.radius_m, config.navigation.global.lethal_clearance_m - 0.5 * config.map_resolution_m);
+}
+
 ObservabilityModel observabilityModelFor(const EpisodeConfig &config)
 {
-    // The robot reaches what navigation can drive to: A* keeps cell centres its lethal clearance from occupied cell
-    // centres, a gap of that less half a cell to the walls themselves.
     ObservabilityModel model;
-    model.robot_radius_m =
-        std::max(config.robot.radius_m, config.navigation.global.lethal_clearance_m - 0.5 * config.map_resolution_m);
+    model.robot_radius_m = navigationFootprintRadius(config);
     model.sensor_range_m = config.laser.range_max_m;
     return model;
 }

@@ -90,8 +90,13 @@ struct EpisodeResult
     std::vector<Position> goals;               ///< every goal the planner chose, in order
 };
 
-/// What the episode counts as observable: the navigation stack's footprint (the robot cannot drive where A* will
-/// not) and the laser's range.
+/// The footprint radius of where navigation will take the robot: A* keeps cell centres `lethal_clearance_m` from
+/// occupied cell centres, a gap of that less half a cell to the cells' faces (never less than the robot's radius).
+/// Exploration planners should check their states with it, or they choose views A* cannot reach.
+double navigationFootprintRadius(const EpisodeConfig &config);
+
+/// What the episode counts as observable: the navigation footprint (the robot cannot drive where A* will not) and
+/// the laser's range.
 ObservabilityModel observabilityModelFor(const EpisodeConfig &config);
 
 /// The closed loop of the paper's system: scan, map, ask the planner for the next view when the last one is done,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "nbv/Robot.hpp"
 #include "nbv/Types.hpp"
 #include "nbv/World.hpp"
 
@@ -10,5 +11,11 @@ namespace nbv
 /// a sealed room or a scanning artefact), with a heading drawn from the same seed. The same seed gives the same
 /// pose on any machine. Throws std::invalid_argument when no cell has that clearance.
 Pose2 chooseStartPose(const World &world, double clearance_m, unsigned seed);
+
+/// The clearance a drawn start keeps: the robot's radius plus 0.15 m of room between its body and the nearest wall.
+inline double startClearance(const RobotConfig &robot)
+{
+    return robot.radius_m + 0.15;
+}
 
 }  // namespace nbv
