@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "nbv/WorldLoader.hpp"
+#include "nbv/io/WorldLoader.hpp"
 
 namespace nbv_apps
 {

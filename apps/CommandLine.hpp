@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "EpisodeSetup.hpp"
-#include "nbv/WorldLoader.hpp"
+#include "nbv/io/WorldLoader.hpp"
 
 namespace nbv_apps
 {

@@ -1,6 +1,6 @@
 #include "EpisodeSetup.hpp"
 
-#include "nbv/StartPose.hpp"
+#include "nbv/sim/StartPose.hpp"
 
 namespace nbv_apps
 {

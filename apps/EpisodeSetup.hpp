@@ -2,8 +2,8 @@
 
 #include <optional>
 
-#include "nbv/Episode.hpp"
-#include "nbv/WorldLoader.hpp"
+#include "nbv/io/WorldLoader.hpp"
+#include "nbv/sim/Episode.hpp"
 
 namespace nbv_apps
 {

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "nbv/MapDefaults.hpp"
-#include "nbv/OctoMapWorld.hpp"
+#include "nbv/io/MapDefaults.hpp"
+#include "nbv/io/OctoMapWorld.hpp"
 
 namespace nbv_apps
 {

@@ -20,10 +20,10 @@
 #include "BenchmarkOptions.hpp"
 #include "DefaultMap.hpp"
 #include "EpisodeSetup.hpp"
-#include "nbv/Episode.hpp"
-#include "nbv/OmplBenchmarkLog.hpp"
-#include "nbv/WorldLoader.hpp"
-#include "nbv_ompl/OmplGoalPlanner.hpp"
+#include "OmplGoalPlanner.hpp"
+#include "nbv/io/WorldLoader.hpp"
+#include "nbv/report/OmplBenchmarkLog.hpp"
+#include "nbv/sim/Episode.hpp"
 
 namespace
 {

@@ -9,10 +9,10 @@
 
 #include "CommandLine.hpp"
 #include "DefaultMap.hpp"
-#include "nbv/Episode.hpp"
-#include "nbv/EpisodeOutput.hpp"
-#include "nbv/WorldLoader.hpp"
-#include "nbv_ompl/OmplGoalPlanner.hpp"
+#include "OmplGoalPlanner.hpp"
+#include "nbv/io/WorldLoader.hpp"
+#include "nbv/report/EpisodeOutput.hpp"
+#include "nbv/sim/Episode.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
 
 namespace

@@ -17,15 +17,15 @@
 #include <iostream>
 #include <string>
 
-#include "nbv/Episode.hpp"
-#include "nbv/MapServerLoader.hpp"
-#include "nbv_ompl/ExplorationGainObjective.hpp"
-#include "nbv_ompl/ExplorationSpace.hpp"
-#include "nbv_ompl/FrontierGoal.hpp"
-#include "nbv_ompl/OmplGoalPlanner.hpp"
+#include "OmplGoalPlanner.hpp"
+#include "nbv/io/MapServerLoader.hpp"
+#include "nbv/sim/Episode.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
-#include "nbv_ompl/RhNbv.hpp"
-#include "nbv_ompl/RrtFrontier.hpp"
+#include "nbv_ompl/base/ExplorationGainObjective.hpp"
+#include "nbv_ompl/base/ExplorationSpace.hpp"
+#include "nbv_ompl/base/FrontierGoal.hpp"
+#include "nbv_ompl/planners/RhNbv.hpp"
+#include "nbv_ompl/planners/RrtFrontier.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "nbv/Episode.hpp"
-#include "nbv/StartPose.hpp"
-#include "nbv/WorldLoader.hpp"
-#include "nbv_ompl/OmplGoalPlanner.hpp"
+#include "OmplGoalPlanner.hpp"
+#include "nbv/io/WorldLoader.hpp"
+#include "nbv/sim/Episode.hpp"
+#include "nbv/sim/StartPose.hpp"
 
 namespace
 {

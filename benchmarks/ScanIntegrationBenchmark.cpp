@@ -17,10 +17,10 @@
 #include <map>
 #include <string>
 
-#include "nbv/LaserScanner.hpp"
-#include "nbv/MapServerLoader.hpp"
-#include "nbv/OccupancyMap.hpp"
-#include "nbv/RayTraversal.hpp"
+#include "nbv/common/RayTraversal.hpp"
+#include "nbv/io/MapServerLoader.hpp"
+#include "nbv/map/OccupancyMap.hpp"
+#include "nbv/sim/LaserScanner.hpp"
 
 namespace
 {

@@ -1,54 +1,30 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(NBV_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# One gtest binary per layer (each links OMPL and FCL once, not once per test file), named after its folder.
+add_library(nbv_test_support STATIC support/TestMaps.cpp)
+target_include_directories(nbv_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(nbv_test_support PUBLIC nbv_sim GTest::gtest)
 
-function(nbv_add_test name)
-    add_executable(${name} ${name}.cpp TestMaps.cpp)
-    target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
-    target_compile_options(${name} PRIVATE ${NBV_WARNINGS})
-    target_compile_definitions(${name} PRIVATE NBV_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps"
-                                               NBV_TEST_DATA_DIR="${NBV_TEST_DATA_DIR}")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+# nbv_add_layer_tests(LAYER LIBRARIES...): every *Test.cpp in tests/LAYER/ as one binary, test_LAYER.
+function(nbv_add_layer_tests layer)
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*Test.cpp)
+    list(FILTER sources EXCLUDE REGEX "PluginLoaderTest.cpp$")
+    add_executable(test_${layer} ${sources})
+    target_link_libraries(test_${layer} PRIVATE ${ARGN} nbv_test_support GTest::gtest_main)
+    target_compile_options(test_${layer} PRIVATE ${NBV_WARNINGS})
+    target_compile_definitions(test_${layer} PRIVATE NBV_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(core_test
-        AStarPlannerTest
-        ClearanceMapTest
-        DwaControllerTest
-        EpisodeTest
-        ExplorationMetricsTest
-        FootprintCheckerTest
-        FrontierSearchTest
-        GridGeometryTest
-        HouseExpoWorldTest
-        LaserScannerTest
-        MapServerLoaderTest
-        MapDefaultsTest
-        MapsFromMemoryTest
-        OccupancyMapTest
-        OctoMapWorldTest
-        RayTraversalTest
-        RobotTest
-        StartPoseTest
-        VisibilityGainTest
-        WorldLoaderTest
-        WorldTest)
-    nbv_add_test(${core_test} nbv_core)
-endforeach()
-
-foreach(ompl_test
-        ExplorationGainObjectiveTest
-        MapMotionValidatorTest
-        NearestFrontierTest
-        OmplGoalPlannerTest
-        OvershootRRTTest
-        PlannerRegistryTest
-        RhNbvTest
-        RrtFrontierTest
-        StateSpacesTest)
-    nbv_add_test(${ompl_test} nbv_ompl_plugins)
-endforeach()
+nbv_add_layer_tests(common nbv_common)
+nbv_add_layer_tests(map nbv_map)
+nbv_add_layer_tests(exploration nbv_exploration)
+nbv_add_layer_tests(navigation nbv_navigation)
+nbv_add_layer_tests(sim nbv_sim nbv_io)  # some tests load the bundled maze
+nbv_add_layer_tests(io nbv_io nbv_report)  # PNG test images are written with the report layer
+nbv_add_layer_tests(ompl_plugins nbv_ompl_plugins)
+nbv_add_layer_tests(end_to_end nbv_ompl_adapter nbv_io)
 
 # The command-line tool, as a user runs it.
 add_test(NAME nbv_explore.help COMMAND nbv_explore --help)
@@ -97,7 +73,7 @@ endif()
 
 # nbv_benchmark end to end: OMPL logs into ompl_benchmark_statistics' SQLite tables, -j independence, shards.
 add_test(NAME nbv_benchmark.smoke
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_smoke.py $<TARGET_FILE:nbv_benchmark>
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/benchmark_smoke.py $<TARGET_FILE:nbv_benchmark>
                  ${PROJECT_SOURCE_DIR}/scripts/report.py ${CMAKE_BINARY_DIR}/test_out/benchmark_smoke
                  ${PROJECT_SOURCE_DIR}/maps)
 
@@ -111,17 +87,18 @@ set_tests_properties(nbv_decision_benchmark.smoke PROPERTIES
                      PASS_REGULAR_EXPRESSION "Parsing data for geometric_OvershootRRT.*Parsing data for geometric_NearestFrontier")
 
 # The plugin loaded by path: a C++ host that links nbv_core and OMPL but not the plugin, and a plain C host.
-add_executable(PluginLoaderTest PluginLoaderTest.cpp TestMaps.cpp)
+add_executable(PluginLoaderTest ompl_plugins/PluginLoaderTest.cpp)
 target_include_directories(PluginLoaderTest PRIVATE ${PROJECT_SOURCE_DIR}/ompl_plugins/include)
 target_include_directories(PluginLoaderTest SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(PluginLoaderTest PRIVATE nbv_core ${OMPL_LIBRARIES} ${CMAKE_DL_LIBS} GTest::gtest_main)
+target_link_libraries(PluginLoaderTest PRIVATE nbv_map nbv_exploration nbv_test_support ${OMPL_LIBRARIES} ${CMAKE_DL_LIBS}
+                                               GTest::gtest_main)
 target_compile_options(PluginLoaderTest PRIVATE ${NBV_WARNINGS})
 target_compile_definitions(PluginLoaderTest PRIVATE NBV_PLUGIN_PATH="$<TARGET_FILE:nbv_ompl_plugins>"
-                                                    NBV_CORE_PATH="$<TARGET_FILE:nbv_core>")
+                                                    NBV_CORE_PATH="$<TARGET_FILE:nbv_map>")
 add_dependencies(PluginLoaderTest nbv_ompl_plugins)
 gtest_discover_tests(PluginLoaderTest DISCOVERY_TIMEOUT 60)
 
-add_executable(plugin_c_host plugin_c_host.c)
+add_executable(plugin_c_host end_to_end/plugin_c_host.c)
 target_include_directories(plugin_c_host PRIVATE ${PROJECT_SOURCE_DIR}/ompl_plugins/include)
 target_link_libraries(plugin_c_host PRIVATE ${CMAKE_DL_LIBS})
 add_test(NAME plugin.c_host COMMAND plugin_c_host $<TARGET_FILE:nbv_ompl_plugins>)
@@ -130,7 +107,7 @@ set_tests_properties(plugin.c_host PROPERTIES PASS_REGULAR_EXPRESSION
 
 # cmake --install into a temporary prefix; the examples build against it alone and run.
 add_test(NAME install.examples
-         COMMAND ${PROJECT_SOURCE_DIR}/tests/install_and_examples.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/end_to_end/install_and_examples.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR}/test_out/install)
 set_tests_properties(install.examples PROPERTIES TIMEOUT 600)
 

@@ -11,11 +11,11 @@
 #include <memory>
 #include <string>
 
-#include "nbv/MapsFromMemory.hpp"
-#include "nbv_ompl/ExplorationGainObjective.hpp"
-#include "nbv_ompl/ExplorationSpace.hpp"
-#include "nbv_ompl/FrontierGoal.hpp"
+#include "nbv/map/MapsFromMemory.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
+#include "nbv_ompl/base/ExplorationGainObjective.hpp"
+#include "nbv_ompl/base/ExplorationSpace.hpp"
+#include "nbv_ompl/base/FrontierGoal.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

@@ -2,11 +2,11 @@
 
 #include <stdexcept>
 
-#include "nbv_ompl/ExplorationSpace.hpp"
-#include "nbv_ompl/NearestFrontier.hpp"
-#include "nbv_ompl/OvershootRRT.hpp"
-#include "nbv_ompl/RhNbv.hpp"
-#include "nbv_ompl/RrtFrontier.hpp"
+#include "nbv_ompl/base/ExplorationSpace.hpp"
+#include "nbv_ompl/planners/NearestFrontier.hpp"
+#include "nbv_ompl/planners/OvershootRRT.hpp"
+#include "nbv_ompl/planners/RhNbv.hpp"
+#include "nbv_ompl/planners/RrtFrontier.hpp"
 
 namespace ob = ompl::base;
 

@@ -1,8 +1,8 @@
 #include "nbv_ompl/Plugin.h"
 
-#include "nbv_ompl/ExplorationSpace.hpp"
-#include "nbv_ompl/FrontierGoal.hpp"
 #include "nbv_ompl/PlannerFactory.hpp"
+#include "nbv_ompl/base/ExplorationSpace.hpp"
+#include "nbv_ompl/base/FrontierGoal.hpp"
 
 #ifndef NBV_EXPLORE_VERSION
 #define NBV_EXPLORE_VERSION "unknown"

@@ -8,7 +8,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
 
-#include "nbv/OccupancyMap.hpp"
+#include "nbv/map/OccupancyMap.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
 
 namespace nbv_ompl

@@ -8,7 +8,7 @@
 
 #include <ompl/base/Planner.h>
 
-#include "nbv/OccupancyMap.hpp"
+#include "nbv/map/OccupancyMap.hpp"
 
 namespace nbv_ompl
 {

@@ -1,0 +1,110 @@
+#include "OmplGoalPlanner.hpp"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <stdexcept>
+
+#include "nbv_ompl/PlannerRegistry.hpp"
+#include "nbv_ompl/base/ExplorationSpace.hpp"
+#include "nbv_ompl/base/FrontierGoal.hpp"
+#include "nbv_ompl/planners/ExplorationPlanner.hpp"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace nbv_ompl
+{
+namespace
+{
+/// A frontier is within this distance of the footprint's edge.
+constexpr double kFrontierMargin_m = 0.1;
+
+/// A tiny all-unknown map to validate a configuration before the first real decision.
+std::shared_ptr<const nbv::OccupancyMap> probeMap()
+{
+    return std::make_shared<nbv::OccupancyMap>(nbv::GridGeometry(nbv::Position(0.0, 0.0), 0.05, 20, 20));
+}
+
+}  // namespace
+
+OmplGoalPlanner::OmplGoalPlanner(const OmplPlannerConfig &config) : config_(config)
+{
+    if (!(config.time_limit_s > 0.0))
+        throw std::invalid_argument("planner time limit must be positive, got " + std::to_string(config.time_limit_s));
+    const auto map = probeMap();
+    ob::PlannerPtr probe =
+        createPlanner(config.planner, makeExplorationSpaceInformation(map, config.robot_radius_m), map);
+    applyParameters(*probe, config.parameters);
+    parameter_values_ = nbv_ompl::parameterValues(*probe);
+}
+
+OmplGoalPlanner::~OmplGoalPlanner() = default;
+
+void OmplGoalPlanner::setUpFor(const nbv::OccupancyMap &map)
+{
+    if (map_.get() == &map)
+        return;
+    // The episode owns the map and outlives this decision: share it without taking ownership.
+    const std::shared_ptr<const nbv::OccupancyMap> shared(std::shared_ptr<const nbv::OccupancyMap>(), &map);
+    si_ = makeExplorationSpaceInformation(shared, config_.robot_radius_m);
+    planner_ = createPlanner(config_.planner, si_, shared);
+    applyParameters(*planner_, config_.parameters);
+    planner_->setup();
+    // Work between decisions (update()) draws random numbers too: seed the planner before any of it happens.
+    if (auto *exploration = dynamic_cast<ExplorationPlanner *>(planner_.get()))
+        exploration->setSeed(config_.seed * 1000003u + 999983u);
+    map_ = shared;  // only once everything above succeeded
+}
+
+nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const nbv::Pose2 &robot)
+{
+    setUpFor(map);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
+    ob::ScopedState<ob::SE2StateSpace> start(si_);
+    start->setXY(robot.x_m, robot.y_m);
+    start->setYaw(robot.yaw_rad);
+    pdef->addStartState(start);
+    pdef->setGoal(std::make_shared<FrontierGoal>(si_, map_, config_.robot_radius_m + kFrontierMargin_m));
+
+    planner_->clear();
+    planner_->setProblemDefinition(pdef);
+    if (auto *exploration = dynamic_cast<ExplorationPlanner *>(planner_.get()))
+        exploration->setSeed(config_.seed * 1000003u + decisions_);
+    ++decisions_;
+    const ob::PlannerStatus status = planner_->solve(ob::timedPlannerTerminationCondition(config_.time_limit_s));
+
+    nbv::GoalDecision decision;
+    decision.message = status.asString();
+    if (ExplorationPlanner::isExplorationComplete(status))
+    {
+        decision.status = nbv::GoalDecision::Status::ExplorationComplete;
+        decision.message = "no frontier within reach";
+        return decision;
+    }
+    const ob::PathPtr path = pdef->getSolutionPath();
+    if (!status || !path)
+        return decision;
+    const auto &geometric = static_cast<const og::PathGeometric &>(*path);
+    const auto *view = geometric.getState(geometric.getStateCount() - 1)->as<ob::SE2StateSpace::StateType>();
+    decision.status = nbv::GoalDecision::Status::Goal;
+    decision.goal_m = nbv::Position(view->getX(), view->getY());
+    return decision;
+}
+
+void OmplGoalPlanner::observe(const nbv::OccupancyMap &map, const nbv::Pose2 &robot)
+{
+    setUpFor(map);
+    if (auto *exploration = dynamic_cast<ExplorationPlanner *>(planner_.get()))
+        exploration->update(robot.position());
+}
+
+void OmplGoalPlanner::onGoalFailed(const nbv::Position &goal_m)
+{
+    if (auto *exploration = dynamic_cast<ExplorationPlanner *>(planner_.get()))
+        exploration->reportFailedGoal(goal_m);
+}
+
+}  // namespace nbv_ompl

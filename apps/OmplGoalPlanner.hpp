@@ -1,0 +1,61 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include "nbv/exploration/GoalPlanner.hpp"
+
+namespace nbv_ompl
+{
+/// How the episode runs an OMPL exploration planner.
+struct OmplPlannerConfig
+{
+    /// A name from the planner registry.
+    std::string planner{"overshoot_rrt"};
+    /// OMPL parameters of the planner, by name.
+    std::map<std::string, std::string> parameters;
+    /// Radius (m) of the footprint the planner checks states with.
+    double robot_radius_m{0.2};
+    /// Wall-time budget of one decision; the planner returns within it.
+    double time_limit_s{5.0};
+    /// Decision k of an episode is seeded with a value derived from (seed, k).
+    unsigned int seed{1};
+};
+
+/// The episode's GoalPlanner, answered by an ompl::base::Planner: each decision is one OMPL query over an
+/// SE2StateSpace bounded by the map, with the robot's pose as start, a FrontierGoal, and a MapValidityChecker;
+/// the next-best view is the last state of the solution path.
+class OmplGoalPlanner : public nbv::GoalPlanner
+{
+public:
+    /// Throws std::invalid_argument naming the planner or parameter when the configuration is not usable.
+    explicit OmplGoalPlanner(const OmplPlannerConfig &config);
+    ~OmplGoalPlanner() override;
+
+    /// The planner's registry name.
+    std::string name() const override { return config_.planner; }
+    nbv::GoalDecision nextGoal(const nbv::OccupancyMap &map, const nbv::Pose2 &robot) override;
+    void observe(const nbv::OccupancyMap &map, const nbv::Pose2 &robot) override;
+    void onGoalFailed(const nbv::Position &goal_m) override;
+    /// The planner's parameters with their values (defaults and the configured ones).
+    const std::map<std::string, std::string> &parameterValues() const { return parameter_values_; }
+    /// The planner of the last decision (for its tree, through getPlannerData).
+    const ompl::base::PlannerPtr &planner() const { return planner_; }
+
+private:
+    void setUpFor(const nbv::OccupancyMap &map);
+
+    OmplPlannerConfig config_;
+    std::map<std::string, std::string> parameter_values_;
+    // The episode's map, shared without ownership: the episode outlives its decisions.
+    std::shared_ptr<const nbv::OccupancyMap> map_;
+    ompl::base::SpaceInformationPtr si_;
+    ompl::base::PlannerPtr planner_;
+    unsigned int decisions_{0};
+};
+
+}  // namespace nbv_ompl

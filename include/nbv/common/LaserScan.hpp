@@ -1,0 +1,43 @@
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "nbv/common/Types.hpp"
+
+namespace nbv
+{
+/// One planar laser scan in the sensor frame (the sensor sits at the robot's centre, looking along its heading).
+/// Beam k points at angle_min_rad + k * angle_increment_rad. A range that is not finite or exceeds range_max_m
+/// means "no return": the beam saw free space up to range_max_m and no obstacle.
+struct LaserScan
+{
+    double angle_min_rad{0.0};        ///< angle of beam 0 from the sensor's heading
+    double angle_increment_rad{0.0};  ///< angle between neighbouring beams
+    double range_max_m{8.0};          ///< the sensor's range
+    std::vector<double> ranges_m;     ///< one range per beam
+
+    /// The angle of a beam from the sensor's heading.
+    double beamAngle(std::size_t beam) const { return angle_min_rad + static_cast<double>(beam) * angle_increment_rad; }
+    /// True when the beam hit something within range.
+    bool isReturn(std::size_t beam) const { return std::isfinite(ranges_m[beam]) && ranges_m[beam] <= range_max_m; }
+};
+
+/// Calls `visit(beam, direction)` for each of `beam_count` beams with the unit direction, in the world frame, of beam
+/// k at angle yaw + angle_min + k * increment. The directions are rotated from one to the next (two multiplications
+/// instead of a sine and a cosine per beam; the rounding error after 720 beams is below 1e-13).
+template <typename Visitor>
+void forEachBeamDirection(std::size_t beam_count, double yaw_rad, double angle_min_rad, double angle_increment_rad,
+                          Visitor &&visit)
+{
+    Position direction(std::cos(yaw_rad + angle_min_rad), std::sin(yaw_rad + angle_min_rad));
+    const double c = std::cos(angle_increment_rad);
+    const double s = std::sin(angle_increment_rad);
+    for (std::size_t beam = 0; beam < beam_count; ++beam)
+    {
+        visit(beam, static_cast<const Position &>(direction));
+        direction = Position(c * direction.x() - s * direction.y(), s * direction.x() + c * direction.y());
+    }
+}
+
+}  // namespace nbv

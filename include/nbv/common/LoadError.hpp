@@ -1,0 +1,16 @@
+#pragma once
+
+// The one way every reader of files (the map layer's octree files, the io layer's loaders) reports a file it cannot
+// use, so that a user always sees the file's name and the reason.
+
+#include <string>
+
+namespace nbv::loader
+{
+/// Throws std::runtime_error "cannot load map 'path': reason".
+[[noreturn]] void fail(const std::string &path, const std::string &reason);
+
+/// True when `text` ends with `suffix` (file extensions are matched this way, case-sensitively).
+bool endsWith(const std::string &text, const std::string &suffix);
+
+}  // namespace nbv::loader

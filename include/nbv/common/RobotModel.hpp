@@ -1,0 +1,27 @@
+#pragma once
+
+#include "nbv/common/Types.hpp"
+
+namespace nbv
+{
+/// A differential-drive robot; the defaults are the paper's (section IV-B).
+struct RobotConfig
+{
+    double radius_m{0.2};                         ///< the round body's radius (m)
+    double max_linear_speed_mps{0.3};             ///< forwards and backwards
+    double max_angular_speed_radps{1.0};          ///< either way
+    double max_linear_acceleration_mps2{0.5};     ///< how fast the forward speed changes
+    double max_angular_acceleration_radps2{2.0};  ///< how fast the turn rate changes
+};
+
+/// A velocity command or a measured twist: forward speed and turn rate.
+struct Twist
+{
+    double linear_mps{0.0};     ///< forward speed (m/s)
+    double angular_radps{0.0};  ///< turn rate, counter-clockwise positive (rad/s)
+};
+
+/// The pose reached after moving for `dt_s` at a constant twist (an exact arc).
+Pose2 integrateUnicycle(const Pose2 &pose, const Twist &twist, double dt_s);
+
+}  // namespace nbv

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "nbv/common/Types.hpp"
+#include "nbv/map/FootprintChecker.hpp"
+
+namespace nbv
+{
+/// Number of frontier cells within `radius_m` of each cell's centre, for the whole map (row-major).
+std::vector<std::uint16_t> frontierCellsWithin(const OccupancyMap &map, double radius_m);
+
+/// Whether the robot can still reach a frontier: a flood fill from the start over the cells where its footprint is
+/// known free (4-connected) that stops at the first cell with at least `min_frontier_cells` frontier cells within
+/// `frontier_radius_m` (the FrontierGoal test). Linear in the map's size; it is the exact test a sampling planner
+/// lacks before it says that exploration is complete.
+bool isFrontierReachable(const FootprintChecker &footprint, const Position &start_m, double frontier_radius_m,
+                         unsigned int min_frontier_cells);
+
+}  // namespace nbv

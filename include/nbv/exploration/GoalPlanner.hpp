@@ -1,0 +1,46 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "nbv/common/Types.hpp"
+#include "nbv/map/OccupancyMap.hpp"
+
+namespace nbv
+{
+/// What an exploration planner answers when asked where to go next.
+struct GoalDecision
+{
+    /// What kind of answer it is.
+    enum class Status
+    {
+        /// `goal` holds the next view to drive to.
+        Goal,
+        /// Nothing reachable is left to explore.
+        ExplorationComplete,
+        /// No goal this time (for example the time budget ran out); the episode may ask again.
+        NoGoal
+    };
+    Status status{Status::NoGoal};  ///< what kind of answer it is
+    Position goal_m{0.0, 0.0};      ///< the goal, when status is Goal
+    /// Free-form, for logs: why there is no goal, or what the planner found.
+    std::string message;
+};
+
+/// The episode's view of an exploration planner; the OMPL planners sit behind it through an adapter in ompl_plugins/.
+class GoalPlanner
+{
+public:
+    virtual ~GoalPlanner() = default;
+    /// The planner's name, for logs and outputs.
+    virtual std::string name() const = 0;
+    /// Chooses the next goal from the current map and robot pose. The robot stands still meanwhile.
+    virtual GoalDecision nextGoal(const OccupancyMap &map, const Pose2 &robot) = 0;
+    /// Called at every control step with the current map and pose, for planners that work while the robot moves
+    /// (its wall time counts as computation time, but never passes on the simulated clock).
+    virtual void observe(const OccupancyMap & /*map*/, const Pose2 & /*robot*/) {}
+    /// Told when navigation gave up on a goal, so that a planner may avoid it next time.
+    virtual void onGoalFailed(const Position & /*goal_m*/) {}
+};
+
+}  // namespace nbv

@@ -1,0 +1,89 @@
+#pragma once
+
+#include <vector>
+
+#include "nbv/common/RobotModel.hpp"
+#include "nbv/map/ClearanceMap.hpp"
+#include "nbv/map/OccupancyMap.hpp"
+#include "nbv/navigation/AStarPlanner.hpp"
+#include "nbv/navigation/DwaController.hpp"
+
+namespace nbv
+{
+/// Settings of the navigation stack: the global planner, the local planner and how the two are tied together.
+struct NavigatorConfig
+{
+    AStarConfig global;  ///< the global path planner
+    DwaConfig local;     ///< the local controller
+    /// The local planner steers towards the path point this far ahead of the robot.
+    double lookahead_m{0.6};
+    /// The goal counts as reached when the robot's centre is this close to the end of the path.
+    double goal_tolerance_m{0.25};
+    /// A goal is given up when the path left to drive has not shrunk by `progress_distance_m` for this long.
+    double progress_timeout_s{20.0};
+    double progress_distance_m{0.2};  ///< (see progress_timeout_s)
+    /// Distances in the clearance field are exact up to this value.
+    double clearance_range_m{1.0};
+};
+
+enum class NavigationStatus
+{
+    Idle,
+    Driving,
+    Reached,
+    /// No path through known free space (at the start or after the path became blocked).
+    Unreachable,
+    /// The robot made no progress for the progress timeout.
+    Stalled
+};
+
+const char *toString(NavigationStatus status);
+
+/// Drives the robot to a goal as the paper's system does: an A* path on the slice, followed by DWA, replanned when
+/// newly seen obstacles block it. A goal that cannot be reached is reported, never chased forever.
+class Navigator
+{
+public:
+    /// `map` must outlive the navigator.
+    Navigator(const OccupancyMap &map, const RobotConfig &robot, const NavigatorConfig &config = {});
+
+    /// Plans to a new goal; returns Driving or Unreachable.
+    NavigationStatus setGoal(const Position &goal_m, const Pose2 &pose, double time_s);
+    /// Folds in the cells a scan changed, and replans if they block the current path.
+    void onMapUpdate(const std::vector<Index> &changed_cells, const Pose2 &pose);
+    /// The command for the next control period; updates status().
+    Twist computeCommand(const Pose2 &pose, const Twist &twist, double time_s, double control_period_s);
+
+    /// Where navigation to the current goal stands.
+    NavigationStatus status() const { return status_; }
+    /// The current A* path, start first.
+    const std::vector<Position> &path() const { return path_; }
+    /// The clearance field both planners use.
+    const ClearanceMap &clearance() const { return clearance_; }
+    /// The A* planner.
+    const AStarPlanner &globalPlanner() const { return global_planner_; }
+
+private:
+    bool replan(const Pose2 &pose);
+    bool pathBlocked(const Pose2 &pose) const;
+    void advanceAlongPath(const Position &robot_m);
+    Position lookaheadTarget(const Position &robot_m) const;
+    /// From the robot to the path point it is at, then along the rest of the path.
+    double remainingPathLength(const Position &robot_m) const;
+
+    const OccupancyMap &map_;
+    NavigatorConfig config_;
+    ClearanceMap clearance_;
+    AStarPlanner global_planner_;
+    DwaController local_planner_;
+
+    NavigationStatus status_{NavigationStatus::Idle};
+    Position goal_m_{0.0, 0.0};
+    std::vector<Position> path_;
+    std::size_t path_index_{0};
+    std::vector<double> length_after_;  // path length from each path point to the end
+    double best_remaining_m_{0.0};
+    double last_progress_time_s_{0.0};
+};
+
+}  // namespace nbv

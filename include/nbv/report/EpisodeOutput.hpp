@@ -1,0 +1,31 @@
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "nbv/sim/Episode.hpp"
+
+namespace nbv
+{
+/// What identifies an episode in its outputs.
+struct EpisodeInfo
+{
+    std::string map;             ///< the map file
+    std::string planner;         ///< the planner's registry name
+    unsigned seed{1};            ///< the episode's seed
+    double time_limit_s{900.0};  ///< simulated seconds
+    /// Planner parameters as the planner reports them.
+    std::map<std::string, std::string> parameters;
+};
+
+/// `coverage.csv`: one row per recorded sample (simulated time, explored m^2, coverage, path length, computation).
+void writeCoverageCsv(const std::string &path, const EpisodeResult &result);
+/// `summary.json`: the episode's totals and, per threshold, the metrics at the moment it was first reached
+/// (null where it was not reached).
+void writeSummaryJson(const std::string &path, const EpisodeInfo &info, const EpisodeResult &result);
+/// Writes map.png, coverage.png, coverage.csv, map.bt and summary.json into `directory`, creating it if needed.
+/// Throws std::runtime_error naming the file that cannot be written.
+void writeEpisodeOutputs(const std::string &directory, const EpisodeInfo &info, const OccupancyMap &map,
+                         const EpisodeResult &result);
+
+}  // namespace nbv

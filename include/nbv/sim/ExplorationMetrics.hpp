@@ -1,0 +1,83 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "nbv/map/OccupancyMap.hpp"
+#include "nbv/sim/World.hpp"
+
+namespace nbv
+{
+/// What decides which part of a world a robot could ever see.
+struct ObservabilityModel
+{
+    /// Where the robot's centre can be: world cells at least this far from every wall (m).
+    double robot_radius_m{0.2};
+    /// The laser's range (m); it sees all around, since the robot can turn.
+    double sensor_range_m{8.0};
+    /// Rays cast from each viewpoint.
+    int ray_count{180};
+    /// Viewpoints lie on a lattice of this spacing (m) over the reachable cells.
+    double viewpoint_spacing_m{0.5};
+};
+
+/// What the robot could ever see: the cells in line of sight, within the sensor's range, of some place its body fits
+/// and it can drive to from the start (found from a lattice of such places), expressed on the grid of the robot's
+/// map. Free space the robot can neither enter nor look into (a room behind a gap narrower than the robot, a
+/// scanning artefact) is not observable, so a percentage of this area is reachable on any map. Explored area counts
+/// the observable cells that the map knows.
+class ObservableArea
+{
+public:
+    /// Throws std::invalid_argument if the start is not on a free cell of the world or the model is not usable.
+    ObservableArea(const World &world, const GridGeometry &map_grid, const Position &start_m,
+                   const ObservabilityModel &model = {});
+
+    /// True for an observable cell of the map grid.
+    bool isObservable(const Index &map_cell) const;
+    /// The number of observable cells.
+    std::size_t cellCount() const { return cell_count_; }
+    /// The observable area (m^2).
+    double area() const { return static_cast<double>(cell_count_) * map_grid_.cellArea(); }
+
+private:
+    GridGeometry map_grid_;
+    std::vector<std::uint8_t> observable_;
+    std::size_t cell_count_{0};
+};
+
+/// Keeps the explored area up to date from the cells each scan changed.
+class ExploredAreaCounter
+{
+public:
+    /// Counts known cells of `map_grid` among those `observable` holds (which must outlive the counter).
+    ExploredAreaCounter(const ObservableArea &observable, const GridGeometry &map_grid);
+    /// Counts the cells among `changed_cells` that have become known for the first time.
+    void update(const OccupancyMap &map, const std::vector<Index> &changed_cells);
+    /// The explored area so far (m^2).
+    double exploredArea() const { return static_cast<double>(explored_cells_) * cell_area_m2_; }
+
+private:
+    const ObservableArea &observable_;
+    GridGeometry map_grid_;
+    double cell_area_m2_;
+    std::vector<std::uint8_t> counted_;
+    std::size_t explored_cells_{0};
+};
+
+/// The metrics of DESIGN.md at one coverage threshold: values when the explored area first reached it.
+struct ThresholdResult
+{
+    /// The threshold as configured: "120 m^2" or "90 %".
+    std::string label;
+    double area_m2{0.0};        ///< the threshold as an area (m^2)
+    bool reached{false};        ///< whether the episode got there
+    double time_s{0.0};         ///< simulated time when it did (s)
+    double path_length_m{0.0};  ///< distance driven by then (m)
+    double computation_s{0.0};  ///< planner wall time by then (s)
+    /// Distance over time to the threshold (m/s).
+    double averageSpeed() const { return time_s > 0.0 ? path_length_m / time_s : 0.0; }
+};
+
+}  // namespace nbv

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <memory>
+
+#include <ompl/base/Goal.h>
+
+#include "nbv/map/OccupancyMap.hpp"
+#include "nbv_ompl/base/StatePosition.hpp"
+
+namespace nbv_ompl
+{
+/// The goal of an exploration query: a state lies on a frontier when at least `min_cells` frontier cells of the map
+/// (known-free cells with an unknown 4-neighbour) lie within `radius_m` of its position; a lone frontier cell is a
+/// speck of sensing, not a place worth a trip. Valid states keep the robot's footprint in
+/// known free space, so a radius a little larger than the robot's (0.3 m by default) marks the states at the edge
+/// of known space. Unknown cells alone do not make a frontier: the far side of a wall stays unknown until it is
+/// seen from the other side, and no robot can see it from here.
+class FrontierGoal : public ompl::base::Goal
+{
+public:
+    /// A frontier goal over `map`: at least `min_cells` frontier cells within `radius_m` of the state's position.
+    FrontierGoal(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
+                 double radius_m = 0.3, unsigned int min_cells = 3);
+
+    /// True when the state lies at a frontier.
+    bool isSatisfied(const ompl::base::State *state) const override;
+    /// Also reports the distance from the position to the nearest frontier cell within the radius (the radius
+    /// when there is none).
+    bool isSatisfied(const ompl::base::State *state, double *distance) const override;
+    /// The radius (m) within which frontier cells count.
+    double radius() const { return radius_m_; }
+    /// The number of frontier cells a goal state needs within the radius.
+    unsigned int minCells() const { return min_cells_; }
+
+private:
+    std::shared_ptr<const nbv::OccupancyMap> map_;
+    double radius_m_;
+    unsigned int min_cells_;
+    StatePosition position_;
+};
+
+}  // namespace nbv_ompl

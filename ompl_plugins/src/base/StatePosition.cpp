@@ -1,0 +1,60 @@
+#include "nbv_ompl/base/StatePosition.hpp"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ob = ompl::base;
+
+namespace nbv_ompl
+{
+StatePosition::StatePosition(const ob::StateSpacePtr &space)
+{
+    if (std::dynamic_pointer_cast<ob::SE2StateSpace>(space))
+        kind_ = Kind::SE2;
+    else if (auto vector = std::dynamic_pointer_cast<ob::RealVectorStateSpace>(space);
+             vector && vector->getDimension() >= 2)
+        kind_ = Kind::RealVector;
+    else
+        throw std::invalid_argument("state space '" + (space ? space->getName() : std::string("null")) +
+                                    "' is not supported by the exploration planners: use RealVectorStateSpace(2) or "
+                                    "SE2StateSpace (or Dubins / Reeds-Shepp)");
+}
+
+nbv::Position StatePosition::position(const ob::State *state) const
+{
+    if (kind_ == Kind::SE2)
+    {
+        const auto *se2 = state->as<ob::SE2StateSpace::StateType>();
+        return {se2->getX(), se2->getY()};
+    }
+    const auto *vector = state->as<ob::RealVectorStateSpace::StateType>();
+    return {vector->values[0], vector->values[1]};
+}
+
+void StatePosition::set(ob::State *state, const nbv::Position &position_m, double yaw_rad) const
+{
+    if (kind_ == Kind::SE2)
+    {
+        auto *se2 = state->as<ob::SE2StateSpace::StateType>();
+        se2->setXY(position_m.x(), position_m.y());
+        // OMPL's SO2 holds [-pi, pi): atan2 may return pi itself.
+        double yaw = std::remainder(yaw_rad, 2.0 * M_PI);
+        if (yaw >= M_PI)
+            yaw -= 2.0 * M_PI;
+        se2->setYaw(yaw);
+        return;
+    }
+    auto *vector = state->as<ob::RealVectorStateSpace::StateType>();
+    vector->values[0] = position_m.x();
+    vector->values[1] = position_m.y();
+}
+
+double StatePosition::yaw(const ob::State *state) const
+{
+    return kind_ == Kind::SE2 ? state->as<ob::SE2StateSpace::StateType>()->getYaw() : 0.0;
+}
+
+}  // namespace nbv_ompl

@@ -1,0 +1,333 @@
+#include "nbv_ompl/planners/OvershootRRT.hpp"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/tools/config/SelfConfig.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "nbv/exploration/FrontierReachability.hpp"
+#include "nbv_ompl/base/FrontierGoal.hpp"
+#include "nbv_ompl/base/MapValidityChecker.hpp"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace nbv_ompl
+{
+namespace
+{
+/// Draws per sampleKnown() call before giving up (the known share of the map bounds is rarely below 1 %).
+constexpr int kSampleAttempts = 200;
+
+}  // namespace
+
+OvershootRRT::OvershootRRT(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map)
+  : ExplorationTreePlanner(si, std::move(map), "OvershootRRT")
+{
+    specs_.approximateSolutions = true;
+    specs_.optimizingPaths = true;
+    specs_.directed = true;
+
+    Planner::declareParam<double>("lambda", this, &OvershootRRT::setLambda, &OvershootRRT::getLambda, "0.:0.05:10.");
+    Planner::declareParam<double>("gamma", this, &OvershootRRT::setGamma, &OvershootRRT::getGamma, "0.:0.5:20.");
+    Planner::declareParam<double>("gain_radius", this, &OvershootRRT::setGainRadius, &OvershootRRT::getGainRadius,
+                                  "0.05:0.05:5.");
+    Planner::declareParam<unsigned int>("gain_samples", this, &OvershootRRT::setGainSamples,
+                                        &OvershootRRT::getGainSamples, "1:1:1024");
+    Planner::declareParam<std::string>("cell_weighting", this, &OvershootRRT::setCellWeighting,
+                                       &OvershootRRT::getCellWeighting, "paper,unknown_peak");
+    Planner::declareParam<bool>("return_best_node", this, &OvershootRRT::setReturnBestNode,
+                                &OvershootRRT::getReturnBestNode, "0,1");
+    Planner::declareParam<bool>("frontier_best", this, &OvershootRRT::setFrontierBest, &OvershootRRT::getFrontierBest,
+                                "0,1");
+}
+
+OvershootRRT::~OvershootRRT()
+{
+    freeMemory();
+}
+
+void OvershootRRT::setLambda(double lambda)
+{
+    requireInRange("lambda", lambda, 0.0, 10.0);
+    gain_params_.lambda = lambda;
+}
+
+void OvershootRRT::setGamma(double gamma)
+{
+    requireInRange("gamma", gamma, 0.0, 20.0);
+    gain_params_.gamma = gamma;
+}
+
+void OvershootRRT::setGainRadius(double radius_m)
+{
+    requireInRange("gain_radius", radius_m, 0.05, 5.0);
+    gain_params_.radius_m = radius_m;
+}
+
+void OvershootRRT::setGainSamples(unsigned int samples)
+{
+    requireInRange("gain_samples", samples, 1, 1024);
+    gain_params_.samples = samples;
+}
+
+void OvershootRRT::setup()
+{
+    Planner::setup();
+    if (!nn_)
+        nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion *>(this));
+    nn_->setDistanceFunction([this](const Motion *a, const Motion *b) { return positionDistance(a->state, b->state); });
+}
+
+void OvershootRRT::freeMemory()
+{
+    for (auto &motion : motions_)
+        if (motion->state != nullptr)
+            si_->freeState(motion->state);
+    motions_.clear();
+    best_ = nullptr;
+}
+
+void OvershootRRT::clear()
+{
+    Planner::clear();
+    freeMemory();
+    if (nn_)
+        nn_->clear();
+}
+
+bool OvershootRRT::sampleKnown(ob::State *out)
+{
+    const nbv::GridGeometry &grid = map_->geometry();
+    const nbv::Position low = grid.minCorner();
+    const nbv::Position high = grid.maxCorner();
+    for (int attempt = 0; attempt < kSampleAttempts; ++attempt)
+    {
+        const nbv::Position sample(rng_.uniformReal(low.x(), high.x()), rng_.uniformReal(low.y(), high.y()));
+        if (map_->stateAt(sample) == nbv::CellState::Unknown)
+            continue;
+        statePosition_.set(out, sample, rng_.uniformReal(-M_PI, M_PI));
+        return true;
+    }
+    return false;
+}
+
+OvershootRRT::Steer OvershootRRT::steerOvershoot(const ob::State *near, const ob::State *random, ob::State *out)
+{
+    const nbv::Position from = statePosition_.position(near);
+    const nbv::Position to = statePosition_.position(random);
+    const double distance = (to - from).norm();
+    if (distance < 1e-9)
+        return Steer::Rejected;
+    const nbv::Position direction = (to - from) / distance;
+
+    // Eq. 3: x_rand when it is within epsilon; otherwise nothing if the cell alpha ahead of x_near is not free,
+    // else the point epsilon along the way.
+    nbv::Position target = to;
+    if (distance > range_m_)
+    {
+        if (map_->probabilityAt(from + overshoot_m_ * direction) >= 0.5)
+            return Steer::Rejected;
+        target = from + range_m_ * direction;
+    }
+    const double yaw = std::atan2(direction.y(), direction.x());
+    statePosition_.set(out, target, yaw);
+    if (!si_->satisfiesBounds(out))
+        return Steer::Rejected;
+
+    // The way must be clear up to x_new + alpha.
+    ob::State *overshoot = si_->allocState();
+    statePosition_.set(overshoot, target + overshoot_m_ * direction, yaw);
+    const double target_fraction = (target - from).norm() / ((target - from).norm() + overshoot_m_);
+    const Steer outcome =
+        si_->satisfiesBounds(overshoot) ? checkWayToOvershoot(near, overshoot, target_fraction, out) : Steer::Rejected;
+    si_->freeState(overshoot);
+    return outcome;
+}
+
+OvershootRRT::Steer OvershootRRT::checkWayToOvershoot(const ob::State *near, const ob::State *overshoot,
+                                                      double target_fraction, ob::State *out)
+{
+    std::pair<ob::State *, double> last_valid(si_->allocState(), 0.0);
+    Steer outcome = Steer::Node;
+    if (!si_->checkMotion(near, overshoot, last_valid))
+    {
+        // Stopped by unknown space only: the branch ends at the last valid state (or at x_new, if that came first).
+        const unsigned int segments = std::max(1u, si_->getStateSpace()->validSegmentCount(near, overshoot));
+        ob::State *first_invalid = si_->allocState();
+        si_->getStateSpace()->interpolate(near, overshoot, std::min(1.0, last_valid.second + 1.0 / segments),
+                                          first_invalid);
+        const auto *checker = dynamic_cast<const MapValidityChecker *>(si_->getStateValidityChecker().get());
+        outcome = Steer::Rejected;
+        if (checker != nullptr && checker->isBlockedByUnknownOnly(first_invalid))
+        {
+            if (last_valid.second < target_fraction)
+                si_->copyState(out, last_valid.first);
+            const double length = (statePosition_.position(out) - statePosition_.position(near)).norm();
+            if (length >= 2.0 * map_->resolution())
+                outcome = Steer::FrontierLeaf;
+        }
+        si_->freeState(first_invalid);
+    }
+    si_->freeState(last_valid.first);
+    return outcome;
+}
+
+OvershootRRT::Motion *OvershootRRT::addMotion(Motion *parent, const ob::State *state, bool frontier_leaf)
+{
+    auto motion = std::make_unique<Motion>();
+    motion->state = si_->cloneState(state);
+    motion->parent = parent;
+    motion->frontier_leaf = frontier_leaf;
+    // Eq. 4: g_new = g_near + G(x_new) exp(-lambda |x_new - x_near|).
+    motion->gain = parent == nullptr
+                       ? objective_->identityCost()
+                       : objective_->combineCosts(parent->gain, objective_->motionCost(parent->state, state));
+    Motion *raw = motion.get();
+    motions_.push_back(std::move(motion));
+    if (!frontier_leaf)
+        nn_->add(raw);
+    return raw;
+}
+
+OvershootRRT::Motion *OvershootRRT::extractNextBestView(Motion *best) const
+{
+    if (return_best_node_)
+        return best;
+    Motion *first = best;
+    while (first->parent != nullptr && first->parent->parent != nullptr)
+        first = first->parent;
+    return first;
+}
+
+ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc)
+{
+    const ob::GoalPtr goal = prepareQuery();
+    if (pdef_->getStartStateCount() == 0)
+    {
+        OMPL_ERROR("%s: there is no start state", getName().c_str());
+        return ob::PlannerStatus::INVALID_START;
+    }
+    if (!pdef_->hasOptimizationObjective())
+        pdef_->setOptimizationObjective(std::make_shared<ExplorationGainObjective>(si_, map_, gain_params_));
+    objective_ = pdef_->getOptimizationObjective();
+
+    // The robot's own pose is the root even when its footprint touches unknown space: it is where the robot is.
+    if (motions_.empty())
+    {
+        best_ = addMotion(nullptr, pdef_->getStartState(0), false);
+        best_on_frontier_ = false;
+    }
+
+    ob::State *random = si_->allocState();
+    ob::State *candidate = si_->allocState();
+    Motion query;
+    query.state = random;
+    unsigned int iterations = 0;
+    std::size_t nodes = motions_.size() - 1;
+    bool reached_frontier = treeReachesFrontier();
+    // Algorithm 1 runs while N_T < N_max or g_best = 0. The gain as written is never exactly 0 once a node exists,
+    // so "g_best = 0" is read as the paper explains it: also keep growing until a branch reaches a frontier.
+    while (!ptc && iterations < max_iterations_)
+    {
+        const bool gain_found = objective_->isCostBetterThan(best_->gain, objective_->identityCost());
+        if (nodes >= min_nodes_ && gain_found && reached_frontier)
+            break;
+        ++iterations;
+        if (!sampleKnown(random))
+            continue;
+        Motion *near = nn_->nearest(&query);
+        const Steer steer = steerOvershoot(near->state, random, candidate);
+        if (steer == Steer::Rejected)
+            continue;
+        Motion *added = addMotion(near, candidate, steer == Steer::FrontierLeaf);
+        ++nodes;
+        const bool on_frontier = goal->isSatisfied(added->state);
+        reached_frontier = reached_frontier || on_frontier;
+        if (isBetterThanBest(added, on_frontier))
+        {
+            best_ = added;
+            best_on_frontier_ = on_frontier;
+        }
+    }
+    si_->freeState(random);
+    si_->freeState(candidate);
+
+    // Out of iterations without a frontier: complete only if no frontier is reachable at all (a flood fill says so
+    // for certain, where the tree only failed to find one).
+    const bool complete = !reached_frontier && iterations >= max_iterations_ && !frontierReachable(goal);
+    return finish(best_, best_on_frontier_, complete);
+}
+
+bool OvershootRRT::isBetterThanBest(const Motion *candidate, bool candidate_on_frontier) const
+{
+    // "The RRT vertex with the highest gain in the final node": once a branch has reached a frontier, only
+    // frontier nodes compete for x_best.
+    if (frontier_best_ && candidate_on_frontier != best_on_frontier_)
+        return candidate_on_frontier;
+    return objective_->isCostBetterThan(candidate->gain, best_->gain);
+}
+
+bool OvershootRRT::frontierReachable(const ob::GoalPtr &goal) const
+{
+    const auto *checker = dynamic_cast<const MapValidityChecker *>(si_->getStateValidityChecker().get());
+    const auto *frontier = dynamic_cast<const FrontierGoal *>(goal.get());
+    if (checker == nullptr || frontier == nullptr)
+        return true;  // without our checker and goal there is no way to tell: never claim completion
+    return nbv::isFrontierReachable(checker->footprint(), statePosition_.position(motions_.front()->state),
+                                    frontier->radius(), frontier->minCells());
+}
+
+bool OvershootRRT::treeReachesFrontier() const
+{
+    const ob::GoalPtr &goal = pdef_->getGoal();
+    return std::any_of(motions_.begin() + std::min<std::size_t>(1, motions_.size()), motions_.end(),
+                       [&](const auto &motion) { return goal->isSatisfied(motion->state); });
+}
+
+ob::PlannerStatus OvershootRRT::finish(Motion *best, bool best_on_frontier, bool complete)
+{
+    if (complete)
+    {
+        OMPL_INFORM("%s: %zu nodes and no frontier within reach: exploration complete", getName().c_str(),
+                    motions_.size());
+        return kExplorationComplete;
+    }
+    if (best->parent == nullptr)
+        return ob::PlannerStatus::TIMEOUT;
+
+    std::vector<const Motion *> branch;
+    for (const Motion *motion = extractNextBestView(best); motion != nullptr; motion = motion->parent)
+        branch.push_back(motion);
+    auto path = std::make_shared<og::PathGeometric>(si_);
+    for (auto it = branch.rbegin(); it != branch.rend(); ++it)
+        path->append((*it)->state);
+    ob::PlannerSolution solution(path);
+    solution.setPlannerName(getName());
+    if (!best_on_frontier)
+        solution.setApproximate(0.0);
+    solution.setOptimized(objective_, best->gain, false);
+    pdef_->addSolutionPath(solution);
+    return {true, !best_on_frontier};
+}
+
+void OvershootRRT::getPlannerData(ob::PlannerData &data) const
+{
+    Planner::getPlannerData(data);
+    for (const auto &motion : motions_)
+    {
+        const ob::PlannerDataVertex vertex(motion->state, motion->frontier_leaf ? 1 : 0);
+        if (motion->parent == nullptr)
+            data.addStartVertex(vertex);
+        else
+            data.addEdge(ob::PlannerDataVertex(motion->parent->state), vertex, ob::PlannerDataEdge(), motion->gain);
+    }
+    if (best_ != nullptr && best_->parent != nullptr)
+        data.markGoalState(best_->state);
+}
+
+}  // namespace nbv_ompl

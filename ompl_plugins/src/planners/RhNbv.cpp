@@ -1,0 +1,250 @@
+#include "nbv_ompl/planners/RhNbv.hpp"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/tools/config/SelfConfig.h>
+
+#include <cmath>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace nbv_ompl
+{
+RhNbv::RhNbv(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map)
+  : ExplorationTreePlanner(si, std::move(map), "RhNbv")
+{
+    specs_.approximateSolutions = false;
+    specs_.directed = true;
+    Planner::declareParam<double>("lambda", this, &RhNbv::setLambda, &RhNbv::getLambda, "0.:0.05:10.");
+    Planner::declareParam<unsigned int>("cutoff_iterations", this, &RhNbv::setCutoffIterations,
+                                        &RhNbv::getCutoffIterations, "1:10:100000");
+    Planner::declareParam<double>("sample_box_size", this, &RhNbv::setSampleBoxSize, &RhNbv::getSampleBoxSize,
+                                  "0.:1.:1000.");
+    Planner::declareParam<double>("sensor_range", this, &RhNbv::setSensorRange, &RhNbv::getSensorRange, "0.1:0.5:100.");
+    Planner::declareParam<double>("sensor_fov_deg", this, &RhNbv::setSensorFieldOfView, &RhNbv::getSensorFieldOfView,
+                                  "1.:1.:360.");
+    Planner::declareParam<double>("unknown_weight", this, &RhNbv::setUnknownWeight, &RhNbv::getUnknownWeight,
+                                  "0.:0.1:100.");
+    Planner::declareParam<double>("free_weight", this, &RhNbv::setFreeWeight, &RhNbv::getFreeWeight, "0.:0.1:100.");
+    Planner::declareParam<double>("occupied_weight", this, &RhNbv::setOccupiedWeight, &RhNbv::getOccupiedWeight,
+                                  "0.:0.1:100.");
+}
+
+RhNbv::~RhNbv()
+{
+    freeTree();
+    clearHistory();
+}
+
+void RhNbv::setLambda(double lambda)
+{
+    requireInRange("lambda", lambda, 0.0, 10.0);
+    lambda_ = lambda;
+}
+
+void RhNbv::setCutoffIterations(unsigned int iterations)
+{
+    requireInRange("cutoff_iterations", iterations, 1, 100000);
+    cutoff_iterations_ = iterations;
+}
+
+void RhNbv::setSampleBoxSize(double size_m)
+{
+    requireInRange("sample_box_size", size_m, 0.0, 1000.0);
+    sample_box_m_ = size_m;
+}
+
+void RhNbv::setSensorRange(double range_m)
+{
+    requireInRange("sensor_range", range_m, 0.1, 100.0);
+    gain_params_.range_m = range_m;
+}
+
+void RhNbv::setSensorFieldOfView(double degrees)
+{
+    requireInRange("sensor_fov_deg", degrees, 1.0, 360.0);
+    gain_params_.field_of_view_rad = degrees * M_PI / 180.0;
+}
+
+void RhNbv::setup()
+{
+    Planner::setup();
+    if (!nn_)
+        nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion *>(this));
+    nn_->setDistanceFunction([this](const Motion *a, const Motion *b) { return positionDistance(a->state, b->state); });
+}
+
+void RhNbv::freeTree()
+{
+    for (auto &motion : motions_)
+        si_->freeState(motion->state);
+    motions_.clear();
+    if (nn_)
+        nn_->clear();
+}
+
+void RhNbv::clear()
+{
+    Planner::clear();
+    freeTree();
+}
+
+void RhNbv::clearHistory()
+{
+    for (ob::State *state : kept_branch_)
+        si_->freeState(state);
+    kept_branch_.clear();
+}
+
+RhNbv::Motion *RhNbv::addMotion(Motion *parent, const ob::State *state, bool reinserted)
+{
+    auto motion = std::make_unique<Motion>();
+    motion->state = si_->cloneState(state);
+    motion->parent = parent;
+    motion->reinserted = reinserted;
+    if (parent != nullptr)
+    {
+        motion->path_length =
+            parent->path_length + (statePosition_.position(state) - statePosition_.position(parent->state)).norm();
+        const nbv::Position position = statePosition_.position(state);
+        motion->gain = gain_->gain(nbv::Pose2{position.x(), position.y(), statePosition_.yaw(state)});
+        // Bircher et al.: g = g_parent + gain exp(-lambda c), c the path length from the root.
+        motion->branch_gain = parent->branch_gain + motion->gain * std::exp(-lambda_ * motion->path_length);
+    }
+    Motion *raw = motion.get();
+    motions_.push_back(std::move(motion));
+    nn_->add(raw);
+    return raw;
+}
+
+void RhNbv::reinsertKeptBranch(Motion *root)
+{
+    Motion *parent = root;
+    for (const ob::State *state : kept_branch_)
+    {
+        if (!si_->checkMotion(parent->state, state))
+            break;  // the map changed under the old branch: keep what still holds
+        parent = addMotion(parent, state, true);
+    }
+    clearHistory();
+}
+
+bool RhNbv::sample(ob::State *out, const nbv::Position &center)
+{
+    const nbv::GridGeometry &grid = map_->geometry();
+    nbv::Position low = grid.minCorner();
+    nbv::Position high = grid.maxCorner();
+    if (sample_box_m_ > 0.0)
+    {
+        low = low.cwiseMax(center - nbv::Position::Constant(0.5 * sample_box_m_));
+        high = high.cwiseMin(center + nbv::Position::Constant(0.5 * sample_box_m_));
+    }
+    statePosition_.set(out, nbv::Position(rng_.uniformReal(low.x(), high.x()), rng_.uniformReal(low.y(), high.y())),
+                       rng_.uniformReal(-M_PI, M_PI));
+    return true;
+}
+
+bool RhNbv::steer(const ob::State *near, const ob::State *random, ob::State *out)
+{
+    const nbv::Position from = statePosition_.position(near);
+    const nbv::Position to = statePosition_.position(random);
+    const double distance = (to - from).norm();
+    if (distance < 1e-9)
+        return false;
+    const nbv::Position direction = (to - from) / distance;
+    const nbv::Position target = from + std::min(distance, range_m_) * direction;
+    statePosition_.set(out, target, statePosition_.yaw(random));
+    ob::State *overshoot = si_->allocState();
+    statePosition_.set(overshoot, target + overshoot_m_ * direction, statePosition_.yaw(random));
+    // Unlike the overshoot RRT, a segment that meets anything but free space is simply discarded.
+    const bool free = si_->satisfiesBounds(out) && si_->satisfiesBounds(overshoot) && si_->checkMotion(near, overshoot);
+    si_->freeState(overshoot);
+    return free;
+}
+
+void RhNbv::keepBranch(const Motion *best)
+{
+    clearHistory();
+    std::vector<const Motion *> branch;
+    for (const Motion *motion = best; motion->parent != nullptr; motion = motion->parent)
+        branch.push_back(motion);
+    // branch runs from best back to the first node; keep everything after the first node, root side first.
+    for (auto it = branch.rbegin() + 1; it < branch.rend(); ++it)
+        kept_branch_.push_back(si_->cloneState((*it)->state));
+}
+
+ob::PlannerStatus RhNbv::solve(const ob::PlannerTerminationCondition &ptc)
+{
+    prepareQuery();
+    if (pdef_->getStartStateCount() == 0)
+        return ob::PlannerStatus::INVALID_START;
+    freeTree();
+    gain_ = std::make_unique<nbv::VisibilityGain>(*map_, gain_params_);
+    Motion *root = addMotion(nullptr, pdef_->getStartState(0), false);
+    reinsertKeptBranch(root);
+    Motion *best = root;
+    for (const auto &motion : motions_)
+        if (motion->branch_gain > best->branch_gain)
+            best = motion.get();
+
+    const nbv::Position center = statePosition_.position(root->state);
+    ob::State *random = si_->allocState();
+    ob::State *candidate = si_->allocState();
+    Motion query;
+    query.state = random;
+    unsigned int iterations = 0;
+    bool complete = false;
+    while (!ptc && iterations < max_iterations_)
+    {
+        if (motions_.size() - 1 >= min_nodes_ && best->branch_gain > 0.0)
+            break;
+        if (best->branch_gain <= 0.0 && iterations >= cutoff_iterations_)
+        {
+            // nbvplanner's cutoff: no gain anywhere the tree reached. A tree that could not leave its root (the
+            // robot's own footprint still touches unknown space) proves nothing.
+            complete = motions_.size() > 1;
+            break;
+        }
+        ++iterations;
+        sample(random, center);
+        Motion *near = nn_->nearest(&query);
+        if (!steer(near->state, random, candidate))
+            continue;
+        Motion *added = addMotion(near, candidate, false);
+        if (added->branch_gain > best->branch_gain)
+            best = added;
+    }
+    si_->freeState(random);
+    si_->freeState(candidate);
+    if (complete)
+        return kExplorationComplete;
+    if (best == root)
+        return ob::PlannerStatus::TIMEOUT;
+
+    keepBranch(best);
+    const Motion *first = best;
+    while (first->parent != root)
+        first = first->parent;
+    auto path = std::make_shared<og::PathGeometric>(si_, root->state, first->state);
+    ob::PlannerSolution solution(path);
+    solution.setPlannerName(getName());
+    pdef_->addSolutionPath(solution);
+    return ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+void RhNbv::getPlannerData(ob::PlannerData &data) const
+{
+    Planner::getPlannerData(data);
+    for (const auto &motion : motions_)
+    {
+        const ob::PlannerDataVertex vertex(motion->state, motion->reinserted ? 1 : 0);
+        if (motion->parent == nullptr)
+            data.addStartVertex(vertex);
+        else
+            data.addEdge(ob::PlannerDataVertex(motion->parent->state), vertex, ob::PlannerDataEdge(),
+                         ob::Cost(motion->branch_gain));
+    }
+}
+
+}  // namespace nbv_ompl

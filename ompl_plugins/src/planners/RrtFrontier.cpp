@@ -1,0 +1,410 @@
+#include "nbv_ompl/planners/RrtFrontier.hpp"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <cmath>
+#include <limits>
+
+#include "nbv/common/GridDisk.hpp"
+#include "nbv/common/RayTraversal.hpp"
+#include "nbv_ompl/base/MapValidityChecker.hpp"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace nbv_ompl
+{
+namespace
+{
+enum class Edge
+{
+    Free,
+    Unknown,
+    Occupied
+};
+
+/// Walks the map's cells from `from_m` to `to_m` (Umari's ObstacleFree): the first unknown cell makes the edge a
+/// frontier edge, the first occupied (or off-map) cell a blocked one. `last_free_m` gets the centre of the last free
+/// cell before the one that decided.
+Edge classifyEdge(const nbv::OccupancyMap &map, const nbv::Position &from_m, const nbv::Position &to_m,
+                  nbv::Position &last_free_m)
+{
+    const nbv::GridGeometry &grid = map.geometry();
+    Edge edge = Edge::Free;
+    last_free_m = from_m;
+    nbv::traverseRay(grid, from_m, to_m,
+                     [&](const nbv::Index &cell)
+                     {
+                         const nbv::CellState state = map.state(cell);
+                         if (!grid.contains(cell) || state == nbv::CellState::Occupied)
+                             edge = Edge::Occupied;
+                         else if (state == nbv::CellState::Unknown)
+                             edge = Edge::Unknown;
+                         else
+                         {
+                             last_free_m = grid.centerOf(cell);
+                             return true;
+                         }
+                         return false;
+                     });
+    return edge;
+}
+
+}  // namespace
+
+/// One RRT frontier detector: a tree of positions.
+struct RrtFrontier::Detector
+{
+    static constexpr std::size_t kQuery = std::numeric_limits<std::size_t>::max();
+
+    double eta_m;
+    std::vector<nbv::Position> nodes;
+    nbv::Position query_m{0.0, 0.0};
+    ompl::NearestNeighborsGNATNoThreadSafety<std::size_t> nn;
+
+    Detector(double eta, const nbv::Position &root) : eta_m(eta)
+    {
+        nn.setDistanceFunction([this](std::size_t a, std::size_t b) { return (position(a) - position(b)).norm(); });
+        reset(root);
+    }
+    const nbv::Position &position(std::size_t node) const { return node == kQuery ? query_m : nodes[node]; }
+    void reset(const nbv::Position &root)
+    {
+        nn.clear();
+        nodes.assign(1, root);
+        nn.add(0);
+    }
+    std::size_t nearest(const nbv::Position &point_m)
+    {
+        query_m = point_m;
+        return nn.nearest(kQuery);
+    }
+    void add(const nbv::Position &point_m)
+    {
+        nodes.push_back(point_m);
+        nn.add(nodes.size() - 1);
+    }
+};
+
+RrtFrontier::RrtFrontier(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map)
+  : ExplorationPlanner(si, std::move(map), "RrtFrontier"), candidates_(si)
+{
+    specs_.approximateSolutions = false;
+    specs_.directed = true;
+    if (const auto *checker = dynamic_cast<const MapValidityChecker *>(si->getStateValidityChecker().get()))
+        robot_radius_m_ = checker->robotRadius();
+    Planner::declareParam<double>("eta_global", this, &RrtFrontier::setGlobalEta, &RrtFrontier::getGlobalEta,
+                                  "0.1:0.5:100.");
+    Planner::declareParam<double>("eta_local", this, &RrtFrontier::setLocalEta, &RrtFrontier::getLocalEta,
+                                  "0.1:0.1:100.");
+    Planner::declareParam<unsigned int>("iterations_per_update", this, &RrtFrontier::setIterationsPerUpdate,
+                                        &RrtFrontier::getIterationsPerUpdate, "0:1:10000");
+    Planner::declareParam<unsigned int>("query_iterations", this, &RrtFrontier::setQueryIterations,
+                                        &RrtFrontier::getQueryIterations, "0:100:1000000");
+    Planner::declareParam<double>("info_radius", this, &RrtFrontier::setInfoRadius, &RrtFrontier::getInfoRadius,
+                                  "0.1:0.1:10.");
+    Planner::declareParam<double>("info_multiplier", this, &RrtFrontier::setInfoMultiplier,
+                                  &RrtFrontier::getInfoMultiplier, "0.:0.5:100.");
+    Planner::declareParam<double>("hysteresis_radius", this, &RrtFrontier::setHysteresisRadius,
+                                  &RrtFrontier::getHysteresisRadius, "0.:0.5:100.");
+    Planner::declareParam<double>("hysteresis_gain", this, &RrtFrontier::setHysteresisGain,
+                                  &RrtFrontier::getHysteresisGain, "1.:0.5:100.");
+    Planner::declareParam<double>("cluster_bandwidth", this, &RrtFrontier::setClusterBandwidth,
+                                  &RrtFrontier::getClusterBandwidth, "0.05:0.05:10.");
+    Planner::declareParam<double>("min_goal_distance", this, &RrtFrontier::setMinGoalDistance,
+                                  &RrtFrontier::getMinGoalDistance, "0.:0.05:10.");
+    Planner::declareParam<double>("blacklist_radius", this, &RrtFrontier::setBlacklistRadius,
+                                  &RrtFrontier::getBlacklistRadius, "0.:0.1:10.");
+    Planner::declareParam<double>("min_info_gain", this, &RrtFrontier::setMinInfoGain, &RrtFrontier::getMinInfoGain,
+                                  "0.:0.05:100.");
+}
+
+RrtFrontier::~RrtFrontier() = default;
+
+void RrtFrontier::setGlobalEta(double eta_m)
+{
+    requireInRange("eta_global", eta_m, 0.1, 100.0);
+    eta_global_m_ = eta_m;
+}
+
+void RrtFrontier::setLocalEta(double eta_m)
+{
+    requireInRange("eta_local", eta_m, 0.1, 100.0);
+    eta_local_m_ = eta_m;
+}
+
+void RrtFrontier::setIterationsPerUpdate(unsigned int iterations)
+{
+    requireInRange("iterations_per_update", iterations, 0, 10000);
+    iterations_per_update_ = iterations;
+}
+
+void RrtFrontier::setQueryIterations(unsigned int iterations)
+{
+    requireInRange("query_iterations", iterations, 0, 1000000);
+    query_iterations_ = iterations;
+}
+
+void RrtFrontier::setInfoRadius(double radius_m)
+{
+    requireInRange("info_radius", radius_m, 0.1, 10.0);
+    info_radius_m_ = radius_m;
+}
+
+void RrtFrontier::setInfoMultiplier(double multiplier)
+{
+    requireInRange("info_multiplier", multiplier, 0.0, 100.0);
+    info_multiplier_ = multiplier;
+}
+
+void RrtFrontier::setHysteresisRadius(double radius_m)
+{
+    requireInRange("hysteresis_radius", radius_m, 0.0, 100.0);
+    hysteresis_radius_m_ = radius_m;
+}
+
+void RrtFrontier::setHysteresisGain(double gain)
+{
+    requireInRange("hysteresis_gain", gain, 1.0, 100.0);
+    hysteresis_gain_ = gain;
+}
+
+void RrtFrontier::setClusterBandwidth(double bandwidth_m)
+{
+    requireInRange("cluster_bandwidth", bandwidth_m, 0.05, 10.0);
+    bandwidth_m_ = bandwidth_m;
+}
+
+void RrtFrontier::setMinGoalDistance(double distance_m)
+{
+    requireInRange("min_goal_distance", distance_m, 0.0, 10.0);
+    min_goal_distance_m_ = distance_m;
+}
+
+void RrtFrontier::setMinInfoGain(double area_m2)
+{
+    requireInRange("min_info_gain", area_m2, 0.0, 100.0);
+    min_info_gain_m2_ = area_m2;
+}
+
+void RrtFrontier::clear()
+{
+    Planner::clear();
+    clusters_.clear();
+    candidates_.clear();
+}
+
+void RrtFrontier::clearDetectors()
+{
+    global_.reset();
+    local_.reset();
+    frontier_points_.clear();
+    point_cells_.clear();
+}
+
+void RrtFrontier::update(const nbv::Position &robot_m)
+{
+    if (!global_)
+    {
+        global_ = std::make_unique<Detector>(eta_global_m_, robot_m);
+        local_ = std::make_unique<Detector>(eta_local_m_, robot_m);
+    }
+    grow(*global_, iterations_per_update_, false, robot_m);
+    grow(*local_, iterations_per_update_, true, robot_m);
+}
+
+void RrtFrontier::grow(Detector &detector, unsigned int iterations, bool reset_on_frontier,
+                       const nbv::Position &robot_m)
+{
+    const nbv::GridGeometry &grid = map_->geometry();
+    for (unsigned int i = 0; i < iterations; ++i)
+    {
+        const nbv::Position sample(rng_.uniformReal(grid.minCorner().x(), grid.maxCorner().x()),
+                                   rng_.uniformReal(grid.minCorner().y(), grid.maxCorner().y()));
+        const nbv::Position near = detector.position(detector.nearest(sample));
+        const double distance = (sample - near).norm();
+        if (distance < 1e-9)
+            continue;
+        const nbv::Position target = near + std::min(distance, detector.eta_m) / distance * (sample - near);
+        nbv::Position last_free;
+        const Edge edge = classifyEdge(*map_, near, target, last_free);
+        if (edge == Edge::Free)
+            detector.add(target);
+        else if (edge == Edge::Unknown)
+        {
+            addFrontierPoint(last_free);
+            if (reset_on_frontier)
+                detector.reset(robot_m);  // the local detector starts again from the robot
+        }
+    }
+}
+
+double RrtFrontier::informationGain(const nbv::Position &point_m) const
+{
+    const nbv::GridGeometry &grid = map_->geometry();
+    std::size_t unknown = 0;
+    nbv::forEachCellInDisk(grid, point_m, info_radius_m_,
+                           [&](const nbv::Index &cell)
+                           {
+                               unknown += grid.contains(cell) && map_->state(cell) == nbv::CellState::Unknown ? 1 : 0;
+                               return true;
+                           });
+    return static_cast<double>(unknown) * grid.cellArea();
+}
+
+void RrtFrontier::setBlacklistRadius(double radius_m)
+{
+    requireInRange("blacklist_radius", radius_m, 0.0, 10.0);
+    blacklist_.setRadius(radius_m);
+}
+
+void RrtFrontier::reportFailedGoal(const nbv::Position &goal_m)
+{
+    blacklist_.add(goal_m);
+    filterFrontierPoints();
+}
+
+bool RrtFrontier::isStillFrontier(const nbv::Position &point_m) const
+{
+    if (blacklist_.contains(point_m))
+        return false;
+    if (map_->stateAt(point_m) != nbv::CellState::Free || informationGain(point_m) < min_info_gain_m2_)
+        return false;
+    // Still at the edge of known space: a frontier cell within the cluster bandwidth. Unknown area alone is not
+    // enough: the far side of a wall stays unknown long after its near side has been seen.
+    const bool near_frontier = !nbv::forEachCellInDisk(map_->geometry(), point_m, bandwidth_m_,
+                                                       [&](const nbv::Index &cell) { return !map_->isFrontier(cell); });
+    if (!near_frontier)
+        return false;
+    // Within the robot's radius of an obstacle the point cannot be reached (the reference's inflated-costmap test).
+    return nbv::forEachCellInDisk(map_->geometry(), point_m, robot_radius_m_,
+                                  [&](const nbv::Index &cell)
+                                  { return map_->state(cell) != nbv::CellState::Occupied; });
+}
+
+void RrtFrontier::addFrontierPoint(const nbv::Position &point_m)
+{
+    // One point per map cell: the detectors meet the same frontier again and again.
+    const nbv::GridGeometry &grid = map_->geometry();
+    const nbv::Index cell = grid.indexOf(point_m);
+    if (!grid.contains(cell))
+        return;
+    if (point_cells_.size() != grid.cellCount())
+        point_cells_.assign(grid.cellCount(), 0);
+    if (point_cells_[grid.linear(cell)])
+        return;
+    point_cells_[grid.linear(cell)] = 1;
+    frontier_points_.push_back(point_m);
+}
+
+void RrtFrontier::filterFrontierPoints()
+{
+    std::vector<nbv::Position> kept;
+    for (const nbv::Position &point : frontier_points_)
+    {
+        if (isStillFrontier(point))
+            kept.push_back(point);
+        else
+            point_cells_[map_->geometry().linear(map_->geometry().indexOf(point))] = 0;
+    }
+    frontier_points_ = std::move(kept);
+}
+
+std::vector<RrtFrontier::Cluster> RrtFrontier::clusterFrontierPoints() const
+{
+    // Mean shift with a flat kernel: every point climbs to the mean of its neighbours within the bandwidth.
+    std::vector<Cluster> clusters;
+    for (const nbv::Position &point : frontier_points_)
+    {
+        nbv::Position mode = point;
+        for (int step = 0; step < 100; ++step)
+        {
+            nbv::Position sum(0.0, 0.0);
+            int count = 0;
+            for (const nbv::Position &other : frontier_points_)
+                if ((other - mode).norm() <= bandwidth_m_)
+                {
+                    sum += other;
+                    ++count;
+                }
+            const nbv::Position mean = sum / count;
+            const bool converged = (mean - mode).norm() < 1e-4;
+            mode = mean;
+            if (converged)
+                break;
+        }
+        // Modes closer than half the bandwidth are one cluster.
+        auto cluster = std::find_if(clusters.begin(), clusters.end(),
+                                    [&](const Cluster &c) { return (c.center_m - mode).norm() < 0.5 * bandwidth_m_; });
+        if (cluster == clusters.end())
+            clusters.push_back(Cluster{mode, {point}});
+        else
+            cluster->points.push_back(point);
+    }
+    return clusters;
+}
+
+ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
+{
+    prepareQuery();
+    if (pdef_->getStartStateCount() == 0)
+        return ob::PlannerStatus::INVALID_START;
+    clear();
+    const nbv::Position robot = statePosition_.position(pdef_->getStartState(0));
+    if (!global_)
+        update(robot);
+    filterFrontierPoints();
+    // No point left: let the detectors search for up to query_iterations before calling exploration complete.
+    for (unsigned int grown = 0; frontier_points_.empty() && grown < query_iterations_ && !ptc;
+         grown += std::max(1u, iterations_per_update_))
+    {
+        update(robot);
+        filterFrontierPoints();
+    }
+    if (frontier_points_.empty())
+        return ptc ? ob::PlannerStatus::TIMEOUT : kExplorationComplete;
+
+    clusters_ = clusterFrontierPoints();
+    int chosen_cluster = -1;
+    double best_revenue = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < clusters_.size(); ++i)
+    {
+        const double distance = (clusters_[i].center_m - robot).norm();
+        if (distance < min_goal_distance_m_)
+            continue;  // the robot stands there already: going there shows nothing new
+        const double hysteresis = distance <= hysteresis_radius_m_ ? hysteresis_gain_ : 1.0;
+        const double revenue = info_multiplier_ * informationGain(clusters_[i].center_m) * hysteresis - distance;
+        if (revenue > best_revenue)
+        {
+            best_revenue = revenue;
+            chosen_cluster = static_cast<int>(i);
+        }
+    }
+    if (chosen_cluster < 0)
+        return ob::PlannerStatus::TIMEOUT;  // every frontier is under the robot's feet: look around first
+    // The goal is the chosen cluster's point nearest its centre; every cluster point is a candidate.
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < clusters_.size(); ++i)
+        for (const nbv::Position &point : clusters_[i].points)
+        {
+            const std::size_t candidate = candidates_.add(point, robot, static_cast<int>(i));
+            const double to_center = (point - clusters_[i].center_m).norm();
+            if (static_cast<int>(i) == chosen_cluster && to_center < nearest)
+            {
+                nearest = to_center;
+                candidates_.choose(candidate);
+            }
+        }
+    candidates_.publish(pdef_, getName());
+    return ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+void RrtFrontier::getPlannerData(ob::PlannerData &data) const
+{
+    Planner::getPlannerData(data);
+    candidates_.exportTo(data, pdef_);
+}
+
+}  // namespace nbv_ompl

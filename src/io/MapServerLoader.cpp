@@ -1,0 +1,150 @@
+#include "nbv/io/MapServerLoader.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "GreyImage.hpp"
+#include "LoaderSupport.hpp"
+#include "MapDefaultsParsing.hpp"
+
+namespace nbv
+{
+namespace
+{
+using loader::fail;
+
+enum class Mode
+{
+    Trinary,
+    Scale,
+    Raw
+};
+
+struct MapServerSettings
+{
+    std::string image_path;
+    double resolution_m{0.05};
+    Pose2 origin;
+    Mode mode{Mode::Trinary};
+    bool negate{false};
+    double free_threshold{0.196};
+    double occupied_threshold{0.65};
+};
+
+Mode parseMode(const std::string &path, const loader::FlatYaml &keys)
+{
+    const auto it = keys.find("mode");
+    if (it == keys.end() || it->second == "trinary")
+        return Mode::Trinary;
+    if (it->second == "scale")
+        return Mode::Scale;
+    if (it->second == "raw")
+        return Mode::Raw;
+    fail(path, "map mode '" + it->second + "' is not one of trinary, scale, raw");
+}
+
+MapServerSettings readSettings(const std::string &path, const loader::FlatYaml &keys)
+{
+    const auto require = [&](const std::string &key) -> const std::string &
+    {
+        const auto it = keys.find(key);
+        if (it == keys.end())
+            fail(path, "missing key '" + key + "'");
+        return it->second;
+    };
+    MapServerSettings settings;
+    settings.resolution_m = loader::parseNumber(path, "resolution", require("resolution"));
+    if (settings.resolution_m <= 0.0)
+        fail(path, "'resolution' must be positive, got " + require("resolution"));
+    const std::vector<double> origin = loader::parseList(path, "origin", require("origin"));
+    if (origin.size() != 3)
+        fail(path, "'origin' must be [x, y, yaw]");
+    settings.origin = Pose2{origin[0], origin[1], origin[2]};
+    settings.mode = parseMode(path, keys);
+    settings.negate = loader::numberOr(keys, path, "negate", 0.0) != 0.0;
+    settings.free_threshold = loader::numberOr(keys, path, "free_thresh", settings.free_threshold);
+    settings.occupied_threshold = loader::numberOr(keys, path, "occupied_thresh", settings.occupied_threshold);
+    if (!(0.0 <= settings.free_threshold && settings.free_threshold <= settings.occupied_threshold &&
+          settings.occupied_threshold <= 1.0))
+        fail(path, "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
+    settings.image_path = loader::resolveRelative(path, loader::unquote(require("image")));
+    return settings;
+}
+
+/// map_server's reading of one pixel, reduced to what ground truth needs: free or not.
+bool isFreePixel(int sample, int max_value, const MapServerSettings &settings)
+{
+    const int level = settings.negate ? max_value - sample : sample;
+    if (settings.mode == Mode::Raw)
+        return level <= 100 && level / 100.0 < settings.free_threshold;
+    const double occupancy = static_cast<double>(max_value - level) / max_value;
+    return occupancy < settings.free_threshold;
+}
+
+/// Ground truth for an unrotated origin: one cell per pixel.
+World axisAlignedWorld(const loader::GreyImage &image, const MapServerSettings &settings)
+{
+    const GridGeometry geometry(settings.origin.position(), settings.resolution_m, image.width, image.height);
+    std::vector<std::uint8_t> walls(geometry.cellCount(), 1);
+    for (int row = 0; row < image.height; ++row)
+        for (int column = 0; column < image.width; ++column)
+        {
+            const Index cell(column, image.height - 1 - row);  // image row 0 is the top of the map
+            walls[geometry.linear(cell)] = isFreePixel(image.at(column, row), image.max_value, settings) ? 0 : 1;
+        }
+    return World(geometry, std::move(walls));
+}
+
+/// Ground truth for a rotated origin: the image resampled (nearest pixel) onto a grid along the world's axes that
+/// covers it; cells outside the image are walls.
+World rotatedWorld(const loader::GreyImage &image, const MapServerSettings &settings)
+{
+    const double c = std::cos(settings.origin.yaw_rad), s = std::sin(settings.origin.yaw_rad);
+    const Position origin = settings.origin.position();
+    const Position size(image.width * settings.resolution_m, image.height * settings.resolution_m);
+    Position min_corner = origin, max_corner = origin;
+    for (const Position &corner : {Position(size.x(), 0.0), Position(0.0, size.y()), size})
+    {
+        const Position world(origin.x() + c * corner.x() - s * corner.y(),
+                             origin.y() + s * corner.x() + c * corner.y());
+        min_corner = min_corner.cwiseMin(world);
+        max_corner = max_corner.cwiseMax(world);
+    }
+    // Shrink by a thousandth of a cell so that a yaw written to six decimals (pi / 2 = 1.570796) does not add a row
+    // of cells to a right-angle turn.
+    const Position hair = Position::Constant(1e-3 * settings.resolution_m);
+    const GridGeometry geometry = GridGeometry::covering(min_corner + hair, max_corner - hair, settings.resolution_m);
+    std::vector<std::uint8_t> walls(geometry.cellCount(), 1);
+    for (std::size_t i = 0; i < walls.size(); ++i)
+    {
+        const Position offset = geometry.centerOf(geometry.indexOfLinear(i)) - origin;
+        const Position local(c * offset.x() + s * offset.y(), -s * offset.x() + c * offset.y());
+        const int column = static_cast<int>(std::floor(local.x() / settings.resolution_m));
+        const int row_from_bottom = static_cast<int>(std::floor(local.y() / settings.resolution_m));
+        if (column < 0 || row_from_bottom < 0 || column >= image.width || row_from_bottom >= image.height)
+            continue;
+        walls[i] = isFreePixel(image.at(column, image.height - 1 - row_from_bottom), image.max_value, settings) ? 0 : 1;
+    }
+    return World(geometry, std::move(walls));
+}
+
+}  // namespace
+
+WorldFile loadMapServerWorld(const std::string &yaml_path)
+{
+    const loader::FlatYaml keys = loader::readFlatYaml(yaml_path);
+    const MapServerSettings settings = readSettings(yaml_path, keys);
+    loader::GreyImage image;
+    try
+    {
+        image = loader::readGreyImage(settings.image_path);
+    }
+    catch (const std::runtime_error &error)
+    {
+        fail(yaml_path, std::string("its image: ") + error.what());
+    }
+    World world = settings.origin.yaw_rad == 0.0 ? axisAlignedWorld(image, settings) : rotatedWorld(image, settings);
+    return WorldFile{yaml_path, std::move(world), loader::parseMapDefaults(keys, yaml_path)};
+}
+
+}  // namespace nbv

@@ -1,0 +1,76 @@
+#include "nbv/io/MovingAiWorld.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "LoaderSupport.hpp"
+
+namespace nbv
+{
+namespace
+{
+using loader::fail;
+
+/// Reads "key value" from the next header line.
+int headerValue(std::istream &file, const std::string &path, const std::string &key)
+{
+    std::string line;
+    if (!std::getline(file, line))
+        fail(path, "the header ends before '" + key + "'");
+    std::istringstream fields(line);
+    std::string name;
+    long value = 0;
+    if (!(fields >> name >> value) || name != key)
+        fail(path, "expected '" + key + " <number>' in the header, got '" + line + "'");
+    constexpr long kMaxSide = 100000;
+    if (value <= 0 || value > kMaxSide)
+        fail(path, "'" + key + "' " + std::to_string(value) + " is out of range (1.." + std::to_string(kMaxSide) + ")");
+    return static_cast<int>(value);
+}
+
+}  // namespace
+
+WorldFile loadMovingAiWorld(const std::string &path, double cell_size_m)
+{
+    if (!(cell_size_m > 0.0) || !std::isfinite(cell_size_m))
+        throw std::invalid_argument("MovingAI cell size must be a positive number of metres, got " +
+                                    std::to_string(cell_size_m));
+    std::ifstream file(path);
+    if (!file)
+        fail(path, "file not found or not readable");
+    std::string line;
+    if (!std::getline(file, line) || line.rfind("type ", 0) != 0)
+        fail(path, "not a MovingAI map (the first line must be 'type ...')");
+    const int height = headerValue(file, path, "height");
+    const int width = headerValue(file, path, "width");
+    if (!std::getline(file, line) || line.substr(0, 3) != "map")
+        fail(path, "expected 'map' after the header");
+
+    const GridGeometry geometry(Position(0.0, 0.0), cell_size_m, width, height);
+    std::vector<std::uint8_t> walls(geometry.cellCount(), 1);
+    for (int row = 0; row < height; ++row)
+    {
+        if (!std::getline(file, line))
+            fail(path, "the map is truncated: " + std::to_string(row) + " of " + std::to_string(height) + " rows");
+        if (!line.empty() && line.back() == '\r')
+            line.pop_back();
+        if (static_cast<int>(line.size()) != width)
+            fail(path, "row " + std::to_string(row + 1) + " has " + std::to_string(line.size()) +
+                           " cells, the header "
+                           "says " +
+                           std::to_string(width));
+        for (int column = 0; column < width; ++column)
+        {
+            const char cell = line[column];
+            const bool passable = cell == '.' || cell == 'G' || cell == 'S';
+            if (!passable && cell != '@' && cell != 'O' && cell != 'T' && cell != 'W')
+                fail(path, std::string("unknown cell '") + cell + "' in row " + std::to_string(row + 1));
+            walls[geometry.linear(Index(column, height - 1 - row))] = passable ? 0 : 1;
+        }
+    }
+    return WorldFile{path, World(geometry, std::move(walls)), {}};
+}
+
+}  // namespace nbv

@@ -1,0 +1,243 @@
+#include "nbv/map/OccupancyMap.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "SliceOctreeWriter.hpp"
+#include "nbv/common/LoadError.hpp"
+#include "nbv/common/RayTraversal.hpp"
+#include "nbv/map/OctreeFile.hpp"
+
+namespace nbv
+{
+namespace
+{
+std::shared_ptr<octomap::OcTree> makeTree(double resolution_m, const SensorModel &model)
+{
+    auto tree = std::make_shared<octomap::OcTree>(resolution_m);
+    tree->setProbHit(model.probability_hit);
+    tree->setProbMiss(model.probability_miss);
+    tree->setClampingThresMin(model.clamping_min);
+    tree->setClampingThresMax(model.clamping_max);
+    tree->setOccupancyThres(model.occupancy_threshold);
+    return tree;
+}
+
+SensorModel modelOf(const octomap::OcTree &tree)
+{
+    SensorModel model;
+    model.probability_hit = tree.getProbHit();
+    model.probability_miss = tree.getProbMiss();
+    model.clamping_min = tree.getClampingThresMin();
+    model.clamping_max = tree.getClampingThresMax();
+    model.occupancy_threshold = tree.getOccupancyThres();
+    return model;
+}
+
+}  // namespace
+
+OccupancyMap::OccupancyMap(const GridGeometry &bounds, const SensorModel &model)
+  : OccupancyMap(bounds, makeTree(bounds.resolution(), model), model)
+{
+}
+
+OccupancyMap::OccupancyMap(const GridGeometry &bounds, std::shared_ptr<octomap::OcTree> tree, const SensorModel &model)
+  : geometry_(bounds), model_(model), tree_(std::move(tree))
+{
+    const octomap::OcTreeKey origin_key = tree_->coordToKey(
+        bounds.centerOf(Index(0, 0)).x(), bounds.centerOf(Index(0, 0)).y(), 0.5 * bounds.resolution());
+    key_offset_ = Eigen::Vector2i(origin_key[0], origin_key[1]);
+    slice_key_z_ = origin_key[2];
+    hit_log_ = tree_->getProbHitLog();
+    miss_log_ = tree_->getProbMissLog();
+    clamp_min_log_ = tree_->getClampingThresMinLog();
+    clamp_max_log_ = tree_->getClampingThresMaxLog();
+    threshold_log_ = tree_->getOccupancyThresLog();
+
+    writer_ = std::make_unique<SliceOctreeWriter>(*tree_, key_offset_, slice_key_z_, bounds.width(), bounds.height());
+    const std::size_t cells = geometry_.cellCount();
+    log_odds_.assign(cells, 0.f);
+    state_.assign(cells, static_cast<std::uint8_t>(CellState::Unknown));
+    touched_in_scan_.assign(cells, 0);
+}
+
+OccupancyMap::~OccupancyMap() = default;
+OccupancyMap::OccupancyMap(OccupancyMap &&) noexcept = default;
+OccupancyMap &OccupancyMap::operator=(OccupancyMap &&) noexcept = default;
+
+OccupancyMap OccupancyMap::load(const std::string &path)
+{
+    std::shared_ptr<octomap::OcTree> tree = loader::readOctreeFile(path);
+    double min_x, min_y, min_z, max_x, max_y, max_z;
+    tree->getMetricMin(min_x, min_y, min_z);
+    tree->getMetricMax(max_x, max_y, max_z);
+    const GridGeometry bounds =
+        GridGeometry::covering(Position(min_x, min_y), Position(max_x, max_y), tree->getResolution());
+    OccupancyMap map(bounds, tree, modelOf(*tree));
+    map.rebuildSliceFromTree();
+    return map;
+}
+
+void OccupancyMap::save(const std::string &path) const
+{
+    bool written = false;
+    if (loader::endsWith(path, ".bt"))
+        written = tree_->writeBinaryConst(path);
+    else if (loader::endsWith(path, ".ot"))
+        written = tree_->write(path);
+    else
+        throw std::runtime_error("cannot write map '" + path + "': expected a .bt or .ot file name");
+    if (!written)
+        throw std::runtime_error("cannot write map '" + path + "'");
+}
+
+std::shared_ptr<const octomap::OcTree> OccupancyMap::octree() const
+{
+    return tree_;
+}
+
+void OccupancyMap::rebuildSliceFromTree()
+{
+    known_cells_ = 0;
+    for (std::size_t cell = 0; cell < geometry_.cellCount(); ++cell)
+    {
+        const octomap::OcTreeNode *node = tree_->search(writer_->keyOf(geometry_.indexOfLinear(cell)));
+        if (node == nullptr)
+            continue;
+        log_odds_[cell] = node->getLogOdds();
+        state_[cell] =
+            static_cast<std::uint8_t>(log_odds_[cell] > threshold_log_ ? CellState::Occupied : CellState::Free);
+        ++known_cells_;
+    }
+}
+
+void OccupancyMap::setCellState(const Index &cell, CellState state)
+{
+    if (!geometry_.contains(cell))
+        throw std::out_of_range("cell (" + std::to_string(cell.x()) + ", " + std::to_string(cell.y()) +
+                                ") lies outside the map");
+    const std::size_t linear = geometry_.linear(cell);
+    const bool was_known = state_[linear] != static_cast<std::uint8_t>(CellState::Unknown);
+    state_[linear] = static_cast<std::uint8_t>(state);
+    if (state == CellState::Unknown)
+    {
+        log_odds_[linear] = 0.f;
+        known_cells_ -= was_known ? 1 : 0;
+        writer_->erase(cell);
+        writer_->flush();
+        return;
+    }
+    known_cells_ += was_known ? 0 : 1;
+    log_odds_[linear] = state == CellState::Free ? clamp_min_log_ : clamp_max_log_;
+    writer_->write(cell, log_odds_[linear]);
+    writer_->flush();
+}
+
+double OccupancyMap::probability(const Index &cell) const
+{
+    if (state(cell) == CellState::Unknown)
+        return 0.5;
+    return 1.0 / (1.0 + std::exp(-static_cast<double>(log_odds_[geometry_.linear(cell)])));
+}
+
+float OccupancyMap::logOdds(const Index &cell) const
+{
+    return state(cell) == CellState::Unknown ? 0.f : log_odds_[geometry_.linear(cell)];
+}
+
+bool OccupancyMap::isFrontier(const Index &cell) const
+{
+    if (state(cell) != CellState::Free)
+        return false;
+    static const Index kNeighbours[4] = {Index(1, 0), Index(-1, 0), Index(0, 1), Index(0, -1)};
+    for (const Index &offset : kNeighbours)
+    {
+        const Index neighbour = cell + offset;
+        if (geometry_.contains(neighbour) && state(neighbour) == CellState::Unknown)
+            return true;
+    }
+    return false;
+}
+
+std::vector<Index> OccupancyMap::frontierCells() const
+{
+    std::vector<Index> frontier;
+    for (int row = 0; row < geometry_.height(); ++row)
+        for (int column = 0; column < geometry_.width(); ++column)
+            if (isFrontier(Index(column, row)))
+                frontier.emplace_back(column, row);
+    return frontier;
+}
+
+const std::vector<Index> &OccupancyMap::insertScan(const Pose2 &T_world_sensor, const LaserScan &scan)
+{
+    changed_cells_.clear();
+    touched_cells_.clear();
+    if (++scan_id_ >= (1u << 31))  // the stamp would wrap: forget every old stamp once
+    {
+        std::fill(touched_in_scan_.begin(), touched_in_scan_.end(), 0);
+        scan_id_ = 1;
+    }
+
+    const Position origin = T_world_sensor.position();
+    // A return lies on the surface of an obstacle, often exactly on a cell boundary; the occupied cell is the one
+    // just behind that point, never the free cell in front of it.
+    const double surface_depth_m = 1e-6 * geometry_.resolution();
+    forEachBeamDirection(scan.ranges_m.size(), T_world_sensor.yaw_rad, scan.angle_min_rad, scan.angle_increment_rad,
+                         [&](std::size_t beam, const Position &direction)
+                         {
+                             const bool hit = scan.isReturn(beam);
+                             const double range = hit ? scan.ranges_m[beam] + surface_depth_m : scan.range_max_m;
+                             markBeam(origin, origin + range * direction, hit);
+                         });
+    for (std::size_t cell : touched_cells_)
+        applyUpdate(cell, (touched_in_scan_[cell] & 1u) != 0);
+    writer_->flush();
+    return changed_cells_;
+}
+
+void OccupancyMap::markBeam(const Position &origin_m, const Position &end_m, bool hit)
+{
+    // Stamps carry the scan id shifted left by one, with the lowest bit set when the cell was hit.
+    const std::uint32_t free_stamp = scan_id_ << 1;
+    std::uint32_t *stamps = touched_in_scan_.data();
+    std::size_t last_cell = 0;
+    const bool reached_end = traverseRayInGrid(geometry_, origin_m, end_m,
+                                               [&](std::size_t cell)
+                                               {
+                                                   if ((stamps[cell] | 1u) != (free_stamp | 1u))
+                                                   {
+                                                       stamps[cell] = free_stamp;
+                                                       touched_cells_.push_back(cell);
+                                                   }
+                                                   last_cell = cell;
+                                                   return true;
+                                               });
+    if (reached_end && hit)
+        stamps[last_cell] = free_stamp | 1u;
+}
+
+void OccupancyMap::applyUpdate(std::size_t cell, bool hit)
+{
+    const CellState old_state = static_cast<CellState>(state_[cell]);
+    const float old_value = old_state == CellState::Unknown ? 0.f : log_odds_[cell];
+    // The same float arithmetic as OcTree::updateNodeLogOdds, so the slice and the tree agree bit for bit.
+    const float new_value = std::clamp(old_value + (hit ? hit_log_ : miss_log_), clamp_min_log_, clamp_max_log_);
+    if (old_state != CellState::Unknown && new_value == old_value)
+        return;  // saturated: nothing to write
+
+    log_odds_[cell] = new_value;
+    const CellState new_state = new_value > threshold_log_ ? CellState::Occupied : CellState::Free;
+    state_[cell] = static_cast<std::uint8_t>(new_state);
+    if (old_state == CellState::Unknown)
+        ++known_cells_;
+    const Index index = geometry_.indexOfLinear(cell);
+    if (new_state != old_state)
+        changed_cells_.push_back(index);
+    writer_->write(index, new_value);
+}
+
+}  // namespace nbv

@@ -1,0 +1,68 @@
+#include "nbv/map/OctreeSlice.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace nbv
+{
+namespace
+{
+/// The order in which a cell's voxels override each other: any occupied one wins, then any free one.
+int rank(CellState state)
+{
+    return state == CellState::Occupied ? 2 : state == CellState::Free ? 1 : 0;
+}
+
+/// Marks every cell whose centre lies under the leaf (a pruned leaf spans several cells).
+void markLeaf(const GridGeometry &grid, const Position &center, double size, CellState state,
+              std::vector<CellState> &cells)
+{
+    const double half = 0.5 * size - 0.25 * grid.resolution();
+    const Index first = grid.indexOf(center - Position(half, half));
+    const Index last = grid.indexOf(center + Position(half, half));
+    for (int y = std::max(first.y(), 0); y <= std::min(last.y(), grid.height() - 1); ++y)
+        for (int x = std::max(first.x(), 0); x <= std::min(last.x(), grid.width() - 1); ++x)
+        {
+            CellState &cell = cells[grid.linear(Index(x, y))];
+            if (rank(state) > rank(cell))
+                cell = state;
+        }
+}
+
+}  // namespace
+
+std::string describe(const HeightBand &band)
+{
+    return "z " + std::to_string(band.min_z_m) + " .. " + std::to_string(band.max_z_m) + " m";
+}
+
+OctreeSlice sliceOctree(const octomap::OcTree &tree, const HeightBand &band)
+{
+    if (!std::isfinite(band.min_z_m) || !std::isfinite(band.max_z_m) || !(band.min_z_m < band.max_z_m))
+        throw std::invalid_argument("height band " + describe(band) + " is empty: min_z must lie below max_z");
+    if (tree.size() == 0)
+        throw std::invalid_argument("cannot slice an empty octree");
+    double min_x, min_y, min_z, max_x, max_y, max_z;
+    tree.getMetricMin(min_x, min_y, min_z);
+    tree.getMetricMax(max_x, max_y, max_z);
+    if (band.max_z_m < min_z || band.min_z_m > max_z)
+        throw std::invalid_argument("height band " + describe(band) + " lies outside the octree's heights z " +
+                                    std::to_string(min_z) + " .. " + std::to_string(max_z) + " m");
+
+    OctreeSlice slice;
+    slice.grid = GridGeometry::covering(Position(min_x, min_y), Position(max_x, max_y), tree.getResolution());
+    slice.cells.assign(slice.grid.cellCount(), CellState::Unknown);
+    const octomap::point3d band_min(static_cast<float>(min_x), static_cast<float>(min_y),
+                                    static_cast<float>(band.min_z_m));
+    const octomap::point3d band_max(static_cast<float>(max_x), static_cast<float>(max_y),
+                                    static_cast<float>(band.max_z_m));
+    for (auto leaf = tree.begin_leafs_bbx(band_min, band_max), end = tree.end_leafs_bbx(); leaf != end; ++leaf)
+        markLeaf(slice.grid, Position(leaf.getX(), leaf.getY()), leaf.getSize(),
+                 tree.isNodeOccupied(*leaf) ? CellState::Occupied : CellState::Free, slice.cells);
+    return slice;
+}
+
+}  // namespace nbv

@@ -1,0 +1,146 @@
+#include "nbv/navigation/Navigator.hpp"
+
+#include <algorithm>
+
+namespace nbv
+{
+namespace
+{
+/// How many path points past the current one the robot may have overtaken in one control period.
+constexpr std::size_t kPathSearchWindow = 20;
+
+}  // namespace
+
+const char *toString(NavigationStatus status)
+{
+    switch (status)
+    {
+        case NavigationStatus::Idle:
+            return "idle";
+        case NavigationStatus::Driving:
+            return "driving";
+        case NavigationStatus::Reached:
+            return "reached";
+        case NavigationStatus::Unreachable:
+            return "unreachable";
+        case NavigationStatus::Stalled:
+            return "stalled";
+    }
+    return "unknown";
+}
+
+Navigator::Navigator(const OccupancyMap &map, const RobotConfig &robot, const NavigatorConfig &config)
+  : map_(map)
+  , config_(config)
+  , clearance_(map, config.clearance_range_m)
+  , global_planner_(map, clearance_, config.global)
+  , local_planner_(map, clearance_, robot, config.local)
+{
+}
+
+NavigationStatus Navigator::setGoal(const Position &goal_m, const Pose2 &pose, double time_s)
+{
+    goal_m_ = goal_m;
+    last_progress_time_s_ = time_s;
+    clearance_.rebuildIfStale();
+    status_ = replan(pose) ? NavigationStatus::Driving : NavigationStatus::Unreachable;
+    return status_;
+}
+
+bool Navigator::replan(const Pose2 &pose)
+{
+    auto path = global_planner_.plan(pose.position(), goal_m_);
+    if (!path)
+    {
+        path_.clear();
+        return false;
+    }
+    path_ = std::move(*path);
+    path_index_ = 0;
+    length_after_.assign(path_.size(), 0.0);
+    for (std::size_t i = path_.size(); i-- > 1;)
+        length_after_[i - 1] = length_after_[i] + (path_[i] - path_[i - 1]).norm();
+    best_remaining_m_ = remainingPathLength(pose.position());
+    return true;
+}
+
+void Navigator::onMapUpdate(const std::vector<Index> &changed_cells, const Pose2 &pose)
+{
+    clearance_.update(changed_cells);
+    if (status_ != NavigationStatus::Driving || changed_cells.empty() || !pathBlocked(pose))
+        return;
+    clearance_.rebuildIfStale();
+    if (!replan(pose))
+        status_ = NavigationStatus::Unreachable;
+}
+
+bool Navigator::pathBlocked(const Pose2 &pose) const
+{
+    const GridGeometry &grid = map_.geometry();
+    const double escape_radius = config_.global.escape_radius_m;
+    for (std::size_t i = path_index_; i < path_.size(); ++i)
+    {
+        const Index cell = grid.indexOf(path_[i]);
+        if (map_.state(cell) != CellState::Free || clearance_.clearance(cell) < config_.global.escape_clearance_m)
+            return true;
+        if ((path_[i] - pose.position()).norm() > escape_radius && !global_planner_.isTraversable(cell))
+            return true;
+    }
+    return false;
+}
+
+void Navigator::advanceAlongPath(const Position &robot_m)
+{
+    const std::size_t last = std::min(path_.size(), path_index_ + kPathSearchWindow);
+    double best = (path_[path_index_] - robot_m).squaredNorm();
+    for (std::size_t i = path_index_ + 1; i < last; ++i)
+    {
+        const double distance = (path_[i] - robot_m).squaredNorm();
+        if (distance <= best)
+        {
+            best = distance;
+            path_index_ = i;
+        }
+    }
+}
+
+double Navigator::remainingPathLength(const Position &robot_m) const
+{
+    return (path_[path_index_] - robot_m).norm() + length_after_[path_index_];
+}
+
+Position Navigator::lookaheadTarget(const Position &robot_m) const
+{
+    for (std::size_t i = path_index_; i < path_.size(); ++i)
+        if ((path_[i] - robot_m).norm() >= config_.lookahead_m)
+            return path_[i];
+    return path_.back();
+}
+
+Twist Navigator::computeCommand(const Pose2 &pose, const Twist &twist, double time_s, double control_period_s)
+{
+    if (status_ != NavigationStatus::Driving)
+        return {};
+    const Position robot = pose.position();
+    if ((path_.back() - robot).norm() <= config_.goal_tolerance_m)
+    {
+        status_ = NavigationStatus::Reached;
+        return {};
+    }
+    advanceAlongPath(robot);
+    // Progress is measured along the path, not as the crow flies: a detour around a wall is progress.
+    const double remaining = remainingPathLength(robot);
+    if (remaining < best_remaining_m_ - config_.progress_distance_m)
+    {
+        best_remaining_m_ = remaining;
+        last_progress_time_s_ = time_s;
+    }
+    else if (time_s - last_progress_time_s_ > config_.progress_timeout_s)
+    {
+        status_ = NavigationStatus::Stalled;
+        return {};
+    }
+    return local_planner_.computeCommand(pose, twist, lookaheadTarget(robot), control_period_s);
+}
+
+}  // namespace nbv

@@ -1,0 +1,131 @@
+#include "nbv/sim/ExplorationMetrics.hpp"
+
+#include "nbv/common/RayTraversal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace nbv
+{
+namespace
+{
+/// World cells where the robot's centre can be: those with room for its body, 4-connected to the start (which
+/// always counts, so that a start close to a wall still has a reachable region).
+std::vector<std::uint8_t> reachableWorldCells(const World &world, const Index &start, double robot_radius_m)
+{
+    const GridGeometry &grid = world.geometry();
+    std::vector<std::uint8_t> reachable(grid.cellCount(), 0);
+    std::vector<Index> open{start};
+    reachable[grid.linear(start)] = 1;
+    while (!open.empty())
+    {
+        const Index cell = open.back();
+        open.pop_back();
+        for (const Index &step : {Index(1, 0), Index(-1, 0), Index(0, 1), Index(0, -1)})
+        {
+            const Index next = cell + step;
+            if (!grid.contains(next) || reachable[grid.linear(next)] || world.isWall(next) ||
+                world.diskCollides(grid.centerOf(next), robot_radius_m))
+                continue;
+            reachable[grid.linear(next)] = 1;
+            open.push_back(next);
+        }
+    }
+    return reachable;
+}
+
+/// Marks what a laser of `range_m` sees from `origin_m` all around: the free cells along each ray and the wall cell
+/// that stops it.
+void markVisibleFrom(const World &world, const Position &origin_m, const ObservabilityModel &model,
+                     std::vector<std::uint8_t> &seen)
+{
+    const GridGeometry &grid = world.geometry();
+    const double step_rad = 2.0 * M_PI / model.ray_count;
+    for (int ray = 0; ray < model.ray_count; ++ray)
+    {
+        const Position direction(std::cos(ray * step_rad), std::sin(ray * step_rad));
+        const double hit_m = world.castRay(origin_m, direction, model.sensor_range_m);
+        // A hair past the hit point lies in the wall cell that stopped the ray.
+        const double reach_m = std::isfinite(hit_m) ? hit_m + 1e-6 : model.sensor_range_m;
+        traverseRayInGrid(grid, origin_m, origin_m + reach_m * direction,
+                          [&](std::size_t cell)
+                          {
+                              seen[cell] = 1;
+                              return true;
+                          });
+    }
+}
+
+/// World cells the robot can see from somewhere it can reach: everything visible from a lattice of reachable
+/// positions, and the reachable cells themselves.
+std::vector<std::uint8_t> observableWorldCells(const World &world, const Index &start, const ObservabilityModel &model)
+{
+    const GridGeometry &grid = world.geometry();
+    std::vector<std::uint8_t> seen = reachableWorldCells(world, start, model.robot_radius_m);
+    const int stride = std::max(1, static_cast<int>(std::lround(model.viewpoint_spacing_m / grid.resolution())));
+    std::vector<Position> viewpoints{grid.centerOf(start)};
+    for (std::size_t cell = 0; cell < seen.size(); ++cell)
+    {
+        const Index index = grid.indexOfLinear(cell);
+        if (seen[cell] && index.x() % stride == 0 && index.y() % stride == 0)
+            viewpoints.push_back(grid.centerOf(index));
+    }
+    for (const Position &viewpoint : viewpoints)
+        markVisibleFrom(world, viewpoint, model, seen);
+    return seen;
+}
+
+}  // namespace
+
+ObservableArea::ObservableArea(const World &world, const GridGeometry &map_grid, const Position &start_m,
+                               const ObservabilityModel &model)
+  : map_grid_(map_grid), observable_(map_grid.cellCount(), 0)
+{
+    const Index start = world.geometry().indexOf(start_m);
+    if (world.isWall(start))
+        throw std::invalid_argument("start position (" + std::to_string(start_m.x()) + ", " +
+                                    std::to_string(start_m.y()) + ") is not on a free cell of the world");
+    if (!(model.robot_radius_m >= 0.0) || !(model.sensor_range_m > 0.0) || model.ray_count < 1 ||
+        !(model.viewpoint_spacing_m > 0.0))
+        throw std::invalid_argument(
+            "observability model needs a robot radius >= 0, a positive sensor range and "
+            "viewpoint spacing, and at least one ray");
+    const std::vector<std::uint8_t> world_observable = observableWorldCells(world, start, model);
+    const GridGeometry &world_grid = world.geometry();
+    for (std::size_t cell = 0; cell < map_grid.cellCount(); ++cell)
+    {
+        const Index world_cell = world_grid.indexOf(map_grid.centerOf(map_grid.indexOfLinear(cell)));
+        if (world_grid.contains(world_cell) && world_observable[world_grid.linear(world_cell)])
+        {
+            observable_[cell] = 1;
+            ++cell_count_;
+        }
+    }
+}
+
+bool ObservableArea::isObservable(const Index &map_cell) const
+{
+    return map_grid_.contains(map_cell) && observable_[map_grid_.linear(map_cell)] != 0;
+}
+
+ExploredAreaCounter::ExploredAreaCounter(const ObservableArea &observable, const GridGeometry &map_grid)
+  : observable_(observable), map_grid_(map_grid), cell_area_m2_(map_grid.cellArea()), counted_(map_grid.cellCount(), 0)
+{
+}
+
+void ExploredAreaCounter::update(const OccupancyMap &map, const std::vector<Index> &changed_cells)
+{
+    for (const Index &cell : changed_cells)
+    {
+        std::uint8_t &counted = counted_[map_grid_.linear(cell)];
+        if (!counted && map.state(cell) != CellState::Unknown && observable_.isObservable(cell))
+        {
+            counted = 1;
+            ++explored_cells_;
+        }
+    }
+}
+
+}  // namespace nbv

@@ -1,0 +1,72 @@
+#include "nbv/sim/StartPose.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace nbv
+{
+namespace
+{
+/// The cells of the largest 4-connected region among `eligible`, as linear indices.
+std::vector<std::size_t> largestRegion(const GridGeometry &grid, const std::vector<std::uint8_t> &eligible)
+{
+    std::vector<std::uint8_t> visited(eligible.size(), 0);
+    std::vector<std::size_t> best, region, frontier;
+    for (std::size_t seed_cell = 0; seed_cell < eligible.size(); ++seed_cell)
+    {
+        if (!eligible[seed_cell] || visited[seed_cell])
+            continue;
+        region.clear();
+        frontier.assign(1, seed_cell);
+        visited[seed_cell] = 1;
+        while (!frontier.empty())
+        {
+            const std::size_t cell = frontier.back();
+            frontier.pop_back();
+            region.push_back(cell);
+            const Index index = grid.indexOfLinear(cell);
+            for (const Index &step : {Index(1, 0), Index(-1, 0), Index(0, 1), Index(0, -1)})
+            {
+                const Index next = index + step;
+                if (!grid.contains(next))
+                    continue;
+                const std::size_t linear = grid.linear(next);
+                if (eligible[linear] && !visited[linear])
+                {
+                    visited[linear] = 1;
+                    frontier.push_back(linear);
+                }
+            }
+        }
+        if (region.size() > best.size())
+            best.swap(region);
+    }
+    return best;
+}
+
+}  // namespace
+
+Pose2 chooseStartPose(const World &world, double clearance_m, unsigned seed)
+{
+    const GridGeometry &grid = world.geometry();
+    std::vector<std::uint8_t> eligible(grid.cellCount(), 0);
+    for (std::size_t cell = 0; cell < eligible.size(); ++cell)
+        eligible[cell] = world.freeRadius(grid.centerOf(grid.indexOfLinear(cell))) > clearance_m ? 1 : 0;
+    std::vector<std::size_t> region = largestRegion(grid, eligible);
+    if (region.empty())
+        throw std::invalid_argument("no free cell of the map is " + std::to_string(clearance_m) +
+                                    " m from every wall: no room for the robot to start");
+    std::sort(region.begin(), region.end());  // the draw must not depend on the flood fill's order
+    // mt19937's output sequence is fixed by the standard; the distributions' are not, so map it by hand.
+    std::mt19937 random(seed);
+    const std::size_t cell = region[random() % region.size()];
+    const double yaw = -M_PI + 2.0 * M_PI * (static_cast<double>(random()) / 4294967296.0);
+    const Position position = grid.centerOf(grid.indexOfLinear(cell));
+    return Pose2{position.x(), position.y(), yaw};
+}
+
+}  // namespace nbv

@@ -1,0 +1,118 @@
+#include "nbv/sim/World.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "nbv/common/DistanceTransform.hpp"
+#include "nbv/common/GridDisk.hpp"
+#include "nbv/common/RayTraversal.hpp"
+
+namespace nbv
+{
+namespace
+{
+/// Distance along a unit ray at which it enters an axis-aligned cell square (slab test; 0 if it starts inside).
+double entryDistance(const GridGeometry &grid, const Index &cell, const Position &origin_m, const Position &direction)
+{
+    const Position low = grid.origin() + cell.cast<double>() * grid.resolution();
+    const Position high = low + Position::Constant(grid.resolution());
+    double t_enter = 0.0;
+    for (int axis = 0; axis < 2; ++axis)
+    {
+        if (direction[axis] == 0.0)
+            continue;
+        const double t_low = (low[axis] - origin_m[axis]) / direction[axis];
+        const double t_high = (high[axis] - origin_m[axis]) / direction[axis];
+        t_enter = std::max(t_enter, std::min(t_low, t_high));
+    }
+    return t_enter;
+}
+
+}  // namespace
+
+World::World(const GridGeometry &geometry, std::vector<std::uint8_t> walls)
+  : geometry_(geometry), walls_(std::move(walls))
+{
+    if (walls_.size() != geometry_.cellCount())
+        throw std::invalid_argument("world grid holds " + std::to_string(walls_.size()) + " cells, expected " +
+                                    std::to_string(geometry_.cellCount()));
+    wall_distance_m_.resize(walls_.size());
+    for (std::size_t cell = 0; cell < walls_.size(); ++cell)
+        wall_distance_m_[cell] = walls_[cell] ? 0.f : std::numeric_limits<float>::infinity();
+    squaredDistanceTransform(wall_distance_m_, geometry_.width(), geometry_.height());
+    for (float &distance : wall_distance_m_)
+        distance = std::sqrt(distance) * static_cast<float>(geometry_.resolution());
+}
+
+double World::freeRadius(const Position &point_m) const
+{
+    const Index cell = geometry_.indexOf(point_m);
+    if (!geometry_.contains(cell))
+        return 0.0;
+    // From any point of this cell to any point of the nearest wall cell is at least the distance between their
+    // centres less two half diagonals; the world ends at the grid's edge.
+    const double to_wall = wall_distance_m_[geometry_.linear(cell)] - M_SQRT2 * geometry_.resolution();
+    const Position low = point_m - geometry_.minCorner();
+    const Position high = geometry_.maxCorner() - point_m;
+    return std::max(0.0, std::min({to_wall, low.minCoeff(), high.minCoeff()}));
+}
+
+bool World::diskCollides(const Position &center_m, double radius_m) const
+{
+    return !forEachCellInDisk(geometry_, center_m, radius_m, [&](const Index &cell) { return !isWall(cell); });
+}
+
+double World::castRay(const Position &origin_m, double angle_rad, double max_range_m) const
+{
+    return castRay(origin_m, Position(std::cos(angle_rad), std::sin(angle_rad)), max_range_m);
+}
+
+double World::castRay(const Position &origin_m, const Position &direction, double max_range_m) const
+{
+    // Sphere tracing: leap by the free radius of the current point through open space, and walk cell by cell
+    // (exactly) only near walls.
+    const Position end = origin_m + max_range_m * direction;
+    const double resolution = geometry_.resolution();
+    double travelled = 0.0;
+    while (travelled <= max_range_m)
+    {
+        const Position point = origin_m + travelled * direction;
+        const double leap = freeRadius(point);
+        if (leap > resolution)
+        {
+            travelled += leap;
+            continue;
+        }
+        double hit = std::numeric_limits<double>::infinity();
+        bool open_again = false;
+        traverseRay(geometry_, point, end,
+                    [&](const Index &cell)
+                    {
+                        if (isWall(cell))
+                        {
+                            hit = entryDistance(geometry_, cell, origin_m, direction);
+                            return false;
+                        }
+                        const double cell_entry = entryDistance(geometry_, cell, origin_m, direction);
+                        if (freeRadius(origin_m + cell_entry * direction) > 2.0 * resolution)
+                        {
+                            travelled = cell_entry;
+                            open_again = true;
+                            return false;
+                        }
+                        return true;
+                    });
+        if (!open_again)
+            return hit <= max_range_m ? hit : std::numeric_limits<double>::infinity();
+    }
+    return std::numeric_limits<double>::infinity();
+}
+
+std::size_t World::freeCellCount() const
+{
+    return static_cast<std::size_t>(std::count(walls_.begin(), walls_.end(), 0));
+}
+
+}  // namespace nbv

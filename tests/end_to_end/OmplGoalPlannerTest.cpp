@@ -1,0 +1,49 @@
+#include <gtest/gtest.h>
+
+#include "OmplGoalPlanner.hpp"
+#include "nbv/io/MapServerLoader.hpp"
+#include "nbv/sim/Episode.hpp"
+
+namespace
+{
+nbv::EpisodeResult exploreMaze(unsigned int seed, double time_limit_s)
+{
+    const nbv::WorldFile maze = nbv::loadMapServerWorld(std::string(NBV_MAPS_DIR) + "/maze_20x20.yaml");
+    nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{"overshoot_rrt", {}, 0.2, 5.0, seed});
+    nbv::EpisodeConfig config;
+    config.start = *maze.defaults.start_pose;
+    config.time_limit_s = time_limit_s;
+    config.thresholds = *maze.defaults.thresholds;
+    config.seed = seed;
+    nbv::Episode episode(maze.world, planner, config);
+    return episode.run();
+}
+
+}  // namespace
+
+TEST(OmplGoalPlanner, ExploresTheMazeReproducibly)
+{
+    const nbv::EpisodeResult first = exploreMaze(1, 90.0);
+    const nbv::EpisodeResult second = exploreMaze(1, 90.0);
+    EXPECT_EQ(first.outcome, nbv::EpisodeOutcome::TimeLimit) << first.message;
+    EXPECT_GT(first.decisions, 1);
+    EXPECT_GT(first.explored_area_m2, 60.0);
+    ASSERT_EQ(first.trajectory.size(), second.trajectory.size());
+    for (std::size_t i = 0; i < first.trajectory.size(); ++i)
+    {
+        ASSERT_EQ(first.trajectory[i].x_m, second.trajectory[i].x_m) << "step " << i;
+        ASSERT_EQ(first.trajectory[i].y_m, second.trajectory[i].y_m) << "step " << i;
+    }
+    EXPECT_EQ(first.goals, second.goals);
+    EXPECT_EQ(first.explored_area_m2, second.explored_area_m2);
+}
+
+TEST(OmplGoalPlanner, RefusesABadConfigurationUpFront)
+{
+    EXPECT_THROW(nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{"no_such_planner", {}, 0.2, 5.0, 1}),
+                 std::invalid_argument);
+    EXPECT_THROW(nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{"overshoot_rrt", {{"range", "0"}}, 0.2, 5.0, 1}),
+                 std::invalid_argument);
+    EXPECT_THROW(nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{"overshoot_rrt", {}, 0.2, 0.0, 1}),
+                 std::invalid_argument);
+}

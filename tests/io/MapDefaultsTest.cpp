@@ -1,0 +1,74 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "LoaderTestSupport.hpp"
+#include "nbv/io/MapDefaults.hpp"
+#include "nbv/io/WorldLoader.hpp"
+
+using nbv::CoverageThresholds;
+
+TEST(CoverageThresholds, ConvertsPercentagesOfTheObservableArea)
+{
+    const CoverageThresholds relative = CoverageThresholds::percent({50.0, 90.0});
+    EXPECT_EQ(relative.areas(200.0), (std::vector<double>{100.0, 180.0}));
+    EXPECT_EQ(relative.label(1), "90 %");
+    EXPECT_EQ(relative.columnLabel(1), "90pct");
+    const CoverageThresholds absolute = CoverageThresholds::squareMetres({120.0, 2.5});
+    EXPECT_EQ(absolute.areas(200.0), (std::vector<double>{120.0, 2.5}));
+    EXPECT_EQ(absolute.label(0), "120 m^2");
+    EXPECT_EQ(absolute.columnLabel(1), "2_5");
+}
+
+TEST(MapDefaults, TheSidecarSitsBesideTheMap)
+{
+    EXPECT_EQ(nbv::sidecarPathFor("maps/geb079.bt"), "maps/geb079.exploration.yaml");
+    EXPECT_EQ(nbv::sidecarPathFor("a/b.c/maze.yaml"), "a/b.c/maze.exploration.yaml");
+}
+
+TEST(MapDefaults, ReadsEveryKey)
+{
+    const nbv::MapDefaults defaults = nbv::loadMapDefaults(
+        nbv_test::writeTempFile("all.exploration.yaml",
+                                "start_pose: [1, 2, 0.5]\ncoverage_thresholds_percent: [30, 60]\n"
+                                "time_limit_s: 1800  # larger map\ncell_size_m: 0.1\nslice_min_z_m: 0.1\n"
+                                "slice_max_z_m: 0.4\n"));
+    ASSERT_TRUE(defaults.start_pose && defaults.thresholds && defaults.time_limit_s && defaults.cell_size_m);
+    EXPECT_DOUBLE_EQ(defaults.start_pose->y_m, 2.0);
+    EXPECT_EQ(defaults.thresholds->unit, CoverageThresholds::Unit::PercentOfObservable);
+    EXPECT_DOUBLE_EQ(*defaults.time_limit_s, 1800.0);
+    EXPECT_DOUBLE_EQ(*defaults.slice_max_z_m, 0.4);
+}
+
+TEST(MapDefaults, TheSidecarOverridesKeysInAMapServerYaml)
+{
+    const std::string dir = testing::TempDir() + "/sidecar";
+    std::filesystem::create_directories(dir);
+    nbv_test::writeTempFile("sidecar/room.pgm", "P2\n1 1\n255\n255\n");
+    nbv_test::writeTempFile("sidecar/room.yaml",
+                            "image: room.pgm\nresolution: 1\norigin: [0, 0, 0]\n"
+                            "start_pose: [0.5, 0.5, 0]\ntime_limit_s: 100\n");
+    nbv_test::writeTempFile("sidecar/room.exploration.yaml", "time_limit_s: 250\n");
+    const nbv::WorldFile file = nbv::loadWorld(dir + "/room.yaml");
+    EXPECT_DOUBLE_EQ(*file.defaults.time_limit_s, 250.0);
+    EXPECT_DOUBLE_EQ(file.defaults.start_pose->x_m, 0.5);
+    EXPECT_FALSE(file.defaults.thresholds.has_value());
+}
+
+TEST(MapDefaults, NamesTheFileAndTheReasonForBadValues)
+{
+    const auto expectError = [](const std::string &name, const std::string &content, const std::string &fragment)
+    {
+        const std::string path = nbv_test::writeTempFile(name, content);
+        nbv_test::expectLoadError([&] { nbv::loadMapDefaults(path); }, path, fragment);
+    };
+    expectError("typo.yaml", "time_limit: 100\n", "unknown key 'time_limit'");
+    expectError("both.yaml", "coverage_thresholds_m2: [1]\ncoverage_thresholds_percent: [50]\n", "not both");
+    expectError("percent.yaml", "coverage_thresholds_percent: [50, 120]\n", "(0, 100]");
+    expectError("negative.yaml", "coverage_thresholds_m2: [-5]\n", "positive");
+    expectError("empty.yaml", "coverage_thresholds_m2: []\n", "non-empty");
+    expectError("time.yaml", "time_limit_s: soon\n", "must be a number");
+    expectError("zero_time.yaml", "time_limit_s: 0\n", "positive");
+    expectError("pose.yaml", "start_pose: [1, 2]\n", "[x, y, yaw]");
+    expectError("cell.yaml", "cell_size_m: -1\n", "positive");
+}

@@ -1,0 +1,53 @@
+#include <gtest/gtest.h>
+
+#include "TestMaps.hpp"
+#include "nbv/exploration/FrontierReachability.hpp"
+#include "nbv/map/FootprintChecker.hpp"
+
+using nbv::FootprintChecker;
+using nbv::Index;
+using nbv::Position;
+
+TEST(FootprintChecker, AcceptsOnlyKnownFreeFootprints)
+{
+    std::vector<std::string> rows = nbv_test::filledRows(40, 40, '.');
+    rows[20][30] = '#';  // an occupied cell spanning x [1.5, 1.55), y [0.95, 1.0)
+    for (int column = 0; column < 40; ++column)
+        rows[0][column] = '?';  // the top row, y [1.95, 2.0), is unknown
+    const nbv::OccupancyMap map = nbv_test::mapFromRows(rows);
+    const FootprintChecker checker(map, 0.2);
+    EXPECT_TRUE(checker.isFree(Position(0.5, 0.5)));
+    EXPECT_FALSE(checker.isFree(Position(1.3, 0.97)));  // 0.2 m from the wall cell: touches it
+    EXPECT_TRUE(checker.isFree(Position(1.25, 0.97)));  // 0.25 m away
+    EXPECT_FALSE(checker.isFree(Position(1.0, 1.8)));   // reaches into the unknown row
+    EXPECT_FALSE(checker.isFree(Position(0.1, 0.5)));   // sticks out of the map
+}
+
+TEST(FootprintChecker, FclSeesTheOccupiedVoxelsOfTheOctree)
+{
+    std::vector<std::string> rows = nbv_test::filledRows(40, 40, '.');
+    rows[20][30] = '#';
+    const nbv::OccupancyMap map = nbv_test::mapFromRows(rows);
+    const FootprintChecker checker(map, 0.2);
+    EXPECT_TRUE(checker.collidesWithOctree(Position(1.4, 0.97)));
+    EXPECT_FALSE(checker.collidesWithOctree(Position(1.2, 0.97)));
+    EXPECT_FALSE(checker.collidesWithOctree(Position(0.5, 0.5)));
+}
+
+TEST(FrontierReachability, FindsAFrontierOnlyThroughSpaceTheFootprintFits)
+{
+    // A 2 m x 1 m room; a wall with a 0.3 m gap (too narrow for a 0.4 m robot) separates the robot from unknown.
+    std::vector<std::string> rows = nbv_test::filledRows(40, 20, '.');
+    for (int row = 0; row < 20; ++row)
+    {
+        rows[row][20] = (row >= 8 && row < 14) ? '.' : '#';
+        for (int column = 30; column < 40; ++column)
+            rows[row][column] = '?';
+    }
+    const nbv::OccupancyMap narrow = nbv_test::mapFromRows(rows);
+    EXPECT_FALSE(nbv::isFrontierReachable(FootprintChecker(narrow, 0.2), Position(0.4, 0.5), 0.3, 3));
+    for (int row = 2; row < 18; ++row)
+        rows[row][20] = '.';
+    const nbv::OccupancyMap wide = nbv_test::mapFromRows(rows);
+    EXPECT_TRUE(nbv::isFrontierReachable(FootprintChecker(wide, 0.2), Position(0.4, 0.5), 0.3, 3));
+}

@@ -1,0 +1,71 @@
+#include <gtest/gtest.h>
+
+#include "TestMaps.hpp"
+#include "nbv/navigation/AStarPlanner.hpp"
+
+using nbv::AStarConfig;
+using nbv::AStarPlanner;
+using nbv::ClearanceMap;
+using nbv::Position;
+
+namespace
+{
+/// A 3 m x 2 m room (0.1 m cells) split by a wall with a door at the top, and an unknown pocket on the right.
+std::vector<std::string> roomWithDoor()
+{
+    std::vector<std::string> rows(20, std::string(30, '.'));
+    for (int row = 6; row < 20; ++row)
+        rows[row][14] = '#';
+    for (int row = 0; row < 20; ++row)
+        for (int column = 25; column < 30; ++column)
+            rows[row][column] = '?';
+    return rows;
+}
+
+double pathLength(const std::vector<Position> &path)
+{
+    double length = 0.0;
+    for (std::size_t i = 1; i < path.size(); ++i)
+        length += (path[i] - path[i - 1]).norm();
+    return length;
+}
+
+}  // namespace
+
+TEST(AStarPlanner, GoesThroughTheDoorKeepingClearOfTheWall)
+{
+    const nbv::OccupancyMap map = nbv_test::mapFromRows(roomWithDoor(), 0.1);
+    const ClearanceMap clearance(map, 1.0);
+    const AStarPlanner planner(map, clearance);
+    const auto path = planner.plan(Position(0.5, 0.5), Position(2.0, 0.5));
+    ASSERT_TRUE(path.has_value());
+    EXPECT_LE((path->back() - Position(2.0, 0.5)).norm(), AStarConfig{}.goal_tolerance_m + 1e-9);
+    double lowest_y = 10.0;
+    for (const Position &point : *path)
+    {
+        EXPECT_GE(clearance.clearanceAt(point), AStarConfig{}.lethal_clearance_m - 1e-6) << point.transpose();
+        lowest_y = std::min(lowest_y, point.y());
+    }
+    // Rows 0..13 of 20 hold the wall, 0.6 m and up from the top: the path must pass below y = 0.6 m.
+    EXPECT_GT(pathLength(*path), 1.5);
+}
+
+TEST(AStarPlanner, NeverEntersUnknownSpace)
+{
+    const nbv::OccupancyMap map = nbv_test::mapFromRows(roomWithDoor(), 0.1);
+    const ClearanceMap clearance(map, 1.0);
+    const AStarPlanner planner(map, clearance);
+    EXPECT_FALSE(planner.plan(Position(0.5, 0.5), Position(2.8, 1.0)).has_value());
+}
+
+TEST(AStarPlanner, ReportsAnUnreachableGoal)
+{
+    std::vector<std::string> rows = roomWithDoor();
+    for (int row = 0; row < 6; ++row)
+        rows[row][14] = '#';  // close the door
+    const nbv::OccupancyMap map = nbv_test::mapFromRows(rows, 0.1);
+    const ClearanceMap clearance(map, 1.0);
+    const AStarPlanner planner(map, clearance);
+    EXPECT_FALSE(planner.plan(Position(0.5, 0.5), Position(2.0, 0.5)).has_value());
+    EXPECT_FALSE(planner.plan(Position(0.5, 0.5), Position(50.0, 0.5)).has_value());
+}

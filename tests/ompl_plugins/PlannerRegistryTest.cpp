@@ -1,0 +1,42 @@
+#include <gtest/gtest.h>
+
+#include "TestMaps.hpp"
+#include "nbv_ompl/PlannerRegistry.hpp"
+#include "nbv_ompl/base/ExplorationSpace.hpp"
+
+TEST(PlannerRegistry, CreatesPlannersByName)
+{
+    const auto map = std::make_shared<nbv::OccupancyMap>(nbv_test::mapFromRows(nbv_test::filledRows(20, 20, '.')));
+    const auto si = nbv_ompl::makeExplorationSpaceInformation(map, 0.2);
+    ASSERT_FALSE(nbv_ompl::plannerRegistry().empty());
+    for (const nbv_ompl::PlannerEntry &entry : nbv_ompl::plannerRegistry())
+    {
+        EXPECT_FALSE(entry.description.empty());
+        EXPECT_NE(nbv_ompl::createPlanner(entry.name, si, map), nullptr) << entry.name;
+    }
+    EXPECT_EQ(nbv_ompl::findPlanner("overshoot_rrt").name, "overshoot_rrt");
+}
+
+TEST(PlannerRegistry, NamesWhatIsWrong)
+{
+    const auto map = std::make_shared<nbv::OccupancyMap>(nbv_test::mapFromRows(nbv_test::filledRows(20, 20, '.')));
+    const auto si = nbv_ompl::makeExplorationSpaceInformation(map, 0.2);
+    try
+    {
+        nbv_ompl::createPlanner("rrt_magic", si, map);
+        FAIL();
+    }
+    catch (const std::invalid_argument &error)
+    {
+        EXPECT_NE(std::string(error.what()).find("overshoot_rrt"), std::string::npos) << error.what();
+    }
+    const auto planner = nbv_ompl::createPlanner("overshoot_rrt", si, map);
+    EXPECT_THROW(nbv_ompl::applyParameters(*planner, {{"no_such_parameter", "1"}}), std::invalid_argument);
+    EXPECT_THROW(nbv_ompl::applyParameters(*planner, {{"range", "-3"}}), std::invalid_argument);
+    EXPECT_THROW(nbv_ompl::applyParameters(*planner, {{"range", "far"}}), std::invalid_argument);
+    EXPECT_THROW(nbv_ompl::applyParameters(*planner, {{"cell_weighting", "entropy"}}), std::invalid_argument);
+    nbv_ompl::applyParameters(*planner, {{"range", "2.5"}, {"cell_weighting", "unknown_peak"}});
+    const auto values = nbv_ompl::parameterValues(*planner);
+    EXPECT_EQ(std::stod(values.at("range")), 2.5);
+    EXPECT_EQ(values.at("cell_weighting"), "unknown_peak");
+}

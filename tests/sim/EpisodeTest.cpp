@@ -1,0 +1,181 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "TestMaps.hpp"
+#include "nbv/sim/Episode.hpp"
+
+using nbv::Episode;
+using nbv::EpisodeConfig;
+using nbv::GoalDecision;
+using nbv::Position;
+
+namespace
+{
+/// Sends the robot around a fixed list of goals, then says exploration is complete.
+class WaypointPlanner : public nbv::GoalPlanner
+{
+public:
+    explicit WaypointPlanner(std::vector<Position> goals) : goals_(std::move(goals)) {}
+    std::string name() const override { return "waypoints"; }
+    GoalDecision nextGoal(const nbv::OccupancyMap &, const nbv::Pose2 &) override
+    {
+        GoalDecision decision;
+        if (next_ == goals_.size())
+        {
+            decision.status = GoalDecision::Status::ExplorationComplete;
+            return decision;
+        }
+        decision.status = GoalDecision::Status::Goal;
+        decision.goal_m = goals_[next_++];
+        return decision;
+    }
+
+private:
+    std::vector<Position> goals_;
+    std::size_t next_{0};
+};
+
+/// A 6 m x 4 m two-room world at 0.05 m with a doorway.
+nbv::World twoRooms()
+{
+    std::vector<std::string> rows(80, std::string(120, '.'));
+    for (int column = 0; column < 120; ++column)
+        rows[0][column] = rows[79][column] = '#';
+    for (auto &row : rows)
+        row[0] = row[119] = '#';
+    for (int row = 0; row < 50; ++row)
+        rows[row][60] = rows[row][61] = '#';
+    return nbv_test::worldFromRows(rows, 0.05);
+}
+
+EpisodeConfig config()
+{
+    EpisodeConfig episode;
+    episode.start = nbv::Pose2{1.0, 1.0, 0.0};
+    episode.time_limit_s = 120.0;
+    episode.thresholds = nbv::CoverageThresholds::squareMetres({5.0, 20.0, 1000.0});
+    return episode;
+}
+
+}  // namespace
+
+TEST(Episode, DrivesThroughTheDoorAndStopsWhenThePlannerIsDone)
+{
+    const nbv::World world = twoRooms();
+    WaypointPlanner planner({Position(2.0, 1.0), Position(3.0, 0.8), Position(4.5, 1.0)});
+    Episode episode(world, planner, config());
+    const nbv::EpisodeResult result = episode.run();
+    EXPECT_EQ(result.outcome, nbv::EpisodeOutcome::ExplorationComplete) << result.message;
+    EXPECT_EQ(result.goals.size(), 3u);
+    EXPECT_EQ(result.failed_goals, 0);
+    EXPECT_NEAR(result.trajectory.back().x_m, 4.5, 0.3);
+    EXPECT_GT(result.path_length_m, 2.8);
+    ASSERT_EQ(result.thresholds.size(), 3u);
+    EXPECT_TRUE(result.thresholds[0].reached);
+    EXPECT_TRUE(result.thresholds[1].reached);
+    EXPECT_FALSE(result.thresholds[2].reached);
+    EXPECT_LE(result.thresholds[0].time_s, result.thresholds[1].time_s);
+    EXPECT_GT(result.explored_area_m2, 20.0);
+    EXPECT_LE(result.coverage, 1.0);
+}
+
+TEST(Episode, ReportsAnUnreachableGoalAndGoesOn)
+{
+    const nbv::World world = twoRooms();
+    WaypointPlanner planner({Position(5.9, 3.9), Position(2.0, 1.0)});
+    Episode episode(world, planner, config());
+    const nbv::EpisodeResult result = episode.run();
+    EXPECT_EQ(result.outcome, nbv::EpisodeOutcome::ExplorationComplete);
+    EXPECT_EQ(result.failed_goals, 1);
+    EXPECT_NEAR(result.trajectory.back().x_m, 2.0, 0.3);
+}
+
+TEST(Episode, IsReproducibleBitForBit)
+{
+    const nbv::World world = twoRooms();
+    const auto run = [&]
+    {
+        WaypointPlanner planner({Position(2.0, 1.0), Position(3.0, 0.8), Position(4.5, 3.0), Position(1.0, 3.0)});
+        Episode episode(world, planner, config());
+        return episode.run();
+    };
+    const nbv::EpisodeResult first = run();
+    const nbv::EpisodeResult second = run();
+    ASSERT_EQ(first.trajectory.size(), second.trajectory.size());
+    for (std::size_t i = 0; i < first.trajectory.size(); ++i)
+    {
+        ASSERT_EQ(first.trajectory[i].x_m, second.trajectory[i].x_m);
+        ASSERT_EQ(first.trajectory[i].y_m, second.trajectory[i].y_m);
+        ASSERT_EQ(first.trajectory[i].yaw_rad, second.trajectory[i].yaw_rad);
+    }
+    EXPECT_EQ(first.explored_area_m2, second.explored_area_m2);
+    EXPECT_EQ(first.path_length_m, second.path_length_m);
+}
+
+TEST(Episode, ChargesPlanningTimeOnlyWhenAsked)
+{
+    /// Thinks for 50 ms, then finds nothing to explore.
+    class SlowPlanner : public nbv::GoalPlanner
+    {
+    public:
+        std::string name() const override { return "slow"; }
+        GoalDecision nextGoal(const nbv::OccupancyMap &, const nbv::Pose2 &) override
+        {
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            GoalDecision decision;
+            decision.status = GoalDecision::Status::ExplorationComplete;
+            return decision;
+        }
+    };
+    const nbv::World world = twoRooms();
+    const auto run = [&](bool charge)
+    {
+        SlowPlanner planner;
+        EpisodeConfig with = config();
+        with.charge_planning_time = charge;
+        Episode episode(world, planner, with);
+        return episode.run();
+    };
+    const nbv::EpisodeResult free_planning = run(false);
+    const nbv::EpisodeResult charged = run(true);
+    EXPECT_EQ(free_planning.simulated_time_s, 0.0);  // planning takes no simulated time by default
+    EXPECT_GE(free_planning.computation_s, 0.05);    // but it is measured
+    EXPECT_GE(charged.simulated_time_s, 0.05);
+    EXPECT_NEAR(charged.simulated_time_s, charged.computation_s, 1e-3);
+}
+
+TEST(Episode, RefusesAStartInsideAWall)
+{
+    const nbv::World world = twoRooms();
+    WaypointPlanner planner({});
+    EpisodeConfig bad = config();
+    bad.start = nbv::Pose2{3.05, 3.0, 0.0};
+    EXPECT_THROW(Episode(world, planner, bad), std::invalid_argument);
+    bad = config();
+    bad.control_period_s = 0.0;
+    EXPECT_THROW(Episode(world, planner, bad), std::invalid_argument);
+}
+
+TEST(Episode, AnInitialMapCountsAsExploredFromTheStart)
+{
+    const nbv::World world = twoRooms();
+    auto initial = std::make_shared<nbv::OccupancyMap>(
+        nbv::GridGeometry::covering(world.geometry().minCorner(), world.geometry().maxCorner(), 0.05));
+    for (int column = 10; column < 50; ++column)  // a 2 x 2 m known-free patch of the left room
+        for (int row = 10; row < 50; ++row)
+            initial->setCellState(nbv::Index(column, row), nbv::CellState::Free);
+    EpisodeConfig with_map = config();
+    with_map.time_limit_s = 1.0;
+    with_map.initial_map = initial;
+    WaypointPlanner planner({});
+    const nbv::EpisodeResult result = Episode(world, planner, with_map).run();
+    ASSERT_FALSE(result.coverage_log.empty());
+    EXPECT_GE(result.coverage_log.front().explored_m2, 4.0);
+
+    EpisodeConfig coarse = with_map;
+    coarse.initial_map = std::make_shared<nbv::OccupancyMap>(nbv::GridGeometry(Position(0, 0), 0.1, 10, 10));
+    EXPECT_THROW(Episode(world, planner, coarse), std::invalid_argument);
+}

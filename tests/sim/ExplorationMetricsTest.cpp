@@ -1,0 +1,73 @@
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "TestMaps.hpp"
+#include "nbv/sim/ExplorationMetrics.hpp"
+
+using nbv::Index;
+using nbv::Position;
+
+namespace
+{
+/// Two 2 x 1 m rooms at 0.1 m side by side, the wall between them open over `gap_cells` rows in its middle.
+nbv::World twoRooms(int gap_cells)
+{
+    std::vector<std::string> rows = nbv_test::filledRows(43, 12, '#');
+    for (int row = 1; row <= 10; ++row)
+        for (int column = 1; column <= 41; ++column)
+            if (column != 21 || std::abs(2 * row - 11) < gap_cells)
+                rows[row][column] = '.';
+    return nbv_test::worldFromRows(rows, 0.1);
+}
+
+}  // namespace
+
+TEST(ObservableArea, IsWhatTheRobotCanSeeFromWhereItCanDrive)
+{
+    // Through a 0.6 m door the robot drives into the other room: it sees all the free space and the outer walls.
+    const nbv::World wide = twoRooms(6);
+    const nbv::ObservableArea everything(wide, wide.geometry(), Position(0.5, 0.6));
+    for (int column = 0; column < 43; ++column)
+        for (int row = 0; row < 12; ++row)
+        {
+            const bool outer_wall = row == 0 || row == 11 || column == 0 || column == 42;
+            // Corners, and the outer wall cells under the dividing wall's ends, touch free space only diagonally:
+            // no ray reaches them.
+            const bool corner = (row == 0 || row == 11) && (column == 0 || column == 21 || column == 42);
+            if (!wide.isWall(Index(column, row)) || (outer_wall && !corner))
+            {
+                EXPECT_TRUE(everything.isObservable(Index(column, row))) << column << ", " << row;
+            }
+        }
+
+    // Through a 0.2 m gap the robot cannot pass: it sees into the other room along lines through the gap only.
+    const nbv::World narrow = twoRooms(2);
+    const nbv::ObservableArea through_gap(narrow, narrow.geometry(), Position(0.5, 0.6));
+    EXPECT_TRUE(through_gap.isObservable(Index(1, 1)));    // its own room
+    EXPECT_TRUE(through_gap.isObservable(Index(30, 5)));   // in line with the gap
+    EXPECT_FALSE(through_gap.isObservable(Index(23, 1)));  // behind the wall, out of sight from the left room
+    EXPECT_LT(through_gap.cellCount(), everything.cellCount());
+}
+
+TEST(ObservableArea, RefusesABadStartOrModel)
+{
+    const nbv::World world = twoRooms(6);
+    EXPECT_THROW(nbv::ObservableArea(world, world.geometry(), Position(0.05, 0.05)), std::invalid_argument);
+    nbv::ObservabilityModel blind;
+    blind.sensor_range_m = 0.0;
+    EXPECT_THROW(nbv::ObservableArea(world, world.geometry(), Position(0.5, 0.6), blind), std::invalid_argument);
+}
+
+TEST(ExploredAreaCounter, CountsObservableCellsOnceWhenTheyBecomeKnown)
+{
+    const nbv::World world = nbv_test::worldFromRows({"#####", "#...#", "#####"}, 1.0);
+    const nbv::ObservableArea observable(world, world.geometry(), Position(1.5, 1.5));
+    nbv::OccupancyMap map(world.geometry());
+    nbv::ExploredAreaCounter counter(observable, map.geometry());
+    map.setCellState(Index(1, 1), nbv::CellState::Free);
+    map.setCellState(Index(0, 1), nbv::CellState::Occupied);
+    counter.update(map, {Index(1, 1), Index(0, 1)});
+    counter.update(map, {Index(1, 1)});
+    EXPECT_DOUBLE_EQ(counter.exploredArea(), 2.0);
+}

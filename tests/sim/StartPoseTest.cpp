@@ -1,0 +1,54 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "TestMaps.hpp"
+#include "nbv/sim/StartPose.hpp"
+
+namespace
+{
+/// A 2 x 1 m room on the left and a sealed 1 x 0.5 m closet on the right, at 0.05 m.
+nbv::World roomAndCloset()
+{
+    std::vector<std::string> rows = nbv_test::filledRows(64, 24, '#');
+    for (int row = 2; row < 22; ++row)
+        for (int column = 2; column < 42; ++column)
+            rows[row][column] = '.';
+    for (int row = 8; row < 18; ++row)
+        for (int column = 44; column < 62; ++column)
+            rows[row][column] = '.';
+    return nbv_test::worldFromRows(rows);
+}
+
+}  // namespace
+
+TEST(StartPose, TheSameSeedGivesTheSamePose)
+{
+    const nbv::World world = roomAndCloset();
+    const nbv::Pose2 a = nbv::chooseStartPose(world, 0.2, 7);
+    const nbv::Pose2 b = nbv::chooseStartPose(world, 0.2, 7);
+    EXPECT_EQ(a.x_m, b.x_m);
+    EXPECT_EQ(a.y_m, b.y_m);
+    EXPECT_EQ(a.yaw_rad, b.yaw_rad);
+}
+
+TEST(StartPose, StartsWithClearanceInTheLargestRegion)
+{
+    const nbv::World world = roomAndCloset();
+    std::set<std::pair<double, double>> distinct;
+    for (unsigned seed = 0; seed < 50; ++seed)
+    {
+        const nbv::Pose2 pose = nbv::chooseStartPose(world, 0.2, seed);
+        EXPECT_FALSE(world.diskCollides(pose.position(), 0.2)) << "seed " << seed;
+        EXPECT_LT(pose.x_m, 2.1) << "seed " << seed << " started in the closet";
+        EXPECT_GE(pose.yaw_rad, -M_PI);
+        EXPECT_LT(pose.yaw_rad, M_PI);
+        distinct.insert({pose.x_m, pose.y_m});
+    }
+    EXPECT_GT(distinct.size(), 40u);
+}
+
+TEST(StartPose, RefusesAMapWithoutRoom)
+{
+    EXPECT_THROW(nbv::chooseStartPose(roomAndCloset(), 1.0, 1), std::invalid_argument);
+}

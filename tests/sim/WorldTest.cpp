@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "TestMaps.hpp"
+#include "nbv/common/RayTraversal.hpp"
+#include "nbv/io/MapServerLoader.hpp"
+#include "nbv/sim/World.hpp"
+
+using nbv::Index;
+using nbv::Position;
+using nbv::World;
+
+namespace
+{
+/// Reference ray cast: walk every cell and intersect the first wall exactly.
+double bruteForceRay(const World &world, const Position &origin, double angle, double max_range)
+{
+    const Position direction(std::cos(angle), std::sin(angle));
+    const nbv::GridGeometry &grid = world.geometry();
+    double range = std::numeric_limits<double>::infinity();
+    nbv::traverseRay(grid, origin, origin + max_range * direction,
+                     [&](const Index &cell)
+                     {
+                         if (!world.isWall(cell))
+                             return true;
+                         const Position low = grid.origin() + cell.cast<double>() * grid.resolution();
+                         const Position high = low + Position::Constant(grid.resolution());
+                         double t = 0.0;
+                         for (int axis = 0; axis < 2; ++axis)
+                             if (direction[axis] != 0.0)
+                                 t = std::max(t, std::min((low[axis] - origin[axis]) / direction[axis],
+                                                          (high[axis] - origin[axis]) / direction[axis]));
+                         range = t;
+                         return false;
+                     });
+    return range <= max_range ? range : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+TEST(World, CastsRaysExactlyAgainstSquareCells)
+{
+    const World world = nbv_test::worldFromRows(
+        {
+            "##########",
+            "#........#",
+            "#........#",
+            "#........#",
+            "##########",
+        },
+        1.0);
+    EXPECT_NEAR(world.castRay(Position(2.5, 2.5), 0.0, 20.0), 6.5, 1e-12);
+    EXPECT_NEAR(world.castRay(Position(2.5, 2.5), M_PI / 2.0, 20.0), 1.5, 1e-12);
+    EXPECT_NEAR(world.castRay(Position(2.5, 2.5), M_PI, 20.0), 1.5, 1e-12);
+    EXPECT_NEAR(world.castRay(Position(2.5, 2.5), M_PI / 4.0, 20.0), 1.5 * M_SQRT2, 1e-12);
+    EXPECT_TRUE(std::isinf(world.castRay(Position(2.5, 2.5), 0.0, 6.0)));
+}
+
+TEST(World, SphereTracedRaysEqualTheCellByCellWalk)
+{
+    const nbv::WorldFile maze = nbv::loadMapServerWorld(std::string(NBV_MAPS_DIR) + "/maze_20x20.yaml");
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> coordinate(0.3, 19.7), angle(-M_PI, M_PI);
+    int compared = 0;
+    while (compared < 3000)
+    {
+        const Position origin(coordinate(rng), coordinate(rng));
+        if (maze.world.isWallAt(origin))
+            continue;
+        const double a = angle(rng);
+        const double expected = bruteForceRay(maze.world, origin, a, 8.0);
+        const double actual = maze.world.castRay(origin, a, 8.0);
+        if (std::isinf(expected))
+            ASSERT_TRUE(std::isinf(actual));
+        else
+            ASSERT_NEAR(actual, expected, 1e-9) << "from " << origin.transpose() << " at " << a;
+        ++compared;
+    }
+}
+
+TEST(World, OutsideTheGridIsWall)
+{
+    const World world = nbv_test::worldFromRows(nbv_test::filledRows(4, 4, '.'), 1.0);
+    EXPECT_TRUE(world.isWall(Index(-1, 0)));
+    EXPECT_NEAR(world.castRay(Position(1.5, 1.5), 0.0, 10.0), 2.5, 1e-12);
+}
+
+TEST(World, DiskCollisionIsExactForSquareCells)
+{
+    const World world = nbv_test::worldFromRows(
+        {
+            ".....",
+            ".....",
+            "..#..",
+            ".....",
+            ".....",
+        },
+        1.0);
+    // The wall cell spans [2, 3] x [2, 3].
+    EXPECT_TRUE(world.diskCollides(Position(1.5, 2.5), 0.6));
+    EXPECT_FALSE(world.diskCollides(Position(1.5, 2.5), 0.49));
+    EXPECT_FALSE(world.diskCollides(Position(1.5, 1.5), 0.7));  // corner at distance sqrt(0.5) = 0.707
+    EXPECT_TRUE(world.diskCollides(Position(1.5, 1.5), 0.71));
+}
