@@ -10,6 +10,8 @@ packages=(
     libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     libgtest-dev libbenchmark-dev
     libpng-dev zlib1g-dev
+    libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+    clang-tidy
     python3 python3-matplotlib
     doxygen
 )
