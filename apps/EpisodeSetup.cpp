@@ -1,5 +1,6 @@
 #include "EpisodeSetup.hpp"
 
+#include "nbv/sim/Episode.hpp"
 #include "nbv/sim/StartPose.hpp"
 
 namespace nbv_apps
@@ -11,7 +12,7 @@ nbv::Pose2 startPoseFor(const nbv::WorldFile &world, const nbv::EpisodeConfig &c
         return *start;
     if (world.defaults.start_pose)
         return *world.defaults.start_pose;
-    return nbv::chooseStartPose(world.world, nbv::startClearance(config.robot), seed);
+    return nbv::chooseStartPose(world.world, nbv::footprintOf(config).startClearance(), seed);
 }
 
 double timeLimitFor(const nbv::WorldFile &world, const std::optional<double> &time_limit_s)

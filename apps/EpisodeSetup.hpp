@@ -19,7 +19,7 @@ struct EpisodeOverrides
 };
 
 /// The start pose: the override, else the map's `start_pose`, else one drawn from the seed
-/// (nbv::chooseStartPose with nbv::startClearance).
+/// (nbv::chooseStartPose with the footprint's start clearance).
 nbv::Pose2 startPoseFor(const nbv::WorldFile &world, const nbv::EpisodeConfig &config,
                         const std::optional<nbv::Pose2> &start, unsigned seed);
 double timeLimitFor(const nbv::WorldFile &world, const std::optional<double> &time_limit_s);

@@ -82,7 +82,7 @@ nbv::EpisodeResult runTrial(const nbv::WorldFile &world, const std::string &plan
 {
     const nbv::EpisodeConfig config = nbv_apps::episodeConfigFor(world, seed, overrides);
     nbv_ompl::OmplGoalPlanner planner(
-        nbv_ompl::OmplPlannerConfig{planner_name, parameters, nbv::navigationFootprintRadius(config), 5.0, seed});
+        nbv_ompl::OmplPlannerConfig{planner_name, parameters, nbv::footprintOf(config).navigationRadius(), 5.0, seed});
     nbv::Episode episode(world.world, planner, config);
     return episode.run();
 }

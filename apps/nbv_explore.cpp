@@ -57,7 +57,7 @@ int run(const nbv_apps::ExploreOptions &options)
         config.initial_map = std::make_shared<nbv::OccupancyMap>(nbv::OccupancyMap::load(options.initial_map));
 
     nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{options.planner, options.parameters,
-                                                                  nbv::navigationFootprintRadius(config),
+                                                                  nbv::footprintOf(config).navigationRadius(),
                                                                   options.planner_time_limit_s, options.seed});
     nbv::Episode episode(world.world, planner, config);
     const bool terminal = isatty(STDERR_FILENO) != 0;

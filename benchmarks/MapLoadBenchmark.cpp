@@ -43,7 +43,7 @@ void measureMap(const std::string &path, int repeat, double episode_s)
     nbv::WorldFile file;
     const double load_s = medianSeconds(repeat, [&] { file = nbv::loadWorld(path); });
     const nbv::EpisodeConfig defaults;
-    const double clearance_m = nbv::startClearance(defaults.robot);
+    const double clearance_m = nbv::footprintOf(defaults).startClearance();
     nbv::Pose2 start;
     const double start_s = medianSeconds(repeat, [&] { start = nbv::chooseStartPose(file.world, clearance_m, 1); });
     const nbv::GridGeometry map_grid = nbv::GridGeometry::covering(

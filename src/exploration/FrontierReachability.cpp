@@ -2,7 +2,9 @@
 
 #include <vector>
 
+#include "nbv/common/FloodFill.hpp"
 #include "nbv/common/GridDisk.hpp"
+#include "nbv/common/GridNeighbours.hpp"
 
 namespace nbv
 {
@@ -36,27 +38,12 @@ bool isFrontierReachable(const FootprintChecker &footprint, const Position &star
     if (!grid.contains(start))
         return false;
     const std::vector<std::uint16_t> near_frontier = frontierCellsWithin(map, frontier_radius_m);
-    std::vector<std::uint8_t> visited(grid.cellCount(), 0);
-    std::vector<Index> open{start};
-    visited[grid.linear(start)] = 1;
-    static const Index kSteps[4] = {Index(1, 0), Index(-1, 0), Index(0, 1), Index(0, -1)};
-    while (!open.empty())
-    {
-        const Index cell = open.back();
-        open.pop_back();
-        if (near_frontier[grid.linear(cell)] >= min_frontier_cells)
-            return true;
-        for (const Index &step : kSteps)
-        {
-            const Index next = cell + step;
-            if (!grid.contains(next) || visited[grid.linear(next)])
-                continue;
-            visited[grid.linear(next)] = 1;
-            if (footprint.isKnownFree(grid.centerOf(next)))
-                open.push_back(next);
-        }
-    }
-    return false;
+    std::vector<std::uint8_t> marks(grid.cellCount(), kUnvisited);
+    const bool exhausted = floodFill(
+        grid, start, kFourNeighbours, marks,
+        [&](const Index &cell) { return footprint.isKnownFree(grid.centerOf(cell)); },
+        [&](const Index &cell) { return near_frontier[grid.linear(cell)] < min_frontier_cells; });
+    return !exhausted;
 }
 
 }  // namespace nbv

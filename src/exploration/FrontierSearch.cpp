@@ -4,14 +4,13 @@
 #include <deque>
 #include <limits>
 
+#include "nbv/common/FloodFill.hpp"
+#include "nbv/common/GridNeighbours.hpp"
+
 namespace nbv
 {
 namespace
 {
-const Index kNeighbours4[4] = {Index(1, 0), Index(-1, 0), Index(0, 1), Index(0, -1)};
-const Index kNeighbours8[8] = {Index(1, 0), Index(-1, 0), Index(0, 1),  Index(0, -1),
-                               Index(1, 1), Index(1, -1), Index(-1, 1), Index(-1, -1)};
-
 /// The robot's cell if it is free, else the nearest free cell within a few cells (the robot may stand on a cell
 /// that a grazing beam marked occupied).
 bool startCell(const OccupancyMap &map, const Position &robot_m, Index &start)
@@ -40,26 +39,16 @@ Frontier growFrontier(const OccupancyMap &map, const Index &seed, const Position
     Frontier frontier;
     frontier.resolution_m = grid.resolution();
     frontier.min_distance_m = std::numeric_limits<double>::infinity();
-    std::vector<Index> open{seed};
-    in_frontier[grid.linear(seed)] = 1;
     Position sum(0.0, 0.0);
-    while (!open.empty())
-    {
-        const Index cell = open.back();
-        open.pop_back();
-        frontier.cells.push_back(cell);
-        sum += grid.centerOf(cell);
-        frontier.min_distance_m = std::min(frontier.min_distance_m, (grid.centerOf(cell) - robot_m).norm());
-        for (const Index &step : kNeighbours8)
+    floodFill(
+        grid, seed, kEightNeighbours, in_frontier, [&](const Index &cell) { return map.isFrontier(cell); },
+        [&](const Index &cell)
         {
-            const Index next = cell + step;
-            if (grid.contains(next) && !in_frontier[grid.linear(next)] && map.isFrontier(next))
-            {
-                in_frontier[grid.linear(next)] = 1;
-                open.push_back(next);
-            }
-        }
-    }
+            frontier.cells.push_back(cell);
+            sum += grid.centerOf(cell);
+            frontier.min_distance_m = std::min(frontier.min_distance_m, (grid.centerOf(cell) - robot_m).norm());
+            return true;
+        });
     frontier.centroid_m = sum / static_cast<double>(frontier.cells.size());
     double nearest = std::numeric_limits<double>::infinity();
     for (const Index &cell : frontier.cells)
@@ -84,16 +73,17 @@ std::vector<Frontier> searchFrontiers(const OccupancyMap &map, const Position &r
         return frontiers;
     const GridGeometry &grid = map.geometry();
     std::vector<std::uint8_t> visited(grid.cellCount(), 0);
-    std::vector<std::uint8_t> in_frontier(grid.cellCount(), 0);
+    std::vector<std::uint8_t> in_frontier(grid.cellCount(), kUnvisited);  // FloodMarks of the frontier fills
+    // Breadth first from the robot through free space, as explore_lite searches.
     std::deque<Index> open{start};
     visited[grid.linear(start)] = 1;
     while (!open.empty())
     {
         const Index cell = open.front();
         open.pop_front();
-        if (map.isFrontier(cell) && !in_frontier[grid.linear(cell)])
+        if (map.isFrontier(cell) && in_frontier[grid.linear(cell)] == kUnvisited)
             frontiers.push_back(growFrontier(map, cell, robot_m, in_frontier));
-        for (const Index &step : kNeighbours4)
+        for (const Index &step : kFourNeighbours)
         {
             const Index next = cell + step;
             if (!grid.contains(next) || visited[grid.linear(next)] || map.state(next) != CellState::Free)

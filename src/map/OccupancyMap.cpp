@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "SliceOctreeWriter.hpp"
+#include "nbv/common/GridNeighbours.hpp"
 #include "nbv/common/LoadError.hpp"
 #include "nbv/common/RayTraversal.hpp"
 #include "nbv/map/OctreeFile.hpp"
@@ -152,8 +153,7 @@ bool OccupancyMap::isFrontier(const Index &cell) const
 {
     if (state(cell) != CellState::Free)
         return false;
-    static const Index kNeighbours[4] = {Index(1, 0), Index(-1, 0), Index(0, 1), Index(0, -1)};
-    for (const Index &offset : kNeighbours)
+    for (const Index &offset : kFourNeighbours)
     {
         const Index neighbour = cell + offset;
         if (geometry_.contains(neighbour) && state(neighbour) == CellState::Unknown)

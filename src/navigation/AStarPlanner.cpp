@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <stdexcept>
+#include <string>
+
+#include "nbv/common/GridNeighbours.hpp"
 
 namespace nbv
 {
@@ -24,9 +28,45 @@ double octileDistance(const Index &a, const Index &b)
 
 }  // namespace
 
-AStarPlanner::AStarPlanner(const OccupancyMap &map, const ClearanceMap &clearance, const AStarConfig &config)
-  : map_(map), clearance_(clearance), config_(config)
+/// The ends of one search and the allowances around them.
+struct AStarPlanner::Search
 {
+    Index start;
+    Index goal;
+    Position start_m;
+    Position goal_m;
+    bool goal_passable;       // the goal's own cell may be the end
+    double tolerance_cells;   // otherwise the search ends this close to it
+    double escape_cells;      // how far from the start the escape allowance holds
+    double escape_clearance;  // the clearance cells within it must keep
+
+    /// A robot that already stands closer to a wall than the path clearance may leave through cells that are
+    /// no closer to a wall than it is (the local planner holds it to the same rule), never below the escape clearance.
+    bool passable(const AStarPlanner &planner, const Index &cell) const
+    {
+        if (planner.isTraversable(cell))
+            return true;
+        return planner.map_.state(cell) == CellState::Free && (cell - start).cast<double>().norm() <= escape_cells &&
+               planner.clearance_.clearance(cell) >= escape_clearance;
+    }
+    float heuristic(const Index &cell) const
+    {
+        return static_cast<float>(std::max(0.0, octileDistance(cell, goal) - tolerance_cells));
+    }
+};
+
+AStarPlanner::AStarPlanner(const OccupancyMap &map, const ClearanceMap &clearance, const Footprint &footprint,
+                           const AStarConfig &config)
+  : map_(map), clearance_(clearance), footprint_(footprint), config_(config)
+{
+    if (std::abs(footprint.cellSize() - map.resolution()) > 1e-9)
+        throw std::invalid_argument("A* footprint is for " + std::to_string(footprint.cellSize()) +
+                                    " m cells, the map has " + std::to_string(map.resolution()) + " m cells");
+    if (clearance.maxDistance() <= footprint.pathClearance())
+        throw std::invalid_argument("the clearance field's range (" + std::to_string(clearance.maxDistance()) +
+                                    " m) must exceed the footprint's path clearance (" +
+                                    std::to_string(footprint.pathClearance()) +
+                                    " m: the robot radius plus a cell diagonal)");
     const std::size_t cells = map.geometry().cellCount();
     cost_to_come_.resize(cells);
     parent_.resize(cells);
@@ -36,7 +76,7 @@ AStarPlanner::AStarPlanner(const OccupancyMap &map, const ClearanceMap &clearanc
 
 bool AStarPlanner::isTraversable(const Index &cell) const
 {
-    return map_.state(cell) == CellState::Free && clearance_.clearance(cell) >= config_.lethal_clearance_m;
+    return map_.state(cell) == CellState::Free && clearance_.clearance(cell) >= footprint_.pathClearance();
 }
 
 double AStarPlanner::stepPenalty(const Index &cell) const
@@ -50,45 +90,45 @@ double AStarPlanner::stepPenalty(const Index &cell) const
 std::optional<std::vector<Position>> AStarPlanner::plan(const Position &start_m, const Position &goal_m) const
 {
     const GridGeometry &grid = map_.geometry();
-    const Index start = grid.indexOf(start_m);
-    const Index goal = grid.indexOf(goal_m);
-    if (!grid.contains(start) || !grid.contains(goal))
+    Search search;
+    search.start = grid.indexOf(start_m);
+    search.goal = grid.indexOf(goal_m);
+    if (!grid.contains(search.start) || !grid.contains(search.goal))
         return std::nullopt;
+    search.start_m = start_m;
+    search.goal_m = goal_m;
+    // The goal's own cell when the robot may stand there; the nearest passable cell within the tolerance if not.
+    search.goal_passable = isTraversable(search.goal);
+    search.tolerance_cells = search.goal_passable ? 0.0 : config_.goal_tolerance_m / grid.resolution();
+    search.escape_cells = config_.escape_radius_m / grid.resolution();
+    search.escape_clearance = std::min(
+        footprint_.pathClearance(), std::max(footprint_.escapeClearance(), clearance_.clearance(search.start) - 1e-3));
+    beginSearch();
+    const std::int32_t reached = expand(search);
+    if (reached < 0)
+        return std::nullopt;
+    return tracePath(search, reached);
+}
+
+void AStarPlanner::beginSearch() const
+{
     if (++search_id_ == 0)
     {
         std::fill(stamp_.begin(), stamp_.end(), 0);
         search_id_ = 1;
     }
-    const double resolution = grid.resolution();
-    // The goal's own cell when the robot may stand there; the nearest passable cell within the tolerance if not.
-    const bool goal_passable = isTraversable(goal);
-    const double tolerance_cells = goal_passable ? 0.0 : config_.goal_tolerance_m / resolution;
-    const double escape_cells = config_.escape_radius_m / resolution;
-    // A robot that already stands closer to a wall than the lethal clearance may leave through cells no closer to a
-    // wall than it is (the local planner holds it to the same rule), never below the escape clearance.
-    const double escape_clearance =
-        std::min(config_.lethal_clearance_m, std::max(config_.escape_clearance_m, clearance_.clearance(start) - 1e-3));
-    const auto heuristic = [&](const Index &cell)
-    { return static_cast<float>(std::max(0.0, octileDistance(cell, goal) - tolerance_cells)); };
-    const auto passable = [&](const Index &cell)
-    {
-        if (isTraversable(cell))
-            return true;
-        return map_.state(cell) == CellState::Free && (cell - start).cast<double>().norm() <= escape_cells &&
-               clearance_.clearance(cell) >= escape_clearance;
-    };
+}
 
+std::int32_t AStarPlanner::expand(const Search &search) const
+{
+    const GridGeometry &grid = map_.geometry();
     std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open;
-    const auto start_linear = static_cast<std::int32_t>(grid.linear(start));
+    const auto start_linear = static_cast<std::int32_t>(grid.linear(search.start));
     stamp_[start_linear] = search_id_;
     cost_to_come_[start_linear] = 0.f;
     parent_[start_linear] = -1;
     closed_[start_linear] = 0;
-    open.push({heuristic(start), start_linear});
-
-    static const Index kSteps[8] = {Index(1, 0), Index(-1, 0), Index(0, 1),  Index(0, -1),
-                                    Index(1, 1), Index(1, -1), Index(-1, 1), Index(-1, -1)};
-    std::int32_t reached = -1;
+    open.push({search.heuristic(search.start), start_linear});
     while (!open.empty())
     {
         const OpenEntry entry = open.top();
@@ -97,43 +137,48 @@ std::optional<std::vector<Position>> AStarPlanner::plan(const Position &start_m,
             continue;
         closed_[entry.cell] = 1;
         const Index cell = grid.indexOfLinear(static_cast<std::size_t>(entry.cell));
-        if ((cell - goal).cast<double>().norm() <= tolerance_cells)
-        {
-            reached = entry.cell;
-            break;
-        }
-        for (const Index &step : kSteps)
-        {
-            const Index next = cell + step;
-            if (!grid.contains(next) || !passable(next))
-                continue;
-            // A diagonal step must not cut the corner of an impassable cell.
-            if (step.x() != 0 && step.y() != 0 &&
-                (!passable(Index(cell.x() + step.x(), cell.y())) || !passable(Index(cell.x(), cell.y() + step.y()))))
-                continue;
-            const auto next_linear = static_cast<std::int32_t>(grid.linear(next));
-            const float step_cost =
-                static_cast<float>((step.x() != 0 && step.y() != 0 ? M_SQRT2 : 1.0) * stepPenalty(next));
-            const float candidate = cost_to_come_[entry.cell] + step_cost;
-            if (stamp_[next_linear] == search_id_ && (closed_[next_linear] || candidate >= cost_to_come_[next_linear]))
-                continue;
-            stamp_[next_linear] = search_id_;
-            closed_[next_linear] = 0;
-            cost_to_come_[next_linear] = candidate;
-            parent_[next_linear] = entry.cell;
-            open.push({candidate + heuristic(next), next_linear});
-        }
+        if ((cell - search.goal).cast<double>().norm() <= search.tolerance_cells)
+            return entry.cell;
+        for (const Index &step : kEightNeighbours)
+            relax(search, cell, entry.cell, step, open);
     }
-    if (reached < 0)
-        return std::nullopt;
+    return -1;
+}
 
+template <typename OpenList>
+void AStarPlanner::relax(const Search &search, const Index &cell, std::int32_t cell_linear, const Index &step,
+                         OpenList &open) const
+{
+    const GridGeometry &grid = map_.geometry();
+    const Index next = cell + step;
+    if (!grid.contains(next) || !search.passable(*this, next))
+        return;
+    // A diagonal step must not cut the corner of an impassable cell.
+    if (isDiagonal(step) && (!search.passable(*this, Index(cell.x() + step.x(), cell.y())) ||
+                             !search.passable(*this, Index(cell.x(), cell.y() + step.y()))))
+        return;
+    const auto next_linear = static_cast<std::int32_t>(grid.linear(next));
+    const float step_cost = static_cast<float>((isDiagonal(step) ? M_SQRT2 : 1.0) * stepPenalty(next));
+    const float candidate = cost_to_come_[cell_linear] + step_cost;
+    if (stamp_[next_linear] == search_id_ && (closed_[next_linear] || candidate >= cost_to_come_[next_linear]))
+        return;
+    stamp_[next_linear] = search_id_;
+    closed_[next_linear] = 0;
+    cost_to_come_[next_linear] = candidate;
+    parent_[next_linear] = cell_linear;
+    open.push({candidate + search.heuristic(next), next_linear});
+}
+
+std::vector<Position> AStarPlanner::tracePath(const Search &search, std::int32_t reached) const
+{
+    const GridGeometry &grid = map_.geometry();
     std::vector<Position> path;
     for (std::int32_t cell = reached; cell >= 0; cell = parent_[cell])
         path.push_back(grid.centerOf(grid.indexOfLinear(static_cast<std::size_t>(cell))));
     std::reverse(path.begin(), path.end());
-    path.front() = start_m;
-    if (goal_passable && path.size() > 1)
-        path.back() = goal_m;
+    path.front() = search.start_m;
+    if (search.goal_passable && path.size() > 1)
+        path.back() = search.goal_m;
     return path;
 }
 

@@ -25,7 +25,7 @@ double sampleAt(double low, double high, int sample, int samples)
 
 DwaController::DwaController(const OccupancyMap &map, const ClearanceMap &clearance, const RobotConfig &robot,
                              const DwaConfig &config)
-  : map_(map), clearance_(clearance), robot_(robot), config_(config)
+  : map_(map), clearance_(clearance), robot_(robot), footprint_(robot.radius_m, map.resolution()), config_(config)
 {
 }
 
@@ -49,10 +49,10 @@ Twist DwaController::computeCommand(const Pose2 &pose, const Twist &current, con
     const double w_low = std::max(-robot_.max_angular_speed_radps, current.angular_radps - dw);
     const double w_high = std::min(robot_.max_angular_speed_radps, current.angular_radps + dw);
 
-    // Closer to a wall than the safety clearance (a wall just seen, or a start in a tight spot), only a motion that
-    // gains clearance will do.
+    // Closer to a wall than the tracking clearance (a wall just seen, or a start in a tight spot), only a motion
+    // that gains clearance will do.
     const double start_clearance = clearance_.clearanceAt(pose.position());
-    if (start_clearance < config_.safety_clearance_m)
+    if (start_clearance < footprint_.trackingClearance())
         return escape(pose, start_clearance).value_or(turnTowards(pose, target_m));
     Twist best{0.0, 0.0};
     double best_cost = std::numeric_limits<double>::infinity();
@@ -113,7 +113,7 @@ double DwaController::score(const Pose2 &pose, const Twist &candidate, const Pos
         predicted = integrateUnicycle(predicted, candidate, config_.predict_step_s);
         const Index cell = map_.geometry().indexOf(predicted.position());
         const double clearance = clearance_.clearance(cell);
-        if (clearance < config_.safety_clearance_m || map_.state(cell) != CellState::Free)
+        if (clearance < footprint_.trackingClearance() || map_.state(cell) != CellState::Free)
             return std::numeric_limits<double>::infinity();
         min_clearance = std::min(min_clearance, clearance);
     }

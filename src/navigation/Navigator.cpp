@@ -32,8 +32,9 @@ const char *toString(NavigationStatus status)
 Navigator::Navigator(const OccupancyMap &map, const RobotConfig &robot, const NavigatorConfig &config)
   : map_(map)
   , config_(config)
+  , footprint_(robot.radius_m, map.resolution())
   , clearance_(map, config.clearance_range_m)
-  , global_planner_(map, clearance_, config.global)
+  , global_planner_(map, clearance_, footprint_, config.global)
   , local_planner_(map, clearance_, robot, config.local)
 {
 }
@@ -81,7 +82,7 @@ bool Navigator::pathBlocked(const Pose2 &pose) const
     for (std::size_t i = path_index_; i < path_.size(); ++i)
     {
         const Index cell = grid.indexOf(path_[i]);
-        if (map_.state(cell) != CellState::Free || clearance_.clearance(cell) < config_.global.escape_clearance_m)
+        if (map_.state(cell) != CellState::Free || clearance_.clearance(cell) < footprint_.escapeClearance())
             return true;
         if ((path_[i] - pose.position()).norm() > escape_radius && !global_planner_.isTraversable(cell))
             return true;

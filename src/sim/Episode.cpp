@@ -221,15 +221,15 @@ struct Episode::Loop
     }
 };
 
-double navigationFootprintRadius(const EpisodeConfig &config)
+Footprint footprintOf(const EpisodeConfig &config)
 {
-    return std::max(config.robot.radius_m, config.navigation.global.lethal_clearance_m - 0.5 * config.map_resolution_m);
+    return Footprint(config.robot.radius_m, config.map_resolution_m);
 }
 
 ObservabilityModel observabilityModelFor(const EpisodeConfig &config)
 {
     ObservabilityModel model;
-    model.robot_radius_m = navigationFootprintRadius(config);
+    model.robot_radius_m = footprintOf(config).navigationRadius();
     model.sensor_range_m = config.laser.range_max_m;
     return model;
 }

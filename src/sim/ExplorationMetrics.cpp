@@ -1,11 +1,13 @@
 #include "nbv/sim/ExplorationMetrics.hpp"
 
-#include "nbv/common/RayTraversal.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "nbv/common/FloodFill.hpp"
+#include "nbv/common/GridNeighbours.hpp"
+#include "nbv/common/RayTraversal.hpp"
 
 namespace nbv
 {
@@ -16,24 +18,15 @@ namespace
 std::vector<std::uint8_t> reachableWorldCells(const World &world, const Index &start, double robot_radius_m)
 {
     const GridGeometry &grid = world.geometry();
-    std::vector<std::uint8_t> reachable(grid.cellCount(), 0);
-    std::vector<Index> open{start};
-    reachable[grid.linear(start)] = 1;
-    while (!open.empty())
-    {
-        const Index cell = open.back();
-        open.pop_back();
-        for (const Index &step : {Index(1, 0), Index(-1, 0), Index(0, 1), Index(0, -1)})
-        {
-            const Index next = cell + step;
-            if (!grid.contains(next) || reachable[grid.linear(next)] || world.isWall(next) ||
-                world.diskCollides(grid.centerOf(next), robot_radius_m))
-                continue;
-            reachable[grid.linear(next)] = 1;
-            open.push_back(next);
-        }
-    }
-    return reachable;
+    std::vector<std::uint8_t> marks(grid.cellCount(), kUnvisited);
+    floodFill(
+        grid, start, kFourNeighbours, marks,
+        [&](const Index &cell)
+        { return !world.isWall(cell) && !world.diskCollides(grid.centerOf(cell), robot_radius_m); },
+        [](const Index &) { return true; });
+    for (std::uint8_t &mark : marks)
+        mark = mark == kReached ? 1 : 0;
+    return marks;
 }
 
 /// Marks what a laser of `range_m` sees from `origin_m` all around: the free cells along each ray and the wall cell

@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "nbv/common/FloodFill.hpp"
+#include "nbv/common/GridNeighbours.hpp"
+
 namespace nbv
 {
 namespace
@@ -14,34 +17,21 @@ namespace
 /// The cells of the largest 4-connected region among `eligible`, as linear indices.
 std::vector<std::size_t> largestRegion(const GridGeometry &grid, const std::vector<std::uint8_t> &eligible)
 {
-    std::vector<std::uint8_t> visited(eligible.size(), 0);
-    std::vector<std::size_t> best, region, frontier;
+    std::vector<std::uint8_t> marks(eligible.size(), kUnvisited);
+    std::vector<std::size_t> best, region;
     for (std::size_t seed_cell = 0; seed_cell < eligible.size(); ++seed_cell)
     {
-        if (!eligible[seed_cell] || visited[seed_cell])
+        if (!eligible[seed_cell] || marks[seed_cell] != kUnvisited)
             continue;
         region.clear();
-        frontier.assign(1, seed_cell);
-        visited[seed_cell] = 1;
-        while (!frontier.empty())
-        {
-            const std::size_t cell = frontier.back();
-            frontier.pop_back();
-            region.push_back(cell);
-            const Index index = grid.indexOfLinear(cell);
-            for (const Index &step : {Index(1, 0), Index(-1, 0), Index(0, 1), Index(0, -1)})
+        floodFill(
+            grid, grid.indexOfLinear(seed_cell), kFourNeighbours, marks,
+            [&](const Index &cell) { return eligible[grid.linear(cell)] != 0; },
+            [&](const Index &cell)
             {
-                const Index next = index + step;
-                if (!grid.contains(next))
-                    continue;
-                const std::size_t linear = grid.linear(next);
-                if (eligible[linear] && !visited[linear])
-                {
-                    visited[linear] = 1;
-                    frontier.push_back(linear);
-                }
-            }
-        }
+                region.push_back(grid.linear(cell));
+                return true;
+            });
         if (region.size() > best.size())
             best.swap(region);
     }

@@ -10,6 +10,9 @@ using nbv::Position;
 
 namespace
 {
+/// The default robot on 0.1 m cells.
+const nbv::Footprint kFootprint(0.2, 0.1);
+
 /// A 3 m x 2 m room (0.1 m cells) split by a wall with a door at the top, and an unknown pocket on the right.
 std::vector<std::string> roomWithDoor()
 {
@@ -36,14 +39,14 @@ TEST(AStarPlanner, GoesThroughTheDoorKeepingClearOfTheWall)
 {
     const nbv::OccupancyMap map = nbv_test::mapFromRows(roomWithDoor(), 0.1);
     const ClearanceMap clearance(map, 1.0);
-    const AStarPlanner planner(map, clearance);
+    const AStarPlanner planner(map, clearance, kFootprint);
     const auto path = planner.plan(Position(0.5, 0.5), Position(2.0, 0.5));
     ASSERT_TRUE(path.has_value());
     EXPECT_LE((path->back() - Position(2.0, 0.5)).norm(), AStarConfig{}.goal_tolerance_m + 1e-9);
     double lowest_y = 10.0;
     for (const Position &point : *path)
     {
-        EXPECT_GE(clearance.clearanceAt(point), AStarConfig{}.lethal_clearance_m - 1e-6) << point.transpose();
+        EXPECT_GE(clearance.clearanceAt(point), kFootprint.pathClearance() - 1e-6) << point.transpose();
         lowest_y = std::min(lowest_y, point.y());
     }
     // Rows 0..13 of 20 hold the wall, 0.6 m and up from the top: the path must pass below y = 0.6 m.
@@ -54,7 +57,7 @@ TEST(AStarPlanner, NeverEntersUnknownSpace)
 {
     const nbv::OccupancyMap map = nbv_test::mapFromRows(roomWithDoor(), 0.1);
     const ClearanceMap clearance(map, 1.0);
-    const AStarPlanner planner(map, clearance);
+    const AStarPlanner planner(map, clearance, kFootprint);
     EXPECT_FALSE(planner.plan(Position(0.5, 0.5), Position(2.8, 1.0)).has_value());
 }
 
@@ -65,7 +68,17 @@ TEST(AStarPlanner, ReportsAnUnreachableGoal)
         rows[row][14] = '#';  // close the door
     const nbv::OccupancyMap map = nbv_test::mapFromRows(rows, 0.1);
     const ClearanceMap clearance(map, 1.0);
-    const AStarPlanner planner(map, clearance);
+    const AStarPlanner planner(map, clearance, kFootprint);
     EXPECT_FALSE(planner.plan(Position(0.5, 0.5), Position(2.0, 0.5)).has_value());
     EXPECT_FALSE(planner.plan(Position(0.5, 0.5), Position(50.0, 0.5)).has_value());
+}
+
+TEST(AStarPlanner, RefusesSettingsThatCannotWorkTogether)
+{
+    const nbv::OccupancyMap map = nbv_test::mapFromRows(roomWithDoor(), 0.1);
+    // A field that stops at 0.3 m cannot tell a cell 0.35 m from the walls (0.2 m + a 0.1 m cell diagonal, + 5 mm).
+    const ClearanceMap short_field(map, 0.3);
+    EXPECT_THROW(AStarPlanner(map, short_field, kFootprint), std::invalid_argument);
+    const ClearanceMap clearance(map, 1.0);
+    EXPECT_THROW(AStarPlanner(map, clearance, nbv::Footprint(0.2, 0.05)), std::invalid_argument);
 }

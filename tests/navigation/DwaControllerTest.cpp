@@ -52,6 +52,7 @@ TEST(DwaController, StopsRatherThanDriveIntoAWall)
     {
         twist = dwa.computeCommand(pose, twist, Position(2.5, 1.5), 0.1);
         pose = nbv::integrateUnicycle(pose, twist, 0.1);
-        ASSERT_GE(clearance.clearanceAt(pose.position()), dwa.config().safety_clearance_m - 0.02) << "step " << step;
+        ASSERT_GE(clearance.clearanceAt(pose.position()), dwa.footprint().trackingClearance() - 0.02)
+            << "step " << step;
     }
 }

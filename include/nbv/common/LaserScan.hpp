@@ -7,15 +7,24 @@
 
 namespace nbv
 {
+/// What a planar laser range finder sees: the one description of the sensor that the simulated laser, the visibility
+/// gain and the observable area share. The defaults are the paper's Hokuyo UST-05LX (Table I and section IV-A).
+struct LaserModel
+{
+    double field_of_view_rad{240.0 * M_PI / 180.0};  ///< centred on the heading
+    int beam_count{720};                             ///< beams spread evenly over the field of view
+    double range_max_m{8.0};                         ///< the range (m)
+};
+
 /// One planar laser scan in the sensor frame (the sensor sits at the robot's centre, looking along its heading).
 /// Beam k points at angle_min_rad + k * angle_increment_rad. A range that is not finite or exceeds range_max_m
 /// means "no return": the beam saw free space up to range_max_m and no obstacle.
 struct LaserScan
 {
-    double angle_min_rad{0.0};        ///< angle of beam 0 from the sensor's heading
-    double angle_increment_rad{0.0};  ///< angle between neighbouring beams
-    double range_max_m{8.0};          ///< the sensor's range
-    std::vector<double> ranges_m;     ///< one range per beam
+    double angle_min_rad{0.0};                     ///< angle of beam 0 from the sensor's heading
+    double angle_increment_rad{0.0};               ///< angle between neighbouring beams
+    double range_max_m{LaserModel{}.range_max_m};  ///< the sensor's range
+    std::vector<double> ranges_m;                  ///< one range per beam
 
     /// The angle of a beam from the sensor's heading.
     double beamAngle(std::size_t beam) const { return angle_min_rad + static_cast<double>(beam) * angle_increment_rad; }

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "nbv/common/LaserScan.hpp"
 #include "nbv/common/Types.hpp"
 #include "nbv/map/OccupancyMap.hpp"
 
@@ -18,11 +19,11 @@ public:
     /// The sensor and the cell weights; the defaults are the paper's laser and nbvplanner's weights.
     struct Params
     {
-        double range_m{8.0};                             ///< sensor range (m)
-        double field_of_view_rad{240.0 * M_PI / 180.0};  ///< centred on the heading
-        double unknown_weight{1.0};                      ///< weight of an unknown cell
-        double free_weight{0.0};                         ///< weight of a free cell
-        double occupied_weight{0.0};                     ///< weight of an occupied cell
+        double range_m{LaserModel{}.range_max_m};                  ///< sensor range (m)
+        double field_of_view_rad{LaserModel{}.field_of_view_rad};  ///< centred on the heading
+        double unknown_weight{1.0};                                ///< weight of an unknown cell
+        double free_weight{0.0};                                   ///< weight of a free cell
+        double occupied_weight{0.0};                               ///< weight of an occupied cell
     };
 
     /// `map` must outlive this object. Throws std::invalid_argument naming a parameter that is out of range.

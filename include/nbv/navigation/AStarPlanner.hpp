@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "nbv/common/Footprint.hpp"
 #include "nbv/map/ClearanceMap.hpp"
 #include "nbv/map/OccupancyMap.hpp"
 
@@ -12,28 +13,28 @@ namespace nbv
 /// Settings of the global path planner.
 struct AStarConfig
 {
-    /// Cells closer than this to an occupied cell are not entered (robot radius plus a margin for the cell size).
-    double lethal_clearance_m{0.28};
     /// Below this clearance a cell costs more, so that paths keep to the middle of corridors.
     double comfort_clearance_m{0.6};
     /// Extra cost per metre at zero clearance margin, relative to the plain distance.
     double clearance_cost_weight{3.0};
     /// When the goal's cell is not traversable, the search ends at the first traversable cell this close to it.
     double goal_tolerance_m{0.3};
-    /// Near the start the robot may be closer to a wall than lethal_clearance_m; it may leave through cells within
-    /// escape_radius_m of the start that are no closer to a wall than it is, and never closer than this (the robot
-    /// radius plus a hair).
-    double escape_clearance_m{0.21};
-    /// How far from the start (m) the escape allowance holds.
+    /// Near the start the robot may be closer to a wall than the footprint's path clearance; it may leave
+    /// through cells within this distance (m) of the start that are no closer to a wall than it is, and never closer
+    /// than the footprint's escape clearance.
     double escape_radius_m{0.5};
 };
 
-/// A* on the map's slice: 8-connected, through known-free cells only, obstacles inflated through a ClearanceMap.
+/// A* on the map's slice: 8-connected, through known-free cells only, obstacles inflated through a ClearanceMap by
+/// the footprint's path clearance.
 class AStarPlanner
 {
 public:
-    /// A planner over `map`, inflated through `clearance`; both must outlive it.
-    AStarPlanner(const OccupancyMap &map, const ClearanceMap &clearance, const AStarConfig &config = {});
+    /// A planner for a robot of `footprint` over `map`, inflated through `clearance`; both must outlive it. Throws
+    /// std::invalid_argument when the clearance field stops short of the footprint's path clearance (no cell
+    /// could be told traversable) or the footprint is not for the map's cell size.
+    AStarPlanner(const OccupancyMap &map, const ClearanceMap &clearance, const Footprint &footprint,
+                 const AStarConfig &config = {});
 
     /// The settings in use.
     const AStarConfig &config() const { return config_; }
@@ -45,10 +46,23 @@ public:
     bool isTraversable(const Index &cell) const;
 
 private:
+    /// What one search needs besides the buffers: its ends, the goal tolerance and the escape allowance.
+    struct Search;
     double stepPenalty(const Index &cell) const;
+    /// Opens a new search: a fresh id for the buffers' stamps.
+    void beginSearch() const;
+    /// Runs the search; the reached cell (linear index), or -1.
+    std::int32_t expand(const Search &search) const;
+    /// Relaxes the step from `cell` to its neighbour `cell + step` (the open list gets the neighbour if it improved).
+    template <typename OpenList>
+    void relax(const Search &search, const Index &cell, std::int32_t cell_linear, const Index &step,
+               OpenList &open) const;
+    /// The path from the start to `reached`, its ends replaced by the exact start and (if it was reached) goal.
+    std::vector<Position> tracePath(const Search &search, std::int32_t reached) const;
 
     const OccupancyMap &map_;
     const ClearanceMap &clearance_;
+    Footprint footprint_;
     AStarConfig config_;
     // Search buffers reused between calls; a cell's entries are valid when its stamp equals the search id.
     mutable std::vector<float> cost_to_come_;

@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "nbv/common/Footprint.hpp"
 #include "nbv/common/RobotModel.hpp"
 #include "nbv/map/ClearanceMap.hpp"
 #include "nbv/map/OccupancyMap.hpp"
@@ -11,15 +12,10 @@ namespace nbv
 /// Settings of the Dynamic Window Approach local planner (Fox, Burgard and Thrun, 1997).
 struct DwaConfig
 {
-    double predict_time_s{1.5};  ///< how far ahead each candidate trajectory is simulated (s)
-    double predict_step_s{0.1};  ///< integration step of the simulated trajectories (s)
-    int linear_samples{7};       ///< forward speeds sampled across the dynamic window
-    int angular_samples{15};     ///< turn rates sampled across the dynamic window
-    /// A trajectory that passes a cell closer than this to an occupied cell (centre to centre) is not admissible.
-    /// The robot's centre may lie anywhere in its cell and the obstacle fills its own, so the gap between body and
-    /// obstacle can be a cell diagonal less than the clearance: the robot radius (0.2 m) plus the diagonal of a
-    /// 5 cm cell (0.071 m), rounded up, keeps it positive.
-    double safety_clearance_m{0.275};
+    double predict_time_s{1.5};    ///< how far ahead each candidate trajectory is simulated (s)
+    double predict_step_s{0.1};    ///< integration step of the simulated trajectories (s)
+    int linear_samples{7};         ///< forward speeds sampled across the dynamic window
+    int angular_samples{15};       ///< turn rates sampled across the dynamic window
     double target_weight{1.0};     ///< cost per metre between a trajectory's end and the target
     double heading_weight{0.3};    ///< cost per radian of heading error at the trajectory's end
     double clearance_weight{0.5};  ///< reward per metre of the trajectory's smallest clearance
@@ -37,13 +33,17 @@ struct DwaConfig
 class DwaController
 {
 public:
-    /// A controller for `robot` on `map` and its `clearance` field (both must outlive it).
+    /// A controller for `robot` on `map` and its `clearance` field (both must outlive it). A trajectory that passes
+    /// a cell closer to an occupied cell than the footprint's tracking clearance (Footprint(robot.radius_m,
+    /// map.resolution())) is not admissible.
     DwaController(const OccupancyMap &map, const ClearanceMap &clearance, const RobotConfig &robot,
                   const DwaConfig &config = {});
 
     /// The settings in use.
     const DwaConfig &config() const { return config_; }
-    /// The command for the next `control_period_s`. Closer to an obstacle than the safety clearance, the robot
+    /// The footprint whose clearances it keeps.
+    const Footprint &footprint() const { return footprint_; }
+    /// The command for the next `control_period_s`. Closer to an obstacle than the tracking clearance, the robot
     /// creeps, forwards or backwards, along the short motion that gains the most clearance without ever coming
     /// closer; when no trajectory is admissible it turns towards the target on the spot, which is always safe for a
     /// round robot.
@@ -60,6 +60,7 @@ private:
     const OccupancyMap &map_;
     const ClearanceMap &clearance_;
     RobotConfig robot_;
+    Footprint footprint_;
     DwaConfig config_;
 };
 

@@ -22,7 +22,8 @@ struct NavigatorConfig
     /// A goal is given up when the path left to drive has not shrunk by `progress_distance_m` for this long.
     double progress_timeout_s{20.0};
     double progress_distance_m{0.2};  ///< (see progress_timeout_s)
-    /// Distances in the clearance field are exact up to this value.
+    /// Distances in the clearance field are exact up to this value (m); it must exceed the footprint's traversable
+    /// clearance (the robot radius plus a cell diagonal).
     double clearance_range_m{1.0};
 };
 
@@ -44,7 +45,8 @@ const char *toString(NavigationStatus status);
 class Navigator
 {
 public:
-    /// `map` must outlive the navigator.
+    /// `map` must outlive the navigator. Every clearance comes from Footprint(robot.radius_m, map.resolution()).
+    /// Throws std::invalid_argument naming the setting when the settings cannot work together.
     Navigator(const OccupancyMap &map, const RobotConfig &robot, const NavigatorConfig &config = {});
 
     /// Plans to a new goal; returns Driving or Unreachable.
@@ -73,6 +75,7 @@ private:
 
     const OccupancyMap &map_;
     NavigatorConfig config_;
+    Footprint footprint_;
     ClearanceMap clearance_;
     AStarPlanner global_planner_;
     DwaController local_planner_;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "nbv/common/Footprint.hpp"
 #include "nbv/exploration/GoalPlanner.hpp"
 #include "nbv/map/OccupancyMap.hpp"
 #include "nbv/navigation/Navigator.hpp"
@@ -90,10 +91,10 @@ struct EpisodeResult
     std::vector<Position> goals;               ///< every goal the planner chose, in order
 };
 
-/// The footprint radius of where navigation will take the robot: A* keeps cell centres `lethal_clearance_m` from
-/// occupied cell centres, a gap of that less half a cell to the cells' faces (never less than the robot's radius).
-/// Exploration planners should check their states with it, or they choose views A* cannot reach.
-double navigationFootprintRadius(const EpisodeConfig &config);
+/// The footprint of the episode's robot on its map, which gives every clearance: navigation's, the radius with
+/// which exploration planners should check their states (Footprint::navigationRadius(), or they choose views A*
+/// cannot reach), the start's and the observable area's.
+Footprint footprintOf(const EpisodeConfig &config);
 
 /// What the episode counts as observable: the navigation footprint (the robot cannot drive where A* will not) and
 /// the laser's range.

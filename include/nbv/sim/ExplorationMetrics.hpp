@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "nbv/common/LaserScan.hpp"
+#include "nbv/common/RobotModel.hpp"
 #include "nbv/map/OccupancyMap.hpp"
 #include "nbv/sim/World.hpp"
 
@@ -12,10 +14,11 @@ namespace nbv
 /// What decides which part of a world a robot could ever see.
 struct ObservabilityModel
 {
-    /// Where the robot's centre can be: world cells at least this far from every wall (m).
-    double robot_radius_m{0.2};
+    /// Where the robot's centre can be: world cells at least this far from every wall (m); observabilityModelFor()
+    /// makes it the footprint's navigation radius.
+    double robot_radius_m{RobotConfig{}.radius_m};
     /// The laser's range (m); it sees all around, since the robot can turn.
-    double sensor_range_m{8.0};
+    double sensor_range_m{LaserModel{}.range_max_m};
     /// Rays cast from each viewpoint.
     int ray_count{180};
     /// Viewpoints lie on a lattice of this spacing (m) over the reachable cells.

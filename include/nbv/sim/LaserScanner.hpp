@@ -8,13 +8,10 @@
 
 namespace nbv
 {
-/// A planar laser range finder; the defaults are the paper's Hokuyo UST-05LX (Table I and section IV-A).
-struct LaserConfig
+/// The simulated laser: the sensor (LaserModel: field of view, beams, range) and how it is sampled.
+struct LaserConfig : LaserModel
 {
-    double field_of_view_rad{240.0 * M_PI / 180.0};  ///< centred on the heading
-    int beam_count{720};                             ///< beams spread evenly over the field of view
-    double range_max_m{8.0};                         ///< the range (m)
-    double scan_rate_hz{10.0};                       ///< scans per simulated second
+    double scan_rate_hz{10.0};  ///< scans per simulated second
     /// Standard deviation of Gaussian range noise; 0 keeps the sensor exact.
     double range_noise_std_m{0.0};
 };
