@@ -12,6 +12,7 @@ add_library(nbv_ompl_plugins SHARED
     src/planners/ExplorationTreePlanner.cpp
     src/planners/NearestFrontier.cpp
     src/planners/OvershootRRT.cpp
+    src/planners/ParameterRange.cpp
     src/planners/RhNbv.cpp
     src/planners/RrtFrontier.cpp
     src/PlannerRegistry.cpp

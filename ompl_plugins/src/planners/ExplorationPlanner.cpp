@@ -3,7 +3,6 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 
-#include <sstream>
 #include <stdexcept>
 
 #include "nbv_ompl/base/FrontierGoal.hpp"
@@ -24,15 +23,6 @@ ompl::base::GoalPtr ExplorationPlanner::prepareQuery()
         pdef_->setGoal(std::make_shared<FrontierGoal>(si_, map_));
     checkValidity();
     return pdef_->getGoal();
-}
-
-void ExplorationPlanner::requireInRange(const char *name, double value, double low, double high)
-{
-    if (value >= low && value <= high)
-        return;
-    std::ostringstream message;
-    message << "parameter " << name << " must lie in [" << low << ", " << high << "], got " << value;
-    throw std::invalid_argument(message.str());
 }
 
 }  // namespace nbv_ompl

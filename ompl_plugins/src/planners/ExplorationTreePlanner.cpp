@@ -2,41 +2,49 @@
 
 namespace nbv_ompl
 {
+namespace
+{
+/// The numeric parameters, each range written only here (see ParameterRange); what a value does is said with
+/// its setter in the header.
+constexpr ParameterRange<double> kRangeParam{"range", 0.1, 0.1, 10.0};
+constexpr ParameterRange<double> kOvershootParam{"overshoot", 0.0, 0.05, 2.0};
+constexpr ParameterRange<unsigned int> kMinNodesParam{"min_nodes", 1, 1, 1000};
+constexpr ParameterRange<unsigned int> kMaxIterationsParam{"max_iterations", 1, 100, 100000};
+
+}  // namespace
+
 ExplorationTreePlanner::ExplorationTreePlanner(const ompl::base::SpaceInformationPtr &si,
                                                std::shared_ptr<const nbv::OccupancyMap> map, const std::string &name)
   : ExplorationPlanner(si, std::move(map), name)
 {
-    Planner::declareParam<double>("range", this, &ExplorationTreePlanner::setRange, &ExplorationTreePlanner::getRange,
-                                  "0.1:0.1:10.");
-    Planner::declareParam<double>("overshoot", this, &ExplorationTreePlanner::setOvershoot,
-                                  &ExplorationTreePlanner::getOvershoot, "0.:0.05:2.");
-    Planner::declareParam<unsigned int>("min_nodes", this, &ExplorationTreePlanner::setMinNodes,
-                                        &ExplorationTreePlanner::getMinNodes, "1:1:1000");
-    Planner::declareParam<unsigned int>("max_iterations", this, &ExplorationTreePlanner::setMaxIterations,
-                                        &ExplorationTreePlanner::getMaxIterations, "1:100:100000");
+    declareParam(kRangeParam, this, &ExplorationTreePlanner::setRange, &ExplorationTreePlanner::getRange);
+    declareParam(kOvershootParam, this, &ExplorationTreePlanner::setOvershoot, &ExplorationTreePlanner::getOvershoot);
+    declareParam(kMinNodesParam, this, &ExplorationTreePlanner::setMinNodes, &ExplorationTreePlanner::getMinNodes);
+    declareParam(kMaxIterationsParam, this, &ExplorationTreePlanner::setMaxIterations,
+                 &ExplorationTreePlanner::getMaxIterations);
 }
 
 void ExplorationTreePlanner::setRange(double range_m)
 {
-    requireInRange("range", range_m, 0.1, 10.0);
+    kRangeParam.require(range_m);
     range_m_ = range_m;
 }
 
 void ExplorationTreePlanner::setOvershoot(double overshoot_m)
 {
-    requireInRange("overshoot", overshoot_m, 0.0, 2.0);
+    kOvershootParam.require(overshoot_m);
     overshoot_m_ = overshoot_m;
 }
 
 void ExplorationTreePlanner::setMinNodes(unsigned int nodes)
 {
-    requireInRange("min_nodes", nodes, 1, 1000);
+    kMinNodesParam.require(nodes);
     min_nodes_ = nodes;
 }
 
 void ExplorationTreePlanner::setMaxIterations(unsigned int iterations)
 {
-    requireInRange("max_iterations", iterations, 1, 100000);
+    kMaxIterationsParam.require(iterations);
     max_iterations_ = iterations;
 }
 

@@ -13,42 +13,51 @@ namespace og = ompl::geometric;
 
 namespace nbv_ompl
 {
+namespace
+{
+/// The numeric parameters, each range written only here (see ParameterRange); what a value does is said with
+/// its setter in the header.
+constexpr ParameterRange<double> kPotentialScaleParam{"potential_scale", 0.0, 0.5, 100.0};
+constexpr ParameterRange<double> kGainScaleParam{"gain_scale", 0.0, 0.5, 100.0};
+constexpr ParameterRange<double> kMinFrontierSizeParam{"min_frontier_size", 0.0, 0.05, 10.0};
+constexpr ParameterRange<double> kBlacklistRadiusParam{"blacklist_radius", 0.0, 0.1, 10.0};
+
+}  // namespace
+
 NearestFrontier::NearestFrontier(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map)
   : ExplorationPlanner(si, std::move(map), "NearestFrontier"), candidates_(si)
 {
     specs_.approximateSolutions = false;
     specs_.directed = true;
-    Planner::declareParam<double>("potential_scale", this, &NearestFrontier::setPotentialScale,
-                                  &NearestFrontier::getPotentialScale, "0.:0.5:100.");
-    Planner::declareParam<double>("gain_scale", this, &NearestFrontier::setGainScale, &NearestFrontier::getGainScale,
-                                  "0.:0.5:100.");
-    Planner::declareParam<double>("min_frontier_size", this, &NearestFrontier::setMinFrontierSize,
-                                  &NearestFrontier::getMinFrontierSize, "0.:0.05:10.");
-    Planner::declareParam<double>("blacklist_radius", this, &NearestFrontier::setBlacklistRadius,
-                                  &NearestFrontier::getBlacklistRadius, "0.:0.1:10.");
+    declareParam(kPotentialScaleParam, this, &NearestFrontier::setPotentialScale, &NearestFrontier::getPotentialScale);
+    declareParam(kGainScaleParam, this, &NearestFrontier::setGainScale, &NearestFrontier::getGainScale);
+    declareParam(kMinFrontierSizeParam, this, &NearestFrontier::setMinFrontierSize,
+                 &NearestFrontier::getMinFrontierSize);
+    declareParam(kBlacklistRadiusParam, this, &NearestFrontier::setBlacklistRadius,
+                 &NearestFrontier::getBlacklistRadius);
 }
 
 void NearestFrontier::setPotentialScale(double scale)
 {
-    requireInRange("potential_scale", scale, 0.0, 100.0);
+    kPotentialScaleParam.require(scale);
     potential_scale_ = scale;
 }
 
 void NearestFrontier::setGainScale(double scale)
 {
-    requireInRange("gain_scale", scale, 0.0, 100.0);
+    kGainScaleParam.require(scale);
     gain_scale_ = scale;
 }
 
 void NearestFrontier::setMinFrontierSize(double size_m)
 {
-    requireInRange("min_frontier_size", size_m, 0.0, 10.0);
+    kMinFrontierSizeParam.require(size_m);
     min_frontier_size_m_ = size_m;
 }
 
 void NearestFrontier::setBlacklistRadius(double radius_m)
 {
-    requireInRange("blacklist_radius", radius_m, 0.0, 10.0);
+    kBlacklistRadiusParam.require(radius_m);
     blacklist_.setRadius(radius_m);
 }
 

@@ -20,6 +20,13 @@ namespace nbv_ompl
 {
 namespace
 {
+/// The numeric parameters, each range written only here (see ParameterRange); what a value does is said with
+/// its setter in the header.
+constexpr ParameterRange<double> kLambdaParam{"lambda", 0.0, 0.05, 10.0};
+constexpr ParameterRange<double> kGammaParam{"gamma", 0.0, 0.5, 20.0};
+constexpr ParameterRange<double> kGainRadiusParam{"gain_radius", 0.05, 0.05, 5.0};
+constexpr ParameterRange<unsigned int> kGainSamplesParam{"gain_samples", 1, 1, 1024};
+
 /// Draws per sampleKnown() call before giving up (the known share of the map bounds is rarely below 1 %).
 constexpr int kSampleAttempts = 200;
 
@@ -32,12 +39,10 @@ OvershootRRT::OvershootRRT(const ob::SpaceInformationPtr &si, std::shared_ptr<co
     specs_.optimizingPaths = true;
     specs_.directed = true;
 
-    Planner::declareParam<double>("lambda", this, &OvershootRRT::setLambda, &OvershootRRT::getLambda, "0.:0.05:10.");
-    Planner::declareParam<double>("gamma", this, &OvershootRRT::setGamma, &OvershootRRT::getGamma, "0.:0.5:20.");
-    Planner::declareParam<double>("gain_radius", this, &OvershootRRT::setGainRadius, &OvershootRRT::getGainRadius,
-                                  "0.05:0.05:5.");
-    Planner::declareParam<unsigned int>("gain_samples", this, &OvershootRRT::setGainSamples,
-                                        &OvershootRRT::getGainSamples, "1:1:1024");
+    declareParam(kLambdaParam, this, &OvershootRRT::setLambda, &OvershootRRT::getLambda);
+    declareParam(kGammaParam, this, &OvershootRRT::setGamma, &OvershootRRT::getGamma);
+    declareParam(kGainRadiusParam, this, &OvershootRRT::setGainRadius, &OvershootRRT::getGainRadius);
+    declareParam(kGainSamplesParam, this, &OvershootRRT::setGainSamples, &OvershootRRT::getGainSamples);
     Planner::declareParam<std::string>("cell_weighting", this, &OvershootRRT::setCellWeighting,
                                        &OvershootRRT::getCellWeighting, "paper,unknown_peak");
     Planner::declareParam<bool>("return_best_node", this, &OvershootRRT::setReturnBestNode,
@@ -53,25 +58,25 @@ OvershootRRT::~OvershootRRT()
 
 void OvershootRRT::setLambda(double lambda)
 {
-    requireInRange("lambda", lambda, 0.0, 10.0);
+    kLambdaParam.require(lambda);
     gain_params_.lambda = lambda;
 }
 
 void OvershootRRT::setGamma(double gamma)
 {
-    requireInRange("gamma", gamma, 0.0, 20.0);
+    kGammaParam.require(gamma);
     gain_params_.gamma = gamma;
 }
 
 void OvershootRRT::setGainRadius(double radius_m)
 {
-    requireInRange("gain_radius", radius_m, 0.05, 5.0);
+    kGainRadiusParam.require(radius_m);
     gain_params_.radius_m = radius_m;
 }
 
 void OvershootRRT::setGainSamples(unsigned int samples)
 {
-    requireInRange("gain_samples", samples, 1, 1024);
+    kGainSamplesParam.require(samples);
     gain_params_.samples = samples;
 }
 

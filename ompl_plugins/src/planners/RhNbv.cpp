@@ -11,24 +11,34 @@ namespace og = ompl::geometric;
 
 namespace nbv_ompl
 {
+namespace
+{
+/// The numeric parameters, each range written only here (see ParameterRange); what a value does is said with
+/// its setter in the header.
+constexpr ParameterRange<double> kLambdaParam{"lambda", 0.0, 0.05, 10.0};
+constexpr ParameterRange<unsigned int> kCutoffIterationsParam{"cutoff_iterations", 1, 10, 100000};
+constexpr ParameterRange<double> kSampleBoxSizeParam{"sample_box_size", 0.0, 1.0, 1000.0};
+constexpr ParameterRange<double> kSensorRangeParam{"sensor_range", 0.1, 0.5, 100.0};
+constexpr ParameterRange<double> kSensorFovDegParam{"sensor_fov_deg", 1.0, 1.0, 360.0};
+constexpr ParameterRange<double> kUnknownWeightParam{"unknown_weight", 0.0, 0.1, 100.0};
+constexpr ParameterRange<double> kFreeWeightParam{"free_weight", 0.0, 0.1, 100.0};
+constexpr ParameterRange<double> kOccupiedWeightParam{"occupied_weight", 0.0, 0.1, 100.0};
+
+}  // namespace
+
 RhNbv::RhNbv(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map)
   : ExplorationTreePlanner(si, std::move(map), "RhNbv")
 {
     specs_.approximateSolutions = false;
     specs_.directed = true;
-    Planner::declareParam<double>("lambda", this, &RhNbv::setLambda, &RhNbv::getLambda, "0.:0.05:10.");
-    Planner::declareParam<unsigned int>("cutoff_iterations", this, &RhNbv::setCutoffIterations,
-                                        &RhNbv::getCutoffIterations, "1:10:100000");
-    Planner::declareParam<double>("sample_box_size", this, &RhNbv::setSampleBoxSize, &RhNbv::getSampleBoxSize,
-                                  "0.:1.:1000.");
-    Planner::declareParam<double>("sensor_range", this, &RhNbv::setSensorRange, &RhNbv::getSensorRange, "0.1:0.5:100.");
-    Planner::declareParam<double>("sensor_fov_deg", this, &RhNbv::setSensorFieldOfView, &RhNbv::getSensorFieldOfView,
-                                  "1.:1.:360.");
-    Planner::declareParam<double>("unknown_weight", this, &RhNbv::setUnknownWeight, &RhNbv::getUnknownWeight,
-                                  "0.:0.1:100.");
-    Planner::declareParam<double>("free_weight", this, &RhNbv::setFreeWeight, &RhNbv::getFreeWeight, "0.:0.1:100.");
-    Planner::declareParam<double>("occupied_weight", this, &RhNbv::setOccupiedWeight, &RhNbv::getOccupiedWeight,
-                                  "0.:0.1:100.");
+    declareParam(kLambdaParam, this, &RhNbv::setLambda, &RhNbv::getLambda);
+    declareParam(kCutoffIterationsParam, this, &RhNbv::setCutoffIterations, &RhNbv::getCutoffIterations);
+    declareParam(kSampleBoxSizeParam, this, &RhNbv::setSampleBoxSize, &RhNbv::getSampleBoxSize);
+    declareParam(kSensorRangeParam, this, &RhNbv::setSensorRange, &RhNbv::getSensorRange);
+    declareParam(kSensorFovDegParam, this, &RhNbv::setSensorFieldOfView, &RhNbv::getSensorFieldOfView);
+    declareParam(kUnknownWeightParam, this, &RhNbv::setUnknownWeight, &RhNbv::getUnknownWeight);
+    declareParam(kFreeWeightParam, this, &RhNbv::setFreeWeight, &RhNbv::getFreeWeight);
+    declareParam(kOccupiedWeightParam, this, &RhNbv::setOccupiedWeight, &RhNbv::getOccupiedWeight);
 }
 
 RhNbv::~RhNbv()
@@ -39,31 +49,31 @@ RhNbv::~RhNbv()
 
 void RhNbv::setLambda(double lambda)
 {
-    requireInRange("lambda", lambda, 0.0, 10.0);
+    kLambdaParam.require(lambda);
     lambda_ = lambda;
 }
 
 void RhNbv::setCutoffIterations(unsigned int iterations)
 {
-    requireInRange("cutoff_iterations", iterations, 1, 100000);
+    kCutoffIterationsParam.require(iterations);
     cutoff_iterations_ = iterations;
 }
 
 void RhNbv::setSampleBoxSize(double size_m)
 {
-    requireInRange("sample_box_size", size_m, 0.0, 1000.0);
+    kSampleBoxSizeParam.require(size_m);
     sample_box_m_ = size_m;
 }
 
 void RhNbv::setSensorRange(double range_m)
 {
-    requireInRange("sensor_range", range_m, 0.1, 100.0);
+    kSensorRangeParam.require(range_m);
     gain_params_.range_m = range_m;
 }
 
 void RhNbv::setSensorFieldOfView(double degrees)
 {
-    requireInRange("sensor_fov_deg", degrees, 1.0, 360.0);
+    kSensorFovDegParam.require(degrees);
     gain_params_.field_of_view_rad = degrees * M_PI / 180.0;
 }
 

@@ -18,6 +18,21 @@ namespace nbv_ompl
 {
 namespace
 {
+/// The numeric parameters, each range written only here (see ParameterRange); what a value does is said with
+/// its setter in the header.
+constexpr ParameterRange<double> kEtaGlobalParam{"eta_global", 0.1, 0.5, 100.0};
+constexpr ParameterRange<double> kEtaLocalParam{"eta_local", 0.1, 0.1, 100.0};
+constexpr ParameterRange<unsigned int> kIterationsPerUpdateParam{"iterations_per_update", 0, 1, 10000};
+constexpr ParameterRange<unsigned int> kQueryIterationsParam{"query_iterations", 0, 100, 1000000};
+constexpr ParameterRange<double> kInfoRadiusParam{"info_radius", 0.1, 0.1, 10.0};
+constexpr ParameterRange<double> kInfoMultiplierParam{"info_multiplier", 0.0, 0.5, 100.0};
+constexpr ParameterRange<double> kHysteresisRadiusParam{"hysteresis_radius", 0.0, 0.5, 100.0};
+constexpr ParameterRange<double> kHysteresisGainParam{"hysteresis_gain", 1.0, 0.5, 100.0};
+constexpr ParameterRange<double> kClusterBandwidthParam{"cluster_bandwidth", 0.05, 0.05, 10.0};
+constexpr ParameterRange<double> kMinGoalDistanceParam{"min_goal_distance", 0.0, 0.05, 10.0};
+constexpr ParameterRange<double> kBlacklistRadiusParam{"blacklist_radius", 0.0, 0.1, 10.0};
+constexpr ParameterRange<double> kMinInfoGainParam{"min_info_gain", 0.0, 0.05, 100.0};
+
 enum class Edge
 {
     Free,
@@ -95,97 +110,86 @@ RrtFrontier::RrtFrontier(const ob::SpaceInformationPtr &si, std::shared_ptr<cons
     specs_.directed = true;
     if (const auto *checker = dynamic_cast<const MapValidityChecker *>(si->getStateValidityChecker().get()))
         robot_radius_m_ = checker->robotRadius();
-    Planner::declareParam<double>("eta_global", this, &RrtFrontier::setGlobalEta, &RrtFrontier::getGlobalEta,
-                                  "0.1:0.5:100.");
-    Planner::declareParam<double>("eta_local", this, &RrtFrontier::setLocalEta, &RrtFrontier::getLocalEta,
-                                  "0.1:0.1:100.");
-    Planner::declareParam<unsigned int>("iterations_per_update", this, &RrtFrontier::setIterationsPerUpdate,
-                                        &RrtFrontier::getIterationsPerUpdate, "0:1:10000");
-    Planner::declareParam<unsigned int>("query_iterations", this, &RrtFrontier::setQueryIterations,
-                                        &RrtFrontier::getQueryIterations, "0:100:1000000");
-    Planner::declareParam<double>("info_radius", this, &RrtFrontier::setInfoRadius, &RrtFrontier::getInfoRadius,
-                                  "0.1:0.1:10.");
-    Planner::declareParam<double>("info_multiplier", this, &RrtFrontier::setInfoMultiplier,
-                                  &RrtFrontier::getInfoMultiplier, "0.:0.5:100.");
-    Planner::declareParam<double>("hysteresis_radius", this, &RrtFrontier::setHysteresisRadius,
-                                  &RrtFrontier::getHysteresisRadius, "0.:0.5:100.");
-    Planner::declareParam<double>("hysteresis_gain", this, &RrtFrontier::setHysteresisGain,
-                                  &RrtFrontier::getHysteresisGain, "1.:0.5:100.");
-    Planner::declareParam<double>("cluster_bandwidth", this, &RrtFrontier::setClusterBandwidth,
-                                  &RrtFrontier::getClusterBandwidth, "0.05:0.05:10.");
-    Planner::declareParam<double>("min_goal_distance", this, &RrtFrontier::setMinGoalDistance,
-                                  &RrtFrontier::getMinGoalDistance, "0.:0.05:10.");
-    Planner::declareParam<double>("blacklist_radius", this, &RrtFrontier::setBlacklistRadius,
-                                  &RrtFrontier::getBlacklistRadius, "0.:0.1:10.");
-    Planner::declareParam<double>("min_info_gain", this, &RrtFrontier::setMinInfoGain, &RrtFrontier::getMinInfoGain,
-                                  "0.:0.05:100.");
+    declareParam(kEtaGlobalParam, this, &RrtFrontier::setGlobalEta, &RrtFrontier::getGlobalEta);
+    declareParam(kEtaLocalParam, this, &RrtFrontier::setLocalEta, &RrtFrontier::getLocalEta);
+    declareParam(kIterationsPerUpdateParam, this, &RrtFrontier::setIterationsPerUpdate,
+                 &RrtFrontier::getIterationsPerUpdate);
+    declareParam(kQueryIterationsParam, this, &RrtFrontier::setQueryIterations, &RrtFrontier::getQueryIterations);
+    declareParam(kInfoRadiusParam, this, &RrtFrontier::setInfoRadius, &RrtFrontier::getInfoRadius);
+    declareParam(kInfoMultiplierParam, this, &RrtFrontier::setInfoMultiplier, &RrtFrontier::getInfoMultiplier);
+    declareParam(kHysteresisRadiusParam, this, &RrtFrontier::setHysteresisRadius, &RrtFrontier::getHysteresisRadius);
+    declareParam(kHysteresisGainParam, this, &RrtFrontier::setHysteresisGain, &RrtFrontier::getHysteresisGain);
+    declareParam(kClusterBandwidthParam, this, &RrtFrontier::setClusterBandwidth, &RrtFrontier::getClusterBandwidth);
+    declareParam(kMinGoalDistanceParam, this, &RrtFrontier::setMinGoalDistance, &RrtFrontier::getMinGoalDistance);
+    declareParam(kBlacklistRadiusParam, this, &RrtFrontier::setBlacklistRadius, &RrtFrontier::getBlacklistRadius);
+    declareParam(kMinInfoGainParam, this, &RrtFrontier::setMinInfoGain, &RrtFrontier::getMinInfoGain);
 }
 
 RrtFrontier::~RrtFrontier() = default;
 
 void RrtFrontier::setGlobalEta(double eta_m)
 {
-    requireInRange("eta_global", eta_m, 0.1, 100.0);
+    kEtaGlobalParam.require(eta_m);
     eta_global_m_ = eta_m;
 }
 
 void RrtFrontier::setLocalEta(double eta_m)
 {
-    requireInRange("eta_local", eta_m, 0.1, 100.0);
+    kEtaLocalParam.require(eta_m);
     eta_local_m_ = eta_m;
 }
 
 void RrtFrontier::setIterationsPerUpdate(unsigned int iterations)
 {
-    requireInRange("iterations_per_update", iterations, 0, 10000);
+    kIterationsPerUpdateParam.require(iterations);
     iterations_per_update_ = iterations;
 }
 
 void RrtFrontier::setQueryIterations(unsigned int iterations)
 {
-    requireInRange("query_iterations", iterations, 0, 1000000);
+    kQueryIterationsParam.require(iterations);
     query_iterations_ = iterations;
 }
 
 void RrtFrontier::setInfoRadius(double radius_m)
 {
-    requireInRange("info_radius", radius_m, 0.1, 10.0);
+    kInfoRadiusParam.require(radius_m);
     info_radius_m_ = radius_m;
 }
 
 void RrtFrontier::setInfoMultiplier(double multiplier)
 {
-    requireInRange("info_multiplier", multiplier, 0.0, 100.0);
+    kInfoMultiplierParam.require(multiplier);
     info_multiplier_ = multiplier;
 }
 
 void RrtFrontier::setHysteresisRadius(double radius_m)
 {
-    requireInRange("hysteresis_radius", radius_m, 0.0, 100.0);
+    kHysteresisRadiusParam.require(radius_m);
     hysteresis_radius_m_ = radius_m;
 }
 
 void RrtFrontier::setHysteresisGain(double gain)
 {
-    requireInRange("hysteresis_gain", gain, 1.0, 100.0);
+    kHysteresisGainParam.require(gain);
     hysteresis_gain_ = gain;
 }
 
 void RrtFrontier::setClusterBandwidth(double bandwidth_m)
 {
-    requireInRange("cluster_bandwidth", bandwidth_m, 0.05, 10.0);
+    kClusterBandwidthParam.require(bandwidth_m);
     bandwidth_m_ = bandwidth_m;
 }
 
 void RrtFrontier::setMinGoalDistance(double distance_m)
 {
-    requireInRange("min_goal_distance", distance_m, 0.0, 10.0);
+    kMinGoalDistanceParam.require(distance_m);
     min_goal_distance_m_ = distance_m;
 }
 
 void RrtFrontier::setMinInfoGain(double area_m2)
 {
-    requireInRange("min_info_gain", area_m2, 0.0, 100.0);
+    kMinInfoGainParam.require(area_m2);
     min_info_gain_m2_ = area_m2;
 }
 
@@ -256,7 +260,7 @@ double RrtFrontier::informationGain(const nbv::Position &point_m) const
 
 void RrtFrontier::setBlacklistRadius(double radius_m)
 {
-    requireInRange("blacklist_radius", radius_m, 0.0, 10.0);
+    kBlacklistRadiusParam.require(radius_m);
     blacklist_.setRadius(radius_m);
 }
 

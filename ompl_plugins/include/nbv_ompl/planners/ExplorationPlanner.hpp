@@ -9,6 +9,7 @@
 
 #include "nbv/map/OccupancyMap.hpp"
 #include "nbv_ompl/base/StatePosition.hpp"
+#include "nbv_ompl/planners/ParameterRange.hpp"
 
 namespace nbv_ompl
 {
@@ -52,8 +53,15 @@ protected:
     /// Gives the problem a FrontierGoal when it has no goal (an exploration query needs none from the user), then
     /// runs OMPL's checkValidity(). Returns the goal.
     ompl::base::GoalPtr prepareQuery();
-    /// Throws std::invalid_argument naming the parameter when `value` is outside [low, high].
-    static void requireInRange(const char *name, double value, double low, double high);
+    using ompl::base::Planner::declareParam;
+    /// Declares the numeric OMPL parameter `range.name` with `range.text()` as its range suggestion, so the range is
+    /// written once; `setter` must check its value with `range.require()`, which also guards direct C++ calls.
+    template <typename T, typename PlannerType, typename SetterType, typename GetterType>
+    void declareParam(const ParameterRange<T> &range, PlannerType *planner, const SetterType &setter,
+                      const GetterType &getter)
+    {
+        Planner::declareParam<T>(range.name, planner, setter, getter, range.text());
+    }
 
     std::shared_ptr<const nbv::OccupancyMap> map_;  ///< the map being explored
     StatePosition statePosition_;                   ///< reads positions from states of the space
