@@ -77,6 +77,24 @@ void RhNbv::setSensorFieldOfView(double degrees)
     gain_params_.field_of_view_rad = degrees * M_PI / 180.0;
 }
 
+void RhNbv::setUnknownWeight(double weight)
+{
+    kUnknownWeightParam.require(weight);
+    gain_params_.unknown_weight = weight;
+}
+
+void RhNbv::setFreeWeight(double weight)
+{
+    kFreeWeightParam.require(weight);
+    gain_params_.free_weight = weight;
+}
+
+void RhNbv::setOccupiedWeight(double weight)
+{
+    kOccupiedWeightParam.require(weight);
+    gain_params_.occupied_weight = weight;
+}
+
 void RhNbv::setup()
 {
     Planner::setup();

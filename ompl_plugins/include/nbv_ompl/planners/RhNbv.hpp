@@ -71,18 +71,18 @@ public:
     double getSensorFieldOfView() const { return gain_params_.field_of_view_rad * 180.0 / M_PI; }
     ///@}
     ///@{
-    /// Weights of unknown, free and occupied cells in the gain. nbvplanner: 1, 0, 0.
-    void setUnknownWeight(double weight) { gain_params_.unknown_weight = weight; }
+    /// Weight of an unknown cell in the gain. nbvplanner: 1.
+    void setUnknownWeight(double weight);
     double getUnknownWeight() const { return gain_params_.unknown_weight; }
     ///@}
     ///@{
     /// Weight of a free cell in the gain. nbvplanner: 0.
-    void setFreeWeight(double weight) { gain_params_.free_weight = weight; }
+    void setFreeWeight(double weight);
     double getFreeWeight() const { return gain_params_.free_weight; }
     ///@}
     ///@{
     /// Weight of an occupied cell in the gain. nbvplanner: 0.
-    void setOccupiedWeight(double weight) { gain_params_.occupied_weight = weight; }
+    void setOccupiedWeight(double weight);
     double getOccupiedWeight() const { return gain_params_.occupied_weight; }
     ///@}
 
