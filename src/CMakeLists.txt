@@ -41,9 +41,9 @@ nbv_add_layer(sim
 nbv_add_layer(io
     SOURCES io/GreyImage.cpp io/HouseExpoWorld.cpp io/Json.cpp io/LoaderSupport.cpp io/MapDefaults.cpp
             io/MapDefaultsParsing.cpp io/MapServerLoader.cpp io/MovingAiWorld.cpp io/OctoMapWorld.cpp
-            io/PgmReader.cpp io/PngReader.cpp io/WorldLoader.cpp
+            io/PgmReader.cpp io/PngReader.cpp io/WorldLoader.cpp io/YamlFile.cpp
     PUBLIC_DEPS nbv_sim
-    PRIVATE_DEPS PNG::PNG)
+    PRIVATE_DEPS PNG::PNG yaml-cpp)
 
 nbv_add_layer(report
     SOURCES report/BitmapFont.cpp report/EpisodeOutput.cpp report/Image.cpp report/MapRenderer.cpp

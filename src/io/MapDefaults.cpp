@@ -1,10 +1,9 @@
 #include "nbv/io/MapDefaults.hpp"
 
 #include <filesystem>
-#include <sstream>
 
-#include "LoaderSupport.hpp"
 #include "MapDefaultsParsing.hpp"
+#include "nbv/common/LoadError.hpp"
 
 namespace nbv
 {
@@ -30,11 +29,11 @@ std::string sidecarPathFor(const std::string &map_path)
 
 MapDefaults loadMapDefaults(const std::string &sidecar_path)
 {
-    const loader::FlatYaml keys = loader::readFlatYaml(sidecar_path);
-    for (const auto &[key, value] : keys)
+    const loader::YamlFile file(sidecar_path);
+    for (const std::string &key : file.keys())
         if (!loader::isMapDefaultsKey(key))
             loader::fail(sidecar_path, "unknown key '" + key + "'");
-    return loader::parseMapDefaults(keys, sidecar_path);
+    return loader::parseMapDefaults(file);
 }
 
 MapDefaults loadMapDefaultsFor(const std::string &map_path)

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "LoaderSupport.hpp"
+#include "YamlFile.hpp"
 #include "nbv/io/MapDefaults.hpp"
 
 namespace nbv::loader
@@ -8,7 +8,7 @@ namespace nbv::loader
 /// True for the keys a sidecar may hold (a map_server YAML may hold them too, beside its own).
 bool isMapDefaultsKey(const std::string &key);
 
-/// The sidecar keys among `keys`, checked; other keys are ignored.
-MapDefaults parseMapDefaults(const FlatYaml &keys, const std::string &path);
+/// The sidecar keys of `file`, checked; other keys are ignored.
+MapDefaults parseMapDefaults(const YamlFile &file);
 
 }  // namespace nbv::loader

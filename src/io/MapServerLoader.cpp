@@ -31,43 +31,36 @@ struct MapServerSettings
     double occupied_threshold{0.65};
 };
 
-Mode parseMode(const std::string &path, const loader::FlatYaml &keys)
+Mode parseMode(const loader::YamlFile &file)
 {
-    const auto it = keys.find("mode");
-    if (it == keys.end() || it->second == "trinary")
+    const std::string mode = file.has("mode") ? file.text("mode") : "trinary";
+    if (mode == "trinary")
         return Mode::Trinary;
-    if (it->second == "scale")
+    if (mode == "scale")
         return Mode::Scale;
-    if (it->second == "raw")
+    if (mode == "raw")
         return Mode::Raw;
-    fail(path, "map mode '" + it->second + "' is not one of trinary, scale, raw");
+    fail(file.path(), "map mode '" + mode + "' is not one of trinary, scale, raw");
 }
 
-MapServerSettings readSettings(const std::string &path, const loader::FlatYaml &keys)
+MapServerSettings readSettings(const loader::YamlFile &file)
 {
-    const auto require = [&](const std::string &key) -> const std::string &
-    {
-        const auto it = keys.find(key);
-        if (it == keys.end())
-            fail(path, "missing key '" + key + "'");
-        return it->second;
-    };
     MapServerSettings settings;
-    settings.resolution_m = loader::parseNumber(path, "resolution", require("resolution"));
+    settings.resolution_m = file.number("resolution");
     if (settings.resolution_m <= 0.0)
-        fail(path, "'resolution' must be positive, got " + require("resolution"));
-    const std::vector<double> origin = loader::parseList(path, "origin", require("origin"));
+        fail(file.path(), "'resolution' must be positive, got " + file.text("resolution"));
+    const std::vector<double> origin = file.numbers("origin");
     if (origin.size() != 3)
-        fail(path, "'origin' must be [x, y, yaw]");
+        fail(file.path(), "'origin' must be [x, y, yaw]");
     settings.origin = Pose2{origin[0], origin[1], origin[2]};
-    settings.mode = parseMode(path, keys);
-    settings.negate = loader::numberOr(keys, path, "negate", 0.0) != 0.0;
-    settings.free_threshold = loader::numberOr(keys, path, "free_thresh", settings.free_threshold);
-    settings.occupied_threshold = loader::numberOr(keys, path, "occupied_thresh", settings.occupied_threshold);
+    settings.mode = parseMode(file);
+    settings.negate = file.has("negate") && file.flag("negate");
+    settings.free_threshold = file.optionalNumber("free_thresh").value_or(settings.free_threshold);
+    settings.occupied_threshold = file.optionalNumber("occupied_thresh").value_or(settings.occupied_threshold);
     if (!(0.0 <= settings.free_threshold && settings.free_threshold <= settings.occupied_threshold &&
           settings.occupied_threshold <= 1.0))
-        fail(path, "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
-    settings.image_path = loader::resolveRelative(path, loader::unquote(require("image")));
+        fail(file.path(), "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
+    settings.image_path = loader::resolveRelative(file.path(), file.text("image"));
     return settings;
 }
 
@@ -132,8 +125,8 @@ World rotatedWorld(const loader::GreyImage &image, const MapServerSettings &sett
 
 WorldFile loadMapServerWorld(const std::string &yaml_path)
 {
-    const loader::FlatYaml keys = loader::readFlatYaml(yaml_path);
-    const MapServerSettings settings = readSettings(yaml_path, keys);
+    const loader::YamlFile file(yaml_path);
+    const MapServerSettings settings = readSettings(file);
     loader::GreyImage image;
     try
     {
@@ -144,7 +137,7 @@ WorldFile loadMapServerWorld(const std::string &yaml_path)
         fail(yaml_path, std::string("its image: ") + error.what());
     }
     World world = settings.origin.yaw_rad == 0.0 ? axisAlignedWorld(image, settings) : rotatedWorld(image, settings);
-    return WorldFile{yaml_path, std::move(world), loader::parseMapDefaults(keys, yaml_path)};
+    return WorldFile{yaml_path, std::move(world), loader::parseMapDefaults(file)};
 }
 
 }  // namespace nbv

@@ -72,3 +72,39 @@ TEST(MapDefaults, NamesTheFileAndTheReasonForBadValues)
     expectError("pose.yaml", "start_pose: [1, 2]\n", "[x, y, yaw]");
     expectError("cell.yaml", "cell_size_m: -1\n", "positive");
 }
+
+TEST(MapDefaults, ReadsBlockListsAndFlowMappings)
+{
+    const nbv::MapDefaults block = nbv::loadMapDefaults(nbv_test::writeTempFile(
+        "block.exploration.yaml",
+        "---\nstart_pose:\n  - 1\n  - 2\n  - 0.5\ncoverage_thresholds_m2: [\n  10,\n  20\n]\n"));
+    ASSERT_TRUE(block.start_pose && block.thresholds);
+    EXPECT_DOUBLE_EQ(block.start_pose->yaw_rad, 0.5);
+    EXPECT_EQ(block.thresholds->values, (std::vector<double>{10.0, 20.0}));
+    const nbv::MapDefaults flow = nbv::loadMapDefaults(
+        nbv_test::writeTempFile("flow.exploration.yaml", "{\"time_limit_s\": 300, cell_size_m: 0.1}\n"));
+    EXPECT_DOUBLE_EQ(*flow.time_limit_s, 300.0);
+    EXPECT_DOUBLE_EQ(*flow.cell_size_m, 0.1);
+}
+
+TEST(MapDefaults, AnEmptySidecarHasNoDefaults)
+{
+    const nbv::MapDefaults defaults =
+        nbv::loadMapDefaults(nbv_test::writeTempFile("empty.exploration.yaml", "# nothing to say yet\n"));
+    EXPECT_FALSE(defaults.start_pose || defaults.thresholds || defaults.time_limit_s || defaults.cell_size_m);
+}
+
+TEST(MapDefaults, RefusesWrongTypesNamingTheKey)
+{
+    const auto expectError = [](const std::string &name, const std::string &content, const std::string &fragment)
+    {
+        const std::string path = nbv_test::writeTempFile(name, content);
+        nbv_test::expectLoadError([&] { nbv::loadMapDefaults(path); }, path, fragment);
+    };
+    expectError("list_time.yaml", "time_limit_s: [100]\n", "'time_limit_s' must be a number, got a list");
+    expectError("map_pose.yaml", "start_pose: {x: 1, y: 2, yaw: 0}\n", "'start_pose' must be a list");
+    expectError("text_pose.yaml", "start_pose: [1, two, 0]\n", "item 1 of 'start_pose' must be a number");
+    expectError("nan_cell.yaml", "cell_size_m: .nan\n", "'cell_size_m' must be a finite number");
+    expectError("inf_slice.yaml", "slice_max_z_m: .inf\n", "'slice_max_z_m' must be a finite number");
+    expectError("nested_unknown.yaml", "time_limit_s: 10\nextras:\n  time_limit_s: 20\n", "unknown key 'extras'");
+}

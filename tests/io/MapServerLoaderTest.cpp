@@ -66,7 +66,8 @@ TEST(MapServerLoader, ReadsBinaryPgmWithCommentsTopRowFirst)
 TEST(MapServerLoader, ReadsAsciiPgmAndNegate)
 {
     writeFile("ascii.pgm", "P2\n2 1\n255\n0 255\n");
-    const nbv::WorldFile file = loadMapServerWorld(writeFile("ascii.yaml", yamlFor("ascii.pgm", "negate: 1\n")));
+    const nbv::WorldFile file = loadMapServerWorld(
+        writeFile("ascii.yaml", "image: ascii.pgm\nresolution: 0.5\norigin: [0, 0, 0]\nnegate: 1\n"));
     EXPECT_FALSE(file.world.isWall(Index(0, 0)));  // negated: black is free
     EXPECT_TRUE(file.world.isWall(Index(1, 0)));
 }

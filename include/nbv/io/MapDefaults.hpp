@@ -29,9 +29,9 @@ struct MapDefaults
 /// (`maps/geb079.bt` -> `maps/geb079.exploration.yaml`).
 std::string sidecarPathFor(const std::string &map_path);
 
-/// Reads a sidecar: flat YAML with the keys `start_pose: [x, y, yaw]`, `coverage_thresholds_m2: [..]` or
-/// `coverage_thresholds_percent: [..]`, `time_limit_s`, `cell_size_m`, `slice_min_z_m`, `slice_max_z_m`.
-/// Throws std::runtime_error naming the file for an unknown key or a bad value.
+/// Reads a sidecar: a YAML mapping with the top-level keys `start_pose: [x, y, yaw]`, `coverage_thresholds_m2: [..]`
+/// or `coverage_thresholds_percent: [..]`, `time_limit_s`, `cell_size_m`, `slice_min_z_m`, `slice_max_z_m` (lists
+/// in flow or block style). Throws std::runtime_error naming the file and the key for an unknown key or a bad value.
 MapDefaults loadMapDefaults(const std::string &sidecar_path);
 
 /// The sidecar of `map_path` if it exists, else no defaults.
