@@ -39,11 +39,11 @@ nbv_add_layer(sim
     PUBLIC_DEPS nbv_exploration nbv_navigation)
 
 nbv_add_layer(io
-    SOURCES io/GreyImage.cpp io/HouseExpoWorld.cpp io/Json.cpp io/LoaderSupport.cpp io/MapDefaults.cpp
+    SOURCES io/GreyImage.cpp io/HouseExpoWorld.cpp io/LoaderSupport.cpp io/MapDefaults.cpp
             io/MapDefaultsParsing.cpp io/MapServerLoader.cpp io/MovingAiWorld.cpp io/OctoMapWorld.cpp
             io/PgmReader.cpp io/PngReader.cpp io/WorldLoader.cpp io/YamlFile.cpp
     PUBLIC_DEPS nbv_sim
-    PRIVATE_DEPS PNG::PNG yaml-cpp)
+    PRIVATE_DEPS PNG::PNG yaml-cpp nlohmann_json::nlohmann_json)
 
 nbv_add_layer(report
     SOURCES report/BitmapFont.cpp report/EpisodeOutput.cpp report/Image.cpp report/MapRenderer.cpp

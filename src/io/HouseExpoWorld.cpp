@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
-#include "Json.hpp"
+#include <nlohmann/json.hpp>
+
 #include "LoaderSupport.hpp"
 
 namespace nbv
@@ -14,29 +14,55 @@ namespace nbv
 namespace
 {
 using loader::fail;
-using loader::JsonValue;
+using Json = nlohmann::json;
 
 constexpr std::size_t kMaxCells = 400'000'000u;
 
-Position pointOf(const JsonValue &value, const std::string &path, const std::string &what)
+/// The member `key` of `object`, or nullptr when `object` is no object or lacks it.
+const Json *member(const Json &object, const char *key)
 {
-    if (value.type != JsonValue::Type::Array || value.items.size() != 2 ||
-        value.items[0].type != JsonValue::Type::Number || value.items[1].type != JsonValue::Type::Number)
-        fail(path, what + " must be a pair of numbers [x, y]");
-    return {value.items[0].number, value.items[1].number};
+    if (!object.is_object())
+        return nullptr;
+    const auto it = object.find(key);
+    return it == object.end() ? nullptr : &*it;
 }
 
-std::vector<Position> outlineOf(const JsonValue &document, const std::string &path)
+Position pointOf(const Json *value, const std::string &path, const std::string &what)
 {
-    const JsonValue *verts = document.find("verts");
-    if (verts == nullptr || verts->type != JsonValue::Type::Array)
+    if (value == nullptr || !value->is_array() || value->size() != 2 || !(*value)[0].is_number() ||
+        !(*value)[1].is_number())
+        fail(path, what + " must be a pair of numbers [x, y]");
+    return {(*value)[0].get<double>(), (*value)[1].get<double>()};
+}
+
+std::vector<Position> outlineOf(const Json &document, const std::string &path)
+{
+    const Json *verts = member(document, "verts");
+    if (verts == nullptr || !verts->is_array())
         fail(path, "missing 'verts', the list of outline vertices");
-    if (verts->items.size() < 3)
-        fail(path, "'verts' has " + std::to_string(verts->items.size()) + " vertices; a floor needs at least 3");
+    if (verts->size() < 3)
+        fail(path, "'verts' has " + std::to_string(verts->size()) + " vertices; a floor needs at least 3");
     std::vector<Position> outline;
-    for (std::size_t i = 0; i < verts->items.size(); ++i)
-        outline.push_back(pointOf(verts->items[i], path, "vertex " + std::to_string(i)));
+    for (std::size_t i = 0; i < verts->size(); ++i)
+        outline.push_back(pointOf(&(*verts)[i], path, "vertex " + std::to_string(i)));
     return outline;
+}
+
+/// The whole file as JSON. nlohmann's parser keeps its own stack, so deep nesting cannot exhaust ours, and it reads
+/// numbers without the C locale.
+Json readJson(const std::string &path)
+{
+    std::ifstream file(path, std::ios::binary);
+    if (!file)
+        fail(path, "file not found or not readable");
+    try
+    {
+        return Json::parse(file);
+    }
+    catch (const Json::exception &error)
+    {
+        fail(path, std::string("not valid JSON: ") + error.what());
+    }
 }
 
 /// Fills the cells of one row whose centres lie inside the outline.
@@ -88,26 +114,13 @@ WorldFile loadHouseExpoWorld(const std::string &path, double cell_size_m)
     if (!(cell_size_m > 0.0) || !std::isfinite(cell_size_m))
         throw std::invalid_argument("HouseExpo cell size must be a positive number of metres, got " +
                                     std::to_string(cell_size_m));
-    std::ifstream file(path);
-    if (!file)
-        fail(path, "file not found or not readable");
-    std::stringstream text;
-    text << file.rdbuf();
-    JsonValue document;
-    try
-    {
-        document = loader::parseJson(text.str());
-    }
-    catch (const std::runtime_error &error)
-    {
-        fail(path, error.what());
-    }
+    const Json document = readJson(path);
     const std::vector<Position> outline = outlineOf(document, path);
-    const JsonValue *bbox = document.find("bbox");
-    if (bbox == nullptr || bbox->find("min") == nullptr || bbox->find("max") == nullptr)
+    const Json *bbox = member(document, "bbox");
+    if (bbox == nullptr || member(*bbox, "min") == nullptr || member(*bbox, "max") == nullptr)
         fail(path, "missing 'bbox' with 'min' and 'max'");
-    const Position min_m = pointOf(*bbox->find("min"), path, "bbox min");
-    const Position max_m = pointOf(*bbox->find("max"), path, "bbox max");
+    const Position min_m = pointOf(member(*bbox, "min"), path, "bbox min");
+    const Position max_m = pointOf(member(*bbox, "max"), path, "bbox max");
     if (!(max_m.x() > min_m.x() && max_m.y() > min_m.y()))
         fail(path, "'bbox' max must lie above min on both axes");
     const double tolerance = cell_size_m;

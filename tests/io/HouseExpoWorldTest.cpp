@@ -49,8 +49,9 @@ TEST(HouseExpoWorld, NamesTheFileAndTheReasonForBadInput)
     };
     nbv_test::expectLoadError([] { nbv::loadHouseExpoWorld("/nonexistent/plan.json", 0.05); }, "/nonexistent/plan.json",
                               "not found");
-    expectError("truncated.json", R"({"verts": [[0, 0], [1, 0)", "JSON at byte");
-    expectError("not_json.json", "P5\n1 1\n255\n", "JSON at byte 0");
+    expectError("truncated.json", R"({"verts": [[0, 0], [1, 0)", "not valid JSON");
+    expectError("not_json.json", "P5\n1 1\n255\n",
+                "not valid JSON: [json.exception.parse_error.101] parse error at line 1");
     expectError("no_verts.json", R"({"bbox": {"min": [0, 0], "max": [1, 1]}})", "missing 'verts'");
     expectError("two_verts.json", R"({"verts": [[0, 0], [1, 1]], "bbox": {"min": [0, 0], "max": [1, 1]}})",
                 "at least 3");
@@ -63,5 +64,34 @@ TEST(HouseExpoWorld, NamesTheFileAndTheReasonForBadInput)
                 "outside 'bbox'");
     expectError("huge.json", R"({"verts": [[0, 0], [1e6, 0], [1, 1e6]], "bbox": {"min": [0, 0], "max": [1e6, 1e6]}})",
                 "too large");
-    expectError("deep.json", std::string(100, '[') + std::string(100, ']'), "nesting");
+    expectError("array.json", "[[0, 0], [1, 0], [1, 1]]", "missing 'verts'");
+}
+
+TEST(HouseExpoWorld, RefusesNumbersJsonDoesNotAllow)
+{
+    const auto expectRefused = [](const std::string &name, const std::string &number)
+    {
+        const std::string path = nbv_test::writeTempFile(
+            name, R"({"verts": [[0, 0], [)" + number + R"(, 0], [1, 1]], "bbox": {"min": [0, 0], "max": [1, 1]}})");
+        nbv_test::expectLoadError([&] { nbv::loadHouseExpoWorld(path, 0.05); }, path, "not valid JSON");
+    };
+    expectRefused("leading_zero.json", "01");
+    expectRefused("hex.json", "-0x10");
+    expectRefused("overflow.json", "1e999");
+}
+
+TEST(HouseExpoWorld, ReadsUnicodeEscapesInRoomNames)
+{
+    const std::string plan = R"({"verts": [[0, 0], [1, 0], [1, 1], [0, 1]], "bbox": {"min": [0, 0], "max": [1, 1]},
+                                 "room_category": {"caf\u00e9": [[0, 0, 1, 1]]}, "id": "\u00e9t\u00e9"})";
+    EXPECT_EQ(nbv::loadHouseExpoWorld(nbv_test::writeTempFile("unicode.json", plan), 0.1).world.freeCellCount(), 100u);
+}
+
+TEST(HouseExpoWorld, RefusesDeepNestingWithoutACrash)
+{
+    const std::string open = nbv_test::writeTempFile("deep_open.json", std::string(100000, '['));
+    nbv_test::expectLoadError([&] { nbv::loadHouseExpoWorld(open, 0.05); }, open, "not valid JSON");
+    const std::string closed =
+        nbv_test::writeTempFile("deep_closed.json", std::string(100000, '[') + std::string(100000, ']'));
+    nbv_test::expectLoadError([&] { nbv::loadHouseExpoWorld(closed, 0.05); }, closed, "missing 'verts'");
 }
