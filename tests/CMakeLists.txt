@@ -23,6 +23,7 @@ nbv_add_layer_tests(exploration nbv_exploration)
 nbv_add_layer_tests(navigation nbv_navigation)
 nbv_add_layer_tests(sim nbv_sim nbv_io)  # some tests load the bundled maze
 nbv_add_layer_tests(io nbv_io nbv_report)  # PNG test images are written with the report layer
+nbv_add_layer_tests(report nbv_report nlohmann_json::nlohmann_json)  # the test reads summary.json back
 nbv_add_layer_tests(ompl_plugins nbv_ompl_plugins)
 nbv_add_layer_tests(end_to_end nbv_ompl_adapter nbv_io)
 

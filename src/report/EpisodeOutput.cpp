@@ -1,11 +1,13 @@
 #include "nbv/report/EpisodeOutput.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <sstream>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 #include "nbv/report/MapRenderer.hpp"
 
@@ -22,35 +24,63 @@ std::ofstream openForWriting(const std::string &path)
     return file;
 }
 
-std::string jsonString(const std::string &text)
-{
-    std::ostringstream out;
-    out << '"';
-    for (char c : text)
-    {
-        if (c == '"' || c == '\\')
-            out << '\\' << c;
-        else if (static_cast<unsigned char>(c) < 0x20)
-            out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c) << std::dec;
-        else
-            out << c;
-    }
-    out << '"';
-    return out.str();
-}
+using Json = nlohmann::ordered_json;
 
-std::string jsonNumber(double value)
+/// A number as the summary gives it: ten significant digits, as summaries always had, so that runs compare digit for
+/// digit across versions (the digits beyond are float noise); null when it is not finite.
+Json summaryNumber(double value)
 {
     if (!std::isfinite(value))
-        return "null";
-    std::ostringstream out;
-    out << std::setprecision(10) << value;
-    return out.str();
+        return nullptr;
+    // to_chars and from_chars, unlike streams and stod, ignore the locale.
+    char digits[32];
+    const auto end = std::to_chars(std::begin(digits), std::end(digits), value, std::chars_format::general, 10).ptr;
+    double rounded = value;
+    std::from_chars(std::begin(digits), end, rounded);
+    return rounded;
 }
 
-std::string jsonNumberIf(bool present, double value)
+/// summaryNumber(value) where it was reached, else null.
+Json reachedNumber(bool reached, double value)
 {
-    return present ? jsonNumber(value) : "null";
+    return reached ? summaryNumber(value) : Json(nullptr);
+}
+
+Json thresholdSummary(const ThresholdResult &t)
+{
+    return Json{{"area_m2", summaryNumber(t.area_m2)},
+                {"reached", t.reached},
+                {"time_s", reachedNumber(t.reached, t.time_s)},
+                {"path_length_m", reachedNumber(t.reached, t.path_length_m)},
+                {"computation_s", reachedNumber(t.reached, t.computation_s)},
+                {"avg_speed_mps", reachedNumber(t.reached, t.averageSpeed())}};
+}
+
+Json episodeSummary(const EpisodeInfo &info, const EpisodeResult &result)
+{
+    Json summary{{"map", info.map},
+                 {"planner", info.planner},
+                 {"seed", info.seed},
+                 {"time_limit_s", summaryNumber(info.time_limit_s)},
+                 {"outcome", toString(result.outcome)},
+                 {"message", result.message},
+                 {"complete", result.outcome == EpisodeOutcome::ExplorationComplete},
+                 {"simulated_time_s", summaryNumber(result.simulated_time_s)},
+                 {"explored_area_m2", summaryNumber(result.explored_area_m2)},
+                 {"observable_area_m2", summaryNumber(result.observable_area_m2)},
+                 {"coverage", summaryNumber(result.coverage)},
+                 {"path_length_m", summaryNumber(result.path_length_m)},
+                 {"computation_s", summaryNumber(result.computation_s)},
+                 {"wall_time_s", summaryNumber(result.wall_time_s)},
+                 {"decisions", result.decisions},
+                 {"failed_goals", result.failed_goals},
+                 {"parameters", Json::object()},
+                 {"thresholds", Json::array()}};
+    for (const auto &[name, value] : info.parameters)
+        summary["parameters"][name] = value;
+    for (const ThresholdResult &t : result.thresholds)
+        summary["thresholds"].push_back(thresholdSummary(t));
+    return summary;
 }
 
 }  // namespace
@@ -69,40 +99,8 @@ void writeCoverageCsv(const std::string &path, const EpisodeResult &result)
 void writeSummaryJson(const std::string &path, const EpisodeInfo &info, const EpisodeResult &result)
 {
     std::ofstream file = openForWriting(path);
-    file << "{\n";
-    file << "  \"map\": " << jsonString(info.map) << ",\n";
-    file << "  \"planner\": " << jsonString(info.planner) << ",\n";
-    file << "  \"seed\": " << info.seed << ",\n";
-    file << "  \"time_limit_s\": " << jsonNumber(info.time_limit_s) << ",\n";
-    file << "  \"outcome\": " << jsonString(toString(result.outcome)) << ",\n";
-    file << "  \"message\": " << jsonString(result.message) << ",\n";
-    file << "  \"complete\": " << (result.outcome == EpisodeOutcome::ExplorationComplete ? "true" : "false") << ",\n";
-    file << "  \"simulated_time_s\": " << jsonNumber(result.simulated_time_s) << ",\n";
-    file << "  \"explored_area_m2\": " << jsonNumber(result.explored_area_m2) << ",\n";
-    file << "  \"observable_area_m2\": " << jsonNumber(result.observable_area_m2) << ",\n";
-    file << "  \"coverage\": " << jsonNumber(result.coverage) << ",\n";
-    file << "  \"path_length_m\": " << jsonNumber(result.path_length_m) << ",\n";
-    file << "  \"computation_s\": " << jsonNumber(result.computation_s) << ",\n";
-    file << "  \"wall_time_s\": " << jsonNumber(result.wall_time_s) << ",\n";
-    file << "  \"decisions\": " << result.decisions << ",\n";
-    file << "  \"failed_goals\": " << result.failed_goals << ",\n";
-    file << "  \"parameters\": {";
-    std::size_t written = 0;
-    for (const auto &[name, value] : info.parameters)
-        file << (written++ ? ", " : "") << jsonString(name) << ": " << jsonString(value);
-    file << "},\n";
-    file << "  \"thresholds\": [";
-    for (std::size_t i = 0; i < result.thresholds.size(); ++i)
-    {
-        const ThresholdResult &t = result.thresholds[i];
-        file << (i ? "," : "") << "\n    {\"area_m2\": " << jsonNumber(t.area_m2)
-             << ", \"reached\": " << (t.reached ? "true" : "false")
-             << ", \"time_s\": " << jsonNumberIf(t.reached, t.time_s)
-             << ", \"path_length_m\": " << jsonNumberIf(t.reached, t.path_length_m)
-             << ", \"computation_s\": " << jsonNumberIf(t.reached, t.computation_s)
-             << ", \"avg_speed_mps\": " << jsonNumberIf(t.reached, t.averageSpeed()) << "}";
-    }
-    file << (result.thresholds.empty() ? "" : "\n  ") << "]\n}\n";
+    // Bytes that are not UTF-8 (a map path in Latin-1) are replaced rather than failing the whole summary.
+    file << episodeSummary(info, result).dump(2, ' ', false, Json::error_handler_t::replace) << '\n';
     if (!file)
         throw std::runtime_error("cannot write '" + path + "'");
 }

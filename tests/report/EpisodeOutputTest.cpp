@@ -1,0 +1,59 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "nbv/report/EpisodeOutput.hpp"
+
+namespace
+{
+nbv::EpisodeResult twoThresholdResult()
+{
+    nbv::EpisodeResult result;
+    result.outcome = nbv::EpisodeOutcome::ExplorationComplete;
+    result.message = "said \"done\"\n";
+    result.path_length_m = 1.0 / 3.0;
+    result.coverage = std::nan("");
+    nbv::ThresholdResult reached;
+    reached.area_m2 = 10.0;
+    reached.reached = true;
+    reached.time_s = 4.0;
+    reached.path_length_m = 2.0;
+    result.thresholds = {reached, nbv::ThresholdResult{}};
+    return result;
+}
+
+}  // namespace
+
+TEST(EpisodeOutput, TheSummaryKeepsItsKeysInOrderAndNullsWhatWasNotReached)
+{
+    nbv::EpisodeInfo info;
+    info.map = "maps/m\xe9.yaml";  // Latin-1, not UTF-8: replaced, not fatal
+    info.planner = "overshoot_rrt";
+    info.parameters = {{"range", "1.5"}, {"gamma", "4"}};
+    const std::string path = testing::TempDir() + "/summary.json";
+    nbv::writeSummaryJson(path, info, twoThresholdResult());
+
+    std::ifstream file(path);
+    const nlohmann::ordered_json summary = nlohmann::ordered_json::parse(file);
+    std::vector<std::string> keys;
+    for (const auto &item : summary.items())
+        keys.push_back(item.key());
+    EXPECT_EQ(keys, (std::vector<std::string>{"map", "planner", "seed", "time_limit_s", "outcome", "message",
+                                              "complete", "simulated_time_s", "explored_area_m2", "observable_area_m2",
+                                              "coverage", "path_length_m", "computation_s", "wall_time_s", "decisions",
+                                              "failed_goals", "parameters", "thresholds"}));
+    EXPECT_EQ(summary["message"], "said \"done\"\n");
+    EXPECT_TRUE(summary["complete"].get<bool>());
+    EXPECT_TRUE(summary["coverage"].is_null());                       // not finite
+    EXPECT_EQ(summary["path_length_m"].get<double>(), 0.3333333333);  // ten significant digits
+    EXPECT_EQ(summary["parameters"].begin().key(), "gamma");
+    ASSERT_EQ(summary["thresholds"].size(), 2u);
+    EXPECT_DOUBLE_EQ(summary["thresholds"][0]["avg_speed_mps"].get<double>(), 0.5);
+    EXPECT_FALSE(summary["thresholds"][1]["reached"].get<bool>());
+    EXPECT_TRUE(summary["thresholds"][1]["time_s"].is_null());
+    EXPECT_TRUE(summary["thresholds"][1]["avg_speed_mps"].is_null());
+}
