@@ -1,3 +1,4 @@
+// Ours on purpose: PGM is a header and samples, and libnetpbm fails by exit() or longjmp where we must throw.
 #include <algorithm>
 #include <cctype>
 #include <fstream>

@@ -1,3 +1,4 @@
+// Through libpng on purpose: PNG's compression, filters and chunk checks are not ours to rewrite.
 #include <png.h>
 
 #include "GreyImage.hpp"
