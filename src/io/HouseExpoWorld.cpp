@@ -52,9 +52,7 @@ std::vector<Position> outlineOf(const Json &document, const std::string &path)
 /// numbers without the C locale.
 Json readJson(const std::string &path)
 {
-    std::ifstream file(path, std::ios::binary);
-    if (!file)
-        fail(path, "file not found or not readable");
+    std::ifstream file = loader::openForReading(path);
     try
     {
         return Json::parse(file);

@@ -10,4 +10,12 @@ std::string resolveRelative(const std::string &reference_file, const std::string
     return slash == std::string::npos ? relative : reference_file.substr(0, slash + 1) + relative;
 }
 
+std::ifstream openForReading(const std::string &path)
+{
+    std::ifstream file(path, std::ios::binary);
+    if (!file)
+        fail(path, "file not found or not readable");
+    return file;
+}
+
 }  // namespace nbv::loader

@@ -2,6 +2,7 @@
 
 // Small pieces shared by the map loaders, besides nbv/common/LoadError.hpp (YamlFile.hpp reads their YAML).
 
+#include <fstream>
 #include <string>
 
 #include "nbv/common/LoadError.hpp"
@@ -10,5 +11,8 @@ namespace nbv::loader
 {
 /// `relative` resolved against the directory of `reference_file` (unchanged when absolute).
 std::string resolveRelative(const std::string &reference_file, const std::string &relative);
+
+/// `path` opened for reading; fails "file not found or not readable" when it cannot be.
+std::ifstream openForReading(const std::string &path);
 
 }  // namespace nbv::loader

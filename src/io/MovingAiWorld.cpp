@@ -37,9 +37,7 @@ WorldFile loadMovingAiWorld(const std::string &path, double cell_size_m)
     if (!(cell_size_m > 0.0) || !std::isfinite(cell_size_m))
         throw std::invalid_argument("MovingAI cell size must be a positive number of metres, got " +
                                     std::to_string(cell_size_m));
-    std::ifstream file(path);
-    if (!file)
-        fail(path, "file not found or not readable");
+    std::ifstream file = loader::openForReading(path);
     std::string line;
     if (!std::getline(file, line) || line.rfind("type ", 0) != 0)
         fail(path, "not a MovingAI map (the first line must be 'type ...')");

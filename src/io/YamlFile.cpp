@@ -1,10 +1,9 @@
 #include "YamlFile.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <set>
 
-#include "nbv/common/LoadError.hpp"
+#include "LoaderSupport.hpp"
 
 namespace nbv::loader
 {
@@ -34,9 +33,7 @@ std::string where(const YAML::Mark &mark)
 
 YAML::Node parse(const std::string &path)
 {
-    std::ifstream file(path, std::ios::binary);
-    if (!file)
-        fail(path, "file not found or not readable");
+    std::ifstream file = openForReading(path);
     try
     {
         return YAML::Load(file);

@@ -8,6 +8,17 @@
 
 using nbv::CoverageThresholds;
 
+namespace
+{
+/// Expects the sidecar `content`, written as `name`, to be refused with `fragment` and its path in the message.
+void expectError(const std::string &name, const std::string &content, const std::string &fragment)
+{
+    const std::string path = nbv_test::writeTempFile(name, content);
+    nbv_test::expectLoadError([&] { nbv::loadMapDefaults(path); }, path, fragment);
+}
+
+}  // namespace
+
 TEST(CoverageThresholds, ConvertsPercentagesOfTheObservableArea)
 {
     const CoverageThresholds relative = CoverageThresholds::percent({50.0, 90.0});
@@ -57,11 +68,6 @@ TEST(MapDefaults, TheSidecarOverridesKeysInAMapServerYaml)
 
 TEST(MapDefaults, NamesTheFileAndTheReasonForBadValues)
 {
-    const auto expectError = [](const std::string &name, const std::string &content, const std::string &fragment)
-    {
-        const std::string path = nbv_test::writeTempFile(name, content);
-        nbv_test::expectLoadError([&] { nbv::loadMapDefaults(path); }, path, fragment);
-    };
     expectError("typo.yaml", "time_limit: 100\n", "unknown key 'time_limit'");
     expectError("both.yaml", "coverage_thresholds_m2: [1]\ncoverage_thresholds_percent: [50]\n", "not both");
     expectError("percent.yaml", "coverage_thresholds_percent: [50, 120]\n", "(0, 100]");
@@ -96,11 +102,6 @@ TEST(MapDefaults, AnEmptySidecarHasNoDefaults)
 
 TEST(MapDefaults, RefusesWrongTypesNamingTheKey)
 {
-    const auto expectError = [](const std::string &name, const std::string &content, const std::string &fragment)
-    {
-        const std::string path = nbv_test::writeTempFile(name, content);
-        nbv_test::expectLoadError([&] { nbv::loadMapDefaults(path); }, path, fragment);
-    };
     expectError("list_time.yaml", "time_limit_s: [100]\n", "'time_limit_s' must be a number, got a list");
     expectError("map_pose.yaml", "start_pose: {x: 1, y: 2, yaw: 0}\n", "'start_pose' must be a list");
     expectError("text_pose.yaml", "start_pose: [1, two, 0]\n", "item 1 of 'start_pose' must be a number");
