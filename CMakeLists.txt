@@ -19,6 +19,13 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 option(NBV_BUILD_TESTS "Build the unit tests" ON)
 option(NBV_BUILD_BENCHMARKS "Build the micro-benchmarks" ON)
+option(NBV_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
+
+if(NBV_SANITIZE)
+    # Every target, so that no uninstrumented code passes pointers around; undefined behaviour stops the test.
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(octomap REQUIRED)

@@ -3,6 +3,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/setup.sh"
+"$root/scripts/check_format.sh"
 "$root/scripts/configure_and_build.sh"
 cd "$root/build"
 ctest --output-on-failure -j "$(nproc 2>/dev/null || echo 2)"

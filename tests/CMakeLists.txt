@@ -14,7 +14,7 @@ function(nbv_add_layer_tests layer)
     target_link_libraries(test_${layer} PRIVATE ${ARGN} nbv_test_support GTest::gtest_main)
     target_compile_options(test_${layer} PRIVATE ${NBV_WARNINGS})
     target_compile_definitions(test_${layer} PRIVATE NBV_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
-    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
 nbv_add_layer_tests(common nbv_common)

@@ -62,8 +62,6 @@ public:
     const std::vector<Position> &path() const { return path_; }
     /// The clearance field both planners use.
     const ClearanceMap &clearance() const { return clearance_; }
-    /// The A* planner.
-    const AStarPlanner &globalPlanner() const { return global_planner_; }
 
 private:
     bool replan(const Pose2 &pose);

@@ -69,7 +69,8 @@ private:
     std::size_t explored_cells_{0};
 };
 
-/// The metrics of DESIGN.md at one coverage threshold: values when the explored area first reached it.
+/// The metrics at one coverage threshold (as summary.json reports them): the values when the explored area first
+/// reached it.
 struct ThresholdResult
 {
     /// The threshold as configured: "120 m^2" or "90 %".

@@ -34,7 +34,6 @@ private:
     /// For a straight motion: the last step in [0, limit] up to which FCL finds the way clear (0 is s1 itself).
     unsigned int lastClearStep(const ompl::base::State *s1, const ompl::base::State *s2, unsigned int segments,
                                unsigned int limit) const;
-    bool isStraight() const { return straight_; }
 
     const MapValidityChecker *checker_;
     bool straight_;

@@ -20,8 +20,6 @@ public:
     nbv::Position position(const ompl::base::State *state) const;
     /// Sets x and y; sets the heading too when the space has one.
     void set(ompl::base::State *state, const nbv::Position &position_m, double yaw_rad = 0.0) const;
-    /// True for SE2 and the spaces derived from it.
-    bool hasHeading() const { return kind_ == Kind::SE2; }
     /// The heading of a state (rad); 0 in spaces without one.
     double yaw(const ompl::base::State *state) const;
 
