@@ -7,18 +7,19 @@ target_include_directories(nbv_ompl_adapter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nbv_ompl_adapter PUBLIC nbv_ompl_plugins nbv_exploration)
 target_compile_options(nbv_ompl_adapter PRIVATE ${NBV_WARNINGS})
 
-# What both tools share: options, their parsing, and the episode set up from a map and its sidecar.
-add_library(nbv_app_support STATIC EpisodeSetup.cpp OptionParsing.cpp)
+# What the tools share: their options and how they are parsed (also by the tests), and the episode set up from a
+# map and its sidecar.
+add_library(nbv_app_support STATIC EpisodeSetup.cpp OptionParsing.cpp CommandLine.cpp BenchmarkOptions.cpp)
 target_include_directories(nbv_app_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(nbv_app_support PUBLIC nbv_io nbv_sim)
+target_link_libraries(nbv_app_support PUBLIC nbv_io nbv_sim nbv_ompl_adapter CLI11::CLI11)
 target_compile_options(nbv_app_support PRIVATE ${NBV_WARNINGS})
 
-add_executable(nbv_explore nbv_explore.cpp CommandLine.cpp)
+add_executable(nbv_explore nbv_explore.cpp)
 target_link_libraries(nbv_explore PRIVATE nbv_app_support nbv_ompl_adapter nbv_report)
 target_compile_definitions(nbv_explore PRIVATE ${NBV_APP_DEFINITIONS})
 target_compile_options(nbv_explore PRIVATE ${NBV_WARNINGS})
 
-add_executable(nbv_benchmark nbv_benchmark.cpp BenchmarkOptions.cpp)
+add_executable(nbv_benchmark nbv_benchmark.cpp)
 target_link_libraries(nbv_benchmark PRIVATE nbv_app_support nbv_ompl_adapter nbv_report Threads::Threads)
 target_compile_definitions(nbv_benchmark PRIVATE ${NBV_APP_DEFINITIONS})
 target_compile_options(nbv_benchmark PRIVATE ${NBV_WARNINGS})

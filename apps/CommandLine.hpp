@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "EpisodeSetup.hpp"
+#include "OmplGoalPlanner.hpp"
 #include "nbv/io/WorldLoader.hpp"
 
 namespace nbv_apps
@@ -26,7 +27,7 @@ struct ExploreOptions
     /// A .bt / .ot partial map to start from.
     std::string initial_map;
     bool charge_planning_time{false};
-    double planner_time_limit_s{5.0};
+    double planner_time_limit_s{nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s};
     bool quiet{false};
     bool help{false};
     bool list_planners{false};

@@ -14,6 +14,9 @@ namespace nbv_ompl
 /// How the episode runs an OMPL exploration planner.
 struct OmplPlannerConfig
 {
+    /// The wall-time budget of one decision when a tool is not told otherwise (s).
+    static constexpr double kDefaultTimeLimit_s = 5.0;
+
     /// A name from the planner registry.
     std::string planner{"overshoot_rrt"};
     /// OMPL parameters of the planner, by name.
@@ -21,7 +24,7 @@ struct OmplPlannerConfig
     /// Radius (m) of the footprint the planner checks states with.
     double robot_radius_m{0.2};
     /// Wall-time budget of one decision; the planner returns within it.
-    double time_limit_s{5.0};
+    double time_limit_s{kDefaultTimeLimit_s};
     /// Decision k of an episode is seeded with a value derived from (seed, k).
     unsigned int seed{1};
 };

@@ -82,7 +82,8 @@ nbv::EpisodeResult runTrial(const nbv::WorldFile &world, const std::string &plan
 {
     const nbv::EpisodeConfig config = nbv_apps::episodeConfigFor(world, seed, overrides);
     nbv_ompl::OmplGoalPlanner planner(
-        nbv_ompl::OmplPlannerConfig{planner_name, parameters, nbv::navigationFootprintRadius(config), 5.0, seed});
+        nbv_ompl::OmplPlannerConfig{planner_name, parameters, nbv::navigationFootprintRadius(config),
+                                    nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s, seed});
     nbv::Episode episode(world.world, planner, config);
     return episode.run();
 }
@@ -170,7 +171,9 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
         const auto parameters =
             options.parameters.count(planner) ? options.parameters.at(planner) : std::map<std::string, std::string>{};
         parameter_values.push_back(
-            nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{planner, parameters, 0.2, 5.0, 1}).parameterValues());
+            nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{planner, parameters, 0.2,
+                                                                  nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s, 1})
+                .parameterValues());
     }
     for (const auto &[planner, parameters] : options.parameters)
         if (std::find(options.planners.begin(), options.planners.end(), planner) == options.planners.end())

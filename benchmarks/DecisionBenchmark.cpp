@@ -130,7 +130,7 @@ int main(int argc, char **argv)
         }
         const nbv::Pose2 pose{std::stod(args[1]), std::stod(args[2]), std::stod(args[3])};
         unsigned int runs = 50;
-        double time_s = 5.0;
+        double time_s = nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s;
         std::string log = "decision.log";
         for (std::size_t i = 4; i + 1 < args.size(); i += 2)
         {
