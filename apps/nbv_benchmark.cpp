@@ -29,11 +29,24 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
+/// One map of the sweep, loaded once for all its trials.
+struct BenchmarkMap
+{
+    std::string path;
+    nbv::WorldFile world;
+    nbv_apps::EpisodeOverrides overrides;
+    /// The configuration with the base seed: its time limit, thresholds and laser go into the map's log.
+    nbv::EpisodeConfig config;
+};
+
+/// One episode of the sweep and, once it ran, what it measured or why it failed.
 struct Trial
 {
     std::size_t map;
     std::size_t planner;
     unsigned int seed;
+    std::optional<nbv::EpisodeResult> result;
+    std::string error;
 };
 
 std::string number(double value)
@@ -76,15 +89,27 @@ std::string now()
     return text;
 }
 
-nbv::EpisodeResult runTrial(const nbv::WorldFile &world, const std::string &planner_name,
-                            const std::map<std::string, std::string> &parameters, unsigned int seed,
-                            const nbv_apps::EpisodeOverrides &overrides)
+std::map<std::string, std::string> parametersOf(const nbv_apps::BenchmarkOptions &options, const std::string &planner)
 {
-    const nbv::EpisodeConfig config = nbv_apps::episodeConfigFor(world, seed, overrides);
-    nbv_ompl::OmplGoalPlanner planner(
-        nbv_ompl::OmplPlannerConfig{planner_name, parameters, nbv::navigationFootprintRadius(config),
-                                    nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s, seed});
-    nbv::Episode episode(world.world, planner, config);
+    const auto found = options.parameters.find(planner);
+    return found == options.parameters.end() ? std::map<std::string, std::string>{} : found->second;
+}
+
+/// The planner as an episode with `config` runs it: checking states with the navigation footprint.
+nbv_ompl::OmplPlannerConfig plannerConfigFor(const std::string &planner_name,
+                                             const std::map<std::string, std::string> &parameters,
+                                             const nbv::EpisodeConfig &config, unsigned int seed)
+{
+    return nbv_ompl::OmplPlannerConfig{planner_name, parameters, nbv::navigationFootprintRadius(config),
+                                       nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s, seed};
+}
+
+nbv::EpisodeResult runTrial(const BenchmarkMap &map, const std::string &planner_name,
+                            const std::map<std::string, std::string> &parameters, unsigned int seed)
+{
+    const nbv::EpisodeConfig config = nbv_apps::episodeConfigFor(map.world, seed, map.overrides);
+    nbv_ompl::OmplGoalPlanner planner(plannerConfigFor(planner_name, parameters, config, seed));
+    nbv::Episode episode(map.world.world, planner, config);
     return episode.run();
 }
 
@@ -154,82 +179,104 @@ void printProgress(std::size_t done, std::size_t total, double elapsed_s)
                  remaining_s);
 }
 
-int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_line)
+/// Every map with its episode configuration; a map that cannot be loaded or set up fails here, before any trial.
+std::vector<BenchmarkMap> loadMaps(const nbv_apps::BenchmarkOptions &options)
 {
-    std::vector<nbv::WorldFile> worlds;
-    std::vector<nbv_apps::EpisodeOverrides> overrides;
-    for (const std::string &map : options.maps)
+    std::vector<BenchmarkMap> maps;
+    for (const std::string &path : options.maps)
     {
-        worlds.push_back(nbv::loadWorld(map, options.load));
-        overrides.push_back(nbv_apps::EpisodeOverrides{std::nullopt, options.time_limit_s, std::nullopt});
-        nbv_apps::episodeConfigFor(worlds.back(), options.base_seed, overrides.back());  // a bad map fails here
+        BenchmarkMap map{path,
+                         nbv::loadWorld(path, options.load),
+                         nbv_apps::EpisodeOverrides{std::nullopt, options.time_limit_s, std::nullopt},
+                         {}};
+        map.config = nbv_apps::episodeConfigFor(map.world, options.base_seed, map.overrides);
+        maps.push_back(std::move(map));
     }
-    // Every planner and its parameters are checked before any trial runs; their values go into the log.
-    std::vector<std::map<std::string, std::string>> parameter_values;
-    for (const std::string &planner : options.planners)
-    {
-        const auto parameters =
-            options.parameters.count(planner) ? options.parameters.at(planner) : std::map<std::string, std::string>{};
-        parameter_values.push_back(
-            nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{planner, parameters, 0.2,
-                                                                  nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s, 1})
-                .parameterValues());
-    }
+    return maps;
+}
+
+/// Every planner with its parameters is built once, so a bad name or value fails before any trial runs; returns
+/// each planner's parameter values (defaults and the given ones) for the log.
+std::vector<std::map<std::string, std::string>> checkPlanners(const nbv_apps::BenchmarkOptions &options,
+                                                              const nbv::EpisodeConfig &config)
+{
     for (const auto &[planner, parameters] : options.parameters)
         if (std::find(options.planners.begin(), options.planners.end(), planner) == options.planners.end())
             throw std::invalid_argument("--param names planner '" + planner + "', which is not in --planners");
+    std::vector<std::map<std::string, std::string>> parameter_values;
+    for (const std::string &planner : options.planners)
+        parameter_values.push_back(
+            nbv_ompl::OmplGoalPlanner(plannerConfigFor(planner, parametersOf(options, planner), config, config.seed))
+                .parameterValues());
+    return parameter_values;
+}
 
+/// Trials k = 0 .. N-1 of every planner on every map, seeded base + k; with --shard, only this shard's share.
+std::vector<Trial> trialList(const nbv_apps::BenchmarkOptions &options, std::size_t map_count)
+{
     std::vector<Trial> trials;
     std::size_t index = 0;
-    for (std::size_t map = 0; map < worlds.size(); ++map)
+    for (std::size_t map = 0; map < map_count; ++map)
         for (std::size_t planner = 0; planner < options.planners.size(); ++planner)
             for (unsigned int k = 0; k < options.trials; ++k, ++index)
                 if (index % options.shard_count == options.shard_index - 1)
-                    trials.push_back(Trial{map, planner, options.base_seed + k});
+                    trials.push_back(Trial{map, planner, options.base_seed + k, std::nullopt, {}});
+    return trials;
+}
 
-    std::vector<std::optional<nbv::EpisodeResult>> results(trials.size());
-    std::vector<std::string> errors(trials.size());
-    std::atomic<std::size_t> next{0}, done{0};
-    const unsigned int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
-    const auto start = Clock::now();
-    std::vector<std::thread> workers;
-    for (unsigned int j = 0; j < std::min<std::size_t>(jobs, trials.size()); ++j)
-        workers.emplace_back(
-            [&]
-            {
-                for (std::size_t t = next++; t < trials.size(); t = next++)
-                {
-                    const Trial &trial = trials[t];
-                    const std::string &planner = options.planners[trial.planner];
-                    try
-                    {
-                        results[t] = runTrial(worlds[trial.map], planner,
-                                              options.parameters.count(planner) ? options.parameters.at(planner)
-                                                                                : std::map<std::string, std::string>{},
-                                              trial.seed, overrides[trial.map]);
-                    }
-                    catch (const std::exception &error)
-                    {
-                        errors[t] = error.what();
-                    }
-                    ++done;
-                }
-            });
-    // On a terminal the bar redraws in place; in a log file it gets a line per tenth of the trials.
+unsigned int workerCount(const nbv_apps::BenchmarkOptions &options)
+{
+    return options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+}
+
+/// Redraws the progress bar until `done` reaches `total`. On a terminal the bar redraws in place; in a log file it
+/// gets a line per tenth of the trials.
+void showProgressUntilDone(const std::atomic<std::size_t> &done, std::size_t total, Clock::time_point start)
+{
     const bool terminal = isatty(STDERR_FILENO) != 0;
     std::size_t reported = 0;
-    while (done < trials.size())
+    while (done < total)
     {
         const std::size_t finished = done;
-        if (!options.quiet && (terminal || finished * 10 / trials.size() > reported * 10 / trials.size()))
+        if (terminal || finished * 10 / total > reported * 10 / total)
         {
-            printProgress(finished, trials.size(), std::chrono::duration<double>(Clock::now() - start).count());
+            printProgress(finished, total, std::chrono::duration<double>(Clock::now() - start).count());
             if (!terminal)
                 std::fprintf(stderr, "\n");
             reported = finished;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(250));
     }
+}
+
+/// Runs the trials on `jobs` threads, each taking the next trial not yet started, and stores every trial's result
+/// or error in it. Returns the wall time of the whole sweep (s).
+double runTrials(const nbv_apps::BenchmarkOptions &options, const std::vector<BenchmarkMap> &maps, unsigned int jobs,
+                 std::vector<Trial> &trials)
+{
+    std::atomic<std::size_t> next{0}, done{0};
+    const auto work = [&]
+    {
+        for (std::size_t t = next++; t < trials.size(); t = next++, ++done)
+        {
+            Trial &trial = trials[t];
+            const std::string &planner = options.planners[trial.planner];
+            try
+            {
+                trial.result = runTrial(maps[trial.map], planner, parametersOf(options, planner), trial.seed);
+            }
+            catch (const std::exception &error)
+            {
+                trial.error = error.what();
+            }
+        }
+    };
+    const auto start = Clock::now();
+    std::vector<std::thread> workers;
+    for (unsigned int j = 0; j < std::min<std::size_t>(jobs, trials.size()); ++j)
+        workers.emplace_back(work);
+    if (!options.quiet)
+        showProgressUntilDone(done, trials.size(), start);
     for (std::thread &worker : workers)
         worker.join();
     const double total_s = std::chrono::duration<double>(Clock::now() - start).count();
@@ -238,96 +285,169 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
         printProgress(done, trials.size(), total_s);
         std::fprintf(stderr, "\n");
     }
-    for (std::size_t t = 0; t < trials.size(); ++t)
-        if (!errors[t].empty())
-            throw std::runtime_error("trial of " + options.planners[trials[t].planner] + " on " +
-                                     options.maps[trials[t].map] + " with seed " + std::to_string(trials[t].seed) +
-                                     " failed: " + errors[t]);
+    return total_s;
+}
 
-    std::filesystem::create_directories(options.out_dir);
+/// Throws naming the first trial that failed, if any did.
+void checkTrials(const nbv_apps::BenchmarkOptions &options, const std::vector<Trial> &trials)
+{
+    for (const Trial &trial : trials)
+        if (!trial.error.empty())
+            throw std::runtime_error("trial of " + options.planners[trial.planner] + " on " + options.maps[trial.map] +
+                                     " with seed " + std::to_string(trial.seed) + " failed: " + trial.error);
+}
+
+/// The experiment properties of a map's log: the map, the laser its episodes used, the shard and the thresholds.
+std::vector<std::pair<nbv::LogColumn, std::string>> experimentProperties(const nbv_apps::BenchmarkOptions &options,
+                                                                         const BenchmarkMap &map)
+{
+    const nbv::LaserConfig &laser = map.config.laser;
+    const nbv::CoverageThresholds &thresholds = map.config.thresholds;
+    std::vector<std::pair<nbv::LogColumn, std::string>> properties = {
+        {{"map", "VARCHAR(512)"}, map.path},
+        {{"resolution_m", "REAL"}, number(map.world.world.geometry().resolution())},
+        {{"laser_beams", "INTEGER"}, std::to_string(laser.beam_count)},
+        {{"laser_field_of_view_deg", "REAL"}, number(laser.field_of_view_rad * 180.0 / M_PI)},
+        {{"laser_range_m", "REAL"}, number(laser.range_max_m)},
+        {{"scan_rate_hz", "REAL"}, number(laser.scan_rate_hz)},
+        {{"shard", "VARCHAR(32)"}, std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count)},
+        {{"threshold_unit", "VARCHAR(16)"},
+         thresholds.unit == nbv::CoverageThresholds::Unit::SquareMetres ? "m2" : "percent"}};
+    for (std::size_t i = 0; i < thresholds.values.size(); ++i)
+        properties.push_back({{"threshold_" + std::to_string(i + 1), "REAL"}, number(thresholds.values[i])});
+    return properties;
+}
+
+/// The block of one planner on one map: its parameter values and a run with its progress per trial.
+nbv::LogPlanner plannerBlock(const std::string &name, const std::map<std::string, std::string> &parameter_values,
+                             const nbv::CoverageThresholds &thresholds, const std::vector<const Trial *> &trials)
+{
+    nbv::LogPlanner block;
+    block.name = name;
+    for (const auto &[parameter, value] : parameter_values)
+        block.settings.push_back(parameter + " = " + value);
+    block.run_columns = runColumns(thresholds);
+    block.progress_columns = {{"time", "REAL"},
+                              {"explored area", "REAL"},
+                              {"coverage", "REAL"},
+                              {"path length", "REAL"},
+                              {"computation time", "REAL"}};
+    for (const Trial *trial : trials)
+    {
+        block.runs.push_back(runRow(trial->seed, trial->result->trajectory.front(), *trial->result));
+        block.progress.push_back(progressSeries(*trial->result));
+    }
+    return block;
+}
+
+/// The trials of one planner on one map.
+std::vector<const Trial *> trialsOf(const std::vector<Trial> &trials, std::size_t map, std::size_t planner)
+{
+    std::vector<const Trial *> selected;
+    for (const Trial &trial : trials)
+        if (trial.map == map && trial.planner == planner)
+            selected.push_back(&trial);
+    return selected;
+}
+
+/// What the sweep as a whole puts into every map's log.
+struct SweepRecord
+{
+    std::string command_line;
+    std::vector<std::map<std::string, std::string>> parameter_values;  // per planner
+    std::vector<Trial> trials;
+    double total_s{0.0};
+};
+
+/// The log of map number `map`: its properties, and one block per planner that ran on it in this shard.
+nbv::LogExperiment experimentFor(const nbv_apps::BenchmarkOptions &options, const std::vector<BenchmarkMap> &maps,
+                                 std::size_t map, const SweepRecord &sweep)
+{
+    nbv::LogExperiment experiment;
+    experiment.name = std::filesystem::path(maps[map].path).stem().string();
+    experiment.properties = experimentProperties(options, maps[map]);
+    experiment.hostname = hostName();
+    experiment.date = now();
+    experiment.setup = sweep.command_line;
+    experiment.cpu_info = cpuInfo();
+    experiment.seed = std::to_string(options.base_seed);
+    experiment.time_limit_s = maps[map].config.time_limit_s;
+    experiment.run_count = static_cast<int>(options.trials);
+    experiment.total_time_s = sweep.total_s;
+    for (std::size_t planner = 0; planner < options.planners.size(); ++planner)
+    {
+        const std::vector<const Trial *> trials = trialsOf(sweep.trials, map, planner);
+        if (!trials.empty())
+            experiment.planners.push_back(plannerBlock(options.planners[planner], sweep.parameter_values[planner],
+                                                       maps[map].config.thresholds, trials));
+    }
+    return experiment;
+}
+
+/// OUT/<map>.log, or OUT/<map>.shardK-of-N.log for a shard.
+std::string logPath(const nbv_apps::BenchmarkOptions &options, const std::string &experiment_name)
+{
     const std::string shard_suffix = options.shard_count > 1 ? ".shard" + std::to_string(options.shard_index) + "-of-" +
                                                                    std::to_string(options.shard_count)
                                                              : "";
-    for (std::size_t map = 0; map < worlds.size(); ++map)
+    return options.out_dir + "/" + experiment_name + shard_suffix + ".log";
+}
+
+void writeLog(const nbv::LogExperiment &experiment, const std::string &path)
+{
+    std::ofstream log(path);
+    if (!log)
+        throw std::runtime_error("cannot write benchmark log '" + path + "'");
+    nbv::writeOmplBenchmarkLog(log, experiment);
+}
+
+/// Per planner that ran on map number `map`, how many of its trials reached each threshold and their mean time.
+void printThresholdSummary(const nbv_apps::BenchmarkOptions &options, const nbv::CoverageThresholds &thresholds,
+                           const std::vector<Trial> &trials, std::size_t map)
+{
+    for (std::size_t planner = 0; planner < options.planners.size(); ++planner)
     {
-        const nbv::WorldFile &world = worlds[map];
-        const nbv::EpisodeConfig config = nbv_apps::episodeConfigFor(world, options.base_seed, overrides[map]);
-        const nbv::CoverageThresholds &thresholds = config.thresholds;
-        const nbv::LaserConfig laser;
-        nbv::LogExperiment experiment;
-        experiment.name = std::filesystem::path(options.maps[map]).stem().string();
-        experiment.properties = {{{"map", "VARCHAR(512)"}, options.maps[map]},
-                                 {{"resolution_m", "REAL"}, number(world.world.geometry().resolution())},
-                                 {{"laser_beams", "INTEGER"}, std::to_string(laser.beam_count)},
-                                 {{"laser_field_of_view_deg", "REAL"}, number(laser.field_of_view_rad * 180.0 / M_PI)},
-                                 {{"laser_range_m", "REAL"}, number(laser.range_max_m)},
-                                 {{"scan_rate_hz", "REAL"}, number(laser.scan_rate_hz)},
-                                 {{"shard", "VARCHAR(32)"},
-                                  std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count)}};
-        experiment.properties.push_back(
-            {{"threshold_unit", "VARCHAR(16)"},
-             thresholds.unit == nbv::CoverageThresholds::Unit::SquareMetres ? "m2" : "percent"});
+        const std::vector<const Trial *> ran = trialsOf(trials, map, planner);
+        if (ran.empty())
+            continue;
+        std::printf("  %-18s", options.planners[planner].c_str());
         for (std::size_t i = 0; i < thresholds.values.size(); ++i)
-            experiment.properties.push_back(
-                {{"threshold_" + std::to_string(i + 1), "REAL"}, number(thresholds.values[i])});
-        experiment.hostname = hostName();
-        experiment.date = now();
-        experiment.setup = command_line;
-        experiment.cpu_info = cpuInfo();
-        experiment.seed = std::to_string(options.base_seed);
-        experiment.time_limit_s = config.time_limit_s;
-        experiment.run_count = static_cast<int>(options.trials);
-        experiment.total_time_s = total_s;
-        for (std::size_t planner = 0; planner < options.planners.size(); ++planner)
         {
-            nbv::LogPlanner block;
-            block.name = options.planners[planner];
-            for (const auto &[name, value] : parameter_values[planner])
-                block.settings.push_back(name + " = " + value);
-            block.run_columns = runColumns(thresholds);
-            block.progress_columns = {{"time", "REAL"},
-                                      {"explored area", "REAL"},
-                                      {"coverage", "REAL"},
-                                      {"path length", "REAL"},
-                                      {"computation time", "REAL"}};
-            for (std::size_t t = 0; t < trials.size(); ++t)
-                if (trials[t].map == map && trials[t].planner == planner)
+            int reached = 0;
+            double time_sum = 0.0;
+            for (const Trial *trial : ran)
+                if (trial->result->thresholds[i].reached)
                 {
-                    block.runs.push_back(runRow(trials[t].seed, results[t]->trajectory.front(), *results[t]));
-                    block.progress.push_back(progressSeries(*results[t]));
+                    ++reached;
+                    time_sum += trial->result->thresholds[i].time_s;
                 }
-            if (!block.runs.empty())
-                experiment.planners.push_back(std::move(block));
+            std::printf("  %s: %d/%zu reached", thresholds.label(i).c_str(), reached, ran.size());
+            if (reached > 0)
+                std::printf(" (mean %.0f s)", time_sum / reached);
         }
-        const std::string path = options.out_dir + "/" + experiment.name + shard_suffix + ".log";
-        std::ofstream log(path);
-        if (!log)
-            throw std::runtime_error("cannot write benchmark log '" + path + "'");
-        nbv::writeOmplBenchmarkLog(log, experiment);
+        std::printf("\n");
+    }
+}
+
+int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_line)
+{
+    const std::vector<BenchmarkMap> maps = loadMaps(options);
+    SweepRecord sweep{command_line, checkPlanners(options, maps.front().config), trialList(options, maps.size()), 0.0};
+    const unsigned int jobs = workerCount(options);
+    sweep.total_s = runTrials(options, maps, jobs, sweep.trials);
+    checkTrials(options, sweep.trials);
+
+    std::filesystem::create_directories(options.out_dir);
+    for (std::size_t map = 0; map < maps.size(); ++map)
+    {
+        const nbv::LogExperiment experiment = experimentFor(options, maps, map, sweep);
+        const std::string path = logPath(options, experiment.name);
+        writeLog(experiment, path);
         std::printf("%s: %zu planners, written to %s\n", experiment.name.c_str(), experiment.planners.size(),
                     path.c_str());
-        for (const nbv::LogPlanner &block : experiment.planners)
-        {
-            std::printf("  %-18s", block.name.c_str());
-            for (std::size_t i = 0; i < thresholds.values.size(); ++i)
-            {
-                int reached = 0;
-                double time_sum = 0.0;
-                for (std::size_t t = 0; t < trials.size(); ++t)
-                    if (trials[t].map == map && options.planners[trials[t].planner] == block.name &&
-                        results[t]->thresholds[i].reached)
-                    {
-                        ++reached;
-                        time_sum += results[t]->thresholds[i].time_s;
-                    }
-                std::printf("  %s: %d/%zu reached", thresholds.label(i).c_str(), reached, block.runs.size());
-                if (reached > 0)
-                    std::printf(" (mean %.0f s)", time_sum / reached);
-            }
-            std::printf("\n");
-        }
+        printThresholdSummary(options, maps[map].config.thresholds, sweep.trials, map);
     }
-    std::printf("%zu trials in %.1f s of wall time on %u threads\n", trials.size(), total_s, jobs);
+    std::printf("%zu trials in %.1f s of wall time on %u threads\n", sweep.trials.size(), sweep.total_s, jobs);
     return 0;
 }
 
