@@ -22,7 +22,7 @@ struct BenchmarkOptions
     /// Simulated seconds per trial; unset: each map's own time_limit_s, or 900.
     std::optional<double> time_limit_s;
     unsigned int base_seed{1};
-    unsigned int jobs{0};  // 0: all cores
+    unsigned int jobs{0};  ///< parallel trials; 0: one per core
     unsigned int shard_index{1};
     unsigned int shard_count{1};
     std::string out_dir{"results/benchmark"};
@@ -30,8 +30,11 @@ struct BenchmarkOptions
     bool help{false};
 };
 
-/// Throws std::invalid_argument naming the option and the reason on bad input.
-BenchmarkOptions parseBenchmarkOptions(int argc, char **argv, const std::string &default_map);
+/// Parses the command line (`--name value`, `--name=value`, `-j N` or `-jN`); `default_map` is --maps' default.
+/// Throws std::invalid_argument naming the option and the reason on bad input; sets `help` (and checks nothing more)
+/// for --help.
+BenchmarkOptions parseBenchmarkOptions(int argc, const char *const *argv, const std::string &default_map);
+/// The --help text, generated from the option definitions with their units and defaults.
 std::string benchmarkUsage(const std::string &default_map);
 
 }  // namespace nbv_apps

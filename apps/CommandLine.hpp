@@ -33,8 +33,11 @@ struct ExploreOptions
     bool list_planners{false};
 };
 
-/// Parses the command line; throws std::invalid_argument naming the option and the reason on bad input.
-ExploreOptions parseExploreOptions(int argc, char **argv, const std::string &default_map);
+/// Parses the command line (`--name value` or `--name=value`); `default_map` is --map's default. Throws
+/// std::invalid_argument naming the option and the reason on bad input; sets `help` (and checks nothing more) for
+/// --help.
+ExploreOptions parseExploreOptions(int argc, const char *const *argv, const std::string &default_map);
+/// The --help text, generated from the option definitions with their units and defaults.
 std::string exploreUsage(const std::string &default_map);
 
 }  // namespace nbv_apps

@@ -91,11 +91,82 @@ nbv::HeightBand parseHeightBand(const std::string &option, const std::string &te
     return nbv::HeightBand{heights[0], heights[1]};
 }
 
-std::string ArgumentCursor::value()
+double parseNonNegative(const std::string &option, const std::string &text)
 {
-    if (index_ + 1 >= argc_)
-        throw std::invalid_argument(option() + " needs a value");
-    return argv_[++index_];
+    const double value = parseNumber(option, text);
+    if (value < 0.0)
+        throw std::invalid_argument(option + " must not be negative, got '" + text + "'");
+    return value;
+}
+
+std::string UsageFormatter::make_option_opts(const CLI::Option *option) const
+{
+    return option->get_type_size() == 0 ? "" : " " + option->get_type_name();
+}
+
+std::string UsageFormatter::make_option_desc(const CLI::Option *option) const
+{
+    const std::string &default_text = option->get_default_str();
+    return option->get_description() + (default_text.empty() ? "" : "; default " + default_text);
+}
+
+std::unique_ptr<CLI::App> makeCommandLine(const std::string &name, const std::string &description)
+{
+    auto app = std::make_unique<CLI::App>(description, name);
+    app->formatter(std::make_shared<UsageFormatter>());
+    app->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    app->set_help_flag("-h,--help", "this text");
+    app->allow_extras();
+    return app;
+}
+
+CommandLineRequest parseCommandLine(CLI::App &app, int argc, const char *const *argv)
+{
+    try
+    {
+        app.parse(argc, argv);
+    }
+    catch (const CLI::CallForHelp &)
+    {
+        return CommandLineRequest::Help;
+    }
+    catch (const CLI::ParseError &error)
+    {
+        throw std::invalid_argument(error.what());
+    }
+    const std::vector<std::string> extras = app.remaining();
+    if (extras.empty())
+        return CommandLineRequest::Run;
+    const std::string &extra = extras.front();
+    if (extra.size() > 1 && extra[0] == '-')
+        throw std::invalid_argument("unknown option '" + extra.substr(0, extra.find('=')) + "' (see --help)");
+    throw std::invalid_argument("unexpected argument '" + extra + "' (see --help)");
+}
+
+std::string defaultText(const std::vector<std::string> &items)
+{
+    std::string text;
+    for (const std::string &item : items)
+        text += (text.empty() ? "" : ",") + item;
+    return text;
+}
+
+CLI::Option *addRepeatableOption(CLI::App &app, const std::string &name, const std::string &value_name,
+                                 std::function<void(const std::string &)> take, const std::string &description)
+{
+    return app
+        .add_option_function<std::vector<std::string>>(
+            name,
+            [take](const std::vector<std::string> &texts)
+            {
+                for (const std::string &text : texts)
+                    take(text);
+            },
+            description)
+        ->type_name(value_name)
+        ->expected(1)
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
 }  // namespace nbv_apps
