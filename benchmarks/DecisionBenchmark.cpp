@@ -3,6 +3,7 @@
 //
 //   nbv_decision_benchmark --make-snapshots DIR     explore the maze and save maps at about 10, 50 and 80 % coverage
 //   nbv_decision_benchmark SNAPSHOT.bt X Y YAW [--runs N] [--time S] [--out LOG]
+//   nbv_decision_benchmark --help
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -15,9 +16,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "OmplGoalPlanner.hpp"
+#include "OptionParsing.hpp"
 #include "nbv/io/MapServerLoader.hpp"
 #include "nbv/sim/Episode.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
@@ -111,6 +114,46 @@ int benchmarkDecision(const std::string &snapshot, const nbv::Pose2 &pose, unsig
     return 0;
 }
 
+/// What the command line asks for: the snapshots made, or one decision benchmarked.
+struct DecisionOptions
+{
+    std::string snapshot_dir;
+    std::string snapshot;
+    std::optional<double> x_m, y_m, yaw_rad;
+    unsigned int runs{50};
+    double time_s{nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s};
+    std::string log{"decision.log"};
+};
+
+/// The options, or nothing when --help printed them; throws std::invalid_argument naming what is wrong.
+std::optional<DecisionOptions> parseDecisionOptions(int argc, const char *const *argv)
+{
+    DecisionOptions options;
+    const auto app = nbv_apps::makeCommandLine(
+        "nbv_decision_benchmark",
+        "Solves one next-best-view decision many times with every planner, from a pose of a saved partial map, and "
+        "logs it in OMPL's benchmark format; or, with --make-snapshots, saves such maps of the maze.");
+    app->add_option("--make-snapshots", options.snapshot_dir,
+                    "explore the maze and save maps at about 10, 50 and 80 % coverage into DIR")
+        ->type_name("DIR");
+    app->add_option("SNAPSHOT", options.snapshot, "saved partial map (.bt) to plan on")->type_name("FILE");
+    nbv_apps::addOption(*app, "X", "M", options.x_m, nbv_apps::parseNumber, "robot x (m)");
+    nbv_apps::addOption(*app, "Y", "M", options.y_m, nbv_apps::parseNumber, "robot y (m)");
+    nbv_apps::addOption(*app, "YAW", "RAD", options.yaw_rad, nbv_apps::parseNumber, "robot heading (rad)");
+    nbv_apps::addOption(*app, "--runs", "N", options.runs, nbv_apps::countAtLeast(1), "runs per planner");
+    nbv_apps::addOption(*app, "--time", "S", options.time_s, nbv_apps::parsePositive,
+                        "wall-time budget (s) of one decision");
+    app->add_option("--out", options.log, "benchmark log")->type_name("LOG")->capture_default_str();
+    if (nbv_apps::parseCommandLine(*app, argc, argv) == nbv_apps::CommandLineRequest::Help)
+    {
+        std::cout << app->help();
+        return std::nullopt;
+    }
+    if (options.snapshot_dir.empty() && !options.yaw_rad)
+        throw std::invalid_argument("expects SNAPSHOT.bt X Y YAW, or --make-snapshots DIR (see --help)");
+    return options;
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -119,31 +162,13 @@ int main(int argc, char **argv)
     ompl::RNG::setSeed(1);
     try
     {
-        const std::vector<std::string> args(argv + 1, argv + argc);
-        if (args.size() == 2 && args[0] == "--make-snapshots")
-            return makeSnapshots(args[1]);
-        if (args.size() < 4)
-        {
-            std::cerr << "usage: nbv_decision_benchmark --make-snapshots DIR\n"
-                         "       nbv_decision_benchmark SNAPSHOT.bt X Y YAW [--runs N] [--time S] [--out LOG]\n";
-            return 1;
-        }
-        const nbv::Pose2 pose{std::stod(args[1]), std::stod(args[2]), std::stod(args[3])};
-        unsigned int runs = 50;
-        double time_s = nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s;
-        std::string log = "decision.log";
-        for (std::size_t i = 4; i + 1 < args.size(); i += 2)
-        {
-            if (args[i] == "--runs")
-                runs = static_cast<unsigned int>(std::stoul(args[i + 1]));
-            else if (args[i] == "--time")
-                time_s = std::stod(args[i + 1]);
-            else if (args[i] == "--out")
-                log = args[i + 1];
-            else
-                throw std::invalid_argument("unknown option '" + args[i] + "'");
-        }
-        return benchmarkDecision(args[0], pose, runs, time_s, log);
+        const std::optional<DecisionOptions> options = parseDecisionOptions(argc, argv);
+        if (!options)
+            return 0;
+        if (!options->snapshot_dir.empty())
+            return makeSnapshots(options->snapshot_dir);
+        return benchmarkDecision(options->snapshot, nbv::Pose2{*options->x_m, *options->y_m, *options->yaw_rad},
+                                 options->runs, options->time_s, options->log);
     }
     catch (const std::exception &error)
     {

@@ -4,7 +4,7 @@
 // time. Target (issue "Real environments"): well under a second for the Willow Garage map, and episodes at least
 // 100x faster than real time.
 //
-//   map_load_benchmark [--repeat N] [--episode S] MAP...
+//   map_load_benchmark [--repeat N] [--episode S] MAP...     (--help for the details)
 
 #include <ompl/util/Console.h>
 
@@ -12,10 +12,12 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "OmplGoalPlanner.hpp"
+#include "OptionParsing.hpp"
 #include "nbv/io/WorldLoader.hpp"
 #include "nbv/sim/Episode.hpp"
 #include "nbv/sim/StartPose.hpp"
@@ -25,10 +27,10 @@ namespace
 using Clock = std::chrono::steady_clock;
 
 template <typename Work>
-double medianSeconds(int repeat, Work &&work)
+double medianSeconds(unsigned int repeat, Work &&work)
 {
     std::vector<double> seconds;
-    for (int i = 0; i < repeat; ++i)
+    for (unsigned int i = 0; i < repeat; ++i)
     {
         const auto start = Clock::now();
         work();
@@ -38,7 +40,7 @@ double medianSeconds(int repeat, Work &&work)
     return seconds[seconds.size() / 2];
 }
 
-void measureMap(const std::string &path, int repeat, double episode_s)
+void measureMap(const std::string &path, unsigned int repeat, double episode_s)
 {
     nbv::WorldFile file;
     const double load_s = medianSeconds(repeat, [&] { file = nbv::loadWorld(path); });
@@ -61,7 +63,7 @@ void measureMap(const std::string &path, int repeat, double episode_s)
     std::printf("%s\n  world %d x %d cells of %.3f m (%.1f x %.1f m), %.1f m^2 free, observable %.1f m^2\n",
                 path.c_str(), grid.width(), grid.height(), grid.resolution(), grid.width() * grid.resolution(),
                 grid.height() * grid.resolution(), file.world.freeCellCount() * grid.cellArea(), observable_m2);
-    std::printf("  load %.1f ms, start pose %.1f ms, observable area %.1f ms: total %.1f ms (median of %d)\n",
+    std::printf("  load %.1f ms, start pose %.1f ms, observable area %.1f ms: total %.1f ms (median of %u)\n",
                 1e3 * load_s, 1e3 * start_s, 1e3 * observable_s, 1e3 * (load_s + start_s + observable_s), repeat);
     if (episode_s <= 0.0)
         return;
@@ -77,31 +79,48 @@ void measureMap(const std::string &path, int repeat, double episode_s)
                 nbv::toString(result.outcome), 100.0 * result.coverage);
 }
 
+/// What to measure: the maps, how often, and how long an episode on each (0: none).
+struct MapLoadOptions
+{
+    std::vector<std::string> maps;
+    unsigned int repeat{5};
+    double episode_s{0.0};
+};
+
+/// The options, or nothing when --help printed them; throws std::invalid_argument naming what is wrong.
+std::optional<MapLoadOptions> parseMapLoadOptions(int argc, const char *const *argv)
+{
+    MapLoadOptions options;
+    const auto app = nbv_apps::makeCommandLine(
+        "map_load_benchmark",
+        "Times loading each map, drawing a start pose and building the observable area (median of --repeat runs); "
+        "with --episode, also runs one overshoot-RRT episode and reports its speed against real time.");
+    nbv_apps::addOption(*app, "--repeat", "N", options.repeat, nbv_apps::countAtLeast(1), "timed runs per step");
+    nbv_apps::addOption(*app, "--episode", "S", options.episode_s, nbv_apps::parseNonNegative,
+                        "simulated seconds of the episode on each map, 0: none");
+    app->add_option("MAP", options.maps, "maps, in any format nbv_explore reads")->type_name("FILE");
+    if (nbv_apps::parseCommandLine(*app, argc, argv) == nbv_apps::CommandLineRequest::Help)
+    {
+        std::cout << app->help();
+        return std::nullopt;
+    }
+    if (options.maps.empty())
+        throw std::invalid_argument("expects at least one MAP (see --help)");
+    return options;
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    int repeat = 5;
-    double episode_s = 0.0;
-    std::vector<std::string> maps;
     try
     {
-        for (int i = 1; i < argc; ++i)
-        {
-            const std::string argument = argv[i];
-            if ((argument == "--repeat" || argument == "--episode") && i + 1 < argc)
-                (argument == "--repeat" ? repeat = std::max(1, std::stoi(argv[++i]))
-                                        : episode_s = std::stod(argv[++i]));
-            else if (argument.rfind("--", 0) == 0)
-                throw std::invalid_argument("unknown option '" + argument + "'");
-            else
-                maps.push_back(argument);
-        }
-        if (maps.empty())
-            throw std::invalid_argument("usage: map_load_benchmark [--repeat N] [--episode S] MAP...");
-        for (const std::string &map : maps)
-            measureMap(map, repeat, episode_s);
+        const std::optional<MapLoadOptions> options = parseMapLoadOptions(argc, argv);
+        if (!options)
+            return 0;
+        for (const std::string &map : options->maps)
+            measureMap(map, options->repeat, options->episode_s);
         return 0;
     }
     catch (const std::exception &error)
