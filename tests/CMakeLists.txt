@@ -25,6 +25,7 @@ nbv_add_layer_tests(sim nbv_sim nbv_io)  # some tests load the bundled maze
 nbv_add_layer_tests(io nbv_io nbv_report)  # PNG test images are written with the report layer
 nbv_add_layer_tests(ompl_plugins nbv_ompl_plugins)
 nbv_add_layer_tests(end_to_end nbv_ompl_adapter nbv_io)
+nbv_add_layer_tests(apps nbv_app_support)
 
 # The command-line tool, as a user runs it.
 add_test(NAME nbv_explore.help COMMAND nbv_explore --help)
@@ -123,3 +124,16 @@ if(NBV_DOXYGEN)
 else()
     add_test(NAME docs.doxygen COMMAND sh -c "echo 'doxygen not found: run scripts/setup.sh' && exit 1")
 endif()
+
+# The tools' options as CLI11 parses them: --name=value, attached short values, generated help, unknown options named.
+add_test(NAME nbv_explore.equals_form
+         COMMAND nbv_explore --seed=3 --time-limit=5 --quiet --out=${CMAKE_BINARY_DIR}/test_out/equals_form)
+set_tests_properties(nbv_explore.equals_form PROPERTIES PASS_REGULAR_EXPRESSION "seed 3, start .* after 5 s simulated")
+add_test(NAME nbv_explore.rejects_unknown_option COMMAND nbv_explore --no-such-option=1)
+set_tests_properties(nbv_explore.rejects_unknown_option PROPERTIES
+                     PASS_REGULAR_EXPRESSION "unknown option '--no-such-option' \\(see --help\\)")
+add_test(NAME nbv_benchmark.help COMMAND nbv_benchmark --help)
+set_tests_properties(nbv_benchmark.help PROPERTIES PASS_REGULAR_EXPRESSION "-j N +parallel trials, 0: one per core")
+add_test(NAME nbv_benchmark.rejects_bad_jobs COMMAND nbv_benchmark -jx)
+set_tests_properties(nbv_benchmark.rejects_bad_jobs PROPERTIES
+                     PASS_REGULAR_EXPRESSION "-j expects a whole number of at least 0, got 'x'")

@@ -1,0 +1,85 @@
+#include <gtest/gtest.h>
+
+#include "BenchmarkOptions.hpp"
+#include "CommandLineSupport.hpp"
+
+namespace
+{
+nbv_apps::BenchmarkOptions parse(const std::vector<std::string> &arguments)
+{
+    return nbv_test::parseArguments(nbv_apps::parseBenchmarkOptions, arguments);
+}
+
+void expectRefused(const std::vector<std::string> &arguments, const std::string &fragment)
+{
+    nbv_test::expectRefused(nbv_apps::parseBenchmarkOptions, arguments, fragment);
+}
+
+}  // namespace
+
+TEST(BenchmarkOptions, DefaultsWithoutArguments)
+{
+    const nbv_apps::BenchmarkOptions options = parse({});
+    EXPECT_EQ(options.maps, std::vector<std::string>{"default.yaml"});
+    EXPECT_EQ(options.planners.size(), 4u);
+    EXPECT_EQ(options.trials, 20u);
+    EXPECT_EQ(options.jobs, 0u);
+    EXPECT_EQ(options.shard_count, 1u);
+}
+
+TEST(BenchmarkOptions, ShortOptionTakesAnAttachedOrSeparateValue)
+{
+    EXPECT_EQ(parse({"-j0"}).jobs, 0u);
+    EXPECT_EQ(parse({"-j", "2"}).jobs, 2u);
+    EXPECT_EQ(parse({"-j3"}).jobs, 3u);
+}
+
+TEST(BenchmarkOptions, TakesValuesAfterEquals)
+{
+    const nbv_apps::BenchmarkOptions options =
+        parse({"--seed=3", "--trials=2", "--maps=a.yaml,b.bt", "--planners", "rh_nbv", "--shard=2/4"});
+    EXPECT_EQ(options.base_seed, 3u);
+    EXPECT_EQ(options.trials, 2u);
+    EXPECT_EQ(options.maps, (std::vector<std::string>{"a.yaml", "b.bt"}));
+    EXPECT_EQ(options.planners, std::vector<std::string>{"rh_nbv"});
+    EXPECT_EQ(options.shard_index, 2u);
+    EXPECT_EQ(options.shard_count, 4u);
+}
+
+TEST(BenchmarkOptions, ParamIsRepeatablePerPlanner)
+{
+    const nbv_apps::BenchmarkOptions options =
+        parse({"--param", "overshoot_rrt.range=2", "--param=rh_nbv.range=3", "--param", "overshoot_rrt.goal_bias=0"});
+    EXPECT_EQ(options.parameters.at("overshoot_rrt").size(), 2u);
+    EXPECT_EQ(options.parameters.at("rh_nbv").at("range"), "3");
+}
+
+TEST(BenchmarkOptions, RefusesBadNumbersNamingTheOption)
+{
+    expectRefused({"-j", "x"}, "-j expects a whole number of at least 0, got 'x'");
+    expectRefused({"--time-limit=abc"}, "--time-limit expects a number, got 'abc'");
+}
+
+TEST(BenchmarkOptions, RefusesValuesOutOfRange)
+{
+    expectRefused({"--trials", "0"}, "--trials expects a whole number of at least 1, got '0'");
+    expectRefused({"-j-1"}, "-j expects a whole number of at least 0, got '-1'");
+    expectRefused({"--shard", "3/2"}, "--shard K/N needs K <= N, got '3/2'");
+    expectRefused({"--planners", ","}, "--planners needs at least one planner");
+}
+
+TEST(BenchmarkOptions, RefusesUnknownOptionsAndMalformedValues)
+{
+    expectRefused({"--jobs", "2"}, "unknown option '--jobs'");
+    expectRefused({"--shard", "1"}, "--shard expects K/N, got '1'");
+    expectRefused({"--param", "range=2"}, "--param expects PLANNER.NAME=VALUE");
+}
+
+TEST(BenchmarkOptions, HelpIsGeneratedWithUnitsAndDefaults)
+{
+    EXPECT_TRUE(parse({"--help"}).help);
+    const std::string usage = nbv_apps::benchmarkUsage("default.yaml");
+    EXPECT_NE(usage.find("-j N"), std::string::npos) << usage;
+    EXPECT_NE(usage.find("--trials N"), std::string::npos) << usage;
+    EXPECT_NE(usage.find("default 20"), std::string::npos) << usage;
+}
