@@ -1,6 +1,7 @@
 #include "OptionParsing.hpp"
 
 #include <cmath>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -141,6 +142,14 @@ CommandLineRequest parseCommandLine(CLI::App &app, int argc, const char *const *
     if (extra.size() > 1 && extra[0] == '-')
         throw std::invalid_argument("unknown option '" + extra.substr(0, extra.find('=')) + "' (see --help)");
     throw std::invalid_argument("unexpected argument '" + extra + "' (see --help)");
+}
+
+bool parseOrPrintHelp(CLI::App &app, int argc, const char *const *argv)
+{
+    if (parseCommandLine(app, argc, argv) == CommandLineRequest::Run)
+        return true;
+    std::cout << app.help();
+    return false;
 }
 
 std::string defaultText(const std::vector<std::string> &items)

@@ -64,6 +64,8 @@ enum class CommandLineRequest
 /// Parses argv with `app`. Help wins over everything but a bad value. Throws std::invalid_argument naming the option
 /// and the reason: a value its parser refuses, a missing value, an unknown option or an unexpected argument.
 CommandLineRequest parseCommandLine(CLI::App &app, int argc, const char *const *argv);
+/// parseCommandLine for a tool with nothing else to do on --help: prints the help and returns false then.
+bool parseOrPrintHelp(CLI::App &app, int argc, const char *const *argv);
 
 /// How the default of an option is shown: the value, or nothing when it is unset (the description says why).
 template <typename T>

@@ -144,11 +144,8 @@ std::optional<DecisionOptions> parseDecisionOptions(int argc, const char *const 
     nbv_apps::addOption(*app, "--time", "S", options.time_s, nbv_apps::parsePositive,
                         "wall-time budget (s) of one decision");
     app->add_option("--out", options.log, "benchmark log")->type_name("LOG")->capture_default_str();
-    if (nbv_apps::parseCommandLine(*app, argc, argv) == nbv_apps::CommandLineRequest::Help)
-    {
-        std::cout << app->help();
+    if (!nbv_apps::parseOrPrintHelp(*app, argc, argv))
         return std::nullopt;
-    }
     if (options.snapshot_dir.empty() && !options.yaw_rad)
         throw std::invalid_argument("expects SNAPSHOT.bt X Y YAW, or --make-snapshots DIR (see --help)");
     return options;

@@ -99,11 +99,8 @@ std::optional<MapLoadOptions> parseMapLoadOptions(int argc, const char *const *a
     nbv_apps::addOption(*app, "--episode", "S", options.episode_s, nbv_apps::parseNonNegative,
                         "simulated seconds of the episode on each map, 0: none");
     app->add_option("MAP", options.maps, "maps, in any format nbv_explore reads")->type_name("FILE");
-    if (nbv_apps::parseCommandLine(*app, argc, argv) == nbv_apps::CommandLineRequest::Help)
-    {
-        std::cout << app->help();
+    if (!nbv_apps::parseOrPrintHelp(*app, argc, argv))
         return std::nullopt;
-    }
     if (options.maps.empty())
         throw std::invalid_argument("expects at least one MAP (see --help)");
     return options;

@@ -5,21 +5,12 @@
 
 namespace
 {
-nbv_apps::BenchmarkOptions parse(const std::vector<std::string> &arguments)
-{
-    return nbv_test::parseArguments(nbv_apps::parseBenchmarkOptions, arguments);
-}
-
-void expectRefused(const std::vector<std::string> &arguments, const std::string &fragment)
-{
-    nbv_test::expectRefused(nbv_apps::parseBenchmarkOptions, arguments, fragment);
-}
-
+using Benchmark = nbv_test::CommandLine<nbv_apps::parseBenchmarkOptions>;
 }  // namespace
 
 TEST(BenchmarkOptions, DefaultsWithoutArguments)
 {
-    const nbv_apps::BenchmarkOptions options = parse({});
+    const nbv_apps::BenchmarkOptions options = Benchmark::parse({});
     EXPECT_EQ(options.maps, std::vector<std::string>{"default.yaml"});
     EXPECT_EQ(options.planners.size(), 4u);
     EXPECT_EQ(options.trials, 20u);
@@ -29,15 +20,15 @@ TEST(BenchmarkOptions, DefaultsWithoutArguments)
 
 TEST(BenchmarkOptions, ShortOptionTakesAnAttachedOrSeparateValue)
 {
-    EXPECT_EQ(parse({"-j0"}).jobs, 0u);
-    EXPECT_EQ(parse({"-j", "2"}).jobs, 2u);
-    EXPECT_EQ(parse({"-j3"}).jobs, 3u);
+    EXPECT_EQ(Benchmark::parse({"-j0"}).jobs, 0u);
+    EXPECT_EQ(Benchmark::parse({"-j", "2"}).jobs, 2u);
+    EXPECT_EQ(Benchmark::parse({"-j3"}).jobs, 3u);
 }
 
 TEST(BenchmarkOptions, TakesValuesAfterEquals)
 {
     const nbv_apps::BenchmarkOptions options =
-        parse({"--seed=3", "--trials=2", "--maps=a.yaml,b.bt", "--planners", "rh_nbv", "--shard=2/4"});
+        Benchmark::parse({"--seed=3", "--trials=2", "--maps=a.yaml,b.bt", "--planners", "rh_nbv", "--shard=2/4"});
     EXPECT_EQ(options.base_seed, 3u);
     EXPECT_EQ(options.trials, 2u);
     EXPECT_EQ(options.maps, (std::vector<std::string>{"a.yaml", "b.bt"}));
@@ -48,36 +39,36 @@ TEST(BenchmarkOptions, TakesValuesAfterEquals)
 
 TEST(BenchmarkOptions, ParamIsRepeatablePerPlanner)
 {
-    const nbv_apps::BenchmarkOptions options =
-        parse({"--param", "overshoot_rrt.range=2", "--param=rh_nbv.range=3", "--param", "overshoot_rrt.goal_bias=0"});
+    const nbv_apps::BenchmarkOptions options = Benchmark::parse(
+        {"--param", "overshoot_rrt.range=2", "--param=rh_nbv.range=3", "--param", "overshoot_rrt.goal_bias=0"});
     EXPECT_EQ(options.parameters.at("overshoot_rrt").size(), 2u);
     EXPECT_EQ(options.parameters.at("rh_nbv").at("range"), "3");
 }
 
 TEST(BenchmarkOptions, RefusesBadNumbersNamingTheOption)
 {
-    expectRefused({"-j", "x"}, "-j expects a whole number of at least 0, got 'x'");
-    expectRefused({"--time-limit=abc"}, "--time-limit expects a number, got 'abc'");
+    Benchmark::expectRefused({"-j", "x"}, "-j expects a whole number of at least 0, got 'x'");
+    Benchmark::expectRefused({"--time-limit=abc"}, "--time-limit expects a number, got 'abc'");
 }
 
 TEST(BenchmarkOptions, RefusesValuesOutOfRange)
 {
-    expectRefused({"--trials", "0"}, "--trials expects a whole number of at least 1, got '0'");
-    expectRefused({"-j-1"}, "-j expects a whole number of at least 0, got '-1'");
-    expectRefused({"--shard", "3/2"}, "--shard K/N needs K <= N, got '3/2'");
-    expectRefused({"--planners", ","}, "--planners needs at least one planner");
+    Benchmark::expectRefused({"--trials", "0"}, "--trials expects a whole number of at least 1, got '0'");
+    Benchmark::expectRefused({"-j-1"}, "-j expects a whole number of at least 0, got '-1'");
+    Benchmark::expectRefused({"--shard", "3/2"}, "--shard K/N needs K <= N, got '3/2'");
+    Benchmark::expectRefused({"--planners", ","}, "--planners needs at least one planner");
 }
 
 TEST(BenchmarkOptions, RefusesUnknownOptionsAndMalformedValues)
 {
-    expectRefused({"--jobs", "2"}, "unknown option '--jobs'");
-    expectRefused({"--shard", "1"}, "--shard expects K/N, got '1'");
-    expectRefused({"--param", "range=2"}, "--param expects PLANNER.NAME=VALUE");
+    Benchmark::expectRefused({"--jobs", "2"}, "unknown option '--jobs'");
+    Benchmark::expectRefused({"--shard", "1"}, "--shard expects K/N, got '1'");
+    Benchmark::expectRefused({"--param", "range=2"}, "--param expects PLANNER.NAME=VALUE");
 }
 
 TEST(BenchmarkOptions, HelpIsGeneratedWithUnitsAndDefaults)
 {
-    EXPECT_TRUE(parse({"--help"}).help);
+    EXPECT_TRUE(Benchmark::parse({"--help"}).help);
     const std::string usage = nbv_apps::benchmarkUsage("default.yaml");
     EXPECT_NE(usage.find("-j N"), std::string::npos) << usage;
     EXPECT_NE(usage.find("--trials N"), std::string::npos) << usage;

@@ -8,31 +8,34 @@
 
 namespace nbv_test
 {
-/// Calls `parse(argc, argv, default_map)` with the tool's name and `arguments` as argv.
-template <typename Parse>
-auto parseArguments(Parse parse, std::vector<std::string> arguments)
+/// A tool's option parser, `Parse(argc, argv, default_map)`, called with an argv made of the tool's name and the
+/// arguments; the default map is "default.yaml".
+template <auto Parse>
+struct CommandLine
 {
-    arguments.insert(arguments.begin(), "tool");
-    std::vector<const char *> argv;
-    for (const std::string &argument : arguments)
-        argv.push_back(argument.c_str());
-    return parse(static_cast<int>(argv.size()), argv.data(), "default.yaml");
-}
+    static auto parse(std::vector<std::string> arguments)
+    {
+        arguments.insert(arguments.begin(), "tool");
+        std::vector<const char *> argv;
+        for (const std::string &argument : arguments)
+            argv.push_back(argument.c_str());
+        return Parse(static_cast<int>(argv.size()), argv.data(), "default.yaml");
+    }
 
-/// Expects `parse` to refuse `arguments` with std::invalid_argument whose message holds `fragment`.
-template <typename Parse>
-void expectRefused(Parse parse, const std::vector<std::string> &arguments, const std::string &fragment)
-{
-    try
+    /// Expects the parser to refuse `arguments` with std::invalid_argument whose message holds `fragment`.
+    static void expectRefused(const std::vector<std::string> &arguments, const std::string &fragment)
     {
-        parseArguments(parse, arguments);
-        ADD_FAILURE() << "accepted " << arguments.front();
+        try
+        {
+            parse(arguments);
+            ADD_FAILURE() << "accepted " << arguments.front();
+        }
+        catch (const std::invalid_argument &error)
+        {
+            EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos)
+                << "message: " << error.what() << ", expected: " << fragment;
+        }
     }
-    catch (const std::invalid_argument &error)
-    {
-        EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos)
-            << "message: " << error.what() << ", expected: " << fragment;
-    }
-}
+};
 
 }  // namespace nbv_test
