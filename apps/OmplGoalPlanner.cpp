@@ -7,6 +7,7 @@
 
 #include <stdexcept>
 
+#include "nbv/common/Footprint.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
 #include "nbv_ompl/base/ExplorationSpace.hpp"
 #include "nbv_ompl/base/FrontierGoal.hpp"
@@ -19,9 +20,6 @@ namespace nbv_ompl
 {
 namespace
 {
-/// A frontier is within this distance of the footprint's edge.
-constexpr double kFrontierMargin_m = 0.1;
-
 /// A tiny all-unknown map to validate a configuration before the first real decision.
 std::shared_ptr<const nbv::OccupancyMap> probeMap()
 {
@@ -35,8 +33,9 @@ OmplGoalPlanner::OmplGoalPlanner(const OmplPlannerConfig &config) : config_(conf
     if (!(config.time_limit_s > 0.0))
         throw std::invalid_argument("planner time limit must be positive, got " + std::to_string(config.time_limit_s));
     const auto map = probeMap();
+    const nbv::Footprint footprint(config.robot_radius_m, map->resolution());
     ob::PlannerPtr probe =
-        createPlanner(config.planner, makeExplorationSpaceInformation(map, config.robot_radius_m), map);
+        createPlanner(config.planner, makeExplorationSpaceInformation(map, footprint.navigationRadius()), map);
     applyParameters(*probe, config.parameters);
     parameter_values_ = nbv_ompl::parameterValues(*probe);
 }
@@ -49,7 +48,9 @@ void OmplGoalPlanner::setUpFor(const nbv::OccupancyMap &map)
         return;
     // The episode owns the map and outlives this decision: share it without taking ownership.
     const std::shared_ptr<const nbv::OccupancyMap> shared(std::shared_ptr<const nbv::OccupancyMap>(), &map);
-    si_ = makeExplorationSpaceInformation(shared, config_.robot_radius_m);
+    const nbv::Footprint footprint(config_.robot_radius_m, map.resolution());
+    si_ = makeExplorationSpaceInformation(shared, footprint.navigationRadius());
+    frontier_reach_m_ = footprint.frontierReach();
     planner_ = createPlanner(config_.planner, si_, shared);
     applyParameters(*planner_, config_.parameters);
     planner_->setup();
@@ -67,7 +68,7 @@ nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const 
     start->setXY(robot.x_m, robot.y_m);
     start->setYaw(robot.yaw_rad);
     pdef->addStartState(start);
-    pdef->setGoal(std::make_shared<FrontierGoal>(si_, map_, config_.robot_radius_m + kFrontierMargin_m));
+    pdef->setGoal(std::make_shared<FrontierGoal>(si_, map_, frontier_reach_m_));
 
     planner_->clear();
     planner_->setProblemDefinition(pdef);

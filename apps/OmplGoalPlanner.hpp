@@ -7,6 +7,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include "nbv/common/RobotModel.hpp"
 #include "nbv/exploration/GoalPlanner.hpp"
 
 namespace nbv_ompl
@@ -14,14 +15,18 @@ namespace nbv_ompl
 /// How the episode runs an OMPL exploration planner.
 struct OmplPlannerConfig
 {
+    /// The wall-time budget of one decision when a tool is not told otherwise (s).
+    static constexpr double kDefaultTimeLimit_s = 5.0;
+
     /// A name from the planner registry.
     std::string planner{"overshoot_rrt"};
     /// OMPL parameters of the planner, by name.
     std::map<std::string, std::string> parameters;
-    /// Radius (m) of the footprint the planner checks states with.
-    double robot_radius_m{0.2};
+    /// The robot's body radius (m). On each map the planner checks states with the footprint's navigation radius
+    /// and counts frontier cells within its frontier reach (nbv::Footprint), as navigation sees the robot.
+    double robot_radius_m{nbv::RobotConfig{}.radius_m};
     /// Wall-time budget of one decision; the planner returns within it.
-    double time_limit_s{5.0};
+    double time_limit_s{kDefaultTimeLimit_s};
     /// Decision k of an episode is seeded with a value derived from (seed, k).
     unsigned int seed{1};
 };
@@ -54,6 +59,7 @@ private:
     // The episode's map, shared without ownership: the episode outlives its decisions.
     std::shared_ptr<const nbv::OccupancyMap> map_;
     ompl::base::SpaceInformationPtr si_;
+    double frontier_reach_m_{0.0};  // FrontierGoal radius on the current map
     ompl::base::PlannerPtr planner_;
     unsigned int decisions_{0};
 };

@@ -10,7 +10,7 @@ target_link_libraries(nbv_test_support PUBLIC nbv_sim GTest::gtest)
 function(nbv_add_layer_tests layer)
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*Test.cpp)
     list(FILTER sources EXCLUDE REGEX "PluginLoaderTest.cpp$")
-    add_executable(test_${layer} ${sources})
+    add_executable(test_${layer} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/PrivateTempDir.cpp)
     target_link_libraries(test_${layer} PRIVATE ${ARGN} nbv_test_support GTest::gtest_main)
     target_compile_options(test_${layer} PRIVATE ${NBV_WARNINGS})
     target_compile_definitions(test_${layer} PRIVATE NBV_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
@@ -26,6 +26,7 @@ nbv_add_layer_tests(io nbv_io nbv_report)  # PNG test images are written with th
 nbv_add_layer_tests(report nbv_report nlohmann_json::nlohmann_json)  # the test reads summary.json back
 nbv_add_layer_tests(ompl_plugins nbv_ompl_plugins)
 nbv_add_layer_tests(end_to_end nbv_ompl_adapter nbv_io)
+nbv_add_layer_tests(apps nbv_app_support)
 
 # The command-line tool, as a user runs it.
 add_test(NAME nbv_explore.help COMMAND nbv_explore --help)
@@ -88,7 +89,7 @@ set_tests_properties(nbv_decision_benchmark.smoke PROPERTIES
                      PASS_REGULAR_EXPRESSION "Parsing data for geometric_OvershootRRT.*Parsing data for geometric_NearestFrontier")
 
 # The plugin loaded by path: a C++ host that links nbv_core and OMPL but not the plugin, and a plain C host.
-add_executable(PluginLoaderTest ompl_plugins/PluginLoaderTest.cpp)
+add_executable(PluginLoaderTest ompl_plugins/PluginLoaderTest.cpp support/PrivateTempDir.cpp)
 target_include_directories(PluginLoaderTest PRIVATE ${PROJECT_SOURCE_DIR}/ompl_plugins/include)
 target_include_directories(PluginLoaderTest SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(PluginLoaderTest PRIVATE nbv_map nbv_exploration nbv_test_support ${OMPL_LIBRARIES} ${CMAKE_DL_LIBS}
@@ -124,3 +125,16 @@ if(NBV_DOXYGEN)
 else()
     add_test(NAME docs.doxygen COMMAND sh -c "echo 'doxygen not found: run scripts/setup.sh' && exit 1")
 endif()
+
+# The tools' options as CLI11 parses them: --name=value, attached short values, generated help, unknown options named.
+add_test(NAME nbv_explore.equals_form
+         COMMAND nbv_explore --seed=3 --time-limit=5 --quiet --out=${CMAKE_BINARY_DIR}/test_out/equals_form)
+set_tests_properties(nbv_explore.equals_form PROPERTIES PASS_REGULAR_EXPRESSION "seed 3, start .* after 5 s simulated")
+add_test(NAME nbv_explore.rejects_unknown_option COMMAND nbv_explore --no-such-option=1)
+set_tests_properties(nbv_explore.rejects_unknown_option PROPERTIES
+                     PASS_REGULAR_EXPRESSION "unknown option '--no-such-option' \\(see --help\\)")
+add_test(NAME nbv_benchmark.help COMMAND nbv_benchmark --help)
+set_tests_properties(nbv_benchmark.help PROPERTIES PASS_REGULAR_EXPRESSION "-j N +parallel trials, 0: one per core")
+add_test(NAME nbv_benchmark.rejects_bad_jobs COMMAND nbv_benchmark -jx)
+set_tests_properties(nbv_benchmark.rejects_bad_jobs PROPERTIES
+                     PASS_REGULAR_EXPRESSION "-j expects a whole number of at least 0, got 'x'")

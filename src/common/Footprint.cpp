@@ -57,7 +57,12 @@ double Footprint::startClearance() const
 
 double Footprint::frontierReach() const
 {
-    return navigationRadius() + kFrontierMargin_m;
+    return navigationRadius() + frontierMargin();
+}
+
+double Footprint::frontierMargin()
+{
+    return kFrontierMargin_m;
 }
 
 }  // namespace nbv

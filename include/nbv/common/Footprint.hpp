@@ -38,6 +38,8 @@ public:
     /// How far from a view pose frontier cells count for it: the navigation radius plus 0.1 m, as a robot whose
     /// body stands on known free space sees the frontier just beyond its edge.
     double frontierReach() const;
+    /// How far beyond a footprint's edge frontier cells count for a view pose (m).
+    static double frontierMargin();
 
 private:
     double radius_m_;

@@ -7,18 +7,36 @@
 #include <stdexcept>
 #include <string>
 
+#include "nbv/common/Footprint.hpp"
 #include "nbv/common/GridDisk.hpp"
+#include "nbv/common/RobotModel.hpp"
+#include "nbv_ompl/base/MapValidityChecker.hpp"
 
 namespace ob = ompl::base;
 
 namespace nbv_ompl
 {
-FrontierGoal::FrontierGoal(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
-                           double radius_m, unsigned int min_cells)
-  : ob::Goal(si), map_(std::move(map)), radius_m_(radius_m), min_cells_(min_cells), position_(si->getStateSpace())
+namespace
 {
-    if (!(radius_m > 0.0))
-        throw std::invalid_argument("frontier goal radius must be positive, got " + std::to_string(radius_m));
+double defaultRadius(const ob::SpaceInformation &si)
+{
+    const auto *checker = dynamic_cast<const MapValidityChecker *>(si.getStateValidityChecker().get());
+    const double footprint_m = checker != nullptr ? checker->robotRadius() : nbv::RobotConfig{}.radius_m;
+    return footprint_m + nbv::Footprint::frontierMargin();
+}
+
+}  // namespace
+
+FrontierGoal::FrontierGoal(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
+                           std::optional<double> radius_m, unsigned int min_cells)
+  : ob::Goal(si)
+  , map_(std::move(map))
+  , radius_m_(radius_m.value_or(defaultRadius(*si)))
+  , min_cells_(min_cells)
+  , position_(si->getStateSpace())
+{
+    if (!(radius_m_ > 0.0))
+        throw std::invalid_argument("frontier goal radius must be positive, got " + std::to_string(radius_m_));
     if (min_cells == 0)
         throw std::invalid_argument("frontier goal needs at least one frontier cell");
 }
