@@ -26,6 +26,19 @@ std::shared_ptr<const nbv::OccupancyMap> probeMap()
     return std::make_shared<nbv::OccupancyMap>(nbv::GridGeometry(nbv::Position(0.0, 0.0), 0.05, 20, 20));
 }
 
+/// The parameters to apply: the episode's sensor for a planner that models one, then the user's, which win.
+std::map<std::string, std::string> parametersFor(const ob::Planner &planner, const OmplPlannerConfig &config)
+{
+    std::map<std::string, std::string> parameters;
+    if (planner.params().hasParam("sensor_range"))
+        parameters["sensor_range"] = std::to_string(config.sensor.range_max_m);
+    if (planner.params().hasParam("sensor_fov_deg"))
+        parameters["sensor_fov_deg"] = std::to_string(config.sensor.field_of_view_rad * 180.0 / M_PI);
+    for (const auto &[name, value] : config.parameters)
+        parameters[name] = value;
+    return parameters;
+}
+
 }  // namespace
 
 OmplGoalPlanner::OmplGoalPlanner(const OmplPlannerConfig &config) : config_(config)
@@ -36,7 +49,7 @@ OmplGoalPlanner::OmplGoalPlanner(const OmplPlannerConfig &config) : config_(conf
     const nbv::Footprint footprint(config.robot_radius_m, map->resolution());
     ob::PlannerPtr probe =
         createPlanner(config.planner, makeExplorationSpaceInformation(map, footprint.navigationRadius()), map);
-    applyParameters(*probe, config.parameters);
+    applyParameters(*probe, parametersFor(*probe, config));
     parameter_values_ = nbv_ompl::parameterValues(*probe);
 }
 
@@ -52,7 +65,7 @@ void OmplGoalPlanner::setUpFor(const nbv::OccupancyMap &map)
     si_ = makeExplorationSpaceInformation(shared, footprint.navigationRadius());
     frontier_reach_m_ = footprint.frontierReach();
     planner_ = createPlanner(config_.planner, si_, shared);
-    applyParameters(*planner_, config_.parameters);
+    applyParameters(*planner_, parametersFor(*planner_, config_));
     planner_->setup();
     // Work between decisions (update()) draws random numbers too: seed the planner before any of it happens.
     if (auto *exploration = dynamic_cast<ExplorationPlanner *>(planner_.get()))

@@ -7,6 +7,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include "nbv/common/LaserScan.hpp"
 #include "nbv/common/RobotModel.hpp"
 #include "nbv/exploration/GoalPlanner.hpp"
 
@@ -29,6 +30,9 @@ struct OmplPlannerConfig
     double time_limit_s{kDefaultTimeLimit_s};
     /// Decision k of an episode is seeded with a value derived from (seed, k).
     unsigned int seed{1};
+    /// The episode's laser: planners that model a sensor (rh_nbv's sensor_range and sensor_fov_deg) get it, unless
+    /// `parameters` sets them.
+    nbv::LaserModel sensor;
 };
 
 /// The episode's GoalPlanner, answered by an ompl::base::Planner: each decision is one OMPL query over an

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace nbv_apps
 {
@@ -74,6 +75,7 @@ nbv::CoverageThresholds parseThresholds(const std::string &option, const std::st
     if (items.empty() || (percent != 0 && percent != items.size()))
         throw std::invalid_argument(option + " expects A,B,... (m^2) or A%,B%,... (percent), got '" + text + "'");
     std::vector<double> values;
+    values.reserve(items.size());
     for (const std::string &item : items)
         values.push_back(parsePositive(option, item));
     if (percent == 0)
@@ -166,7 +168,7 @@ CLI::Option *addRepeatableOption(CLI::App &app, const std::string &name, const s
     return app
         .add_option_function<std::vector<std::string>>(
             name,
-            [take](const std::vector<std::string> &texts)
+            [take = std::move(take)](const std::vector<std::string> &texts)
             {
                 for (const std::string &text : texts)
                     take(text);

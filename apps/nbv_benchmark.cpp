@@ -95,13 +95,14 @@ std::map<std::string, std::string> parametersOf(const nbv_apps::BenchmarkOptions
     return found == options.parameters.end() ? std::map<std::string, std::string>{} : found->second;
 }
 
-/// The planner as an episode with `config` runs it (for the robot of `config`).
+/// The planner as an episode with `config` runs it: for its robot and its laser.
 nbv_ompl::OmplPlannerConfig plannerConfigFor(const std::string &planner_name,
                                              const std::map<std::string, std::string> &parameters,
                                              const nbv::EpisodeConfig &config, unsigned int seed)
 {
-    return nbv_ompl::OmplPlannerConfig{planner_name, parameters, config.robot.radius_m,
-                                       nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s, seed};
+    return nbv_ompl::OmplPlannerConfig{
+        planner_name, parameters,  config.robot.radius_m, nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s,
+        seed,         config.laser};
 }
 
 nbv::EpisodeResult runTrial(const BenchmarkMap &map, const std::string &planner_name,
@@ -151,7 +152,7 @@ std::vector<std::string> runRow(unsigned int seed, const nbv::Pose2 &start, cons
     for (const nbv::ThresholdResult &threshold : result.thresholds)
     {
         const double missing = std::nan("");
-        row.push_back(threshold.reached ? "1" : "0");
+        row.emplace_back(threshold.reached ? "1" : "0");
         row.push_back(number(threshold.reached ? threshold.time_s : missing));
         row.push_back(number(threshold.reached ? threshold.path_length_m : missing));
         row.push_back(number(threshold.reached ? threshold.computation_s : missing));

@@ -56,8 +56,9 @@ int run(const nbv_apps::ExploreOptions &options)
     if (!options.initial_map.empty())
         config.initial_map = std::make_shared<nbv::OccupancyMap>(nbv::OccupancyMap::load(options.initial_map));
 
-    nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{
-        options.planner, options.parameters, config.robot.radius_m, options.planner_time_limit_s, options.seed});
+    nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{options.planner, options.parameters,
+                                                                  config.robot.radius_m, options.planner_time_limit_s,
+                                                                  options.seed, config.laser});
     nbv::Episode episode(world.world, planner, config);
     const bool terminal = isatty(STDERR_FILENO) != 0;
     const nbv::EpisodeResult result = episode.run(

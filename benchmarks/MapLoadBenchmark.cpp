@@ -71,7 +71,7 @@ void measureMap(const std::string &path, unsigned int repeat, double episode_s)
     config.start = start;
     config.time_limit_s = episode_s;
     nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{
-        "overshoot_rrt", {}, config.robot.radius_m, nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s, 1});
+        "overshoot_rrt", {}, config.robot.radius_m, nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s, 1, config.laser});
     nbv::Episode episode(file.world, planner, config);
     const nbv::EpisodeResult result = episode.run();
     std::printf("  episode: %.0f s simulated in %.2f s of wall time = %.0fx real time (%s, %.1f %% explored)\n",

@@ -31,7 +31,7 @@ OccupancyMap occupancyMapFromGrid(const GridGeometry &geometry, const std::vecto
     OccupancyMap map(geometry);
     for (std::size_t cell = 0; cell < occupancy.size(); ++cell)
     {
-        const int value = occupancy[cell];
+        const int value = occupancy[cell];  // NOLINT(bugprone-signed-char-misuse): OccupancyGrid's -1 is unknown
         if (value < -1 || value > 100)
             throw std::invalid_argument("occupancy grid value " + std::to_string(value) + " at cell " +
                                         std::to_string(cell) + " lies outside -1..100");

@@ -25,11 +25,9 @@ std::shared_ptr<octomap::OcTree> readFullTree(const std::string &path, std::istr
     std::unique_ptr<octomap::AbstractOcTree> abstract(octomap::AbstractOcTree::read(file));
     if (!abstract)
         fail(path, "not an OctoMap (.ot) file, or its data is truncated");
-    auto *tree = dynamic_cast<octomap::OcTree *>(abstract.get());
-    if (tree == nullptr)
+    if (dynamic_cast<octomap::OcTree *>(abstract.get()) == nullptr)
         fail(path, "holds a " + abstract->getTreeType() + ", not an OcTree");
-    abstract.release();
-    return std::shared_ptr<octomap::OcTree>(tree);
+    return std::shared_ptr<octomap::OcTree>(static_cast<octomap::OcTree *>(abstract.release()));
 }
 
 }  // namespace

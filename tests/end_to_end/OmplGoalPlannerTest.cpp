@@ -9,7 +9,7 @@ namespace
 nbv::EpisodeResult exploreMaze(unsigned int seed, double time_limit_s)
 {
     const nbv::WorldFile maze = nbv::loadMapServerWorld(std::string(NBV_MAPS_DIR) + "/maze_20x20.yaml");
-    nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{"overshoot_rrt", {}, 0.2, 5.0, seed});
+    nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{"overshoot_rrt", {}, 0.2, 5.0, seed, {}});
     nbv::EpisodeConfig config;
     config.start = *maze.defaults.start_pose;
     config.time_limit_s = time_limit_s;
@@ -40,10 +40,24 @@ TEST(OmplGoalPlanner, ExploresTheMazeReproducibly)
 
 TEST(OmplGoalPlanner, RefusesABadConfigurationUpFront)
 {
-    EXPECT_THROW(nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{"no_such_planner", {}, 0.2, 5.0, 1}),
+    EXPECT_THROW(nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{"no_such_planner", {}, 0.2, 5.0, 1, {}}),
                  std::invalid_argument);
-    EXPECT_THROW(nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{"overshoot_rrt", {{"range", "0"}}, 0.2, 5.0, 1}),
+    EXPECT_THROW(
+        nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{"overshoot_rrt", {{"range", "0"}}, 0.2, 5.0, 1, {}}),
+        std::invalid_argument);
+    EXPECT_THROW(nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{"overshoot_rrt", {}, 0.2, 0.0, 1, {}}),
                  std::invalid_argument);
-    EXPECT_THROW(nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{"overshoot_rrt", {}, 0.2, 0.0, 1}),
-                 std::invalid_argument);
+}
+
+TEST(OmplGoalPlanner, GivesRhNbvTheEpisodesLaserUnlessTheUserSetsIt)
+{
+    nbv_ompl::OmplPlannerConfig config{"rh_nbv", {}, 0.2, 5.0, 1, {}};
+    config.sensor.range_max_m = 5.0;
+    config.sensor.field_of_view_rad = M_PI;
+    const auto values = nbv_ompl::OmplGoalPlanner(config).parameterValues();
+    EXPECT_DOUBLE_EQ(std::stod(values.at("sensor_range")), 5.0);
+    EXPECT_DOUBLE_EQ(std::stod(values.at("sensor_fov_deg")), 180.0);
+
+    config.parameters["sensor_range"] = "3";
+    EXPECT_DOUBLE_EQ(std::stod(nbv_ompl::OmplGoalPlanner(config).parameterValues().at("sensor_range")), 3.0);
 }

@@ -87,6 +87,9 @@ inline Index floorIndex(const Eigen::Vector2d &point)
 /// starting with the cell of `from_m` and ending with the cell of `to_m`. The visitor is called as
 /// `bool visit(const Index&)` and stops the walk by returning false. Cells outside the grid are visited too: the
 /// visitor decides what they mean. Returns false when the visitor stopped the walk.
+///
+/// Ours rather than OctoMap's computeRayKeys: it walks the 2D slice (not 3D keys), stops when the visitor says so,
+/// and never drifts past the last cell.
 template <typename Visitor>
 bool traverseRay(const GridGeometry &grid, const Position &from_m, const Position &to_m, Visitor &&visit)
 {

@@ -6,9 +6,9 @@
 
 namespace nbv
 {
-/// Reads a ROS map_server map (YAML naming a PGM, P5 or P2, or a PNG image) as ground truth. Every map_server key
-/// is honoured: `mode` (`trinary`, `scale`, `raw`), `negate`, `occupied_thresh`, `free_thresh`, `origin` with a
-/// yaw (the image is resampled into the world's axes), an image path relative to the YAML.
+/// Reads a ROS map_server map (YAML naming a PGM, P5 or P2, or a PNG image) as ground truth, with the keys
+/// `image` (a path relative to the YAML), `resolution`, `origin` with a yaw (the image is resampled into the world's
+/// axes), `mode` (`trinary`, `scale`, `raw`), `negate`, `occupied_thresh` and `free_thresh`.
 ///
 /// A cell is free when map_server would call it free: p = (255 - v) / 255 (v / 255 with `negate: 1` or `true`) below
 /// `free_thresh`; in `raw` mode the pixel value v is the occupancy in percent, free when v / 100 < `free_thresh`.

@@ -13,7 +13,8 @@ namespace nbv_ompl
 {
 namespace
 {
-/// splitmix64: a tiny, fast generator with a good spread from consecutive seeds.
+/// splitmix64: a tiny, fast generator with a good spread from consecutive seeds. Ours because it must give the same
+/// samples for the same state on every machine and library version, which std:: distributions do not promise.
 std::uint64_t nextRandom(std::uint64_t &state)
 {
     std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
