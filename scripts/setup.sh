@@ -10,8 +10,8 @@ packages=(
     libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     libgtest-dev libbenchmark-dev
     libpng-dev zlib1g-dev
-    libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-    clang-tidy
+    libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libcairo2-dev
+    clang-tidy clang-14 libclang-rt-14-dev
     python3 python3-matplotlib
     doxygen
 )
