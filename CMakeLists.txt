@@ -21,6 +21,16 @@ option(NBV_BUILD_TESTS "Build the unit tests" ON)
 option(NBV_BUILD_BENCHMARKS "Build the micro-benchmarks" ON)
 option(NBV_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 
+option(NBV_FUZZ "Build the loaders' libFuzzer harnesses (tests/fuzz/, clang only; scripts/fuzz.sh)" OFF)
+
+if(NBV_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "NBV_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
+    endif()
+    set(NBV_SANITIZE ON)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 if(NBV_SANITIZE)
     # Every target, so that no uninstrumented code passes pointers around; undefined behaviour stops the test.
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
@@ -47,6 +57,10 @@ include(cmake/Install.cmake)
 
 if(NBV_BUILD_BENCHMARKS)
     add_subdirectory(benchmarks)
+endif()
+
+if(NBV_FUZZ)
+    add_subdirectory(tests/fuzz)
 endif()
 
 if(NBV_BUILD_TESTS)

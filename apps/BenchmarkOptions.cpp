@@ -2,6 +2,7 @@
 
 #include "OptionParsing.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 namespace nbv_apps
@@ -31,9 +32,13 @@ void addParameter(const std::string &text, std::map<std::string, std::map<std::s
     parameters[text.substr(0, dot)][text.substr(dot + 1, equals - dot - 1)] = text.substr(equals + 1);
 }
 
-std::vector<std::string> parseList(const std::string &, const std::string &text)
+/// A comma-separated list that names at least one item (`--maps ""` is a mistake, not "the default").
+std::vector<std::string> parseList(const std::string &option, const std::string &text)
 {
-    return splitList(text);
+    std::vector<std::string> items = splitList(text);
+    if (items.empty())
+        throw std::invalid_argument(option + " expects A,B,... with at least one item, got '" + text + "'");
+    return items;
 }
 
 /// The options of nbv_benchmark, written into `options`; their defaults are the values `options` holds.
@@ -89,6 +94,11 @@ BenchmarkOptions parseBenchmarkOptions(int argc, const char *const *argv, const 
         options.maps = {default_map};
     if (options.planners.empty())
         throw std::invalid_argument("--planners needs at least one planner");
+    // Trial k runs seed N + k: the last one must still be a seed, not wrap around to 0.
+    if (options.base_seed > std::numeric_limits<unsigned int>::max() - (options.trials - 1))
+        throw std::invalid_argument("--seed " + std::to_string(options.base_seed) + " with --trials " +
+                                    std::to_string(options.trials) + " runs past the largest seed, " +
+                                    std::to_string(std::numeric_limits<unsigned int>::max()));
     return options;
 }
 

@@ -1,6 +1,8 @@
 #include "OptionParsing.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -44,6 +46,18 @@ std::vector<std::string> splitList(const std::string &text)
         if (!item.empty())
             items.push_back(item);
     return items;
+}
+
+void requireWritableDirectory(const std::string &option, const std::string &directory)
+{
+    std::error_code error;
+    std::filesystem::create_directories(directory, error);
+    if (error)
+        throw std::invalid_argument(option + " '" + directory + "': cannot create the directory: " + error.message());
+    const std::filesystem::path probe = std::filesystem::path(directory) / ".nbv_write_probe";
+    if (!std::ofstream(probe))
+        throw std::invalid_argument(option + " '" + directory + "': cannot write files there");
+    std::filesystem::remove(probe, error);
 }
 
 std::vector<double> parseNumbers(const std::string &option, const std::string &text)

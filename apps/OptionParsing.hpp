@@ -22,6 +22,10 @@ double parseNumber(const std::string &option, const std::string &text);
 unsigned int parseCount(const std::string &option, const std::string &text, unsigned int minimum);
 /// Comma-separated items, empty ones dropped.
 std::vector<std::string> splitList(const std::string &text);
+
+/// Creates `directory` if needed and checks that a file can be written there, before any long run whose results
+/// would otherwise be lost. Throws std::invalid_argument naming `option` and the reason.
+void requireWritableDirectory(const std::string &option, const std::string &directory);
 /// Comma-separated numbers.
 std::vector<double> parseNumbers(const std::string &option, const std::string &text);
 

@@ -21,6 +21,7 @@
 #include "DefaultMap.hpp"
 #include "EpisodeSetup.hpp"
 #include "OmplGoalPlanner.hpp"
+#include "OptionParsing.hpp"
 #include "nbv/io/WorldLoader.hpp"
 #include "nbv/report/OmplBenchmarkLog.hpp"
 #include "nbv/sim/Episode.hpp"
@@ -432,13 +433,13 @@ void printThresholdSummary(const nbv_apps::BenchmarkOptions &options, const nbv:
 
 int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_line)
 {
+    nbv_apps::requireWritableDirectory("--out", options.out_dir);
     const std::vector<BenchmarkMap> maps = loadMaps(options);
     SweepRecord sweep{command_line, checkPlanners(options, maps.front().config), trialList(options, maps.size()), 0.0};
     const unsigned int jobs = workerCount(options);
     sweep.total_s = runTrials(options, maps, jobs, sweep.trials);
     checkTrials(options, sweep.trials);
 
-    std::filesystem::create_directories(options.out_dir);
     for (std::size_t map = 0; map < maps.size(); ++map)
     {
         const nbv::LogExperiment experiment = experimentFor(options, maps, map, sweep);

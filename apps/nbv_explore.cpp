@@ -10,6 +10,7 @@
 #include "CommandLine.hpp"
 #include "DefaultMap.hpp"
 #include "OmplGoalPlanner.hpp"
+#include "OptionParsing.hpp"
 #include "nbv/io/WorldLoader.hpp"
 #include "nbv/report/EpisodeOutput.hpp"
 #include "nbv/sim/Episode.hpp"
@@ -50,6 +51,7 @@ std::string describe(const nbv::ThresholdResult &threshold)
 
 int run(const nbv_apps::ExploreOptions &options)
 {
+    nbv_apps::requireWritableDirectory("--out", options.out_dir);
     const nbv::WorldFile world = nbv::loadWorld(options.map_path, options.load);
     nbv::EpisodeConfig config = nbv_apps::episodeConfigFor(world, options.seed, options.episode);
     config.charge_planning_time = options.charge_planning_time;

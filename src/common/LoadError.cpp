@@ -1,5 +1,7 @@
 #include "nbv/common/LoadError.hpp"
 
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 namespace nbv::loader
@@ -7,6 +9,15 @@ namespace nbv::loader
 void fail(const std::string &path, const std::string &reason)
 {
     throw std::runtime_error("cannot load map '" + path + "': " + reason);
+}
+
+void requireReadableFile(const std::string &path)
+{
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error))
+        fail(path, "is a directory, not a file");
+    if (!std::ifstream(path, std::ios::binary))
+        fail(path, "file not found or not readable");
 }
 
 bool endsWith(const std::string &text, const std::string &suffix)

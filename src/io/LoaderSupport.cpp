@@ -12,10 +12,8 @@ std::string resolveRelative(const std::string &reference_file, const std::string
 
 std::ifstream openForReading(const std::string &path)
 {
-    std::ifstream file(path, std::ios::binary);
-    if (!file)
-        fail(path, "file not found or not readable");
-    return file;
+    requireReadableFile(path);
+    return std::ifstream(path, std::ios::binary);
 }
 
 }  // namespace nbv::loader

@@ -37,9 +37,8 @@ std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string &path)
     const bool binary = endsWith(path, ".bt");
     if (!binary && !endsWith(path, ".ot"))
         fail(path, "expected an OctoMap file (.bt or .ot)");
+    requireReadableFile(path);
     std::ifstream file(path, std::ios::binary);
-    if (!file)
-        fail(path, "file not found or not readable");
     std::shared_ptr<octomap::OcTree> tree = binary ? readBinaryTree(path, file) : readFullTree(path, file);
     if (tree->size() == 0)
         fail(path, "holds an empty octree");

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "nbv/io/WorldLoader.hpp"
@@ -74,4 +75,11 @@ TEST(WorldLoader, NamesTheFileAndTheReasonForABadMovingAiMap)
     EXPECT_THROW(nbv::loadWorld(writeFile("ok.map", "type octile\nheight 1\nwidth 1\nmap\n.\n"),
                                 nbv::WorldLoadOptions{0.0, std::nullopt}),
                  std::invalid_argument);
+}
+
+TEST(WorldLoader, RefusesADirectoryNamedLikeAMap)
+{
+    const std::string directory = testing::TempDir() + "/not_a_map.yaml";
+    std::filesystem::create_directories(directory);
+    expectLoadError(directory, "is a directory, not a file");
 }

@@ -10,6 +10,9 @@ namespace nbv::loader
 /// Throws std::runtime_error "cannot load map 'path': reason".
 [[noreturn]] void fail(const std::string &path, const std::string &reason);
 
+/// Fails naming `path` unless it is a file (not a directory) that can be opened for reading.
+void requireReadableFile(const std::string &path);
+
 /// True when `text` ends with `suffix` (file extensions are matched this way, case-sensitively).
 bool endsWith(const std::string &text, const std::string &suffix);
 
