@@ -46,10 +46,10 @@ nbv_add_layer(io
     PRIVATE_DEPS PNG::PNG yaml-cpp nlohmann_json::nlohmann_json)
 
 nbv_add_layer(report
-    SOURCES report/BitmapFont.cpp report/EpisodeOutput.cpp report/Image.cpp report/MapRenderer.cpp
+    SOURCES report/Canvas.cpp report/EpisodeOutput.cpp report/Image.cpp report/MapRenderer.cpp
             report/OmplBenchmarkLog.cpp
     PUBLIC_DEPS nbv_sim
-    PRIVATE_DEPS PNG::PNG nlohmann_json::nlohmann_json)
+    PRIVATE_DEPS PNG::PNG PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 
 # The umbrella of every core layer, for consumers that want them all (what nbv_explore::core always was).
 add_library(nbv_core INTERFACE)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "Canvas.hpp"
+
 namespace nbv
 {
 namespace
@@ -18,7 +20,10 @@ constexpr Rgb kEnd{245, 200, 0};
 constexpr Rgb kInk{20, 20, 20};
 constexpr Rgb kGrid{225, 225, 225};
 constexpr int kMargin = 16;
-constexpr int kTextScale = 2;
+constexpr double kTitlePx = 17.0;
+constexpr double kLabelPx = 14.0;
+/// From the top of a line of kLabelPx text to its baseline, so that labels sit where the old 14-pixel font's did.
+constexpr double kLabelBaselinePx = 12.0;
 
 /// Maps world coordinates onto the map area of the picture (y up in the world, down in the image).
 struct MapView
@@ -28,34 +33,34 @@ struct MapView
     int left;
     int top;
 
-    double x(double x_m) const { return left + (x_m - grid.origin().x()) / grid.resolution() * pixels_per_cell; }
-    double y(double y_m) const
+    PixelPoint at(double x_m, double y_m) const
     {
-        return top + (grid.height() - (y_m - grid.origin().y()) / grid.resolution()) * pixels_per_cell;
+        return {left + (x_m - grid.origin().x()) / grid.resolution() * pixels_per_cell,
+                top + (grid.height() - (y_m - grid.origin().y()) / grid.resolution()) * pixels_per_cell};
     }
 };
 
-void drawMapCells(Image &image, const OccupancyMap &map, const MapView &view)
+void drawMapCells(Canvas &canvas, const OccupancyMap &map, const MapView &view)
 {
     const GridGeometry &grid = map.geometry();
-    for (int row = 0; row < grid.height(); ++row)
+    std::vector<Rgb> cells;
+    cells.reserve(static_cast<std::size_t>(grid.width()) * grid.height());
+    for (int row = grid.height() - 1; row >= 0; --row)  // the image's top row is the map's last
         for (int column = 0; column < grid.width(); ++column)
         {
             const CellState state = map.state(Index(column, row));
-            const Rgb colour = state == CellState::Unknown ? kUnknown : state == CellState::Free ? kFree : kOccupied;
-            const int x0 = view.left + column * view.pixels_per_cell;
-            const int y0 = view.top + (grid.height() - 1 - row) * view.pixels_per_cell;
-            image.fillRect(x0, y0, x0 + view.pixels_per_cell - 1, y0 + view.pixels_per_cell - 1, colour);
+            cells.push_back(state == CellState::Unknown ? kUnknown : state == CellState::Free ? kFree : kOccupied);
         }
+    canvas.raster(cells, grid.width(), view.left, view.top, view.pixels_per_cell);
 }
 
-void drawMarker(Image &image, double x, double y, Rgb colour)
+void drawMarker(Canvas &canvas, PixelPoint centre, Rgb colour)
 {
-    image.fillCircle(x, y, 7.0, kInk);
-    image.fillCircle(x, y, 5.5, colour);
+    canvas.disk(centre, 7.0, kInk);
+    canvas.disk(centre, 5.5, colour);
 }
 
-void drawLegend(Image &image, int left, int top)
+void drawLegend(Canvas &canvas, int left, int top)
 {
     struct Entry
     {
@@ -69,35 +74,35 @@ void drawLegend(Image &image, int left, int top)
     int y = top;
     for (const Entry &entry : entries)
     {
-        const int cy = y + 7;
+        const PixelPoint centre{left + 10.5, y + 7.5};
         if (entry.kind == 0)
         {
-            image.fillRect(left, y, left + 20, y + 14, kInk);
-            image.fillRect(left + 1, y + 1, left + 19, y + 13, entry.colour);
+            canvas.fillRect(left, y, 21, 15, kInk);
+            canvas.fillRect(left + 1, y + 1, 19, 13, entry.colour);
         }
         else if (entry.kind == 1)
-            image.drawLine(left, cy, left + 20, cy, entry.colour, 3);
+            canvas.line({static_cast<double>(left), centre.y}, {left + 21.0, centre.y}, entry.colour, 3.0);
         else if (entry.kind == 2)
-            image.fillCircle(left + 10, cy, 3.5, entry.colour);
+            canvas.disk(centre, 3.5, entry.colour);
         else
-            drawMarker(image, left + 10, cy, entry.colour);
-        image.drawText(left + 30, y, entry.label, kInk, kTextScale);
+            drawMarker(canvas, centre, entry.colour);
+        canvas.text(left + 30, y + kLabelBaselinePx, entry.label, kInk, kLabelPx);
         y += 26;
     }
 }
 
-void drawScaleBar(Image &image, const MapView &view, int left, int bottom)
+void drawScaleBar(Canvas &canvas, const MapView &view, int left, int bottom)
 {
     const double metres_per_pixel = view.grid.resolution() / view.pixels_per_cell;
     double bar_m = 1.0;
     for (double candidate : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0})
         if (candidate / metres_per_pixel <= 0.3 * view.grid.width() * view.pixels_per_cell)
             bar_m = candidate;
-    const int bar_px = static_cast<int>(std::lround(bar_m / metres_per_pixel));
-    image.fillRect(left, bottom - 6, left + bar_px, bottom, kInk);
+    const double bar_px = std::round(bar_m / metres_per_pixel);
+    canvas.fillRect(left, bottom - 6, bar_px, 6, kInk);
     char label[32];
     std::snprintf(label, sizeof label, "%g m", bar_m);
-    image.drawText(left, bottom - 26, label, kInk, kTextScale);
+    canvas.text(left, bottom - 12, label, kInk, kLabelPx);
 }
 
 /// A round tick spacing (1, 2 or 5 times a power of ten) that gives four to ten ticks up to `range`.
@@ -108,6 +113,38 @@ double niceStep(double range)
         if (range / (factor * magnitude) <= 10.0)
             return factor * magnitude;
     return 10.0 * magnitude;
+}
+
+/// The ticks 0, step, 2 step, ... up to `range`, counted rather than summed so that no rounding drops the last.
+std::vector<double> ticks(double range)
+{
+    const double step = niceStep(range);
+    std::vector<double> values;
+    for (int i = 0; i * step <= range * (1.0 + 1e-9); ++i)
+        values.push_back(i * step);
+    return values;
+}
+
+/// The middle of the pixel row or column that holds `coordinate`, where a one-pixel line is sharp rather than
+/// smeared over two.
+double pixelCentre(double coordinate)
+{
+    return std::floor(coordinate) + 0.5;
+}
+
+/// A threshold's label as the plot shows it: "90 %, 412 s" where it was reached, with "m^2" typeset as m².
+std::string thresholdLabel(const ThresholdResult &threshold)
+{
+    std::string label = threshold.label;
+    const std::size_t caret = label.find("m^2");
+    if (caret != std::string::npos)
+        label.replace(caret, 3, "m\u00b2");
+    char when[48];
+    if (threshold.reached)
+        std::snprintf(when, sizeof when, ", reached at %.0f s", threshold.time_s);
+    else
+        std::snprintf(when, sizeof when, ", not reached");
+    return label + when;
 }
 
 }  // namespace
@@ -121,64 +158,78 @@ Image renderEpisodeMap(const OccupancyMap &map, const EpisodeResult &result, con
     const int map_height = grid.height() * pixels_per_cell;
     const int legend_width = 260;
     const int title_height = 40;
-    Image image(map_width + legend_width + 3 * kMargin, std::max(map_height, 260) + title_height + 2 * kMargin);
+    Canvas canvas(map_width + legend_width + 3 * kMargin, std::max(map_height, 260) + title_height + 2 * kMargin,
+                  kFree);
     const MapView view{grid, pixels_per_cell, kMargin, kMargin + title_height};
 
-    image.drawText(kMargin, kMargin, title, kInk, kTextScale);
-    drawMapCells(image, map, view);
-    for (std::size_t i = 1; i < result.trajectory.size(); ++i)
-        image.drawLine(view.x(result.trajectory[i - 1].x_m), view.y(result.trajectory[i - 1].y_m),
-                       view.x(result.trajectory[i].x_m), view.y(result.trajectory[i].y_m), kPath, 2);
+    canvas.text(kMargin, kMargin + 14, title, kInk, kTitlePx, TextAlign::Left, true);
+    drawMapCells(canvas, map, view);
+    std::vector<PixelPoint> path;
+    path.reserve(result.trajectory.size());
+    for (const auto &pose : result.trajectory)
+        path.push_back(view.at(pose.x_m, pose.y_m));
+    canvas.polyline(path, kPath, 2.0);
     for (const Position &goal : result.goals)
-        image.fillCircle(view.x(goal.x()), view.y(goal.y()), 3.5, kGoal);
-    if (!result.trajectory.empty())
+        canvas.disk(view.at(goal.x(), goal.y()), 3.5, kGoal);
+    if (!path.empty())
     {
-        drawMarker(image, view.x(result.trajectory.front().x_m), view.y(result.trajectory.front().y_m), kStart);
-        drawMarker(image, view.x(result.trajectory.back().x_m), view.y(result.trajectory.back().y_m), kEnd);
+        drawMarker(canvas, path.front(), kStart);
+        drawMarker(canvas, path.back(), kEnd);
     }
     const int legend_left = map_width + 2 * kMargin;
-    drawLegend(image, legend_left, kMargin + title_height);
-    drawScaleBar(image, view, legend_left, kMargin + title_height + map_height);
-    return image;
+    drawLegend(canvas, legend_left, kMargin + title_height);
+    drawScaleBar(canvas, view, legend_left, kMargin + title_height + map_height);
+    return canvas.toImage();
 }
 
 Image renderCoveragePlot(const EpisodeResult &result, const std::string &title)
 {
     constexpr int kWidth = 900, kHeight = 540, kLeft = 90, kRight = 30, kTop = 80, kBottom = 60;
-    Image image(kWidth, kHeight);
+    Canvas canvas(kWidth, kHeight, kFree);
     const double max_time = std::max(1.0, result.coverage_log.empty() ? 1.0 : result.coverage_log.back().time_s);
     const double max_area = std::max(1.0, result.observable_area_m2);
     const auto px = [&](double t) { return kLeft + t / max_time * (kWidth - kLeft - kRight); };
     const auto py = [&](double a) { return kHeight - kBottom - a / max_area * (kHeight - kTop - kBottom); };
 
-    image.drawText(kLeft, 12, title, kInk, kTextScale);
-    image.drawText(kLeft - 60, kTop - 30, "explored area (m^2)", kInk, kTextScale);
+    canvas.text(kLeft, 12 + 14, title, kInk, kTitlePx, TextAlign::Left, true);
+    canvas.text(kLeft - 60, kTop - 30 + kLabelBaselinePx, "explored area (m\u00b2)", kInk, kLabelPx);
     char label[32];
-    for (double area = 0.0; area <= max_area; area += niceStep(max_area))
+    for (double area : ticks(max_area))
     {
-        image.drawLine(kLeft, py(area), kWidth - kRight, py(area), kGrid);
-        std::snprintf(label, sizeof label, "%.0f", area);
-        image.drawText(kLeft - 10 - Image::textWidth(label, kTextScale), static_cast<int>(py(area)) - 7, label, kInk,
-                       kTextScale);
+        const double y = pixelCentre(py(area));
+        canvas.line({kLeft, y}, {kWidth - kRight, y}, kGrid, 1.0);
+        std::snprintf(label, sizeof label, "%g", area);
+        canvas.text(kLeft - 10, y + 5, label, kInk, kLabelPx, TextAlign::Right);
     }
-    for (double time = 0.0; time <= max_time; time += niceStep(max_time))
+    for (double time : ticks(max_time))
     {
-        image.drawLine(px(time), kTop, px(time), kHeight - kBottom, kGrid);
-        std::snprintf(label, sizeof label, "%.0f", time);
-        image.drawText(static_cast<int>(px(time)) - Image::textWidth(label, kTextScale) / 2, kHeight - kBottom + 10,
-                       label, kInk, kTextScale);
+        const double x = pixelCentre(px(time));
+        canvas.line({x, kTop}, {x, kHeight - kBottom}, kGrid, 1.0);
+        std::snprintf(label, sizeof label, "%g", time);
+        canvas.text(x, kHeight - kBottom + 10 + kLabelBaselinePx, label, kInk, kLabelPx, TextAlign::Centre);
     }
+    // Each label sits at the right end of its line where the curve is not: below the line once the curve has
+    // crossed it, above it when the curve never got there.
     for (const ThresholdResult &threshold : result.thresholds)
-        for (double t = 0.0; t < max_time; t += max_time / 60.0)
-            image.drawLine(px(t), py(threshold.area_m2), px(std::min(max_time, t + max_time / 120.0)),
-                           py(threshold.area_m2), kGoal);
-    for (std::size_t i = 1; i < result.coverage_log.size(); ++i)
-        image.drawLine(px(result.coverage_log[i - 1].time_s), py(result.coverage_log[i - 1].explored_m2),
-                       px(result.coverage_log[i].time_s), py(result.coverage_log[i].explored_m2), kPath, 3);
-    image.drawLine(kLeft, kTop, kLeft, kHeight - kBottom, kInk, 2);
-    image.drawLine(kLeft, kHeight - kBottom, kWidth - kRight, kHeight - kBottom, kInk, 2);
-    image.drawText(kWidth / 2 - 100, kHeight - 25, "simulated time (s)", kInk, kTextScale);
-    return image;
+    {
+        const double y = py(threshold.area_m2);
+        canvas.line({kLeft, y}, {kWidth - kRight, y}, kGoal, 1.5, 6.0);
+        canvas.text(kWidth - kRight - 4, threshold.reached ? y + 16 : y - 5, thresholdLabel(threshold), kGoal,
+                    kLabelPx - 1, TextAlign::Right);
+    }
+    std::vector<PixelPoint> curve;
+    curve.reserve(result.coverage_log.size());
+    for (const CoverageSample &sample : result.coverage_log)
+        curve.push_back({px(sample.time_s), py(sample.explored_m2)});
+    canvas.polyline(curve, kPath, 2.5);
+    for (const ThresholdResult &threshold : result.thresholds)
+        if (threshold.reached)
+            canvas.disk({px(threshold.time_s), py(threshold.area_m2)}, 4.0, kGoal);
+    canvas.line({kLeft, kTop}, {kLeft, kHeight - kBottom + 1}, kInk, 2.0);
+    canvas.line({kLeft - 1, kHeight - kBottom}, {kWidth - kRight, kHeight - kBottom}, kInk, 2.0);
+    canvas.text((kLeft + kWidth - kRight) / 2.0, kHeight - 25 + kLabelBaselinePx, "simulated time (s)", kInk, kLabelPx,
+                TextAlign::Centre);
+    return canvas.toImage();
 }
 
 }  // namespace nbv
