@@ -24,6 +24,10 @@ nbv_add_layer_tests(navigation nbv_navigation)
 nbv_add_layer_tests(sim nbv_sim nbv_io)  # some tests load the bundled maze
 nbv_add_layer_tests(io nbv_io nbv_report)  # PNG test images are written with the report layer
 nbv_add_layer_tests(report nbv_report nlohmann_json::nlohmann_json)  # the test reads summary.json back
+# The pictures on a machine without fonts: fontconfig finds none, and they must still be drawn, with their labels.
+add_test(NAME report.pictures_without_fonts COMMAND test_report --gtest_filter=MapRenderer.*)
+set_tests_properties(report.pictures_without_fonts PROPERTIES LABELS unit
+                     ENVIRONMENT FONTCONFIG_FILE=${CMAKE_CURRENT_SOURCE_DIR}/report/no_fonts.conf)
 nbv_add_layer_tests(ompl_plugins nbv_ompl_plugins)
 nbv_add_layer_tests(end_to_end nbv_ompl_adapter nbv_io)
 nbv_add_layer_tests(apps nbv_app_support)

@@ -132,19 +132,24 @@ double pixelCentre(double coordinate)
     return std::floor(coordinate) + 0.5;
 }
 
-/// A threshold's label as the plot shows it: "90 %, 412 s" where it was reached, with "m^2" typeset as m².
+/// A threshold's label as the plot shows it: "90 % (1030 m²), reached at 412 s" or "120 m², not reached".
 std::string thresholdLabel(const ThresholdResult &threshold)
 {
     std::string label = threshold.label;
     const std::size_t caret = label.find("m^2");
+    char text[96];
     if (caret != std::string::npos)
         label.replace(caret, 3, "m\u00b2");
-    char when[48];
+    else  // a percentage: its area is what the axis shows
+    {
+        std::snprintf(text, sizeof text, " (%.0f m\u00b2)", threshold.area_m2);
+        label += text;
+    }
     if (threshold.reached)
-        std::snprintf(when, sizeof when, ", reached at %.0f s", threshold.time_s);
+        std::snprintf(text, sizeof text, ", reached at %.0f s", threshold.time_s);
     else
-        std::snprintf(when, sizeof when, ", not reached");
-    return label + when;
+        std::snprintf(text, sizeof text, ", not reached");
+    return label + text;
 }
 
 }  // namespace
@@ -212,8 +217,8 @@ Image renderCoveragePlot(const EpisodeResult &result, const std::string &title)
     // crossed it, above it when the curve never got there.
     for (const ThresholdResult &threshold : result.thresholds)
     {
-        const double y = py(threshold.area_m2);
-        canvas.line({kLeft, y}, {kWidth - kRight, y}, kGoal, 1.5, 6.0);
+        const double y = std::round(py(threshold.area_m2));  // two whole pixel rows: sharp dashes
+        canvas.line({kLeft, y}, {kWidth - kRight, y}, kGoal, 2.0, 6.0);
         canvas.text(kWidth - kRight - 4, threshold.reached ? y + 16 : y - 5, thresholdLabel(threshold), kGoal,
                     kLabelPx - 1, TextAlign::Right);
     }
@@ -224,7 +229,7 @@ Image renderCoveragePlot(const EpisodeResult &result, const std::string &title)
     canvas.polyline(curve, kPath, 2.5);
     for (const ThresholdResult &threshold : result.thresholds)
         if (threshold.reached)
-            canvas.disk({px(threshold.time_s), py(threshold.area_m2)}, 4.0, kGoal);
+            canvas.disk({px(threshold.time_s), std::round(py(threshold.area_m2))}, 4.0, kGoal);
     canvas.line({kLeft, kTop}, {kLeft, kHeight - kBottom + 1}, kInk, 2.0);
     canvas.line({kLeft - 1, kHeight - kBottom}, {kWidth - kRight, kHeight - kBottom}, kInk, 2.0);
     canvas.text((kLeft + kWidth - kRight) / 2.0, kHeight - 25 + kLabelBaselinePx, "simulated time (s)", kInk, kLabelPx,
