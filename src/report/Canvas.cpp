@@ -104,7 +104,11 @@ void Canvas::raster(const std::vector<Rgb> &cells, int columns, int left, int to
         return;
     const int rows = static_cast<int>(cells.size() / static_cast<std::size_t>(columns));
     cairo_surface_t *grid = cairo_image_surface_create(CAIRO_FORMAT_RGB24, columns, rows);
-    throwOnError(cairo_surface_status(grid), "the map raster");
+    if (const cairo_status_t status = cairo_surface_status(grid); status != CAIRO_STATUS_SUCCESS)
+    {
+        cairo_surface_destroy(grid);
+        throwOnError(status, "the map raster");
+    }
     cairo_surface_flush(grid);
     unsigned char *data = cairo_image_surface_get_data(grid);
     const int stride = cairo_image_surface_get_stride(grid);

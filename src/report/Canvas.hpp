@@ -1,12 +1,11 @@
 #pragma once
 
+#include <cairo.h>
+
 #include <string>
 #include <vector>
 
 #include "nbv/report/Image.hpp"
-
-typedef struct _cairo cairo_t;
-typedef struct _cairo_surface cairo_surface_t;
 
 namespace nbv
 {
