@@ -92,8 +92,6 @@ BenchmarkOptions parseBenchmarkOptions(int argc, const char *const *argv, const 
         return options;
     if (options.maps.empty())
         options.maps = {default_map};
-    if (options.planners.empty())
-        throw std::invalid_argument("--planners needs at least one planner");
     // Trial k runs seed N + k: the last one must still be a seed, not wrap around to 0.
     if (options.base_seed > std::numeric_limits<unsigned int>::max() - (options.trials - 1))
         throw std::invalid_argument("--seed " + std::to_string(options.base_seed) + " with --trials " +

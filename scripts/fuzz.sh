@@ -29,7 +29,7 @@ for harness in "${harnesses[@]}"; do
     findings="$build/findings/$harness"
     mkdir -p "$work" "$findings"
     log="$build/$harness.log"
-    if "$build/tests/fuzz/$harness" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+    if "$build/bin/$harness" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
            -artifact_prefix="$findings/" "$work" "$root/tests/fuzz/corpus/${corpus[$harness]}" > "$log" 2>&1; then
         result="ok"
     else

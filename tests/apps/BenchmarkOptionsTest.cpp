@@ -56,7 +56,7 @@ TEST(BenchmarkOptions, RefusesValuesOutOfRange)
     Benchmark::expectRefused({"--trials", "0"}, "--trials expects a whole number of at least 1, got '0'");
     Benchmark::expectRefused({"-j-1"}, "-j expects a whole number of at least 0, got '-1'");
     Benchmark::expectRefused({"--shard", "3/2"}, "--shard K/N needs K <= N, got '3/2'");
-    Benchmark::expectRefused({"--planners", ","}, "--planners needs at least one planner");
+    Benchmark::expectRefused({"--planners", ","}, "--planners expects A,B,... with at least one item");
 }
 
 TEST(BenchmarkOptions, RefusesUnknownOptionsAndMalformedValues)
