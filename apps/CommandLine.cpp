@@ -13,7 +13,8 @@ nbv::Pose2 parsePose(const std::string &option, const std::string &text)
     const std::vector<double> pose = parseNumbers(option, text);
     if (pose.size() != 3)
         throw std::invalid_argument(option + " expects X,Y,YAW, got '" + text + "'");
-    return nbv::Pose2{pose[0], pose[1], pose[2]};
+    // OMPL asserts on a heading outside [-pi, pi): 3.2 rad and pi itself are headings all the same.
+    return nbv::Pose2{pose[0], pose[1], nbv::wrapYaw(pose[2])};
 }
 
 /// `NAME=VALUE` into `parameters`.

@@ -1,5 +1,7 @@
 #include "EpisodeSetup.hpp"
 
+#include <stdexcept>
+
 #include "nbv/sim/Episode.hpp"
 #include "nbv/sim/StartPose.hpp"
 
@@ -12,7 +14,15 @@ nbv::Pose2 startPoseFor(const nbv::WorldFile &world, const nbv::EpisodeConfig &c
         return *start;
     if (world.defaults.start_pose)
         return *world.defaults.start_pose;
-    return nbv::chooseStartPose(world.world, nbv::footprintOf(config).startClearance(), seed);
+    try
+    {
+        return nbv::chooseStartPose(world.world, nbv::footprintOf(config).startClearance(), seed);
+    }
+    catch (const std::invalid_argument &error)
+    {
+        // The reason is the map's (too narrow everywhere, or too small): say which map.
+        throw std::runtime_error("cannot start on map '" + world.path + "': " + error.what());
+    }
 }
 
 double timeLimitFor(const nbv::WorldFile &world, const std::optional<double> &time_limit_s)

@@ -79,7 +79,7 @@ nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const 
     auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
     ob::ScopedState<ob::SE2StateSpace> start(si_);
     start->setXY(robot.x_m, robot.y_m);
-    start->setYaw(robot.yaw_rad);
+    start->setYaw(nbv::wrapYaw(robot.yaw_rad));  // SO(2) asserts on [-pi, pi); any GoalPlanner caller may pass more
     pdef->addStartState(start);
     pdef->setGoal(std::make_shared<FrontierGoal>(si_, map_, frontier_reach_m_));
 

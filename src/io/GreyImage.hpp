@@ -25,7 +25,4 @@ GreyImage readGreyImage(const std::string &path);
 GreyImage readPgm(const std::string &path);
 GreyImage readPng(const std::string &path);
 
-/// The largest image any reader accepts, in pixels.
-constexpr std::size_t kMaxImagePixels = 400'000'000u;
-
 }  // namespace nbv::loader

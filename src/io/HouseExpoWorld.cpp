@@ -16,8 +16,6 @@ namespace
 using loader::fail;
 using Json = nlohmann::json;
 
-constexpr std::size_t kMaxCells = 400'000'000u;
-
 /// The member `key` of `object`, or nullptr when `object` is no object or lacks it.
 const Json *member(const Json &object, const char *key)
 {
@@ -96,10 +94,13 @@ World rasterisePolygon(const std::vector<Position> &outline_m, const Position &m
                                     std::to_string(cell_size_m));
     const Position border(cell_size_m, cell_size_m);
     const Position extent = (max_m - min_m) / cell_size_m;
-    if (!(extent.x() > 0.0 && extent.y() > 0.0) || (extent.x() + 2.0) * (extent.y() + 2.0) > double(kMaxCells))
+    if (!(extent.x() > 0.0 && extent.y() > 0.0))
         throw std::invalid_argument("a box of " + std::to_string(max_m.x() - min_m.x()) + " x " +
-                                    std::to_string(max_m.y() - min_m.y()) + " m at " + std::to_string(cell_size_m) +
-                                    " m per cell is empty or too large");
+                                    std::to_string(max_m.y() - min_m.y()) + " m is empty");
+    // Before covering() and the allocation: 86 bytes of JSON may describe a square kilometre at 5 cm per cell.
+    checkWorldCells(std::ceil(extent.x()) + 3.0, std::ceil(extent.y()) + 3.0,
+                    "a box of " + std::to_string(max_m.x() - min_m.x()) + " x " +
+                        std::to_string(max_m.y() - min_m.y()) + " m at " + std::to_string(cell_size_m) + " m per cell");
     const GridGeometry grid = GridGeometry::covering(min_m - border, max_m + border, cell_size_m);
     std::vector<std::uint8_t> walls(grid.cellCount(), 1);
     for (int row = 0; row < grid.height(); ++row)

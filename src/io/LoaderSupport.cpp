@@ -18,4 +18,15 @@ std::ifstream openForReading(const std::string &path)
     return file;
 }
 
+std::uintmax_t bytesLeft(std::istream &file)
+{
+    const std::istream::pos_type here = file.tellg();
+    if (here < 0)
+        return 0;
+    file.seekg(0, std::ios::end);
+    const std::istream::pos_type end = file.tellg();
+    file.seekg(here);
+    return end > here ? static_cast<std::uintmax_t>(end - here) : 0;
+}
+
 }  // namespace nbv::loader

@@ -2,6 +2,7 @@
 
 // Small pieces shared by the map loaders, besides nbv/common/LoadError.hpp (YamlFile.hpp reads their YAML).
 
+#include <cstdint>
 #include <fstream>
 #include <string>
 
@@ -14,5 +15,9 @@ std::string resolveRelative(const std::string &reference_file, const std::string
 
 /// `path` opened for reading; fails "file not found or not readable" when it cannot be.
 std::ifstream openForReading(const std::string &path);
+
+/// The bytes from `file`'s read position to its end, leaving the position where it was: what a header's promise of
+/// rows or samples is checked against before anything of that size is allocated.
+std::uintmax_t bytesLeft(std::istream &file);
 
 }  // namespace nbv::loader

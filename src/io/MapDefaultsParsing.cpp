@@ -59,7 +59,8 @@ MapDefaults parseMapDefaults(const YamlFile &file)
         const std::vector<double> pose = file.numbers("start_pose");
         if (pose.size() != 3)
             fail(file.path(), "'start_pose' must be [x, y, yaw]");
-        defaults.start_pose = Pose2{pose[0], pose[1], pose[2]};
+        // A yaw of 4 rad is a heading like any other; OMPL only asserts on it, so wrap it into [-pi, pi).
+        defaults.start_pose = Pose2{pose[0], pose[1], wrapYaw(pose[2])};
     }
     defaults.thresholds = thresholds(file);
     defaults.time_limit_s = positiveNumber(file, "time_limit_s");

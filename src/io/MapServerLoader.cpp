@@ -90,7 +90,7 @@ World axisAlignedWorld(const loader::GreyImage &image, const MapServerSettings &
 
 /// Ground truth for a rotated origin: the image resampled (nearest pixel) onto a grid along the world's axes that
 /// covers it; cells outside the image are walls.
-World rotatedWorld(const loader::GreyImage &image, const MapServerSettings &settings)
+World rotatedWorld(const std::string &yaml_path, const loader::GreyImage &image, const MapServerSettings &settings)
 {
     const double c = std::cos(settings.origin.yaw_rad), s = std::sin(settings.origin.yaw_rad);
     const Position origin = settings.origin.position();
@@ -107,6 +107,8 @@ World rotatedWorld(const loader::GreyImage &image, const MapServerSettings &sett
     // of cells to a right-angle turn.
     const Position hair = Position::Constant(1e-3 * settings.resolution_m);
     const GridGeometry geometry = GridGeometry::covering(min_corner + hair, max_corner - hair, settings.resolution_m);
+    // Turned 45 degrees, an image under the cap covers up to twice its cells.
+    loader::requireWorldCells(yaml_path, geometry.width(), geometry.height(), "the rotated image's grid");
     std::vector<std::uint8_t> walls(geometry.cellCount(), 1);
     for (std::size_t i = 0; i < walls.size(); ++i)
     {
@@ -136,7 +138,18 @@ WorldFile loadMapServerWorld(const std::string &yaml_path)
     {
         fail(yaml_path, std::string("its image: ") + error.what());
     }
-    World world = settings.origin.yaw_rad == 0.0 ? axisAlignedWorld(image, settings) : rotatedWorld(image, settings);
+    World world;
+    try
+    {
+        world = settings.origin.yaw_rad == 0.0 ? axisAlignedWorld(image, settings)
+                                               : rotatedWorld(yaml_path, image, settings);
+    }
+    catch (const std::invalid_argument &error)
+    {
+        // GridGeometry's checks: an origin far beyond the resolution's reach (1e308 m, or 1e300 m at 1e-300 m per
+        // cell) has no finite grid; say which keys did it rather than fail later with "no room to start".
+        fail(yaml_path, "'origin' and 'resolution' give no usable grid: " + std::string(error.what()));
+    }
     return WorldFile{yaml_path, std::move(world), loader::parseMapDefaults(file)};
 }
 

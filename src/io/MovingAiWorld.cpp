@@ -46,6 +46,13 @@ WorldFile loadMovingAiWorld(const std::string &path, double cell_size_m)
     if (!std::getline(file, line) || line.substr(0, 3) != "map")
         fail(path, "expected 'map' after the header");
 
+    // Both checks before the grid is allocated: a 43-byte header may ask for 10 G cells.
+    loader::requireWorldCells(path, width, height, "a map");
+    const double row_bytes = static_cast<double>(width) + 1.0;  // a row's cells and its line break
+    if (static_cast<double>(loader::bytesLeft(file)) < row_bytes * height - 1.0)
+        fail(path, "the map is truncated: " + std::to_string(height) + " rows of " + std::to_string(width) +
+                       " cells need " + std::to_string(static_cast<std::uintmax_t>(row_bytes * height - 1.0)) +
+                       " bytes, the file has " + std::to_string(loader::bytesLeft(file)) + " after the header");
     const GridGeometry geometry(Position(0.0, 0.0), cell_size_m, width, height);
     std::vector<std::uint8_t> walls(geometry.cellCount(), 1);
     for (int row = 0; row < height; ++row)

@@ -91,9 +91,17 @@ GreyImage readPgm(const std::string &path)
     image.width = parseHeaderInt(path, "width", nextPgmToken(file), kMaxSide);
     image.height = parseHeaderInt(path, "height", nextPgmToken(file), kMaxSide);
     image.max_value = parseHeaderInt(path, "maximum value", nextPgmToken(file), 65535);
+    loader::requireWorldCells(path, image.width, image.height, "a PGM image");
     const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
-    if (pixels > kMaxImagePixels)
-        fail(path, "image of " + std::to_string(image.width) + " x " + std::to_string(image.height) + " is too large");
+    // Checked against the file before the samples are allocated: a 20-byte header may promise 400 M pixels.
+    // A binary sample takes one or two bytes; a text one at least a digit and a separator, but the last.
+    const std::uintmax_t needed_bytes =
+        magic == "P5" ? pixels * (image.max_value > 255 ? 2u : 1u) : 2u * static_cast<std::uintmax_t>(pixels) - 1u;
+    const std::uintmax_t left_bytes = loader::bytesLeft(file);
+    if (left_bytes < needed_bytes)
+        fail(path, "image data is truncated (" + std::to_string(image.width) + " x " + std::to_string(image.height) +
+                       " pixels need at least " + std::to_string(needed_bytes) + " bytes, the file has " +
+                       std::to_string(left_bytes) + " after the header)");
     image.samples.resize(pixels);
     if (magic == "P5")
         readBinarySamples(file, path, image);

@@ -75,8 +75,17 @@ OccupancyMap OccupancyMap::load(const std::string &path)
     double min_x, min_y, min_z, max_x, max_y, max_z;
     tree->getMetricMin(min_x, min_y, min_z);
     tree->getMetricMax(max_x, max_y, max_z);
-    const GridGeometry bounds =
-        GridGeometry::covering(Position(min_x, min_y), Position(max_x, max_y), tree->getResolution());
+    GridGeometry bounds;
+    try
+    {
+        bounds = GridGeometry::covering(Position(min_x, min_y), Position(max_x, max_y), tree->getResolution());
+    }
+    catch (const std::invalid_argument &error)
+    {
+        loader::fail(path, error.what());
+    }
+    // The map keeps several arrays of this many cells: check before allocating them.
+    loader::requireWorldCells(path, bounds.width(), bounds.height(), "the map's extent");
     OccupancyMap map(bounds, tree, modelOf(*tree));
     map.rebuildSliceFromTree();
     return map;

@@ -2,6 +2,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -43,6 +44,9 @@ std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string &path)
     std::shared_ptr<octomap::OcTree> tree = binary ? readBinaryTree(path, file) : readFullTree(path, file);
     if (tree->size() == 0)
         fail(path, "holds an empty octree");
+    // Every slice and grid is laid out in cells of this size; OctoMap takes whatever the header says.
+    if (!(tree->getResolution() > 0.0) || !std::isfinite(tree->getResolution()))
+        fail(path, "its resolution " + std::to_string(tree->getResolution()) + " is not a positive number of metres");
     return tree;
 }
 

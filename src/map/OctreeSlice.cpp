@@ -3,6 +3,7 @@
 #include <octomap/OcTree.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -32,6 +33,22 @@ void markLeaf(const GridGeometry &grid, const Position &center, double size, Cel
         }
 }
 
+/// The key of a coordinate, clamped to the tree's key range. OctoMap's leaf_bbx_iterator, given a corner outside
+/// that range, keeps its stack but drops its tree and then walks a null tree; a height band such as -3000 .. 0.5 m
+/// or a leaf at the key space's edge (whose far side lies on the range's boundary) gives such a corner. Clamping
+/// changes no slice, since no voxel lies outside the key range.
+octomap::key_type clampedKey(const octomap::OcTree &tree, double coordinate_m)
+{
+    constexpr octomap::key_type kLastKey = std::numeric_limits<octomap::key_type>::max();
+    // OctoMap casts coordinate / resolution to int unchecked: keep it far inside int's range (the key range spans
+    // +-32768 cells).
+    const double far_m = 65536.0 * tree.getResolution();
+    octomap::key_type key = 0;
+    if (std::abs(coordinate_m) < far_m && tree.coordToKeyChecked(coordinate_m, key))
+        return key;
+    return coordinate_m < 0.0 ? octomap::key_type(0) : kLastKey;
+}
+
 }  // namespace
 
 std::string describe(const HeightBand &band)
@@ -54,11 +71,18 @@ OctreeSlice sliceOctree(const octomap::OcTree &tree, const HeightBand &band)
 
     OctreeSlice slice;
     slice.grid = GridGeometry::covering(Position(min_x, min_y), Position(max_x, max_y), tree.getResolution());
+    // A 200-byte file may hold two leaves at opposite ends of the key space: 65536 x 65536 cells.
+    checkWorldCells(slice.grid.width(), slice.grid.height(), "the slice");
     slice.cells.assign(slice.grid.cellCount(), CellState::Unknown);
-    const octomap::point3d band_min(static_cast<float>(min_x), static_cast<float>(min_y),
-                                    static_cast<float>(band.min_z_m));
-    const octomap::point3d band_max(static_cast<float>(max_x), static_cast<float>(max_y),
-                                    static_cast<float>(band.max_z_m));
+    // The corners as floats, as OctoMap's point3d would hold them, so that a band inside the key range is sliced
+    // exactly as before the clamping.
+    const auto keyOf = [&tree](double x, double y, double z)
+    {
+        return octomap::OcTreeKey(clampedKey(tree, static_cast<float>(x)), clampedKey(tree, static_cast<float>(y)),
+                                  clampedKey(tree, static_cast<float>(z)));
+    };
+    const octomap::OcTreeKey band_min = keyOf(min_x, min_y, band.min_z_m);
+    const octomap::OcTreeKey band_max = keyOf(max_x, max_y, band.max_z_m);
     for (auto leaf = tree.begin_leafs_bbx(band_min, band_max), end = tree.end_leafs_bbx(); leaf != end; ++leaf)
         markLeaf(slice.grid, Position(leaf.getX(), leaf.getY()), leaf.getSize(),
                  tree.isNodeOccupied(*leaf) ? CellState::Occupied : CellState::Free, slice.cells);

@@ -247,6 +247,9 @@ Episode::Episode(const World &world, GoalPlanner &planner, const EpisodeConfig &
                                     std::to_string(config.start.y_m) + ") puts the robot inside or against a wall");
     const GridGeometry bounds =
         GridGeometry::covering(world.geometry().minCorner(), world.geometry().maxCorner(), config.map_resolution_m);
+    // The map is laid over the world at its own cell size: a fine one multiplies the world's cells.
+    checkWorldCells(bounds.width(), bounds.height(),
+                    "the episode's map at map_resolution_m " + std::to_string(config.map_resolution_m) + " m");
     map_ = std::make_unique<OccupancyMap>(bounds);
     if (config.initial_map)
         copyKnownCells(*config.initial_map, *map_);

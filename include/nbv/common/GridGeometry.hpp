@@ -1,11 +1,28 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 
 #include "nbv/common/Types.hpp"
 
 namespace nbv
 {
+/// The one cap on the size of a world, in cells, that every loader checks against a file's header (and, where the
+/// format allows, against the file's size) before it allocates anything: 25 M cells, 5000 x 5000, a square of 250 m
+/// at 5 cm per cell (the bundled maps have at most 0.4 M). Images and octree slices fall under the same cap because
+/// each pixel or column becomes one cell (a rotated map_server image is checked once more after resampling), and so
+/// does the episode's own map, which is laid over the world at its own cell size.
+/// Why this size: the ground truth keeps a wall flag and a float wall distance per cell and is set up (distance
+/// transform, start-pose search) in a few seconds at the cap; a 197-byte octree asking for 67 M cells took 28 s
+/// before its episode's map ended in std::bad_alloc, which names no file. A file asking for more is refused with its
+/// size instead.
+constexpr std::size_t kMaxWorldCells = 25'000'000u;
+
+/// Throws std::invalid_argument "<what> of W x H cells is larger than the cap of 25000000 cells on a world" when
+/// width x height exceeds kMaxWorldCells. Takes doubles so that a size read from a file or computed from metres is
+/// checked before anything casts it to int; NaN, infinity and negative sizes are refused too.
+void checkWorldCells(double width_cells, double height_cells, const std::string &what);
+
 /// The placement of a 2D raster in the world: origin of cell (0, 0)'s lower-left corner, cell size and extent.
 /// Cell (i, j) covers [origin + i * resolution, origin + (i + 1) * resolution) along each axis.
 class GridGeometry
@@ -13,10 +30,13 @@ class GridGeometry
 public:
     /// An empty grid (no cells).
     GridGeometry() = default;
-    /// Throws std::invalid_argument when the resolution is not positive or the size is not positive.
+    /// Throws std::invalid_argument when the resolution is not a positive finite number, the size is not positive,
+    /// or the origin is not finite or lies more than 2^31 cells from (0, 0) (where cells stop being told apart).
     GridGeometry(const Position &origin_m, double resolution_m, int width_cells, int height_cells);
 
     /// The smallest grid of cells of `resolution_m`, aligned to multiples of the resolution, that covers the box.
+    /// Throws std::invalid_argument, before any cast to int, when the corners or the resolution are not finite or
+    /// the box reaches more than 2^31 cells from (0, 0): no grid of int indices covers it.
     static GridGeometry covering(const Position &min_m, const Position &max_m, double resolution_m);
 
     /// The lower-left corner of cell (0, 0).

@@ -28,7 +28,12 @@ enum class CellState
     Occupied
 };
 
-/// Wraps an angle to (-pi, pi].
+/// Wraps an angle to [-pi, pi), the range OMPL's SO(2) space asserts on (an angle of exactly pi becomes -pi).
 double wrapAngle(double angle_rad);
+
+/// A heading that enters a state (a start pose from the command line, a sidecar or a draw) wrapped into [-pi, pi):
+/// unchanged bit for bit when it already lies there, so that a start pose printed by one episode reproduces it,
+/// and wrapAngle() otherwise. Throws std::invalid_argument for NaN or infinity, which no wrapping can place.
+double wrapYaw(double yaw_rad);
 
 }  // namespace nbv
