@@ -138,3 +138,4 @@ set_tests_properties(nbv_benchmark.help PROPERTIES PASS_REGULAR_EXPRESSION "-j N
 add_test(NAME nbv_benchmark.rejects_bad_jobs COMMAND nbv_benchmark -jx)
 set_tests_properties(nbv_benchmark.rejects_bad_jobs PROPERTIES
                      PASS_REGULAR_EXPRESSION "-j expects a whole number of at least 0, got 'x'")
+add_subdirectory(regressions)
