@@ -63,7 +63,7 @@ TEST(HouseExpoWorld, NamesTheFileAndTheReasonForBadInput)
     expectError("outside.json", R"({"verts": [[0, 0], [9, 0], [1, 1]], "bbox": {"min": [0, 0], "max": [1, 1]}})",
                 "outside 'bbox'");
     expectError("huge.json", R"({"verts": [[0, 0], [1e6, 0], [1, 1e6]], "bbox": {"min": [0, 0], "max": [1e6, 1e6]}})",
-                "too large");
+                "larger than the cap");
     expectError("array.json", "[[0, 0], [1, 0], [1, 1]]", "missing 'verts'");
 }
 
