@@ -4,6 +4,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "nbv/common/GridGeometry.hpp"
+
 namespace nbv::loader
 {
 void fail(const std::string &path, const std::string &reason)
@@ -18,6 +20,18 @@ void requireReadableFile(const std::string &path)
         fail(path, "is a directory, not a file");
     if (!std::ifstream(path, std::ios::binary))
         fail(path, "file not found or not readable");
+}
+
+void requireWorldCells(const std::string &path, double width_cells, double height_cells, const std::string &what)
+{
+    try
+    {
+        checkWorldCells(width_cells, height_cells, what);
+    }
+    catch (const std::invalid_argument &error)
+    {
+        fail(path, error.what());
+    }
 }
 
 bool endsWith(const std::string &text, const std::string &suffix)
