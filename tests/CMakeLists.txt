@@ -32,44 +32,54 @@ nbv_add_layer_tests(ompl_plugins nbv_ompl_plugins)
 nbv_add_layer_tests(end_to_end nbv_ompl_adapter nbv_io)
 nbv_add_layer_tests(apps nbv_app_support)
 
-# The command-line tool, as a user runs it.
-add_test(NAME nbv_explore.help COMMAND nbv_explore --help)
-add_test(NAME nbv_explore.rejects_unknown_planner COMMAND nbv_explore --planner no_such_planner --out ${CMAKE_BINARY_DIR}/test_out)
-add_test(NAME nbv_explore.rejects_bad_parameter COMMAND nbv_explore --param range=-1 --out ${CMAKE_BINARY_DIR}/test_out)
-add_test(NAME nbv_explore.rejects_missing_map COMMAND nbv_explore --map /nonexistent.yaml --out ${CMAKE_BINARY_DIR}/test_out)
-# Bad input must be refused with a message that names it (a crash would not print it).
-set_tests_properties(nbv_explore.rejects_unknown_planner PROPERTIES
-                     PASS_REGULAR_EXPRESSION "unknown planner 'no_such_planner' \\(available: overshoot_rrt")
-set_tests_properties(nbv_explore.rejects_bad_parameter PROPERTIES
-                     PASS_REGULAR_EXPRESSION "invalid value '-1' for parameter 'range'")
-set_tests_properties(nbv_explore.rejects_missing_map PROPERTIES
-                     PASS_REGULAR_EXPRESSION "cannot load map '/nonexistent.yaml': file not found")
-add_test(NAME nbv_explore.short_episode
-         COMMAND nbv_explore --time-limit 60 --quiet --out ${CMAKE_BINARY_DIR}/test_out/short_episode)
+# The command-line tool, as a user runs it. nbv_add_run_test(NAME EXIT REGEX COMMAND...) passes only when COMMAND
+# exits with EXIT and its output matches the extended regular expression REGEX (ctest's PASS_REGULAR_EXPRESSION
+# alone ignores the exit status, so a collision, exit 2, after the right words would pass).
+set(NBV_EXPECT_RUN ${CMAKE_CURRENT_SOURCE_DIR}/support/expect_run.sh)
+function(nbv_add_run_test name exit_code regex)
+    add_test(NAME ${name} COMMAND ${NBV_EXPECT_RUN} ${exit_code} ${regex} -- ${ARGN})
+endfunction()
+set(NBV_TEST_OUT ${CMAKE_BINARY_DIR}/test_out)
+
+nbv_add_run_test(nbv_explore.help 0 "--map" $<TARGET_FILE:nbv_explore> --help)
+# Bad input must be refused with exit 1 and a message that names it.
+nbv_add_run_test(nbv_explore.rejects_unknown_planner 1 "unknown planner 'no_such_planner' \\(available: overshoot_rrt"
+                 $<TARGET_FILE:nbv_explore> --planner no_such_planner --out ${NBV_TEST_OUT})
+nbv_add_run_test(nbv_explore.rejects_bad_parameter 1 "invalid value '-1' for parameter 'range'"
+                 $<TARGET_FILE:nbv_explore> --param range=-1 --out ${NBV_TEST_OUT})
+nbv_add_run_test(nbv_explore.rejects_missing_map 1 "cannot load map '/nonexistent.yaml': file not found"
+                 $<TARGET_FILE:nbv_explore> --map /nonexistent.yaml --out ${NBV_TEST_OUT})
+nbv_add_run_test(nbv_explore.rejects_a_directory_as_map 1 "cannot load map '[^']*/not_a_map.yaml': is a directory"
+                 sh -c "mkdir -p ${NBV_TEST_OUT}/not_a_map.yaml && exec $<TARGET_FILE:nbv_explore> --map ${NBV_TEST_OUT}/not_a_map.yaml --out ${NBV_TEST_OUT}")
+# An output directory that cannot be made is refused before the episode, not after it.
+nbv_add_run_test(nbv_explore.rejects_unwritable_out 1 "--out '/proc/nbv_explore_out': cannot create the directory"
+                 $<TARGET_FILE:nbv_explore> --out /proc/nbv_explore_out)
+nbv_add_run_test(nbv_explore.rejects_mixed_thresholds 1 "--thresholds expects"
+                 $<TARGET_FILE:nbv_explore> --thresholds 10%,20 --out ${NBV_TEST_OUT})
+
+# Short episodes of every planner end normally (exit 0; 2 would be a collision).
+nbv_add_run_test(nbv_explore.short_episode 0 "overshoot_rrt on .* after 60 s simulated"
+                 $<TARGET_FILE:nbv_explore> --time-limit 60 --quiet --out ${NBV_TEST_OUT}/short_episode)
 foreach(planner rh_nbv rrt_frontier nearest_frontier)
-    add_test(NAME nbv_explore.short_episode.${planner}
-             COMMAND nbv_explore --planner ${planner} --time-limit 60 --quiet
-                     --out ${CMAKE_BINARY_DIR}/test_out/short_episode_${planner})
+    nbv_add_run_test(nbv_explore.short_episode.${planner} 0 "${planner} on .* simulated"
+                     $<TARGET_FILE:nbv_explore> --planner ${planner} --time-limit 60 --quiet
+                     --out ${NBV_TEST_OUT}/short_episode_${planner})
 endforeach()
 
-# Every bundled real map runs from its sidecar's defaults (seeded start pose, relative thresholds).
+# Every bundled real map runs from its sidecar's defaults (seeded start pose, relative thresholds) without touching
+# a wall, and reports its thresholds as percentages of the observable area.
 foreach(map willow-full.yaml tb3_world.yaml nav2_depot.yaml geb079.bt houseexpo_room_0000.json)
-    add_test(NAME nbv_explore.bundled_map.${map}
-             COMMAND nbv_explore --map ${PROJECT_SOURCE_DIR}/maps/${map} --time-limit 30 --quiet
-                     --out ${CMAKE_BINARY_DIR}/test_out/bundled_${map})
-    set_tests_properties(nbv_explore.bundled_map.${map} PROPERTIES
-                         PASS_REGULAR_EXPRESSION "50 % \\([0-9.]+ m\\^2\\)")
+    nbv_add_run_test(nbv_explore.bundled_map.${map} 0 "50 % \\([0-9.]+ m\\^2\\)"
+                     $<TARGET_FILE:nbv_explore> --map ${PROJECT_SOURCE_DIR}/maps/${map} --time-limit 30 --quiet
+                     --out ${NBV_TEST_OUT}/bundled_${map})
 endforeach()
 # Starting from the shipped half-explored maze map, the robot knows some 200 m^2 at once.
-add_test(NAME nbv_explore.initial_map
-         COMMAND nbv_explore --initial-map ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.bt --start 10.5,12.45,0
-                 --time-limit 5 --quiet --out ${CMAKE_BINARY_DIR}/test_out/initial_map)
-set_tests_properties(nbv_explore.initial_map PROPERTIES PASS_REGULAR_EXPRESSION "explored 2[0-9][0-9]\\.[0-9] of 40")
-add_test(NAME nbv_explore.relative_thresholds
-         COMMAND nbv_explore --time-limit 30 --thresholds 1%,2% --quiet --out ${CMAKE_BINARY_DIR}/test_out/relative)
-set_tests_properties(nbv_explore.relative_thresholds PROPERTIES PASS_REGULAR_EXPRESSION "2 % \\([0-9.]+ m\\^2\\) reached")
-add_test(NAME nbv_explore.rejects_mixed_thresholds COMMAND nbv_explore --thresholds 10%,20 --out ${CMAKE_BINARY_DIR}/test_out)
-set_tests_properties(nbv_explore.rejects_mixed_thresholds PROPERTIES PASS_REGULAR_EXPRESSION "--thresholds expects")
+nbv_add_run_test(nbv_explore.initial_map 0 "explored 2[0-9][0-9]\\.[0-9] of 40"
+                 $<TARGET_FILE:nbv_explore> --initial-map ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.bt
+                 --start 10.5,12.45,0 --time-limit 5 --quiet --out ${NBV_TEST_OUT}/initial_map)
+# Relative thresholds are reached, not just printed.
+nbv_add_run_test(nbv_explore.relative_thresholds 0 "2 % \\([0-9.]+ m\\^2\\) reached at"
+                 $<TARGET_FILE:nbv_explore> --time-limit 30 --thresholds 1%,2% --quiet --out ${NBV_TEST_OUT}/relative)
 
 # The micro-benchmark builds and runs (figures come from running it by hand, see benchmarks/README.md).
 if(TARGET scan_integration_benchmark)
@@ -84,13 +94,11 @@ add_test(NAME nbv_benchmark.smoke
                  ${PROJECT_SOURCE_DIR}/maps)
 
 # The decision benchmark: every planner solves one decision on a shipped partial map; the log loads into SQLite.
-add_test(NAME nbv_decision_benchmark.smoke
-         COMMAND sh -c "$<TARGET_FILE:nbv_decision_benchmark> ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.bt \
-10.5475 12.4575 0.0435714 --runs 2 --time 1 --out ${CMAKE_BINARY_DIR}/test_out/decision.log && \
-rm -f ${CMAKE_BINARY_DIR}/test_out/decision.db && \
-ompl_benchmark_statistics ${CMAKE_BINARY_DIR}/test_out/decision.log -d ${CMAKE_BINARY_DIR}/test_out/decision.db")
-set_tests_properties(nbv_decision_benchmark.smoke PROPERTIES
-                     PASS_REGULAR_EXPRESSION "Parsing data for geometric_OvershootRRT.*Parsing data for geometric_NearestFrontier")
+nbv_add_run_test(nbv_decision_benchmark.smoke 0 "Parsing data for geometric_NearestFrontier"
+                 sh -c "$<TARGET_FILE:nbv_decision_benchmark> ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.bt \
+10.5475 12.4575 0.0435714 --runs 2 --time 1 --out ${NBV_TEST_OUT}/decision.log && \
+rm -f ${NBV_TEST_OUT}/decision.db && \
+ompl_benchmark_statistics ${NBV_TEST_OUT}/decision.log -d ${NBV_TEST_OUT}/decision.db")
 
 # The plugin loaded by path: a C++ host that links nbv_core and OMPL but not the plugin, and a plain C host.
 add_executable(PluginLoaderTest ompl_plugins/PluginLoaderTest.cpp support/PrivateTempDir.cpp)
@@ -107,9 +115,7 @@ gtest_discover_tests(PluginLoaderTest DISCOVERY_TIMEOUT 60)
 add_executable(plugin_c_host end_to_end/plugin_c_host.c)
 target_include_directories(plugin_c_host PRIVATE ${PROJECT_SOURCE_DIR}/ompl_plugins/include)
 target_link_libraries(plugin_c_host PRIVATE ${CMAKE_DL_LIBS})
-add_test(NAME plugin.c_host COMMAND plugin_c_host $<TARGET_FILE:nbv_ompl_plugins>)
-set_tests_properties(plugin.c_host PROPERTIES PASS_REGULAR_EXPRESSION
-                     "4 planners.*overshoot_rrt: .*rh_nbv: .*rrt_frontier: .*nearest_frontier: ")
+nbv_add_run_test(plugin.c_host 0 "nearest_frontier: " $<TARGET_FILE:plugin_c_host> $<TARGET_FILE:nbv_ompl_plugins>)
 
 # cmake --install into a temporary prefix; the examples build against it alone and run.
 add_test(NAME install.examples
@@ -131,15 +137,15 @@ else()
 endif()
 
 # The tools' options as CLI11 parses them: --name=value, attached short values, generated help, unknown options named.
-add_test(NAME nbv_explore.equals_form
-         COMMAND nbv_explore --seed=3 --time-limit=5 --quiet --out=${CMAKE_BINARY_DIR}/test_out/equals_form)
-set_tests_properties(nbv_explore.equals_form PROPERTIES PASS_REGULAR_EXPRESSION "seed 3, start .* after 5 s simulated")
-add_test(NAME nbv_explore.rejects_unknown_option COMMAND nbv_explore --no-such-option=1)
-set_tests_properties(nbv_explore.rejects_unknown_option PROPERTIES
-                     PASS_REGULAR_EXPRESSION "unknown option '--no-such-option' \\(see --help\\)")
-add_test(NAME nbv_benchmark.help COMMAND nbv_benchmark --help)
-set_tests_properties(nbv_benchmark.help PROPERTIES PASS_REGULAR_EXPRESSION "-j N +parallel trials, 0: one per core")
-add_test(NAME nbv_benchmark.rejects_bad_jobs COMMAND nbv_benchmark -jx)
-set_tests_properties(nbv_benchmark.rejects_bad_jobs PROPERTIES
-                     PASS_REGULAR_EXPRESSION "-j expects a whole number of at least 0, got 'x'")
+nbv_add_run_test(nbv_explore.equals_form 0 "seed 3, start .* after 5 s simulated"
+                 $<TARGET_FILE:nbv_explore> --seed=3 --time-limit=5 --quiet --out=${NBV_TEST_OUT}/equals_form)
+nbv_add_run_test(nbv_explore.rejects_unknown_option 1 "unknown option '--no-such-option' \\(see --help\\)"
+                 $<TARGET_FILE:nbv_explore> --no-such-option=1)
+nbv_add_run_test(nbv_benchmark.help 0 "-j N +parallel trials, 0: one per core" $<TARGET_FILE:nbv_benchmark> --help)
+nbv_add_run_test(nbv_benchmark.rejects_bad_jobs 1 "-j expects a whole number of at least 0, got 'x'"
+                 $<TARGET_FILE:nbv_benchmark> -jx)
+nbv_add_run_test(nbv_benchmark.rejects_an_empty_map_list 1 "--maps expects A,B,... with at least one item"
+                 sh -c "exec $<TARGET_FILE:nbv_benchmark> --maps ''")
+nbv_add_run_test(nbv_benchmark.rejects_seeds_that_wrap 1 "--seed 4294967295 with --trials 2 runs past the largest seed"
+                 $<TARGET_FILE:nbv_benchmark> --seed 4294967295 --trials 2)
 add_subdirectory(regressions)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -13,6 +15,14 @@ namespace nbv
 {
 namespace
 {
+/// A length for messages, in as many digits as it needs: "1e-09", "0.05", "999" (to_string would print 0.000000).
+std::string metres(double value_m)
+{
+    std::ostringstream text;
+    text << std::setprecision(6) << value_m;
+    return text.str();
+}
+
 using loader::fail;
 using Json = nlohmann::json;
 
@@ -90,17 +100,16 @@ World rasterisePolygon(const std::vector<Position> &outline_m, const Position &m
                        double cell_size_m)
 {
     if (!(cell_size_m > 0.0) || !std::isfinite(cell_size_m))
-        throw std::invalid_argument("cell size must be a positive number of metres, got " +
-                                    std::to_string(cell_size_m));
+        throw std::invalid_argument("cell size must be a positive number of metres, got " + metres(cell_size_m));
     const Position border(cell_size_m, cell_size_m);
     const Position extent = (max_m - min_m) / cell_size_m;
     if (!(extent.x() > 0.0 && extent.y() > 0.0))
-        throw std::invalid_argument("a box of " + std::to_string(max_m.x() - min_m.x()) + " x " +
-                                    std::to_string(max_m.y() - min_m.y()) + " m is empty");
+        throw std::invalid_argument("a box of " + metres(max_m.x() - min_m.x()) + " x " +
+                                    metres(max_m.y() - min_m.y()) + " m is empty");
     // Before covering() and the allocation: 86 bytes of JSON may describe a square kilometre at 5 cm per cell.
     checkWorldCells(std::ceil(extent.x()) + 3.0, std::ceil(extent.y()) + 3.0,
-                    "a box of " + std::to_string(max_m.x() - min_m.x()) + " x " +
-                        std::to_string(max_m.y() - min_m.y()) + " m at " + std::to_string(cell_size_m) + " m per cell");
+                    "a box of " + metres(max_m.x() - min_m.x()) + " x " + metres(max_m.y() - min_m.y()) + " m at " +
+                        metres(cell_size_m) + " m per cell");
     const GridGeometry grid = GridGeometry::covering(min_m - border, max_m + border, cell_size_m);
     std::vector<std::uint8_t> walls(grid.cellCount(), 1);
     for (int row = 0; row < grid.height(); ++row)
@@ -112,7 +121,7 @@ WorldFile loadHouseExpoWorld(const std::string &path, double cell_size_m)
 {
     if (!(cell_size_m > 0.0) || !std::isfinite(cell_size_m))
         throw std::invalid_argument("HouseExpo cell size must be a positive number of metres, got " +
-                                    std::to_string(cell_size_m));
+                                    metres(cell_size_m));
     const Json document = readJson(path);
     const std::vector<Position> outline = outlineOf(document, path);
     const Json *bbox = member(document, "bbox");
@@ -131,7 +140,7 @@ WorldFile loadHouseExpoWorld(const std::string &path, double cell_size_m)
     {
         World world = rasterisePolygon(outline, min_m, max_m, cell_size_m);
         if (world.freeCellCount() == 0)
-            fail(path, "the outline encloses no cell at " + std::to_string(cell_size_m) + " m per cell");
+            fail(path, "the outline encloses no cell at " + metres(cell_size_m) + " m per cell");
         return WorldFile{path, std::move(world), {}};
     }
     catch (const std::invalid_argument &error)

@@ -1,6 +1,6 @@
 # The hostile inputs of issue 13 (tests/data/regressions/README.md says what each once did). Each runs nbv_explore as
 # a user would and passes only on the expected exit status AND a message that names the file and the reason, within
-# the TIMEOUT and under expect_refusal.sh's 2 GB address-space bound: a crash, a hang, an allocation of gigabytes or
+# the TIMEOUT and under expect_run.sh's 2 GB address-space bound: a crash, a hang, an allocation of gigabytes or
 # a misleading message fails it.
 set(NBV_REGRESSION_DATA ${PROJECT_SOURCE_DIR}/tests/data/regressions)
 set(NBV_REGRESSION_OUT ${CMAKE_BINARY_DIR}/test_out/regressions)
@@ -8,7 +8,7 @@ set(NBV_REGRESSION_OUT ${CMAKE_BINARY_DIR}/test_out/regressions)
 # nbv_add_regression(NAME EXPECTED_EXIT REGEX ARGS...): nbv_explore ARGS --time-limit 5 --quiet, checked.
 function(nbv_add_regression name expected_exit regex)
     add_test(NAME regression.${name}
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_refusal.sh ${expected_exit} ${regex} --
+             COMMAND ${NBV_EXPECT_RUN} ${expected_exit} ${regex} --
                      $<TARGET_FILE:nbv_explore> ${ARGN} --time-limit 5 --quiet --out ${NBV_REGRESSION_OUT}/${name})
     set_tests_properties(regression.${name} PROPERTIES TIMEOUT 20 LABELS regression)
 endfunction()

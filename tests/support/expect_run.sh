@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# expect_refusal.sh EXPECTED_EXIT REGEX -- COMMAND [ARGS...]
+# expect_run.sh EXPECTED_EXIT REGEX -- COMMAND [ARGS...]
 #
 # Runs COMMAND with its address space bounded and passes only when it exits with EXPECTED_EXIT *and* its output
 # (stdout and stderr together) matches the extended regular expression REGEX. ctest's PASS_REGULAR_EXPRESSION
