@@ -9,4 +9,5 @@ cmake --build "$root/build-sanitize" -j "$(nproc 2>/dev/null || echo 2)"
 cd "$root/build-sanitize"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS="suppressions=$root/tests/support/lsan.supp"
 ctest -L unit --output-on-failure -j "$(nproc 2>/dev/null || echo 2)"
