@@ -5,12 +5,15 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <optional>
 #include <stdexcept>
 
 #include "nbv/common/Footprint.hpp"
+#include "nbv/common/GridDisk.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
 #include "nbv_ompl/base/ExplorationSpace.hpp"
 #include "nbv_ompl/base/FrontierGoal.hpp"
+#include "nbv_ompl/base/MapValidityChecker.hpp"
 #include "nbv_ompl/planners/ExplorationPlanner.hpp"
 
 namespace ob = ompl::base;
@@ -30,6 +33,9 @@ std::shared_ptr<const nbv::OccupancyMap> probeMap()
 std::map<std::string, std::string> parametersFor(const ob::Planner &planner, const OmplPlannerConfig &config)
 {
     std::map<std::string, std::string> parameters;
+    // An episode is one exploration run: what a planner learns across its decisions is kept (see
+    // ExplorationPlanner::setKeepBetweenQueries).
+    parameters["keep_between_queries"] = "1";
     if (planner.params().hasParam("sensor_range"))
         parameters["sensor_range"] = std::to_string(config.sensor.range_max_m);
     if (planner.params().hasParam("sensor_fov_deg"))
@@ -73,12 +79,43 @@ void OmplGoalPlanner::setUpFor(const nbv::OccupancyMap &map)
     map_ = shared;  // only once everything above succeeded
 }
 
+nbv::Position OmplGoalPlanner::plannerStart(const nbv::Position &robot_m) const
+{
+    // The planner checks states with the navigation radius, which is larger than the body, so a robot that brushed
+    // past a wall may stand where the planner would refuse the start. Start from the nearest valid cell centre within
+    // the difference instead: the episode uses only the view the path leads to, and navigation plans from the robot.
+    if (!touchesObstacle(robot_m))
+        return robot_m;  // valid, or touching unknown space only: the planner takes it as it is
+    const auto &checker = static_cast<const MapValidityChecker &>(*si_->getStateValidityChecker());
+    const nbv::GridGeometry &grid = map_->geometry();
+    const double search_m = checker.robotRadius() - config_.robot_radius_m + grid.resolution();
+    std::optional<nbv::Position> nearest;
+    nbv::forEachCellInDisk(grid, robot_m, search_m,
+                           [&](const nbv::Index &cell)
+                           {
+                               const nbv::Position center = grid.centerOf(cell);
+                               if ((!nearest || (center - robot_m).norm() < (*nearest - robot_m).norm()) &&
+                                   grid.contains(cell) && checker.footprint().isFree(center))
+                                   nearest = center;
+                               return true;
+                           });
+    return nearest.value_or(robot_m);
+}
+
+bool OmplGoalPlanner::touchesObstacle(const nbv::Position &position_m) const
+{
+    ob::ScopedState<ob::SE2StateSpace> state(si_);
+    state->setXY(position_m.x(), position_m.y());
+    return static_cast<const MapValidityChecker &>(*si_->getStateValidityChecker()).touchesKnownObstacle(state.get());
+}
+
 nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const nbv::Pose2 &robot)
 {
     setUpFor(map);
     auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
     ob::ScopedState<ob::SE2StateSpace> start(si_);
-    start->setXY(robot.x_m, robot.y_m);
+    const nbv::Position start_m = plannerStart(robot.position());
+    start->setXY(start_m.x(), start_m.y());
     start->setYaw(nbv::wrapYaw(robot.yaw_rad));  // SO(2) asserts on [-pi, pi); any GoalPlanner caller may pass more
     pdef->addStartState(start);
     pdef->setGoal(std::make_shared<FrontierGoal>(si_, map_, frontier_reach_m_));
@@ -98,6 +135,8 @@ nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const 
         decision.message = "no frontier within reach";
         return decision;
     }
+    if (status == ExplorationPlanner::kPlannerGaveUp)
+        decision.message = "the planner gave up: frontiers are within reach, but none it will go to";
     const ob::PathPtr path = pdef->getSolutionPath();
     if (!status || !path)
         return decision;

@@ -57,6 +57,8 @@ public:
 
 private:
     void setUpFor(const nbv::OccupancyMap &map);
+    nbv::Position plannerStart(const nbv::Position &robot_m) const;
+    bool touchesObstacle(const nbv::Position &position_m) const;
 
     OmplPlannerConfig config_;
     std::map<std::string, std::string> parameter_values_;

@@ -10,6 +10,7 @@ add_library(nbv_ompl_plugins SHARED
     src/planners/CandidateGoals.cpp
     src/planners/ExplorationPlanner.cpp
     src/planners/ExplorationTreePlanner.cpp
+    src/planners/LatticeRoute.cpp
     src/planners/NearestFrontier.cpp
     src/planners/OvershootRRT.cpp
     src/planners/ParameterRange.cpp

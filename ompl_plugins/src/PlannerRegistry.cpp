@@ -43,10 +43,13 @@ const std::vector<PlannerEntry> &plannerRegistry()
 
 const PlannerEntry &findPlanner(const std::string &name)
 {
+    // ompl::tools::Benchmark names a geometric planner "geometric_" + getName() in its logs and database.
+    const std::string benchmark_prefix = "geometric_";
+    const std::string bare = name.rfind(benchmark_prefix, 0) == 0 ? name.substr(benchmark_prefix.size()) : name;
     std::string known;
     for (const PlannerEntry &planner : plannerRegistry())
     {
-        if (planner.name == name)
+        if (planner.name == bare)
             return planner;
         known += (known.empty() ? "" : ", ") + planner.name;
     }

@@ -129,6 +129,7 @@ void OccupancyMap::setCellState(const Index &cell, CellState state)
     if (!geometry_.contains(cell))
         throw std::out_of_range("cell (" + std::to_string(cell.x()) + ", " + std::to_string(cell.y()) +
                                 ") lies outside the map");
+    ++revision_;
     const std::size_t linear = geometry_.linear(cell);
     const bool was_known = state_[linear] != static_cast<std::uint8_t>(CellState::Unknown);
     state_[linear] = static_cast<std::uint8_t>(state);
@@ -183,6 +184,7 @@ std::vector<Index> OccupancyMap::frontierCells() const
 
 const std::vector<Index> &OccupancyMap::insertScan(const Pose2 &T_world_sensor, const LaserScan &scan)
 {
+    ++revision_;
     changed_cells_.clear();
     touched_cells_.clear();
     if (++scan_id_ >= (1u << 31))  // the stamp would wrap: forget every old stamp once

@@ -36,7 +36,7 @@ struct Corridor
         planner = std::make_shared<NearestFrontier>(si, map);
     }
 
-    /// Solves from x = 3 m; returns the status and the goal's x.
+    /// Solves from x = 3 m; returns the status and the x of the view the path leads to (checking the path).
     std::pair<ob::PlannerStatus, double> solve()
     {
         auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -48,8 +48,11 @@ struct Corridor
         const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(1.0));
         if (!pdef->hasSolution())
             return {status, -1.0};
-        const auto &path = static_cast<const og::PathGeometric &>(*pdef->getSolutionPath());
-        return {status, path.getState(1)->as<ob::SE2StateSpace::StateType>()->getX()};
+        auto &path = static_cast<og::PathGeometric &>(*pdef->getSolutionPath());
+        EXPECT_TRUE(path.check());
+        EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_TRUE(pdef->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
+        return {status, path.getState(path.getStateCount() - 1)->as<ob::SE2StateSpace::StateType>()->getX()};
     }
 };
 
@@ -58,24 +61,28 @@ struct Corridor
 TEST(NearestFrontier, WeighsDistanceAgainstSize)
 {
     Corridor corridor;
-    // Left: 3 * 2.9 - 1 * 1 = 7.7. Right: 3 * 6.8 - 1 * 3 = 17.4. The left one wins.
-    EXPECT_NEAR(corridor.solve().second, 0.15, 1e-9);
-    // With the size weighing 7: left 8.7 - 7 = 1.7, right 20.4 - 21 = -0.6. The right one wins.
+    // Left: 3 * 2.9 - 1 * 1 = 7.7. Right: 3 * 6.8 - 1 * 3 = 17.4. The left one wins. Its view is the first cell
+    // centre whose 0.2 m footprint clears the unknown column at x < 0.1: x = 0.35.
+    EXPECT_NEAR(corridor.solve().second, 0.35, 1e-9);
+    // With the size weighing 7: left 8.7 - 7 = 1.7, right 20.4 - 21 = -0.6. The right one wins (unknown at x > 9.9).
     corridor.planner->setGainScale(7.0);
-    EXPECT_NEAR(corridor.solve().second, 9.85, 1e-9);
+    EXPECT_NEAR(corridor.solve().second, 9.65, 1e-9);
 }
 
 TEST(NearestFrontier, SkipsSmallFrontiersAndBlacklistedGoals)
 {
     Corridor corridor;
     corridor.planner->setMinFrontierSize(1.5);
-    EXPECT_NEAR(corridor.solve().second, 9.85, 1e-9);
+    EXPECT_NEAR(corridor.solve().second, 9.65, 1e-9);
     corridor.planner->setMinFrontierSize(0.5);
+    corridor.planner->setKeepBetweenQueries(true);  // the blacklist outlives one query, as in an episode
     corridor.planner->reportFailedGoal(Position(0.15, 1.45));
-    EXPECT_NEAR(corridor.solve().second, 9.85, 1e-9);
+    EXPECT_NEAR(corridor.solve().second, 9.65, 1e-9);
     corridor.planner->reportFailedGoal(Position(9.85, 1.55));
     const auto [status, goal] = corridor.solve();
-    EXPECT_TRUE(NearestFrontier::isExplorationComplete(status)) << status.asString();
+    // Both frontiers are still within reach: the planner gives up, it does not claim completion.
+    EXPECT_EQ(status, NearestFrontier::kPlannerGaveUp) << status.asString();
+    EXPECT_FALSE(corridor.planner->explorationComplete());
     corridor.planner->clearBlacklist();
-    EXPECT_NEAR(corridor.solve().second, 0.15, 1e-9);
+    EXPECT_NEAR(corridor.solve().second, 0.35, 1e-9);
 }

@@ -39,6 +39,7 @@ struct Room
         map = std::make_shared<nbv::OccupancyMap>(nbv_test::mapFromRows(rows));
         si = nbv_ompl::makeExplorationSpaceInformation(map, 0.2);
         planner = std::make_shared<RhNbv>(si, map);
+        planner->setKeepBetweenQueries(true);  // the receding horizon keeps its branch, as in an episode
         planner->setup();
     }
 

@@ -36,6 +36,7 @@ struct Hall
         map = std::make_shared<nbv::OccupancyMap>(nbv_test::mapFromRows(rows));
         si = nbv_ompl::makeExplorationSpaceInformation(map, 0.2);
         planner = std::make_shared<RrtFrontier>(si, map);
+        planner->setKeepBetweenQueries(true);  // the points added by hand live across queries, as in an episode
         planner->setSeed(1);
     }
 
@@ -50,8 +51,10 @@ struct Hall
         const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(2.0));
         if (!pdef->hasSolution())
             return {status, Position(-1.0, -1.0)};
-        const auto &path = static_cast<const og::PathGeometric &>(*pdef->getSolutionPath());
-        const auto *goal = path.getState(1)->as<ob::SE2StateSpace::StateType>();
+        auto &path = static_cast<og::PathGeometric &>(*pdef->getSolutionPath());
+        EXPECT_TRUE(path.check());
+        EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+        const auto *goal = path.getState(path.getStateCount() - 1)->as<ob::SE2StateSpace::StateType>();
         return {status, Position(goal->getX(), goal->getY())};
     }
 };
@@ -111,13 +114,15 @@ TEST(RrtFrontier, AssignsTheFrontierOfHighestRevenue)
     const double gain = hall.planner->informationGain(left);
     ASSERT_NEAR(hall.planner->informationGain(right), gain, 1e-9);
     ASSERT_GT(gain, 1.0);
+    // The path ends at the view of the chosen point: the valid state nearest to it, within the goal's reach.
+    const double reach = 0.5;
     // From x = 3: left 3 * G * 2 (within 3 m) - 1.975, right 3 * G - 5.975: left.
-    EXPECT_TRUE(hall.solveFrom(Position(3.0, 1.5)).second.isApprox(left));
+    EXPECT_LT((hall.solveFrom(Position(3.0, 1.5)).second - left).norm(), reach);
     // From x = 7: left 3 * G - 5.975, right 3 * G * 2 - 1.975: right.
-    EXPECT_TRUE(hall.solveFrom(Position(7.0, 1.5)).second.isApprox(right));
+    EXPECT_LT((hall.solveFrom(Position(7.0, 1.5)).second - right).norm(), reach);
     // A goal navigation gave up on is dropped: from x = 3 only the right one is left.
     hall.planner->reportFailedGoal(left);
-    EXPECT_TRUE(hall.solveFrom(Position(3.0, 1.5)).second.isApprox(right));
+    EXPECT_LT((hall.solveFrom(Position(3.0, 1.5)).second - right).norm(), reach);
 }
 
 TEST(RrtFrontier, SaysExplorationIsCompleteWhenNoFrontierIsLeft)

@@ -94,6 +94,9 @@ public:
     std::size_t knownCellCount() const { return known_cells_; }
     /// (see knownCellCount)
     double knownArea() const { return static_cast<double>(known_cells_) * geometry_.cellArea(); }
+    /// Counts the changes: it grows with every insertScan() and setCellState(), so a reader can cache what it
+    /// derives from the map and know when to derive it again.
+    std::uint64_t revision() const { return revision_; }
 
 private:
     OccupancyMap(const GridGeometry &bounds, std::shared_ptr<octomap::OcTree> tree, const SensorModel &model);
@@ -111,6 +114,7 @@ private:
     std::vector<float> log_odds_;
     std::vector<std::uint8_t> state_;  // CellState per cell
     std::size_t known_cells_{0};
+    std::uint64_t revision_{0};
     float hit_log_{0.f}, miss_log_{0.f}, clamp_min_log_{0.f}, clamp_max_log_{0.f}, threshold_log_{0.f};
 
     // Per-scan de-duplication: a cell touched by the current scan carries (scan id << 1) | hit.

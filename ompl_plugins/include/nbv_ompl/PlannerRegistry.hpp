@@ -15,7 +15,7 @@ namespace nbv_ompl
 /// One exploration planner that can be created by name.
 struct PlannerEntry
 {
-    std::string name;         ///< the name createPlanner() takes
+    std::string name;         ///< the name createPlanner() takes, and the planner's getName()
     std::string description;  ///< one line
     /// Makes the planner for a SpaceInformation and a map.
     std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &,
@@ -25,7 +25,8 @@ struct PlannerEntry
 
 /// Every exploration planner of the library, in a fixed order.
 const std::vector<PlannerEntry> &plannerRegistry();
-/// The planner called `name`; throws std::invalid_argument listing the known names when there is none.
+/// The planner called `name` (its getName(), or the "geometric_" + name that ompl::tools::Benchmark records); throws
+/// std::invalid_argument listing the known names when there is none.
 const PlannerEntry &findPlanner(const std::string &name);
 ompl::base::PlannerPtr createPlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si,
                                      std::shared_ptr<const nbv::OccupancyMap> map);

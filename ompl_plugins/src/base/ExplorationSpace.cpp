@@ -59,6 +59,12 @@ ob::StateSpacePtr makeExplorationStateSpace(ExplorationSpaceType type, const nbv
     throw std::invalid_argument("unknown exploration space type");
 }
 
+bool hasStraightMotions(const ob::StateSpacePtr &space)
+{
+    return !std::dynamic_pointer_cast<ob::DubinsStateSpace>(space) &&
+           !std::dynamic_pointer_cast<ob::ReedsSheppStateSpace>(space);
+}
+
 void useMapForValidity(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
                        double robot_radius_m)
 {

@@ -1,8 +1,8 @@
 #include "nbv_ompl/base/MapMotionValidator.hpp"
 
+#include "nbv_ompl/base/ExplorationSpace.hpp"
+
 #include <ompl/base/SpaceInformation.h>
-#include <ompl/base/spaces/DubinsStateSpace.h>
-#include <ompl/base/spaces/ReedsSheppStateSpace.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -11,16 +11,6 @@ namespace ob = ompl::base;
 
 namespace nbv_ompl
 {
-namespace
-{
-bool hasStraightMotions(const ob::StateSpacePtr &space)
-{
-    return !std::dynamic_pointer_cast<ob::DubinsStateSpace>(space) &&
-           !std::dynamic_pointer_cast<ob::ReedsSheppStateSpace>(space);
-}
-
-}  // namespace
-
 MapMotionValidator::MapMotionValidator(const ob::SpaceInformationPtr &si)
   : ob::MotionValidator(si)
   , checker_(dynamic_cast<const MapValidityChecker *>(si->getStateValidityChecker().get()))

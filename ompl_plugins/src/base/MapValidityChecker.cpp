@@ -27,6 +27,19 @@ bool MapValidityChecker::isKnownFree(const ob::State *state) const
     return footprint_.isKnownFree(position_.position(state));
 }
 
+bool MapValidityChecker::touchesKnownObstacle(const ob::State *state) const
+{
+    const nbv::Position center = position_.position(state);
+    const nbv::GridGeometry &grid = map_->geometry();
+    const nbv::Position margin = nbv::Position::Constant(footprint_.radius());
+    if (!grid.containsPoint(center - margin) || !grid.containsPoint(center + margin))
+        return true;
+    const bool clear =
+        nbv::forEachCellInDisk(grid, center, footprint_.radius(),
+                               [&](const nbv::Index &cell) { return map_->state(cell) != nbv::CellState::Occupied; });
+    return !clear || footprint_.collidesWithOctree(center);
+}
+
 bool MapValidityChecker::isBlockedByUnknownOnly(const ob::State *state) const
 {
     const nbv::Position center = position_.position(state);

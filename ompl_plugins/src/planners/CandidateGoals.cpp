@@ -1,7 +1,5 @@
 #include "nbv_ompl/planners/CandidateGoals.hpp"
 
-#include <ompl/geometric/PathGeometric.h>
-
 #include <cmath>
 
 namespace ob = ompl::base;
@@ -32,14 +30,6 @@ void CandidateGoals::clear()
     states_.clear();
     tags_.clear();
     chosen_ = -1;
-}
-
-void CandidateGoals::publish(const ob::ProblemDefinitionPtr &pdef, const std::string &planner_name) const
-{
-    auto path = std::make_shared<ompl::geometric::PathGeometric>(si_, pdef->getStartState(0), states_[chosen_]);
-    ob::PlannerSolution solution(path);
-    solution.setPlannerName(planner_name);
-    pdef->addSolutionPath(solution);
 }
 
 void CandidateGoals::exportTo(ob::PlannerData &data, const ob::ProblemDefinitionPtr &pdef) const

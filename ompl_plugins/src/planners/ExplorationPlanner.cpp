@@ -1,28 +1,240 @@
 #include "nbv_ompl/planners/ExplorationPlanner.hpp"
 
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/util/Exception.h>
 
+#include <limits>
 #include <stdexcept>
 
+#include "nbv/common/FloodFill.hpp"
+#include "nbv/common/GridDisk.hpp"
+#include "nbv/common/GridNeighbours.hpp"
+#include "nbv/exploration/FrontierReachability.hpp"
 #include "nbv_ompl/base/FrontierGoal.hpp"
+#include "nbv_ompl/base/MapValidityChecker.hpp"
+#include "nbv_ompl/planners/LatticeRoute.hpp"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
 
 namespace nbv_ompl
 {
-ExplorationPlanner::ExplorationPlanner(const ompl::base::SpaceInformationPtr &si,
-                                       std::shared_ptr<const nbv::OccupancyMap> map, const std::string &name)
-  : ompl::base::Planner(si, name), map_(std::move(map)), statePosition_(si->getStateSpace())
+namespace
+{
+/// Cells the reachability flood fill enters between two looks at the termination condition.
+constexpr std::size_t kCellsPerTerminationCheck = 4096;
+
+}  // namespace
+
+ExplorationPlanner::ExplorationPlanner(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
+                                       const std::string &name)
+  : ob::Planner(si, name), map_(std::move(map)), statePosition_(si->getStateSpace())
 {
     if (!map_)
         throw std::invalid_argument(name + ": the map must not be null");
+    Planner::declareParam<bool>("keep_between_queries", this, &ExplorationPlanner::setKeepBetweenQueries,
+                                &ExplorationPlanner::getKeepBetweenQueries, "0,1");
+    addPlannerProgressProperty("best gain REAL", [this] { return std::to_string(best_score_.load()); });
+    addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
+    addPlannerProgressProperty("nodes INTEGER", [this] { return std::to_string(nodes_.load()); });
 }
 
-ompl::base::GoalPtr ExplorationPlanner::prepareQuery()
+void ExplorationPlanner::clear()
 {
-    if (pdef_ && !pdef_->getGoal())
+    Planner::clear();
+    start_ = nullptr;
+    goal_ = nullptr;
+    exploration_complete_ = false;
+    frontier_cells_ = 0;
+    reportProgress(0.0, 0, 0);
+}
+
+void ExplorationPlanner::reportProgress(double best_score, unsigned int iterations, std::size_t nodes)
+{
+    best_score_ = best_score;
+    iterations_ = iterations;
+    nodes_ = nodes;
+}
+
+void ExplorationPlanner::getPlannerData(ob::PlannerData &data) const
+{
+    Planner::getPlannerData(data);
+    data.properties["best gain REAL"] = std::to_string(best_score_.load());
+    data.properties["iterations INTEGER"] = std::to_string(iterations_.load());
+    data.properties["nodes INTEGER"] = std::to_string(nodes_.load());
+    data.properties["frontier cells INTEGER"] = std::to_string(frontier_cells_);
+    data.properties["exploration complete BOOLEAN"] = exploration_complete_ ? "1" : "0";
+}
+
+std::optional<ob::PlannerStatus> ExplorationPlanner::beginQuery(const ob::PlannerTerminationCondition &ptc)
+{
+    if (!pdef_)
+        throw ompl::Exception(getName() + ": there is no problem definition");
+    exploration_complete_ = false;
+    reportProgress(0.0, 0, 0);
+    if (!pdef_->getGoal())
         pdef_->setGoal(std::make_shared<FrontierGoal>(si_, map_));
+    goal_ = dynamic_cast<const FrontierGoal *>(pdef_->getGoal().get());
+    if (goal_ == nullptr)
+    {
+        OMPL_ERROR(
+            "%s: the goal must be an nbv_ompl::FrontierGoal: an exploration planner looks for the edge of "
+            "known space, not for a given state",
+            getName().c_str());
+        return ob::PlannerStatus(ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+    }
+    if (const std::optional<ob::PlannerStatus> refused = checkStart())
+        return refused;
     checkValidity();
-    return pdef_->getGoal();
+
+    frontier_cells_ = map_->frontierCells().size();
+    const std::optional<bool> reachable = frontierReachable(ptc);
+    if (!reachable)
+        return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
+    if (!*reachable)
+    {
+        exploration_complete_ = true;
+        OMPL_INFORM("%s: no frontier within reach: exploration complete", getName().c_str());
+        return ob::PlannerStatus(kExplorationComplete);
+    }
+    return std::nullopt;
+}
+
+std::optional<ob::PlannerStatus> ExplorationPlanner::checkStart()
+{
+    if (pdef_->getStartStateCount() == 0)
+    {
+        OMPL_ERROR("%s: there is no start state", getName().c_str());
+        return ob::PlannerStatus(ob::PlannerStatus::INVALID_START);
+    }
+    start_ = pdef_->getStartState(0);
+    const nbv::Position start = statePosition_.position(start_);
+    if (!si_->satisfiesBounds(start_))
+    {
+        OMPL_ERROR("%s: the start (%g, %g) lies outside the state space's bounds", getName().c_str(), start.x(),
+                   start.y());
+        return ob::PlannerStatus(ob::PlannerStatus::INVALID_START);
+    }
+    if (touchesKnownObstacle(start_))
+    {
+        OMPL_ERROR("%s: the start (%g, %g) is in collision with a known obstacle (or the edge of the map)",
+                   getName().c_str(), start.x(), start.y());
+        return ob::PlannerStatus(ob::PlannerStatus::INVALID_START);
+    }
+    return std::nullopt;
+}
+
+bool ExplorationPlanner::touchesKnownObstacle(const ob::State *state) const
+{
+    if (si_->isValid(state))
+        return false;
+    if (const auto *checker = dynamic_cast<const MapValidityChecker *>(si_->getStateValidityChecker().get()))
+        return checker->touchesKnownObstacle(state);
+    return true;  // the host's checker refuses the start, and only it knows why
+}
+
+std::optional<bool> ExplorationPlanner::frontierReachable(const ob::PlannerTerminationCondition &ptc) const
+{
+    // A flood fill from the start over the cells where the footprint may stand (4-connected), stopping at the
+    // first cell where a state would satisfy the goal: the exact answer a sampling planner cannot give.
+    const nbv::GridGeometry &grid = map_->geometry();
+    const nbv::Index start = grid.indexOf(statePosition_.position(start_));
+    if (!grid.contains(start))
+        return false;
+    const std::vector<std::uint16_t> near_frontier = nbv::frontierCellsWithin(*map_, goal_->radius());
+    const auto *checker = dynamic_cast<const MapValidityChecker *>(si_->getStateValidityChecker().get());
+    ob::State *probe = si_->allocState();
+    const auto can_stand = [&](const nbv::Index &cell)
+    {
+        if (checker != nullptr)
+            return checker->footprint().isKnownFree(grid.centerOf(cell));
+        statePosition_.set(probe, grid.centerOf(cell));
+        return si_->isValid(probe);
+    };
+    std::vector<std::uint8_t> marks(grid.cellCount(), nbv::kUnvisited);
+    std::size_t entered = 0;
+    bool interrupted = false;
+    const bool exhausted = nbv::floodFill(grid, start, nbv::kFourNeighbours, marks, can_stand,
+                                          [&](const nbv::Index &cell)
+                                          {
+                                              if (++entered % kCellsPerTerminationCheck == 0 && ptc)
+                                              {
+                                                  interrupted = true;
+                                                  return false;
+                                              }
+                                              return near_frontier[grid.linear(cell)] < goal_->minCells();
+                                          });
+    si_->freeState(probe);
+    if (interrupted)
+        return std::nullopt;
+    return !exhausted;
+}
+
+std::optional<nbv::Index> ExplorationPlanner::viewOf(const LatticeRoute &route,
+                                                     const std::vector<nbv::Index> &frontier_cells,
+                                                     const nbv::Position &aim_m) const
+{
+    const nbv::GridGeometry &grid = map_->geometry();
+    std::optional<nbv::Index> view;
+    double best_squared = std::numeric_limits<double>::infinity();
+    ob::State *probe = si_->allocState();
+    for (const nbv::Index &frontier : frontier_cells)
+        nbv::forEachCellInDisk(grid, grid.centerOf(frontier), goal_->radius(),
+                               [&](const nbv::Index &cell)
+                               {
+                                   const double squared = (grid.centerOf(cell) - aim_m).squaredNorm();
+                                   if (squared >= best_squared || !route.reached(cell))
+                                       return true;
+                                   statePosition_.set(probe, grid.centerOf(cell));
+                                   if (goal_->isSatisfied(probe))
+                                   {
+                                       best_squared = squared;
+                                       view = cell;
+                                   }
+                                   return true;
+                               });
+    si_->freeState(probe);
+    return view;
+}
+
+og::PathGeometric ExplorationPlanner::checkedPrefix(const og::PathGeometric &path) const
+{
+    og::PathGeometric prefix(si_, path.getState(0));
+    for (std::size_t i = 1; i < path.getStateCount(); ++i)
+    {
+        if (!si_->isValid(path.getState(i)) || !si_->checkMotion(path.getState(i - 1), path.getState(i)))
+        {
+            OMPL_WARN("%s: motion %zu of %zu of the answer is not valid; the path ends before it", getName().c_str(), i,
+                      path.getStateCount() - 1);
+            break;
+        }
+        prefix.append(path.getState(i));
+    }
+    return prefix;
+}
+
+ob::PlannerStatus ExplorationPlanner::publish(og::PathGeometric path, double score)
+{
+    auto checked = std::make_shared<og::PathGeometric>(checkedPrefix(path));
+    const ob::State *last = checked->getState(checked->getStateCount() - 1);
+    double difference = 0.0;
+    const bool exact = pdef_->getGoal()->isSatisfied(last, &difference);
+    ob::PlannerSolution solution(checked);
+    solution.setPlannerName(getName());
+    if (!exact)
+        solution.setApproximate(difference);
+    if (pdef_->hasOptimizationObjective())
+    {
+        const ob::OptimizationObjectivePtr &objective = pdef_->getOptimizationObjective();
+        const ob::Cost cost = checked->cost(objective);
+        solution.setOptimized(objective, cost, objective->isSatisfied(cost));
+    }
+    pdef_->addSolutionPath(solution);
+    best_score_ = score;
+    return ob::PlannerStatus(true, !exact);
 }
 
 }  // namespace nbv_ompl

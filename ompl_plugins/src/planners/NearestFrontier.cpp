@@ -3,10 +3,12 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "nbv/exploration/FrontierSearch.hpp"
+#include "nbv_ompl/planners/LatticeRoute.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -25,7 +27,7 @@ constexpr ParameterRange<double> kBlacklistRadiusParam{"blacklist_radius", 0.0, 
 }  // namespace
 
 NearestFrontier::NearestFrontier(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map)
-  : ExplorationPlanner(si, std::move(map), "NearestFrontier"), candidates_(si)
+  : ExplorationPlanner(si, std::move(map), "nearest_frontier"), candidates_(si)
 {
     specs_.approximateSolutions = false;
     specs_.directed = true;
@@ -63,8 +65,10 @@ void NearestFrontier::setBlacklistRadius(double radius_m)
 
 void NearestFrontier::clear()
 {
-    Planner::clear();
+    ExplorationPlanner::clear();
     candidates_.clear();
+    if (!getKeepBetweenQueries())
+        blacklist_.clear();
 }
 
 void NearestFrontier::reportFailedGoal(const nbv::Position &goal_m)
@@ -74,37 +78,50 @@ void NearestFrontier::reportFailedGoal(const nbv::Position &goal_m)
 
 ob::PlannerStatus NearestFrontier::solve(const ob::PlannerTerminationCondition &ptc)
 {
-    prepareQuery();
-    if (pdef_->getStartStateCount() == 0)
-        return ob::PlannerStatus::INVALID_START;
-    clear();
-    const nbv::Position robot = statePosition_.position(pdef_->getStartState(0));
+    if (const std::optional<ob::PlannerStatus> answered = beginQuery(ptc))
+        return *answered;
+    candidates_.clear();
+    const nbv::Position robot = statePosition_.position(startState());
 
-    double best_cost = std::numeric_limits<double>::infinity();
-    for (const nbv::Frontier &frontier : nbv::searchFrontiers(*map_, robot))
+    // explore_lite's choice: the cheapest frontier that is large enough and not blacklisted.
+    std::vector<std::pair<double, nbv::Frontier>> ranked;
+    for (nbv::Frontier &frontier : nbv::searchFrontiers(*map_, robot))
     {
-        if (ptc)
-            return ob::PlannerStatus::TIMEOUT;
         if (frontier.size_m() < min_frontier_size_m_ || blacklist_.contains(frontier.middle_m))
             continue;
-        const std::size_t candidate =
-            candidates_.add(frontier.middle_m, robot, static_cast<int>(frontier.cells.size()));
         const double cost = potential_scale_ * frontier.min_distance_m - gain_scale_ * frontier.size_m();
-        if (cost < best_cost)
-        {
-            best_cost = cost;
-            candidates_.choose(candidate);
-        }
+        ranked.emplace_back(cost, std::move(frontier));
     }
-    if (!candidates_.hasChoice())
-        return kExplorationComplete;
-    candidates_.publish(pdef_, getName());
-    return ob::PlannerStatus::EXACT_SOLUTION;
+    std::stable_sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+    if (ranked.empty())
+    {
+        OMPL_INFORM("%s: every reachable frontier is too small or blacklisted", getName().c_str());
+        return ob::PlannerStatus(kPlannerGaveUp);
+    }
+
+    for (const auto &[cost, frontier] : ranked)
+        candidates_.add(frontier.middle_m, robot, static_cast<int>(frontier.cells.size()));
+    // The route through known space to a view of the cheapest frontier that has one.
+    LatticeRoute route(si_, *map_);
+    if (!route.explore(startState(), ptc))
+        return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
+    for (const auto &[cost, frontier] : ranked)
+    {
+        const std::optional<nbv::Index> view = viewOf(route, frontier.cells, frontier.middle_m);
+        if (!view)
+            continue;
+        const nbv::Position view_m = map_->geometry().centerOf(*view);
+        candidates_.choose(candidates_.add(view_m, robot, static_cast<int>(frontier.cells.size())));
+        reportProgress(-cost, 0, ranked.size());
+        return publish(route.routeTo(*view), -cost);
+    }
+    OMPL_INFORM("%s: no view of a frontier can be reached on the lattice of cell centres", getName().c_str());
+    return ob::PlannerStatus(kPlannerGaveUp);
 }
 
 void NearestFrontier::getPlannerData(ob::PlannerData &data) const
 {
-    Planner::getPlannerData(data);
+    ExplorationPlanner::getPlannerData(data);
     candidates_.exportTo(data, pdef_);
 }
 

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <limits>
 
-#include "nbv/exploration/FrontierReachability.hpp"
 #include "nbv_ompl/base/FrontierGoal.hpp"
 #include "nbv_ompl/base/MapValidityChecker.hpp"
 
@@ -33,7 +32,7 @@ constexpr int kSampleAttempts = 200;
 }  // namespace
 
 OvershootRRT::OvershootRRT(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map)
-  : ExplorationTreePlanner(si, std::move(map), "OvershootRRT")
+  : ExplorationTreePlanner(si, std::move(map), "overshoot_rrt")
 {
     specs_.approximateSolutions = true;
     specs_.optimizingPaths = true;
@@ -99,7 +98,7 @@ void OvershootRRT::freeMemory()
 
 void OvershootRRT::clear()
 {
-    Planner::clear();
+    ExplorationPlanner::clear();
     freeMemory();
     if (nn_)
         nn_->clear();
@@ -211,12 +210,9 @@ OvershootRRT::Motion *OvershootRRT::extractNextBestView(Motion *best) const
 
 ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc)
 {
-    const ob::GoalPtr goal = prepareQuery();
-    if (pdef_->getStartStateCount() == 0)
-    {
-        OMPL_ERROR("%s: there is no start state", getName().c_str());
-        return ob::PlannerStatus::INVALID_START;
-    }
+    if (const std::optional<ob::PlannerStatus> answered = beginQuery(ptc))
+        return *answered;
+    const ob::GoalPtr &goal = pdef_->getGoal();
     if (!pdef_->hasOptimizationObjective())
         pdef_->setOptimizationObjective(std::make_shared<ExplorationGainObjective>(si_, map_, gain_params_));
     objective_ = pdef_->getOptimizationObjective();
@@ -224,7 +220,7 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
     // The robot's own pose is the root even when its footprint touches unknown space: it is where the robot is.
     if (motions_.empty())
     {
-        best_ = addMotion(nullptr, pdef_->getStartState(0), false);
+        best_ = addMotion(nullptr, startState(), false);
         best_on_frontier_ = false;
     }
 
@@ -243,6 +239,7 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
         if (nodes >= min_nodes_ && gain_found && reached_frontier)
             break;
         ++iterations;
+        reportProgress(best_->gain.value(), iterations, nodes);
         if (!sampleKnown(random))
             continue;
         Motion *near = nn_->nearest(&query);
@@ -261,11 +258,15 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
     }
     si_->freeState(random);
     si_->freeState(candidate);
-
-    // Out of iterations without a frontier: complete only if no frontier is reachable at all (a flood fill says so
-    // for certain, where the tree only failed to find one).
-    const bool complete = !reached_frontier && iterations >= max_iterations_ && !frontierReachable(goal);
-    return finish(best_, best_on_frontier_, complete);
+    reportProgress(best_->gain.value(), iterations, nodes);
+    if (best_->parent == nullptr)
+    {
+        if (ptc)
+            return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
+        OMPL_INFORM("%s: %u iterations grew no node", getName().c_str(), iterations);
+        return ob::PlannerStatus(kPlannerGaveUp);
+    }
+    return publish(branchTo(extractNextBestView(best_)), best_->gain.value());
 }
 
 bool OvershootRRT::isBetterThanBest(const Motion *candidate, bool candidate_on_frontier) const
@@ -277,16 +278,6 @@ bool OvershootRRT::isBetterThanBest(const Motion *candidate, bool candidate_on_f
     return objective_->isCostBetterThan(candidate->gain, best_->gain);
 }
 
-bool OvershootRRT::frontierReachable(const ob::GoalPtr &goal) const
-{
-    const auto *checker = dynamic_cast<const MapValidityChecker *>(si_->getStateValidityChecker().get());
-    const auto *frontier = dynamic_cast<const FrontierGoal *>(goal.get());
-    if (checker == nullptr || frontier == nullptr)
-        return true;  // without our checker and goal there is no way to tell: never claim completion
-    return nbv::isFrontierReachable(checker->footprint(), statePosition_.position(motions_.front()->state),
-                                    frontier->radius(), frontier->minCells());
-}
-
 bool OvershootRRT::treeReachesFrontier() const
 {
     const ob::GoalPtr &goal = pdef_->getGoal();
@@ -294,35 +285,20 @@ bool OvershootRRT::treeReachesFrontier() const
                        [&](const auto &motion) { return goal->isSatisfied(motion->state); });
 }
 
-ob::PlannerStatus OvershootRRT::finish(Motion *best, bool best_on_frontier, bool complete)
+og::PathGeometric OvershootRRT::branchTo(const Motion *node) const
 {
-    if (complete)
-    {
-        OMPL_INFORM("%s: %zu nodes and no frontier within reach: exploration complete", getName().c_str(),
-                    motions_.size());
-        return kExplorationComplete;
-    }
-    if (best->parent == nullptr)
-        return ob::PlannerStatus::TIMEOUT;
-
     std::vector<const Motion *> branch;
-    for (const Motion *motion = extractNextBestView(best); motion != nullptr; motion = motion->parent)
+    for (const Motion *motion = node; motion != nullptr; motion = motion->parent)
         branch.push_back(motion);
-    auto path = std::make_shared<og::PathGeometric>(si_);
+    og::PathGeometric path(si_);
     for (auto it = branch.rbegin(); it != branch.rend(); ++it)
-        path->append((*it)->state);
-    ob::PlannerSolution solution(path);
-    solution.setPlannerName(getName());
-    if (!best_on_frontier)
-        solution.setApproximate(0.0);
-    solution.setOptimized(objective_, best->gain, false);
-    pdef_->addSolutionPath(solution);
-    return {true, !best_on_frontier};
+        path.append((*it)->state);
+    return path;
 }
 
 void OvershootRRT::getPlannerData(ob::PlannerData &data) const
 {
-    Planner::getPlannerData(data);
+    ExplorationPlanner::getPlannerData(data);
     for (const auto &motion : motions_)
     {
         const ob::PlannerDataVertex vertex(motion->state, motion->frontier_leaf ? 1 : 0);

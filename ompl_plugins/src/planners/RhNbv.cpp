@@ -27,7 +27,7 @@ constexpr ParameterRange<double> kOccupiedWeightParam{"occupied_weight", 0.0, 0.
 }  // namespace
 
 RhNbv::RhNbv(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map)
-  : ExplorationTreePlanner(si, std::move(map), "RhNbv")
+  : ExplorationTreePlanner(si, std::move(map), "rh_nbv")
 {
     specs_.approximateSolutions = false;
     specs_.directed = true;
@@ -114,8 +114,10 @@ void RhNbv::freeTree()
 
 void RhNbv::clear()
 {
-    Planner::clear();
+    ExplorationPlanner::clear();
     freeTree();
+    if (!getKeepBetweenQueries())
+        clearHistory();
 }
 
 void RhNbv::clearHistory()
@@ -204,12 +206,11 @@ void RhNbv::keepBranch(const Motion *best)
 
 ob::PlannerStatus RhNbv::solve(const ob::PlannerTerminationCondition &ptc)
 {
-    prepareQuery();
-    if (pdef_->getStartStateCount() == 0)
-        return ob::PlannerStatus::INVALID_START;
+    if (const std::optional<ob::PlannerStatus> answered = beginQuery(ptc))
+        return *answered;
     freeTree();
     gain_ = std::make_unique<nbv::VisibilityGain>(*map_, gain_params_);
-    Motion *root = addMotion(nullptr, pdef_->getStartState(0), false);
+    Motion *root = addMotion(nullptr, startState(), false);
     reinsertKeptBranch(root);
     Motion *best = root;
     for (const auto &motion : motions_)
@@ -222,19 +223,20 @@ ob::PlannerStatus RhNbv::solve(const ob::PlannerTerminationCondition &ptc)
     Motion query;
     query.state = random;
     unsigned int iterations = 0;
-    bool complete = false;
+    bool cut_off = false;
     while (!ptc && iterations < max_iterations_)
     {
         if (motions_.size() - 1 >= min_nodes_ && best->branch_gain > 0.0)
             break;
         if (best->branch_gain <= 0.0 && iterations >= cutoff_iterations_)
         {
-            // nbvplanner's cutoff: no gain anywhere the tree reached. A tree that could not leave its root (the
-            // robot's own footprint still touches unknown space) proves nothing.
-            complete = motions_.size() > 1;
+            // nbvplanner's cutoff: no gain anywhere the tree reached. nbvplanner ends exploration here; frontiers
+            // are within reach (beginQuery() checked), so this planner gives up instead of claiming completion.
+            cut_off = true;
             break;
         }
         ++iterations;
+        reportProgress(best->branch_gain, iterations, motions_.size() - 1);
         sample(random, center);
         Motion *near = nn_->nearest(&query);
         if (!steer(near->state, random, candidate))
@@ -245,25 +247,27 @@ ob::PlannerStatus RhNbv::solve(const ob::PlannerTerminationCondition &ptc)
     }
     si_->freeState(random);
     si_->freeState(candidate);
-    if (complete)
-        return kExplorationComplete;
+    reportProgress(best->branch_gain, iterations, motions_.size() - 1);
     if (best == root)
-        return ob::PlannerStatus::TIMEOUT;
+    {
+        if (ptc && !cut_off)
+            return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
+        OMPL_INFORM("%s: no gain in %u iterations", getName().c_str(), iterations);
+        return ob::PlannerStatus(kPlannerGaveUp);
+    }
 
+    // The receding horizon: the robot drives the first edge of the best branch, which rarely reaches a frontier,
+    // so the answer is approximate unless it does.
     keepBranch(best);
     const Motion *first = best;
     while (first->parent != root)
         first = first->parent;
-    auto path = std::make_shared<og::PathGeometric>(si_, root->state, first->state);
-    ob::PlannerSolution solution(path);
-    solution.setPlannerName(getName());
-    pdef_->addSolutionPath(solution);
-    return ob::PlannerStatus::EXACT_SOLUTION;
+    return publish(og::PathGeometric(si_, root->state, first->state), best->branch_gain);
 }
 
 void RhNbv::getPlannerData(ob::PlannerData &data) const
 {
-    Planner::getPlannerData(data);
+    ExplorationPlanner::getPlannerData(data);
     for (const auto &motion : motions_)
     {
         const ob::PlannerDataVertex vertex(motion->state, motion->reinserted ? 1 : 0);

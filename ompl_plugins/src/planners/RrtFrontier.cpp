@@ -4,12 +4,14 @@
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "nbv/common/GridDisk.hpp"
 #include "nbv/common/RayTraversal.hpp"
 #include "nbv_ompl/base/MapValidityChecker.hpp"
+#include "nbv_ompl/planners/LatticeRoute.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -104,7 +106,7 @@ struct RrtFrontier::Detector
 };
 
 RrtFrontier::RrtFrontier(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map)
-  : ExplorationPlanner(si, std::move(map), "RrtFrontier"), candidates_(si)
+  : ExplorationPlanner(si, std::move(map), "rrt_frontier"), candidates_(si)
 {
     specs_.approximateSolutions = false;
     specs_.directed = true;
@@ -195,9 +197,14 @@ void RrtFrontier::setMinInfoGain(double area_m2)
 
 void RrtFrontier::clear()
 {
-    Planner::clear();
+    ExplorationPlanner::clear();
     clusters_.clear();
     candidates_.clear();
+    if (!getKeepBetweenQueries())
+    {
+        clearDetectors();
+        blacklist_.clear();
+    }
 }
 
 void RrtFrontier::clearDetectors()
@@ -352,15 +359,15 @@ std::vector<RrtFrontier::Cluster> RrtFrontier::clusterFrontierPoints() const
 
 ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
 {
-    prepareQuery();
-    if (pdef_->getStartStateCount() == 0)
-        return ob::PlannerStatus::INVALID_START;
-    clear();
-    const nbv::Position robot = statePosition_.position(pdef_->getStartState(0));
+    if (const std::optional<ob::PlannerStatus> answered = beginQuery(ptc))
+        return *answered;
+    clusters_.clear();
+    candidates_.clear();
+    const nbv::Position robot = statePosition_.position(startState());
     if (!global_)
         update(robot);
     filterFrontierPoints();
-    // No point left: let the detectors search for up to query_iterations before calling exploration complete.
+    // No point left: let the detectors search for up to query_iterations more.
     for (unsigned int grown = 0; frontier_points_.empty() && grown < query_iterations_ && !ptc;
          grown += std::max(1u, iterations_per_update_))
     {
@@ -368,46 +375,68 @@ ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
         filterFrontierPoints();
     }
     if (frontier_points_.empty())
-        return ptc ? ob::PlannerStatus::TIMEOUT : kExplorationComplete;
+    {
+        if (ptc)
+            return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
+        OMPL_INFORM("%s: the detectors found no frontier point in %u iterations", getName().c_str(), query_iterations_);
+        return ob::PlannerStatus(kPlannerGaveUp);
+    }
 
     clusters_ = clusterFrontierPoints();
-    int chosen_cluster = -1;
-    double best_revenue = -std::numeric_limits<double>::infinity();
+    const std::vector<std::pair<double, std::size_t>> ranked = rankClusters(robot);
+    for (std::size_t i = 0; i < clusters_.size(); ++i)
+        for (const nbv::Position &point : clusters_[i].points)
+            candidates_.add(point, robot, static_cast<int>(i));
+    if (ranked.empty())
+    {
+        OMPL_INFORM("%s: every frontier cluster lies under the robot", getName().c_str());
+        return ob::PlannerStatus(kPlannerGaveUp);  // look around first
+    }
+
+    // The route through known space to a view of the best cluster that has one.
+    LatticeRoute route(si_, *map_);
+    if (!route.explore(startState(), ptc))
+        return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
+    for (const auto &[revenue, cluster] : ranked)
+    {
+        const nbv::Position point = pointNearestCenter(clusters_[cluster]);
+        const std::optional<nbv::Index> view = viewOf(route, {map_->geometry().indexOf(point)}, point);
+        if (!view)
+            continue;
+        candidates_.choose(candidates_.add(map_->geometry().centerOf(*view), robot, static_cast<int>(cluster)));
+        reportProgress(revenue, 0, frontier_points_.size());
+        return publish(route.routeTo(*view), revenue);
+    }
+    OMPL_INFORM("%s: no view of a frontier point can be reached on the lattice of cell centres", getName().c_str());
+    return ob::PlannerStatus(kPlannerGaveUp);
+}
+
+std::vector<std::pair<double, std::size_t>> RrtFrontier::rankClusters(const nbv::Position &robot_m) const
+{
+    // The reference's assigner: revenue = info_multiplier x gain x hysteresis - distance, best first.
+    std::vector<std::pair<double, std::size_t>> ranked;
     for (std::size_t i = 0; i < clusters_.size(); ++i)
     {
-        const double distance = (clusters_[i].center_m - robot).norm();
+        const double distance = (clusters_[i].center_m - robot_m).norm();
         if (distance < min_goal_distance_m_)
             continue;  // the robot stands there already: going there shows nothing new
         const double hysteresis = distance <= hysteresis_radius_m_ ? hysteresis_gain_ : 1.0;
-        const double revenue = info_multiplier_ * informationGain(clusters_[i].center_m) * hysteresis - distance;
-        if (revenue > best_revenue)
-        {
-            best_revenue = revenue;
-            chosen_cluster = static_cast<int>(i);
-        }
+        ranked.emplace_back(info_multiplier_ * informationGain(clusters_[i].center_m) * hysteresis - distance, i);
     }
-    if (chosen_cluster < 0)
-        return ob::PlannerStatus::TIMEOUT;  // every frontier is under the robot's feet: look around first
-    // The goal is the chosen cluster's point nearest its centre; every cluster point is a candidate.
-    double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < clusters_.size(); ++i)
-        for (const nbv::Position &point : clusters_[i].points)
-        {
-            const std::size_t candidate = candidates_.add(point, robot, static_cast<int>(i));
-            const double to_center = (point - clusters_[i].center_m).norm();
-            if (static_cast<int>(i) == chosen_cluster && to_center < nearest)
-            {
-                nearest = to_center;
-                candidates_.choose(candidate);
-            }
-        }
-    candidates_.publish(pdef_, getName());
-    return ob::PlannerStatus::EXACT_SOLUTION;
+    std::stable_sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
+    return ranked;
+}
+
+nbv::Position RrtFrontier::pointNearestCenter(const Cluster &cluster)
+{
+    return *std::min_element(cluster.points.begin(), cluster.points.end(),
+                             [&](const nbv::Position &a, const nbv::Position &b)
+                             { return (a - cluster.center_m).norm() < (b - cluster.center_m).norm(); });
 }
 
 void RrtFrontier::getPlannerData(ob::PlannerData &data) const
 {
-    Planner::getPlannerData(data);
+    ExplorationPlanner::getPlannerData(data);
     candidates_.exportTo(data, pdef_);
 }
 

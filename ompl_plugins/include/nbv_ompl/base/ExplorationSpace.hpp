@@ -26,6 +26,10 @@ enum class ExplorationSpaceType
 ompl::base::StateSpacePtr makeExplorationStateSpace(ExplorationSpaceType type, const nbv::GridGeometry &bounds,
                                                     double turning_radius_m = 0.5);
 
+/// True when the space's motions are straight lines in the plane (RealVectorStateSpace, SE2StateSpace), false for
+/// the curved motions of Dubins and Reeds-Shepp spaces.
+bool hasStraightMotions(const ompl::base::StateSpacePtr &space);
+
 /// Makes an existing SpaceInformation (with the caller's own state space: any of ExplorationSpaceType's) check
 /// states and motions against `map`: a MapValidityChecker for a round robot of `robot_radius_m` (FCL against the
 /// map's octree, known-free slice) and a MapMotionValidator (motions follow the space's own interpolation, checked

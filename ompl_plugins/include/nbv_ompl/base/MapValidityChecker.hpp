@@ -25,6 +25,10 @@ public:
     /// cell, stays inside the map and FCL finds no contact), that is, the state lies at the edge of known space.
     bool isBlockedByUnknownOnly(const ompl::base::State *state) const;
 
+    /// True when the footprint overlaps an occupied cell, leaves the map (the edge of the world is a wall) or FCL
+    /// finds contact with the octree; false when it only touches unknown space.
+    bool touchesKnownObstacle(const ompl::base::State *state) const;
+
     /// The slice part of isValid() only: footprint inside the map and on known-free cells.
     bool isKnownFree(const ompl::base::State *state) const;
 

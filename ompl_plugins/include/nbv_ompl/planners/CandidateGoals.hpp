@@ -11,7 +11,7 @@
 namespace nbv_ompl
 {
 /// The goals a frontier planner weighed in one query, one of them chosen: owns their states, exports them as
-/// planner data (tagged), and turns the chosen one into the query's solution path [start, goal].
+/// planner data (tagged).
 class CandidateGoals
 {
 public:
@@ -30,8 +30,6 @@ public:
     /// Drops every candidate and the choice.
     void clear();
 
-    /// Adds [start, chosen goal] to the problem definition as an exact solution of `planner_name`.
-    void publish(const ompl::base::ProblemDefinitionPtr &pdef, const std::string &planner_name) const;
     /// Start vertex the problem's start, goal vertex the chosen candidate, other vertices the other candidates.
     void exportTo(ompl::base::PlannerData &data, const ompl::base::ProblemDefinitionPtr &pdef) const;
 

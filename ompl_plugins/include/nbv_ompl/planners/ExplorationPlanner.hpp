@@ -1,10 +1,14 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include "nbv/map/OccupancyMap.hpp"
@@ -13,18 +17,40 @@
 
 namespace nbv_ompl
 {
+class FrontierGoal;
+class LatticeRoute;
+
 /// What the exploration planners share: the map they explore, a generator that can be seeded for reproducible
-/// decisions, and how they say that exploration is over.
+/// decisions, and one contract with the host.
 ///
-/// An exploration query is an ordinary OMPL query: the start state is the robot's pose, the goal a FrontierGoal,
-/// and the solution path runs from the start to the chosen next-best view (the path's last state). When nothing
-/// reachable is left to explore, solve() returns kExplorationComplete.
+/// An exploration query is an ordinary OMPL query: the start state is the robot's pose, the goal a FrontierGoal
+/// (one is made when the problem has no goal), and the solution path runs from the start to the chosen next-best
+/// view (the path's last state). Whatever the planner, solve() answers:
+/// - `INVALID_START` when there is no start, it lies outside the space's bounds, or its footprint touches a known
+///   obstacle (a start whose footprint only touches unknown space is allowed: it is where a robot at the edge of
+///   its map stands);
+/// - `UNRECOGNIZED_GOAL_TYPE` when the goal is not a FrontierGoal;
+/// - kExplorationComplete (`INVALID_GOAL`) when no frontier can be reached from the start. This is decided first,
+///   by a flood fill over the map, whatever the budget; explorationComplete() and the planner data property
+///   `exploration complete BOOLEAN` say the same;
+/// - `EXACT_SOLUTION` when the path's last state satisfies the goal, `APPROXIMATE_SOLUTION` (with the distance to
+///   the goal as the solution's difference) when the planner's answer stops short of it, as RH-NBV's receding
+///   horizon step does;
+/// - kPlannerGaveUp (`ABORT`) when frontiers are within reach but the planner's own rules leave none it will go to;
+/// - `TIMEOUT` when the termination condition stopped the planner before it had an answer.
+///
+/// Every state of a returned path after the start is valid and every motion passes SpaceInformation::checkMotion:
+/// the path is checked before it is published and cut at the first motion that fails.
 class ExplorationPlanner : public ompl::base::Planner
 {
 public:
-    /// No state satisfies the goal: OMPL's INVALID_GOAL, read by the episode as "exploration complete".
+    /// No reachable state satisfies the goal: OMPL's INVALID_GOAL, read as "exploration complete".
     static constexpr ompl::base::PlannerStatus::StatusType kExplorationComplete =
         ompl::base::PlannerStatus::INVALID_GOAL;
+    /// Frontiers are within reach, but the planner's own rules leave none it will go to (every one blacklisted or too
+    /// small, RH-NBV's cutoff without gain, the iteration cap without a view): OMPL's ABORT, "no solution for some
+    /// other reason". It does not mean that exploration is complete.
+    static constexpr ompl::base::PlannerStatus::StatusType kPlannerGaveUp = ompl::base::PlannerStatus::ABORT;
     /// True when `status` says exploration is complete.
     static bool isExplorationComplete(const ompl::base::PlannerStatus &status)
     {
@@ -49,10 +75,43 @@ public:
     /// The map being explored.
     const nbv::OccupancyMap &map() const { return *map_; }
 
+    /// True when the last solve() found no frontier within reach of its start.
+    bool explorationComplete() const { return exploration_complete_; }
+
+    ///@{
+    /// When set, clear() keeps what a planner learns across the decisions of one exploration run (RH-NBV's kept
+    /// branch, the RRT frontier detectors and their points, the goals navigation gave up on); the episode sets it.
+    /// Cleared (the default), clear() returns the planner to its fresh state, so that runs of
+    /// ompl::tools::Benchmark are independent samples.
+    void setKeepBetweenQueries(bool keep) { keep_between_queries_ = keep; }
+    bool getKeepBetweenQueries() const { return keep_between_queries_; }
+    ///@}
+
+    /// Forgets the last query's results; derived planners forget their own state too.
+    void clear() override;
+    /// The results of the last solve() as planner data properties, which ompl::tools::Benchmark stores with each run:
+    /// `best gain REAL` (the score of the chosen view in the planner's own terms), `iterations INTEGER`,
+    /// `nodes INTEGER`, `frontier cells INTEGER` (of the map at the query) and `exploration complete BOOLEAN`.
+    void getPlannerData(ompl::base::PlannerData &data) const override;
+
 protected:
-    /// Gives the problem a FrontierGoal when it has no goal (an exploration query needs none from the user), then
-    /// runs OMPL's checkValidity(). Returns the goal.
-    ompl::base::GoalPtr prepareQuery();
+    /// What every query starts with: the default goal, the start and goal checks, and the reachability test (see
+    /// the class description). Returns the status to end the query with, or nothing when the planner should plan.
+    std::optional<ompl::base::PlannerStatus> beginQuery(const ompl::base::PlannerTerminationCondition &ptc);
+    /// The query's start state (valid after beginQuery() let the planner plan).
+    const ompl::base::State *startState() const { return start_; }
+    /// The query's goal (valid after beginQuery() let the planner plan).
+    const FrontierGoal &frontierGoal() const { return *goal_; }
+    /// Publishes `path` as the query's solution after checking it (see the class description) and returns the
+    /// status it earns; `score` becomes the `best gain` property.
+    ompl::base::PlannerStatus publish(ompl::geometric::PathGeometric path, double score);
+    /// The view of a frontier a route can reach: among the cells within the goal's radius of `frontier_cells` that
+    /// `route` reached and where a state satisfies the goal, the one nearest to `aim_m`; nothing when there is none.
+    std::optional<nbv::Index> viewOf(const LatticeRoute &route, const std::vector<nbv::Index> &frontier_cells,
+                                     const nbv::Position &aim_m) const;
+    /// Progress, read by ompl::tools::Benchmark while the planner runs.
+    void reportProgress(double best_score, unsigned int iterations, std::size_t nodes);
+
     using ompl::base::Planner::declareParam;
     /// Declares the numeric OMPL parameter `range.name` with `range.text()` as its range suggestion, so the range is
     /// written once; `setter` must check its value with `range.require()`, which also guards direct C++ calls.
@@ -66,6 +125,21 @@ protected:
     std::shared_ptr<const nbv::OccupancyMap> map_;  ///< the map being explored
     StatePosition statePosition_;                   ///< reads positions from states of the space
     ompl::RNG rng_;                                 ///< this planner's generator (setSeed())
+
+private:
+    std::optional<ompl::base::PlannerStatus> checkStart();
+    bool touchesKnownObstacle(const ompl::base::State *state) const;
+    std::optional<bool> frontierReachable(const ompl::base::PlannerTerminationCondition &ptc) const;
+    ompl::geometric::PathGeometric checkedPrefix(const ompl::geometric::PathGeometric &path) const;
+
+    const ompl::base::State *start_{nullptr};
+    const FrontierGoal *goal_{nullptr};
+    bool keep_between_queries_{false};
+    bool exploration_complete_{false};
+    std::size_t frontier_cells_{0};
+    std::atomic<double> best_score_{0.0};
+    std::atomic<unsigned int> iterations_{0};
+    std::atomic<std::size_t> nodes_{0};
 };
 
 }  // namespace nbv_ompl

@@ -18,7 +18,9 @@ namespace nbv_ompl
    `potential_scale * distance - gain_scale * size` (distance from the robot to the frontier's nearest cell, size the
    frontier's length, both in metres). Goals that navigation gave up on (no path, or no progress for the
    navigator's progress timeout) are blacklisted, with every frontier whose goal lies within `blacklist_radius` of
-   them. The goal is the frontier cell nearest to the frontier's centroid; the solution path is [start, goal].
+   them. The solution path is the shortest route through known space (LatticeRoute) to the frontier's view: the valid
+   state within the goal's radius of the frontier nearest to its middle cell. A frontier without a reachable view is
+   passed over for the next cheapest.
    @par External documentation
    B. Yamauchi, A frontier-based approach for autonomous exploration, CIRA 1997; explore_lite (hrnr/m-explore),
    whose defaults these are: potential_scale 3, gain_scale 1, min_frontier_size 0.5 m.
@@ -31,10 +33,10 @@ public:
 
     /// One decision: searches the frontiers of the map and returns the path to the cheapest one's goal point.
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
-    /// Forgets the last query's frontiers; the blacklist stays.
+    /// Forgets the last query's frontiers, and the blacklist unless keep_between_queries is set.
     void clear() override;
-    /// The frontiers of the last solve(): one vertex per frontier goal (tag: its cell count), the start vertex the
-    /// robot, the goal vertex the chosen frontier.
+    /// The frontiers of the last solve(): one vertex at the middle of each (tag: its cell count), the start vertex
+    /// the robot, the goal vertex the chosen view.
     void getPlannerData(ompl::base::PlannerData &data) const override;
     void reportFailedGoal(const nbv::Position &goal_m) override;
 
@@ -58,7 +60,7 @@ public:
     void setBlacklistRadius(double radius_m);
     double getBlacklistRadius() const { return blacklist_.radius(); }
     ///@}
-    /// Forgets the blacklist (clear() keeps it: it outlives one query).
+    /// Forgets the blacklist.
     void clearBlacklist() { blacklist_.clear(); }
     /// The goals navigation gave up on.
     const nbv::GoalBlacklist &blacklist() const { return blacklist_; }

@@ -30,8 +30,8 @@ public:
     OvershootRRT(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map);
     ~OvershootRRT() override;
 
-    /// Algorithm 1: grows the overshoot tree in known space and returns the path to the next-best view, or
-    /// kExplorationComplete when no frontier is reachable.
+    /// Algorithm 1: grows the overshoot tree in known space and returns the branch to the next-best view: exact when
+    /// it ends at a frontier, approximate when the budget ran out first (see ExplorationPlanner for every status).
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
     /// Forgets the tree.
     void clear() override;
@@ -119,8 +119,7 @@ protected:
     Motion *extractNextBestView(Motion *best) const;
     bool isBetterThanBest(const Motion *candidate, bool candidate_on_frontier) const;
     bool treeReachesFrontier() const;
-    bool frontierReachable(const ompl::base::GoalPtr &goal) const;
-    ompl::base::PlannerStatus finish(Motion *best, bool reached_frontier, bool complete);
+    ompl::geometric::PathGeometric branchTo(const Motion *node) const;
 
     std::shared_ptr<ompl::NearestNeighbors<Motion *>> nn_;
     std::vector<std::unique_ptr<Motion>> motions_;

@@ -18,9 +18,11 @@ namespace nbv_ompl
    whose segment, extended by `overshoot`, is not free is discarded). A node's gain is the unknown area its sensor
    would see (VisibilityGain: range, field of view, occlusion by occupied cells, weights per cell state); a branch
    accumulates g = g_parent + gain exp(-lambda c), with c the path length from the root. The planner grows at least
-   `min_nodes` nodes until some gain is found; after `cutoff_iterations` without any, exploration is complete. The
-   robot drives only the first edge of the best branch (the receding horizon); the rest of that branch is kept and
-   re-inserted, with fresh gains, into the next tree.
+   `min_nodes` nodes until some gain is found. After `cutoff_iterations` without any, nbvplanner ends exploration;
+   here the planner gives up (kPlannerGaveUp), since completion is decided by the reachability test every planner
+   shares. The robot drives only the first edge of the best branch (the receding horizon), so the answer is
+   approximate unless that edge ends at a frontier; with keep_between_queries set the rest of that branch is kept
+   and re-inserted, with fresh gains, into the next tree.
    @par External documentation
    A. Bircher, M. Kamel, K. Alexis, H. Oleynikova, R. Siegwart, Receding Horizon "Next-Best-View" Planner for 3D
    Exploration, ICRA 2016 (ethz-asl/nbvplanner). Gain weights 1 / 0 / 0 and lambda 0.5 as there; range, overshoot
@@ -35,7 +37,7 @@ public:
 
     /// One decision: grows the tree (with the kept branch re-inserted) and returns its best branch's first edge.
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
-    /// Clears the tree; the kept best branch survives (it belongs to the next query). clearHistory() drops it too.
+    /// Clears the tree, and the kept branch unless keep_between_queries is set (clearHistory()).
     void clear() override;
     /// Checks the parameters and the state space.
     void setup() override;

@@ -26,7 +26,9 @@ namespace nbv_ompl
    shift (`cluster_bandwidth`), and assigned: revenue = `info_multiplier` x information gain x (`hysteresis_gain` if
    within `hysteresis_radius` of the robot) - cost. The information gain is the unknown area within `info_radius`; the
    cost is the straight- line distance from the robot, as in the reference (cheap, and it lets the detectors' points be
-   ranked without a path search for each). The goal is the cluster point nearest the winning cluster's centre.
+   ranked without a path search for each). The goal is the cluster point nearest the winning cluster's centre; the
+   solution path is the shortest route through known space (LatticeRoute) to the valid state within the goal's
+   radius of that point nearest to it. A cluster without a reachable view is passed over for the next best.
    @par External documentation
    H. Umari and S. Mukhopadhyay, Autonomous robotic exploration based on multiple rapidly-exploring randomized
    trees, IROS 2017 (hasauino/rrt_exploration). Defaults: local eta = the paper's epsilon 1.5 m, global eta 15 m
@@ -43,8 +45,8 @@ public:
     /// One decision: filters, clusters and assigns the detected frontier points (growing the detectors more when
     /// there are none); the solution path runs from the start to the chosen point.
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
-    /// Forgets the last query's clusters; the detectors and their frontier points live on (they belong to the
-    /// episode). clearDetectors() resets them too.
+    /// Forgets the last query's clusters, and, unless keep_between_queries is set, the detectors, their frontier
+    /// points and the blacklist (clearDetectors()).
     void clear() override;
     /// The filtered frontier clusters of the last query: one vertex per cluster point (tag: cluster index), the
     /// start vertex the robot, the goal vertex the chosen point.
@@ -141,6 +143,8 @@ private:
     struct Detector;
     void grow(Detector &detector, unsigned int iterations, bool reset_on_frontier, const nbv::Position &robot_m);
     bool isStillFrontier(const nbv::Position &point_m) const;
+    std::vector<std::pair<double, std::size_t>> rankClusters(const nbv::Position &robot_m) const;
+    static nbv::Position pointNearestCenter(const Cluster &cluster);
 
     std::unique_ptr<Detector> global_;
     std::unique_ptr<Detector> local_;
