@@ -94,7 +94,7 @@ add_test(NAME nbv_benchmark.smoke
                  ${PROJECT_SOURCE_DIR}/maps)
 
 # The decision benchmark: every planner solves one decision on a shipped partial map; the log loads into SQLite.
-nbv_add_run_test(nbv_decision_benchmark.smoke 0 "Parsing data for geometric_NearestFrontier"
+nbv_add_run_test(nbv_decision_benchmark.smoke 0 "Parsing data for geometric_nearest_frontier"
                  sh -c "$<TARGET_FILE:nbv_decision_benchmark> ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.bt \
 10.5475 12.4575 0.0435714 --runs 2 --time 1 --out ${NBV_TEST_OUT}/decision.log && \
 rm -f ${NBV_TEST_OUT}/decision.db && \

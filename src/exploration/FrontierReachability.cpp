@@ -32,7 +32,13 @@ std::vector<std::uint16_t> frontierCellsWithin(const OccupancyMap &map, double r
 bool isFrontierReachable(const FootprintChecker &footprint, const Position &start_m, double frontier_radius_m,
                          unsigned int min_frontier_cells)
 {
-    const OccupancyMap &map = footprint.map();
+    return isFrontierReachable(footprint.map(), start_m, frontier_radius_m, min_frontier_cells,
+                               [&](const Position &center_m) { return footprint.isKnownFree(center_m); });
+}
+
+bool isFrontierReachable(const OccupancyMap &map, const Position &start_m, double frontier_radius_m,
+                         unsigned int min_frontier_cells, const std::function<bool(const Position &)> &can_stand)
+{
     const GridGeometry &grid = map.geometry();
     const Index start = grid.indexOf(start_m);
     if (!grid.contains(start))
@@ -40,8 +46,7 @@ bool isFrontierReachable(const FootprintChecker &footprint, const Position &star
     const std::vector<std::uint16_t> near_frontier = frontierCellsWithin(map, frontier_radius_m);
     std::vector<std::uint8_t> marks(grid.cellCount(), kUnvisited);
     const bool exhausted = floodFill(
-        grid, start, kFourNeighbours, marks,
-        [&](const Index &cell) { return footprint.isKnownFree(grid.centerOf(cell)); },
+        grid, start, kFourNeighbours, marks, [&](const Index &cell) { return can_stand(grid.centerOf(cell)); },
         [&](const Index &cell) { return near_frontier[grid.linear(cell)] < min_frontier_cells; });
     return !exhausted;
 }

@@ -25,7 +25,7 @@ python3 - "$work/decision.db" <<'PY'
 import sqlite3, sys
 names = {row[0] for row in sqlite3.connect(sys.argv[1]).execute(
     "SELECT plannerConfigs.name FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id")}
-expected = {"geometric_OvershootRRT", "geometric_RhNbv", "geometric_RrtFrontier", "geometric_NearestFrontier",
+expected = {"geometric_overshoot_rrt", "geometric_rh_nbv", "geometric_rrt_frontier", "geometric_nearest_frontier",
             "geometric_RRT"}
 assert expected <= names, names
 print("benchmark log loaded:", sorted(names))

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "nbv/common/Types.hpp"
@@ -17,5 +18,8 @@ std::vector<std::uint16_t> frontierCellsWithin(const OccupancyMap &map, double r
 /// lacks before it says that exploration is complete.
 bool isFrontierReachable(const FootprintChecker &footprint, const Position &start_m, double frontier_radius_m,
                          unsigned int min_frontier_cells);
+/// The same flood fill with the caller's test of where the robot may stand (`can_stand` gets a cell centre).
+bool isFrontierReachable(const OccupancyMap &map, const Position &start_m, double frontier_radius_m,
+                         unsigned int min_frontier_cells, const std::function<bool(const Position &)> &can_stand);
 
 }  // namespace nbv

@@ -24,9 +24,6 @@ namespace nbv_ompl
 {
 namespace
 {
-/// Cells the reachability flood fill enters between two looks at the termination condition.
-constexpr std::size_t kCellsPerTerminationCheck = 4096;
-
 }  // namespace
 
 ExplorationPlanner::ExplorationPlanner(const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
@@ -69,7 +66,7 @@ void ExplorationPlanner::getPlannerData(ob::PlannerData &data) const
     data.properties["exploration complete BOOLEAN"] = exploration_complete_ ? "1" : "0";
 }
 
-std::optional<ob::PlannerStatus> ExplorationPlanner::beginQuery(const ob::PlannerTerminationCondition &ptc)
+std::optional<ob::PlannerStatus> ExplorationPlanner::beginQuery()
 {
     if (!pdef_)
         throw ompl::Exception(getName() + ": there is no problem definition");
@@ -91,10 +88,7 @@ std::optional<ob::PlannerStatus> ExplorationPlanner::beginQuery(const ob::Planne
     checkValidity();
 
     frontier_cells_ = map_->frontierCells().size();
-    const std::optional<bool> reachable = frontierReachable(ptc);
-    if (!reachable)
-        return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
-    if (!*reachable)
+    if (!frontierReachable())
     {
         exploration_complete_ = true;
         OMPL_INFORM("%s: no frontier within reach: exploration complete", getName().c_str());
@@ -136,41 +130,27 @@ bool ExplorationPlanner::touchesKnownObstacle(const ob::State *state) const
     return true;  // the host's checker refuses the start, and only it knows why
 }
 
-std::optional<bool> ExplorationPlanner::frontierReachable(const ob::PlannerTerminationCondition &ptc) const
+bool ExplorationPlanner::frontierReachable() const
 {
     // A flood fill from the start over the cells where the footprint may stand (4-connected), stopping at the
-    // first cell where a state would satisfy the goal: the exact answer a sampling planner cannot give.
-    const nbv::GridGeometry &grid = map_->geometry();
-    const nbv::Index start = grid.indexOf(statePosition_.position(start_));
-    if (!grid.contains(start))
-        return false;
-    const std::vector<std::uint16_t> near_frontier = nbv::frontierCellsWithin(*map_, goal_->radius());
+    // first cell where a state would satisfy the goal: the exact answer a sampling planner cannot give. It is not
+    // cut short by the termination condition, so that completion never depends on the budget; it is linear in the
+    // part of the map it floods (see benchmarks/README.md for its cost).
     const auto *checker = dynamic_cast<const MapValidityChecker *>(si_->getStateValidityChecker().get());
+    if (checker != nullptr)
+        return nbv::isFrontierReachable(checker->footprint(), statePosition_.position(start_), goal_->radius(),
+                                        goal_->minCells());
+    const nbv::GridGeometry &grid = map_->geometry();
     ob::State *probe = si_->allocState();
-    const auto can_stand = [&](const nbv::Index &cell)
-    {
-        if (checker != nullptr)
-            return checker->footprint().isKnownFree(grid.centerOf(cell));
-        statePosition_.set(probe, grid.centerOf(cell));
-        return si_->isValid(probe);
-    };
-    std::vector<std::uint8_t> marks(grid.cellCount(), nbv::kUnvisited);
-    std::size_t entered = 0;
-    bool interrupted = false;
-    const bool exhausted = nbv::floodFill(grid, start, nbv::kFourNeighbours, marks, can_stand,
-                                          [&](const nbv::Index &cell)
-                                          {
-                                              if (++entered % kCellsPerTerminationCheck == 0 && ptc)
-                                              {
-                                                  interrupted = true;
-                                                  return false;
-                                              }
-                                              return near_frontier[grid.linear(cell)] < goal_->minCells();
-                                          });
+    const bool reachable =
+        nbv::isFrontierReachable(*map_, statePosition_.position(start_), goal_->radius(), goal_->minCells(),
+                                 [&](const nbv::Position &center_m)
+                                 {
+                                     statePosition_.set(probe, center_m);
+                                     return si_->isValid(probe);
+                                 });
     si_->freeState(probe);
-    if (interrupted)
-        return std::nullopt;
-    return !exhausted;
+    return reachable;
 }
 
 std::optional<nbv::Index> ExplorationPlanner::viewOf(const LatticeRoute &route,

@@ -18,8 +18,9 @@ namespace nbv_ompl
 {
 namespace
 {
-/// Cells Dijkstra settles between two looks at the termination condition.
-constexpr std::size_t kCellsPerTerminationCheck = 1024;
+/// Cells Dijkstra settles between two looks at the termination condition: few, since with curved motions every
+/// step of a cell costs a motion check.
+constexpr std::size_t kCellsPerTerminationCheck = 16;
 /// routeTo() joins lattice steps into straight motions of at most this length (m): long enough to make a route a
 /// few states, short enough that the checks stay cheap.
 constexpr double kMaxShortcut_m = 3.0;

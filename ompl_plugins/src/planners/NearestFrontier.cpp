@@ -78,7 +78,7 @@ void NearestFrontier::reportFailedGoal(const nbv::Position &goal_m)
 
 ob::PlannerStatus NearestFrontier::solve(const ob::PlannerTerminationCondition &ptc)
 {
-    if (const std::optional<ob::PlannerStatus> answered = beginQuery(ptc))
+    if (const std::optional<ob::PlannerStatus> answered = beginQuery())
         return *answered;
     candidates_.clear();
     const nbv::Position robot = statePosition_.position(startState());

@@ -210,7 +210,7 @@ OvershootRRT::Motion *OvershootRRT::extractNextBestView(Motion *best) const
 
 ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc)
 {
-    if (const std::optional<ob::PlannerStatus> answered = beginQuery(ptc))
+    if (const std::optional<ob::PlannerStatus> answered = beginQuery())
         return *answered;
     const ob::GoalPtr &goal = pdef_->getGoal();
     if (!pdef_->hasOptimizationObjective())

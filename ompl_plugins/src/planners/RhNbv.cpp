@@ -206,7 +206,7 @@ void RhNbv::keepBranch(const Motion *best)
 
 ob::PlannerStatus RhNbv::solve(const ob::PlannerTerminationCondition &ptc)
 {
-    if (const std::optional<ob::PlannerStatus> answered = beginQuery(ptc))
+    if (const std::optional<ob::PlannerStatus> answered = beginQuery())
         return *answered;
     freeTree();
     gain_ = std::make_unique<nbv::VisibilityGain>(*map_, gain_params_);

@@ -359,7 +359,7 @@ std::vector<RrtFrontier::Cluster> RrtFrontier::clusterFrontierPoints() const
 
 ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
 {
-    if (const std::optional<ob::PlannerStatus> answered = beginQuery(ptc))
+    if (const std::optional<ob::PlannerStatus> answered = beginQuery())
         return *answered;
     clusters_.clear();
     candidates_.clear();

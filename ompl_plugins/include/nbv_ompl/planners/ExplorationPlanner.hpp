@@ -97,7 +97,7 @@ public:
 protected:
     /// What every query starts with: the default goal, the start and goal checks, and the reachability test (see
     /// the class description). Returns the status to end the query with, or nothing when the planner should plan.
-    std::optional<ompl::base::PlannerStatus> beginQuery(const ompl::base::PlannerTerminationCondition &ptc);
+    std::optional<ompl::base::PlannerStatus> beginQuery();
     /// The query's start state (valid after beginQuery() let the planner plan).
     const ompl::base::State *startState() const { return start_; }
     /// The query's goal (valid after beginQuery() let the planner plan).
@@ -129,7 +129,7 @@ protected:
 private:
     std::optional<ompl::base::PlannerStatus> checkStart();
     bool touchesKnownObstacle(const ompl::base::State *state) const;
-    std::optional<bool> frontierReachable(const ompl::base::PlannerTerminationCondition &ptc) const;
+    bool frontierReachable() const;
     ompl::geometric::PathGeometric checkedPrefix(const ompl::geometric::PathGeometric &path) const;
 
     const ompl::base::State *start_{nullptr};
