@@ -62,27 +62,27 @@ TEST(NearestFrontier, WeighsDistanceAgainstSize)
 {
     Corridor corridor;
     // Left: 3 * 2.9 - 1 * 1 = 7.7. Right: 3 * 6.8 - 1 * 3 = 17.4. The left one wins. Its view is the first cell
-    // centre whose 0.2 m footprint clears the unknown column at x < 0.1: x = 0.35.
-    EXPECT_NEAR(corridor.solve().second, 0.35, 1e-9);
-    // With the size weighing 7: left 8.7 - 7 = 1.7, right 20.4 - 21 = -0.6. The right one wins (unknown at x > 9.9).
+    // centre on the way there within the goal's reach (0.3 m) of the frontier cells at x = 0.1 to 0.2: x = 0.45.
+    EXPECT_NEAR(corridor.solve().second, 0.45, 1e-9);
+    // With the size weighing 7: left 8.7 - 7 = 1.7, right 20.4 - 21 = -0.6. The right one wins (frontier at 9.8).
     corridor.planner->setGainScale(7.0);
-    EXPECT_NEAR(corridor.solve().second, 9.65, 1e-9);
+    EXPECT_NEAR(corridor.solve().second, 9.55, 1e-9);
 }
 
 TEST(NearestFrontier, SkipsSmallFrontiersAndBlacklistedGoals)
 {
     Corridor corridor;
     corridor.planner->setMinFrontierSize(1.5);
-    EXPECT_NEAR(corridor.solve().second, 9.65, 1e-9);
+    EXPECT_NEAR(corridor.solve().second, 9.55, 1e-9);
     corridor.planner->setMinFrontierSize(0.5);
     corridor.planner->setKeepBetweenQueries(true);  // the blacklist outlives one query, as in an episode
     corridor.planner->reportFailedGoal(Position(0.15, 1.45));
-    EXPECT_NEAR(corridor.solve().second, 9.65, 1e-9);
+    EXPECT_NEAR(corridor.solve().second, 9.55, 1e-9);
     corridor.planner->reportFailedGoal(Position(9.85, 1.55));
     const auto [status, goal] = corridor.solve();
     // Both frontiers are still within reach: the planner gives up, it does not claim completion.
     EXPECT_EQ(status, NearestFrontier::kPlannerGaveUp) << status.asString();
     EXPECT_FALSE(corridor.planner->explorationComplete());
     corridor.planner->clearBlacklist();
-    EXPECT_NEAR(corridor.solve().second, 0.35, 1e-9);
+    EXPECT_NEAR(corridor.solve().second, 0.45, 1e-9);
 }

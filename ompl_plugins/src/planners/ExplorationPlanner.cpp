@@ -6,12 +6,12 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <unordered_set>
 
-#include "nbv/common/FloodFill.hpp"
 #include "nbv/common/GridDisk.hpp"
-#include "nbv/common/GridNeighbours.hpp"
 #include "nbv/exploration/FrontierReachability.hpp"
 #include "nbv_ompl/base/FrontierGoal.hpp"
 #include "nbv_ompl/base/MapValidityChecker.hpp"
@@ -38,6 +38,8 @@ ExplorationPlanner::ExplorationPlanner(const ob::SpaceInformationPtr &si, std::s
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
     addPlannerProgressProperty("nodes INTEGER", [this] { return std::to_string(nodes_.load()); });
 }
+
+ExplorationPlanner::~ExplorationPlanner() = default;
 
 void ExplorationPlanner::clear()
 {
@@ -153,31 +155,60 @@ bool ExplorationPlanner::frontierReachable() const
     return reachable;
 }
 
-std::optional<nbv::Index> ExplorationPlanner::viewOf(const LatticeRoute &route,
-                                                     const std::vector<nbv::Index> &frontier_cells,
-                                                     const nbv::Position &aim_m) const
+std::optional<og::PathGeometric>
+ExplorationPlanner::routeToView(const std::vector<nbv::Index> &frontier_cells, const nbv::Position &aim_m,
+                                const std::function<bool(const nbv::Position &)> &allowed,
+                                const ob::PlannerTerminationCondition &ptc)
 {
     const nbv::GridGeometry &grid = map_->geometry();
-    std::optional<nbv::Index> view;
-    double best_squared = std::numeric_limits<double>::infinity();
-    ob::State *probe = si_->allocState();
-    for (const nbv::Index &frontier : frontier_cells)
-        nbv::forEachCellInDisk(grid, grid.centerOf(frontier), goal_->radius(),
-                               [&](const nbv::Index &cell)
-                               {
-                                   const double squared = (grid.centerOf(cell) - aim_m).squaredNorm();
-                                   if (squared >= best_squared || !route.reached(cell))
-                                       return true;
-                                   statePosition_.set(probe, grid.centerOf(cell));
-                                   if (goal_->isSatisfied(probe))
+    if (!route_)
+        route_ = std::make_unique<LatticeRoute>(si_, *map_);
+    // Where the views may lie: within the goal's radius of the aim first (as a frontier explorer drives to the
+    // middle of its frontier), then of any of the frontier's cells; roomy views before the others.
+    const auto near = [&](const std::vector<nbv::Index> &cells)
+    {
+        std::unordered_set<std::size_t> near_cells;
+        for (const nbv::Index &frontier : cells)
+            nbv::forEachCellInDisk(grid, grid.centerOf(frontier), goal_->radius(),
+                                   [&](const nbv::Index &cell)
                                    {
-                                       best_squared = squared;
-                                       view = cell;
-                                   }
-                                   return true;
-                               });
+                                       if (grid.contains(cell))
+                                           near_cells.insert(grid.linear(cell));
+                                       return true;
+                                   });
+        return near_cells;
+    };
+    std::vector<std::unordered_set<std::size_t>> regions{near({grid.indexOf(aim_m)})};
+    if (frontier_cells.size() > 1)
+        regions.push_back(near(frontier_cells));
+
+    ob::State *probe = si_->allocState();
+    std::optional<og::PathGeometric> route = std::nullopt;
+    for (const auto &region : regions)
+        for (const bool roomy : {true, false})
+        {
+            const auto is_view = [&](const nbv::Index &cell)
+            {
+                if (region.count(grid.linear(cell)) == 0 || !allowed(grid.centerOf(cell)) ||
+                    (roomy && !route_->isRoomy(cell)))
+                    return false;
+                statePosition_.set(probe, grid.centerOf(cell));
+                return goal_->isSatisfied(probe);
+            };
+            route = route_->route(startState(), aim_m, goal_->radius(), is_view, ptc);
+            if (route || route_->stopped())
+            {
+                si_->freeState(probe);
+                return route;
+            }
+        }
     si_->freeState(probe);
-    return view;
+    return route;
+}
+
+bool ExplorationPlanner::routeStopped() const
+{
+    return route_ && route_->stopped();
 }
 
 og::PathGeometric ExplorationPlanner::checkedPrefix(const og::PathGeometric &path) const

@@ -6,7 +6,6 @@
 #include <limits>
 #include <queue>
 
-#include "nbv/common/DistanceTransform.hpp"
 #include "nbv/common/GridNeighbours.hpp"
 #include "nbv_ompl/base/ExplorationSpace.hpp"
 #include "nbv_ompl/base/MapValidityChecker.hpp"
@@ -18,11 +17,11 @@ namespace nbv_ompl
 {
 namespace
 {
-/// Cells Dijkstra settles between two looks at the termination condition: few, since with curved motions every
-/// step of a cell costs a motion check.
+/// Cells A* settles between two looks at the termination condition: few, since with curved motions every step of a
+/// cell costs a motion check.
 constexpr std::size_t kCellsPerTerminationCheck = 16;
-/// routeTo() joins lattice steps into straight motions of at most this length (m): long enough to make a route a
-/// few states, short enough that the checks stay cheap.
+/// Routes join lattice steps into straight motions of at most this length (m): long enough to make a route a few
+/// states, short enough that the checks stay cheap.
 constexpr double kMaxShortcut_m = 3.0;
 
 }  // namespace
@@ -34,8 +33,9 @@ LatticeRoute::LatticeRoute(const ob::SpaceInformationPtr &si, const nbv::Occupan
   , checker_(dynamic_cast<const MapValidityChecker *>(si->getStateValidityChecker().get()))
   , fast_(checker_ != nullptr && hasStraightMotions(si->getStateSpace()))
 {
-    if (checker_ != nullptr)
-        robot_radius_m_ = checker_->robotRadius();
+    if (fast_)
+        grown_footprint_ = std::make_unique<nbv::FootprintChecker>(
+            map_, checker_->robotRadius() + 0.5 * std::sqrt(2.0) * map_.resolution());
 }
 
 LatticeRoute::~LatticeRoute()
@@ -44,47 +44,29 @@ LatticeRoute::~LatticeRoute()
         si_->freeState(start_);
 }
 
-void LatticeRoute::computeWallDistances()
+nbv::Position LatticeRoute::centerOf(std::size_t cell) const
 {
     const nbv::GridGeometry &grid = map_.geometry();
-    std::vector<float> squared(grid.cellCount());
-    for (std::size_t cell = 0; cell < squared.size(); ++cell)
-        squared[cell] = map_.stateOfLinear(cell) == nbv::CellState::Free ? std::numeric_limits<float>::infinity() : 0.f;
-    nbv::squaredDistanceTransform(squared, grid.width(), grid.height());
-    wall_distance_m_.resize(squared.size());
-    for (std::size_t cell = 0; cell < squared.size(); ++cell)
-        wall_distance_m_[cell] = static_cast<float>(std::sqrt(squared[cell]) * grid.resolution());
+    return grid.centerOf(nbv::Index(static_cast<int>(cell % grid.width()), static_cast<int>(cell / grid.width())));
 }
 
-LatticeRoute::CellClass LatticeRoute::classifyByClearance(std::size_t cell) const
+void LatticeRoute::setCellState(ob::State *state, std::size_t cell, double yaw) const
 {
-    // The footprint overlaps a cell's square when it reaches within half a diagonal of its centre, so the distance
-    // between centres decides at once except within half a diagonal of the radius, where the exact test decides.
-    const nbv::GridGeometry &grid = map_.geometry();
-    const double half_diagonal = 0.5 * std::sqrt(2.0) * grid.resolution();
-    const nbv::Position center =
-        grid.centerOf(nbv::Index(static_cast<int>(cell % grid.width()), static_cast<int>(cell / grid.width())));
-    const nbv::Position to_low = center - grid.minCorner();
-    const nbv::Position to_high = grid.maxCorner() - center;
-    const double to_edge = std::min(to_low.minCoeff(), to_high.minCoeff());
-    const double to_wall = wall_distance_m_[cell];
-    if (to_wall - half_diagonal >= robot_radius_m_ + 2.0 * half_diagonal &&
-        to_edge > robot_radius_m_ + 2.0 * half_diagonal)
-        return kSafe;
-    if (to_wall < robot_radius_m_)
-        return kBlocked;
-    if (to_wall - half_diagonal >= robot_radius_m_ && to_edge > robot_radius_m_)
-        return kValid;
-    return checker_->footprint().isKnownFree(center) ? kValid : kBlocked;
+    position_.set(state, centerOf(cell), yaw);
 }
 
-LatticeRoute::CellClass LatticeRoute::classify(std::size_t cell) const
+LatticeRoute::CellClass LatticeRoute::classify(std::size_t cell)
 {
     std::uint8_t &known = class_[cell];
     if (known != kUnclassified)
         return static_cast<CellClass>(known);
     if (fast_)
-        known = classifyByClearance(cell);
+    {
+        const nbv::Position center = centerOf(cell);
+        known = grown_footprint_->isKnownFree(center)          ? kSafe
+                : checker_->footprint().isKnownFree(center) ? kValid
+                                                              : kBlocked;
+    }
     else
     {
         ob::State *probe = si_->allocState();
@@ -95,121 +77,129 @@ LatticeRoute::CellClass LatticeRoute::classify(std::size_t cell) const
     return static_cast<CellClass>(known);
 }
 
-void LatticeRoute::setCellState(ob::State *state, std::size_t cell, double yaw) const
-{
-    const nbv::GridGeometry &grid = map_.geometry();
-    position_.set(
-        state, grid.centerOf(nbv::Index(static_cast<int>(cell % grid.width()), static_cast<int>(cell / grid.width()))),
-        yaw);
-}
-
-bool LatticeRoute::acceptStep(std::size_t from, const ob::State *from_state, std::size_t to, ob::State *to_state) const
+bool LatticeRoute::acceptStep(std::size_t from, const ob::State *from_state, std::size_t to, ob::State *to_state)
 {
     const CellClass target = classify(to);
     if (target == kBlocked)
         return false;
-    if (fast_ && classify(from) == kSafe && target == kSafe)
+    if (fast_ && from != std::numeric_limits<std::size_t>::max() && classify(from) == kSafe && target == kSafe)
         return true;
     return si_->checkMotion(from_state, to_state);
 }
 
-bool LatticeRoute::explore(const ob::State *start, const ob::PlannerTerminationCondition &ptc)
+bool LatticeRoute::isRoomy(const nbv::Index &cell)
+{
+    const std::size_t linear = map_.geometry().linear(cell);
+    if (class_[linear] == kUnclassified && distance_m_[linear] == std::numeric_limits<float>::infinity())
+        touched_.push_back(linear);
+    const CellClass known = classify(linear);
+    return fast_ ? known == kSafe : known != kBlocked;
+}
+
+void LatticeRoute::forget()
+{
+    const std::size_t cells = map_.geometry().cellCount();
+    if (class_.size() != cells)
+    {
+        class_.assign(cells, kUnclassified);
+        distance_m_.assign(cells, std::numeric_limits<float>::infinity());
+        parent_.assign(cells, kNoParent);
+        yaw_rad_.assign(cells, 0.f);
+        settled_.assign(cells, 0);
+        touched_.clear();
+        return;
+    }
+    for (std::size_t cell : touched_)
+    {
+        class_[cell] = kUnclassified;
+        distance_m_[cell] = std::numeric_limits<float>::infinity();
+        parent_[cell] = kNoParent;
+        settled_[cell] = 0;
+    }
+    touched_.clear();
+}
+
+std::optional<og::PathGeometric> LatticeRoute::route(const ob::State *start, const nbv::Position &aim_m,
+                                                     double aim_radius_m,
+                                                     const std::function<bool(const nbv::Index &)> &is_target,
+                                                     const ob::PlannerTerminationCondition &ptc)
 {
     const nbv::GridGeometry &grid = map_.geometry();
-    const std::size_t cells = grid.cellCount();
+    forget();  // the map may have changed since the last search
+    stopped_ = false;
     if (start_ == nullptr)
         start_ = si_->allocState();
     si_->copyState(start_, start);
-    if (fast_)
-        computeWallDistances();
-    class_.assign(cells, kUnclassified);
-    distance_m_.assign(cells, std::numeric_limits<float>::infinity());
-    parent_.assign(cells, kNoParent);
-    yaw_rad_.assign(cells, 0.f);
+    const auto guide = [&](std::size_t cell)
+    { return static_cast<float>(std::max(0.0, (centerOf(cell) - aim_m).norm() - aim_radius_m)); };
 
-    using Entry = std::pair<float, std::size_t>;
+    using Entry = std::pair<float, std::size_t>;  // (distance + guide, cell)
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
     ob::State *from_state = si_->allocState();
     ob::State *to_state = si_->allocState();
-    const auto relax =
-        [&](std::size_t from, const ob::State *from_position, float from_distance, const nbv::Index &next)
+    constexpr std::size_t kFromStart = std::numeric_limits<std::size_t>::max();
+    const auto relax = [&](std::size_t from, const ob::State *from_position, float from_distance, const nbv::Index &next)
     {
         if (!grid.contains(next))
             return;
         const std::size_t to = grid.linear(next);
         const nbv::Position step = grid.centerOf(next) - position_.position(from_position);
         const float distance = from_distance + static_cast<float>(step.norm());
-        if (distance >= distance_m_[to])
+        if (settled_[to] || distance >= distance_m_[to])
             return;
+        if (class_[to] == kUnclassified && distance_m_[to] == std::numeric_limits<float>::infinity())
+            touched_.push_back(to);
         const double yaw = std::atan2(step.y(), step.x());
         setCellState(to_state, to, yaw);
-        const bool accepted = from == std::numeric_limits<std::size_t>::max()
-                                  ? classify(to) != kBlocked && si_->checkMotion(from_position, to_state)
-                                  : acceptStep(from, from_position, to, to_state);
-        if (!accepted)
+        if (!acceptStep(from, from_position, to, to_state))
             return;
         distance_m_[to] = distance;
-        parent_[to] = from == std::numeric_limits<std::size_t>::max() ? kStartParent : static_cast<std::int32_t>(from);
+        parent_[to] = from == kFromStart ? kStartParent : static_cast<std::int32_t>(from);
         yaw_rad_[to] = static_cast<float>(yaw);
-        open.emplace(distance, to);
+        open.emplace(distance + guide(to), to);
     };
 
     const nbv::Index start_cell = grid.indexOf(position_.position(start_));
-    relax(std::numeric_limits<std::size_t>::max(), start_, 0.f, start_cell);
+    relax(kFromStart, start_, 0.f, start_cell);
     for (const nbv::Index &step : nbv::kEightNeighbours)
-        relax(std::numeric_limits<std::size_t>::max(), start_, 0.f, start_cell + step);
+        relax(kFromStart, start_, 0.f, start_cell + step);
 
-    std::vector<std::uint8_t> settled(cells, 0);
-    std::size_t settled_count = 0;
-    bool interrupted = false;
-    while (!open.empty())
+    std::optional<std::size_t> found;
+    for (std::size_t settled = 0; !open.empty();)
     {
-        const auto [distance, cell] = open.top();
+        const std::size_t cell = open.top().second;
         open.pop();
-        if (settled[cell])
+        if (settled_[cell])
             continue;
-        settled[cell] = 1;
-        if (++settled_count % kCellsPerTerminationCheck == 0 && ptc)
+        settled_[cell] = 1;
+        if (++settled % kCellsPerTerminationCheck == 0 && ptc)
         {
-            interrupted = true;
+            stopped_ = true;
+            break;
+        }
+        const nbv::Index index(static_cast<int>(cell % grid.width()), static_cast<int>(cell / grid.width()));
+        if (is_target(index))
+        {
+            found = cell;
             break;
         }
         setCellState(from_state, cell, yaw_rad_[cell]);
-        const nbv::Index index(static_cast<int>(cell % grid.width()), static_cast<int>(cell / grid.width()));
         for (const nbv::Index &step : nbv::kEightNeighbours)
-        {
-            const nbv::Index next = index + step;
-            if (grid.contains(next) && !settled[grid.linear(next)])
-                relax(cell, from_state, distance, next);
-        }
+            relax(cell, from_state, distance_m_[cell], index + step);
     }
     si_->freeState(from_state);
     si_->freeState(to_state);
-    return !interrupted;
+    if (!found)
+        return std::nullopt;
+    return pathTo(*found);
 }
 
-bool LatticeRoute::reached(const nbv::Index &cell) const
-{
-    return map_.geometry().contains(cell) && parent_[map_.geometry().linear(cell)] != kNoParent;
-}
-
-double LatticeRoute::distance(const nbv::Index &cell) const
-{
-    return reached(cell) ? distance_m_[map_.geometry().linear(cell)] : std::numeric_limits<double>::infinity();
-}
-
-std::vector<std::size_t> LatticeRoute::cellsTo(std::size_t cell) const
+og::PathGeometric LatticeRoute::pathTo(std::size_t cell) const
 {
     std::vector<std::size_t> cells;
     for (std::int32_t at = static_cast<std::int32_t>(cell); at != kStartParent; at = parent_[at])
         cells.push_back(static_cast<std::size_t>(at));
     std::reverse(cells.begin(), cells.end());
-    return cells;
-}
-
-og::PathGeometric LatticeRoute::routeTo(const nbv::Index &cell) const
-{
-    const std::vector<std::size_t> cells = cellsTo(map_.geometry().linear(cell));
     if (fast_)
         return shortcut(cells);
     // Curved motions or a host's checker: the states exactly as the search checked them.
@@ -233,8 +223,7 @@ og::PathGeometric LatticeRoute::shortcut(const std::vector<std::size_t> &cells) 
     ob::State *candidate = si_->allocState();
     const auto aim = [&](std::size_t cell)
     {
-        setCellState(candidate, cell, 0.0);
-        const nbv::Position step = position_.position(candidate) - position_.position(anchor);
+        const nbv::Position step = centerOf(cell) - position_.position(anchor);
         setCellState(candidate, cell, std::atan2(step.y(), step.x()));
         return step.norm();
     };

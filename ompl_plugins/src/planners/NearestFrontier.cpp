@@ -8,7 +8,6 @@
 #include <limits>
 
 #include "nbv/exploration/FrontierSearch.hpp"
-#include "nbv_ompl/planners/LatticeRoute.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -101,19 +100,20 @@ ob::PlannerStatus NearestFrontier::solve(const ob::PlannerTerminationCondition &
 
     for (const auto &[cost, frontier] : ranked)
         candidates_.add(frontier.middle_m, robot, static_cast<int>(frontier.cells.size()));
+    const auto notBlacklisted = [&](const nbv::Position &view_m) { return !blacklist_.contains(view_m); };
     // The route through known space to a view of the cheapest frontier that has one.
-    LatticeRoute route(si_, *map_);
-    if (!route.explore(startState(), ptc))
-        return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
     for (const auto &[cost, frontier] : ranked)
     {
-        const std::optional<nbv::Index> view = viewOf(route, frontier.cells, frontier.middle_m);
-        if (!view)
+        std::optional<og::PathGeometric> route = routeToView(frontier.cells, frontier.middle_m, notBlacklisted, ptc);
+        if (routeStopped())
+            return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
+        if (!route)
             continue;
-        const nbv::Position view_m = map_->geometry().centerOf(*view);
-        candidates_.choose(candidates_.add(view_m, robot, static_cast<int>(frontier.cells.size())));
+        const ob::State *view = route->getState(route->getStateCount() - 1);
+        candidates_.choose(
+            candidates_.add(statePosition_.position(view), robot, static_cast<int>(frontier.cells.size())));
         reportProgress(-cost, 0, ranked.size());
-        return publish(route.routeTo(*view), -cost);
+        return publish(std::move(*route), -cost);
     }
     OMPL_INFORM("%s: no view of a frontier can be reached on the lattice of cell centres", getName().c_str());
     return ob::PlannerStatus(kPlannerGaveUp);

@@ -11,7 +11,6 @@
 #include "nbv/common/GridDisk.hpp"
 #include "nbv/common/RayTraversal.hpp"
 #include "nbv_ompl/base/MapValidityChecker.hpp"
-#include "nbv_ompl/planners/LatticeRoute.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -393,19 +392,20 @@ ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
         return ob::PlannerStatus(kPlannerGaveUp);  // look around first
     }
 
+    const auto notBlacklisted = [&](const nbv::Position &view_m) { return !blacklist_.contains(view_m); };
     // The route through known space to a view of the best cluster that has one.
-    LatticeRoute route(si_, *map_);
-    if (!route.explore(startState(), ptc))
-        return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
     for (const auto &[revenue, cluster] : ranked)
     {
         const nbv::Position point = pointNearestCenter(clusters_[cluster]);
-        const std::optional<nbv::Index> view = viewOf(route, {map_->geometry().indexOf(point)}, point);
-        if (!view)
+        std::optional<og::PathGeometric> route = routeToView({map_->geometry().indexOf(point)}, point, notBlacklisted, ptc);
+        if (routeStopped())
+            return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
+        if (!route)
             continue;
-        candidates_.choose(candidates_.add(map_->geometry().centerOf(*view), robot, static_cast<int>(cluster)));
+        const ob::State *view = route->getState(route->getStateCount() - 1);
+        candidates_.choose(candidates_.add(statePosition_.position(view), robot, static_cast<int>(cluster)));
         reportProgress(revenue, 0, frontier_points_.size());
-        return publish(route.routeTo(*view), revenue);
+        return publish(std::move(*route), revenue);
     }
     OMPL_INFORM("%s: no view of a frontier point can be reached on the lattice of cell centres", getName().c_str());
     return ob::PlannerStatus(kPlannerGaveUp);

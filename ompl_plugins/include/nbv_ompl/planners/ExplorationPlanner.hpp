@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -61,6 +62,7 @@ public:
     /// std::invalid_argument when `si`'s state space is not one StatePosition reads.
     ExplorationPlanner(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
                        const std::string &name);
+    ~ExplorationPlanner() override;
 
     /// Told when the robot could not reach a goal this planner chose (navigation found no path, or made no progress),
     /// so that a planner may avoid it; the default ignores it.
@@ -105,10 +107,16 @@ protected:
     /// Publishes `path` as the query's solution after checking it (see the class description) and returns the
     /// status it earns; `score` becomes the `best gain` property.
     ompl::base::PlannerStatus publish(ompl::geometric::PathGeometric path, double score);
-    /// The view of a frontier a route can reach: among the cells within the goal's radius of `frontier_cells` that
-    /// `route` reached and where a state satisfies the goal, the one nearest to `aim_m`; nothing when there is none.
-    std::optional<nbv::Index> viewOf(const LatticeRoute &route, const std::vector<nbv::Index> &frontier_cells,
-                                     const nbv::Position &aim_m) const;
+    /// The route through the space's valid states (LatticeRoute) from the start to a view of a frontier: a cell
+    /// centre where a state satisfies the goal and `allowed` accepts the position, within the goal's radius of
+    /// `aim_m` if one can be reached, else of one of `frontier_cells`. A roomy view (LatticeRoute::isRoomy), which a
+    /// navigator that keeps a margin from walls can reach, is preferred. Nothing when no view can be reached or `ptc` stopped the
+    /// search (routeStopped() says which).
+    std::optional<ompl::geometric::PathGeometric> routeToView(
+        const std::vector<nbv::Index> &frontier_cells, const nbv::Position &aim_m,
+        const std::function<bool(const nbv::Position &)> &allowed, const ompl::base::PlannerTerminationCondition &ptc);
+    /// True when the termination condition stopped the last routeToView().
+    bool routeStopped() const;
     /// Progress, read by ompl::tools::Benchmark while the planner runs.
     void reportProgress(double best_score, unsigned int iterations, std::size_t nodes);
 
@@ -132,6 +140,7 @@ private:
     bool frontierReachable() const;
     ompl::geometric::PathGeometric checkedPrefix(const ompl::geometric::PathGeometric &path) const;
 
+    std::unique_ptr<LatticeRoute> route_;
     const ompl::base::State *start_{nullptr};
     const FrontierGoal *goal_{nullptr};
     bool keep_between_queries_{false};
