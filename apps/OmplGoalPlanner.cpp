@@ -136,7 +136,11 @@ nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const 
         return decision;
     }
     if (status == ExplorationPlanner::kPlannerGaveUp)
+    {
+        decision.status = nbv::GoalDecision::Status::GaveUp;
         decision.message = "the planner gave up: frontiers are within reach, but none it will go to";
+        return decision;
+    }
     const ob::PathPtr path = pdef->getSolutionPath();
     if (!status || !path)
         return decision;

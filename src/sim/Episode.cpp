@@ -59,6 +59,8 @@ const char *toString(EpisodeOutcome outcome)
             return "exploration_complete";
         case EpisodeOutcome::Collision:
             return "collision";
+        case EpisodeOutcome::PlannerGaveUp:
+            return "planner_gave_up";
     }
     return "unknown";
 }
@@ -81,6 +83,7 @@ struct Episode::Loop
     double next_scan_s{0.0};
     double next_record_s{0.0};
     bool needs_goal{true};
+    unsigned int give_ups_in_a_row{0};
     double recovery_until_s{-1.0};
 
     Loop(const World &world_in, GoalPlanner &planner_in, const EpisodeConfig &config_in, OccupancyMap &map_in)
@@ -164,7 +167,14 @@ struct Episode::Loop
             result.message = decision.message;
             return false;
         }
-        if (decision.status == GoalDecision::Status::NoGoal)
+        give_ups_in_a_row = decision.status == GoalDecision::Status::GaveUp ? give_ups_in_a_row + 1 : 0;
+        if (give_ups_in_a_row >= config.max_planner_give_ups)
+        {
+            result.outcome = EpisodeOutcome::PlannerGaveUp;
+            result.message = decision.message;
+            return false;
+        }
+        if (decision.status == GoalDecision::Status::NoGoal || decision.status == GoalDecision::Status::GaveUp)
         {
             turnOnTheSpot();
             return true;

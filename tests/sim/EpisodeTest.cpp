@@ -38,6 +38,33 @@ private:
     std::size_t next_{0};
 };
 
+/// Gives up `give_ups` times, then sends the robot to one goal, then gives up for good.
+class GivingUpPlanner : public nbv::GoalPlanner
+{
+public:
+    explicit GivingUpPlanner(unsigned int give_ups) : give_ups_(give_ups) {}
+    std::string name() const override { return "giving_up"; }
+    GoalDecision nextGoal(const nbv::OccupancyMap &, const nbv::Pose2 &) override
+    {
+        GoalDecision decision;
+        ++decisions_;
+        if (decisions_ == give_ups_ + 1)
+        {
+            decision.status = GoalDecision::Status::Goal;
+            decision.goal_m = Position(2.0, 1.0);
+            return decision;
+        }
+        decision.status = GoalDecision::Status::GaveUp;
+        decision.message = "nothing it will go to";
+        return decision;
+    }
+    unsigned int decisions() const { return decisions_; }
+
+private:
+    unsigned int give_ups_;
+    unsigned int decisions_{0};
+};
+
 /// A 6 m x 4 m two-room world at 0.05 m with a doorway.
 nbv::World twoRooms()
 {
@@ -91,6 +118,22 @@ TEST(Episode, ReportsAnUnreachableGoalAndGoesOn)
     EXPECT_EQ(result.outcome, nbv::EpisodeOutcome::ExplorationComplete);
     EXPECT_EQ(result.failed_goals, 1);
     EXPECT_NEAR(result.trajectory.back().x_m, 2.0, 0.3);
+}
+
+TEST(Episode, EndsWhenThePlannerGivesUpSeveralTimesInARow)
+{
+    const nbv::World world = twoRooms();
+    EpisodeConfig episode_config = config();
+    episode_config.max_planner_give_ups = 3;
+    // Two give-ups, a goal (which resets the count), then three more: the episode ends there, not complete.
+    GivingUpPlanner planner(2);
+    Episode episode(world, planner, episode_config);
+    const nbv::EpisodeResult result = episode.run();
+    EXPECT_EQ(result.outcome, nbv::EpisodeOutcome::PlannerGaveUp);
+    EXPECT_STREQ(nbv::toString(result.outcome), "planner_gave_up");
+    EXPECT_EQ(result.message, "nothing it will go to");
+    EXPECT_EQ(planner.decisions(), 6u);
+    EXPECT_LT(result.simulated_time_s, episode_config.time_limit_s);
 }
 
 TEST(Episode, IsReproducibleBitForBit)

@@ -19,7 +19,9 @@ struct GoalDecision
         /// Nothing reachable is left to explore.
         ExplorationComplete,
         /// No goal this time (for example the time budget ran out); the episode may ask again.
-        NoGoal
+        NoGoal,
+        /// Frontiers are within reach, but the planner's own rules leave none it will go to (`message` says why).
+        GaveUp
     };
     Status status{Status::NoGoal};  ///< what kind of answer it is
     Position goal_m{0.0, 0.0};      ///< the goal, when status is Goal

@@ -36,6 +36,9 @@ struct EpisodeConfig
     /// After navigation gives up on a goal, or when a goal lies where the robot already stands, the robot turns on
     /// the spot this long, scanning, before it asks again.
     double recovery_turn_s{1.0};
+    /// The episode ends as PlannerGaveUp after this many decisions in a row in which the planner gave up (each
+    /// followed by a recovery turn, which may show it something new).
+    unsigned int max_planner_give_ups{3};
     unsigned seed{1};  ///< seeds the laser noise and, through the adapter, the planner
     /// A partial map the robot starts with (for example a `.bt` from an earlier run), or none. Its known cells are
     /// copied into the episode's map, which must have the same resolution, and count as explored from the start.
@@ -53,10 +56,13 @@ enum class EpisodeOutcome
     /// The planner said nothing reachable is left to explore.
     ExplorationComplete,
     /// The robot touched a wall of the world: a bug in navigation, reported loudly.
-    Collision
+    Collision,
+    /// Frontiers were within reach, but the planner would go to none of them, several decisions in a row (RH-NBV's
+    /// cutoff, every frontier blacklisted, no frontier point detected): not complete.
+    PlannerGaveUp
 };
 
-/// "time_limit", "exploration_complete" or "collision".
+/// "time_limit", "exploration_complete", "collision" or "planner_gave_up".
 const char *toString(EpisodeOutcome outcome);
 
 /// One row of the coverage log.
