@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "GridAlignment.hpp"
 #include "SliceOctreeWriter.hpp"
 #include "nbv/common/GridNeighbours.hpp"
 #include "nbv/common/LoadError.hpp"
@@ -38,6 +39,20 @@ SensorModel modelOf(const octomap::OcTree &tree)
     return model;
 }
 
+/// OctoMap's keys hold 16 bits: coordToKey() maps a cell more than 2^15 cells from (0, 0) silently onto another
+/// cell, so the slice and the tree would disagree about where it lies.
+void requireWithinKeyRange(const GridGeometry &bounds, const octomap::OcTree &tree)
+{
+    const double half_range_cells = static_cast<double>(1u << (tree.getTreeDepth() - 1));
+    const Eigen::Vector2d first = (bounds.centerOf(Index(0, 0)) / tree.getResolution()).array().floor();
+    const Eigen::Vector2d last = first + Eigen::Vector2d(bounds.width() - 1, bounds.height() - 1);
+    if ((first.array() < -half_range_cells).any() || (last.array() >= half_range_cells).any())
+        throw std::invalid_argument("the map's bounds " + alignment::format(bounds.minCorner()) + " .. " +
+                                    alignment::format(bounds.maxCorner()) + " m leave the octree's key range of +-" +
+                                    alignment::format(half_range_cells * tree.getResolution()) + " m at " +
+                                    alignment::format(tree.getResolution()) + " m per cell");
+}
+
 }  // namespace
 
 OccupancyMap::OccupancyMap(const GridGeometry &bounds, const SensorModel &model)
@@ -48,6 +63,7 @@ OccupancyMap::OccupancyMap(const GridGeometry &bounds, const SensorModel &model)
 OccupancyMap::OccupancyMap(const GridGeometry &bounds, std::shared_ptr<octomap::OcTree> tree, const SensorModel &model)
   : geometry_(bounds), model_(model), tree_(std::move(tree))
 {
+    requireWithinKeyRange(bounds, *tree_);
     const octomap::OcTreeKey origin_key = tree_->coordToKey(
         bounds.centerOf(Index(0, 0)).x(), bounds.centerOf(Index(0, 0)).y(), 0.5 * bounds.resolution());
     key_offset_ = Eigen::Vector2i(origin_key[0], origin_key[1]);

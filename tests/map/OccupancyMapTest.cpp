@@ -75,6 +75,15 @@ TEST(OccupancyMap, StartsUnknownWithThePrior)
     EXPECT_TRUE(map.frontierCells().empty());
 }
 
+TEST(OccupancyMap, RefusesBoundsBeyondTheOctreesKeyRange)
+{
+    // At 0.05 m OctoMap's 16-bit keys reach +-1638.4 m; a cell beyond would share a key with one near the far edge.
+    EXPECT_NO_THROW(OccupancyMap(GridGeometry(Position(-1638.4, 0.0), 0.05, 10, 10)));
+    EXPECT_NO_THROW(OccupancyMap(GridGeometry(Position(1637.9, 0.0), 0.05, 10, 10)));  // its last cell is the last key
+    EXPECT_THROW(OccupancyMap(GridGeometry(Position(1638.0, 0.0), 0.05, 10, 10)), std::invalid_argument);
+    EXPECT_THROW(OccupancyMap(GridGeometry(Position(0.0, -1638.45), 0.05, 10, 10)), std::invalid_argument);
+}
+
 TEST(OccupancyMap, BeamClearsTheCellsItPassesAndMarksItsEnd)
 {
     OccupancyMap map(smallGrid());

@@ -37,7 +37,9 @@ struct SensorModel
 class OccupancyMap
 {
 public:
-    /// An empty (all unknown) map over `bounds`, whose resolution is also the octree's.
+    /// An empty (all unknown) map over `bounds`, whose resolution is also the octree's. Throws
+    /// std::invalid_argument when the bounds reach beyond the octree's key range, 2^15 cells from (0, 0) each way
+    /// (+-1638.4 m at 0.05 m), where its keys would wrap onto other cells.
     explicit OccupancyMap(const GridGeometry &bounds, const SensorModel &model = {});
     ~OccupancyMap();
     /// Maps move (the octree goes along); they do not copy.
