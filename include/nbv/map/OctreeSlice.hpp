@@ -26,7 +26,15 @@ struct OctreeSlice
 /// "z 0.2 .. 0.5 m", for messages.
 std::string describe(const HeightBand &band);
 
+/// The band over the tree's own horizontal extent: covers only what the tree holds.
 /// Throws std::invalid_argument for an empty band, an empty tree, or a band outside the tree's heights.
 OctreeSlice sliceOctree(const octomap::OcTree &tree, const HeightBand &band);
+
+/// The band over `bounds`, which the caller chooses: cells the tree holds nothing for are Unknown, and voxels
+/// outside the bounds are left out. An empty tree gives an all-unknown slice. `bounds` must have the tree's
+/// resolution and lie on its voxel grid (an origin at a multiple of the resolution, as GridGeometry::covering() at
+/// the tree's resolution gives). Throws std::invalid_argument naming the values for bounds that do not, for bounds
+/// larger than kMaxWorldCells, for an empty band, or for a band outside the heights of a non-empty tree.
+OctreeSlice sliceOctree(const octomap::OcTree &tree, const HeightBand &band, const GridGeometry &bounds);
 
 }  // namespace nbv
