@@ -3,8 +3,14 @@
 #include <gtest/gtest.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include "TestMaps.hpp"
@@ -117,4 +123,39 @@ TEST(StateSpaces, RefusesABadTurningRadius)
     const nbv::GridGeometry grid(nbv::Position(0, 0), 0.05, 10, 10);
     EXPECT_THROW(nbv_ompl::makeExplorationStateSpace(ExplorationSpaceType::Dubins, grid, 0.0), std::invalid_argument);
     EXPECT_NO_THROW(nbv_ompl::makeExplorationStateSpace(ExplorationSpaceType::RealVector2, grid, 0.0));
+}
+
+TEST(StateSpaces, RefusesSpacesThePlannersCannotPlanIn)
+{
+    const auto refusal = [](const ob::StateSpacePtr &space)
+    {
+        try
+        {
+            nbv_ompl::StatePosition position(space);
+        }
+        catch (const std::invalid_argument &error)
+        {
+            return std::string(error.what());
+        }
+        return std::string("(accepted)");
+    };
+    // The planners set x and y only: a third dimension would never be planned in.
+    auto xyz = std::make_shared<ob::RealVectorStateSpace>(3);
+    xyz->setName("xyz");
+    const std::string three = refusal(xyz);
+    EXPECT_NE(three.find("state space 'xyz' of dimension 3 is not supported"), std::string::npos) << three;
+    const std::string one = refusal(std::make_shared<ob::RealVectorStateSpace>(1));
+    EXPECT_NE(one.find("of dimension 1 "), std::string::npos) << one;
+    EXPECT_NE(refusal(std::make_shared<ob::SO2StateSpace>()).find("not supported"), std::string::npos);
+    EXPECT_NE(refusal(nullptr).find("state space null"), std::string::npos);
+    EXPECT_EQ(refusal(std::make_shared<ob::RealVectorStateSpace>(2)), "(accepted)");
+    EXPECT_EQ(refusal(std::make_shared<ob::DubinsStateSpace>(0.5)), "(accepted)");
+    EXPECT_EQ(refusal(std::make_shared<ob::ReedsSheppStateSpace>(0.5)), "(accepted)");
+
+    // Creating a planner for such a space is refused the same way, by name, through the registry.
+    const auto map = partlyKnownRoom();
+    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+    space->setBounds(0.0, 6.0);
+    const auto si = std::make_shared<ob::SpaceInformation>(space);
+    EXPECT_THROW(nbv_ompl::createPlanner("overshoot_rrt", si, map), std::invalid_argument);
 }

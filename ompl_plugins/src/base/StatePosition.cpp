@@ -5,21 +5,37 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace ob = ompl::base;
 
 namespace nbv_ompl
 {
+namespace
+{
+/// "'RealVectorSpace3' of dimension 3", for messages.
+std::string describe(const ob::StateSpacePtr &space)
+{
+    if (!space)
+        return "null";
+    return "'" + space->getName() + "' of dimension " + std::to_string(space->getDimension());
+}
+
+}  // namespace
+
 StatePosition::StatePosition(const ob::StateSpacePtr &space)
 {
+    // Exactly two dimensions: the planners set x and y only, so a third would keep whatever the state held and the
+    // tree would never reach samples spread along it (overshoot_rrt in RealVectorStateSpace(3) ran into its time
+    // limit).
     if (std::dynamic_pointer_cast<ob::SE2StateSpace>(space))
         kind_ = Kind::SE2;
     else if (auto vector = std::dynamic_pointer_cast<ob::RealVectorStateSpace>(space);
-             vector && vector->getDimension() >= 2)
+             vector && vector->getDimension() == 2)
         kind_ = Kind::RealVector;
     else
-        throw std::invalid_argument("state space '" + (space ? space->getName() : std::string("null")) +
-                                    "' is not supported by the exploration planners: use RealVectorStateSpace(2) or "
+        throw std::invalid_argument("state space " + describe(space) +
+                                    " is not supported by the exploration planners: use RealVectorStateSpace(2) or "
                                     "SE2StateSpace (or Dubins / Reeds-Shepp)");
 }
 

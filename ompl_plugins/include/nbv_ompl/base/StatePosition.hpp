@@ -8,12 +8,13 @@
 namespace nbv_ompl
 {
 /// Reads and writes the planar position (and, where the space has one, the heading) of states of the spaces the
-/// exploration planners accept: RealVectorStateSpace with at least two dimensions (x, y first), and SE2StateSpace
-/// with the spaces derived from it (Dubins, Reeds-Shepp).
+/// exploration planners accept: RealVectorStateSpace of exactly two dimensions (x, y), and SE2StateSpace with the
+/// spaces derived from it (Dubins, Reeds-Shepp). The planners set x, y and the heading only, so a space with more
+/// dimensions (RealVectorStateSpace(3), a compound space) is refused rather than planned in half.
 class StatePosition
 {
 public:
-    /// Throws std::invalid_argument naming the space when it is none of the above.
+    /// Throws std::invalid_argument naming the space and its dimension when it is none of the above.
     explicit StatePosition(const ompl::base::StateSpacePtr &space);
 
     /// x and y of a state.
