@@ -107,9 +107,13 @@ target_include_directories(PluginLoaderTest SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(PluginLoaderTest PRIVATE nbv_map nbv_exploration nbv_test_support ${OMPL_LIBRARIES} ${CMAKE_DL_LIBS}
                                                GTest::gtest_main)
 target_compile_options(PluginLoaderTest PRIVATE ${NBV_WARNINGS})
+# A plugin of an older ABI version, which the loader must refuse.
+add_library(nbv_test_old_abi_plugin MODULE support/old_abi_plugin.c)
+target_include_directories(nbv_test_old_abi_plugin PRIVATE ${PROJECT_SOURCE_DIR}/ompl_plugins/include)
 target_compile_definitions(PluginLoaderTest PRIVATE NBV_PLUGIN_PATH="$<TARGET_FILE:nbv_ompl_plugins>"
-                                                    NBV_CORE_PATH="$<TARGET_FILE:nbv_map>")
-add_dependencies(PluginLoaderTest nbv_ompl_plugins)
+                                                    NBV_CORE_PATH="$<TARGET_FILE:nbv_map>"
+                                                    NBV_OLD_ABI_PLUGIN_PATH="$<TARGET_FILE:nbv_test_old_abi_plugin>")
+add_dependencies(PluginLoaderTest nbv_ompl_plugins nbv_test_old_abi_plugin)
 gtest_discover_tests(PluginLoaderTest DISCOVERY_TIMEOUT 60)
 
 add_executable(plugin_c_host end_to_end/plugin_c_host.c)

@@ -1,8 +1,13 @@
 #include "nbv_ompl/Plugin.h"
 
+#include <stdexcept>
+#include <string>
+
 #include "nbv_ompl/PlannerFactory.hpp"
+#include "nbv_ompl/base/ExplorationGainObjective.hpp"
 #include "nbv_ompl/base/ExplorationSpace.hpp"
 #include "nbv_ompl/base/FrontierGoal.hpp"
+#include "nbv_ompl/planners/ExplorationPlanner.hpp"
 
 #ifndef NBV_EXPLORE_VERSION
 #define NBV_EXPLORE_VERSION "unknown"
@@ -44,6 +49,21 @@ public:
                                      std::shared_ptr<const nbv::OccupancyMap> map) const override
     {
         return std::make_shared<FrontierGoal>(si, std::move(map));
+    }
+
+    void seed(ompl::base::Planner &planner, std::uint_fast32_t seed) const override
+    {
+        auto *exploration = dynamic_cast<ExplorationPlanner *>(&planner);
+        if (exploration == nullptr)
+            throw std::invalid_argument("cannot seed planner '" + planner.getName() +
+                                        "': it is not one of nbv_explore's exploration planners");
+        exploration->setSeed(seed);
+    }
+
+    ompl::base::OptimizationObjectivePtr gainObjective(const ompl::base::SpaceInformationPtr &si,
+                                                       std::shared_ptr<const nbv::OccupancyMap> map) const override
+    {
+        return std::make_shared<ExplorationGainObjective>(si, std::move(map));
     }
 };
 

@@ -10,8 +10,9 @@ extern "C"
 {
 #endif
 
-/** Raised whenever the layout of nbv_plugin or of nbv_ompl::PlannerFactory changes. */
-#define NBV_PLUGIN_ABI_VERSION 1u
+/** Raised whenever the layout of nbv_plugin or of nbv_ompl::PlannerFactory changes (2: the factory seeds planners
+ * and makes the gain objective). */
+#define NBV_PLUGIN_ABI_VERSION 2u
 /** The name to pass to dlsym(). */
 #define NBV_PLUGIN_ENTRY_POINT "nbv_explore_plugin"
 
