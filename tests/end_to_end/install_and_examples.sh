@@ -31,10 +31,31 @@ assert expected <= names, names
 print("benchmark log loaded:", sorted(names))
 PY
 
+# A consumer that asks for C++14 still compiles every file as C++17: the installed targets carry cxx_std_17.
+consumer="$work/cxx14_consumer"
+cmake -S "$source/tests/end_to_end/cxx14_consumer" -B "$consumer" -DCMAKE_PREFIX_PATH="$prefix" \
+      -DCMAKE_BUILD_TYPE=Release -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
+      -DNEXT_BEST_VIEW_SOURCE="$source/examples/next_best_view/next_best_view.cpp" > "$work/cxx14_consumer.configure.log"
+cmake --build "$consumer" -j 2 > "$work/cxx14_consumer.build.log"
+python3 - "$consumer/compile_commands.json" <<'PY'
+import json, re, sys
+commands = json.load(open(sys.argv[1]))
+assert len(commands) == 2, commands
+for entry in commands:
+    standards = re.findall(r"-std=\S+", entry["command"])
+    assert standards and standards[-1] in ("-std=c++17", "-std=gnu++17"), (entry["file"], standards)
+print("C++14 consumer compiled as C++17:", [entry["file"].rsplit("/", 1)[-1] for entry in commands])
+PY
+"$consumer/bounded_map" | grep -q "frontier cells: 56"
+"$consumer/next_best_view_cxx14" | grep -q "next-best view from"
+
 # The pkg-config file alone is enough to build against the package too. OMPL's and OctoMap's .pc files add older
-# -std flags, so the C++17 flag goes last.
+# -std flags, so the C++17 flag goes last. The .pc file gives no run path (docs/using_the_plugin.md says why), so
+# the binary is linked with the one the documentation gives, and must carry it.
 export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
-g++ -std=c++17 -O1 "$source/examples/next_best_view/next_best_view.cpp" -DNBV_MAPS_DIR="\"$prefix/share/nbv_explore/maps\"" \
-    $(pkg-config --cflags --libs nbv_explore) -std=c++17 -Wl,-rpath,"$prefix/lib" -o "$work/next_best_view_pkgconfig"
-"$work/next_best_view_pkgconfig" | grep -q "next-best view from"
+libdir="$(pkg-config --variable=libdir nbv_explore)"
+g++ -O1 "$source/examples/next_best_view/next_best_view.cpp" -DNBV_MAPS_DIR="\"$prefix/share/nbv_explore/maps\"" \
+    $(pkg-config --cflags --libs nbv_explore) -std=c++17 -Wl,-rpath,"$libdir" -o "$work/next_best_view_pkgconfig"
+readelf -d "$work/next_best_view_pkgconfig" | grep -E "R(UN)?PATH" | grep -qF "$libdir"
+env -u LD_LIBRARY_PATH "$work/next_best_view_pkgconfig" | grep -q "next-best view from"
 echo "install and examples passed"
