@@ -35,7 +35,8 @@ PY
 consumer="$work/cxx14_consumer"
 cmake -S "$source/tests/end_to_end/cxx14_consumer" -B "$consumer" -DCMAKE_PREFIX_PATH="$prefix" \
       -DCMAKE_BUILD_TYPE=Release -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
-      -DNEXT_BEST_VIEW_SOURCE="$source/examples/next_best_view/next_best_view.cpp" > "$work/cxx14_consumer.configure.log"
+      -DNEXT_BEST_VIEW_SOURCE="$source/examples/next_best_view/next_best_view.cpp" \
+      > "$work/cxx14_consumer.configure.log"
 cmake --build "$consumer" -j 2 > "$work/cxx14_consumer.build.log"
 python3 - "$consumer/compile_commands.json" <<'PY'
 import json, re, sys
