@@ -6,6 +6,7 @@ add_library(nbv_ompl_plugins SHARED
     src/base/FrontierGoal.cpp
     src/base/MapMotionValidator.cpp
     src/base/MapValidityChecker.cpp
+    src/base/MotionCurve.cpp
     src/base/StatePosition.cpp
     src/planners/CandidateGoals.cpp
     src/planners/ExplorationPlanner.cpp
