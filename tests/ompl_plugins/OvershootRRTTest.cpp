@@ -2,6 +2,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 
@@ -192,7 +193,8 @@ TEST(OvershootRRT, AccumulatesTheGainAlongEachBranch)
     ASSERT_TRUE(corridor.planner->solve(ob::timedPlannerTerminationCondition(1.0)));
     ob::PlannerData data(corridor.si);
     corridor.planner->getPlannerData(data);
-    const auto objective = corridor.pdef->getOptimizationObjective();
+    const auto objective =
+        std::dynamic_pointer_cast<nbv_ompl::ExplorationGainObjective>(corridor.pdef->getOptimizationObjective());
     ASSERT_NE(objective, nullptr);
     std::size_t checked = 0;
     for (unsigned int parent = 0; parent < data.numVertices(); ++parent)
@@ -206,14 +208,37 @@ TEST(OvershootRRT, AccumulatesTheGainAlongEachBranch)
             std::vector<unsigned int> grandparents;
             if (data.getIncomingEdges(parent, grandparents) == 1)
                 data.getEdgeWeight(grandparents[0], parent, &parent_gain);
-            const double expected =
-                parent_gain.value() +
-                objective->motionCost(data.getVertex(parent).getState(), data.getVertex(child).getState()).value();
+            const double expected = parent_gain.value() + objective->nodeGain(data.getVertex(parent).getState(),
+                                                                              data.getVertex(child).getState());
             EXPECT_NEAR(child_gain.value(), expected, 1e-9);
             ++checked;
         }
     }
     EXPECT_GE(checked, 15u);  // at least N_max nodes
+}
+
+TEST(OvershootRRT, ScoresWithThePapersGainWhateverTheHostsObjective)
+{
+    // With no objective the planner scores with its own ExplorationGainObjective; with a host's path length it
+    // must grow and choose the same tree, and report the solution's cost under the host's objective.
+    const auto solve = [](bool host_objective)
+    {
+        Corridor corridor({}, 80);
+        if (host_objective)
+            corridor.pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(corridor.si));
+        corridor.setStart(Position(0.5, 1.5));
+        corridor.planner->setSeed(6);
+        EXPECT_TRUE(corridor.planner->solve(ob::timedPlannerTerminationCondition(1.0)));
+        const auto &path = static_cast<const og::PathGeometric &>(*corridor.pdef->getSolutionPath());
+        const auto objective = corridor.pdef->getOptimizationObjective();
+        EXPECT_EQ(corridor.pdef->getSolutions().front().cost_.value(), path.cost(objective).value());
+        const auto *view = path.getState(path.getStateCount() - 1)->as<ob::SE2StateSpace::StateType>();
+        return std::make_pair(treePositions(*corridor.planner), Position(view->getX(), view->getY()));
+    };
+    const auto own = solve(false);
+    const auto host = solve(true);
+    EXPECT_EQ(own.first, host.first);
+    EXPECT_EQ(own.second, host.second);
 }
 
 TEST(OvershootRRT, ReturnsWithinItsTerminationCondition)

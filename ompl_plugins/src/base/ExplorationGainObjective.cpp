@@ -87,16 +87,26 @@ double ExplorationGainObjective::cellGain(const nbv::Position &position_m) const
     return gain;
 }
 
+double ExplorationGainObjective::stateGain(const ob::State *state) const
+{
+    return cellGain(position_.position(state));
+}
+
+double ExplorationGainObjective::nodeGain(const ob::State *from, const ob::State *to) const
+{
+    const nbv::Position target = position_.position(to);
+    const double distance = (target - position_.position(from)).norm();
+    return cellGain(target) * std::exp(-params_.lambda * distance);
+}
+
 ob::Cost ExplorationGainObjective::stateCost(const ob::State *state) const
 {
-    return ob::Cost(cellGain(position_.position(state)));
+    return ob::Cost(stateGain(state));
 }
 
 ob::Cost ExplorationGainObjective::motionCost(const ob::State *from, const ob::State *to) const
 {
-    const nbv::Position target = position_.position(to);
-    const double distance = (target - position_.position(from)).norm();
-    return ob::Cost(cellGain(target) * std::exp(-params_.lambda * distance));
+    return ob::Cost(nodeGain(from, to));
 }
 
 }  // namespace nbv_ompl

@@ -189,9 +189,7 @@ OvershootRRT::Motion *OvershootRRT::addMotion(Motion *parent, const ob::State *s
     motion->parent = parent;
     motion->frontier_leaf = frontier_leaf;
     // Eq. 4: g_new = g_near + G(x_new) exp(-lambda |x_new - x_near|).
-    motion->gain = parent == nullptr
-                       ? objective_->identityCost()
-                       : objective_->combineCosts(parent->gain, objective_->motionCost(parent->state, state));
+    motion->gain = parent == nullptr ? 0.0 : parent->gain + gain_->nodeGain(parent->state, state);
     Motion *raw = motion.get();
     motions_.push_back(std::move(motion));
     if (!frontier_leaf)
@@ -220,6 +218,10 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
     if (!pdef_->hasOptimizationObjective())
         pdef_->setOptimizationObjective(std::make_shared<ExplorationGainObjective>(si_, map_, gain_params_));
     objective_ = pdef_->getOptimizationObjective();
+    // The paper's gain scores the nodes whatever the host's objective: another kind has no gain of eq. 4.
+    gain_ = std::dynamic_pointer_cast<const ExplorationGainObjective>(objective_);
+    if (!gain_)
+        gain_ = std::make_shared<ExplorationGainObjective>(si_, map_, gain_params_);
 
     // The robot's own pose is the root even when its footprint touches unknown space: it is where the robot is.
     if (motions_.empty())
@@ -239,7 +241,7 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
     // so "g_best = 0" is read as the paper explains it: also keep growing until a branch reaches a frontier.
     while (!ptc && iterations < max_iterations_)
     {
-        const bool gain_found = objective_->isCostBetterThan(best_->gain, objective_->identityCost());
+        const bool gain_found = best_->gain > 0.0;
         if (nodes >= min_nodes_ && gain_found && reached_frontier)
             break;
         ++iterations;
@@ -274,7 +276,7 @@ bool OvershootRRT::isBetterThanBest(const Motion *candidate, bool candidate_on_f
     // frontier nodes compete for x_best.
     if (frontier_best_ && candidate_on_frontier != best_on_frontier_)
         return candidate_on_frontier;
-    return objective_->isCostBetterThan(candidate->gain, best_->gain);
+    return candidate->gain > best_->gain;
 }
 
 bool OvershootRRT::frontierReachable(const ob::GoalPtr &goal) const
@@ -315,7 +317,7 @@ ob::PlannerStatus OvershootRRT::finish(Motion *best, bool best_on_frontier, bool
     solution.setPlannerName(getName());
     if (!best_on_frontier)
         solution.setApproximate(0.0);
-    solution.setOptimized(objective_, best->gain, false);
+    solution.setOptimized(objective_, path->cost(objective_), false);
     pdef_->addSolutionPath(solution);
     return {true, !best_on_frontier};
 }
@@ -329,7 +331,8 @@ void OvershootRRT::getPlannerData(ob::PlannerData &data) const
         if (motion->parent == nullptr)
             data.addStartVertex(vertex);
         else
-            data.addEdge(ob::PlannerDataVertex(motion->parent->state), vertex, ob::PlannerDataEdge(), motion->gain);
+            data.addEdge(ob::PlannerDataVertex(motion->parent->state), vertex, ob::PlannerDataEdge(),
+                         ob::Cost(motion->gain));
     }
     if (best_ != nullptr && best_->parent != nullptr)
         data.markGoalState(best_->state);

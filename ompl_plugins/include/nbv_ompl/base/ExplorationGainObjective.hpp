@@ -56,6 +56,10 @@ public:
     double cellGain(const nbv::Position &position_m) const;
     /// The weight of one cell of occupancy probability p.
     double cellWeight(double probability) const;
+    /// G at the state's position.
+    double stateGain(const ompl::base::State *state) const;
+    /// What eq. 4 adds to a branch's gain for the node `to` reached from `from`: G(to) exp(-lambda |to - from|).
+    double nodeGain(const ompl::base::State *from, const ompl::base::State *to) const;
 
     /// A larger gain is better.
     bool isCostBetterThan(ompl::base::Cost a, ompl::base::Cost b) const override { return a.value() > b.value(); }

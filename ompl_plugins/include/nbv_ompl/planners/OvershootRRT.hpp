@@ -17,8 +17,11 @@ namespace nbv_ompl
    every node with an exploration gain accumulated along its branch, and returns the next-best view: the first node
    of the branch that leads to the best node. Each extension looks `alpha` beyond the new node (the "overshoot"), so
    no edge ends just short of an obstacle, and a branch that reaches unknown space ends there as a frontier leaf.
-   The gain is the problem definition's optimization objective (an ExplorationGainObjective built from this
-   planner's parameters when the problem has none), so other OMPL code can swap it.
+   Nodes are scored with the paper's gain, ExplorationGainObjective::nodeGain(): that of the problem definition's
+   objective when it is an ExplorationGainObjective, otherwise that of one built from this planner's parameters (a
+   host's objective of another kind, path length say, has no gain of eq. 4 and is not used for scoring). A problem
+   without an objective gets that ExplorationGainObjective; the solution's cost is the returned path's cost under
+   the problem's objective.
    @par External documentation
    An Enhanced Sampling-Based Method With Modified Next-Best View Strategy For 2D Autonomous Robot Exploration,
    Algorithm 1 and eqs. 2 to 6; defaults from its Table I.
@@ -106,7 +109,8 @@ protected:
     {
         ompl::base::State *state{nullptr};
         Motion *parent{nullptr};
-        ompl::base::Cost gain{0.0};
+        /// g of eq. 4 summed from the root: the paper's gain, larger is better (not an OMPL cost).
+        double gain{0.0};
         bool frontier_leaf{false};
     };
 
@@ -125,6 +129,8 @@ protected:
     std::shared_ptr<ompl::NearestNeighbors<Motion *>> nn_;
     std::vector<std::unique_ptr<Motion>> motions_;
     ompl::base::OptimizationObjectivePtr objective_;
+    /// Scores the nodes (eq. 4): objective_ itself when it is an ExplorationGainObjective, else one of our own.
+    std::shared_ptr<const ExplorationGainObjective> gain_;
     Motion *best_{nullptr};
     bool best_on_frontier_{false};
 
