@@ -1,5 +1,6 @@
 // nbv_decision_benchmark: one next-best-view decision, solved many times by every planner from the same pose of a
-// saved partial map, with ompl::tools::Benchmark (time, memory, tree size, best gain), logged in OMPL's format.
+// saved partial map, with ompl::tools::Benchmark (time, memory, tree size, view gain, path cost), logged in OMPL's
+// format.
 //
 //   nbv_decision_benchmark --make-snapshots DIR     explore the maze and save maps at about 10, 50 and 80 % coverage
 //   nbv_decision_benchmark SNAPSHOT.bt X Y YAW [--runs N] [--time S] [--out LOG]
@@ -7,6 +8,7 @@
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
@@ -84,8 +86,8 @@ int benchmarkDecision(const std::string &snapshot, const nbv::Pose2 &pose, unsig
     setup.setGoal(
         std::make_shared<nbv_ompl::FrontierGoal>(setup.getSpaceInformation(), map, footprint.frontierReach()));
     // The paper's gain as the common yardstick for the solutions of all planners.
-    setup.setOptimizationObjective(
-        std::make_shared<nbv_ompl::ExplorationGainObjective>(setup.getSpaceInformation(), map));
+    const auto objective = std::make_shared<nbv_ompl::ExplorationGainObjective>(setup.getSpaceInformation(), map);
+    setup.setOptimizationObjective(objective);
 
     ompl::tools::Benchmark benchmark(setup, "decision_" + std::filesystem::path(snapshot).stem().string());
     for (const nbv_ompl::PlannerEntry &entry : nbv_ompl::plannerRegistry())
@@ -99,15 +101,22 @@ int benchmarkDecision(const std::string &snapshot, const nbv::Pose2 &pose, unsig
             if (auto *rh_nbv = dynamic_cast<nbv_ompl::RhNbv *>(planner.get()))
                 rh_nbv->clearHistory();
         });
-    // The solution's gain under the paper's objective, for every planner alike.
+    // For every planner alike: the paper's gain G at the view it chose (eqs. 5 and 6), which does not depend on how
+    // many states its path has, and the path's cost under the objective (its information-weighted length).
     benchmark.setPostRunEvent(
-        [](const ob::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
+        [objective](const ob::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
         {
             const ob::ProblemDefinitionPtr &pdef = planner->getProblemDefinition();
-            double gain = std::nan("");
-            if (pdef->hasSolution() && pdef->hasOptimizationObjective())
-                gain = pdef->getSolutionPath()->cost(pdef->getOptimizationObjective()).value();
-            run["best gain REAL"] = std::isfinite(gain) ? std::to_string(gain) : "nan";
+            double view_gain = std::nan("");
+            double path_cost = std::nan("");
+            const ob::PathPtr solution = pdef->getSolutionPath();
+            if (const auto *path = dynamic_cast<const og::PathGeometric *>(solution.get()))
+            {
+                view_gain = objective->stateGain(path->getState(path->getStateCount() - 1));
+                path_cost = path->cost(objective).value();
+            }
+            run["view gain REAL"] = std::isfinite(view_gain) ? std::to_string(view_gain) : "nan";
+            run["path cost REAL"] = std::isfinite(path_cost) ? std::to_string(path_cost) : "nan";
         });
     ompl::tools::Benchmark::Request request(time_s, 4096.0, runs, 0.05, false, false, false);
     benchmark.benchmark(request);

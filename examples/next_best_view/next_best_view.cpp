@@ -50,8 +50,8 @@ int main(int argc, char **argv)
     start->setYaw(0.0);
     setup.setStartState(start);
     setup.setGoal(std::make_shared<nbv_ompl::FrontierGoal>(setup.getSpaceInformation(), map));
-    setup.setOptimizationObjective(
-        std::make_shared<nbv_ompl::ExplorationGainObjective>(setup.getSpaceInformation(), map));
+    const auto objective = std::make_shared<nbv_ompl::ExplorationGainObjective>(setup.getSpaceInformation(), map);
+    setup.setOptimizationObjective(objective);
     setup.setPlanner(nbv_ompl::createPlanner("overshoot_rrt", setup.getSpaceInformation(), map));
 
     if (!setup.solve(2.0))
@@ -61,7 +61,7 @@ int main(int argc, char **argv)
     }
     const auto *view = setup.getSolutionPath().getStates().back()->as<ob::SE2StateSpace::StateType>();
     std::cout << "next-best view from (" << start_x << ", " << start_y << "): x " << view->getX() << " y "
-              << view->getY() << " yaw " << view->getYaw() << ", gain "
-              << setup.getSolutionPath().cost(setup.getOptimizationObjective()).value() << "\n";
+              << view->getY() << " yaw " << view->getYaw() << ", gain " << objective->stateGain(view) << ", path cost "
+              << setup.getSolutionPath().cost(objective).value() << "\n";
     return 0;
 }
