@@ -1,16 +1,25 @@
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "TestMaps.hpp"
 #include "nbv_ompl/base/ExplorationGainObjective.hpp"
 #include "nbv_ompl/base/ExplorationSpace.hpp"
+#include "nbv_ompl/base/MotionCurve.hpp"
 
 namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using nbv::Position;
 using nbv_ompl::CellWeighting;
 using nbv_ompl::ExplorationGainObjective;
+using nbv_ompl::ExplorationSpaceType;
 
 namespace
 {
@@ -26,6 +35,73 @@ double weight(double gamma, double p)
     return std::exp(-gamma * (1.0 - 2.0 * p));
 }
 
+void setPose(ob::State *state, double x, double y, double yaw = 0.0)
+{
+    auto *se2 = state->as<ob::SE2StateSpace::StateType>();
+    se2->setXY(x, y);
+    se2->setYaw(yaw);
+}
+
+/// `a` and `b` agree to `relative` of their size.
+void expectRelativelyNear(double a, double b, double relative = 1e-9)
+{
+    EXPECT_NEAR(a, b, relative * std::max(std::abs(a), std::abs(b)));
+}
+
+/// A path through the three patches: unknown, free, along the occupied edge and back.
+og::PathGeometric pathThroughThePatches(const ob::SpaceInformationPtr &si)
+{
+    og::PathGeometric path(si);
+    ob::ScopedState<ob::SE2StateSpace> state(si);
+    const double corners[5][2] = {{0.3, 0.3}, {0.9, 0.62}, {1.55, 0.4}, {2.1, 0.77}, {1.2, 0.85}};
+    for (const auto &corner : corners)
+    {
+        setPose(state.get(), corner[0], corner[1]);
+        path.append(state.get());
+    }
+    return path;
+}
+
+/// The point `distance_m` along a sequence of curve pieces.
+Position pointAlong(const std::vector<nbv_ompl::CurvePiece> &pieces, double distance_m)
+{
+    for (const nbv_ompl::CurvePiece &piece : pieces)
+    {
+        if (distance_m <= std::abs(piece.length_m))
+            return piece.pointAt(distance_m);
+        distance_m -= std::abs(piece.length_m);
+    }
+    return pieces.empty() ? Position::Zero() : pieces.back().end();
+}
+
+double lengthOf(const std::vector<nbv_ompl::CurvePiece> &pieces)
+{
+    double length = 0.0;
+    for (const nbv_ompl::CurvePiece &piece : pieces)
+        length += std::abs(piece.length_m);
+    return length;
+}
+
+/// True when the curves from `from` to `middle` and on to `to` together are the curve from `from` to `to`.
+bool halvesFollowTheWhole(const nbv_ompl::MotionCurve &curve, const ob::State *from, const ob::State *middle,
+                          const ob::State *to)
+{
+    const auto whole = curve.pieces(from, to);
+    const auto first = curve.pieces(from, middle);
+    const auto second = curve.pieces(middle, to);
+    const double split = lengthOf(first);
+    if (std::abs(split + lengthOf(second) - lengthOf(whole)) > 1e-6)
+        return false;
+    for (double fraction : {0.1, 0.3, 0.5, 0.7, 0.9})
+    {
+        const double along = fraction * lengthOf(whole);
+        const Position on_halves = along <= split ? pointAlong(first, along) : pointAlong(second, along - split);
+        if ((on_halves - pointAlong(whole, along)).norm() > 1e-6)
+            return false;
+    }
+    return true;
+}
+
 }  // namespace
 
 TEST(ExplorationGainObjective, GainOfUniformPatchesEqualsTheFormula)
@@ -38,9 +114,9 @@ TEST(ExplorationGainObjective, GainOfUniformPatchesEqualsTheFormula)
     const double p_occupied = map->probability(nbv::Index(50, 10));
     EXPECT_NEAR(p_free, 0.1192, 1e-4);
     EXPECT_NEAR(p_occupied, 0.971, 1e-4);
-    EXPECT_NEAR(objective.cellGain(nbv::Position(0.5, 0.5)), n * 1.0, 1e-9);
-    EXPECT_NEAR(objective.cellGain(nbv::Position(1.5, 0.5)), n * weight(4.0, p_free), 1e-9);
-    EXPECT_NEAR(objective.cellGain(nbv::Position(2.5, 0.5)), n * weight(4.0, p_occupied), 1e-6);
+    EXPECT_NEAR(objective.cellGain(Position(0.5, 0.5)), n * 1.0, 1e-9);
+    EXPECT_NEAR(objective.cellGain(Position(1.5, 0.5)), n * weight(4.0, p_free), 1e-9);
+    EXPECT_NEAR(objective.cellGain(Position(2.5, 0.5)), n * weight(4.0, p_occupied), 1e-6);
     // As written, an occupied cell weighs about 43, an unknown one 1 and a free one about 0.05.
     EXPECT_NEAR(weight(4.0, p_occupied), 43.4, 0.2);
     EXPECT_NEAR(weight(4.0, p_free), 0.0476, 1e-3);
@@ -53,27 +129,25 @@ TEST(ExplorationGainObjective, UnknownPeakVariantFavoursUnknownCells)
     ExplorationGainObjective::Params params;
     params.weighting = CellWeighting::UnknownPeak;
     const ExplorationGainObjective objective(si, map, params);
-    const double unknown = objective.cellGain(nbv::Position(0.5, 0.5));
-    EXPECT_GT(unknown, 10.0 * objective.cellGain(nbv::Position(1.5, 0.5)));
-    EXPECT_GT(unknown, 10.0 * objective.cellGain(nbv::Position(2.5, 0.5)));
+    const double unknown = objective.cellGain(Position(0.5, 0.5));
+    EXPECT_GT(unknown, 10.0 * objective.cellGain(Position(1.5, 0.5)));
+    EXPECT_GT(unknown, 10.0 * objective.cellGain(Position(2.5, 0.5)));
     EXPECT_THROW(nbv_ompl::parseCellWeighting("entropy"), std::invalid_argument);
+    EXPECT_DOUBLE_EQ(objective.minWeightPerMetre(), 0.5);  // the largest cell weight is 1, at unknown cells
 }
 
-TEST(ExplorationGainObjective, MotionGainDecaysWithDistanceAndLargerIsBetter)
+TEST(ExplorationGainObjective, NodeGainIsEquationFourAndStateGainIsG)
 {
     const auto map = threePatches();
     const ob::SpaceInformationPtr si = nbv_ompl::makeExplorationSpaceInformation(map, 0.2);
     const ExplorationGainObjective objective(si, map);
     ob::ScopedState<ob::SE2StateSpace> from(si), to(si);
-    from->setXY(0.3, 0.5);
-    to->setXY(0.5, 0.8);
+    setPose(from.get(), 0.3, 0.5);
+    setPose(to.get(), 0.5, 0.8);
     const double distance = std::hypot(0.2, 0.3);
-    EXPECT_NEAR(objective.motionCost(from.get(), to.get()).value(),
-                objective.cellGain(nbv::Position(0.5, 0.8)) * std::exp(-0.5 * distance), 1e-12);
-    EXPECT_TRUE(objective.isCostBetterThan(ob::Cost(2.0), ob::Cost(1.0)));
-    EXPECT_FALSE(objective.isCostBetterThan(ob::Cost(1.0), ob::Cost(2.0)));
-    EXPECT_TRUE(objective.isCostBetterThan(objective.identityCost(), objective.infiniteCost()));
-    EXPECT_EQ(objective.combineCosts(ob::Cost(1.5), ob::Cost(2.0)).value(), 3.5);
+    EXPECT_EQ(objective.nodeGain(from.get(), to.get()),
+              objective.cellGain(Position(0.5, 0.8)) * std::exp(-0.5 * distance));
+    EXPECT_EQ(objective.stateGain(to.get()), objective.cellGain(Position(0.5, 0.8)));
 }
 
 TEST(ExplorationGainObjective, TheSameStateAlwaysHasTheSameGain)
@@ -81,9 +155,196 @@ TEST(ExplorationGainObjective, TheSameStateAlwaysHasTheSameGain)
     const auto map = threePatches();
     const ob::SpaceInformationPtr si = nbv_ompl::makeExplorationSpaceInformation(map, 0.2);
     const ExplorationGainObjective objective(si, map);
-    const nbv::Position border(1.02, 0.5);  // half unknown, half free: the samples matter
+    const Position border(1.02, 0.5);  // half unknown, half free: the samples matter
     const double first = objective.cellGain(border);
     EXPECT_EQ(objective.cellGain(border), first);
-    EXPECT_GT(first, objective.cellGain(nbv::Position(1.5, 0.5)));
-    EXPECT_LT(first, objective.cellGain(nbv::Position(0.5, 0.5)));
+    EXPECT_GT(first, objective.cellGain(Position(1.5, 0.5)));
+    EXPECT_LT(first, objective.cellGain(Position(0.5, 0.5)));
+}
+
+TEST(ExplorationGainObjective, WeightPerMetreIsSmallWhereTheGainIsLarge)
+{
+    const auto map = threePatches();
+    const ob::SpaceInformationPtr si = nbv_ompl::makeExplorationSpaceInformation(map, 0.2);
+    const ExplorationGainObjective objective(si, map);
+    const double p_free = map->probability(nbv::Index(30, 10));
+    const double p_occupied = map->probability(nbv::Index(50, 10));
+    EXPECT_NEAR(objective.weightPerMetre(nbv::Index(10, 10)), 0.5, 1e-12);  // unknown: a mean cell weight of 1
+    EXPECT_NEAR(objective.weightPerMetre(nbv::Index(30, 10)), 1.0 / (1.0 + weight(4.0, p_free)), 1e-12);
+    // Eq. 5 weighs occupied cells 43 each; the weight per metre stops falling at unknown's.
+    EXPECT_GT(weight(4.0, p_occupied), 1.0);
+    EXPECT_EQ(objective.weightPerMetre(nbv::Index(50, 10)), 0.5);
+    EXPECT_EQ(objective.minWeightPerMetre(), 0.5);
+    ob::ScopedState<ob::SE2StateSpace> state(si);
+    setPose(state.get(), 1.52, 0.51);
+    EXPECT_EQ(objective.stateCost(state.get()).value(), objective.weightPerMetre(nbv::Index(30, 10)));
+    EXPECT_FALSE(objective.isSatisfied(ob::Cost(1e-6)));  // optimising planners refine until they are stopped
+}
+
+TEST(ExplorationGainObjective, MotionCostIsTheWeightedLengthInEachCell)
+{
+    const auto map = threePatches();
+    const ob::SpaceInformationPtr si = nbv_ompl::makeExplorationSpaceInformation(map, 0.2);
+    const ExplorationGainObjective objective(si, map);
+    ob::ScopedState<ob::SE2StateSpace> from(si), to(si);
+
+    // Along a row of cells, from one cell edge to another: 0.05 m in each of the cells 10 to 29 of row 10.
+    setPose(from.get(), 0.5, 0.525);
+    setPose(to.get(), 1.5, 0.525);
+    double by_hand = 0.0;
+    for (int column = 10; column < 30; ++column)
+        by_hand += 0.05 * objective.weightPerMetre(nbv::Index(column, 10));
+    expectRelativelyNear(objective.motionCost(from.get(), to.get()).value(), by_hand, 1e-12);
+
+    // Obliquely across all three patches: the midpoint rule over 200000 steps agrees.
+    setPose(from.get(), 0.13, 0.21);
+    setPose(to.get(), 2.87, 0.93);
+    const Position a(0.13, 0.21), b(2.87, 0.93);
+    const int steps = 200000;
+    double quadrature = 0.0;
+    for (int i = 0; i < steps; ++i)
+        quadrature += objective.weightPerMetre(map->geometry().indexOf(a + (i + 0.5) / steps * (b - a)));
+    quadrature *= (b - a).norm() / steps;
+    expectRelativelyNear(objective.motionCost(from.get(), to.get()).value(), quadrature, 1e-4);
+}
+
+TEST(ExplorationGainObjective, InterpolatingAPathLeavesItsCostUnchanged)
+{
+    const auto map = threePatches();
+    const ob::SpaceInformationPtr si = nbv_ompl::makeExplorationSpaceInformation(map, 0.2);
+    const auto objective = std::make_shared<ExplorationGainObjective>(si, map);
+    og::PathGeometric path = pathThroughThePatches(si);
+    const double cost = path.cost(objective).value();
+    double branch_gain = 0.0;
+    for (std::size_t i = 1; i < path.getStateCount(); ++i)
+        branch_gain += objective->nodeGain(path.getState(i - 1), path.getState(i));
+    for (unsigned int states : {50u, 500u, 5000u})
+    {
+        og::PathGeometric finer = path;
+        finer.interpolate(states);
+        ASSERT_EQ(finer.getStateCount(), states);
+        expectRelativelyNear(finer.cost(objective).value(), cost);
+    }
+    og::PathGeometric subdivided = path;
+    subdivided.subdivide();
+    subdivided.subdivide();
+    expectRelativelyNear(subdivided.cost(objective).value(), cost);
+
+    // Why eq. 4's sum is not the cost: it grows with every state added to the same path.
+    og::PathGeometric finer = path;
+    finer.interpolate(50);
+    double finer_gain = 0.0;
+    for (std::size_t i = 1; i < finer.getStateCount(); ++i)
+        finer_gain += objective->nodeGain(finer.getState(i - 1), finer.getState(i));
+    EXPECT_GT(finer_gain, 5.0 * branch_gain);
+}
+
+TEST(ExplorationGainObjective, SplittingAStraightMotionAnywhereLeavesItsCostUnchanged)
+{
+    const auto map = threePatches();
+    ompl::RNG rng;
+    rng.setLocalSeed(11);
+    for (ExplorationSpaceType type : {ExplorationSpaceType::RealVector2, ExplorationSpaceType::SE2})
+    {
+        const ob::StateSpacePtr space = nbv_ompl::makeExplorationStateSpace(type, map->geometry());
+        SCOPED_TRACE(space->getName());
+        const ob::SpaceInformationPtr si = nbv_ompl::makeExplorationSpaceInformation(space, map, 0.2);
+        const ExplorationGainObjective objective(si, map);
+        const ob::StateSamplerPtr sampler = si->allocStateSampler();
+        ob::State *from = si->allocState(), *to = si->allocState(), *middle = si->allocState();
+        for (int motion = 0; motion < 100; ++motion)
+        {
+            sampler->sampleUniform(from);
+            sampler->sampleUniform(to);
+            space->interpolate(from, to, rng.uniformReal(0.0, 1.0), middle);
+            expectRelativelyNear(objective.motionCost(from, middle).value() + objective.motionCost(middle, to).value(),
+                                 objective.motionCost(from, to).value(), 1e-12);
+        }
+        for (ob::State *state : {from, to, middle})
+            si->freeState(state);
+    }
+}
+
+TEST(ExplorationGainObjective, SplittingACarMotionOnItsCurveLeavesItsCostUnchanged)
+{
+    const auto map = threePatches();
+    ompl::RNG rng;
+    rng.setLocalSeed(12);
+    for (ExplorationSpaceType type : {ExplorationSpaceType::Dubins, ExplorationSpaceType::ReedsShepp})
+    {
+        const ob::StateSpacePtr space = nbv_ompl::makeExplorationStateSpace(type, map->geometry(), 0.4);
+        SCOPED_TRACE(space->getName());
+        const ob::SpaceInformationPtr si = nbv_ompl::makeExplorationSpaceInformation(space, map, 0.2);
+        const ExplorationGainObjective objective(si, map);
+        const nbv_ompl::MotionCurve curve(space);
+        const ob::StateSamplerPtr sampler = si->allocStateSampler();
+        ob::State *from = si->allocState(), *to = si->allocState(), *middle = si->allocState();
+        int on_the_curve = 0;
+        for (int motion = 0; motion < 40; ++motion)
+        {
+            sampler->sampleUniform(from);
+            sampler->sampleUniform(to);
+            space->interpolate(from, to, rng.uniformReal(0.01, 0.99), middle);
+            // Where OMPL's shortest words tie, the word from the inserted state is another curve: the path changed.
+            if (!halvesFollowTheWhole(curve, from, middle, to))
+                continue;
+            ++on_the_curve;
+            // Up to the precision of OMPL's word solver, which places the inserted state to about 1e-8 m.
+            expectRelativelyNear(objective.motionCost(from, middle).value() + objective.motionCost(middle, to).value(),
+                                 objective.motionCost(from, to).value(), 1e-6);
+        }
+        EXPECT_GE(on_the_curve, 30);
+        for (ob::State *state : {from, to, middle})
+            si->freeState(state);
+    }
+}
+
+TEST(ExplorationGainObjective, RemovingACollinearStateLeavesTheCostUnchanged)
+{
+    const auto map = threePatches();
+    const ob::SpaceInformationPtr si = nbv_ompl::makeExplorationSpaceInformation(map, 0.2);
+    const auto objective = std::make_shared<ExplorationGainObjective>(si, map);
+    og::PathGeometric path(si);
+    ob::ScopedState<ob::SE2StateSpace> state(si);
+    setPose(state.get(), 1.25, 0.3);
+    path.append(state.get());
+    setPose(state.get(), 1.75, 0.7);
+    path.append(state.get());
+    const double cost = path.cost(objective).value();
+    path.interpolate(20);
+    ASSERT_TRUE(path.check());
+    og::PathSimplifier simplifier(si, ob::GoalPtr(), objective);
+    simplifier.reduceVertices(path);
+    EXPECT_EQ(path.getStateCount(), 2u);  // a straight path has nothing to shortcut: only its vertices go
+    expectRelativelyNear(path.cost(objective).value(), cost);
+}
+
+TEST(ExplorationGainObjective, AppendingAMotionNeverImprovesAPath)
+{
+    const auto map = threePatches();
+    for (ExplorationSpaceType type : {ExplorationSpaceType::SE2, ExplorationSpaceType::Dubins})
+    {
+        const ob::StateSpacePtr space = nbv_ompl::makeExplorationStateSpace(type, map->geometry(), 0.4);
+        const ob::SpaceInformationPtr si = nbv_ompl::makeExplorationSpaceInformation(space, map, 0.2);
+        const ExplorationGainObjective objective(si, map);
+        const ob::StateSamplerPtr sampler = si->allocStateSampler();
+        ob::State *from = si->allocState(), *to = si->allocState();
+        sampler->sampleUniform(from);
+        ob::Cost path_cost = objective.identityCost();
+        for (int motion = 0; motion < 200; ++motion)
+        {
+            sampler->sampleUniform(to);
+            const ob::Cost cost = objective.motionCost(from, to);
+            ASSERT_TRUE(objective.isFinite(cost));
+            EXPECT_GT(cost.value(), 0.0);
+            EXPECT_LE(objective.motionCostHeuristic(from, to).value(), cost.value());  // admissible
+            const ob::Cost longer = objective.combineCosts(path_cost, cost);
+            EXPECT_FALSE(objective.isCostBetterThan(longer, path_cost));
+            path_cost = longer;
+            si->copyState(from, to);
+        }
+        EXPECT_TRUE(objective.isCostBetterThan(path_cost, objective.infiniteCost()));
+        si->freeState(from);
+        si->freeState(to);
+    }
 }
