@@ -1,11 +1,18 @@
 #include <gtest/gtest.h>
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -27,6 +34,19 @@ namespace
 std::shared_ptr<const nbv::OccupancyMap> threePatches()
 {
     std::vector<std::string> rows(20, std::string(20, '?') + std::string(20, '.') + std::string(20, '#'));
+    return std::make_shared<nbv::OccupancyMap>(nbv_test::mapFromRows(rows));
+}
+
+/// A 3 m x 2 m free room at 0.05 m with a wall from the floor to y = 1 m at x = 1.5 m and an unknown corner at the
+/// top right (x >= 2.25 m, y >= 1.5 m): the way from the left half to the right half goes over the wall.
+std::shared_ptr<const nbv::OccupancyMap> roomWithWall()
+{
+    std::vector<std::string> rows(40, std::string(60, '.'));  // rows[0] is the top row
+    for (int row = 20; row < 40; ++row)
+        rows[row][29] = rows[row][30] = '#';
+    for (int row = 0; row < 10; ++row)
+        for (int column = 45; column < 60; ++column)
+            rows[row][column] = '?';
     return std::make_shared<nbv::OccupancyMap>(nbv_test::mapFromRows(rows));
 }
 
@@ -100,6 +120,71 @@ bool halvesFollowTheWhole(const nbv_ompl::MotionCurve &curve, const ob::State *f
             return false;
     }
     return true;
+}
+
+/// Sets OMPL's seed for the generators made from now on. OMPL warns when generators exist already, because the
+/// order they are made in then matters; within one test that order is the same on every run, so runs repeat.
+void seedOmpl(std::uint_fast32_t seed)
+{
+    const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(seed);
+    ompl::msg::setLogLevel(level);
+}
+
+/// A planning problem over roomWithWall(): from the left half to the right half, minimising the objective.
+struct WallProblem
+{
+    std::shared_ptr<const nbv::OccupancyMap> map = roomWithWall();
+    ob::SpaceInformationPtr si = nbv_ompl::makeExplorationSpaceInformation(map, 0.2);
+    std::shared_ptr<ExplorationGainObjective> objective;
+    ob::ProblemDefinitionPtr pdef = std::make_shared<ob::ProblemDefinition>(si);
+
+    WallProblem()
+    {
+        ExplorationGainObjective::Params params;
+        params.samples = 8;  // a cheaper gain keeps the planners' many cost queries fast
+        objective = std::make_shared<ExplorationGainObjective>(si, map, params);
+        ob::ScopedState<ob::SE2StateSpace> start(si), goal(si);
+        setPose(start.get(), 0.5, 0.5);
+        setPose(goal.get(), 2.5, 0.5);
+        pdef->setStartAndGoalStates(start, goal);
+        pdef->setOptimizationObjective(objective);
+    }
+};
+
+/// A bound on the iterations (deterministic for a single-threaded planner) with a time limit as a safety net.
+ob::PlannerTerminationCondition iterationsOrSeconds(unsigned int iterations, double seconds)
+{
+    auto count = std::make_shared<unsigned int>(0);
+    return ob::plannerOrTerminationCondition(
+        ob::PlannerTerminationCondition([count, iterations] { return ++*count > iterations; }),
+        ob::timedPlannerTerminationCondition(seconds));
+}
+
+/// Solves WallProblem with several seeds: an exact, valid solution each time whose cost is finite, positive,
+/// within its bounds and unchanged by interpolation.
+void expectSafeSolutions(const std::function<ob::PlannerPtr(const ob::SpaceInformationPtr &)> &make_planner,
+                         const std::function<ob::PlannerTerminationCondition()> &termination)
+{
+    for (std::uint_fast32_t seed : {1u, 2u, 3u})
+    {
+        seedOmpl(seed);
+        WallProblem problem;
+        const ob::PlannerPtr planner = make_planner(problem.si);
+        planner->setProblemDefinition(problem.pdef);
+        planner->setup();
+        ASSERT_EQ(planner->solve(termination()), ob::PlannerStatus::EXACT_SOLUTION) << "seed " << seed;
+        auto &path = static_cast<og::PathGeometric &>(*problem.pdef->getSolutionPath());
+        EXPECT_TRUE(path.check()) << "seed " << seed;
+        const double cost = path.cost(problem.objective).value();
+        EXPECT_TRUE(std::isfinite(cost));
+        // Over the wall: the path is longer than the 2 m between start and goal, and a metre costs less than 1.
+        EXPECT_GT(cost, problem.objective->minWeightPerMetre() * 2.0);
+        EXPECT_LT(cost, path.length());
+        path.interpolate(300);
+        expectRelativelyNear(path.cost(problem.objective).value(), cost);
+    }
 }
 
 }  // namespace
@@ -347,4 +432,40 @@ TEST(ExplorationGainObjective, AppendingAMotionNeverImprovesAPath)
         si->freeState(from);
         si->freeState(to);
     }
+}
+
+TEST(ExplorationGainObjective, CostToGoIsTheHeuristicToTheNearestGoalState)
+{
+    WallProblem problem;
+    ob::ScopedState<ob::SE2StateSpace> state(problem.si);
+    setPose(state.get(), 1.0, 1.5, 2.0);
+    const ob::Goal *goal = problem.pdef->getGoal().get();
+    EXPECT_NEAR(problem.objective->costToGo(state.get(), goal).value(), 0.5 * std::hypot(1.5, 1.0), 1e-9);
+    ompl::base::GoalStates two(problem.si);
+    ob::ScopedState<ob::SE2StateSpace> near(problem.si), far(problem.si);
+    setPose(near.get(), 1.0, 1.0);
+    setPose(far.get(), 2.5, 0.5);
+    two.addState(far);
+    two.addState(near);
+    EXPECT_NEAR(problem.objective->costToGo(state.get(), &two).value(), 0.25, 1e-9);
+}
+
+TEST(ExplorationGainObjective, RRTstarSolvesWithIt)
+{
+    expectSafeSolutions([](const ob::SpaceInformationPtr &si) { return std::make_shared<og::RRTstar>(si); },
+                        [] { return iterationsOrSeconds(1500, 10.0); });
+}
+
+TEST(ExplorationGainObjective, PRMstarSolvesWithIt)
+{
+    // PRM* grows its roadmap and searches it in two threads, so a time limit is its only bound.
+    expectSafeSolutions([](const ob::SpaceInformationPtr &si) { return std::make_shared<og::PRMstar>(si); },
+                        [] { return ob::timedPlannerTerminationCondition(0.3); });
+}
+
+TEST(ExplorationGainObjective, BITstarSolvesWithIt)
+{
+    // OMPL 1.5's BIT* is the k-nearest variant by default, which it wants named so.
+    expectSafeSolutions([](const ob::SpaceInformationPtr &si) { return std::make_shared<og::BITstar>(si, "kBITstar"); },
+                        [] { return iterationsOrSeconds(3000, 10.0); });
 }
