@@ -188,9 +188,7 @@ OvershootRRT::Motion *OvershootRRT::addMotion(Motion *parent, const ob::State *s
     motion->parent = parent;
     motion->frontier_leaf = frontier_leaf;
     // Eq. 4: g_new = g_near + G(x_new) exp(-lambda |x_new - x_near|).
-    motion->gain = parent == nullptr
-                       ? objective_->identityCost()
-                       : objective_->combineCosts(parent->gain, objective_->motionCost(parent->state, state));
+    motion->gain = parent == nullptr ? 0.0 : parent->gain + gain_->nodeGain(parent->state, state);
     Motion *raw = motion.get();
     motions_.push_back(std::move(motion));
     if (!frontier_leaf)
@@ -216,6 +214,10 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
     if (!pdef_->hasOptimizationObjective())
         pdef_->setOptimizationObjective(std::make_shared<ExplorationGainObjective>(si_, map_, gain_params_));
     objective_ = pdef_->getOptimizationObjective();
+    // The paper's gain scores the nodes whatever the host's objective: another kind has no gain of eq. 4.
+    gain_ = std::dynamic_pointer_cast<const ExplorationGainObjective>(objective_);
+    if (!gain_)
+        gain_ = std::make_shared<ExplorationGainObjective>(si_, map_, gain_params_);
 
     // The robot's own pose is the root even when its footprint touches unknown space: it is where the robot is.
     if (motions_.empty())
@@ -235,11 +237,11 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
     // so "g_best = 0" is read as the paper explains it: also keep growing until a branch reaches a frontier.
     while (!ptc && iterations < max_iterations_)
     {
-        const bool gain_found = objective_->isCostBetterThan(best_->gain, objective_->identityCost());
+        const bool gain_found = best_->gain > 0.0;
         if (nodes >= min_nodes_ && gain_found && reached_frontier)
             break;
         ++iterations;
-        reportProgress(best_->gain.value(), iterations, nodes);
+        reportProgress(best_->gain, iterations, nodes);
         if (!sampleKnown(random))
             continue;
         Motion *near = nn_->nearest(&query);
@@ -258,7 +260,7 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
     }
     si_->freeState(random);
     si_->freeState(candidate);
-    reportProgress(best_->gain.value(), iterations, nodes);
+    reportProgress(best_->gain, iterations, nodes);
     if (best_->parent == nullptr)
     {
         if (ptc)
@@ -266,7 +268,7 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
         OMPL_INFORM("%s: %u iterations grew no node", getName().c_str(), iterations);
         return ob::PlannerStatus(kPlannerGaveUp);
     }
-    return publish(branchTo(extractNextBestView(best_)), best_->gain.value());
+    return publish(branchTo(extractNextBestView(best_)), best_->gain);
 }
 
 bool OvershootRRT::isBetterThanBest(const Motion *candidate, bool candidate_on_frontier) const
@@ -275,7 +277,7 @@ bool OvershootRRT::isBetterThanBest(const Motion *candidate, bool candidate_on_f
     // frontier nodes compete for x_best.
     if (frontier_best_ && candidate_on_frontier != best_on_frontier_)
         return candidate_on_frontier;
-    return objective_->isCostBetterThan(candidate->gain, best_->gain);
+    return candidate->gain > best_->gain;
 }
 
 bool OvershootRRT::treeReachesFrontier() const
@@ -305,7 +307,8 @@ void OvershootRRT::getPlannerData(ob::PlannerData &data) const
         if (motion->parent == nullptr)
             data.addStartVertex(vertex);
         else
-            data.addEdge(ob::PlannerDataVertex(motion->parent->state), vertex, ob::PlannerDataEdge(), motion->gain);
+            data.addEdge(ob::PlannerDataVertex(motion->parent->state), vertex, ob::PlannerDataEdge(),
+                         ob::Cost(motion->gain));
     }
     if (best_ != nullptr && best_->parent != nullptr)
         data.markGoalState(best_->state);
