@@ -100,6 +100,17 @@ nbv_add_run_test(nbv_decision_benchmark.smoke 0 "Parsing data for geometric_near
 rm -f ${NBV_TEST_OUT}/decision.db && \
 ompl_benchmark_statistics ${NBV_TEST_OUT}/decision.log -d ${NBV_TEST_OUT}/decision.db")
 
+# A host's own ompl::tools::Benchmark with our planners beside OMPL's: no crash, every answer of ours correct, their
+# properties and progress in the database ompl_benchmark_statistics builds.
+add_executable(host_benchmark end_to_end/host_benchmark.cpp)
+target_link_libraries(host_benchmark PRIVATE nbv_ompl_plugins)
+target_compile_options(host_benchmark PRIVATE ${NBV_WARNINGS})
+nbv_add_run_test(ompl_benchmark.host_problem 0 "host benchmark: ours"
+                 sh -c "$<TARGET_FILE:host_benchmark> ${NBV_TEST_OUT}/host.log 5 && \
+rm -f ${NBV_TEST_OUT}/host.db && \
+ompl_benchmark_statistics ${NBV_TEST_OUT}/host.log -d ${NBV_TEST_OUT}/host.db && \
+python3 ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/check_host_benchmark.py ${NBV_TEST_OUT}/host.db")
+
 # The plugin loaded by path: a C++ host that links nbv_core and OMPL but not the plugin, and a plain C host.
 add_executable(PluginLoaderTest ompl_plugins/PluginLoaderTest.cpp support/PrivateTempDir.cpp)
 target_include_directories(PluginLoaderTest PRIVATE ${PROJECT_SOURCE_DIR}/ompl_plugins/include)

@@ -16,6 +16,7 @@
 #include "nbv_ompl/base/ExplorationGainObjective.hpp"
 #include "nbv_ompl/base/ExplorationSpace.hpp"
 #include "nbv_ompl/base/FrontierGoal.hpp"
+#include "nbv_ompl/planners/ExplorationPlanner.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -54,14 +55,21 @@ int main(int argc, char **argv)
     setup.setOptimizationObjective(objective);
     setup.setPlanner(nbv_ompl::createPlanner("overshoot_rrt", setup.getSpaceInformation(), map));
 
-    if (!setup.solve(2.0))
+    const ob::PlannerStatus status = setup.solve(2.0);
+    if (nbv_ompl::ExplorationPlanner::isExplorationComplete(status))
     {
-        std::cerr << "next_best_view: no view found from (" << start_x << ", " << start_y << ")\n";
+        std::cout << "exploration complete: no frontier within reach of (" << start_x << ", " << start_y << ")\n";
+        return 0;
+    }
+    if (!status)
+    {
+        std::cerr << "next_best_view: no view from (" << start_x << ", " << start_y << "): " << status.asString()
+                  << "\n";
         return 1;
     }
     const auto *view = setup.getSolutionPath().getStates().back()->as<ob::SE2StateSpace::StateType>();
-    std::cout << "next-best view from (" << start_x << ", " << start_y << "): x " << view->getX() << " y "
-              << view->getY() << " yaw " << view->getYaw() << ", gain " << objective->stateGain(view) << ", path cost "
-              << setup.getSolutionPath().cost(objective).value() << "\n";
+    std::cout << status.asString() << ": next-best view from (" << start_x << ", " << start_y << "): x " << view->getX()
+              << " y " << view->getY() << " yaw " << view->getYaw() << ", gain " << objective->stateGain(view)
+              << ", path cost " << setup.getSolutionPath().cost(objective).value() << "\n";
     return 0;
 }

@@ -16,8 +16,8 @@ for example in next_best_view benchmark; do
     cmake --build "$work/$example" -j 2 > "$work/$example.build.log"
 done
 
-"$work/next_best_view/next_best_view" | tee "$work/next_best_view.out"
-grep -q "next-best view from" "$work/next_best_view.out"
+(cd / && "$work/next_best_view/next_best_view") | tee "$work/next_best_view.out"  # from any folder
+grep -q "^Exact solution: next-best view from" "$work/next_best_view.out"
 
 (cd "$work" && "$work/benchmark/decision_benchmark" "$work/decision.log" 3)
 ompl_benchmark_statistics "$work/decision.log" -d "$work/decision.db" > "$work/statistics.log"

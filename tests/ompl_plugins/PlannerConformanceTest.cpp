@@ -1,6 +1,7 @@
 // Every planner x every supported space x the cases a host meets: the contract of nbv_ompl::ExplorationPlanner,
 // checked with the host's own SpaceInformation.
 #include <gtest/gtest.h>
+#include <octomap/OcTree.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -11,6 +12,7 @@
 
 #include "TestMaps.hpp"
 #include "nbv/map/FootprintChecker.hpp"
+#include "nbv/map/MapsFromMemory.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
 #include "nbv_ompl/base/ExplorationSpace.hpp"
 #include "nbv_ompl/base/FrontierGoal.hpp"
@@ -75,6 +77,24 @@ std::shared_ptr<nbv::OccupancyMap> room(bool fully_known)
     return std::make_shared<nbv::OccupancyMap>(nbv_test::mapFromRows(rows));
 }
 
+/// What an octomap_server publishes of the room: only the observed (known) cells of room(false), as voxels at
+/// z = 0.325 m; the planners' map is sliced from it with the room's bounds, so the unobserved half is unknown.
+std::shared_ptr<nbv::OccupancyMap> observedOnlyRoom()
+{
+    const std::shared_ptr<nbv::OccupancyMap> seen = room(false);
+    const nbv::GridGeometry &grid = seen->geometry();
+    octomap::OcTree tree(grid.resolution());
+    for (int row = 0; row < grid.height(); ++row)
+        for (int column = 0; column < grid.width(); ++column)
+        {
+            const nbv::CellState state = seen->state(nbv::Index(column, row));
+            const Position center = grid.centerOf(nbv::Index(column, row));
+            if (state != nbv::CellState::Unknown)
+                tree.updateNode(octomap::point3d(center.x(), center.y(), 0.325), state == nbv::CellState::Occupied);
+        }
+    return std::make_shared<nbv::OccupancyMap>(nbv::occupancyMapFromOctree(tree, {0.2, 0.5}, grid));
+}
+
 /// A host's own problem: its space over the map, its checker, a start pose.
 struct HostProblem
 {
@@ -82,7 +102,9 @@ struct HostProblem
     ob::SpaceInformationPtr si;
     ob::ProblemDefinitionPtr pdef;
 
-    HostProblem(Host host, bool fully_known) : map(room(fully_known))
+    HostProblem(Host host, bool fully_known) : HostProblem(host, room(fully_known)) {}
+
+    HostProblem(Host host, std::shared_ptr<nbv::OccupancyMap> host_map) : map(std::move(host_map))
     {
         const auto type = host == Host::RealVector2  ? nbv_ompl::ExplorationSpaceType::RealVector2
                           : host == Host::Dubins     ? nbv_ompl::ExplorationSpaceType::Dubins
@@ -174,6 +196,18 @@ TEST_P(PlannerConformance, AnswersANormalMapWithAValidPath)
         EXPECT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
             << status.asString();
     EXPECT_FALSE(ExplorationPlanner::isExplorationComplete(status));
+}
+
+TEST_P(PlannerConformance, FindsFrontiersInAnObservedOnlyOctree)
+{
+    HostProblem problem(host(), observedOnlyRoom());
+    ASSERT_FALSE(problem.map->frontierCells().empty());
+    const ob::PlannerStatus status = solveFor(problem.planner(planner(), 1), 2.0);
+    EXPECT_FALSE(ExplorationPlanner::isExplorationComplete(status)) << status.asString();
+    expectHonestAnswer(problem, status, "observed-only octree");
+    if (straight())
+        EXPECT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
+            << status.asString();
 }
 
 TEST_P(PlannerConformance, SaysCompleteOnAFullyKnownMapWhateverTheBudget)

@@ -155,10 +155,9 @@ bool ExplorationPlanner::frontierReachable() const
     return reachable;
 }
 
-std::optional<og::PathGeometric>
-ExplorationPlanner::routeToView(const std::vector<nbv::Index> &frontier_cells, const nbv::Position &aim_m,
-                                const std::function<bool(const nbv::Position &)> &allowed,
-                                const ob::PlannerTerminationCondition &ptc)
+std::optional<og::PathGeometric> ExplorationPlanner::routeToView(
+    const std::vector<nbv::Index> &frontier_cells, const nbv::Position &aim_m,
+    const std::function<bool(const nbv::Position &)> &allowed, const ob::PlannerTerminationCondition &ptc)
 {
     const nbv::GridGeometry &grid = map_->geometry();
     if (!route_)

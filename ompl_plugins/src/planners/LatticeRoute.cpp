@@ -63,9 +63,9 @@ LatticeRoute::CellClass LatticeRoute::classify(std::size_t cell)
     if (fast_)
     {
         const nbv::Position center = centerOf(cell);
-        known = grown_footprint_->isKnownFree(center)          ? kSafe
+        known = grown_footprint_->isKnownFree(center)       ? kSafe
                 : checker_->footprint().isKnownFree(center) ? kValid
-                                                              : kBlocked;
+                                                            : kBlocked;
     }
     else
     {
@@ -138,7 +138,8 @@ std::optional<og::PathGeometric> LatticeRoute::route(const ob::State *start, con
     ob::State *from_state = si_->allocState();
     ob::State *to_state = si_->allocState();
     constexpr std::size_t kFromStart = std::numeric_limits<std::size_t>::max();
-    const auto relax = [&](std::size_t from, const ob::State *from_position, float from_distance, const nbv::Index &next)
+    const auto relax =
+        [&](std::size_t from, const ob::State *from_position, float from_distance, const nbv::Index &next)
     {
         if (!grid.contains(next))
             return;

@@ -397,7 +397,8 @@ ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
     for (const auto &[revenue, cluster] : ranked)
     {
         const nbv::Position point = pointNearestCenter(clusters_[cluster]);
-        std::optional<og::PathGeometric> route = routeToView({map_->geometry().indexOf(point)}, point, notBlacklisted, ptc);
+        std::optional<og::PathGeometric> route =
+            routeToView({map_->geometry().indexOf(point)}, point, notBlacklisted, ptc);
         if (routeStopped())
             return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
         if (!route)

@@ -110,11 +110,12 @@ protected:
     /// The route through the space's valid states (LatticeRoute) from the start to a view of a frontier: a cell
     /// centre where a state satisfies the goal and `allowed` accepts the position, within the goal's radius of
     /// `aim_m` if one can be reached, else of one of `frontier_cells`. A roomy view (LatticeRoute::isRoomy), which a
-    /// navigator that keeps a margin from walls can reach, is preferred. Nothing when no view can be reached or `ptc` stopped the
-    /// search (routeStopped() says which).
-    std::optional<ompl::geometric::PathGeometric> routeToView(
-        const std::vector<nbv::Index> &frontier_cells, const nbv::Position &aim_m,
-        const std::function<bool(const nbv::Position &)> &allowed, const ompl::base::PlannerTerminationCondition &ptc);
+    /// navigator that keeps a margin from walls can reach, is preferred. Nothing when no view can be reached or `ptc`
+    /// stopped the search (routeStopped() says which).
+    std::optional<ompl::geometric::PathGeometric> routeToView(const std::vector<nbv::Index> &frontier_cells,
+                                                              const nbv::Position &aim_m,
+                                                              const std::function<bool(const nbv::Position &)> &allowed,
+                                                              const ompl::base::PlannerTerminationCondition &ptc);
     /// True when the termination condition stopped the last routeToView().
     bool routeStopped() const;
     /// Progress, read by ompl::tools::Benchmark while the planner runs.

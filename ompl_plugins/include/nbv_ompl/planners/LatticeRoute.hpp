@@ -41,9 +41,10 @@ public:
     /// aim). Every state after the start is valid and every motion passes checkMotion, in the map's slice (the
     /// planner checks the path again before it publishes it). Nothing when no target can be reached or `ptc`
     /// stopped the search first (stopped() says which).
-    std::optional<ompl::geometric::PathGeometric>
-    route(const ompl::base::State *start, const nbv::Position &aim_m, double aim_radius_m,
-          const std::function<bool(const nbv::Index &)> &is_target, const ompl::base::PlannerTerminationCondition &ptc);
+    std::optional<ompl::geometric::PathGeometric> route(const ompl::base::State *start, const nbv::Position &aim_m,
+                                                        double aim_radius_m,
+                                                        const std::function<bool(const nbv::Index &)> &is_target,
+                                                        const ompl::base::PlannerTerminationCondition &ptc);
     /// True when a state at the centre of `cell` keeps half a cell diagonal more than the footprint from every cell
     /// that is not known free (with a host's checker or curved motions: when it is valid): a view a navigator that
     /// keeps a margin from walls can reach.
