@@ -47,7 +47,8 @@ bool isFrontierReachable(const OccupancyMap &map, const Position &start_m, doubl
     std::vector<std::uint8_t> marks(grid.cellCount(), kUnvisited);
     const bool exhausted = floodFill(
         grid, start, kFourNeighbours, marks, [&](const Index &cell) { return can_stand(grid.centerOf(cell)); },
-        [&](const Index &cell) { return near_frontier[grid.linear(cell)] < min_frontier_cells; });
+        [&](const Index &cell) { return near_frontier[grid.linear(cell)] < min_frontier_cells; },
+        FillOrder::BreadthFirst);  // the nearest frontier first: the fill usually stops within a few metres
     return !exhausted;
 }
 

@@ -58,8 +58,9 @@ std::string nameOf(Host host)
 }
 
 /// A 10 m x 6 m room at 0.05 m, walls round it and across it at x = 5 m with a 1 m door; the left half known free,
-/// the right half (and the door) unknown unless `fully_known`.
-std::shared_ptr<nbv::OccupancyMap> room(bool fully_known)
+/// the right half (and the door) unknown unless `fully_known`; with `unseen_patch`, the cells within 0.15 m of
+/// (2, 3) unknown too.
+std::shared_ptr<nbv::OccupancyMap> room(bool fully_known, bool unseen_patch = false)
 {
     std::vector<std::string> rows(120, std::string(200, '.'));
     for (int row = 0; row < 120; ++row)
@@ -72,6 +73,9 @@ std::shared_ptr<nbv::OccupancyMap> room(bool fully_known)
             if (outer || inner)
                 rows[row][column] = '#';
             else if (column >= 100 && !fully_known)
+                rows[row][column] = '?';
+            const Position center(0.05 * column + 0.025, 0.05 * y_row + 0.025);
+            if (unseen_patch && (center - Position(2.0, 3.0)).norm() < 0.15)
                 rows[row][column] = '?';
         }
     return std::make_shared<nbv::OccupancyMap>(nbv_test::mapFromRows(rows));
@@ -250,6 +254,21 @@ TEST_P(PlannerConformance, AcceptsAStartThatTouchesUnknownSpaceOnly)
     }
     EXPECT_NE(status, ob::PlannerStatus::INVALID_START);
     expectHonestAnswer(problem, status, "start touching unknown space");
+}
+
+TEST_P(PlannerConformance, AnswersAStartOnAnUnobservedPatch)
+{
+    // A robot at start-up: a 0.3 m patch under it has not been seen, so no valid motion leads away from the start.
+    HostProblem problem(host(), room(false, true));
+    const ob::PlannerStatus status = solveFor(problem.planner(planner(), 1), 1.0);
+    if (host() == Host::SE2OwnChecker)
+    {
+        EXPECT_EQ(status, ob::PlannerStatus::INVALID_START);
+        return;
+    }
+    EXPECT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
+        << status.asString();
+    expectHonestAnswer(problem, status, "start on an unobserved patch");
 }
 
 TEST_P(PlannerConformance, RefusesAGoalItCannotUse)

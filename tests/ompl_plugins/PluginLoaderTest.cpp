@@ -129,8 +129,8 @@ TEST(PluginLoader, MakesTheGainObjective)
     const Exploration exploration(factory);
     const ob::OptimizationObjectivePtr gain = factory.gainObjective(exploration.si, exploration.map);
     ASSERT_NE(gain, nullptr);
-    EXPECT_TRUE(gain->isCostBetterThan(ob::Cost(2.0), ob::Cost(1.0)));  // maximised
-    // Looking into the unknown part gains more than looking at known-free floor.
+    EXPECT_TRUE(gain->isCostBetterThan(ob::Cost(1.0), ob::Cost(2.0)));  // an information-weighted length: minimised
+    // A metre beside the unknown part costs less than a metre on known-free floor.
     ob::ScopedState<ob::SE2StateSpace> known(exploration.si), frontier(exploration.si);
     known->setXY(1.0, 1.5);
     frontier->setXY(3.5, 1.5);

@@ -48,6 +48,7 @@ void ExplorationPlanner::clear()
     goal_ = nullptr;
     exploration_complete_ = false;
     frontier_cells_ = 0;
+    path_cost_.reset();
     reportProgress(0.0, 0, 0);
 }
 
@@ -66,6 +67,16 @@ void ExplorationPlanner::getPlannerData(ob::PlannerData &data) const
     data.properties["nodes INTEGER"] = std::to_string(nodes_.load());
     data.properties["frontier cells INTEGER"] = std::to_string(frontier_cells_);
     data.properties["exploration complete BOOLEAN"] = exploration_complete_ ? "1" : "0";
+    if (path_cost_)
+        data.properties["path cost REAL"] = std::to_string(*path_cost_);
+}
+
+std::optional<ob::PlannerStatus> ExplorationPlanner::answerWithStart(double score)
+{
+    if (!goal_->isSatisfied(start_))
+        return std::nullopt;
+    OMPL_INFORM("%s: the start lies at a frontier and no valid motion leads to another view", getName().c_str());
+    return publish(og::PathGeometric(si_, start_), score);
 }
 
 std::optional<ob::PlannerStatus> ExplorationPlanner::beginQuery()
@@ -73,6 +84,7 @@ std::optional<ob::PlannerStatus> ExplorationPlanner::beginQuery()
     if (!pdef_)
         throw ompl::Exception(getName() + ": there is no problem definition");
     exploration_complete_ = false;
+    path_cost_.reset();
     reportProgress(0.0, 0, 0);
     if (!pdef_->getGoal())
         pdef_->setGoal(std::make_shared<FrontierGoal>(si_, map_));
@@ -241,6 +253,7 @@ ob::PlannerStatus ExplorationPlanner::publish(og::PathGeometric path, double sco
         const ob::OptimizationObjectivePtr &objective = pdef_->getOptimizationObjective();
         const ob::Cost cost = checked->cost(objective);
         solution.setOptimized(objective, cost, objective->isSatisfied(cost));
+        path_cost_ = cost.value();
     }
     pdef_->addSolutionPath(solution);
     best_score_ = score;

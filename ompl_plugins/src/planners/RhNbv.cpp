@@ -252,6 +252,8 @@ ob::PlannerStatus RhNbv::solve(const ob::PlannerTerminationCondition &ptc)
     {
         if (ptc && !cut_off)
             return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
+        if (const std::optional<ob::PlannerStatus> answered = answerWithStart(0.0))
+            return *answered;
         OMPL_INFORM("%s: no gain in %u iterations", getName().c_str(), iterations);
         return ob::PlannerStatus(kPlannerGaveUp);
     }

@@ -34,10 +34,11 @@ class LatticeRoute;
 /// - kExplorationComplete (`INVALID_GOAL`) when no frontier can be reached from the start. This is decided first,
 ///   by a flood fill over the map, whatever the budget; explorationComplete() and the planner data property
 ///   `exploration complete BOOLEAN` say the same;
-/// - `EXACT_SOLUTION` when the path's last state satisfies the goal, `APPROXIMATE_SOLUTION` (with the distance to
-///   the goal as the solution's difference) when the planner's answer stops short of it, as RH-NBV's receding
-///   horizon step does;
-/// - kPlannerGaveUp (`ABORT`) when frontiers are within reach but the planner's own rules leave none it will go to;
+/// - `EXACT_SOLUTION` when the path's last state satisfies the goal (a one-state path when the start already does
+///   and no valid motion leads away from it), `APPROXIMATE_SOLUTION` (with the distance to the goal as the
+///   solution's difference) when the planner's answer stops short of it, as RH-NBV's receding horizon step does;
+/// - kPlannerGaveUp (`ABORT`, which OMPL 1.5's PlannerStatus::asString() prints as "Unknown status") when
+///   frontiers are within reach but the planner's own rules leave none it will go to;
 /// - `TIMEOUT` when the termination condition stopped the planner before it had an answer.
 ///
 /// Every state of a returned path after the start is valid and every motion passes SpaceInformation::checkMotion:
@@ -93,7 +94,8 @@ public:
     void clear() override;
     /// The results of the last solve() as planner data properties, which ompl::tools::Benchmark stores with each run:
     /// `best gain REAL` (the score of the chosen view in the planner's own terms), `iterations INTEGER`,
-    /// `nodes INTEGER`, `frontier cells INTEGER` (of the map at the query) and `exploration complete BOOLEAN`.
+    /// `nodes INTEGER`, `frontier cells INTEGER` (of the map at the query), `exploration complete BOOLEAN`, and
+    /// `path cost REAL` (the answer's cost under the problem's optimization objective, when it has one).
     void getPlannerData(ompl::base::PlannerData &data) const override;
 
 protected:
@@ -118,6 +120,10 @@ protected:
                                                               const ompl::base::PlannerTerminationCondition &ptc);
     /// True when the termination condition stopped the last routeToView().
     bool routeStopped() const;
+    /// When the start itself satisfies the goal, publishes it as a one-state exact solution and returns the status:
+    /// the robot already stands at a frontier (typically with its footprint on unknown space it cannot leave by a
+    /// valid motion), and looking around is the answer. Nothing otherwise.
+    std::optional<ompl::base::PlannerStatus> answerWithStart(double score);
     /// Progress, read by ompl::tools::Benchmark while the planner runs.
     void reportProgress(double best_score, unsigned int iterations, std::size_t nodes);
 
@@ -147,6 +153,7 @@ private:
     bool keep_between_queries_{false};
     bool exploration_complete_{false};
     std::size_t frontier_cells_{0};
+    std::optional<double> path_cost_;  // of the last answer, under the problem's objective
     std::atomic<double> best_score_{0.0};
     std::atomic<unsigned int> iterations_{0};
     std::atomic<std::size_t> nodes_{0};
