@@ -73,10 +73,50 @@ octomap::OcTreeNode *SliceOctreeWriter::descend(const octomap::OcTreeKey &key)
 
 void SliceOctreeWriter::erase(const Index &cell)
 {
+    // OctoMap's deleteNode() deletes an inner node it has emptied with `delete`, which leaves the node's child array
+    // behind and trips an assertion in liboctomap (children == NULL). So walk down ourselves, expanding pruned
+    // nodes, remove the leaf, and remove every node the removal empties the way pruneNode() can: a node refilled
+    // with eight equal leaves collapses cleanly into one leaf, which its parent may then delete.
     const octomap::OcTreeKey key = keyOf(cell);
-    tree_.deleteNode(key);
-    cached_depth_ = 0;  // deletion may have freed nodes of the cached path
+    std::vector<octomap::OcTreeNode *> path{tree_.getRoot()};
+    std::vector<unsigned int> child_of_parent;
+    for (int depth = 0; depth < tree_depth_ && path.back() != nullptr; ++depth)
+    {
+        octomap::OcTreeNode *node = path.back();
+        const unsigned int child = octomap::computeChildIdx(key, tree_depth_ - 1 - depth);
+        if (!tree_.nodeChildExists(node, child))
+        {
+            if (tree_.nodeHasChildren(node) || depth == 0)
+                return;              // nothing stored there: the cell is unknown already
+            tree_.expandNode(node);  // a pruned leaf: the cell is one of its eight children
+        }
+        path.push_back(tree_.getNodeChild(node, child));
+        child_of_parent.push_back(child);
+    }
+    if (path.size() != static_cast<std::size_t>(tree_depth_) + 1)
+        return;
+    for (std::size_t depth = path.size() - 1; depth > 0; --depth)
+    {
+        octomap::OcTreeNode *node = path[depth];
+        if (tree_.nodeHasChildren(node))
+            break;  // a sibling of the erased cell keeps it
+        if (depth < path.size() - 1)
+            collapseEmptied(node);  // an inner node emptied by the deletion below it
+        tree_.deleteNodeChild(path[depth - 1], child_of_parent[depth - 1]);
+    }
+    if (!tree_.nodeHasChildren(tree_.getRoot()))
+        tree_.clear();  // a root without children would read as one leaf over all space
+    cached_depth_ = 0;  // nodes of the cached path may be gone
     markDirty(key);
+}
+
+void SliceOctreeWriter::collapseEmptied(octomap::OcTreeNode *node)
+{
+    // An inner node whose children are all gone still holds its child array; refilled with eight equal leaves it
+    // prunes into a plain leaf, which deleting frees completely.
+    for (unsigned int child = 0; child < 8; ++child)
+        tree_.createNodeChild(node, child)->setLogOdds(node->getLogOdds());
+    tree_.pruneNode(node);
 }
 
 void SliceOctreeWriter::markDirty(const octomap::OcTreeKey &key)

@@ -38,6 +38,7 @@ private:
         std::vector<std::uint32_t> stamp;
     };
     void markDirty(const octomap::OcTreeKey &key);
+    void collapseEmptied(octomap::OcTreeNode *node);
     bool isDirty(int level, std::uint32_t block_x, std::uint32_t block_y) const;
     void refresh(octomap::OcTreeNode *node, int level, std::uint32_t block_x, std::uint32_t block_y);
 

@@ -224,3 +224,34 @@ TEST(OccupancyMap, RefusesFilesItCannotRead)
     const OccupancyMap map(smallGrid());
     EXPECT_THROW(map.save("map.txt"), std::runtime_error);
 }
+
+TEST(OccupancyMap, ForgetsCellsOfAPrunedOctree)
+{
+    // A uniform map prunes its octree into large leaves; forgetting cells in it must expand them, and emptying a
+    // whole block must remove its inner nodes cleanly (liboctomap's own deleteNode() asserts there).
+    nbv::OccupancyMap map(nbv::GridGeometry(nbv::Position(0.0, 0.0), 0.05, 40, 40));
+    for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 40; ++x)
+            map.setCellState(nbv::Index(x, y), nbv::CellState::Free);
+    for (int y = 8; y < 16; ++y)
+        for (int x = 8; x < 16; ++x)
+            map.setCellState(nbv::Index(x, y), nbv::CellState::Unknown);
+    EXPECT_EQ(map.knownCellCount(), 40u * 40u - 64u);
+    std::size_t unknown_in_tree = 0;
+    for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 40; ++x)
+        {
+            const nbv::Position center = map.geometry().centerOf(nbv::Index(x, y));
+            const bool erased = x >= 8 && x < 16 && y >= 8 && y < 16;
+            EXPECT_EQ(map.state(nbv::Index(x, y)), erased ? nbv::CellState::Unknown : nbv::CellState::Free);
+            const octomap::OcTreeNode *node = map.octree()->search(center.x(), center.y(), 0.0);
+            unknown_in_tree += node == nullptr ? 1 : 0;
+        }
+    EXPECT_EQ(unknown_in_tree, 64u);
+    // Forgetting every cell leaves an empty tree.
+    for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 40; ++x)
+            map.setCellState(nbv::Index(x, y), nbv::CellState::Unknown);
+    EXPECT_EQ(map.knownCellCount(), 0u);
+    EXPECT_EQ(map.octree()->getNumLeafNodes(), 0u);
+}
