@@ -15,12 +15,18 @@ World sliceOctreeWorld(const octomap::OcTree &tree, const HeightBand &band)
 {
     const OctreeSlice slice = sliceOctree(tree, band);
     std::vector<std::uint8_t> walls(slice.cells.size());
+    std::size_t free_cells = 0;
     for (std::size_t i = 0; i < slice.cells.size(); ++i)
-        walls[i] = slice.cells[i] == CellState::Free ? 0 : 1;
-    World world(slice.grid, std::move(walls));
-    if (world.freeCellCount() == 0)
+    {
+        const bool free = slice.cells[i] == CellState::Free;
+        walls[i] = free ? 0 : 1;
+        free_cells += free ? 1 : 0;
+    }
+    // Refused before the world is built: its distance field is linear in the cells, and a tiny file can span
+    // millions of cells that are all wall.
+    if (free_cells == 0)
         throw std::invalid_argument("the slice at " + describe(band) + " has no free cell");
-    return world;
+    return World(slice.grid, std::move(walls));
 }
 
 WorldFile loadOctoMapWorld(const std::string &path, const HeightBand &band)
