@@ -34,6 +34,7 @@ nbv::EpisodeConfig episodeConfigFor(const nbv::WorldFile &world, unsigned seed, 
 {
     nbv::EpisodeConfig config;
     config.seed = seed;
+    nbv::episodeMapBounds(world.world, config.map_resolution_m);  // refuse an oversized map before the start search
     config.start = startPoseFor(world, config, overrides.start, seed);
     config.time_limit_s = timeLimitFor(world, overrides.time_limit_s);
     config.thresholds = overrides.thresholds.value_or(world.defaults.thresholds.value_or(nbv::CoverageThresholds{}));

@@ -49,6 +49,16 @@ void copyKnownCells(const OccupancyMap &source, OccupancyMap &target)
 
 }  // namespace
 
+GridGeometry episodeMapBounds(const World &world, double map_resolution_m)
+{
+    const GridGeometry bounds =
+        GridGeometry::covering(world.geometry().minCorner(), world.geometry().maxCorner(), map_resolution_m);
+    // The map is laid over the world at its own cell size: a fine one multiplies the world's cells.
+    checkWorldCells(bounds.width(), bounds.height(),
+                    "the episode's map at map_resolution_m " + std::to_string(map_resolution_m) + " m");
+    return bounds;
+}
+
 const char *toString(EpisodeOutcome outcome)
 {
     switch (outcome)
@@ -255,12 +265,7 @@ Episode::Episode(const World &world, GoalPlanner &planner, const EpisodeConfig &
     if (world.diskCollides(config.start.position(), config.robot.radius_m))
         throw std::invalid_argument("start pose (" + std::to_string(config.start.x_m) + ", " +
                                     std::to_string(config.start.y_m) + ") puts the robot inside or against a wall");
-    const GridGeometry bounds =
-        GridGeometry::covering(world.geometry().minCorner(), world.geometry().maxCorner(), config.map_resolution_m);
-    // The map is laid over the world at its own cell size: a fine one multiplies the world's cells.
-    checkWorldCells(bounds.width(), bounds.height(),
-                    "the episode's map at map_resolution_m " + std::to_string(config.map_resolution_m) + " m");
-    map_ = std::make_unique<OccupancyMap>(bounds);
+    map_ = std::make_unique<OccupancyMap>(episodeMapBounds(world, config.map_resolution_m));
     if (config.initial_map)
         copyKnownCells(*config.initial_map, *map_);
 }

@@ -62,6 +62,10 @@ enum class EpisodeOutcome
     PlannerGaveUp
 };
 
+/// The bounds of the map an episode builds over `world` at `map_resolution_m`. Throws std::invalid_argument when
+/// it would exceed the world-cell cap (checkWorldCells): cheap, so callers can check before costlier set-up.
+GridGeometry episodeMapBounds(const World &world, double map_resolution_m);
+
 /// "time_limit", "exploration_complete", "collision" or "planner_gave_up".
 const char *toString(EpisodeOutcome outcome);
 
