@@ -148,8 +148,8 @@ bool ExplorationPlanner::frontierReachable() const
 {
     // A flood fill from the start over the cells where the footprint may stand (4-connected), stopping at the
     // first cell where a state would satisfy the goal: the exact answer a sampling planner cannot give. It is not
-    // cut short by the termination condition, so that completion never depends on the budget; it is linear in the
-    // part of the map it floods (see benchmarks/README.md for its cost).
+    // cut short by the termination condition, so that completion never depends on the budget. It is breadth first,
+    // so it stops at the nearest frontier; only a map with no reachable frontier is flooded whole.
     const auto *checker = dynamic_cast<const MapValidityChecker *>(si_->getStateValidityChecker().get());
     if (checker != nullptr)
         return nbv::isFrontierReachable(checker->footprint(), statePosition_.position(start_), goal_->radius(),
