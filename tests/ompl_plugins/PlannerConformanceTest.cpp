@@ -167,13 +167,17 @@ void expectHonestAnswer(const HostProblem &problem, const ob::PlannerStatus &sta
         EXPECT_TRUE(problem.si->checkMotion(path.getState(i - 1), path.getState(i))) << "motion " << i;
     }
     if (problem.si->isValid(path.getState(0)))
+    {
         EXPECT_TRUE(path.check());
+    }
     const ob::State *last = path.getState(path.getStateCount() - 1);
     const bool at_goal = problem.pdef->getGoal()->isSatisfied(last);
     EXPECT_EQ(status == ob::PlannerStatus::EXACT_SOLUTION, at_goal);
     EXPECT_EQ(problem.pdef->hasApproximateSolution(), !at_goal);
     if (!at_goal)
+    {
         EXPECT_GT(problem.pdef->getSolutionDifference(), 0.0);
+    }
 }
 
 ob::PlannerStatus solveFor(const ob::PlannerPtr &planner, double seconds)
@@ -197,8 +201,10 @@ TEST_P(PlannerConformance, AnswersANormalMapWithAValidPath)
     const ob::PlannerStatus status = solveFor(problem.planner(planner(), 1), 2.0);
     expectHonestAnswer(problem, status, "normal map");
     if (straight())
+    {
         EXPECT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
             << status.asString();
+    }
     EXPECT_FALSE(ExplorationPlanner::isExplorationComplete(status));
 }
 
@@ -210,8 +216,10 @@ TEST_P(PlannerConformance, FindsFrontiersInAnObservedOnlyOctree)
     EXPECT_FALSE(ExplorationPlanner::isExplorationComplete(status)) << status.asString();
     expectHonestAnswer(problem, status, "observed-only octree");
     if (straight())
+    {
         EXPECT_TRUE(status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
             << status.asString();
+    }
 }
 
 TEST_P(PlannerConformance, SaysCompleteOnAFullyKnownMapWhateverTheBudget)

@@ -103,8 +103,7 @@ const std::vector<nbv::Position> &FrontierGoal::samples() const
     {
         if (near_frontier[cell] < min_cells_)
             continue;
-        const nbv::Position center =
-            grid.centerOf(nbv::Index(static_cast<int>(cell % grid.width()), static_cast<int>(cell / grid.width())));
+        const nbv::Position center = grid.centerOf(grid.indexOfLinear(cell));
         position_.set(probe, center);
         if (si_->satisfiesBounds(probe) && isSatisfied(probe) && si_->isValid(probe))
             samples_.push_back(center);

@@ -71,12 +71,15 @@ void ExplorationPlanner::getPlannerData(ob::PlannerData &data) const
         data.properties["path cost REAL"] = std::to_string(*path_cost_);
 }
 
-std::optional<ob::PlannerStatus> ExplorationPlanner::answerWithStart(double score)
+ob::PlannerStatus ExplorationPlanner::answerWithoutView(const std::string &reason)
 {
-    if (!goal_->isSatisfied(start_))
-        return std::nullopt;
-    OMPL_INFORM("%s: the start lies at a frontier and no valid motion leads to another view", getName().c_str());
-    return publish(og::PathGeometric(si_, start_), score);
+    if (goal_->isSatisfied(start_))
+    {
+        OMPL_INFORM("%s: the start lies at a frontier and no valid motion leads to another view", getName().c_str());
+        return publish(og::PathGeometric(si_, start_), 0.0);
+    }
+    OMPL_INFORM("%s: %s", getName().c_str(), reason.c_str());
+    return ob::PlannerStatus(kPlannerGaveUp);
 }
 
 std::optional<ob::PlannerStatus> ExplorationPlanner::beginQuery()
@@ -154,7 +157,6 @@ bool ExplorationPlanner::frontierReachable() const
     if (checker != nullptr)
         return nbv::isFrontierReachable(checker->footprint(), statePosition_.position(start_), goal_->radius(),
                                         goal_->minCells());
-    const nbv::GridGeometry &grid = map_->geometry();
     ob::State *probe = si_->allocState();
     const bool reachable =
         nbv::isFrontierReachable(*map_, statePosition_.position(start_), goal_->radius(), goal_->minCells(),

@@ -46,8 +46,7 @@ LatticeRoute::~LatticeRoute()
 
 nbv::Position LatticeRoute::centerOf(std::size_t cell) const
 {
-    const nbv::GridGeometry &grid = map_.geometry();
-    return grid.centerOf(nbv::Index(static_cast<int>(cell % grid.width()), static_cast<int>(cell / grid.width())));
+    return map_.geometry().centerOf(map_.geometry().indexOfLinear(cell));
 }
 
 void LatticeRoute::setCellState(ob::State *state, std::size_t cell, double yaw) const
@@ -60,6 +59,7 @@ LatticeRoute::CellClass LatticeRoute::classify(std::size_t cell)
     std::uint8_t &known = class_[cell];
     if (known != kUnclassified)
         return static_cast<CellClass>(known);
+    touched_.push_back(cell);  // a search reaches a cell only through its class: forget() resets exactly these
     if (fast_)
     {
         const nbv::Position center = centerOf(cell);
@@ -89,10 +89,7 @@ bool LatticeRoute::acceptStep(std::size_t from, const ob::State *from_state, std
 
 bool LatticeRoute::isRoomy(const nbv::Index &cell)
 {
-    const std::size_t linear = map_.geometry().linear(cell);
-    if (class_[linear] == kUnclassified && distance_m_[linear] == std::numeric_limits<float>::infinity())
-        touched_.push_back(linear);
-    const CellClass known = classify(linear);
+    const CellClass known = classify(map_.geometry().linear(cell));
     return fast_ ? known == kSafe : known != kBlocked;
 }
 
@@ -148,8 +145,6 @@ std::optional<og::PathGeometric> LatticeRoute::route(const ob::State *start, con
         const float distance = from_distance + static_cast<float>(step.norm());
         if (settled_[to] || distance >= distance_m_[to])
             return;
-        if (class_[to] == kUnclassified && distance_m_[to] == std::numeric_limits<float>::infinity())
-            touched_.push_back(to);
         const double yaw = std::atan2(step.y(), step.x());
         setCellState(to_state, to, yaw);
         if (!acceptStep(from, from_position, to, to_state))
@@ -178,7 +173,7 @@ std::optional<og::PathGeometric> LatticeRoute::route(const ob::State *start, con
             stopped_ = true;
             break;
         }
-        const nbv::Index index(static_cast<int>(cell % grid.width()), static_cast<int>(cell / grid.width()));
+        const nbv::Index index = grid.indexOfLinear(cell);
         if (is_target(index))
         {
             found = cell;

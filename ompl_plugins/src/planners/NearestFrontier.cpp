@@ -115,10 +115,7 @@ ob::PlannerStatus NearestFrontier::solve(const ob::PlannerTerminationCondition &
         reportProgress(-cost, 0, ranked.size());
         return publish(std::move(*route), -cost);
     }
-    if (const std::optional<ob::PlannerStatus> answered = answerWithStart(0.0))
-        return *answered;
-    OMPL_INFORM("%s: no view of a frontier can be reached on the lattice of cell centres", getName().c_str());
-    return ob::PlannerStatus(kPlannerGaveUp);
+    return answerWithoutView("no view of a frontier can be reached on the lattice of cell centres");
 }
 
 void NearestFrontier::getPlannerData(ob::PlannerData &data) const

@@ -265,10 +265,7 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
     {
         if (ptc)
             return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
-        if (const std::optional<ob::PlannerStatus> answered = answerWithStart(0.0))
-            return *answered;
-        OMPL_INFORM("%s: %u iterations grew no node", getName().c_str(), iterations);
-        return ob::PlannerStatus(kPlannerGaveUp);
+        return answerWithoutView(std::to_string(iterations) + " iterations grew no node");
     }
     return publish(branchTo(extractNextBestView(best_)), best_->gain);
 }

@@ -252,10 +252,7 @@ ob::PlannerStatus RhNbv::solve(const ob::PlannerTerminationCondition &ptc)
     {
         if (ptc && !cut_off)
             return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
-        if (const std::optional<ob::PlannerStatus> answered = answerWithStart(0.0))
-            return *answered;
-        OMPL_INFORM("%s: no gain in %u iterations", getName().c_str(), iterations);
-        return ob::PlannerStatus(kPlannerGaveUp);
+        return answerWithoutView("no gain in " + std::to_string(iterations) + " iterations");
     }
 
     // The receding horizon: the robot drives the first edge of the best branch, which rarely reaches a frontier,

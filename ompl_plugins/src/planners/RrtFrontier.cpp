@@ -377,10 +377,8 @@ ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
     {
         if (ptc)
             return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
-        if (const std::optional<ob::PlannerStatus> answered = answerWithStart(0.0))
-            return *answered;
-        OMPL_INFORM("%s: the detectors found no frontier point in %u iterations", getName().c_str(), query_iterations_);
-        return ob::PlannerStatus(kPlannerGaveUp);
+        return answerWithoutView("the detectors found no frontier point in " + std::to_string(query_iterations_) +
+                                 " iterations");
     }
 
     clusters_ = clusterFrontierPoints();
@@ -389,12 +387,7 @@ ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
         for (const nbv::Position &point : clusters_[i].points)
             candidates_.add(point, robot, static_cast<int>(i));
     if (ranked.empty())
-    {
-        if (const std::optional<ob::PlannerStatus> answered = answerWithStart(0.0))
-            return *answered;  // the robot stands at the frontier: look around
-        OMPL_INFORM("%s: every frontier cluster lies under the robot", getName().c_str());
-        return ob::PlannerStatus(kPlannerGaveUp);
-    }
+        return answerWithoutView("every frontier cluster lies under the robot");
 
     const auto notBlacklisted = [&](const nbv::Position &view_m) { return !blacklist_.contains(view_m); };
     // The route through known space to a view of the best cluster that has one.
@@ -412,10 +405,7 @@ ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
         reportProgress(revenue, 0, frontier_points_.size());
         return publish(std::move(*route), revenue);
     }
-    if (const std::optional<ob::PlannerStatus> answered = answerWithStart(0.0))
-        return *answered;
-    OMPL_INFORM("%s: no view of a frontier point can be reached on the lattice of cell centres", getName().c_str());
-    return ob::PlannerStatus(kPlannerGaveUp);
+    return answerWithoutView("no view of a frontier point can be reached on the lattice of cell centres");
 }
 
 std::vector<std::pair<double, std::size_t>> RrtFrontier::rankClusters(const nbv::Position &robot_m) const

@@ -120,10 +120,10 @@ protected:
                                                               const ompl::base::PlannerTerminationCondition &ptc);
     /// True when the termination condition stopped the last routeToView().
     bool routeStopped() const;
-    /// When the start itself satisfies the goal, publishes it as a one-state exact solution and returns the status:
-    /// the robot already stands at a frontier (typically with its footprint on unknown space it cannot leave by a
-    /// valid motion), and looking around is the answer. Nothing otherwise.
-    std::optional<ompl::base::PlannerStatus> answerWithStart(double score);
+    /// What a planner that found no view answers: when the start itself satisfies the goal, the one-state exact
+    /// solution (the robot already stands at a frontier, typically with its footprint on unknown space it cannot
+    /// leave by a valid motion, and looking around is the answer); otherwise kPlannerGaveUp, with `reason` logged.
+    ompl::base::PlannerStatus answerWithoutView(const std::string &reason);
     /// Progress, read by ompl::tools::Benchmark while the planner runs.
     void reportProgress(double best_score, unsigned int iterations, std::size_t nodes);
 
