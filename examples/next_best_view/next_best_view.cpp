@@ -6,6 +6,7 @@
 #include <octomap/OcTree.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Time.h>
 
 #include <iostream>
 #include <memory>
@@ -55,7 +56,12 @@ int main(int argc, char **argv)
     setup.setOptimizationObjective(objective);
     setup.setPlanner(nbv_ompl::createPlanner("overshoot_rrt", setup.getSpaceInformation(), map));
 
-    const ob::PlannerStatus status = setup.solve(2.0);
+    // The tree stops after max_iterations samples (2000); an approximate answer is then its best node short of every
+    // frontier. Asking again grows the same tree on, until a branch reaches a frontier or the budget is spent.
+    const ompl::time::point deadline = ompl::time::now() + ompl::time::seconds(2.0);
+    ob::PlannerStatus status = setup.solve(2.0);
+    while (status == ob::PlannerStatus::APPROXIMATE_SOLUTION && ompl::time::now() < deadline)
+        status = setup.solve(ompl::time::seconds(deadline - ompl::time::now()));
     if (nbv_ompl::ExplorationPlanner::isExplorationComplete(status))
     {
         std::cout << "exploration complete: no frontier within reach of (" << start_x << ", " << start_y << ")\n";
