@@ -70,8 +70,15 @@ void ClearanceMap::rebuild()
     distance_m_.resize(grid.cellCount());
     const float resolution = static_cast<float>(grid.resolution());
     const float cap = static_cast<float>(max_distance_m_);
-    for (std::size_t cell = 0; cell < grid.cellCount(); ++cell)
-        distance_m_[cell] = std::min(cap, std::sqrt(squared[cell]) * resolution);
+    for (int row = 0; row < height; ++row)
+        for (int column = 0; column < width; ++column)
+        {
+            // Beyond the map's edge lies nothing the robot may enter: the cells just outside count as occupied.
+            const int to_edge = 1 + std::min({column, row, width - 1 - column, height - 1 - row});
+            const std::size_t cell = grid.linear(Index(column, row));
+            distance_m_[cell] =
+                std::min({cap, std::sqrt(squared[cell]) * resolution, static_cast<float>(to_edge) * resolution});
+        }
     stale_ = false;
 }
 

@@ -13,11 +13,12 @@ namespace
 /// The default robot on 0.1 m cells.
 const nbv::Footprint kFootprint(0.2, 0.1);
 
-/// A 3 m x 2 m room (0.1 m cells) split by a wall with a door at the top, and an unknown pocket on the right.
+/// A 3 m x 2 m room (0.1 m cells) split by a wall, with a 0.8 m door between its top end and the map's edge (y 1.2
+/// to 2 m), and an unknown pocket on the right.
 std::vector<std::string> roomWithDoor()
 {
     std::vector<std::string> rows(20, std::string(30, '.'));
-    for (int row = 6; row < 20; ++row)
+    for (int row = 8; row < 20; ++row)
         rows[row][14] = '#';
     for (int row = 0; row < 20; ++row)
         for (int column = 25; column < 30; ++column)
@@ -49,7 +50,7 @@ TEST(AStarPlanner, GoesThroughTheDoorKeepingClearOfTheWall)
         EXPECT_GE(clearance.clearanceAt(point), kFootprint.pathClearance() - 1e-6) << point.transpose();
         lowest_y = std::min(lowest_y, point.y());
     }
-    // Rows 0..13 of 20 hold the wall, 0.6 m and up from the top: the path must pass below y = 0.6 m.
+    // The wall stands from y = 0 to 1.2 m: the path goes round its top end, through the door.
     EXPECT_GT(pathLength(*path), 1.5);
 }
 
@@ -64,7 +65,7 @@ TEST(AStarPlanner, NeverEntersUnknownSpace)
 TEST(AStarPlanner, ReportsAnUnreachableGoal)
 {
     std::vector<std::string> rows = roomWithDoor();
-    for (int row = 0; row < 6; ++row)
+    for (int row = 0; row < 8; ++row)
         rows[row][14] = '#';  // close the door
     const nbv::OccupancyMap map = nbv_test::mapFromRows(rows, 0.1);
     const ClearanceMap clearance(map, 1.0);

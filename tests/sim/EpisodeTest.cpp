@@ -109,6 +109,20 @@ TEST(Episode, DrivesThroughTheDoorAndStopsWhenThePlannerIsDone)
     EXPECT_LE(result.coverage, 1.0);
 }
 
+TEST(Episode, TheEdgeOfAnOpenWorldIsAWall)
+{
+    // No wall drawn on the border: the grid's edge is the end of the world, for the laser and for navigation.
+    const nbv::World world = nbv_test::worldFromRows(nbv_test::filledRows(80, 60, '.'), 0.05);
+    WaypointPlanner planner({Position(3.99, 1.5), Position(2.0, 2.99), Position(0.01, 0.01)});
+    Episode episode(world, planner, config());
+    const nbv::EpisodeResult result = episode.run();
+    EXPECT_EQ(result.outcome, nbv::EpisodeOutcome::ExplorationComplete) << result.message;
+    for (const nbv::Pose2 &pose : result.trajectory)
+        ASSERT_FALSE(world.diskCollides(Position(pose.x_m, pose.y_m), config().robot.radius_m))
+            << "at " << pose.x_m << ", " << pose.y_m;
+    EXPECT_GT(result.path_length_m, 3.0);  // it went towards the goals, as near the edge as its clearance allows
+}
+
 TEST(Episode, ReportsAnUnreachableGoalAndGoesOn)
 {
     const nbv::World world = twoRooms();

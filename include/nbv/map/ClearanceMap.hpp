@@ -7,7 +7,8 @@
 namespace nbv
 {
 /// Distance from each cell centre of the map to the nearest occupied cell centre, capped at a maximum: what the
-/// A* planner and the local controller use to keep the robot away from walls.
+/// A* planner and the local controller use to keep the robot away from walls. The map's edge is a wall: the cells
+/// just outside the map count as occupied, since nothing beyond it is known to be free.
 ///
 /// A cell that turns occupied lowers the distances around it at once (a bounded stamp). A cell that stops being
 /// occupied can only raise distances, which the stamp cannot undo, so it marks the field stale and the next
