@@ -10,7 +10,7 @@ out=${1:?usage: soak.sh OUT_DIR [WORLDS] [TRIALS] [nbv_benchmark options...]}
 worlds=${2:-12}
 trials=${3:-2}
 shift $(( $# < 3 ? $# : 3 ))
-benchmark="$root/build/bin/nbv_benchmark"
+benchmark="${NBV_BENCHMARK:-$root/build/bin/nbv_benchmark}"  # another build: NBV_BENCHMARK=PATH
 [ -x "$benchmark" ] || { echo "soak: $benchmark not built: run scripts/configure_and_build.sh" >&2; exit 1; }
 
 mkdir -p "$out"
