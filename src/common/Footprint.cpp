@@ -9,7 +9,8 @@ namespace nbv
 {
 namespace
 {
-constexpr double kGrain_m = 0.005;
+constexpr double kTrackingMargin_m = 0.01;
+constexpr double kPathMargin_m = 0.04;
 constexpr double kEscapeMargin_m = 0.01;
 constexpr double kStartRoom_m = 0.15;
 constexpr double kFrontierMargin_m = 0.1;
@@ -31,13 +32,12 @@ Footprint::Footprint(double radius_m, double cell_size_m) : radius_m_(radius_m),
 
 double Footprint::trackingClearance() const
 {
-    const double exact_m = radius_m_ + std::sqrt(2.0) * cell_size_m_;
-    return std::ceil(exact_m / kGrain_m) * kGrain_m;
+    return radius_m_ + kTrackingMargin_m;
 }
 
 double Footprint::pathClearance() const
 {
-    return trackingClearance() + kGrain_m;
+    return radius_m_ + kPathMargin_m;
 }
 
 double Footprint::escapeClearance() const
@@ -47,7 +47,7 @@ double Footprint::escapeClearance() const
 
 double Footprint::navigationRadius() const
 {
-    return std::max(radius_m_, pathClearance() - 0.5 * cell_size_m_);
+    return std::max(radius_m_, pathClearance());
 }
 
 double Footprint::startClearance() const

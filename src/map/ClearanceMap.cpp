@@ -1,6 +1,7 @@
 #include "nbv/map/ClearanceMap.hpp"
 
 #include "nbv/common/DistanceTransform.hpp"
+#include "nbv/common/GridDisk.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,14 +9,24 @@
 
 namespace nbv
 {
+namespace
+{
+/// Distance, in cells, from a cell's centre to the square of the cell `dx`, `dy` cells away.
+double centreToSquare(int dx, int dy)
+{
+    return std::hypot(std::max(std::abs(dx) - 0.5, 0.0), std::max(std::abs(dy) - 0.5, 0.0));
+}
+
+}  // namespace
+
 ClearanceMap::ClearanceMap(const OccupancyMap &map, double max_distance_m) : map_(map), max_distance_m_(max_distance_m)
 {
     const double resolution = map.resolution();
-    const int reach = static_cast<int>(std::ceil(max_distance_m / resolution));
+    const int reach = static_cast<int>(std::ceil(max_distance_m / resolution)) + 2;
     for (int dy = -reach; dy <= reach; ++dy)
         for (int dx = -reach; dx <= reach; ++dx)
         {
-            const double distance = std::hypot(dx, dy) * resolution;
+            const double distance = centreToSquare(dx, dy) * resolution;
             if (distance < max_distance_m)
             {
                 disk_offsets_.emplace_back(dx, dy);
@@ -23,6 +34,30 @@ ClearanceMap::ClearanceMap(const OccupancyMap &map, double max_distance_m) : map
             }
         }
     rebuild();
+}
+
+double ClearanceMap::clearanceBoundAt(const Position &position_m) const
+{
+    const GridGeometry &grid = map_.geometry();
+    const Index cell = grid.indexOf(position_m);
+    return std::max(0.0, clearance(cell) - (position_m - grid.centerOf(cell)).norm());
+}
+
+bool ClearanceMap::keepsClearance(const Position &position_m, double clearance_m) const
+{
+    const GridGeometry &grid = map_.geometry();
+    const Index cell = grid.indexOf(position_m);
+    if (!grid.contains(cell))
+        return false;
+    const double offset_m = (position_m - grid.centerOf(cell)).norm();
+    const double at_centre_m = clearance(cell);
+    if (at_centre_m - offset_m >= clearance_m)
+        return true;
+    if (at_centre_m + offset_m < clearance_m)
+        return false;  // the field never reports more than there is, so the point has less
+    return forEachCellInDisk(grid, position_m, clearance_m,
+                             [&](const Index &near)
+                             { return grid.contains(near) && map_.state(near) != CellState::Occupied; });
 }
 
 void ClearanceMap::update(const std::vector<Index> &changed_cells)
@@ -57,27 +92,36 @@ void ClearanceMap::rebuildIfStale()
 
 void ClearanceMap::rebuild()
 {
+    // The point of an occupied square nearest a cell centre has coordinates that are whole or half cells, so on the
+    // lattice of half cells (corners, edge midpoints and centres) the transform is exact: its sources are the 3 x 3
+    // lattice points of every occupied square, and its answers are read at the centres.
     const GridGeometry &grid = map_.geometry();
     const int width = grid.width();
     const int height = grid.height();
-    constexpr float kInf = std::numeric_limits<float>::infinity();
-    std::vector<float> squared(grid.cellCount(), kInf);
-    for (std::size_t cell = 0; cell < grid.cellCount(); ++cell)
-        if (map_.state(grid.indexOfLinear(cell)) == CellState::Occupied)
-            squared[cell] = 0.f;
+    const int lattice_width = 2 * width + 1;
+    const auto latticePoint = [lattice_width](int x, int y)
+    { return static_cast<std::size_t>(y) * lattice_width + static_cast<std::size_t>(x); };
+    std::vector<float> squared(static_cast<std::size_t>(lattice_width) * (2 * height + 1),
+                               std::numeric_limits<float>::infinity());
+    for (int row = 0; row < height; ++row)
+        for (int column = 0; column < width; ++column)
+            if (map_.state(Index(column, row)) == CellState::Occupied)
+                for (int dy = 0; dy <= 2; ++dy)
+                    for (int dx = 0; dx <= 2; ++dx)
+                        squared[latticePoint(2 * column + dx, 2 * row + dy)] = 0.f;
+    squaredDistanceTransform(squared, lattice_width, 2 * height + 1);
 
-    squaredDistanceTransform(squared, width, height);
     distance_m_.resize(grid.cellCount());
-    const float resolution = static_cast<float>(grid.resolution());
+    const float half_cell = 0.5f * static_cast<float>(grid.resolution());
     const float cap = static_cast<float>(max_distance_m_);
     for (int row = 0; row < height; ++row)
         for (int column = 0; column < width; ++column)
         {
+            const float to_occupied = std::sqrt(squared[latticePoint(2 * column + 1, 2 * row + 1)]) * half_cell;
             // Beyond the map's edge lies nothing the robot may enter: the cells just outside count as occupied.
-            const int to_edge = 1 + std::min({column, row, width - 1 - column, height - 1 - row});
-            const std::size_t cell = grid.linear(Index(column, row));
-            distance_m_[cell] =
-                std::min({cap, std::sqrt(squared[cell]) * resolution, static_cast<float>(to_edge) * resolution});
+            const int to_edge = std::min({column, row, width - 1 - column, height - 1 - row});
+            const float to_outside = static_cast<float>(2 * to_edge + 1) * half_cell;
+            distance_m_[grid.linear(Index(column, row))] = std::min({cap, to_occupied, to_outside});
         }
     stale_ = false;
 }

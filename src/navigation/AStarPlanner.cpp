@@ -65,8 +65,7 @@ AStarPlanner::AStarPlanner(const OccupancyMap &map, const ClearanceMap &clearanc
     if (clearance.maxDistance() <= footprint.pathClearance())
         throw std::invalid_argument("the clearance field's range (" + std::to_string(clearance.maxDistance()) +
                                     " m) must exceed the footprint's path clearance (" +
-                                    std::to_string(footprint.pathClearance()) +
-                                    " m: the robot radius plus a cell diagonal)");
+                                    std::to_string(footprint.pathClearance()) + " m: the robot radius plus 4 cm)");
     const std::size_t cells = map.geometry().cellCount();
     cost_to_come_.resize(cells);
     parent_.resize(cells);

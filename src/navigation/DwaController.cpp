@@ -51,9 +51,8 @@ Twist DwaController::computeCommand(const Pose2 &pose, const Twist &current, con
 
     // Closer to a wall than the tracking clearance (a wall just seen, or a start in a tight spot), only a motion
     // that gains clearance will do.
-    const double start_clearance = clearance_.clearanceAt(pose.position());
-    if (start_clearance < footprint_.trackingClearance())
-        return escape(pose, start_clearance).value_or(turnTowards(pose, target_m));
+    if (!clearance_.keepsClearance(pose.position(), footprint_.trackingClearance()))
+        return escape(pose, clearance_.clearanceBoundAt(pose.position())).value_or(turnTowards(pose, target_m));
     Twist best{0.0, 0.0};
     double best_cost = std::numeric_limits<double>::infinity();
     for (int i = 0; i < config_.linear_samples; ++i)
@@ -90,10 +89,10 @@ std::optional<Twist> DwaController::escape(const Pose2 &pose, double start_clear
             for (double t = 0.0; t < config_.predict_time_s && admissible; t += config_.predict_step_s)
             {
                 predicted = integrateUnicycle(predicted, candidate, config_.predict_step_s);
-                const Index cell = map_.geometry().indexOf(predicted.position());
-                admissible = map_.state(cell) == CellState::Free && clearance_.clearance(cell) >= never_closer;
+                admissible = map_.state(map_.geometry().indexOf(predicted.position())) == CellState::Free &&
+                             clearance_.keepsClearance(predicted.position(), never_closer);
             }
-            const double end_clearance = clearance_.clearanceAt(predicted.position());
+            const double end_clearance = clearance_.clearanceBoundAt(predicted.position());
             if (admissible && end_clearance > best_clearance)
             {
                 best_clearance = end_clearance;
@@ -112,10 +111,10 @@ double DwaController::score(const Pose2 &pose, const Twist &candidate, const Pos
     {
         predicted = integrateUnicycle(predicted, candidate, config_.predict_step_s);
         const Index cell = map_.geometry().indexOf(predicted.position());
-        const double clearance = clearance_.clearance(cell);
-        if (clearance < footprint_.trackingClearance() || map_.state(cell) != CellState::Free)
+        if (map_.state(cell) != CellState::Free ||
+            !clearance_.keepsClearance(predicted.position(), footprint_.trackingClearance()))
             return std::numeric_limits<double>::infinity();
-        min_clearance = std::min(min_clearance, clearance);
+        min_clearance = std::min(min_clearance, clearance_.clearance(cell));
     }
     return config_.target_weight * (target_m - predicted.position()).norm() +
            config_.heading_weight * std::abs(headingError(predicted, target_m)) -

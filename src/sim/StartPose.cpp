@@ -45,7 +45,7 @@ Pose2 chooseStartPose(const World &world, double clearance_m, unsigned seed)
     const GridGeometry &grid = world.geometry();
     std::vector<std::uint8_t> eligible(grid.cellCount(), 0);
     for (std::size_t cell = 0; cell < eligible.size(); ++cell)
-        eligible[cell] = world.freeRadius(grid.centerOf(grid.indexOfLinear(cell))) > clearance_m ? 1 : 0;
+        eligible[cell] = world.diskCollides(grid.centerOf(grid.indexOfLinear(cell)), clearance_m) ? 0 : 1;
     std::vector<std::size_t> region = largestRegion(grid, eligible);
     if (region.empty())
         throw std::invalid_argument("no free cell of the map is " + std::to_string(clearance_m) +

@@ -61,7 +61,18 @@ double World::freeRadius(const Position &point_m) const
 
 bool World::diskCollides(const Position &center_m, double radius_m) const
 {
-    return !forEachCellInDisk(geometry_, center_m, radius_m, [&](const Index &cell) { return !isWall(cell); });
+    const Index cell = geometry_.indexOf(center_m);
+    if (geometry_.contains(cell))
+    {
+        // The clear-cut cases from the distance field. The square of the nearest wall centre comes within that
+        // centre's distance less half a cell of this cell's centre.
+        if (freeRadius(center_m) >= radius_m)
+            return false;
+        const double offset_m = (center_m - geometry_.centerOf(cell)).norm();
+        if (wall_distance_m_[geometry_.linear(cell)] - 0.5 * geometry_.resolution() + offset_m < radius_m)
+            return true;
+    }
+    return !forEachCellInDisk(geometry_, center_m, radius_m, [&](const Index &near) { return !isWall(near); });
 }
 
 double World::castRay(const Position &origin_m, double angle_rad, double max_range_m) const

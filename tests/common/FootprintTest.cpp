@@ -10,10 +10,10 @@ using nbv::Footprint;
 TEST(Footprint, DerivesEveryClearanceFromTheRadiusAndTheCellSize)
 {
     const Footprint footprint(0.2, 0.05);
-    // 0.2 m + a 0.0707 m diagonal, rounded up to 5 mm; A* one grain more; less half a cell for the disk.
-    EXPECT_NEAR(footprint.trackingClearance(), 0.275, 1e-12);
-    EXPECT_NEAR(footprint.pathClearance(), 0.28, 1e-12);
-    EXPECT_NEAR(footprint.navigationRadius(), 0.255, 1e-12);
+    // Exact distances to the walls' squares: 1 cm of room for DWA's points, 4 cm at A*'s cell centres.
+    EXPECT_NEAR(footprint.trackingClearance(), 0.21, 1e-12);
+    EXPECT_NEAR(footprint.pathClearance(), 0.24, 1e-12);
+    EXPECT_NEAR(footprint.navigationRadius(), 0.24, 1e-12);
     EXPECT_DOUBLE_EQ(footprint.escapeClearance(), 0.21);
     EXPECT_DOUBLE_EQ(footprint.startClearance(), 0.35);
     EXPECT_DOUBLE_EQ(footprint.frontierReach(), footprint.navigationRadius() + 0.1);
@@ -27,15 +27,20 @@ TEST(Footprint, FollowsALargerRobot)
     EXPECT_NEAR(large.pathClearance() - small.pathClearance(), 0.1, 1e-12);
     EXPECT_NEAR(large.navigationRadius() - small.navigationRadius(), 0.1, 1e-12);
     EXPECT_NEAR(large.startClearance() - small.startClearance(), 0.1, 1e-12);
-    // Coarser cells need more room: the robot's centre can be farther from its cell's centre.
-    EXPECT_GT(Footprint(0.2, 0.1).pathClearance(), small.pathClearance() + 0.05);
+    // The same at every cell size: a 0.6 m door is as wide on 0.1 m cells as on 0.03 m cells.
+    for (const double cell_size : {0.03, 0.1, 1.0})
+    {
+        EXPECT_DOUBLE_EQ(Footprint(0.2, cell_size).pathClearance(), small.pathClearance());
+        EXPECT_DOUBLE_EQ(Footprint(0.2, cell_size).trackingClearance(), small.trackingClearance());
+    }
 }
 
 TEST(Footprint, NeverGivesARadiusSmallerThanTheBody)
 {
     const Footprint fine(0.2, 0.001);
     EXPECT_GE(fine.navigationRadius(), 0.2);
-    EXPECT_GE(fine.trackingClearance(), 0.2 + 0.001 * std::sqrt(2.0));
+    EXPECT_GT(fine.trackingClearance(), 0.2);
+    EXPECT_GT(fine.pathClearance(), fine.trackingClearance());
 }
 
 TEST(Footprint, RefusesNonPositiveOrNonFiniteValues)

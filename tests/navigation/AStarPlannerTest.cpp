@@ -77,8 +77,8 @@ TEST(AStarPlanner, ReportsAnUnreachableGoal)
 TEST(AStarPlanner, RefusesSettingsThatCannotWorkTogether)
 {
     const nbv::OccupancyMap map = nbv_test::mapFromRows(roomWithDoor(), 0.1);
-    // A field that stops at 0.3 m cannot tell a cell 0.35 m from the walls (0.2 m + a 0.1 m cell diagonal, + 5 mm).
-    const ClearanceMap short_field(map, 0.3);
+    // A field that stops at 0.2 m cannot tell a cell 0.24 m from the walls (0.2 m + 4 cm).
+    const ClearanceMap short_field(map, 0.2);
     EXPECT_THROW(AStarPlanner(map, short_field, kFootprint), std::invalid_argument);
     const ClearanceMap clearance(map, 1.0);
     EXPECT_THROW(AStarPlanner(map, clearance, nbv::Footprint(0.2, 0.05)), std::invalid_argument);

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "TestMaps.hpp"
+#include "nbv/common/Footprint.hpp"
 #include "nbv/sim/ExplorationMetrics.hpp"
 
 using nbv::Index;
@@ -70,4 +71,32 @@ TEST(ExploredAreaCounter, CountsObservableCellsOnceWhenTheyBecomeKnown)
     counter.update(map, {Index(1, 1), Index(0, 1)});
     counter.update(map, {Index(1, 1)});
     EXPECT_DOUBLE_EQ(counter.exploredArea(), 2.0);
+}
+
+TEST(ObservableArea, CountsEveryFreeCellOfACoarseMaze)
+{
+    // 1 m cells, corridors two cells wide, and a sealed room: the robot (0.24 m navigation radius) fits in every
+    // corridor cell, so it sees all 30 of them, and neither of the room's 2.
+    const nbv::World maze = nbv_test::worldFromRows(
+        {
+            "##########",
+            "#......#.#",
+            "#......#.#",
+            "####..####",
+            "#........#",
+            "#........#",
+            "##########",
+        },
+        1.0);
+    nbv::ObservabilityModel model;
+    model.robot_radius_m = nbv::Footprint(0.2, 1.0).navigationRadius();
+    const nbv::ObservableArea observable(maze, maze.geometry(), Position(1.5, 1.5), model);
+    int free_seen = 0;
+    for (int row = 0; row < 7; ++row)
+        for (int column = 0; column < 10; ++column)
+            if (!maze.isWall(Index(column, row)) && observable.isObservable(Index(column, row)))
+                ++free_seen;
+    EXPECT_EQ(free_seen, 6 + 6 + 2 + 8 + 8);
+    EXPECT_FALSE(observable.isObservable(Index(8, 5)));
+    EXPECT_FALSE(observable.isObservable(Index(8, 4)));
 }

@@ -3,6 +3,7 @@
 #include <set>
 
 #include "TestMaps.hpp"
+#include "nbv/common/Footprint.hpp"
 #include "nbv/sim/StartPose.hpp"
 
 namespace
@@ -51,4 +52,30 @@ TEST(StartPose, StartsWithClearanceInTheLargestRegion)
 TEST(StartPose, RefusesAMapWithoutRoom)
 {
     EXPECT_THROW(nbv::chooseStartPose(roomAndCloset(), 1.0, 1), std::invalid_argument);
+}
+
+TEST(StartPose, FindsRoomInACorridorTwoCellsWideOnACoarseGrid)
+{
+    // 1 m cells: each corridor cell's centre lies 0.5 m from the nearest wall square, room for the 0.35 m a start
+    // keeps, although the centres of the wall cells beside it are only 1 m away.
+    const nbv::World maze = nbv_test::worldFromRows(
+        {
+            "########",
+            "#......#",
+            "#......#",
+            "####..##",
+            "#......#",
+            "#......#",
+            "########",
+        },
+        1.0);
+    const double clearance = nbv::Footprint(0.2, 1.0).startClearance();
+    for (unsigned seed = 0; seed < 10; ++seed)
+    {
+        const nbv::Pose2 pose = nbv::chooseStartPose(maze, clearance, seed);
+        EXPECT_FALSE(maze.isWallAt(pose.position())) << "seed " << seed;
+        EXPECT_FALSE(maze.diskCollides(pose.position(), clearance)) << "seed " << seed;
+    }
+    // The roomiest cells, at the passage between the two halves, lie 0.71 m from the nearest corner of a wall.
+    EXPECT_THROW(nbv::chooseStartPose(maze, 0.75, 1), std::invalid_argument);
 }

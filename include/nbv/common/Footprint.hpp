@@ -4,8 +4,9 @@ namespace nbv
 {
 /// Every clearance the system keeps from walls, derived from the robot's radius and the map's cell size, so that
 /// navigation, the planners' validity checks, the start choice and the observable area agree on where the robot
-/// fits. Clearances are measured as the clearance field measures them: from a cell's centre to the nearest occupied
-/// cell's centre.
+/// fits. Clearances are measured as the clearance field (ClearanceMap) measures them: from a point, or a cell's
+/// centre, to the nearest point of an occupied cell's square. They are exact distances, so a door of 0.6 m lets the
+/// 0.2 m robot through at any cell size up to 0.1 m, and a corridor two cells wide qualifies on a coarse grid.
 class Footprint
 {
 public:
@@ -17,21 +18,19 @@ public:
     /// The cell size of the map the clearances are measured on (m).
     double cellSize() const { return cell_size_m_; }
 
-    /// The clearance of every cell a trajectory of the local planner (DWA) passes: the radius plus a cell diagonal,
-    /// rounded up to a 5 mm grain. The robot's centre may lie anywhere in its cell and an obstacle fills its own, so
-    /// the gap between body and obstacle is at least this clearance less a diagonal: never negative. The grain keeps
-    /// the bound off the float distances of the clearance field, so that rounding never decides whether a cell passes.
+    /// The clearance every point of a trajectory of the local planner (DWA) keeps, checked point by point
+    /// (ClearanceMap::keepsClearance): the radius plus a centimetre, so the body never touches a wall.
     double trackingClearance() const;
-    /// The clearance of every cell of a global (A*) path: one grain more than trackingClearance(), so that the local
-    /// planner can follow a path between its cell centres.
+    /// The clearance of every cell of a global (A*) path, at its centre: the radius plus 4 cm, the room the local
+    /// planner has to follow a path between cell centres. A 0.6 m door leaves at least 0.25 m at the centre of some
+    /// cell across it at every cell size up to 0.1 m.
     double pathClearance() const;
     /// Where the robot already stands closer to a wall than that (a wall just seen), it may still leave through
     /// cells no closer than this: the radius plus a centimetre.
     double escapeClearance() const;
-    /// The radius of the disk that fits wherever navigation can take the robot's centre: pathClearance() less half a
-    /// cell (a cell centre to the faces of the cells around it), never less than the body. Planners check their
-    /// states with it, and the observable area places the robot with it, so that a view a planner chooses is one
-    /// that navigation can reach.
+    /// The radius of the disk that is free wherever navigation can take the robot's centre: pathClearance(), never
+    /// less than the body. Planners check their states with it, and the observable area places the robot with it,
+    /// so that a view a planner chooses is one that navigation can reach.
     double navigationRadius() const;
     /// The clearance a drawn start keeps: the radius plus 0.15 m of room to turn in.
     double startClearance() const;

@@ -33,9 +33,9 @@ struct DwaConfig
 class DwaController
 {
 public:
-    /// A controller for `robot` on `map` and its `clearance` field (both must outlive it). A trajectory that passes
-    /// a cell closer to an occupied cell than the footprint's tracking clearance (Footprint(robot.radius_m,
-    /// map.resolution())) is not admissible.
+    /// A controller for `robot` on `map` and its `clearance` field (both must outlive it). A trajectory one of whose
+    /// predicted points lies closer to an occupied cell's square than the footprint's tracking clearance
+    /// (Footprint(robot.radius_m, map.resolution())), or outside a free cell, is not admissible.
     DwaController(const OccupancyMap &map, const ClearanceMap &clearance, const RobotConfig &robot,
                   const DwaConfig &config = {});
 

@@ -22,8 +22,8 @@ struct NavigatorConfig
     /// A goal is given up when the path left to drive has not shrunk by `progress_distance_m` for this long.
     double progress_timeout_s{20.0};
     double progress_distance_m{0.2};  ///< (see progress_timeout_s)
-    /// Distances in the clearance field are exact up to this value (m); it must exceed the footprint's traversable
-    /// clearance (the robot radius plus a cell diagonal).
+    /// Distances in the clearance field are exact up to this value (m); it must exceed the footprint's path
+    /// clearance (the robot radius plus 4 cm).
     double clearance_range_m{1.0};
 };
 
