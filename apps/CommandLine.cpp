@@ -8,15 +8,6 @@ namespace nbv_apps
 {
 namespace
 {
-nbv::Pose2 parsePose(const std::string &option, const std::string &text)
-{
-    const std::vector<double> pose = parseNumbers(option, text);
-    if (pose.size() != 3)
-        throw std::invalid_argument(option + " expects X,Y,YAW, got '" + text + "'");
-    // OMPL asserts on a heading outside [-pi, pi): 3.2 rad and pi itself are headings all the same.
-    return nbv::Pose2{pose[0], pose[1], nbv::wrapYaw(pose[2])};
-}
-
 /// `NAME=VALUE` into `parameters`.
 void addParameter(const std::string &assignment, std::map<std::string, std::string> &parameters)
 {
@@ -44,16 +35,13 @@ std::unique_ptr<CLI::App> exploreCommandLine(ExploreOptions &options)
         ->type_name("NAME")
         ->capture_default_str();
     addOption(*app, "--seed", "N", options.seed, countAtLeast(0), "seed of the episode");
-    addOption(*app, "--time-limit", "S", options.episode.time_limit_s, parsePositive,
-              "simulated seconds; default the map's time_limit_s, or 900");
+    addEpisodeOptions(*app, options.episode,
+                      {"; default the map's start_pose, or one drawn from the seed",
+                       "; default the map's time_limit_s, or 900", "; default the map's, or 50%,70%,90%"});
     app->add_option("--out", options.out_dir, "output directory")->type_name("DIR")->capture_default_str();
     addRepeatableOption(
         *app, "--param", "NAME=VALUE", [&options](const std::string &text) { addParameter(text, options.parameters); },
         "planner parameter (OMPL parameter names), repeatable");
-    addOption(*app, "--start", "X,Y,YAW", options.episode.start, parsePose,
-              "start pose (m, m, rad); default the map's start_pose, or one drawn from the seed");
-    addOption(*app, "--thresholds", "A,B,...|A%,B%,...", options.episode.thresholds, parseThresholds,
-              "coverage thresholds in m^2, or in % of the observable area; default the map's, or 50%,70%,90%");
     app->add_option("--initial-map", options.initial_map,
                     "start from this partial map (.bt or .ot, as written by nbv_explore)")
         ->type_name("FILE");

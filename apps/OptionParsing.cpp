@@ -68,6 +68,15 @@ std::vector<double> parseNumbers(const std::string &option, const std::string &t
     return values;
 }
 
+nbv::Pose2 parsePose(const std::string &option, const std::string &text)
+{
+    const std::vector<double> pose = parseNumbers(option, text);
+    if (pose.size() != 3)
+        throw std::invalid_argument(option + " expects X,Y,YAW, got '" + text + "'");
+    // OMPL asserts on a heading outside [-pi, pi): 3.2 rad and pi itself are headings all the same.
+    return nbv::Pose2{pose[0], pose[1], nbv::wrapYaw(pose[2])};
+}
+
 double parsePositive(const std::string &option, const std::string &text)
 {
     const double value = parseNumber(option, text);
@@ -192,6 +201,14 @@ CLI::Option *addRepeatableOption(CLI::App &app, const std::string &name, const s
         ->expected(1)
         ->allow_extra_args(false)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+void addEpisodeOptions(CLI::App &app, EpisodeOverrides &episode, const EpisodeOptionHelp &help)
+{
+    addOption(app, "--start", "X,Y,YAW", episode.start, parsePose, "start pose (m, m, rad)" + help.start);
+    addOption(app, "--time-limit", "S", episode.time_limit_s, parsePositive, "simulated seconds" + help.time_limit);
+    addOption(app, "--thresholds", "A,B,...|A%,B%,...", episode.thresholds, parseThresholds,
+              "coverage thresholds in m^2, or in % of the observable area" + help.thresholds);
 }
 
 }  // namespace nbv_apps

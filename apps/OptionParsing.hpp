@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "EpisodeSetup.hpp"
 #include "nbv/io/MapDefaults.hpp"
 #include "nbv/io/OctoMapWorld.hpp"
 
@@ -29,6 +30,8 @@ void requireWritableDirectory(const std::string &option, const std::string &dire
 /// Comma-separated numbers.
 std::vector<double> parseNumbers(const std::string &option, const std::string &text);
 
+/// `X,Y,YAW` in metres and radians, the heading wrapped into [-pi, pi).
+nbv::Pose2 parsePose(const std::string &option, const std::string &text);
 /// Coverage thresholds: `A,B,...` in square metres, or `A%,B%,...` in percent of the observable area.
 nbv::CoverageThresholds parseThresholds(const std::string &option, const std::string &text);
 /// `MIN,MAX` heights in metres, MIN below MAX.
@@ -102,5 +105,17 @@ CLI::Option *addOption(CLI::App &app, const std::string &name, const std::string
 /// Adds an option that may be given many times: `take(text)` sees each occurrence's text, in order.
 CLI::Option *addRepeatableOption(CLI::App &app, const std::string &name, const std::string &value_name,
                                  std::function<void(const std::string &)> take, const std::string &description);
+
+/// What a tool says after the shared part of the help of --start, --time-limit and --thresholds: to which maps the
+/// value applies and what holds when the option is not given.
+struct EpisodeOptionHelp
+{
+    std::string start;
+    std::string time_limit;
+    std::string thresholds;
+};
+
+/// Adds --start, --time-limit and --thresholds, the episode settings both tools take, parsed into `episode`.
+void addEpisodeOptions(CLI::App &app, EpisodeOverrides &episode, const EpisodeOptionHelp &help);
 
 }  // namespace nbv_apps
