@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "nbv/io/WorldLoader.hpp"
 #include "nbv/sim/Episode.hpp"
@@ -10,7 +11,8 @@ namespace nbv_apps
 /// Used where neither the command line nor the map's sidecar sets a time limit.
 constexpr double kDefaultTimeLimit_s = 900.0;
 
-/// What the command line may set for an episode; anything unset comes from the map's defaults.
+/// What the command line may set for an episode; anything unset comes from the map's defaults. (nbv_explore's values
+/// win over the map's; nbv_benchmark's apply to the maps without their own, see resolveMapSettings.)
 struct EpisodeOverrides
 {
     std::optional<nbv::Pose2> start;
@@ -23,6 +25,10 @@ struct EpisodeOverrides
 nbv::Pose2 startPoseFor(const nbv::WorldFile &world, const nbv::EpisodeConfig &config,
                         const std::optional<nbv::Pose2> &start, unsigned seed);
 double timeLimitFor(const nbv::WorldFile &world, const std::optional<double> &time_limit_s);
+
+/// Throws std::runtime_error naming the map when `config.start` lies outside `world` or puts the robot inside or
+/// against a wall; `origin` says where the start came from ("--start", "start_pose"), for the message.
+void requireStartOnMap(const nbv::WorldFile &world, const nbv::EpisodeConfig &config, const std::string &origin);
 
 /// An episode's configuration on `world` with `seed`, the overrides applied.
 nbv::EpisodeConfig episodeConfigFor(const nbv::WorldFile &world, unsigned seed, const EpisodeOverrides &overrides);
