@@ -55,8 +55,11 @@ std::unique_ptr<CLI::App> benchmarkCommandLine(BenchmarkOptions &options, const 
         [&options](const std::string &text) { addParameter(text, options.parameters); },
         "planner parameter, repeatable");
     addOption(*app, "--trials", "N", options.trials, countAtLeast(1), "trials per planner and map");
-    addOption(*app, "--time-limit", "S", options.time_limit_s, parsePositive,
-              "simulated seconds per trial; default each map's time_limit_s, or 900");
+    addEpisodeOptions(
+        *app, options.episode,
+        {" of maps without a start_pose of their own, checked on each; default one drawn from each trial's seed",
+         " per trial, for maps without a time_limit_s of their own; default 900",
+         ", for maps without thresholds of their own; default 50%,70%,90%"});
     addOption(*app, "--cell-size", "M", options.load.cell_size_m, parsePositive,
               "cell size (m) of MovingAI and HouseExpo maps; default the sidecar's, or 0.05");
     addOption(*app, "--slice-z", "MIN,MAX", options.load.height_band, parseHeightBand,
@@ -71,11 +74,60 @@ std::unique_ptr<CLI::App> benchmarkCommandLine(BenchmarkOptions &options, const 
         ->type_name("K/N")
         ->default_str(std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count));
     app->add_option("--out", options.out_dir, "output directory")->type_name("DIR")->capture_default_str();
+    app->add_flag("--keep-going", options.keep_going,
+                  "skip a map that fails to load or whose start is refused, run the rest, and exit with " +
+                      std::to_string(kExitMapsSkipped));
     app->add_flag("--quiet", options.quiet, "no progress bar");
+    app->footer(
+        "A map's own start_pose, time_limit_s and thresholds (its sidecar X.exploration.yaml, or a map_server "
+        "YAML's own keys) win over --start, --time-limit and --thresholds, which apply to every other map.\n"
+        "Exit status: 0 when every trial ran, 1 on bad input, a map that cannot be used (named, with the "
+        "reason) or a failed trial, " +
+        std::to_string(kExitMapsSkipped) + " when --keep-going skipped maps and the rest ran.");
     return app;
 }
 
+/// The first value given, the map's before the command line's, and where it came from.
+template <typename T>
+MapSetting<std::optional<T>> firstGiven(const std::optional<T> &map_value, const std::optional<T> &command_line)
+{
+    if (map_value)
+        return {map_value, SettingSource::Sidecar};
+    if (command_line)
+        return {command_line, SettingSource::CommandLine};
+    return {std::nullopt, SettingSource::Default};
+}
+
+/// firstGiven, or `fallback` when neither is given.
+template <typename T>
+MapSetting<T> firstGivenOr(const std::optional<T> &map_value, const std::optional<T> &command_line, const T &fallback)
+{
+    const MapSetting<std::optional<T>> given = firstGiven(map_value, command_line);
+    return {given.value.value_or(fallback), given.source};
+}
+
 }  // namespace
+
+const char *toString(SettingSource source)
+{
+    // In the order of the enumerators.
+    static const char *const kNames[] = {"sidecar", "command line", "default"};
+    return kNames[static_cast<int>(source)];
+}
+
+EpisodeOverrides MapEpisodeSettings::asOverrides() const
+{
+    return EpisodeOverrides{start.value, time_limit_s.value, thresholds.value};
+}
+
+MapEpisodeSettings resolveMapSettings(const nbv::MapDefaults &map, const EpisodeOverrides &command_line)
+{
+    return MapEpisodeSettings{
+        firstGiven(map.start_pose, command_line.start),
+        firstGivenOr(map.time_limit_s, command_line.time_limit_s, kDefaultTimeLimit_s),
+        firstGivenOr(map.thresholds, command_line.thresholds, nbv::CoverageThresholds{}),
+    };
+}
 
 std::string benchmarkUsage(const std::string &default_map)
 {

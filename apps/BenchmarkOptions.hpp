@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "EpisodeSetup.hpp"
 #include "nbv/io/WorldLoader.hpp"
 
 namespace nbv_apps
@@ -19,13 +20,15 @@ struct BenchmarkOptions
     /// Cell size and height band for formats without their own.
     nbv::WorldLoadOptions load;
     unsigned int trials{20};
-    /// Simulated seconds per trial; unset: each map's own time_limit_s, or 900.
-    std::optional<double> time_limit_s;
+    /// Start, time limit and thresholds for the maps that do not set them themselves (resolveMapSettings).
+    EpisodeOverrides episode;
     unsigned int base_seed{1};
     unsigned int jobs{0};  ///< parallel trials; 0: one per core
     unsigned int shard_index{1};
     unsigned int shard_count{1};
     std::string out_dir{"results/benchmark"};
+    /// Skip a map that cannot be loaded or set up, instead of stopping the run there.
+    bool keep_going{false};
     bool quiet{false};
     bool help{false};
 };
@@ -36,5 +39,41 @@ struct BenchmarkOptions
 BenchmarkOptions parseBenchmarkOptions(int argc, const char *const *argv, const std::string &default_map);
 /// The --help text, generated from the option definitions with their units and defaults.
 std::string benchmarkUsage(const std::string &default_map);
+
+/// nbv_benchmark's exit status when it ran, but skipped maps (--keep-going); 1 is bad input or a stop.
+constexpr int kExitMapsSkipped = 3;
+
+/// Where one map's episode setting came from.
+enum class SettingSource
+{
+    Sidecar,      ///< the map's own: its sidecar, or a map_server YAML's own keys
+    CommandLine,  ///< --start, --time-limit or --thresholds
+    Default       ///< the tool's: 900 s, 50 %,70 %,90 %, a start drawn from each trial's seed
+};
+/// "sidecar", "command line" or "default".
+const char *toString(SettingSource source);
+
+/// A map's value of one setting and where it came from.
+template <typename T>
+struct MapSetting
+{
+    T value;
+    SettingSource source;
+};
+
+/// The start, time limit and thresholds of one map's trials.
+struct MapEpisodeSettings
+{
+    MapSetting<std::optional<nbv::Pose2>> start;  ///< unset: drawn from each trial's seed
+    MapSetting<double> time_limit_s;
+    MapSetting<nbv::CoverageThresholds> thresholds;
+
+    /// The settings in the form episodeConfigFor takes.
+    EpisodeOverrides asOverrides() const;
+};
+
+/// nbv_benchmark's rule, the same for all three settings: the map's own value wins, so that a sweep over the bundled
+/// maps keeps their curated values; the command line's applies to every map without one; the default to the rest.
+MapEpisodeSettings resolveMapSettings(const nbv::MapDefaults &map, const EpisodeOverrides &command_line);
 
 }  // namespace nbv_apps

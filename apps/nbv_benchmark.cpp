@@ -35,7 +35,7 @@ struct BenchmarkMap
 {
     std::string path;
     nbv::WorldFile world;
-    nbv_apps::EpisodeOverrides overrides;
+    nbv_apps::MapEpisodeSettings settings;
     /// The configuration with the base seed: its time limit, thresholds and laser go into the map's log.
     nbv::EpisodeConfig config;
 };
@@ -109,7 +109,7 @@ nbv_ompl::OmplPlannerConfig plannerConfigFor(const std::string &planner_name,
 nbv::EpisodeResult runTrial(const BenchmarkMap &map, const std::string &planner_name,
                             const std::map<std::string, std::string> &parameters, unsigned int seed)
 {
-    const nbv::EpisodeConfig config = nbv_apps::episodeConfigFor(map.world, seed, map.overrides);
+    const nbv::EpisodeConfig config = nbv_apps::episodeConfigFor(map.world, seed, map.settings.asOverrides());
     nbv_ompl::OmplGoalPlanner planner(plannerConfigFor(planner_name, parameters, config, seed));
     nbv::Episode episode(map.world.world, planner, config);
     return episode.run();
@@ -181,20 +181,78 @@ void printProgress(std::size_t done, std::size_t total, double elapsed_s)
                  remaining_s);
 }
 
-/// Every map with its episode configuration; a map that cannot be loaded or set up fails here, before any trial.
-std::vector<BenchmarkMap> loadMaps(const nbv_apps::BenchmarkOptions &options)
+/// `reason`, with the map's path in front unless it names the map already (every loader's own errors do).
+std::string namingMap(const std::string &path, const std::string &reason)
+{
+    if (reason.find("'" + path + "'") != std::string::npos)
+        return reason;
+    return "cannot use map '" + path + "': " + reason;
+}
+
+/// Where a start came from, as the message refusing it says.
+std::string startOrigin(const nbv_apps::MapSetting<std::optional<nbv::Pose2>> &start, unsigned int seed)
+{
+    switch (start.source)
+    {
+        case nbv_apps::SettingSource::Sidecar:
+            return "start_pose";
+        case nbv_apps::SettingSource::CommandLine:
+            return "--start";
+        case nbv_apps::SettingSource::Default:
+            break;
+    }
+    return "the start drawn from seed " + std::to_string(seed);
+}
+
+/// Loads the map at `path` and sets up its episodes with the base seed, so that a map which cannot be used fails
+/// here, before any trial. Throws std::runtime_error naming the map and the reason.
+BenchmarkMap prepareMap(const std::string &path, const nbv_apps::BenchmarkOptions &options)
+{
+    try
+    {
+        BenchmarkMap map{path, nbv::loadWorld(path, options.load), {}, {}};
+        map.settings = nbv_apps::resolveMapSettings(map.world.defaults, options.episode);
+        map.config = nbv_apps::episodeConfigFor(map.world, options.base_seed, map.settings.asOverrides());
+        // A start that is given, not drawn, is the same for every trial: refuse it once, naming the map.
+        nbv_apps::requireStartOnMap(map.world, map.config, startOrigin(map.settings.start, options.base_seed));
+        return map;
+    }
+    catch (const std::exception &error)
+    {
+        throw std::runtime_error(namingMap(path, error.what()));
+    }
+}
+
+/// The maps the trials run on, and why each of the others was skipped.
+struct SweepMaps
 {
     std::vector<BenchmarkMap> maps;
+    std::vector<std::string> skipped;
+};
+
+/// Every map that can be used. Without --keep-going the first that cannot stops the run (the exception names it);
+/// with it, the map is skipped with a message, unless none is left.
+SweepMaps loadMaps(const nbv_apps::BenchmarkOptions &options)
+{
+    SweepMaps sweep_maps;
     for (const std::string &path : options.maps)
     {
-        BenchmarkMap map{path,
-                         nbv::loadWorld(path, options.load),
-                         nbv_apps::EpisodeOverrides{std::nullopt, options.time_limit_s, std::nullopt},
-                         {}};
-        map.config = nbv_apps::episodeConfigFor(map.world, options.base_seed, map.overrides);
-        maps.push_back(std::move(map));
+        try
+        {
+            sweep_maps.maps.push_back(prepareMap(path, options));
+        }
+        catch (const std::exception &error)
+        {
+            if (!options.keep_going)
+                throw;
+            std::fprintf(stderr, "nbv_benchmark: skipping map: %s\n", error.what());
+            sweep_maps.skipped.push_back(error.what());
+        }
     }
-    return maps;
+    if (sweep_maps.maps.empty())
+        throw std::runtime_error("no map left to run: all " + std::to_string(options.maps.size()) +
+                                 " were skipped (see above)");
+    return sweep_maps;
 }
 
 /// Every planner with its parameters is built once, so a bad name or value fails before any trial runs; returns
@@ -291,15 +349,17 @@ double runTrials(const nbv_apps::BenchmarkOptions &options, const std::vector<Be
 }
 
 /// Throws naming the first trial that failed, if any did.
-void checkTrials(const nbv_apps::BenchmarkOptions &options, const std::vector<Trial> &trials)
+void checkTrials(const nbv_apps::BenchmarkOptions &options, const std::vector<BenchmarkMap> &maps,
+                 const std::vector<Trial> &trials)
 {
     for (const Trial &trial : trials)
         if (!trial.error.empty())
-            throw std::runtime_error("trial of " + options.planners[trial.planner] + " on " + options.maps[trial.map] +
+            throw std::runtime_error("trial of " + options.planners[trial.planner] + " on " + maps[trial.map].path +
                                      " with seed " + std::to_string(trial.seed) + " failed: " + trial.error);
 }
 
-/// The experiment properties of a map's log: the map, the laser its episodes used, the shard and the thresholds.
+/// The experiment properties of a map's log: the map, the laser its episodes used, the shard, the thresholds, and
+/// where the start, time limit and thresholds came from.
 std::vector<std::pair<nbv::LogColumn, std::string>> experimentProperties(const nbv_apps::BenchmarkOptions &options,
                                                                          const BenchmarkMap &map)
 {
@@ -317,6 +377,9 @@ std::vector<std::pair<nbv::LogColumn, std::string>> experimentProperties(const n
          thresholds.unit == nbv::CoverageThresholds::Unit::SquareMetres ? "m2" : "percent"}};
     for (std::size_t i = 0; i < thresholds.values.size(); ++i)
         properties.push_back({{"threshold_" + std::to_string(i + 1), "REAL"}, number(thresholds.values[i])});
+    properties.push_back({{"start_source", "VARCHAR(16)"}, nbv_apps::toString(map.settings.start.source)});
+    properties.push_back({{"time_limit_source", "VARCHAR(16)"}, nbv_apps::toString(map.settings.time_limit_s.source)});
+    properties.push_back({{"thresholds_source", "VARCHAR(16)"}, nbv_apps::toString(map.settings.thresholds.source)});
     return properties;
 }
 
@@ -431,26 +494,57 @@ void printThresholdSummary(const nbv_apps::BenchmarkOptions &options, const nbv:
     }
 }
 
+/// " from the sidecar", " from the command line" or " by default".
+std::string fromSource(nbv_apps::SettingSource source)
+{
+    if (source == nbv_apps::SettingSource::Default)
+        return " by default";
+    return std::string(" from the ") + nbv_apps::toString(source);
+}
+
+/// "start (1.25, 1.00, 0.00) from the sidecar, time limit 900 s by default, thresholds 50 %, 70 %, 90 % from the
+/// command line": what a map's trials ran with.
+std::string describeSettings(const nbv_apps::MapEpisodeSettings &settings)
+{
+    char start[96] = "start drawn from each trial's seed";
+    if (const std::optional<nbv::Pose2> &pose = settings.start.value)
+        std::snprintf(start, sizeof start, "start (%.2f, %.2f, %.2f)", pose->x_m, pose->y_m, pose->yaw_rad);
+    std::string description = start + fromSource(settings.start.source);
+    description +=
+        ", time limit " + number(settings.time_limit_s.value) + " s" + fromSource(settings.time_limit_s.source);
+    const nbv::CoverageThresholds &thresholds = settings.thresholds.value;
+    description += ", thresholds ";
+    for (std::size_t i = 0; i < thresholds.values.size(); ++i)
+        description += (i ? ", " : "") + thresholds.label(i);
+    return description + fromSource(settings.thresholds.source);
+}
+
 int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_line)
 {
     nbv_apps::requireWritableDirectory("--out", options.out_dir);
-    const std::vector<BenchmarkMap> maps = loadMaps(options);
+    const SweepMaps sweep_maps = loadMaps(options);
+    const std::vector<BenchmarkMap> &maps = sweep_maps.maps;
     SweepRecord sweep{command_line, checkPlanners(options, maps.front().config), trialList(options, maps.size()), 0.0};
     const unsigned int jobs = workerCount(options);
     sweep.total_s = runTrials(options, maps, jobs, sweep.trials);
-    checkTrials(options, sweep.trials);
+    checkTrials(options, maps, sweep.trials);
 
     for (std::size_t map = 0; map < maps.size(); ++map)
     {
         const nbv::LogExperiment experiment = experimentFor(options, maps, map, sweep);
         const std::string path = logPath(options, experiment.name);
         writeLog(experiment, path);
-        std::printf("%s: %zu planners, written to %s\n", experiment.name.c_str(), experiment.planners.size(),
-                    path.c_str());
+        std::printf("%s: %zu planners, written to %s\n  %s\n", experiment.name.c_str(), experiment.planners.size(),
+                    path.c_str(), describeSettings(maps[map].settings).c_str());
         printThresholdSummary(options, maps[map].config.thresholds, sweep.trials, map);
     }
     std::printf("%zu trials in %.1f s of wall time on %u threads\n", sweep.trials.size(), sweep.total_s, jobs);
-    return 0;
+    if (sweep_maps.skipped.empty())
+        return 0;
+    std::printf("%zu of %zu maps skipped:\n", sweep_maps.skipped.size(), options.maps.size());
+    for (const std::string &reason : sweep_maps.skipped)
+        std::printf("  %s\n", reason.c_str());
+    return nbv_apps::kExitMapsSkipped;
 }
 
 }  // namespace

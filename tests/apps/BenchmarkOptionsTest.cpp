@@ -74,3 +74,106 @@ TEST(BenchmarkOptions, HelpIsGeneratedWithUnitsAndDefaults)
     EXPECT_NE(usage.find("--trials N"), std::string::npos) << usage;
     EXPECT_NE(usage.find("default 20"), std::string::npos) << usage;
 }
+
+TEST(BenchmarkOptions, TakesTheEpisodeSettingsAsNbvExploreDoes)
+{
+    const nbv_apps::BenchmarkOptions options =
+        Benchmark::parse({"--start", "1.5,2,-0.5", "--thresholds=50%,90%", "--time-limit", "20", "--keep-going"});
+    ASSERT_TRUE(options.episode.start);
+    EXPECT_EQ(options.episode.start->x_m, 1.5);
+    EXPECT_EQ(options.episode.start->yaw_rad, -0.5);
+    ASSERT_TRUE(options.episode.thresholds);
+    EXPECT_EQ(options.episode.thresholds->values, (std::vector<double>{50.0, 90.0}));
+    EXPECT_EQ(options.episode.time_limit_s, 20.0);
+    EXPECT_TRUE(options.keep_going);
+}
+
+TEST(BenchmarkOptions, EpisodeSettingsAndKeepGoingAreUnsetByDefault)
+{
+    const nbv_apps::BenchmarkOptions options = Benchmark::parse({});
+    EXPECT_FALSE(options.episode.start);
+    EXPECT_FALSE(options.episode.time_limit_s);
+    EXPECT_FALSE(options.episode.thresholds);
+    EXPECT_FALSE(options.keep_going);
+}
+
+TEST(BenchmarkOptions, RefusesBadEpisodeSettingsNamingTheOption)
+{
+    Benchmark::expectRefused({"--start", "1,2"}, "--start expects X,Y,YAW, got '1,2'");
+    Benchmark::expectRefused({"--thresholds", "10%,20"}, "--thresholds expects A,B,... (m^2) or A%,B%,...");
+    Benchmark::expectRefused({"--thresholds", "150%"}, "--thresholds percentages must not exceed 100");
+    Benchmark::expectRefused({"--time-limit", "0"}, "--time-limit must be positive, got '0'");
+}
+
+TEST(BenchmarkOptions, HelpSaysThatAMapsOwnSettingsWinAndWhatTheExitCodesAre)
+{
+    const std::string usage = nbv_apps::benchmarkUsage("default.yaml");
+    EXPECT_NE(usage.find("--start X,Y,YAW"), std::string::npos) << usage;
+    EXPECT_NE(usage.find("--thresholds A,B,...|A%,B%,..."), std::string::npos) << usage;
+    EXPECT_NE(usage.find("--keep-going"), std::string::npos) << usage;
+    EXPECT_NE(usage.find("win over --start, --time-limit and --thresholds"), std::string::npos) << usage;
+    EXPECT_NE(usage.find("3 when --keep-going skipped maps"), std::string::npos) << usage;
+}
+
+namespace
+{
+nbv_apps::EpisodeOverrides commandLineSettings()
+{
+    return nbv_apps::EpisodeOverrides{nbv::Pose2{1.0, 2.0, 0.5}, 20.0, nbv::CoverageThresholds::squareMetres({10.0})};
+}
+
+nbv::MapDefaults sidecarWithEverything()
+{
+    nbv::MapDefaults sidecar;
+    sidecar.start_pose = nbv::Pose2{3.0, 4.0, 0.0};
+    sidecar.time_limit_s = 600.0;
+    sidecar.thresholds = nbv::CoverageThresholds::percent({80.0});
+    return sidecar;
+}
+}  // namespace
+
+TEST(MapSettings, TheMapsOwnValuesWinOverTheCommandLine)
+{
+    const nbv_apps::MapEpisodeSettings settings =
+        nbv_apps::resolveMapSettings(sidecarWithEverything(), commandLineSettings());
+    ASSERT_TRUE(settings.start.value);
+    EXPECT_EQ(settings.start.value->x_m, 3.0);
+    EXPECT_EQ(settings.time_limit_s.value, 600.0);
+    EXPECT_EQ(settings.thresholds.value.values, std::vector<double>{80.0});
+    EXPECT_EQ(settings.start.source, nbv_apps::SettingSource::Sidecar);
+    EXPECT_EQ(settings.time_limit_s.source, nbv_apps::SettingSource::Sidecar);
+    EXPECT_EQ(settings.thresholds.source, nbv_apps::SettingSource::Sidecar);
+}
+
+TEST(MapSettings, TheCommandLineFillsInWhatTheMapLeavesOpen)
+{
+    nbv::MapDefaults sidecar = sidecarWithEverything();
+    sidecar.start_pose.reset();
+    sidecar.thresholds.reset();
+    const nbv_apps::MapEpisodeSettings settings = nbv_apps::resolveMapSettings(sidecar, commandLineSettings());
+    ASSERT_TRUE(settings.start.value);
+    EXPECT_EQ(settings.start.value->y_m, 2.0);
+    EXPECT_EQ(settings.start.source, nbv_apps::SettingSource::CommandLine);
+    EXPECT_EQ(settings.time_limit_s.value, 600.0);
+    EXPECT_EQ(settings.time_limit_s.source, nbv_apps::SettingSource::Sidecar);
+    EXPECT_EQ(settings.thresholds.value.unit, nbv::CoverageThresholds::Unit::SquareMetres);
+    EXPECT_EQ(settings.thresholds.source, nbv_apps::SettingSource::CommandLine);
+}
+
+TEST(MapSettings, DefaultsWhereNeitherSetsAValue)
+{
+    const nbv_apps::MapEpisodeSettings settings = nbv_apps::resolveMapSettings({}, {});
+    EXPECT_FALSE(settings.start.value);  // drawn from each trial's seed
+    EXPECT_EQ(settings.time_limit_s.value, nbv_apps::kDefaultTimeLimit_s);
+    EXPECT_EQ(settings.thresholds.value.values, (std::vector<double>{50.0, 70.0, 90.0}));
+    EXPECT_EQ(settings.start.source, nbv_apps::SettingSource::Default);
+    EXPECT_EQ(settings.time_limit_s.source, nbv_apps::SettingSource::Default);
+    EXPECT_EQ(settings.thresholds.source, nbv_apps::SettingSource::Default);
+}
+
+TEST(MapSettings, SourcesAreNamedForTheLog)
+{
+    EXPECT_STREQ(nbv_apps::toString(nbv_apps::SettingSource::Sidecar), "sidecar");
+    EXPECT_STREQ(nbv_apps::toString(nbv_apps::SettingSource::CommandLine), "command line");
+    EXPECT_STREQ(nbv_apps::toString(nbv_apps::SettingSource::Default), "default");
+}
