@@ -163,4 +163,34 @@ nbv_add_run_test(nbv_benchmark.rejects_an_empty_map_list 1 "--maps expects A,B,.
                  sh -c "exec $<TARGET_FILE:nbv_benchmark> --maps ''")
 nbv_add_run_test(nbv_benchmark.rejects_seeds_that_wrap 1 "--seed 4294967295 with --trials 2 runs past the largest seed"
                  $<TARGET_FILE:nbv_benchmark> --seed 4294967295 --trials 2)
+# Maps from elsewhere (issue 12): a map_server YAML without sidecar keys (the maze's image), a broken YAML, and a
+# bundled map that a start good on the maze misses. Without --keep-going the first unusable map stops the run,
+# named, before any trial; with it the map is skipped, named, the rest run and the exit status is 3.
+set(NBV_BENCHMARK_MAPS ${CMAKE_CURRENT_BINARY_DIR}/benchmark_maps)
+file(WRITE ${NBV_BENCHMARK_MAPS}/plain_maze.yaml "image: ${PROJECT_SOURCE_DIR}/maps/maze_20x20.pgm\nmode: trinary\n"
+     "resolution: 0.05\norigin: [-0.15, -0.15, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n")
+file(WRITE ${NBV_BENCHMARK_MAPS}/broken.yaml "image: [unclosed\n")
+set(plain_maze ${NBV_BENCHMARK_MAPS}/plain_maze.yaml)
+set(broken_map ${NBV_BENCHMARK_MAPS}/broken.yaml)
+set(short_sweep "$<TARGET_FILE:nbv_benchmark> --planners nearest_frontier --trials 1 --time-limit 20 -j 1 --quiet")
+# nbv_add_benchmark_maps_test(NAME EXIT REGEX OPTIONS CHECK): the short sweep with OPTIONS into a fresh
+# test_out/NAME (OUT in CHECK), then the shell condition CHECK; passes on EXIT, REGEX and CHECK.
+function(nbv_add_benchmark_maps_test name exit_code regex options check)
+    set(out ${NBV_TEST_OUT}/${name})
+    string(REPLACE "OUT" ${out} check "${check}")
+    nbv_add_run_test(nbv_benchmark.${name} ${exit_code} ${regex}
+                     sh -c "rm -rf ${out} && ${short_sweep} ${options} --out ${out}; status=$?; ${check} || exit 99; exit $status")
+    set_tests_properties(nbv_benchmark.${name} PROPERTIES TIMEOUT 120)
+endfunction()
+nbv_add_benchmark_maps_test(stops_at_a_broken_map 1 "^nbv_benchmark: cannot load map '[^']*/broken\\.yaml': .+"
+                            "--maps ${plain_maze},${broken_map}" "test ! -e OUT/plain_maze.log")
+nbv_add_benchmark_maps_test(keep_going_skips_a_broken_map 3
+                            "^nbv_benchmark: skipping map: cannot load map '[^']*/broken\\.yaml': .+"
+                            "--maps ${broken_map},${plain_maze} --keep-going"
+                            "grep -q 'time_limit_source VARCHAR(16) = command line' OUT/plain_maze.log")
+# A start in the maze's outer wall: the maze's own start_pose wins over it, the map without one refuses it by name.
+nbv_add_benchmark_maps_test(start_is_checked_per_map 3
+                            "^nbv_benchmark: skipping map: --start \\(0\\.00, 0\\.00\\) puts the robot inside or against a wall of map '[^']*/plain_maze\\.yaml'$"
+                            "--maps ${PROJECT_SOURCE_DIR}/maps/maze_20x20.yaml,${plain_maze} --start 0,0,0 --keep-going"
+                            "grep -q 'start_source VARCHAR(16) = sidecar' OUT/maze_20x20.log")
 add_subdirectory(regressions)
