@@ -1,5 +1,6 @@
 #include "EpisodeSetup.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -8,6 +9,17 @@
 
 namespace nbv_apps
 {
+namespace
+{
+/// "1.25", or "1e+300" for a number too long to print in full.
+std::string metres(double value)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, std::abs(value) < 1e9 ? "%.2f" : "%.3g", value);
+    return text;
+}
+}  // namespace
+
 nbv::Pose2 startPoseFor(const nbv::WorldFile &world, const nbv::EpisodeConfig &config,
                         const std::optional<nbv::Pose2> &start, unsigned seed)
 {
@@ -33,20 +45,15 @@ double timeLimitFor(const nbv::WorldFile &world, const std::optional<double> &ti
 
 void requireStartOnMap(const nbv::WorldFile &world, const nbv::EpisodeConfig &config, const std::string &origin)
 {
-    const nbv::GridGeometry &grid = world.world.geometry();
     const nbv::Position position = config.start.position();
-    char where[96];
-    std::snprintf(where, sizeof where, "(%.2f, %.2f)", position.x(), position.y());
-    if (!grid.containsPoint(position))
-    {
-        char extent[160];
-        std::snprintf(extent, sizeof extent, "x %.2f .. %.2f m, y %.2f .. %.2f m", grid.minCorner().x(),
-                      grid.maxCorner().x(), grid.minCorner().y(), grid.maxCorner().y());
-        throw std::runtime_error(origin + " " + where + " lies outside map '" + world.path + "' (" + extent + ")");
-    }
+    const nbv::Position low = world.world.geometry().minCorner(), high = world.world.geometry().maxCorner();
+    const std::string where = origin + " (" + metres(position.x()) + ", " + metres(position.y()) + ")";
+    // Compared in metres: a start far off the map would overflow the cast to a cell index.
+    if (!((position.array() >= low.array()).all() && (position.array() < high.array()).all()))
+        throw std::runtime_error(where + " lies outside map '" + world.path + "' (x " + metres(low.x()) + " .. " +
+                                 metres(high.x()) + " m, y " + metres(low.y()) + " .. " + metres(high.y()) + " m)");
     if (world.world.diskCollides(position, config.robot.radius_m))
-        throw std::runtime_error(origin + " " + where + " puts the robot inside or against a wall of map '" +
-                                 world.path + "'");
+        throw std::runtime_error(where + " puts the robot inside or against a wall of map '" + world.path + "'");
 }
 
 nbv::EpisodeConfig episodeConfigFor(const nbv::WorldFile &world, unsigned seed, const EpisodeOverrides &overrides)

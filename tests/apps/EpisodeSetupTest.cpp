@@ -54,3 +54,8 @@ TEST(StartOnMap, RefusesAStartOutsideTheMapWithItsExtent)
     EXPECT_EQ(refusal(5.0, -1.0),
               "--start (5.00, -1.00) lies outside map 'room.yaml' (x 0.00 .. 2.00 m, y 0.00 .. 2.00 m)");
 }
+
+TEST(StartOnMap, RefusesAStartFarOffTheMap)
+{
+    EXPECT_NE(refusal(1e300, 1.0).find("lies outside map 'room.yaml'"), std::string::npos);
+}
