@@ -80,8 +80,8 @@ public:
     nbv::GoalDecision nextGoal(const nbv::OccupancyMap &, const nbv::Pose2 &) override
     {
         nbv::GoalDecision decision;
-        decision.status = next_ < goals_.size() ? nbv::GoalDecision::Status::Goal
-                                                : nbv::GoalDecision::Status::ExplorationComplete;
+        decision.status =
+            next_ < goals_.size() ? nbv::GoalDecision::Status::Goal : nbv::GoalDecision::Status::ExplorationComplete;
         if (next_ < goals_.size())
             decision.goal_m = goals_[next_++];
         return decision;
