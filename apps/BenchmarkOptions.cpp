@@ -58,7 +58,7 @@ std::unique_ptr<CLI::App> benchmarkCommandLine(BenchmarkOptions &options, const 
     addEpisodeOptions(
         *app, options.episode,
         {" of maps without a start_pose of their own, checked on each; default one drawn from each trial's seed",
-         " per trial, for maps without a time_limit_s of their own; default 900",
+         " per trial on every map, over a map's own time_limit_s; default the map's, or 900",
          ", for maps without thresholds of their own; default 50%,70%,90%"});
     addOption(*app, "--cell-size", "M", options.load.cell_size_m, parsePositive,
               "cell size (m) of MovingAI and HouseExpo maps; default the sidecar's, or 0.05");
@@ -79,8 +79,9 @@ std::unique_ptr<CLI::App> benchmarkCommandLine(BenchmarkOptions &options, const 
                       std::to_string(kExitMapsSkipped));
     app->add_flag("--quiet", options.quiet, "no progress bar");
     app->footer(
-        "A map's own start_pose, time_limit_s and thresholds (its sidecar X.exploration.yaml, or a map_server "
-        "YAML's own keys) win over --start, --time-limit and --thresholds, which apply to every other map.\n"
+        "A map's own start_pose and thresholds (its sidecar X.exploration.yaml, or a map_server YAML's own keys) win "
+        "over --start and --thresholds, which apply to every other map; --time-limit, the sweep's budget, holds for "
+        "every map.\n"
         "Exit status: 0 when every trial ran, 1 on bad input, a map that cannot be used (named, with the "
         "reason) or a failed trial, " +
         std::to_string(kExitMapsSkipped) + " when --keep-going skipped maps and the rest ran.");
@@ -106,6 +107,17 @@ MapSetting<T> firstGivenOr(const std::optional<T> &map_value, const std::optiona
     return {given.value.value_or(fallback), given.source};
 }
 
+/// The command line's value when given, else the map's, else `fallback`: for the budget of a sweep, which whoever
+/// runs it sets for all its maps.
+template <typename T>
+MapSetting<T> commandLineFirstOr(const std::optional<T> &map_value, const std::optional<T> &command_line,
+                                 const T &fallback)
+{
+    if (command_line)
+        return {*command_line, SettingSource::CommandLine};
+    return firstGivenOr(map_value, std::optional<T>{}, fallback);
+}
+
 }  // namespace
 
 const char *toString(SettingSource source)
@@ -124,7 +136,7 @@ MapEpisodeSettings resolveMapSettings(const nbv::MapDefaults &map, const Episode
 {
     return MapEpisodeSettings{
         firstGiven(map.start_pose, command_line.start),
-        firstGivenOr(map.time_limit_s, command_line.time_limit_s, kDefaultTimeLimit_s),
+        commandLineFirstOr(map.time_limit_s, command_line.time_limit_s, kDefaultTimeLimit_s),
         firstGivenOr(map.thresholds, command_line.thresholds, nbv::CoverageThresholds{}),
     };
 }

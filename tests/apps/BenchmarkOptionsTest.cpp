@@ -111,7 +111,7 @@ TEST(BenchmarkOptions, HelpSaysThatAMapsOwnSettingsWinAndWhatTheExitCodesAre)
     EXPECT_NE(usage.find("--start X,Y,YAW"), std::string::npos) << usage;
     EXPECT_NE(usage.find("--thresholds A,B,...|A%,B%,..."), std::string::npos) << usage;
     EXPECT_NE(usage.find("--keep-going"), std::string::npos) << usage;
-    EXPECT_NE(usage.find("win over --start, --time-limit and --thresholds"), std::string::npos) << usage;
+    EXPECT_NE(usage.find("win over --start and --thresholds"), std::string::npos) << usage;
     EXPECT_NE(usage.find("3 when --keep-going skipped maps"), std::string::npos) << usage;
 }
 
@@ -132,17 +132,29 @@ nbv::MapDefaults sidecarWithEverything()
 }
 }  // namespace
 
-TEST(MapSettings, TheMapsOwnValuesWinOverTheCommandLine)
+TEST(MapSettings, TheMapsOwnStartAndThresholdsWinOverTheCommandLine)
 {
     const nbv_apps::MapEpisodeSettings settings =
         nbv_apps::resolveMapSettings(sidecarWithEverything(), commandLineSettings());
     ASSERT_TRUE(settings.start.value);
     EXPECT_EQ(settings.start.value->x_m, 3.0);
-    EXPECT_EQ(settings.time_limit_s.value, 600.0);
     EXPECT_EQ(settings.thresholds.value.values, std::vector<double>{80.0});
     EXPECT_EQ(settings.start.source, nbv_apps::SettingSource::Sidecar);
-    EXPECT_EQ(settings.time_limit_s.source, nbv_apps::SettingSource::Sidecar);
     EXPECT_EQ(settings.thresholds.source, nbv_apps::SettingSource::Sidecar);
+}
+
+TEST(MapSettings, TheCommandLinesTimeLimitHoldsForEveryMap)
+{
+    // The time limit is the sweep's budget: given on the command line, it holds over the map's own.
+    const nbv_apps::MapEpisodeSettings given =
+        nbv_apps::resolveMapSettings(sidecarWithEverything(), commandLineSettings());
+    EXPECT_EQ(given.time_limit_s.value, 20.0);
+    EXPECT_EQ(given.time_limit_s.source, nbv_apps::SettingSource::CommandLine);
+    nbv_apps::EpisodeOverrides without_time_limit = commandLineSettings();
+    without_time_limit.time_limit_s.reset();
+    const nbv_apps::MapEpisodeSettings own = nbv_apps::resolveMapSettings(sidecarWithEverything(), without_time_limit);
+    EXPECT_EQ(own.time_limit_s.value, 600.0);
+    EXPECT_EQ(own.time_limit_s.source, nbv_apps::SettingSource::Sidecar);
 }
 
 TEST(MapSettings, TheCommandLineFillsInWhatTheMapLeavesOpen)
@@ -154,8 +166,6 @@ TEST(MapSettings, TheCommandLineFillsInWhatTheMapLeavesOpen)
     ASSERT_TRUE(settings.start.value);
     EXPECT_EQ(settings.start.value->y_m, 2.0);
     EXPECT_EQ(settings.start.source, nbv_apps::SettingSource::CommandLine);
-    EXPECT_EQ(settings.time_limit_s.value, 600.0);
-    EXPECT_EQ(settings.time_limit_s.source, nbv_apps::SettingSource::Sidecar);
     EXPECT_EQ(settings.thresholds.value.unit, nbv::CoverageThresholds::Unit::SquareMetres);
     EXPECT_EQ(settings.thresholds.source, nbv_apps::SettingSource::CommandLine);
 }
