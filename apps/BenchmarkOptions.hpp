@@ -20,7 +20,7 @@ struct BenchmarkOptions
     /// Cell size and height band for formats without their own.
     nbv::WorldLoadOptions load;
     unsigned int trials{20};
-    /// Start, time limit and thresholds for the maps that do not set them themselves (resolveMapSettings).
+    /// Start and thresholds for the maps that do not set them themselves, and the time limit (resolveMapSettings).
     EpisodeOverrides episode;
     unsigned int base_seed{1};
     unsigned int jobs{0};  ///< parallel trials; 0: one per core
@@ -72,8 +72,9 @@ struct MapEpisodeSettings
     EpisodeOverrides asOverrides() const;
 };
 
-/// nbv_benchmark's rule, the same for all three settings: the map's own value wins, so that a sweep over the bundled
-/// maps keeps their curated values; the command line's applies to every map without one; the default to the rest.
+/// nbv_benchmark's rule. For the start and the thresholds, which describe a map, the map's own value wins, so that a
+/// sweep over the bundled maps keeps their curated values; the command line's applies to every map without one; the
+/// default to the rest. The time limit is the sweep's budget: the command line's, if given, holds for every map.
 MapEpisodeSettings resolveMapSettings(const nbv::MapDefaults &map, const EpisodeOverrides &command_line);
 
 }  // namespace nbv_apps

@@ -12,7 +12,8 @@ namespace nbv_apps
 constexpr double kDefaultTimeLimit_s = 900.0;
 
 /// What the command line may set for an episode; anything unset comes from the map's defaults. (nbv_explore's values
-/// win over the map's; nbv_benchmark's apply to the maps without their own, see resolveMapSettings.)
+/// win over the map's; nbv_benchmark's start and thresholds apply to the maps without their own, its time limit to
+/// every map, see resolveMapSettings.)
 struct EpisodeOverrides
 {
     std::optional<nbv::Pose2> start;
