@@ -93,6 +93,12 @@ add_test(NAME nbv_benchmark.smoke
                  ${PROJECT_SOURCE_DIR}/scripts/report.py ${CMAKE_BINARY_DIR}/test_out/benchmark_smoke
                  ${PROJECT_SOURCE_DIR}/maps)
 
+# The soak over generated worlds, small: three worlds (an office, a maze, an open hall), two planners, 20 s each; the
+# summary counts the three runs of overshoot_rrt, with no collision.
+nbv_add_run_test(soak.smoke 0 "\\| overshoot_rrt \\| 3 \\| 0 \\|"
+                 sh -c "NBV_BENCHMARK=$<TARGET_FILE:nbv_benchmark> ${PROJECT_SOURCE_DIR}/scripts/soak.sh \
+${NBV_TEST_OUT}/soak 3 1 --time-limit 20 --planners overshoot_rrt,nearest_frontier -j 2")
+
 # The decision benchmark: every planner solves one decision on a shipped partial map; the log loads into SQLite.
 nbv_add_run_test(nbv_decision_benchmark.smoke 0 "Parsing data for geometric_nearest_frontier"
                  sh -c "$<TARGET_FILE:nbv_decision_benchmark> ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.bt \
