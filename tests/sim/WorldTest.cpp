@@ -5,6 +5,7 @@
 #include <random>
 
 #include "TestMaps.hpp"
+#include "nbv/common/GridDisk.hpp"
 #include "nbv/common/RayTraversal.hpp"
 #include "nbv/io/MapServerLoader.hpp"
 #include "nbv/sim/World.hpp"
@@ -104,4 +105,25 @@ TEST(World, DiskCollisionIsExactForSquareCells)
     EXPECT_FALSE(world.diskCollides(Position(1.5, 2.5), 0.49));
     EXPECT_FALSE(world.diskCollides(Position(1.5, 1.5), 0.7));  // corner at distance sqrt(0.5) = 0.707
     EXPECT_TRUE(world.diskCollides(Position(1.5, 1.5), 0.71));
+}
+
+TEST(World, DiskCollisionAgreesWithTheCellByCellTestEverywhere)
+{
+    // diskCollides decides clear-cut cases from the distance field: it must give the exact test's answer anyway.
+    const nbv::WorldFile maze = nbv::loadMapServerWorld(std::string(NBV_MAPS_DIR) + "/maze_20x20.yaml");
+    const nbv::GridGeometry &grid = maze.world.geometry();
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> coordinate(-0.5, 20.5), radius(0.05, 1.0);
+    int collisions = 0;
+    for (int i = 0; i < 20000; ++i)
+    {
+        const Position center(coordinate(rng), coordinate(rng));
+        const double r = radius(rng);
+        const bool exact =
+            !nbv::forEachCellInDisk(grid, center, r, [&](const Index &cell) { return !maze.world.isWall(cell); });
+        ASSERT_EQ(maze.world.diskCollides(center, r), exact) << center.transpose() << " radius " << r;
+        collisions += exact ? 1 : 0;
+    }
+    EXPECT_GT(collisions, 2000);
+    EXPECT_LT(collisions, 18000);
 }

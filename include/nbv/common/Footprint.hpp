@@ -2,9 +2,8 @@
 
 namespace nbv
 {
-/// Every clearance the system keeps from walls, derived from the robot's radius and the map's cell size, so that
-/// navigation, the planners' validity checks, the start choice and the observable area agree on where the robot
-/// fits. Clearances are measured as the clearance field (ClearanceMap) measures them: from a point, or a cell's
+/// Every clearance the system keeps from walls, derived from the robot's radius, so that navigation, the planners'
+/// validity checks, the start choice and the observable area agree on where the robot fits. Clearances are measured as the clearance field (ClearanceMap) measures them: from a point, or a cell's
 /// centre, to the nearest point of an occupied cell's square. They are exact distances, so a door of 0.6 m lets the
 /// 0.2 m robot through at any cell size up to 0.1 m, and a corridor two cells wide qualifies on a coarse grid.
 class Footprint
@@ -15,7 +14,8 @@ public:
 
     /// The round body's radius (m).
     double radius() const { return radius_m_; }
-    /// The cell size of the map the clearances are measured on (m).
+    /// The cell size of the map the clearances are measured on (m), so that a planner can check that a footprint
+    /// belongs to its map; the clearances themselves do not depend on it.
     double cellSize() const { return cell_size_m_; }
 
     /// The clearance every point of a trajectory of the local planner (DWA) keeps, checked point by point
