@@ -3,9 +3,10 @@
 namespace nbv
 {
 /// Every clearance the system keeps from walls, derived from the robot's radius, so that navigation, the planners'
-/// validity checks, the start choice and the observable area agree on where the robot fits. Clearances are measured as the clearance field (ClearanceMap) measures them: from a point, or a cell's
-/// centre, to the nearest point of an occupied cell's square. They are exact distances, so a door of 0.6 m lets the
-/// 0.2 m robot through at any cell size up to 0.1 m, and a corridor two cells wide qualifies on a coarse grid.
+/// validity checks, the start choice and the observable area agree on where the robot fits. Clearances are measured as
+/// the clearance field (ClearanceMap) measures them: from a point, or a cell's centre, to the nearest point of an
+/// occupied cell's square. They are exact distances, so a door of 0.6 m lets the 0.2 m robot through at any cell size
+/// up to 0.1 m, and a corridor two cells wide qualifies on a coarse grid.
 class Footprint
 {
 public:
