@@ -20,6 +20,17 @@ MapMotionValidator::MapMotionValidator(const ob::SpaceInformationPtr &si)
         throw std::invalid_argument("MapMotionValidator needs a MapValidityChecker as the state validity checker");
 }
 
+void MapMotionValidator::stateAtStep(const ob::State *s1, const ob::State *s2, unsigned int step, unsigned int segments,
+                                     ob::State *state) const
+{
+    // The last step is s2 itself: interpolating to it may land an ulp away (an SO2 heading wrapped past pi, a
+    // coordinate rounded), and a motion must not fail at an end state that isValid() accepts.
+    if (step == segments)
+        si_->copyState(state, s2);
+    else
+        si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(step) / segments, state);
+}
+
 template <typename Test>
 unsigned int MapMotionValidator::firstFailure(const ob::State *s1, const ob::State *s2, unsigned int segments,
                                               Test &&test) const
@@ -28,7 +39,7 @@ unsigned int MapMotionValidator::firstFailure(const ob::State *s1, const ob::Sta
     unsigned int step = 1;
     for (; step <= segments; ++step)
     {
-        si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(step) / segments, state);
+        stateAtStep(s1, s2, step, segments, state);
         if (!test(state))
             break;
     }
@@ -47,7 +58,7 @@ unsigned int MapMotionValidator::lastClearStep(const ob::State *s1, const ob::St
     ob::State *state = si_->allocState();
     const auto clear = [&](unsigned int step)
     {
-        si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(step) / segments, state);
+        stateAtStep(s1, s2, step, segments, state);
         const nbv::Position to = position.position(state);
         return !checker_->footprint().sweepCollidesWithOctree(from, to) &&
                !checker_->footprint().collidesWithOctree(to);

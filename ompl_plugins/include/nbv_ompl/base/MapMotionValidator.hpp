@@ -27,6 +27,9 @@ public:
                      std::pair<ompl::base::State *, double> &last_valid) const override;
 
 private:
+    /// The state `step` of `segments` along the motion into `state`; the last one is s2 itself.
+    void stateAtStep(const ompl::base::State *s1, const ompl::base::State *s2, unsigned int step, unsigned int segments,
+                     ompl::base::State *state) const;
     /// Index of the first interpolated state (1..segments) that fails `test`, or segments + 1 if none does.
     template <typename Test>
     unsigned int firstFailure(const ompl::base::State *s1, const ompl::base::State *s2, unsigned int segments,
