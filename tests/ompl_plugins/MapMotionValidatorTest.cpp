@@ -60,6 +60,25 @@ TEST(MapMotionValidator, AgreesWithTheDiscreteValidator)
     EXPECT_GE(same_last_valid, invalid * 95 / 100);  // and the last valid state is nearly always the same
 }
 
+TEST(MapMotionValidator, AcceptsAMotionThatTurnsToFaceWest)
+{
+    // OMPL's SO2 interpolation from 3 pi / 4 towards -pi ends at +pi, which SO2's bounds [-pi, pi) refuse: the
+    // motion's last step must be its end state, not an interpolation of it. (Every westward step of a route that
+    // came from the north-west failed, and the frontier planners' answers stopped short, decision after decision.)
+    const auto map = std::make_shared<nbv::OccupancyMap>(nbv_test::mapFromRows(nbv_test::filledRows(40, 40, '.')));
+    const ob::SpaceInformationPtr si = nbv_ompl::makeExplorationSpaceInformation(map, 0.2);
+    const nbv_ompl::MapMotionValidator validator(si);
+    ob::ScopedState<ob::SE2StateSpace> from(si), to(si);
+    from->setXY(1.05, 1.0);
+    from->setYaw(0.75 * M_PI);
+    to->setXY(1.0, 1.0);
+    to->setYaw(-M_PI);
+    ASSERT_TRUE(si->isValid(from.get()) && si->isValid(to.get()));
+    EXPECT_TRUE(validator.checkMotion(from.get(), to.get()));
+    std::pair<ob::State *, double> last_valid(nullptr, 0.0);
+    EXPECT_TRUE(validator.checkMotion(from.get(), to.get(), last_valid));
+}
+
 TEST(MapMotionValidator, NeedsAMapValidityChecker)
 {
     auto space = std::make_shared<ob::SE2StateSpace>();
