@@ -23,8 +23,9 @@ MapMotionValidator::MapMotionValidator(const ob::SpaceInformationPtr &si)
 void MapMotionValidator::stateAtStep(const ob::State *s1, const ob::State *s2, unsigned int step, unsigned int segments,
                                      ob::State *state) const
 {
-    // The last step is s2 itself: interpolating to it may land an ulp away (an SO2 heading wrapped past pi, a
-    // coordinate rounded), and a motion must not fail at an end state that isValid() accepts.
+    // The last step is s2 itself, as in OMPL's DiscreteMotionValidator: interpolating to it need not give it back
+    // (OMPL's SO2 interpolation from 3 pi / 4 to -pi ends at +pi, outside SO2's bounds), and a motion must not fail
+    // at an end state that isValid() accepts.
     if (step == segments)
         si_->copyState(state, s2);
     else
