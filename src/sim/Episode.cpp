@@ -94,6 +94,7 @@ struct Episode::Loop
     double next_record_s{0.0};
     bool needs_goal{true};
     unsigned int give_ups_in_a_row{0};
+    unsigned int goals_underfoot_in_a_row{0};
     double recovery_until_s{-1.0};
 
     Loop(const World &world_in, GoalPlanner &planner_in, const EpisodeConfig &config_in, OccupancyMap &map_in)
@@ -192,10 +193,18 @@ struct Episode::Loop
         result.goals.push_back(decision.goal_m);
         if ((decision.goal_m - robot.pose().position()).norm() <= config.navigation.goal_tolerance_m)
         {
+            if (++goals_underfoot_in_a_row >= config.max_goals_underfoot)
+            {
+                result.outcome = EpisodeOutcome::PlannerGaveUp;
+                result.message = "its last " + std::to_string(goals_underfoot_in_a_row) +
+                                 " goals lay where the robot stood: no progress";
+                return false;
+            }
             // A goal under the robot's feet: what is left to see there lies behind the laser's blind sector.
             turnOnTheSpot();
             return true;
         }
+        goals_underfoot_in_a_row = 0;
         if (navigator.setGoal(decision.goal_m, robot.pose(), time_s) == NavigationStatus::Unreachable)
             startRecovery(decision.goal_m);
         else

@@ -150,6 +150,31 @@ TEST(Episode, EndsWhenThePlannerGivesUpSeveralTimesInARow)
     EXPECT_LT(result.simulated_time_s, episode_config.time_limit_s);
 }
 
+TEST(Episode, EndsWhenThePlannersGoalsKeepLyingWhereTheRobotStands)
+{
+    // A planner whose answers never move the robot makes no progress: the episode says so instead of running on.
+    class StandStill : public nbv::GoalPlanner
+    {
+    public:
+        std::string name() const override { return "stand_still"; }
+        GoalDecision nextGoal(const nbv::OccupancyMap &, const nbv::Pose2 &pose) override
+        {
+            GoalDecision decision;
+            decision.status = GoalDecision::Status::Goal;
+            decision.goal_m = pose.position();
+            return decision;
+        }
+    };
+    const nbv::World world = twoRooms();
+    StandStill planner;
+    const EpisodeConfig episode_config = config();
+    Episode episode(world, planner, episode_config);
+    const nbv::EpisodeResult result = episode.run();
+    EXPECT_EQ(result.outcome, nbv::EpisodeOutcome::PlannerGaveUp);
+    EXPECT_EQ(result.decisions, static_cast<int>(episode_config.max_goals_underfoot));
+    EXPECT_NE(result.message.find("no progress"), std::string::npos) << result.message;
+}
+
 TEST(Episode, IsReproducibleBitForBit)
 {
     const nbv::World world = twoRooms();

@@ -39,6 +39,9 @@ struct EpisodeConfig
     /// The episode ends as PlannerGaveUp after this many decisions in a row in which the planner gave up (each
     /// followed by a recovery turn, which may show it something new).
     unsigned int max_planner_give_ups{3};
+    /// The episode ends as PlannerGaveUp after this many goals in a row that lie where the robot already stands
+    /// (each followed by a turn on the spot): a planner that answers so again and again makes no progress.
+    unsigned int max_goals_underfoot{10};
     unsigned seed{1};  ///< seeds the laser noise and, through the adapter, the planner
     /// A partial map the robot starts with (for example a `.bt` from an earlier run), or none. Its known cells are
     /// copied into the episode's map, which must have the same resolution, and count as explored from the start.
@@ -58,7 +61,8 @@ enum class EpisodeOutcome
     /// The robot touched a wall of the world: a bug in navigation, reported loudly.
     Collision,
     /// Frontiers were within reach, but the planner would go to none of them, several decisions in a row (RH-NBV's
-    /// cutoff, every frontier blacklisted, no frontier point detected): not complete.
+    /// cutoff, every frontier blacklisted, no frontier point detected), or its goals kept lying where the robot
+    /// stood (no progress): not complete.
     PlannerGaveUp
 };
 
