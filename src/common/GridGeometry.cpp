@@ -1,5 +1,6 @@
 #include "nbv/common/GridGeometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -50,13 +51,14 @@ double wrapYaw(double yaw_rad)
     return yaw_rad >= -M_PI && yaw_rad < M_PI ? yaw_rad : wrapAngle(yaw_rad);
 }
 
-void checkWorldCells(double width_cells, double height_cells, const std::string &what)
+void checkWorldCells(double width_cells, double height_cells, const std::string &what, std::size_t max_cells)
 {
+    // A caller may lower the cap, never raise it: the cap is what keeps a tiny file from costing gigabytes.
+    const std::size_t cap = std::min(max_cells, kMaxWorldCells);
     // Written so that NaN fails every comparison and is refused.
-    if (!(width_cells >= 0.0 && height_cells >= 0.0 && width_cells * height_cells <= double(kMaxWorldCells)))
+    if (!(width_cells >= 0.0 && height_cells >= 0.0 && width_cells * height_cells <= double(cap)))
         throw std::invalid_argument(what + " of " + format(width_cells) + " x " + format(height_cells) +
-                                    " cells is larger than the cap of " + std::to_string(kMaxWorldCells) +
-                                    " cells on a world");
+                                    " cells is larger than the cap of " + std::to_string(cap) + " cells on a world");
 }
 
 GridGeometry::GridGeometry(const Position &origin_m, double resolution_m, int width_cells, int height_cells)

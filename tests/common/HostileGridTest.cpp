@@ -36,6 +36,30 @@ TEST(WorldCap, AcceptsUpToTheCapAndRefusesBeyondItNamingTheSize)
     }
 }
 
+TEST(WorldCap, ACallerMayLowerTheCapButNotRaiseIt)
+{
+    EXPECT_NO_THROW(nbv::checkWorldCells(100, 10, "a map", 1000));
+    try
+    {
+        nbv::checkWorldCells(100, 11, "a map", 1000);
+        FAIL() << "100 x 11 cells lie over a cap of 1000";
+    }
+    catch (const std::invalid_argument &error)
+    {
+        EXPECT_EQ(std::string(error.what()), "a map of 100 x 11 cells is larger than the cap of 1000 cells on a world");
+    }
+    try
+    {
+        nbv::checkWorldCells(5000, 5001, "a map", 2 * nbv::kMaxWorldCells);
+        FAIL() << "a cap above kMaxWorldCells counts as kMaxWorldCells";
+    }
+    catch (const std::invalid_argument &error)
+    {
+        EXPECT_EQ(std::string(error.what()),
+                  "a map of 5000 x 5001 cells is larger than the cap of 25000000 cells on a world");
+    }
+}
+
 TEST(WorldCap, RefusesSizesNoIntHoldsAndNonNumbers)
 {
     EXPECT_THROW(nbv::checkWorldCells(1e10, 1e10, "a map"), std::invalid_argument);

@@ -15,13 +15,17 @@ namespace nbv
 /// Why this size: the ground truth keeps a wall flag and a float wall distance per cell and is set up (distance
 /// transform, start-pose search) in a few seconds at the cap; a 197-byte octree asking for 67 M cells took 28 s
 /// before its episode's map ended in std::bad_alloc, which names no file. A file asking for more is refused with its
-/// size instead.
+/// size instead. A caller may lower the cap for a load of its own (checkWorldCells()'s `max_cells`, as
+/// loadOctoMapWorld() passes it on), never raise it.
 constexpr std::size_t kMaxWorldCells = 25'000'000u;
 
 /// Throws std::invalid_argument "<what> of W x H cells is larger than the cap of 25000000 cells on a world" when
-/// width x height exceeds kMaxWorldCells. Takes doubles so that a size read from a file or computed from metres is
-/// checked before anything casts it to int; NaN, infinity and negative sizes are refused too.
-void checkWorldCells(double width_cells, double height_cells, const std::string &what);
+/// width x height exceeds the cap: kMaxWorldCells, or `max_cells` where a caller lowers it (a fuzzer, a test, a host
+/// with little memory); a `max_cells` above kMaxWorldCells counts as kMaxWorldCells, and the message names the cap
+/// that applied. Takes doubles so that a size read from a file or computed from metres is checked before anything
+/// casts it to int; NaN, infinity and negative sizes are refused too.
+void checkWorldCells(double width_cells, double height_cells, const std::string &what,
+                     std::size_t max_cells = kMaxWorldCells);
 
 /// The placement of a 2D raster in the world: origin of cell (0, 0)'s lower-left corner, cell size and extent.
 /// Cell (i, j) covers [origin + i * resolution, origin + (i + 1) * resolution) along each axis.
