@@ -11,9 +11,9 @@
 
 namespace nbv
 {
-World sliceOctreeWorld(const octomap::OcTree &tree, const HeightBand &band)
+World sliceOctreeWorld(const octomap::OcTree &tree, const HeightBand &band, std::size_t max_cells)
 {
-    const OctreeSlice slice = sliceOctree(tree, band);
+    const OctreeSlice slice = sliceOctree(tree, band, max_cells);
     std::vector<std::uint8_t> walls(slice.cells.size());
     std::size_t free_cells = 0;
     for (std::size_t i = 0; i < slice.cells.size(); ++i)
@@ -29,12 +29,12 @@ World sliceOctreeWorld(const octomap::OcTree &tree, const HeightBand &band)
     return World(slice.grid, std::move(walls));
 }
 
-WorldFile loadOctoMapWorld(const std::string &path, const HeightBand &band)
+WorldFile loadOctoMapWorld(const std::string &path, const HeightBand &band, std::size_t max_cells)
 {
     const std::shared_ptr<octomap::OcTree> tree = loader::readOctreeFile(path);
     try
     {
-        return WorldFile{path, sliceOctreeWorld(*tree, band), {}};
+        return WorldFile{path, sliceOctreeWorld(*tree, band, max_cells), {}};
     }
     catch (const std::invalid_argument &error)
     {

@@ -98,7 +98,7 @@ void markBandLeaves(const octomap::OcTree &tree, const HeightBand &band, const P
 
 }  // namespace
 
-OctreeSlice sliceOctree(const octomap::OcTree &tree, const HeightBand &band)
+OctreeSlice sliceOctree(const octomap::OcTree &tree, const HeightBand &band, std::size_t max_cells)
 {
     requireNonEmptyBand(band);
     if (tree.size() == 0)
@@ -111,7 +111,7 @@ OctreeSlice sliceOctree(const octomap::OcTree &tree, const HeightBand &band)
     OctreeSlice slice;
     slice.grid = GridGeometry::covering(Position(min_x, min_y), Position(max_x, max_y), tree.getResolution());
     // A 200-byte file may hold two leaves at opposite ends of the key space: 65536 x 65536 cells.
-    checkWorldCells(slice.grid.width(), slice.grid.height(), "the slice");
+    checkWorldCells(slice.grid.width(), slice.grid.height(), "the slice", max_cells);
     slice.cells.assign(slice.grid.cellCount(), CellState::Unknown);
     markBandLeaves(tree, band, Position(min_x, min_y), Position(max_x, max_y), slice);
     return slice;

@@ -70,6 +70,18 @@ TEST(OctoMapWorld, LoadsBinaryAndFullFilesAlike)
     EXPECT_EQ(full.world.freeCellCount(), 89u);
 }
 
+TEST(OctoMapWorld, ALoweredCellCapRefusesALargerSliceNamingTheFile)
+{
+    const std::string path = testing::TempDir() + "/capped.bt";
+    ASSERT_TRUE(testTree().writeBinary(path));
+    const nbv::HeightBand band{0.2, 0.5};
+    // The floor is 10 x 10 cells: a cap of exactly that loads it, one cell less refuses it.
+    EXPECT_EQ(nbv::loadOctoMapWorld(path, band, 100).world.freeCellCount(), 89u);
+    nbv_test::expectLoadError([&] { nbv::loadOctoMapWorld(path, band, 99); }, path,
+                              "the slice of 10 x 10 cells is larger than the cap of 99 cells on a world");
+    EXPECT_THROW(nbv::sliceOctreeWorld(testTree(), band, 99), std::invalid_argument);
+}
+
 TEST(OctoMapWorld, ReadsTheBundledBuildingWithItsSidecarBand)
 {
     const nbv::WorldFile geb079 = nbv::loadWorld(std::string(NBV_MAPS_DIR) + "/geb079.bt");

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -27,8 +28,9 @@ struct OctreeSlice
 std::string describe(const HeightBand &band);
 
 /// The band over the tree's own horizontal extent: covers only what the tree holds.
-/// Throws std::invalid_argument for an empty band, an empty tree, or a band outside the tree's heights.
-OctreeSlice sliceOctree(const octomap::OcTree &tree, const HeightBand &band);
+/// Throws std::invalid_argument for an empty band, an empty tree, a band outside the tree's heights, or an extent of
+/// more than `max_cells` cells (at most kMaxWorldCells; see checkWorldCells()), before the slice is allocated.
+OctreeSlice sliceOctree(const octomap::OcTree &tree, const HeightBand &band, std::size_t max_cells = kMaxWorldCells);
 
 /// The band over `bounds`, which the caller chooses: cells the tree holds nothing for are Unknown, and voxels
 /// outside the bounds are left out. An empty tree gives an all-unknown slice. `bounds` must have the tree's
