@@ -16,6 +16,12 @@
 
 namespace nbv_fuzz
 {
+/// The world-cell cap the octree harnesses pass to the loader instead of nbv::kMaxWorldCells. A few hundred bytes
+/// of octree span millions of cells, and under ASan a world costs about a microsecond a cell to build (most of it
+/// the distance transform): at the full cap an input took up to 10 s, at this one it takes at most about 1 s, and
+/// slices above it still reach the refusal.
+constexpr std::size_t kWorldCells = 1'000'000u;
+
 /// A path in the temporary directory, unique to this process, with `file_name` as its last part.
 inline std::string scratchPath(const std::string &file_name)
 {
