@@ -105,6 +105,11 @@ TEST(OctoMapWorld, NamesTheFileAndTheReasonForBadInput)
     tree.writeBinary(bytes);
     const std::string whole = bytes.str();
     expectError(nbv_test::writeTempFile("cut.bt", whole.substr(0, whole.size() / 2)), "truncated");
+    // OctoMap's .ot reader alone does not notice the end of the data: the loader must.
+    std::ostringstream full_bytes;
+    tree.write(full_bytes);
+    const std::string full = full_bytes.str();
+    expectError(nbv_test::writeTempFile("cut.ot", full.substr(0, full.size() / 2)), "not an OctoMap (.ot) file");
     expectError(nbv_test::writeTempFile("empty.bt", ""), "not an OctoMap binary");
     const std::string high = testing::TempDir() + "/high.bt";
     tree.writeBinary(high);
