@@ -70,6 +70,18 @@ TEST(OctoMapWorld, LoadsBinaryAndFullFilesAlike)
     EXPECT_EQ(full.world.freeCellCount(), 89u);
 }
 
+TEST(OctoMapWorld, ALoweredCellCapRefusesALargerSliceNamingTheFile)
+{
+    const std::string path = testing::TempDir() + "/capped.bt";
+    ASSERT_TRUE(testTree().writeBinary(path));
+    const nbv::HeightBand band{0.2, 0.5};
+    // The floor is 10 x 10 cells: a cap of exactly that loads it, one cell less refuses it.
+    EXPECT_EQ(nbv::loadOctoMapWorld(path, band, 100).world.freeCellCount(), 89u);
+    nbv_test::expectLoadError([&] { nbv::loadOctoMapWorld(path, band, 99); }, path,
+                              "the slice of 10 x 10 cells is larger than the cap of 99 cells on a world");
+    EXPECT_THROW(nbv::sliceOctreeWorld(testTree(), band, 99), std::invalid_argument);
+}
+
 TEST(OctoMapWorld, ReadsTheBundledBuildingWithItsSidecarBand)
 {
     const nbv::WorldFile geb079 = nbv::loadWorld(std::string(NBV_MAPS_DIR) + "/geb079.bt");
@@ -93,6 +105,11 @@ TEST(OctoMapWorld, NamesTheFileAndTheReasonForBadInput)
     tree.writeBinary(bytes);
     const std::string whole = bytes.str();
     expectError(nbv_test::writeTempFile("cut.bt", whole.substr(0, whole.size() / 2)), "truncated");
+    // OctoMap's .ot reader alone does not notice the end of the data: the loader must.
+    std::ostringstream full_bytes;
+    tree.write(full_bytes);
+    const std::string full = full_bytes.str();
+    expectError(nbv_test::writeTempFile("cut.ot", full.substr(0, full.size() / 2)), "not an OctoMap (.ot) file");
     expectError(nbv_test::writeTempFile("empty.bt", ""), "not an OctoMap binary");
     const std::string high = testing::TempDir() + "/high.bt";
     tree.writeBinary(high);
