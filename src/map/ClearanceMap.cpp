@@ -43,6 +43,25 @@ double ClearanceMap::clearanceBoundAt(const Position &position_m) const
     return std::max(0.0, clearance(cell) - (position_m - grid.centerOf(cell)).norm());
 }
 
+double ClearanceMap::distanceAt(const Position &position_m) const
+{
+    const GridGeometry &grid = map_.geometry();
+    const Index cell = grid.indexOf(position_m);
+    if (!grid.contains(cell))
+        return 0.0;
+    // Nothing occupied lies nearer the cell's centre than its clearance, so nothing nearer the point than that plus
+    // the point's offset: the search stays within that disk, and an empty disk answers with its radius.
+    double nearest_m = std::min(max_distance_m_, clearance(cell) + (position_m - grid.centerOf(cell)).norm());
+    forEachCellInDisk(grid, position_m, nearest_m,
+                      [&](const Index &near)
+                      {
+                          if (!grid.contains(near) || map_.state(near) == CellState::Occupied)
+                              nearest_m = std::min(nearest_m, std::sqrt(squaredDistanceToCell(grid, near, position_m)));
+                          return true;
+                      });
+    return nearest_m;
+}
+
 bool ClearanceMap::keepsClearance(const Position &position_m, double clearance_m) const
 {
     const GridGeometry &grid = map_.geometry();

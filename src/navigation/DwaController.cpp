@@ -16,6 +16,9 @@ double headingError(const Pose2 &pose, const Position &target_m)
     return wrapAngle(std::atan2(to_target.y(), to_target.x()) - pose.yaw_rad);
 }
 
+/// Below this (m/s, rad/s) a command does not move the robot.
+constexpr double kStandingStill = 1e-6;
+
 double sampleAt(double low, double high, int sample, int samples)
 {
     return samples <= 1 ? 0.5 * (low + high) : low + (high - low) * sample / (samples - 1);
@@ -52,7 +55,7 @@ Twist DwaController::computeCommand(const Pose2 &pose, const Twist &current, con
     // Closer to a wall than the tracking clearance (a wall just seen, or a start in a tight spot), only a motion
     // that gains clearance will do.
     if (!clearance_.keepsClearance(pose.position(), footprint_.trackingClearance()))
-        return escape(pose, clearance_.clearanceBoundAt(pose.position())).value_or(turnTowards(pose, target_m));
+        return escape(pose, clearance_.distanceAt(pose.position())).value_or(turnTowards(pose, target_m));
     Twist best{0.0, 0.0};
     double best_cost = std::numeric_limits<double>::infinity();
     for (int i = 0; i < config_.linear_samples; ++i)
@@ -69,6 +72,10 @@ Twist DwaController::computeCommand(const Pose2 &pose, const Twist &current, con
         }
     if (!std::isfinite(best_cost))
         return turnTowards(pose, target_m);
+    // Standing still as the best answer is a local minimum (every way forward comes closer to the wall than the
+    // tracking clearance): back out or turn along a motion that gains clearance, as near a wall just seen.
+    if (std::abs(best.linear_mps) < kStandingStill && std::abs(best.angular_radps) < kStandingStill)
+        return escape(pose, clearance_.distanceAt(pose.position())).value_or(turnTowards(pose, target_m));
     return best;
 }
 
@@ -92,7 +99,7 @@ std::optional<Twist> DwaController::escape(const Pose2 &pose, double start_clear
                 admissible = map_.state(map_.geometry().indexOf(predicted.position())) == CellState::Free &&
                              clearance_.keepsClearance(predicted.position(), never_closer);
             }
-            const double end_clearance = clearance_.clearanceBoundAt(predicted.position());
+            const double end_clearance = clearance_.distanceAt(predicted.position());
             if (admissible && end_clearance > best_clearance)
             {
                 best_clearance = end_clearance;

@@ -63,7 +63,7 @@ TEST(ClearanceMap, IsExactFarFromTheWallsToo)
                 << c << ", " << r;
 }
 
-TEST(ClearanceMap, KeepsClearanceAtAPointExactly)
+TEST(ClearanceMap, KeepsClearanceAndMeasuresItAtAPointExactly)
 {
     nbv::OccupancyMap map = nbv_test::mapFromRows(nbv_test::filledRows(30, 25, '.'), 0.1);
     std::mt19937 rng(7);
@@ -81,6 +81,7 @@ TEST(ClearanceMap, KeepsClearanceAtAPointExactly)
             continue;  // on the boundary: either answer is a rounding
         ASSERT_EQ(clearance.keepsClearance(point, r), exact >= r) << point.transpose() << " radius " << r;
         ASSERT_LE(clearance.clearanceBoundAt(point), exact + 1e-6) << point.transpose();
+        ASSERT_NEAR(clearance.distanceAt(point), exact, 1e-6) << point.transpose();
     }
 }
 

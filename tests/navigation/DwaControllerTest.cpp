@@ -56,3 +56,27 @@ TEST(DwaController, StopsRatherThanDriveIntoAWall)
             << "step " << step;
     }
 }
+
+TEST(DwaController, BacksOutWhereEveryWayForwardComesTooClose)
+{
+    // Just outside the tracking clearance, facing a wall: every forward arc comes closer than the clearance, and
+    // standing still would be the best admissible answer for ever. The controller backs out or turns instead.
+    std::vector<std::string> rows = nbv_test::filledRows(60, 60, '.');
+    for (auto &row : rows)
+        row[36] = '#';  // a wall from x = 1.8 m
+    const nbv::OccupancyMap map = nbv_test::mapFromRows(rows, 0.05);
+    const ClearanceMap clearance(map, 1.0);
+    const DwaController dwa(map, clearance, RobotConfig{});
+    const double pinned = dwa.footprint().trackingClearance() + 0.0007;
+    Pose2 pose{1.8 - pinned, 1.5, 0.0};
+    Twist twist;
+    int standing_still = 0;
+    for (int step = 0; step < 50; ++step)
+    {
+        twist = dwa.computeCommand(pose, twist, Position(2.5, 1.5), 0.1);
+        standing_still += twist.linear_mps == 0.0 && twist.angular_radps == 0.0 ? 1 : 0;
+        pose = nbv::integrateUnicycle(pose, twist, 0.1);
+        ASSERT_TRUE(clearance.keepsClearance(pose.position(), dwa.footprint().radius())) << "step " << step;
+    }
+    EXPECT_EQ(standing_still, 0);
+}

@@ -33,6 +33,9 @@ public:
     /// A lower bound on the distance from the point itself to the nearest occupied square: the clearance of its cell
     /// less the point's offset from the cell's centre (never negative).
     double clearanceBoundAt(const Position &position_m) const;
+    /// The distance from the point itself to the nearest occupied square or the map's edge, found among the cells
+    /// around it (capped at max_distance(); never more than there is).
+    double distanceAt(const Position &position_m) const;
     /// True when no occupied square (and no cell outside the map) lies within `clearance_m` of the point: the test
     /// a round body of that radius passes. Decided from the field where it is clear-cut, and cell by cell near the
     /// threshold.
