@@ -38,12 +38,22 @@ TEST(DwaController, TurnsOnTheSpotTowardsATargetBehind)
     EXPECT_GT(command.angular_radps, 0.0);
 }
 
-TEST(DwaController, StopsRatherThanDriveIntoAWall)
+namespace
+{
+/// A 3 m square room at 0.05 m cells with a wall across it from x = 1.8 m.
+nbv::OccupancyMap roomWithAWallAcross()
 {
     std::vector<std::string> rows = nbv_test::filledRows(60, 60, '.');
     for (auto &row : rows)
-        row[36] = '#';  // a wall at x = 1.8 m
-    const nbv::OccupancyMap map = nbv_test::mapFromRows(rows, 0.05);
+        row[36] = '#';
+    return nbv_test::mapFromRows(rows, 0.05);
+}
+
+}  // namespace
+
+TEST(DwaController, StopsRatherThanDriveIntoAWall)
+{
+    const nbv::OccupancyMap map = roomWithAWallAcross();
     const ClearanceMap clearance(map, 1.0);
     const DwaController dwa(map, clearance, RobotConfig{});
     Pose2 pose{1.0, 1.5, 0.0};
@@ -61,10 +71,7 @@ TEST(DwaController, BacksOutWhereEveryWayForwardComesTooClose)
 {
     // Just outside the tracking clearance, facing a wall: every forward arc comes closer than the clearance, and
     // standing still would be the best admissible answer for ever. The controller backs out or turns instead.
-    std::vector<std::string> rows = nbv_test::filledRows(60, 60, '.');
-    for (auto &row : rows)
-        row[36] = '#';  // a wall from x = 1.8 m
-    const nbv::OccupancyMap map = nbv_test::mapFromRows(rows, 0.05);
+    const nbv::OccupancyMap map = roomWithAWallAcross();
     const ClearanceMap clearance(map, 1.0);
     const DwaController dwa(map, clearance, RobotConfig{});
     const double pinned = dwa.footprint().trackingClearance() + 0.0007;
