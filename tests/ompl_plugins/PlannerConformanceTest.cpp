@@ -308,7 +308,9 @@ TEST_P(PlannerConformance, AClearedPlannerAnswersAsAFreshOne)
     const auto answer = [&](const ob::PlannerPtr &solver)
     {
         problem.pdef->clearSolutionPaths();
-        const ob::PlannerStatus status = solveFor(solver, 2.0);
+        // A budget the planner's own rules end well within, even under a sanitizer on a loaded machine: a budget
+        // that stops the tree would make the two answers depend on timing, not on the seed.
+        const ob::PlannerStatus status = solveFor(solver, 60.0);
         std::vector<Position> states;
         if (problem.pdef->hasSolution())
             for (const ob::State *state :
