@@ -44,6 +44,26 @@ World::World(const GridGeometry &geometry, std::vector<std::uint8_t> walls)
     squaredDistanceTransform(wall_distance_m_, geometry_.width(), geometry_.height());
     for (float &distance : wall_distance_m_)
         distance = std::sqrt(distance) * static_cast<float>(geometry_.resolution());
+    computeCellFreeRadii();
+}
+
+void World::computeCellFreeRadii()
+{
+    // The same bound as freeRadius(), made to hold for every point of the cell's closed square: the ray caster
+    // reads it per cell, without working out where in the cell it stands.
+    const double resolution = geometry_.resolution();
+    cell_free_radius_m_.resize(wall_distance_m_.size());
+    for (int row = 0; row < geometry_.height(); ++row)
+        for (int column = 0; column < geometry_.width(); ++column)
+        {
+            const std::size_t cell = geometry_.linear(Index(column, row));
+            const int cells_to_edge =
+                std::min({column, row, geometry_.width() - 1 - column, geometry_.height() - 1 - row});
+            const double to_wall = wall_distance_m_[cell] - M_SQRT2 * resolution;
+            cell_free_radius_m_[cell] =
+                walls_[cell] ? kWallMark
+                             : static_cast<float>(std::max(0.0, std::min(to_wall, cells_to_edge * resolution)));
+        }
 }
 
 double World::freeRadius(const Position &point_m) const
@@ -82,15 +102,15 @@ double World::castRay(const Position &origin_m, double angle_rad, double max_ran
 
 double World::castRay(const Position &origin_m, const Position &direction, double max_range_m) const
 {
-    // Sphere tracing: leap by the free radius of the current point through open space, and walk cell by cell
-    // (exactly) only near walls.
+    // Sphere tracing: leap through open space by the free radius of the current cell, and walk cell by cell
+    // (exactly) only near walls. The hit is always the entry into the first wall cell, however the ray got there.
     const Position end = origin_m + max_range_m * direction;
     const double resolution = geometry_.resolution();
     double travelled = 0.0;
     while (travelled <= max_range_m)
     {
         const Position point = origin_m + travelled * direction;
-        const double leap = freeRadius(point);
+        const double leap = cellFreeRadius(geometry_.indexOf(point));
         if (leap > resolution)
         {
             travelled += leap;
@@ -101,15 +121,16 @@ double World::castRay(const Position &origin_m, const Position &direction, doubl
         traverseRay(geometry_, point, end,
                     [&](const Index &cell)
                     {
-                        if (isWall(cell))
+                        const double cell_leap = cellFreeRadius(cell);
+                        if (cell_leap == kWallMark)
                         {
                             hit = entryDistance(geometry_, cell, origin_m, direction);
                             return false;
                         }
-                        const double cell_entry = entryDistance(geometry_, cell, origin_m, direction);
-                        if (freeRadius(origin_m + cell_entry * direction) > 2.0 * resolution)
+                        if (cell_leap > 2.0 * resolution)
                         {
-                            travelled = cell_entry;
+                            // The bound holds on the cell's boundary too, so leaping from the entry point is safe.
+                            travelled = entryDistance(geometry_, cell, origin_m, direction) + cell_leap;
                             open_again = true;
                             return false;
                         }

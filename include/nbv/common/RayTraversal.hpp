@@ -34,22 +34,21 @@ struct DdaWalk
         initAxis(start.y(), direction.y(), y, step_y, t_max_y, t_delta_y);
     }
 
-    bool done() const { return remaining_x == 0 && remaining_y == 0; }
+    /// The boundaries left to cross. Loops count these down in a register of their own: testing both counters at
+    /// once let the compiler fuse two 32-bit stores into one 64-bit load, a store-forwarding stall on every cell.
+    int steps() const { return remaining_x + remaining_y; }
 
     /// Crosses the next boundary; returns true when it was one along x.
     bool advance()
     {
-        if (remaining_y == 0 || (remaining_x != 0 && t_max_x < t_max_y))
-        {
-            x += step_x;
-            t_max_x += t_delta_x;
-            --remaining_x;
-            return true;
-        }
-        y += step_y;
-        t_max_y += t_delta_y;
-        --remaining_y;
-        return false;
+        const bool along_x = (remaining_y == 0) | ((remaining_x != 0) & (t_max_x < t_max_y));
+        x += along_x ? step_x : 0;
+        y += along_x ? 0 : step_y;
+        t_max_x += along_x ? t_delta_x : 0.0;
+        t_max_y += along_x ? 0.0 : t_delta_y;
+        remaining_x -= along_x;
+        remaining_y -= !along_x;
+        return along_x;
     }
 
 private:
@@ -98,7 +97,7 @@ bool traverseRay(const GridGeometry &grid, const Position &from_m, const Positio
     detail::DdaWalk walk(start, end - start, detail::floorIndex(start), detail::floorIndex(end));
     if (!visit(Index(walk.x, walk.y)))
         return false;
-    while (!walk.done())
+    for (int steps = walk.steps(); steps > 0; --steps)
     {
         walk.advance();
         if (!visit(Index(walk.x, walk.y)))
@@ -151,7 +150,7 @@ bool traverseRayInGrid(const GridGeometry &grid, const Position &from_m, const P
     std::ptrdiff_t linear = static_cast<std::ptrdiff_t>(walk.y) * grid.width() + walk.x;
     if (!visit(static_cast<std::size_t>(linear)))
         return false;
-    while (!walk.done())
+    for (int steps = walk.steps(); steps > 0; --steps)
     {
         linear += walk.advance() ? walk.step_x : row_step;
         if (!visit(static_cast<std::size_t>(linear)))

@@ -36,9 +36,20 @@ public:
     double freeRadius(const Position &point_m) const;
 
 private:
+    void computeCellFreeRadii();
+    /// Marks a wall cell in cell_free_radius_m_, so that the ray caster learns both facts from one look-up.
+    static constexpr float kWallMark = -1.f;
+    /// A lower bound on the distance from any point of a cell's closed square to the nearest wall or the grid's
+    /// edge; kWallMark for a wall cell and for any cell outside the grid.
+    double cellFreeRadius(const Index &cell) const
+    {
+        return geometry_.contains(cell) ? cell_free_radius_m_[geometry_.linear(cell)] : kWallMark;
+    }
+
     GridGeometry geometry_;
     std::vector<std::uint8_t> walls_;
-    std::vector<float> wall_distance_m_;  // from each cell centre to the nearest wall cell centre
+    std::vector<float> wall_distance_m_;     // from each cell centre to the nearest wall cell centre
+    std::vector<float> cell_free_radius_m_;  // see cellFreeRadius()
 };
 
 }  // namespace nbv
