@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "GridAlignment.hpp"
@@ -73,6 +74,9 @@ OccupancyMap::OccupancyMap(const GridGeometry &bounds, std::shared_ptr<octomap::
     clamp_min_log_ = tree_->getClampingThresMinLog();
     clamp_max_log_ = tree_->getClampingThresMaxLog();
     threshold_log_ = tree_->getOccupancyThresLog();
+    // Unknown cells hold 0, so the free clamp marks a saturated cell only below 0; and a miss must not raise it.
+    saturated_free_log_ =
+        clamp_min_log_ < 0.f && miss_log_ <= 0.f ? clamp_min_log_ : std::numeric_limits<float>::quiet_NaN();
 
     writer_ = std::make_unique<SliceOctreeWriter>(*tree_, key_offset_, slice_key_z_, bounds.width(), bounds.height());
     const std::size_t cells = geometry_.cellCount();
@@ -231,20 +235,32 @@ void OccupancyMap::markBeam(const Position &origin_m, const Position &end_m, boo
     // Stamps carry the scan id shifted left by one, with the lowest bit set when the cell was hit.
     const std::uint32_t free_stamp = scan_id_ << 1;
     std::uint32_t *stamps = touched_in_scan_.data();
+    const float *log_odds = log_odds_.data();
     std::size_t last_cell = 0;
     const bool reached_end = traverseRayInGrid(geometry_, origin_m, end_m,
                                                [&](std::size_t cell)
                                                {
+                                                   last_cell = cell;
+                                                   // A miss leaves a cell at the free clamp as it is: most of a
+                                                   // scan passes such cells, so skip their bookkeeping.
+                                                   if (log_odds[cell] == saturated_free_log_)
+                                                       return true;
                                                    if ((stamps[cell] | 1u) != (free_stamp | 1u))
                                                    {
                                                        stamps[cell] = free_stamp;
                                                        touched_cells_.push_back(cell);
                                                    }
-                                                   last_cell = cell;
                                                    return true;
                                                });
     if (reached_end && hit)
-        stamps[last_cell] = free_stamp | 1u;
+        markHit(last_cell, free_stamp);
+}
+
+void OccupancyMap::markHit(std::size_t cell, std::uint32_t free_stamp)
+{
+    if ((touched_in_scan_[cell] | 1u) != (free_stamp | 1u))
+        touched_cells_.push_back(cell);
+    touched_in_scan_[cell] = free_stamp | 1u;
 }
 
 void OccupancyMap::applyUpdate(std::size_t cell, bool hit)

@@ -104,6 +104,7 @@ private:
     OccupancyMap(const GridGeometry &bounds, std::shared_ptr<octomap::OcTree> tree, const SensorModel &model);
     void rebuildSliceFromTree();
     void markBeam(const Position &origin_m, const Position &end_m, bool hit);
+    void markHit(std::size_t cell, std::uint32_t free_stamp);
     void applyUpdate(std::size_t cell, bool hit);
 
     GridGeometry geometry_;
@@ -118,6 +119,7 @@ private:
     std::size_t known_cells_{0};
     std::uint64_t revision_{0};
     float hit_log_{0.f}, miss_log_{0.f}, clamp_min_log_{0.f}, clamp_max_log_{0.f}, threshold_log_{0.f};
+    float saturated_free_log_{0.f};  // a miss cannot change a cell at this value (NaN when no value qualifies)
 
     // Per-scan de-duplication: a cell touched by the current scan carries (scan id << 1) | hit.
     std::uint32_t scan_id_{0};
