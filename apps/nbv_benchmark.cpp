@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "BenchmarkOptions.hpp"
+#include "BenchmarkReference.hpp"
 #include "DefaultMap.hpp"
 #include "EpisodeSetup.hpp"
 #include "OmplGoalPlanner.hpp"
@@ -385,13 +386,16 @@ std::vector<std::pair<nbv::LogColumn, std::string>> experimentProperties(const n
 
 /// The block of one planner on one map: its parameter values and a run with its progress per trial.
 nbv::LogPlanner plannerBlock(const std::string &name, const std::map<std::string, std::string> &parameter_values,
-                             const nbv::CoverageThresholds &thresholds, const std::vector<const Trial *> &trials)
+                             const nbv::CoverageThresholds &thresholds, const std::vector<const Trial *> &trials,
+                             const nbv_apps::TrialReferences &references)
 {
     nbv::LogPlanner block;
     block.name = name;
     for (const auto &[parameter, value] : parameter_values)
         block.settings.push_back(parameter + " = " + value);
     block.run_columns = runColumns(thresholds);
+    for (const nbv::LogColumn &column : nbv_apps::referenceColumns())
+        block.run_columns.push_back(column);
     block.progress_columns = {{"time", "REAL"},
                               {"explored area", "REAL"},
                               {"coverage", "REAL"},
@@ -399,7 +403,10 @@ nbv::LogPlanner plannerBlock(const std::string &name, const std::map<std::string
                               {"computation time", "REAL"}};
     for (const Trial *trial : trials)
     {
-        block.runs.push_back(runRow(trial->seed, trial->result->trajectory.front(), *trial->result));
+        const nbv::Pose2 &start = trial->result->trajectory.front();
+        block.runs.push_back(runRow(trial->seed, start, *trial->result));
+        for (const std::string &value : nbv_apps::referenceValues(references.of(trial->map, start)))
+            block.runs.back().push_back(value);
         block.progress.push_back(progressSeries(*trial->result));
     }
     return block;
@@ -422,6 +429,7 @@ struct SweepRecord
     std::vector<std::map<std::string, std::string>> parameter_values;  // per planner
     std::vector<Trial> trials;
     double total_s{0.0};
+    nbv_apps::TrialReferences references;
 };
 
 /// The log of map number `map`: its properties, and one block per planner that ran on it in this shard.
@@ -444,7 +452,7 @@ nbv::LogExperiment experimentFor(const nbv_apps::BenchmarkOptions &options, cons
         const std::vector<const Trial *> trials = trialsOf(sweep.trials, map, planner);
         if (!trials.empty())
             experiment.planners.push_back(plannerBlock(options.planners[planner], sweep.parameter_values[planner],
-                                                       maps[map].config.thresholds, trials));
+                                                       maps[map].config.thresholds, trials, sweep.references));
     }
     return experiment;
 }
@@ -519,6 +527,74 @@ std::string describeSettings(const nbv_apps::MapEpisodeSettings &settings)
     return description + fromSource(settings.thresholds.source);
 }
 
+/// The reference route of every trial's start, computed before the trials on `jobs` threads.
+void computeReferences(const std::vector<BenchmarkMap> &maps, const std::vector<Trial> &trials, unsigned int jobs,
+                       nbv_apps::TrialReferences &references)
+{
+    for (const Trial &trial : trials)
+    {
+        const BenchmarkMap &map = maps[trial.map];
+        references.add(trial.map, map.world.world,
+                       nbv_apps::episodeConfigFor(map.world, trial.seed, map.settings.asOverrides()));
+    }
+    references.compute(jobs);
+}
+
+/// Mean and count of `values`.
+std::pair<double, std::size_t> meanOf(const std::vector<double> &values)
+{
+    double sum = 0.0;
+    for (const double value : values)
+        sum += value;
+    return {values.empty() ? 0.0 : sum / static_cast<double>(values.size()), values.size()};
+}
+
+/// The map's reference routes (their mean over the trials' starts), and per planner how its time and path to 90 %
+/// of the observable area compare with them (the mean of each trial's ratio to its own start's route).
+void printReferenceSummary(const nbv_apps::BenchmarkOptions &options, const std::vector<Trial> &trials,
+                           std::size_t map, const nbv_apps::TrialReferences &references)
+{
+    const std::vector<const nbv::ReferenceRoutes *> routes = references.ofMap(map);
+    if (routes.empty())
+        return;
+    std::printf("  reference route (full knowledge; an upper bound on the optimum, not the optimum), mean of %zu "
+                "start(s):",
+                routes.size());
+    for (std::size_t r = 0; r < routes.front()->routes.size(); ++r)
+    {
+        std::vector<double> lengths, times;
+        for (const nbv::ReferenceRoutes *each : routes)
+            if (each->routes[r].reached)
+            {
+                lengths.push_back(each->routes[r].path_length_m);
+                times.push_back(each->routes[r].time());
+            }
+        std::printf(" %g %%: %.1f m, %.0f s;", routes.front()->routes[r].share * 100.0, meanOf(lengths).first,
+                    meanOf(times).first);
+    }
+    std::printf("
+");
+    for (std::size_t planner = 0; planner < options.planners.size(); ++planner)
+    {
+        std::vector<double> time_ratios, path_ratios;
+        const std::vector<const Trial *> ran = trialsOf(trials, map, planner);
+        for (const Trial *trial : ran)
+        {
+            const nbv::ReferenceRoute &reference = references.of(map, trial->result->trajectory.front()).routes[0];
+            double time_s = 0.0, path_m = 0.0;
+            if (reference.reached && nbv_apps::firstReaching(*trial->result, reference.share, time_s, path_m))
+            {
+                time_ratios.push_back(time_s / reference.time());
+                path_ratios.push_back(path_m / reference.path_length_m);
+            }
+        }
+        if (!ran.empty())
+            std::printf("  %-18s  to 90 %%: %zu/%zu reached, time %.2f x and path %.2f x the reference\n",
+                        options.planners[planner].c_str(), time_ratios.size(), ran.size(), meanOf(time_ratios).first,
+                        meanOf(path_ratios).first);
+    }
+}
+
 int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_line)
 {
     nbv_apps::requireWritableDirectory("--out", options.out_dir);
@@ -526,6 +602,7 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
     const std::vector<BenchmarkMap> &maps = sweep_maps.maps;
     SweepRecord sweep{command_line, checkPlanners(options, maps.front().config), trialList(options, maps.size()), 0.0};
     const unsigned int jobs = workerCount(options);
+    computeReferences(maps, sweep.trials, jobs, sweep.references);
     sweep.total_s = runTrials(options, maps, jobs, sweep.trials);
     checkTrials(options, maps, sweep.trials);
 
@@ -537,6 +614,7 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
         std::printf("%s: %zu planners, written to %s\n  %s\n", experiment.name.c_str(), experiment.planners.size(),
                     path.c_str(), describeSettings(maps[map].settings).c_str());
         printThresholdSummary(options, maps[map].config.thresholds, sweep.trials, map);
+        printReferenceSummary(options, sweep.trials, map, sweep.references);
     }
     std::printf("%zu trials in %.1f s of wall time on %u threads\n", sweep.trials.size(), sweep.total_s, jobs);
     if (sweep_maps.skipped.empty())

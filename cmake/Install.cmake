@@ -9,7 +9,7 @@ install(TARGETS ${NBV_CORE_LAYERS} nbv_ompl_plugins EXPORT nbv_exploreTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS nbv_explore nbv_benchmark RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS nbv_explore nbv_benchmark nbv_reference_route RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/nbv ompl_plugins/include/nbv_ompl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY maps/ DESTINATION ${NBV_INSTALL_MAPS_DIR})
 install(PROGRAMS scripts/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/nbv_explore/scripts)

@@ -22,6 +22,7 @@ nbv_add_layer_tests(map nbv_map)
 nbv_add_layer_tests(exploration nbv_exploration)
 nbv_add_layer_tests(navigation nbv_navigation)
 nbv_add_layer_tests(sim nbv_sim nbv_io)  # some tests load the bundled maze
+target_include_directories(test_sim PRIVATE ${PROJECT_SOURCE_DIR}/src/sim)  # the reference route's parts
 nbv_add_layer_tests(io nbv_io nbv_report)  # PNG test images are written with the report layer
 nbv_add_layer_tests(report nbv_report nlohmann_json::nlohmann_json)  # the test reads summary.json back
 # The pictures on a machine without fonts: fontconfig finds none, and they must still be drawn, with their labels.

@@ -40,18 +40,26 @@ struct MapView
     }
 };
 
-void drawMapCells(Canvas &canvas, const OccupancyMap &map, const MapView &view)
+/// Fills the map area with one colour per cell, `colourOf(cell)`.
+template <typename ColourOf>
+void drawCells(Canvas &canvas, const GridGeometry &grid, const MapView &view, ColourOf &&colourOf)
 {
-    const GridGeometry &grid = map.geometry();
     std::vector<Rgb> cells;
     cells.reserve(static_cast<std::size_t>(grid.width()) * grid.height());
     for (int row = grid.height() - 1; row >= 0; --row)  // the image's top row is the map's last
         for (int column = 0; column < grid.width(); ++column)
-        {
-            const CellState state = map.state(Index(column, row));
-            cells.push_back(state == CellState::Unknown ? kUnknown : state == CellState::Free ? kFree : kOccupied);
-        }
+            cells.push_back(colourOf(Index(column, row)));
     canvas.raster(cells, grid.width(), view.left, view.top, view.pixels_per_cell);
+}
+
+void drawMapCells(Canvas &canvas, const OccupancyMap &map, const MapView &view)
+{
+    drawCells(canvas, map.geometry(), view,
+              [&](const Index &cell)
+              {
+                  const CellState state = map.state(cell);
+                  return state == CellState::Unknown ? kUnknown : state == CellState::Free ? kFree : kOccupied;
+              });
 }
 
 void drawMarker(Canvas &canvas, PixelPoint centre, Rgb colour)
@@ -60,19 +68,18 @@ void drawMarker(Canvas &canvas, PixelPoint centre, Rgb colour)
     canvas.disk(centre, 5.5, colour);
 }
 
-void drawLegend(Canvas &canvas, int left, int top)
+/// One line of a legend.
+struct LegendEntry
 {
-    struct Entry
-    {
-        const char *label;
-        Rgb colour;
-        int kind;  // 0 swatch, 1 line, 2 dot, 3 marker
-    };
-    const Entry entries[] = {{"free", kFree, 0},           {"occupied", kOccupied, 0}, {"unknown", kUnknown, 0},
-                             {"path", kPath, 1},           {"NBV goal", kGoal, 2},     {"start", kStart, 3},
-                             {"end (final pose)", kEnd, 3}};
+    const char *label;
+    Rgb colour;
+    int kind;  // 0 swatch, 1 line, 2 dot, 3 marker
+};
+
+void drawLegend(Canvas &canvas, int left, int top, const std::vector<LegendEntry> &entries)
+{
     int y = top;
-    for (const Entry &entry : entries)
+    for (const LegendEntry &entry : entries)
     {
         const PixelPoint centre{left + 10.5, y + 7.5};
         if (entry.kind == 0)
@@ -152,39 +159,92 @@ std::string thresholdLabel(const ThresholdResult &threshold)
     return label + text;
 }
 
+
+/// The layout of a map picture: the title on top, the map below it at whole pixels per cell (about 800 pixels on its
+/// longer side), the legend and the scale bar to its right.
+struct MapPicture
+{
+    explicit MapPicture(const GridGeometry &grid)
+      : pixels_per_cell(std::max(1, (800 + std::max(grid.width(), grid.height()) - 1) /
+                                        std::max(grid.width(), grid.height())))
+      , map_width(grid.width() * pixels_per_cell)
+      , map_height(grid.height() * pixels_per_cell)
+      , canvas(map_width + kLegendWidth + 3 * kMargin, std::max(map_height, 260) + kTitleHeight + 2 * kMargin, kFree)
+      , view{grid, pixels_per_cell, kMargin, kMargin + kTitleHeight}
+    {
+    }
+
+    void drawTitle(const std::string &title) { canvas.text(kMargin, kMargin + 14, title, kInk, kTitlePx, TextAlign::Left, true); }
+    void drawLegendAndScale(const std::vector<LegendEntry> &entries)
+    {
+        const int legend_left = map_width + 2 * kMargin;
+        drawLegend(canvas, legend_left, kMargin + kTitleHeight, entries);
+        drawScaleBar(canvas, view, legend_left, kMargin + kTitleHeight + map_height);
+    }
+
+    static constexpr int kLegendWidth = 260;
+    static constexpr int kTitleHeight = 40;
+    int pixels_per_cell;
+    int map_width;
+    int map_height;
+    Canvas canvas;
+    MapView view;
+};
+
 }  // namespace
 
 Image renderEpisodeMap(const OccupancyMap &map, const EpisodeResult &result, const std::string &title)
 {
-    const GridGeometry &grid = map.geometry();
-    const int longest_side = std::max(grid.width(), grid.height());
-    const int pixels_per_cell = std::max(1, (800 + longest_side - 1) / longest_side);
-    const int map_width = grid.width() * pixels_per_cell;
-    const int map_height = grid.height() * pixels_per_cell;
-    const int legend_width = 260;
-    const int title_height = 40;
-    Canvas canvas(map_width + legend_width + 3 * kMargin, std::max(map_height, 260) + title_height + 2 * kMargin,
-                  kFree);
-    const MapView view{grid, pixels_per_cell, kMargin, kMargin + title_height};
-
-    canvas.text(kMargin, kMargin + 14, title, kInk, kTitlePx, TextAlign::Left, true);
-    drawMapCells(canvas, map, view);
+    MapPicture picture(map.geometry());
+    picture.drawTitle(title);
+    drawMapCells(picture.canvas, map, picture.view);
     std::vector<PixelPoint> path;
     path.reserve(result.trajectory.size());
     for (const auto &pose : result.trajectory)
-        path.push_back(view.at(pose.x_m, pose.y_m));
-    canvas.polyline(path, kPath, 2.0);
+        path.push_back(picture.view.at(pose.x_m, pose.y_m));
+    picture.canvas.polyline(path, kPath, 2.0);
     for (const Position &goal : result.goals)
-        canvas.disk(view.at(goal.x(), goal.y()), 3.5, kGoal);
+        picture.canvas.disk(picture.view.at(goal.x(), goal.y()), 3.5, kGoal);
     if (!path.empty())
     {
-        drawMarker(canvas, path.front(), kStart);
-        drawMarker(canvas, path.back(), kEnd);
+        drawMarker(picture.canvas, path.front(), kStart);
+        drawMarker(picture.canvas, path.back(), kEnd);
     }
-    const int legend_left = map_width + 2 * kMargin;
-    drawLegend(canvas, legend_left, kMargin + title_height);
-    drawScaleBar(canvas, view, legend_left, kMargin + title_height + map_height);
-    return canvas.toImage();
+    picture.drawLegendAndScale({{"free", kFree, 0},
+                                {"occupied", kOccupied, 0},
+                                {"unknown", kUnknown, 0},
+                                {"path", kPath, 1},
+                                {"NBV goal", kGoal, 2},
+                                {"start", kStart, 3},
+                                {"end (final pose)", kEnd, 3}});
+    return picture.canvas.toImage();
+}
+
+Image renderReferenceRoute(const World &world, const ReferenceRoute &route, const std::string &title)
+{
+    MapPicture picture(world.geometry());
+    picture.drawTitle(title);
+    drawCells(picture.canvas, world.geometry(), picture.view,
+              [&](const Index &cell) { return world.isWall(cell) ? kOccupied : kFree; });
+    std::vector<PixelPoint> path;
+    path.reserve(route.path.size());
+    for (const Position &point : route.path)
+        path.push_back(picture.view.at(point.x(), point.y()));
+    picture.canvas.polyline(path, kPath, 2.0);
+    for (const Position &viewpoint : route.viewpoints)
+        picture.canvas.disk(picture.view.at(viewpoint.x(), viewpoint.y()), 3.5, kGoal);
+    if (!path.empty())
+    {
+        drawMarker(picture.canvas, path.front(), kStart);
+        drawMarker(picture.canvas, path.back(), kEnd);
+    }
+    picture.drawLegendAndScale({{"free", kFree, 0},
+                                {"wall", kOccupied, 0},
+                                {"reference route", kPath, 1},
+                                {"viewpoint", kGoal, 2},
+                                {"start", kStart, 3},
+                                {"last viewpoint", kEnd, 3}});
+    return picture.canvas.toImage();
 }
 
 Image renderCoveragePlot(const EpisodeResult &result, const std::string &title)

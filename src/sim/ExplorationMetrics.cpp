@@ -7,14 +7,23 @@
 
 #include "nbv/common/FloodFill.hpp"
 #include "nbv/common/GridNeighbours.hpp"
-#include "nbv/common/RayTraversal.hpp"
 
 namespace nbv
 {
 namespace
 {
-/// World cells where the robot's centre can be: those with room for its body, 4-connected to the start (which
-/// always counts, so that a start close to a wall still has a reachable region).
+/// World cells the robot can see from somewhere it can reach: everything visible from the observation viewpoints,
+/// and the reachable cells themselves.
+std::vector<std::uint8_t> observableWorldCells(const World &world, const Index &start, const ObservabilityModel &model)
+{
+    std::vector<std::uint8_t> seen = reachableWorldCells(world, start, model.robot_radius_m);
+    for (const Position &viewpoint : observationViewpoints(world.geometry(), start, seen, model))
+        forEachVisibleCell(world, viewpoint, model, [&](std::size_t cell) { seen[cell] = 1; });
+    return seen;
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> reachableWorldCells(const World &world, const Index &start, double robot_radius_m)
 {
     const GridGeometry &grid = world.geometry();
@@ -29,48 +38,21 @@ std::vector<std::uint8_t> reachableWorldCells(const World &world, const Index &s
     return marks;
 }
 
-/// Marks what a laser of `range_m` sees from `origin_m` all around: the free cells along each ray and the wall cell
-/// that stops it.
-void markVisibleFrom(const World &world, const Position &origin_m, const ObservabilityModel &model,
-                     std::vector<std::uint8_t> &seen)
+std::vector<Position> observationViewpoints(const GridGeometry &world_grid, const Index &start,
+                                            const std::vector<std::uint8_t> &reachable,
+                                            const ObservabilityModel &model)
 {
-    const GridGeometry &grid = world.geometry();
-    const double step_rad = 2.0 * M_PI / model.ray_count;
-    for (int ray = 0; ray < model.ray_count; ++ray)
+    const int stride =
+        std::max(1, static_cast<int>(std::lround(model.viewpoint_spacing_m / world_grid.resolution())));
+    std::vector<Position> viewpoints{world_grid.centerOf(start)};
+    for (std::size_t cell = 0; cell < reachable.size(); ++cell)
     {
-        const Position direction(std::cos(ray * step_rad), std::sin(ray * step_rad));
-        const double hit_m = world.castRay(origin_m, direction, model.sensor_range_m);
-        // A hair past the hit point lies in the wall cell that stopped the ray.
-        const double reach_m = std::isfinite(hit_m) ? hit_m + 1e-6 : model.sensor_range_m;
-        traverseRayInGrid(grid, origin_m, origin_m + reach_m * direction,
-                          [&](std::size_t cell)
-                          {
-                              seen[cell] = 1;
-                              return true;
-                          });
+        const Index index = world_grid.indexOfLinear(cell);
+        if (reachable[cell] && index.x() % stride == 0 && index.y() % stride == 0)
+            viewpoints.push_back(world_grid.centerOf(index));
     }
+    return viewpoints;
 }
-
-/// World cells the robot can see from somewhere it can reach: everything visible from a lattice of reachable
-/// positions, and the reachable cells themselves.
-std::vector<std::uint8_t> observableWorldCells(const World &world, const Index &start, const ObservabilityModel &model)
-{
-    const GridGeometry &grid = world.geometry();
-    std::vector<std::uint8_t> seen = reachableWorldCells(world, start, model.robot_radius_m);
-    const int stride = std::max(1, static_cast<int>(std::lround(model.viewpoint_spacing_m / grid.resolution())));
-    std::vector<Position> viewpoints{grid.centerOf(start)};
-    for (std::size_t cell = 0; cell < seen.size(); ++cell)
-    {
-        const Index index = grid.indexOfLinear(cell);
-        if (seen[cell] && index.x() % stride == 0 && index.y() % stride == 0)
-            viewpoints.push_back(grid.centerOf(index));
-    }
-    for (const Position &viewpoint : viewpoints)
-        markVisibleFrom(world, viewpoint, model, seen);
-    return seen;
-}
-
-}  // namespace
 
 ObservableArea::ObservableArea(const World &world, const GridGeometry &map_grid, const Position &start_m,
                                const ObservabilityModel &model)

@@ -6,6 +6,8 @@
 #include "nbv/map/OccupancyMap.hpp"
 #include "nbv/report/Image.hpp"
 #include "nbv/sim/Episode.hpp"
+#include "nbv/sim/ReferenceRoute.hpp"
+#include "nbv/sim/World.hpp"
 
 namespace nbv
 {
@@ -13,6 +15,10 @@ namespace nbv
 /// driven path blue, the next-best-view goals red, the start green and the final position yellow, with a legend
 /// and a scale bar.
 Image renderEpisodeMap(const OccupancyMap &map, const EpisodeResult &result, const std::string &title);
+
+/// A reference route over the ground truth in the same style: free white, walls black, the route blue, its viewpoints
+/// red, the start green and the last viewpoint yellow.
+Image renderReferenceRoute(const World &world, const ReferenceRoute &route, const std::string &title);
 
 /// Explored area over simulated time, with the coverage thresholds as dashed lines.
 Image renderCoveragePlot(const EpisodeResult &result, const std::string &title);

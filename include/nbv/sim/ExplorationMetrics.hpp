@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "nbv/common/LaserScan.hpp"
+#include "nbv/common/RayTraversal.hpp"
 #include "nbv/common/RobotModel.hpp"
 #include "nbv/map/OccupancyMap.hpp"
 #include "nbv/sim/World.hpp"
@@ -24,6 +25,37 @@ struct ObservabilityModel
     /// Viewpoints lie on a lattice of this spacing (m) over the reachable cells.
     double viewpoint_spacing_m{0.5};
 };
+
+/// World cells where the robot's centre can be (1, else 0): those with room for a disk of `robot_radius_m`,
+/// 4-connected to the start (which always counts, so that a start close to a wall still has a reachable region).
+std::vector<std::uint8_t> reachableWorldCells(const World &world, const Index &start, double robot_radius_m);
+
+/// The places the observable area looks from: the start's cell centre first, then the centres of the reachable cells
+/// (`reachable`, as reachableWorldCells() gives it) on the lattice of the model's viewpoint spacing, row by row.
+std::vector<Position> observationViewpoints(const GridGeometry &world_grid, const Index &start,
+                                            const std::vector<std::uint8_t> &reachable,
+                                            const ObservabilityModel &model);
+
+/// Calls `visit(cell)` with the linear index of every world cell the model's laser sees from `origin_m` all around:
+/// the cells along each of its rays up to the wall cell that stops it. A cell may come more than once.
+template <typename Visitor>
+void forEachVisibleCell(const World &world, const Position &origin_m, const ObservabilityModel &model, Visitor &&visit)
+{
+    const double step_rad = 2.0 * M_PI / model.ray_count;
+    for (int ray = 0; ray < model.ray_count; ++ray)
+    {
+        const Position direction(std::cos(ray * step_rad), std::sin(ray * step_rad));
+        const double hit_m = world.castRay(origin_m, direction, model.sensor_range_m);
+        // A hair past the hit point lies in the wall cell that stopped the ray.
+        const double reach_m = std::isfinite(hit_m) ? hit_m + 1e-6 : model.sensor_range_m;
+        traverseRayInGrid(world.geometry(), origin_m, origin_m + reach_m * direction,
+                          [&](std::size_t cell)
+                          {
+                              visit(cell);
+                              return true;
+                          });
+    }
+}
 
 /// What the robot could ever see: the cells in line of sight, within the sensor's range, of some place its body fits
 /// and it can drive to from the start (found from a lattice of such places), expressed on the grid of the robot's

@@ -1,0 +1,109 @@
+#include "BenchmarkReference.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace nbv_apps
+{
+namespace
+{
+std::string value(const nbv::ReferenceRoute &route, double number)
+{
+    if (!route.reached || !std::isfinite(number))
+        return "nan";
+    std::ostringstream out;
+    out.precision(10);
+    out << number;
+    return out.str();
+}
+
+}  // namespace
+
+void TrialReferences::add(std::size_t map, const nbv::World &world, const nbv::EpisodeConfig &config)
+{
+    jobs_.emplace(Key{map, config.start.x_m, config.start.y_m, config.start.yaw_rad},
+                  Job{&world, config, nbv::ReferenceRoutes{}});
+}
+
+void TrialReferences::compute(unsigned int jobs)
+{
+    std::vector<Job *> pending;
+    for (auto &entry : jobs_)
+        pending.push_back(&entry.second);
+    std::atomic<std::size_t> next{0};
+    std::vector<std::string> errors(pending.size());
+    const auto work = [&]
+    {
+        for (std::size_t j = next++; j < pending.size(); j = next++)
+        {
+            try
+            {
+                Job &job = *pending[j];
+                job.routes = nbv::computeReferenceRoutes(*job.world, job.config.start,
+                                                         nbv::referenceRouteConfigFor(job.config));
+            }
+            catch (const std::exception &error)
+            {
+                errors[j] = error.what();
+            }
+        }
+    };
+    std::vector<std::thread> workers;
+    for (unsigned int w = 0; w < std::max(1u, std::min<unsigned int>(jobs, pending.size())); ++w)
+        workers.emplace_back(work);
+    for (std::thread &worker : workers)
+        worker.join();
+    for (const std::string &error : errors)
+        if (!error.empty())
+            throw std::runtime_error("reference route: " + error);
+}
+
+const nbv::ReferenceRoutes &TrialReferences::of(std::size_t map, const nbv::Pose2 &start) const
+{
+    return jobs_.at(Key{map, start.x_m, start.y_m, start.yaw_rad}).routes;
+}
+
+std::vector<const nbv::ReferenceRoutes *> TrialReferences::ofMap(std::size_t map) const
+{
+    std::vector<const nbv::ReferenceRoutes *> routes;
+    for (const auto &[key, job] : jobs_)
+        if (std::get<0>(key) == map)
+            routes.push_back(&job.routes);
+    return routes;
+}
+
+std::vector<nbv::LogColumn> referenceColumns()
+{
+    return {{"reference path length to 90pct", "REAL"},
+            {"reference time to 90pct", "REAL"},
+            {"reference path length to 99pct", "REAL"},
+            {"reference time to 99pct", "REAL"}};
+}
+
+std::vector<std::string> referenceValues(const nbv::ReferenceRoutes &routes)
+{
+    std::vector<std::string> values;
+    for (const nbv::ReferenceRoute &route : routes.routes)
+    {
+        values.push_back(value(route, route.path_length_m));
+        values.push_back(value(route, route.time()));
+    }
+    return values;
+}
+
+bool firstReaching(const nbv::EpisodeResult &result, double coverage, double &time_s, double &path_length_m)
+{
+    for (const nbv::CoverageSample &sample : result.coverage_log)
+        if (sample.coverage >= coverage)
+        {
+            time_s = sample.time_s;
+            path_length_m = sample.path_length_m;
+            return true;
+        }
+    return false;
+}
+
+}  // namespace nbv_apps

@@ -1,0 +1,133 @@
+// nbv_reference_route: the full-knowledge reference route of a map, the yardstick for exploration (see
+// nbv/sim/ReferenceRoute.hpp): its length and time to 90 % and 99 % of the observable area, and its pictures.
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "DefaultMap.hpp"
+#include "EpisodeSetup.hpp"
+#include "OptionParsing.hpp"
+#include "nbv/io/WorldLoader.hpp"
+#include "nbv/report/MapRenderer.hpp"
+#include "nbv/sim/ReferenceRoute.hpp"
+
+namespace
+{
+struct ReferenceOptions
+{
+    std::string map_path;
+    std::optional<nbv::Pose2> start;
+    unsigned int seed{1};
+    nbv::WorldLoadOptions load;
+    std::string out_dir;
+    bool json{false};
+};
+
+/// The reference routes as one JSON object: the map, the start, the observable area, the computation time, and per
+/// share the route's length, time and viewpoints.
+std::string toJson(const std::string &map_path, const nbv::Pose2 &start, const nbv::ReferenceRoutes &reference,
+                   double computation_s)
+{
+    std::ostringstream out;
+    out.precision(10);
+    out << "{\"map\": \"" << map_path << "\", \"start\": [" << start.x_m << ", " << start.y_m << ", "
+        << start.yaw_rad << "], \"observable_area_m2\": " << reference.observable_area_m2
+        << ", \"computation_s\": " << computation_s << ", \"routes\": [";
+    for (std::size_t r = 0; r < reference.routes.size(); ++r)
+    {
+        const nbv::ReferenceRoute &route = reference.routes[r];
+        out << (r ? ", " : "") << "{\"share\": " << route.share << ", \"reached\": " << (route.reached ? "true" : "false")
+            << ", \"seen_share\": " << route.seen_share << ", \"path_length_m\": " << route.path_length_m
+            << ", \"time_s\": " << route.time() << ", \"drive_time_s\": " << route.drive_time_s
+            << ", \"turn_time_s\": " << route.turn_time_s << ", \"viewpoints\": [";
+        for (std::size_t v = 0; v < route.viewpoints.size(); ++v)
+            out << (v ? ", " : "") << "[" << route.viewpoints[v].x() << ", " << route.viewpoints[v].y() << "]";
+        out << "]}";
+    }
+    out << "]}";
+    return out.str();
+}
+
+void writeOutputs(const ReferenceOptions &options, const nbv::World &world, const std::string &name,
+                  const std::string &json, const nbv::ReferenceRoutes &reference)
+{
+    nbv_apps::requireWritableDirectory("--out", options.out_dir);
+    std::ofstream(options.out_dir + "/reference.json") << json << "\n";
+    for (const nbv::ReferenceRoute &route : reference.routes)
+    {
+        char title[160];
+        std::snprintf(title, sizeof title, "%s: reference route to %g %% (%.1f m, %.0f s, %zu viewpoints)",
+                      name.c_str(), route.share * 100.0, route.path_length_m, route.time(), route.viewpoints.size());
+        char file[64];
+        std::snprintf(file, sizeof file, "/route_%g.png", route.share * 100.0);
+        nbv::renderReferenceRoute(world, route, title).writePng(options.out_dir + file);
+    }
+}
+
+int run(const ReferenceOptions &options)
+{
+    const nbv::WorldFile world = nbv::loadWorld(options.map_path, options.load);
+    nbv_apps::EpisodeOverrides overrides;
+    overrides.start = options.start;
+    const nbv::EpisodeConfig config = nbv_apps::episodeConfigFor(world, options.seed, overrides);
+    nbv_apps::requireStartOnMap(world, config, options.start ? "--start" : "the map's start");
+    const auto begin = std::chrono::steady_clock::now();
+    const nbv::ReferenceRoutes reference =
+        nbv::computeReferenceRoutes(world.world, config.start, nbv::referenceRouteConfigFor(config));
+    const double computation_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    const std::string json = toJson(options.map_path, config.start, reference, computation_s);
+    if (!options.out_dir.empty())
+        writeOutputs(options, world.world, std::filesystem::path(options.map_path).stem().string(), json, reference);
+    if (options.json)
+    {
+        std::cout << json << "\n";
+        return 0;
+    }
+    std::printf("%s from (%.2f, %.2f, %.2f): observable area %.1f m^2, computed in %.2f s\n",
+                options.map_path.c_str(), config.start.x_m, config.start.y_m, config.start.yaw_rad,
+                reference.observable_area_m2, computation_s);
+    for (const nbv::ReferenceRoute &route : reference.routes)
+        std::printf("  %g %%: %s, %.1f m, %.1f s (%.1f s driving, %.1f s turning), %zu viewpoints\n",
+                    route.share * 100.0, route.reached ? "seen" : "NOT seen", route.path_length_m, route.time(),
+                    route.drive_time_s, route.turn_time_s, route.viewpoints.size());
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    try
+    {
+        ReferenceOptions options;
+        options.map_path = nbv_apps::defaultMapPath();
+        auto app = nbv_apps::makeCommandLine(
+            "nbv_reference_route",
+            "The route a robot with the ground-truth map would drive to see 90 % and 99 % of the observable area: an "
+            "upper bound on the optimum, not the optimum.");
+        nbv_apps::addOption(*app, "--map", "FILE", options.map_path,
+                            [](const std::string &, const std::string &text) { return text; }, "map (any format)");
+        nbv_apps::addOption(*app, "--start", "X,Y,YAW", options.start, nbv_apps::parsePose,
+                            "start pose (m, m, rad); default the map's start_pose, or one drawn from --seed");
+        nbv_apps::addOption(*app, "--seed", "N", options.seed, nbv_apps::countAtLeast(0),
+                            "seed of a drawn start, as nbv_explore draws it");
+        nbv_apps::addOption(*app, "--cell-size", "M", options.load.cell_size_m, nbv_apps::parsePositive,
+                            "cell size (m) of MovingAI and HouseExpo maps; default the sidecar's, or 0.05");
+        nbv_apps::addOption(*app, "--slice-z", "MIN,MAX", options.load.height_band, nbv_apps::parseHeightBand,
+                            "height band (m) of OctoMap worlds; default the sidecar's, or 0.2,0.5");
+        app->add_option("--out", options.out_dir, "write reference.json and route_90.png, route_99.png here")
+            ->type_name("DIR");
+        app->add_flag("--json", options.json, "print the result as one JSON object");
+        if (!nbv_apps::parseOrPrintHelp(*app, argc, argv))
+            return 0;
+        return run(options);
+    }
+    catch (const std::exception &error)
+    {
+        std::cerr << "nbv_reference_route: " << error.what() << "\n";
+        return 1;
+    }
+}

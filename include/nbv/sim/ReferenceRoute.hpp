@@ -1,0 +1,73 @@
+#pragma once
+
+#include <vector>
+
+#include "nbv/common/LaserScan.hpp"
+#include "nbv/common/RobotModel.hpp"
+#include "nbv/sim/Episode.hpp"
+#include "nbv/sim/ExplorationMetrics.hpp"
+#include "nbv/sim/World.hpp"
+
+namespace nbv
+{
+/// A yardstick for exploration: the route a robot that already holds the ground-truth map would drive to see a share
+/// of the observable area, from the same start, with the same sensor and body.
+///
+/// 1. Cover: viewpoints from the observable area's own lattice (observationViewpoints()), chosen greedily, the one
+///    that sees the most not yet seen observable cells first, after the start, until the share is seen.
+/// 2. Order: an open tour from the start over them by nearest neighbour, 2-opt and Or-opt on shortest lattice path
+///    lengths (8-connected, over the cells where the navigation footprint fits, as A* moves).
+/// 3. Drive: each leg the shortest lattice path, drawn taut (straight segments over such cells only), stop and go:
+///    each straight segment at the robot's limits (accelerate, cruise at the maximum speed, brake), a turn on the
+///    spot at each corner at the angular limits, and at each viewpoint a turn through the laser's blind sector
+///    (360 degrees less the field of view) so that it sees all around, as the cover assumed.
+///
+/// Both the cover and the tour are heuristics and the robot stops where it need not, so the route is a feasible way
+/// to see the share, and its time an upper bound on the best possible, not the optimum. A planner's time over the
+/// reference's says how far it is at most from the best; a ratio below 1 is possible (the reference sees only from
+/// its viewpoints, an explorer sees all along its path).
+struct ReferenceRouteConfig
+{
+    /// The laser's range, the rays it casts and the lattice of viewpoints; the robot radius is the navigation
+    /// footprint's, as for the observable area (observabilityModelFor()).
+    ObservabilityModel observability;
+    RobotConfig robot;   ///< speed and acceleration limits
+    LaserModel laser;    ///< its field of view sets the turn at each viewpoint
+    /// Shares of the observable area (0 .. 1] to compute a route for, one route each.
+    std::vector<double> shares{0.9, 0.99};
+};
+
+/// The configuration for an episode's robot, laser and observable area.
+ReferenceRouteConfig referenceRouteConfigFor(const EpisodeConfig &config);
+
+/// The route to one share of the observable area.
+struct ReferenceRoute
+{
+    double share{0.0};          ///< the share asked for
+    bool reached{false};        ///< whether the viewpoints see it (the laser model may not reach some cells)
+    double seen_share{0.0};     ///< the share the viewpoints see
+    std::vector<Position> viewpoints;  ///< in the order driven, the start first
+    std::vector<Position> path;        ///< the polyline driven, the start first, through every viewpoint
+    double path_length_m{0.0};         ///< its length (m)
+    double drive_time_s{0.0};          ///< time spent on straight segments (s)
+    double turn_time_s{0.0};           ///< time spent turning on the spot, at corners and viewpoints (s)
+    /// The time to drive it and look around at each viewpoint (s).
+    double time() const { return drive_time_s + turn_time_s; }
+};
+
+/// The reference routes over one world from one start.
+struct ReferenceRoutes
+{
+    double observable_area_m2{0.0};     ///< on the world's grid
+    std::vector<ReferenceRoute> routes;  ///< one per share, in the configuration's order
+};
+
+/// Computes one route per share from `start`. Throws std::invalid_argument when the start is not on a free cell or
+/// a share lies outside (0, 1].
+ReferenceRoutes computeReferenceRoutes(const World &world, const Pose2 &start, const ReferenceRouteConfig &config);
+
+/// The time (s) to move `distance` from standing to standing with at most `max_speed` and `max_acceleration` (a
+/// trapezoidal or, for a short move, triangular speed profile); for a turn, an angle and the angular limits.
+double stopToStopTime(double distance, double max_speed, double max_acceleration);
+
+}  // namespace nbv

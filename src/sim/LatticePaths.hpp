@@ -1,0 +1,49 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "nbv/common/GridGeometry.hpp"
+
+namespace nbv
+{
+/// Shortest paths over the passable cells of a grid, as the global planner moves: 8-connected, a diagonal step only
+/// where both cells beside it are passable, steps of one cell or its diagonal. The reference route measures its legs
+/// with it on the ground truth, where every cell is known, so the plain shortest path is what a robot with the map
+/// would drive (AStarPlanner adds a comfort cost near walls, which a route of least time has no use for).
+class LatticePaths
+{
+public:
+    /// `passable` holds one flag per cell of `grid` (reachableWorldCells()); `grid` must outlive the object. Cells on
+    /// the grid's edge never count as passable (no robot fits there: beyond the edge is wall), so that a search never
+    /// steps outside.
+    LatticePaths(const GridGeometry &grid, const std::vector<std::uint8_t> &passable);
+
+    /// The path lengths (m) from cell `source` to each of `targets` (linear indices), +infinity for one that cannot
+    /// be reached. One Dijkstra search that stops when every target is settled.
+    std::vector<double> distancesTo(std::size_t source, const std::vector<std::size_t> &targets) const;
+    /// A shortest path of cells from `source` to `target`, both included; empty when there is none.
+    std::vector<std::size_t> path(std::size_t source, std::size_t target) const;
+    /// The path drawn taut: from each corner, the next corner is the furthest cell of the path that a straight
+    /// segment over passable cells only reaches. Never longer than the path; its ends are the path's cell centres.
+    std::vector<Position> straightened(const std::vector<std::size_t> &cells) const;
+
+private:
+    /// Settles cells from `source` in order of distance until `done(cell)` says stop; returns the cell it stopped
+    /// at, or -1 when the passable region ran out. A* towards `goal` when one is given, Dijkstra otherwise.
+    template <typename Done>
+    std::int64_t search(std::size_t source, std::int64_t goal, Done &&done) const;
+    bool passable(std::size_t cell) const { return passable_[cell] != 0; }
+    bool segmentIsPassable(const Position &from_m, const Position &to_m) const;
+
+    const GridGeometry &grid_;
+    std::vector<std::uint8_t> passable_;
+    mutable std::vector<float> cost_cells_;
+    mutable std::vector<std::int64_t> parent_;
+    std::ptrdiff_t row_{0};  // the linear step from a cell to the one above it
+    mutable std::vector<std::uint32_t> stamp_;
+    mutable std::vector<std::uint8_t> closed_;
+    mutable std::uint32_t search_id_{0};
+};
+
+}  // namespace nbv

@@ -1,0 +1,203 @@
+#include "nbv/sim/ReferenceRoute.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "LatticePaths.hpp"
+#include "TourOrder.hpp"
+#include "ViewpointCover.hpp"
+
+namespace nbv
+{
+namespace
+{
+/// Adds up a route driven stop and go: straight segments at the linear limits, turns on the spot at the angular
+/// ones, and at each viewpoint a turn through the laser's blind sector.
+class RouteDriver
+{
+public:
+    RouteDriver(const Pose2 &start, const ReferenceRouteConfig &config)
+      : robot_(config.robot)
+      , scan_turn_rad_(std::max(0.0, 2.0 * M_PI - config.laser.field_of_view_rad))
+      , heading_rad_(start.yaw_rad)
+    {
+    }
+
+    /// Looks all around here, before moving on.
+    void lookAround() { scan_pending_ = true; }
+
+    /// Drives straight from `from_m` to `to_m`, turning towards it first.
+    void drive(ReferenceRoute &route, const Position &from_m, const Position &to_m)
+    {
+        const Position step = to_m - from_m;
+        const double length_m = step.norm();
+        if (length_m <= 0.0)
+            return;
+        turnTo(route, std::atan2(step.y(), step.x()));
+        route.drive_time_s += stopToStopTime(length_m, robot_.max_linear_speed_mps, robot_.max_linear_acceleration_mps2);
+        route.path_length_m += length_m;
+    }
+
+    /// Ends the route: the last look around.
+    void finish(ReferenceRoute &route)
+    {
+        if (scan_pending_)
+            route.turn_time_s += turnTime(scan_turn_rad_);
+        scan_pending_ = false;
+    }
+
+private:
+    double turnTime(double angle_rad) const
+    {
+        return stopToStopTime(angle_rad, robot_.max_angular_speed_radps, robot_.max_angular_acceleration_radps2);
+    }
+
+    /// The turn to `heading_rad`; after a look around, which way it turned is chosen to leave the shorter turn.
+    void turnTo(ReferenceRoute &route, double heading_rad)
+    {
+        double turn_rad = std::abs(wrapAngle(heading_rad - heading_rad_));
+        if (scan_pending_)
+        {
+            route.turn_time_s += turnTime(scan_turn_rad_);
+            turn_rad = std::min(std::abs(wrapAngle(heading_rad - heading_rad_ - scan_turn_rad_)),
+                                std::abs(wrapAngle(heading_rad - heading_rad_ + scan_turn_rad_)));
+            scan_pending_ = false;
+        }
+        route.turn_time_s += turnTime(turn_rad);
+        heading_rad_ = heading_rad;
+    }
+
+    RobotConfig robot_;
+    double scan_turn_rad_;
+    double heading_rad_;
+    bool scan_pending_{false};
+};
+
+/// Shortest lattice path lengths between every two of `cells` (m).
+std::vector<std::vector<double>> distanceMatrix(const LatticePaths &paths, const std::vector<std::size_t> &cells)
+{
+    const std::size_t n = cells.size();
+    std::vector<std::vector<double>> cost(n, std::vector<double>(n, 0.0));
+    for (std::size_t i = 0; i + 1 < n; ++i)
+    {
+        const std::vector<std::size_t> later(cells.begin() + static_cast<std::ptrdiff_t>(i) + 1, cells.end());
+        const std::vector<double> distances = paths.distancesTo(cells[i], later);
+        for (std::size_t j = i + 1; j < n; ++j)
+            cost[i][j] = cost[j][i] = distances[j - i - 1];
+    }
+    return cost;
+}
+
+/// The first `count` rows and columns of `cost`.
+std::vector<std::vector<double>> leadingBlock(const std::vector<std::vector<double>> &cost, std::size_t count)
+{
+    std::vector<std::vector<double>> block(count);
+    for (std::size_t i = 0; i < count; ++i)
+        block[i].assign(cost[i].begin(), cost[i].begin() + static_cast<std::ptrdiff_t>(count));
+    return block;
+}
+
+/// Drives the viewpoints `cells` (the start first) in the order `tour`, each leg the taut shortest lattice path.
+void driveTour(const LatticePaths &paths, const GridGeometry &grid, const std::vector<std::size_t> &cells,
+               const std::vector<std::size_t> &tour, RouteDriver driver, ReferenceRoute &route)
+{
+    route.path = {grid.centerOf(grid.indexOfLinear(cells[tour.front()]))};
+    for (std::size_t k = 0; k < tour.size(); ++k)
+    {
+        route.viewpoints.push_back(grid.centerOf(grid.indexOfLinear(cells[tour[k]])));
+        driver.lookAround();
+        if (k + 1 == tour.size())
+            break;
+        const std::vector<Position> corners = paths.straightened(paths.path(cells[tour[k]], cells[tour[k + 1]]));
+        for (std::size_t c = 1; c < corners.size(); ++c)
+        {
+            driver.drive(route, route.path.back(), corners[c]);
+            route.path.push_back(corners[c]);
+        }
+    }
+    driver.finish(route);
+}
+
+void requireUsable(const World &world, const Index &start, const ReferenceRouteConfig &config)
+{
+    if (world.isWall(start))
+        throw std::invalid_argument("reference route: the start is not on a free cell of the world");
+    for (const double share : config.shares)
+        if (!(share > 0.0 && share <= 1.0))
+            throw std::invalid_argument("reference route: share " + std::to_string(share) + " is not in (0, 1]");
+}
+
+}  // namespace
+
+ReferenceRouteConfig referenceRouteConfigFor(const EpisodeConfig &config)
+{
+    ReferenceRouteConfig route_config;
+    route_config.observability = observabilityModelFor(config);
+    route_config.robot = config.robot;
+    route_config.laser = config.laser;
+    return route_config;
+}
+
+double stopToStopTime(double distance, double max_speed, double max_acceleration)
+{
+    if (!(distance > 0.0))
+        return 0.0;
+    if (!(max_acceleration > 0.0) || std::isinf(max_acceleration))
+        return distance / max_speed;
+    // Accelerating to the top speed and braking from it takes max_speed^2 / max_acceleration of the distance.
+    if (distance >= max_speed * max_speed / max_acceleration)
+        return distance / max_speed + max_speed / max_acceleration;
+    return 2.0 * std::sqrt(distance / max_acceleration);
+}
+
+ReferenceRoutes computeReferenceRoutes(const World &world, const Pose2 &start, const ReferenceRouteConfig &config)
+{
+    const GridGeometry &grid = world.geometry();
+    const Index start_cell = grid.indexOf(start.position());
+    requireUsable(world, start_cell, config);
+    const std::vector<std::uint8_t> reachable =
+        reachableWorldCells(world, start_cell, config.observability.robot_radius_m);
+    const std::vector<Position> candidates = observationViewpoints(grid, start_cell, reachable, config.observability);
+
+    // 1. Cover: the start's view, then greedy picks; the larger shares continue the smaller ones' picks.
+    ViewpointCover cover(world, reachable, candidates, config.observability);
+    cover.take(0);
+    std::vector<std::size_t> chosen{0};
+    std::vector<double> shares = config.shares;
+    std::sort(shares.begin(), shares.end());
+    std::vector<std::size_t> chosen_count;
+    std::vector<std::size_t> covered_at;
+    for (const double share : shares)
+    {
+        const auto target = static_cast<std::size_t>(std::ceil(share * static_cast<double>(cover.observableCells())));
+        const std::vector<std::size_t> taken = cover.takeUntil(target);
+        chosen.insert(chosen.end(), taken.begin(), taken.end());
+        chosen_count.push_back(chosen.size());
+        covered_at.push_back(cover.coveredCells());
+    }
+    std::vector<std::size_t> cells;
+    for (const std::size_t index : chosen)
+        cells.push_back(grid.linear(grid.indexOf(candidates[index])));
+
+    // 2 and 3. Order and drive, one tour per share over the viewpoints its cover chose.
+    const LatticePaths paths(grid, reachable);
+    const std::vector<std::vector<double>> cost = distanceMatrix(paths, cells);
+    ReferenceRoutes result;
+    result.observable_area_m2 = static_cast<double>(cover.observableCells()) * grid.cellArea();
+    for (const double share : config.shares)
+    {
+        const std::size_t k = static_cast<std::size_t>(std::find(shares.begin(), shares.end(), share) - shares.begin());
+        ReferenceRoute route;
+        route.share = share;
+        route.seen_share = static_cast<double>(covered_at[k]) / static_cast<double>(cover.observableCells());
+        route.reached = route.seen_share >= share;
+        const std::vector<std::size_t> tour = shortOpenTour(leadingBlock(cost, chosen_count[k]));
+        driveTour(paths, grid, cells, tour, RouteDriver(start, config), route);
+        result.routes.push_back(route);
+    }
+    return result;
+}
+
+}  // namespace nbv
