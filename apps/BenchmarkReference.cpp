@@ -88,8 +88,8 @@ std::vector<std::string> referenceValues(const nbv::ReferenceRoutes &routes)
     std::vector<std::string> values;
     for (const nbv::ReferenceRoute &route : routes.routes)
     {
-        values.push_back(value(route, route.path_length_m));
-        values.push_back(value(route, route.time()));
+        values.push_back(value(route, route.path_length_to_share_m));
+        values.push_back(value(route, route.time_to_share_s));
     }
     return values;
 }

@@ -566,8 +566,8 @@ void printReferenceSummary(const nbv_apps::BenchmarkOptions &options, const std:
         for (const nbv::ReferenceRoutes *each : routes)
             if (each->routes[r].reached)
             {
-                lengths.push_back(each->routes[r].path_length_m);
-                times.push_back(each->routes[r].time());
+                lengths.push_back(each->routes[r].path_length_to_share_m);
+                times.push_back(each->routes[r].time_to_share_s);
             }
         std::printf(" %g %%: %.1f m, %.0f s;", routes.front()->routes[r].share * 100.0, meanOf(lengths).first,
                     meanOf(times).first);
@@ -584,8 +584,8 @@ void printReferenceSummary(const nbv_apps::BenchmarkOptions &options, const std:
             double time_s = 0.0, path_m = 0.0;
             if (reference.reached && nbv_apps::firstReaching(*trial->result, reference.share, time_s, path_m))
             {
-                time_ratios.push_back(time_s / reference.time());
-                path_ratios.push_back(path_m / reference.path_length_m);
+                time_ratios.push_back(time_s / reference.time_to_share_s);
+                path_ratios.push_back(path_m / reference.path_length_to_share_m);
             }
         }
         if (!ran.empty())

@@ -40,7 +40,9 @@ std::string toJson(const std::string &map_path, const nbv::Pose2 &start, const n
     {
         const nbv::ReferenceRoute &route = reference.routes[r];
         out << (r ? ", " : "") << "{\"share\": " << route.share << ", \"reached\": " << (route.reached ? "true" : "false")
-            << ", \"seen_share\": " << route.seen_share << ", \"path_length_m\": " << route.path_length_m
+            << ", \"seen_share\": " << route.seen_share << ", \"time_to_share_s\": " << route.time_to_share_s
+            << ", \"path_length_to_share_m\": " << route.path_length_to_share_m
+            << ", \"path_length_m\": " << route.path_length_m
             << ", \"time_s\": " << route.time() << ", \"drive_time_s\": " << route.drive_time_s
             << ", \"turn_time_s\": " << route.turn_time_s << ", \"viewpoints\": [";
         for (std::size_t v = 0; v < route.viewpoints.size(); ++v)
@@ -59,8 +61,9 @@ void writeOutputs(const ReferenceOptions &options, const nbv::World &world, cons
     for (const nbv::ReferenceRoute &route : reference.routes)
     {
         char title[160];
-        std::snprintf(title, sizeof title, "%s: reference route to %g %% (%.1f m, %.0f s, %zu viewpoints)",
-                      name.c_str(), route.share * 100.0, route.path_length_m, route.time(), route.viewpoints.size());
+        std::snprintf(title, sizeof title, "%s: reference route to %g %%: seen after %.1f m, %.0f s (%zu viewpoints)",
+                      name.c_str(), route.share * 100.0, route.path_length_to_share_m, route.time_to_share_s,
+                      route.viewpoints.size());
         char file[64];
         std::snprintf(file, sizeof file, "/route_%g.png", route.share * 100.0);
         nbv::renderReferenceRoute(world, route, title).writePng(options.out_dir + file);
@@ -90,9 +93,11 @@ int run(const ReferenceOptions &options)
                 options.map_path.c_str(), config.start.x_m, config.start.y_m, config.start.yaw_rad,
                 reference.observable_area_m2, computation_s);
     for (const nbv::ReferenceRoute &route : reference.routes)
-        std::printf("  %g %%: %s, %.1f m, %.1f s (%.1f s driving, %.1f s turning), %zu viewpoints\n",
-                    route.share * 100.0, route.reached ? "seen" : "NOT seen", route.path_length_m, route.time(),
-                    route.drive_time_s, route.turn_time_s, route.viewpoints.size());
+        std::printf("  %g %%: %s after %.1f m and %.1f s; the whole route %.1f m, %.1f s (%.1f s driving, %.1f s "
+                    "turning), %zu viewpoints\n",
+                    route.share * 100.0, route.reached ? "seen" : "NOT seen", route.path_length_to_share_m,
+                    route.time_to_share_s, route.path_length_m, route.time(), route.drive_time_s, route.turn_time_s,
+                    route.viewpoints.size());
     return 0;
 }
 

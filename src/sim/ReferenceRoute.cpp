@@ -13,8 +13,42 @@ namespace nbv
 {
 namespace
 {
+/// Where the robot looks along the route: ahead with the laser's field of view while it drives, all around after
+/// each look around at a viewpoint.
+struct Sighting
+{
+    double time_s;
+    double path_length_m;
+    Position at_m;
+    double heading_rad;
+    bool all_around;
+};
+
+/// Robot and laser sample the route about this often while driving (m): every 1.7 s at 0.3 m/s.
+constexpr double kSightingSpacing_m = 0.5;
+
+/// The time (s) from standstill to `distance` along a move at the limits, before braking.
+double timeFromStandstill(double distance, double max_speed, double max_acceleration)
+{
+    const double ramp = 0.5 * max_speed * max_speed / max_acceleration;
+    if (distance <= ramp)
+        return std::sqrt(2.0 * distance / max_acceleration);
+    return max_speed / max_acceleration + (distance - ramp) / max_speed;
+}
+
+/// The time (s) at `distance` into a stop-to-stop move of `length` (symmetric: braking mirrors accelerating).
+double timeAlong(double distance, double length, double max_speed, double max_acceleration)
+{
+    if (!(max_acceleration > 0.0) || std::isinf(max_acceleration))
+        return distance / max_speed;
+    if (distance <= 0.5 * length)
+        return timeFromStandstill(distance, max_speed, max_acceleration);
+    return stopToStopTime(length, max_speed, max_acceleration) -
+           timeFromStandstill(length - distance, max_speed, max_acceleration);
+}
+
 /// Adds up a route driven stop and go: straight segments at the linear limits, turns on the spot at the angular
-/// ones, and at each viewpoint a turn through the laser's blind sector.
+/// ones, and at each viewpoint a turn through the laser's blind sector; and records where the robot looks.
 class RouteDriver
 {
 public:
@@ -25,10 +59,15 @@ public:
     {
     }
 
-    /// Looks all around here, before moving on.
-    void lookAround() { scan_pending_ = true; }
+    /// Turns on the spot through the blind sector, and so has seen all around `at_m`.
+    void lookAround(ReferenceRoute &route, const Position &at_m)
+    {
+        route.turn_time_s += turnTime(scan_turn_rad_);
+        sightings_.push_back({route.time(), route.path_length_m, at_m, heading_rad_, true});
+        turned_around_ = true;
+    }
 
-    /// Drives straight from `from_m` to `to_m`, turning towards it first.
+    /// Drives straight from `from_m` to `to_m`, turning towards it first, looking ahead on the way.
     void drive(ReferenceRoute &route, const Position &from_m, const Position &to_m)
     {
         const Position step = to_m - from_m;
@@ -36,17 +75,18 @@ public:
         if (length_m <= 0.0)
             return;
         turnTo(route, std::atan2(step.y(), step.x()));
-        route.drive_time_s += stopToStopTime(length_m, robot_.max_linear_speed_mps, robot_.max_linear_acceleration_mps2);
+        const double v = robot_.max_linear_speed_mps, a = robot_.max_linear_acceleration_mps2;
+        for (double along_m = kSightingSpacing_m; along_m < length_m + kSightingSpacing_m; along_m += kSightingSpacing_m)
+        {
+            const double at_m = std::min(along_m, length_m);
+            sightings_.push_back({route.time() + timeAlong(at_m, length_m, v, a), route.path_length_m + at_m,
+                                  from_m + step * (at_m / length_m), heading_rad_, false});
+        }
+        route.drive_time_s += stopToStopTime(length_m, v, a);
         route.path_length_m += length_m;
     }
 
-    /// Ends the route: the last look around.
-    void finish(ReferenceRoute &route)
-    {
-        if (scan_pending_)
-            route.turn_time_s += turnTime(scan_turn_rad_);
-        scan_pending_ = false;
-    }
+    const std::vector<Sighting> &sightings() const { return sightings_; }
 
 private:
     double turnTime(double angle_rad) const
@@ -58,13 +98,10 @@ private:
     void turnTo(ReferenceRoute &route, double heading_rad)
     {
         double turn_rad = std::abs(wrapAngle(heading_rad - heading_rad_));
-        if (scan_pending_)
-        {
-            route.turn_time_s += turnTime(scan_turn_rad_);
+        if (turned_around_)
             turn_rad = std::min(std::abs(wrapAngle(heading_rad - heading_rad_ - scan_turn_rad_)),
                                 std::abs(wrapAngle(heading_rad - heading_rad_ + scan_turn_rad_)));
-            scan_pending_ = false;
-        }
+        turned_around_ = false;
         route.turn_time_s += turnTime(turn_rad);
         heading_rad_ = heading_rad;
     }
@@ -72,8 +109,45 @@ private:
     RobotConfig robot_;
     double scan_turn_rad_;
     double heading_rad_;
-    bool scan_pending_{false};
+    bool turned_around_{false};
+    std::vector<Sighting> sightings_;
 };
+
+/// When, along the sightings, the robot has seen `target_cells` observable cells: sets the route's time and path
+/// length to its share (left at the whole route's when it never does).
+void findWhenSeen(const World &world, const ViewpointCover &cover, const ReferenceRouteConfig &config,
+                  const std::vector<Sighting> &sightings, std::size_t target_cells, ReferenceRoute &route)
+{
+    route.time_to_share_s = route.time();
+    route.path_length_to_share_m = route.path_length_m;
+    const ObservabilityModel &model = config.observability;
+    const double step_rad = 2.0 * M_PI / model.ray_count;
+    const int rays_ahead = static_cast<int>(std::floor(config.laser.field_of_view_rad / step_rad)) + 1;
+    std::vector<std::uint8_t> seen(world.geometry().cellCount(), 0);
+    std::size_t seen_cells = 0;
+    const auto see = [&](std::size_t cell)
+    {
+        if (!seen[cell] && cover.isObservable(cell))
+        {
+            seen[cell] = 1;
+            ++seen_cells;
+        }
+    };
+    for (const Sighting &sighting : sightings)
+    {
+        if (sighting.all_around)
+            forEachVisibleCell(world, sighting.at_m, model, see);
+        else
+            forEachCellAlongRays(world, sighting.at_m, sighting.heading_rad - 0.5 * config.laser.field_of_view_rad,
+                                 step_rad, std::min(rays_ahead, model.ray_count), model.sensor_range_m, see);
+        if (seen_cells >= target_cells)
+        {
+            route.time_to_share_s = sighting.time_s;
+            route.path_length_to_share_m = sighting.path_length_m;
+            return;
+        }
+    }
+}
 
 /// Shortest lattice path lengths between every two of `cells` (m).
 std::vector<std::vector<double>> distanceMatrix(const LatticePaths &paths, const std::vector<std::size_t> &cells)
@@ -99,15 +173,17 @@ std::vector<std::vector<double>> leadingBlock(const std::vector<std::vector<doub
     return block;
 }
 
-/// Drives the viewpoints `cells` (the start first) in the order `tour`, each leg the taut shortest lattice path.
-void driveTour(const LatticePaths &paths, const GridGeometry &grid, const std::vector<std::size_t> &cells,
-               const std::vector<std::size_t> &tour, RouteDriver driver, ReferenceRoute &route)
+/// Drives the viewpoints `cells` (the start first) in the order `tour`, each leg the taut shortest lattice path;
+/// returns where the robot looked.
+std::vector<Sighting> driveTour(const LatticePaths &paths, const GridGeometry &grid,
+                                const std::vector<std::size_t> &cells, const std::vector<std::size_t> &tour,
+                                RouteDriver driver, ReferenceRoute &route)
 {
     route.path = {grid.centerOf(grid.indexOfLinear(cells[tour.front()]))};
     for (std::size_t k = 0; k < tour.size(); ++k)
     {
         route.viewpoints.push_back(grid.centerOf(grid.indexOfLinear(cells[tour[k]])));
-        driver.lookAround();
+        driver.lookAround(route, route.viewpoints.back());
         if (k + 1 == tour.size())
             break;
         const std::vector<Position> corners = paths.straightened(paths.path(cells[tour[k]], cells[tour[k + 1]]));
@@ -117,7 +193,7 @@ void driveTour(const LatticePaths &paths, const GridGeometry &grid, const std::v
             route.path.push_back(corners[c]);
         }
     }
-    driver.finish(route);
+    return driver.sightings();
 }
 
 void requireUsable(const World &world, const Index &start, const ReferenceRouteConfig &config)
@@ -169,9 +245,11 @@ ReferenceRoutes computeReferenceRoutes(const World &world, const Pose2 &start, c
     std::sort(shares.begin(), shares.end());
     std::vector<std::size_t> chosen_count;
     std::vector<std::size_t> covered_at;
+    std::vector<std::size_t> targets;
     for (const double share : shares)
     {
         const auto target = static_cast<std::size_t>(std::ceil(share * static_cast<double>(cover.observableCells())));
+        targets.push_back(target);
         const std::vector<std::size_t> taken = cover.takeUntil(target);
         chosen.insert(chosen.end(), taken.begin(), taken.end());
         chosen_count.push_back(chosen.size());
@@ -194,7 +272,8 @@ ReferenceRoutes computeReferenceRoutes(const World &world, const Pose2 &start, c
         route.seen_share = static_cast<double>(covered_at[k]) / static_cast<double>(cover.observableCells());
         route.reached = route.seen_share >= share;
         const std::vector<std::size_t> tour = shortOpenTour(leadingBlock(cost, chosen_count[k]));
-        driveTour(paths, grid, cells, tour, RouteDriver(start, config), route);
+        const std::vector<Sighting> sightings = driveTour(paths, grid, cells, tour, RouteDriver(start, config), route);
+        findWhenSeen(world, cover, config, sightings, targets[k], route);
         result.routes.push_back(route);
     }
     return result;

@@ -21,6 +21,8 @@ public:
 
     /// How many world cells are observable: seen from some candidate, or reachable.
     std::size_t observableCells() const { return observable_cells_; }
+    /// True for an observable world cell (linear index).
+    bool isObservable(std::size_t cell) const { return observable_[cell] != 0; }
     /// How many of them the viewpoints taken so far see.
     std::size_t coveredCells() const { return covered_cells_; }
     /// Takes candidate `index` (the robot's start, which it sees from anyway).

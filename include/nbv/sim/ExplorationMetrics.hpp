@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nbv/common/LaserScan.hpp"
@@ -36,18 +37,20 @@ std::vector<Position> observationViewpoints(const GridGeometry &world_grid, cons
                                             const std::vector<std::uint8_t> &reachable,
                                             const ObservabilityModel &model);
 
-/// Calls `visit(cell)` with the linear index of every world cell the model's laser sees from `origin_m` all around:
-/// the cells along each of its rays up to the wall cell that stops it. A cell may come more than once.
+/// Calls `visit(cell)` with the linear index of every world cell that `ray_count` rays from `origin_m`, the first at
+/// `first_angle_rad` and each next `step_rad` further counter-clockwise, see within `range_m`: the cells along each
+/// ray up to the wall cell that stops it. A cell may come more than once.
 template <typename Visitor>
-void forEachVisibleCell(const World &world, const Position &origin_m, const ObservabilityModel &model, Visitor &&visit)
+void forEachCellAlongRays(const World &world, const Position &origin_m, double first_angle_rad, double step_rad,
+                          int ray_count, double range_m, Visitor &&visit)
 {
-    const double step_rad = 2.0 * M_PI / model.ray_count;
-    for (int ray = 0; ray < model.ray_count; ++ray)
+    for (int ray = 0; ray < ray_count; ++ray)
     {
-        const Position direction(std::cos(ray * step_rad), std::sin(ray * step_rad));
-        const double hit_m = world.castRay(origin_m, direction, model.sensor_range_m);
+        const double angle_rad = first_angle_rad + ray * step_rad;
+        const Position direction(std::cos(angle_rad), std::sin(angle_rad));
+        const double hit_m = world.castRay(origin_m, direction, range_m);
         // A hair past the hit point lies in the wall cell that stopped the ray.
-        const double reach_m = std::isfinite(hit_m) ? hit_m + 1e-6 : model.sensor_range_m;
+        const double reach_m = std::isfinite(hit_m) ? hit_m + 1e-6 : range_m;
         traverseRayInGrid(world.geometry(), origin_m, origin_m + reach_m * direction,
                           [&](std::size_t cell)
                           {
@@ -55,6 +58,14 @@ void forEachVisibleCell(const World &world, const Position &origin_m, const Obse
                               return true;
                           });
     }
+}
+
+/// The cells the model's laser sees from `origin_m` all around (forEachCellAlongRays with its rays from angle 0).
+template <typename Visitor>
+void forEachVisibleCell(const World &world, const Position &origin_m, const ObservabilityModel &model, Visitor &&visit)
+{
+    forEachCellAlongRays(world, origin_m, 0.0, 2.0 * M_PI / model.ray_count, model.ray_count, model.sensor_range_m,
+                         std::forward<Visitor>(visit));
 }
 
 /// What the robot could ever see: the cells in line of sight, within the sensor's range, of some place its body fits

@@ -21,6 +21,8 @@ namespace nbv
 ///    each straight segment at the robot's limits (accelerate, cruise at the maximum speed, brake), a turn on the
 ///    spot at each corner at the angular limits, and at each viewpoint a turn through the laser's blind sector
 ///    (360 degrees less the field of view) so that it sees all around, as the cover assumed.
+/// 4. Watch: what the laser sees on the way (its field of view ahead, every 0.5 m) and all around at the viewpoints,
+///    with the model's rays; the reference time and path are those at which the share is first seen.
 ///
 /// Both the cover and the tour are heuristics and the robot stops where it need not, so the route is a feasible way
 /// to see the share, and its time an upper bound on the best possible, not the optimum. A planner's time over the
@@ -51,8 +53,13 @@ struct ReferenceRoute
     double path_length_m{0.0};         ///< its length (m)
     double drive_time_s{0.0};          ///< time spent on straight segments (s)
     double turn_time_s{0.0};           ///< time spent turning on the spot, at corners and viewpoints (s)
-    /// The time to drive it and look around at each viewpoint (s).
+    /// The time to drive it all and look around at each viewpoint (s).
     double time() const { return drive_time_s + turn_time_s; }
+    /// When the robot has first seen the share on the way (s): counting what the laser sees ahead of it every 0.5 m
+    /// of driving as well as all around at each viewpoint, it sees the share before the end. The reference time.
+    double time_to_share_s{0.0};
+    /// How far it has driven by then (m): the reference path length.
+    double path_length_to_share_m{0.0};
 };
 
 /// The reference routes over one world from one start.
