@@ -572,8 +572,7 @@ void printReferenceSummary(const nbv_apps::BenchmarkOptions &options, const std:
         std::printf(" %g %%: %.1f m, %.0f s;", routes.front()->routes[r].share * 100.0, meanOf(lengths).first,
                     meanOf(times).first);
     }
-    std::printf("
-");
+    std::printf("\n");
     for (std::size_t planner = 0; planner < options.planners.size(); ++planner)
     {
         std::vector<double> time_ratios, path_ratios;
@@ -588,10 +587,14 @@ void printReferenceSummary(const nbv_apps::BenchmarkOptions &options, const std:
                 path_ratios.push_back(path_m / reference.path_length_to_share_m);
             }
         }
-        if (!ran.empty())
-            std::printf("  %-18s  to 90 %%: %zu/%zu reached, time %.2f x and path %.2f x the reference\n",
-                        options.planners[planner].c_str(), time_ratios.size(), ran.size(), meanOf(time_ratios).first,
-                        meanOf(path_ratios).first);
+        if (ran.empty())
+            continue;
+        std::printf("  %-18s  to 90 %%: %zu/%zu reached", options.planners[planner].c_str(), time_ratios.size(),
+                    ran.size());
+        if (!time_ratios.empty())
+            std::printf(", time %.2f x and path %.2f x the reference's (mean of the trials' ratios)",
+                        meanOf(time_ratios).first, meanOf(path_ratios).first);
+        std::printf("\n");
     }
 }
 
@@ -600,7 +603,7 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
     nbv_apps::requireWritableDirectory("--out", options.out_dir);
     const SweepMaps sweep_maps = loadMaps(options);
     const std::vector<BenchmarkMap> &maps = sweep_maps.maps;
-    SweepRecord sweep{command_line, checkPlanners(options, maps.front().config), trialList(options, maps.size()), 0.0};
+    SweepRecord sweep{command_line, checkPlanners(options, maps.front().config), trialList(options, maps.size()), 0.0, {}};
     const unsigned int jobs = workerCount(options);
     computeReferences(maps, sweep.trials, jobs, sweep.references);
     sweep.total_s = runTrials(options, maps, jobs, sweep.trials);

@@ -26,6 +26,8 @@ struct Sighting
 
 /// Robot and laser sample the route about this often while driving (m): every 1.7 s at 0.3 m/s.
 constexpr double kSightingSpacing_m = 0.5;
+/// Sightings during a look around, before the last (all around), the first where it stands before turning.
+constexpr int kSweepSightings = 4;
 
 /// The time (s) from standstill to `distance` along a move at the limits, before braking.
 double timeFromStandstill(double distance, double max_speed, double max_acceleration)
@@ -52,16 +54,31 @@ double timeAlong(double distance, double length, double max_speed, double max_ac
 class RouteDriver
 {
 public:
-    RouteDriver(const Pose2 &start, const ReferenceRouteConfig &config)
-      : robot_(config.robot)
+    /// Without `look_around` the robot only stops at each viewpoint, seeing what its laser sees ahead.
+    RouteDriver(const Pose2 &start, const ReferenceRouteConfig &config, bool look_around)
+      : look_around_(look_around)
+      , robot_(config.robot)
       , scan_turn_rad_(std::max(0.0, 2.0 * M_PI - config.laser.field_of_view_rad))
       , heading_rad_(start.yaw_rad)
     {
     }
 
-    /// Turns on the spot through the blind sector, and so has seen all around `at_m`.
+    /// Turns on the spot through the blind sector, looking as it turns, and so has seen all around `at_m`.
     void lookAround(ReferenceRoute &route, const Position &at_m)
     {
+        if (!look_around_)
+        {
+            sightings_.push_back({route.time(), route.path_length_m, at_m, heading_rad_, false});
+            return;
+        }
+        const double start_s = route.time();
+        const double w = robot_.max_angular_speed_radps, alpha = robot_.max_angular_acceleration_radps2;
+        for (int k = 0; k < kSweepSightings; ++k)
+        {
+            const double turned_rad = scan_turn_rad_ * k / kSweepSightings;
+            sightings_.push_back({start_s + timeAlong(turned_rad, scan_turn_rad_, w, alpha), route.path_length_m, at_m,
+                                  heading_rad_ + turned_rad, false});
+        }
         route.turn_time_s += turnTime(scan_turn_rad_);
         sightings_.push_back({route.time(), route.path_length_m, at_m, heading_rad_, true});
         turned_around_ = true;
@@ -76,7 +93,7 @@ public:
             return;
         turnTo(route, std::atan2(step.y(), step.x()));
         const double v = robot_.max_linear_speed_mps, a = robot_.max_linear_acceleration_mps2;
-        for (double along_m = kSightingSpacing_m; along_m < length_m + kSightingSpacing_m; along_m += kSightingSpacing_m)
+        for (double along_m = 0.0; along_m < length_m + kSightingSpacing_m; along_m += kSightingSpacing_m)
         {
             const double at_m = std::min(along_m, length_m);
             sightings_.push_back({route.time() + timeAlong(at_m, length_m, v, a), route.path_length_m + at_m,
@@ -106,6 +123,7 @@ private:
         heading_rad_ = heading_rad;
     }
 
+    bool look_around_;
     RobotConfig robot_;
     double scan_turn_rad_;
     double heading_rad_;
@@ -114,8 +132,8 @@ private:
 };
 
 /// When, along the sightings, the robot has seen `target_cells` observable cells: sets the route's time and path
-/// length to its share (left at the whole route's when it never does).
-void findWhenSeen(const World &world, const ViewpointCover &cover, const ReferenceRouteConfig &config,
+/// length to its share (left at the whole route's when it never does); returns whether it does.
+bool findWhenSeen(const World &world, const ViewpointCover &cover, const ReferenceRouteConfig &config,
                   const std::vector<Sighting> &sightings, std::size_t target_cells, ReferenceRoute &route)
 {
     route.time_to_share_s = route.time();
@@ -144,9 +162,10 @@ void findWhenSeen(const World &world, const ViewpointCover &cover, const Referen
         {
             route.time_to_share_s = sighting.time_s;
             route.path_length_to_share_m = sighting.path_length_m;
-            return;
+            return true;
         }
     }
+    return false;
 }
 
 /// Shortest lattice path lengths between every two of `cells` (m).
@@ -267,14 +286,32 @@ ReferenceRoutes computeReferenceRoutes(const World &world, const Pose2 &start, c
     for (const double share : config.shares)
     {
         const std::size_t k = static_cast<std::size_t>(std::find(shares.begin(), shares.end(), share) - shares.begin());
-        ReferenceRoute route;
-        route.share = share;
-        route.seen_share = static_cast<double>(covered_at[k]) / static_cast<double>(cover.observableCells());
-        route.reached = route.seen_share >= share;
         const std::vector<std::size_t> tour = shortOpenTour(leadingBlock(cost, chosen_count[k]));
-        const std::vector<Sighting> sightings = driveTour(paths, grid, cells, tour, RouteDriver(start, config), route);
-        findWhenSeen(world, cover, config, sightings, targets[k], route);
-        result.routes.push_back(route);
+        // The route as the cover planned it, looking all around at each viewpoint, and the same route stopping only
+        // (what the robot saw driving in is mostly what lies behind it): the sooner of the two that sees the share.
+        ReferenceRoute best;
+        for (const bool look_around : {true, false})
+        {
+            ReferenceRoute route;
+            route.share = share;
+            route.looks_around = look_around;
+            const std::vector<Sighting> sightings =
+                driveTour(paths, grid, cells, tour, RouteDriver(start, config, look_around), route);
+            const bool seen = findWhenSeen(world, cover, config, sightings, targets[k], route);
+            if (look_around)
+            {
+                route.seen_share = static_cast<double>(covered_at[k]) / static_cast<double>(cover.observableCells());
+                route.reached = seen || route.seen_share >= share;
+                best = route;
+            }
+            else if (seen && route.time_to_share_s < best.time_to_share_s)
+            {
+                route.seen_share = best.seen_share;
+                route.reached = true;
+                best = route;
+            }
+        }
+        result.routes.push_back(best);
     }
     return result;
 }

@@ -3,8 +3,6 @@
 #include <cmath>
 
 #include "TestMaps.hpp"
-#include "nbv/common/Footprint.hpp"
-#include "nbv/io/WorldLoader.hpp"
 #include "nbv/sim/ReferenceRoute.hpp"
 
 using nbv::Position;
@@ -83,44 +81,53 @@ TEST(ReferenceRoute, CorridorIsDrivenStraightToTheFarEnd)
     EXPECT_GT(route.viewpoints.back().x(), 6.5);
     const double length_m = route.viewpoints.back().x() - 0.55;
     EXPECT_NEAR(route.path_length_m, length_m, 1e-9);
-    // By hand: each leg from standstill to standstill (0.6 s more than at full speed), a look around at every view,
-    // and a turn back to the corridor's heading (120 degrees) after each look around but the last.
+    // By hand: each leg from standstill to standstill (0.6 s more than at full speed); looking around, a turn of
+    // 120 degrees at every view and a turn back to the corridor's heading after each but the last; stopping only,
+    // never a turn (the robot starts facing along the corridor).
     const double legs = static_cast<double>(route.viewpoints.size() - 1);
     EXPECT_NEAR(route.drive_time_s, length_m / 0.3 + 0.6 * legs, 1e-9);
-    EXPECT_NEAR(route.turn_time_s, kLookAround_s * (2.0 * legs + 1.0), 1e-9);
+    EXPECT_NEAR(route.turn_time_s, route.looks_around ? kLookAround_s * (2.0 * legs + 1.0) : 0.0, 1e-9);
+    EXPECT_LE(route.time_to_share_s, route.time());
     // The 90 % route is a part of the way.
     EXPECT_LE(reference.routes.front().path_length_m, route.path_length_m);
 }
 
-TEST(ReferenceRoute, GreedyCoverReachesTheShareOfTheMazesObservableArea)
+TEST(ReferenceRoute, GreedyCoverReachesTheShareOfTheObservableArea)
 {
-    const nbv::WorldFile maze = nbv::loadWorld(std::string(NBV_MAPS_DIR) + "/maze_20x20.yaml");
-    nbv::EpisodeConfig episode;
-    episode.map_resolution_m = maze.world.geometry().resolution();
-    const nbv::ReferenceRouteConfig config = nbv::referenceRouteConfigFor(episode);
-    const nbv::Pose2 start{1.25, 1.0, 0.0};
-    const nbv::ReferenceRoutes reference = nbv::computeReferenceRoutes(maze.world, start, config);
-    const nbv::ObservableArea observable(maze.world, maze.world.geometry(), start.position(), config.observability);
+    // Four 3 x 3 m rooms at 0.1 m, joined by 1 m doors, and a 4 m laser: no view sees everything.
+    std::vector<std::string> rows = nbv_test::filledRows(62, 62, '#');
+    for (int row = 1; row <= 60; ++row)
+        for (int column = 1; column <= 60; ++column)
+            if ((row != 31 && column != 31) || std::abs(row - 15) < 5 || std::abs(row - 46) < 5 ||
+                std::abs(column - 15) < 5)
+                rows[row][column] = '.';
+    const nbv::World world = nbv_test::worldFromRows(rows, 0.1);
+    const nbv::ReferenceRouteConfig config = configWithRange(4.0);
+    const nbv::Pose2 start{1.05, 1.05, 0.0};
+    const nbv::ReferenceRoutes reference = nbv::computeReferenceRoutes(world, start, config);
+    const nbv::ObservableArea observable(world, world.geometry(), start.position(), config.observability);
     EXPECT_DOUBLE_EQ(reference.observable_area_m2, observable.area());
-    const double radius_m = nbv::Footprint(episode.robot.radius_m, episode.map_resolution_m).navigationRadius();
     for (const nbv::ReferenceRoute &route : reference.routes)
     {
         EXPECT_TRUE(route.reached) << route.share;
         EXPECT_GE(route.seen_share, route.share);
-        EXPECT_GT(route.path_length_m, 0.0);
-        // Every point of the path keeps the body clear of the walls (sampled every 2 cm).
+        EXPECT_GT(route.viewpoints.size(), 2u);
+        EXPECT_GT(route.path_length_to_share_m, 0.0);
+        EXPECT_LE(route.path_length_to_share_m, route.path_length_m);
+        EXPECT_LE(route.time_to_share_s, route.time());
+        // Every point of the path keeps the body clear of the walls (sampled every 2 cm), and every viewpoint has
+        // room for the navigation footprint.
         for (std::size_t k = 1; k < route.path.size(); ++k)
         {
             const Position step = route.path[k] - route.path[k - 1];
-            const int samples = static_cast<int>(std::ceil(step.norm() / 0.02));
+            const int samples = std::max(1, static_cast<int>(std::ceil(step.norm() / 0.02)));
             for (int s = 0; s <= samples; ++s)
-                ASSERT_FALSE(maze.world.diskCollides(route.path[k - 1] + step * (s / double(std::max(1, samples))),
-                                                     episode.robot.radius_m));
+                ASSERT_FALSE(world.diskCollides(route.path[k - 1] + step * (s / double(samples)), 0.2));
         }
         for (const Position &viewpoint : route.viewpoints)
-            EXPECT_FALSE(maze.world.diskCollides(viewpoint, radius_m - 1e-9));
+            EXPECT_FALSE(world.diskCollides(viewpoint, config.observability.robot_radius_m - 1e-9));
     }
-    EXPECT_LT(reference.routes[0].path_length_m, reference.routes[1].path_length_m);
+    EXPECT_LT(reference.routes[0].path_length_to_share_m, reference.routes[1].path_length_to_share_m);
 }
 
 TEST(ReferenceRoute, RefusesAStartInAWallOrABadShare)

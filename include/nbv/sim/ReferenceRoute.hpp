@@ -21,8 +21,10 @@ namespace nbv
 ///    each straight segment at the robot's limits (accelerate, cruise at the maximum speed, brake), a turn on the
 ///    spot at each corner at the angular limits, and at each viewpoint a turn through the laser's blind sector
 ///    (360 degrees less the field of view) so that it sees all around, as the cover assumed.
-/// 4. Watch: what the laser sees on the way (its field of view ahead, every 0.5 m) and all around at the viewpoints,
-///    with the model's rays; the reference time and path are those at which the share is first seen.
+/// 4. Watch: what the laser sees on the way (its field of view ahead, every 0.5 m, and while it turns) and all
+///    around at the viewpoints, with the model's rays; the reference time and path are those at which the share is
+///    first seen. The same tour is also driven without the looks around (the blind sector at a viewpoint is mostly
+///    what the robot saw driving in); the sooner of the two that sees the share is the reference.
 ///
 /// Both the cover and the tour are heuristics and the robot stops where it need not, so the route is a feasible way
 /// to see the share, and its time an upper bound on the best possible, not the optimum. A planner's time over the
@@ -48,6 +50,9 @@ struct ReferenceRoute
     double share{0.0};          ///< the share asked for
     bool reached{false};        ///< whether the viewpoints see it (the laser model may not reach some cells)
     double seen_share{0.0};     ///< the share the viewpoints see
+    /// Whether the robot looks all around at each viewpoint, as the cover planned, or only stops there: the route
+    /// is driven both ways and the one that sees the share sooner is kept.
+    bool looks_around{true};
     std::vector<Position> viewpoints;  ///< in the order driven, the start first
     std::vector<Position> path;        ///< the polyline driven, the start first, through every viewpoint
     double path_length_m{0.0};         ///< its length (m)
