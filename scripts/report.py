@@ -1,17 +1,24 @@
 #!/usr/bin/python3
 """Turns an nbv_benchmark database (ompl_benchmark_statistics' SQLite) into the paper's Table II and figures.
 
-usage: report.py DATABASE OUT_DIR [--explore NBV_EXPLORE] [--seed N]
+usage: report.py DATABASE OUT_DIR [--explore NBV_EXPLORE] [--seed N] [--reference-tool NBV_REFERENCE_ROUTE]
+                 [--maps-dir DIR]
 
 Writes to OUT_DIR:
   table2.md        per map: rows method x threshold; successful iterations, path length, execution time,
                    computation time (mean +- std over the trials that reached the threshold), average speed;
-                   with several maps, a summary across them: runs reaching 90 % coverage, time and path to it
+                   and a summary across maps: runs reaching 90 % coverage, time and path to it, the full-knowledge
+                   reference route's time and path to 90 % and each planner's ratios to it (mean +- std of each
+                   run's ratio to the reference from its own start). The reference is an upper bound on the
+                   optimum, not the optimum. nbv_benchmark logs it per run; for a log from before it did, give
+                   --reference-tool (build/bin/nbv_reference_route) and it is computed for each run's start (maps
+                   that no longer lie where the log says are looked for by name in --maps-dir, default maps/)
   fig4_<map>.png   time, distance and computation to 70 % coverage per method (mean, std error bars)
   coverage_<map>.png  explored area over simulated time per method (mean, with a +- std band)
   montage_<map>.png   each method's final map for one seed, side by side (with --explore: runs nbv_explore)
 """
 import argparse
+import json
 import os
 import sqlite3
 import statistics
@@ -87,6 +94,10 @@ def table(cursor, experiment):
 
 
 def progress_by_run(cursor, experiment_id, planner):
+    return list(progress_by_runid(cursor, experiment_id, planner).values())
+
+
+def progress_by_runid(cursor, experiment_id, planner):
     runs = {}
     for runid, time, explored, coverage, path, computation in cursor.execute(
             "SELECT progress.runid, progress.time, progress.explored_area, progress.coverage, progress.path_length, "
@@ -95,7 +106,57 @@ def progress_by_run(cursor, experiment_id, planner):
             "WHERE runs.experimentid = ? AND plannerConfigs.name = ? ORDER BY progress.runid, progress.time",
             (experiment_id, planner)):
         runs.setdefault(runid, []).append((time, explored, coverage, path, computation))
-    return list(runs.values())
+    return runs
+
+
+REFERENCE_COLUMNS = ("reference_path_length_to_90pct", "reference_time_to_90pct", "reference_path_length_to_99pct",
+                     "reference_time_to_99pct")
+
+
+class References:
+    """Per run, the reference route's (path to 90 %, time to 90 %, path to 99 %, time to 99 %), from the log or
+    computed with the tool for the run's start."""
+
+    def __init__(self, cursor, tool, maps_dir):
+        self.cursor, self.tool, self.maps_dir, self.computed = cursor, tool, maps_dir, {}
+        self.logged = set(REFERENCE_COLUMNS) <= {row[1] for row in cursor.execute("PRAGMA table_info(runs)")}
+
+    def of_experiment(self, experiment):
+        """{runid: (path90, time90, path99, time99)}, or {} when the log has none and no tool is given."""
+        if self.logged:
+            return {row[0]: tuple(row[1:]) for row in self.cursor.execute(
+                f"SELECT id, {', '.join(REFERENCE_COLUMNS)} FROM runs WHERE experimentid = ?", (experiment["id"],))
+                if None not in row[1:]}
+        if not self.tool:
+            return {}
+        map_path = self.cursor.execute("SELECT map FROM experiments WHERE id = ?", (experiment["id"],)).fetchone()[0]
+        if not os.path.exists(map_path):
+            map_path = os.path.join(self.maps_dir, os.path.basename(map_path))
+        return {runid: self.compute(map_path, (x, y, yaw)) for runid, x, y, yaw in self.cursor.execute(
+            "SELECT id, start_x, start_y, start_yaw FROM runs WHERE experimentid = ?", (experiment["id"],)).fetchall()}
+
+    def compute(self, map_path, start):
+        key = (map_path, start)
+        if key not in self.computed:
+            output = subprocess.run([self.tool, "--map", map_path, "--start", ",".join(repr(v) for v in start),
+                                     "--json"], check=True, capture_output=True, text=True).stdout
+            routes = {round(r["share"] * 100): r for r in json.loads(output)["routes"]}
+            self.computed[key] = tuple(value for share in (90, 99) for value in (
+                routes[share]["path_length_to_share_m"], routes[share]["time_to_share_s"]))
+        return self.computed[key]
+
+
+def reference_line(references):
+    """The map's reference route as one line: the mean over the starts of its runs."""
+    starts = set(references.values())
+    if not starts:
+        return ""
+    parts = []
+    for share, index in ((90, 0), (99, 2)):
+        lengths, times = [s[index] for s in starts], [s[index + 1] for s in starts]
+        parts.append(f"{share} %: {statistics.mean(lengths):.1f} m, {statistics.mean(times):.1f} s")
+    return (f"Reference route (a robot with the ground-truth map, see benchmarks/README.md; an upper bound on the "
+            f"optimum, not the optimum), mean of {len(starts)} start(s): " + "; ".join(parts) + ".\n")
 
 
 def first_reaching(series, coverage):
@@ -174,20 +235,36 @@ def montage(cursor, experiment, out, explore, seed):
     plt.close(figure)
 
 
-def summary(cursor, all_experiments, coverage=0.9):
-    """One row per map and planner: how many runs reached the coverage, and how fast."""
+def ratio_text(pair):
+    return "NaN" if pair is None else f"{pair[0]:.2f} +- {pair[1]:.2f}"
+
+
+def summary(cursor, all_experiments, references, coverage=0.9):
+    """One row per map and planner: how many runs reached the coverage, how fast, and how that compares with the
+    reference route from the same start (time and path over the reference's, per run)."""
+    share = round(coverage * 100)
     lines = [f"## Across maps: time to {coverage:.0%} of the observable area", "",
-             "| map | time limit | method | reached | time to %d %% | path length to %d %% | final coverage |"
-             % (coverage * 100, coverage * 100), "|---|---|---|---|---|---|---|"]
+             f"The reference is the full-knowledge route from each run's start (an upper bound on the optimum, not the "
+             f"optimum); a ratio is a run's time or path to {share} % over its reference's, mean +- std over the runs "
+             f"that got there.", "",
+             f"| map | time limit | method | reached | time to {share} % | path length to {share} % | final coverage | "
+             f"reference time | reference path | time / reference | path / reference |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for experiment in all_experiments:
+        by_run = references.of_experiment(experiment)
         for planner in planners(cursor, experiment["id"]):
-            series = progress_by_run(cursor, experiment["id"], planner)
-            hits = [h for h in (first_reaching(s, coverage) for s in series) if h]
-            final = mean_std([s[-1][2] * 100 for s in series if s])
+            series = progress_by_runid(cursor, experiment["id"], planner)
+            hits = {runid: h for runid, h in ((r, first_reaching(s, coverage)) for r, s in series.items()) if h}
+            final = mean_std([s[-1][2] * 100 for s in series.values() if s])
+            own = [by_run[r] for r in series if r in by_run]
+            time_ratios = [h[0] / by_run[r][1] for r, h in hits.items() if r in by_run and by_run[r][1] > 0]
+            path_ratios = [h[1] / by_run[r][0] for r, h in hits.items() if r in by_run and by_run[r][0] > 0]
             lines.append(f"| {experiment['name']} | {experiment['timelimit']:g} s | {planner} | {len(hits)} / "
-                         f"{len(series)} | {fmt(mean_std([h[0] for h in hits]), 's')} | "
-                         f"{fmt(mean_std([h[1] for h in hits]), 'm')} | "
-                         f"{'NaN' if final is None else f'{final[0]:.1f} +- {final[1]:.1f} %'} |")
+                         f"{len(series)} | {fmt(mean_std([h[0] for h in hits.values()]), 's')} | "
+                         f"{fmt(mean_std([h[1] for h in hits.values()]), 'm')} | "
+                         f"{'NaN' if final is None else f'{final[0]:.1f} +- {final[1]:.1f} %'} | "
+                         f"{fmt(mean_std([o[1] for o in own]), 's')} | {fmt(mean_std([o[0] for o in own]), 'm')} | "
+                         f"{ratio_text(mean_std(time_ratios))} | {ratio_text(mean_std(path_ratios))} |")
     return "\n".join(lines) + "\n"
 
 
@@ -197,6 +274,8 @@ def main():
     parser.add_argument("out")
     parser.add_argument("--explore", help="nbv_explore binary, for the montage of final maps")
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--reference-tool", help="nbv_reference_route binary, for logs without the reference route")
+    parser.add_argument("--maps-dir", default="maps", help="where to look for a log's map that has moved")
     arguments = parser.parse_args()
     if not os.path.exists(arguments.database):
         parser.error(f"database '{arguments.database}' does not exist")
@@ -204,15 +283,17 @@ def main():
     cursor = sqlite3.connect(arguments.database).cursor()
     tables = []
     all_experiments = experiments(cursor)
+    references = References(cursor, arguments.reference_tool, arguments.maps_dir)
     for experiment in all_experiments:
-        tables.append(table(cursor, experiment))
+        line = reference_line(references.of_experiment(experiment))
+        tables.append(table(cursor, experiment) + ("\n" + line if line else ""))
         figure4(cursor, experiment, arguments.out)
         coverage_plot(cursor, experiment, arguments.out)
         if arguments.explore:
             montage(cursor, experiment, arguments.out, arguments.explore, arguments.seed)
     with open(os.path.join(arguments.out, "table2.md"), "w") as out:
         out.write("## Table II, reproduced, one section per map\n\n" + "\n".join(tables))
-        out.write("\n" + summary(cursor, all_experiments))
+        out.write("\n" + summary(cursor, all_experiments, references))
     print(f"report written to {arguments.out}")
 
 

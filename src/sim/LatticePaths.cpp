@@ -38,6 +38,7 @@ LatticePaths::LatticePaths(const GridGeometry &grid, const std::vector<std::uint
   , row_(grid.width())
   , stamp_(grid.cellCount(), 0)
   , closed_(grid.cellCount())
+  , target_stamp_(grid.cellCount(), 0)
 {
     for (int x = 0; x < grid.width(); ++x)
         passable_[grid.linear(Index(x, 0))] = passable_[grid.linear(Index(x, grid.height() - 1))] = 0;
@@ -45,39 +46,56 @@ LatticePaths::LatticePaths(const GridGeometry &grid, const std::vector<std::uint
         passable_[grid.linear(Index(0, y))] = passable_[grid.linear(Index(grid.width() - 1, y))] = 0;
 }
 
-template <typename Done>
-std::int64_t LatticePaths::search(std::size_t source, std::int64_t goal, Done &&done) const
+void LatticePaths::beginSearch(std::size_t source) const
 {
     if (++search_id_ == 0)
     {
         std::fill(stamp_.begin(), stamp_.end(), 0);
+        std::fill(target_stamp_.begin(), target_stamp_.end(), 0);
         search_id_ = 1;
     }
-    const Index goal_index = goal >= 0 ? grid_.indexOfLinear(static_cast<std::size_t>(goal)) : Index(0, 0);
-    const auto heuristic = [&](std::size_t cell)
-    { return goal >= 0 ? octileCells(grid_.indexOfLinear(cell), goal_index) : 0.f; };
-    // The eight steps as linear offsets: the four straight ones first, then the diagonals with the straight steps
-    // beside them, which must be passable too (a diagonal step must not cut the corner of an impassable cell).
-    const std::ptrdiff_t straight[4] = {1, -1, row_, -row_};
-    const std::ptrdiff_t diagonal[4][3] = {
-        {row_ + 1, 1, row_}, {row_ - 1, -1, row_}, {-row_ + 1, 1, -row_}, {-row_ - 1, -1, -row_}};
-    std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open;
     stamp_[source] = search_id_;
     cost_cells_[source] = 0.f;
     parent_[source] = -1;
     closed_[source] = 0;
+}
+
+template <typename Reached>
+void LatticePaths::forEachStep(std::size_t current, Reached &&reached) const
+{
+    // The eight steps as linear offsets: the four straight ones, then the diagonals with the straight steps beside
+    // them, which must be passable too (a diagonal step must not cut the corner of an impassable cell). Passable
+    // cells are never on the grid's edge, so every neighbour is inside it.
+    const std::ptrdiff_t straight[4] = {1, -1, row_, -row_};
+    const std::ptrdiff_t diagonal[4][3] = {
+        {row_ + 1, 1, row_}, {row_ - 1, -1, row_}, {-row_ + 1, 1, -row_}, {-row_ - 1, -1, -row_}};
+    for (const std::ptrdiff_t step : straight)
+        if (passable(current + step))
+            reached(current + step, 1.f);
+    for (const auto &step : diagonal)
+        if (passable(current + step[0]) && passable(current + step[1]) && passable(current + step[2]))
+            reached(current + step[0], static_cast<float>(M_SQRT2));
+}
+
+inline bool LatticePaths::improve(std::size_t current, std::size_t next, float step_cells) const
+{
+    const float candidate = cost_cells_[current] + step_cells;
+    if (stamp_[next] == search_id_ && (closed_[next] || candidate >= cost_cells_[next]))
+        return false;
+    stamp_[next] = search_id_;
+    closed_[next] = 0;
+    cost_cells_[next] = candidate;
+    parent_[next] = static_cast<std::int64_t>(current);
+    return true;
+}
+
+std::int64_t LatticePaths::searchTowards(std::size_t source, std::size_t goal) const
+{
+    beginSearch(source);
+    const Index goal_index = grid_.indexOfLinear(goal);
+    const auto heuristic = [&](std::size_t cell) { return octileCells(grid_.indexOfLinear(cell), goal_index); };
+    std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open;
     open.push({heuristic(source), static_cast<std::uint32_t>(source)});
-    const auto relax = [&](std::size_t current, std::size_t next, float step_cells)
-    {
-        const float candidate = cost_cells_[current] + step_cells;
-        if (stamp_[next] == search_id_ && (closed_[next] || candidate >= cost_cells_[next]))
-            return;
-        stamp_[next] = search_id_;
-        closed_[next] = 0;
-        cost_cells_[next] = candidate;
-        parent_[next] = static_cast<std::int64_t>(current);
-        open.push({candidate + heuristic(next), static_cast<std::uint32_t>(next)});
-    };
     while (!open.empty())
     {
         const std::size_t current = open.top().cell;
@@ -85,28 +103,62 @@ std::int64_t LatticePaths::search(std::size_t source, std::int64_t goal, Done &&
         if (closed_[current])
             continue;
         closed_[current] = 1;
-        if (done(current))
+        if (current == goal)
             return static_cast<std::int64_t>(current);
-        // Passable cells are never on the grid's edge, so every neighbour is inside it.
-        for (const std::ptrdiff_t step : straight)
-            if (passable(current + step))
-                relax(current, current + step, 1.f);
-        for (const auto &step : diagonal)
-            if (passable(current + step[0]) && passable(current + step[1]) && passable(current + step[2]))
-                relax(current, current + step[0], static_cast<float>(M_SQRT2));
+        forEachStep(current,
+                    [&](std::size_t next, float step_cells)
+                    {
+                        if (improve(current, next, step_cells))
+                            open.push({cost_cells_[next] + heuristic(next), static_cast<std::uint32_t>(next)});
+                    });
     }
     return -1;
 }
 
+void LatticePaths::settleUntil(std::size_t source, std::size_t targets) const
+{
+    // Dijkstra with buckets one cell wide: no step is shorter than a cell, so every cell in the lowest bucket has its
+    // final cost (exact, as with a heap, and without one). A step reaches at most two buckets on: three in a ring.
+    std::vector<std::uint32_t> buckets[3];
+    buckets[0].push_back(static_cast<std::uint32_t>(source));
+    std::size_t pending = 1;
+    for (std::size_t bucket = 0; pending > 0 && targets > 0; ++bucket)
+    {
+        std::vector<std::uint32_t> &cells = buckets[bucket % 3];
+        for (std::size_t k = 0; k < cells.size() && targets > 0; ++k)
+        {
+            const std::size_t current = cells[k];
+            if (closed_[current] || static_cast<std::size_t>(cost_cells_[current]) != bucket)
+                continue;  // settled already, or a stale entry of a cell that got cheaper since
+            closed_[current] = 1;
+            if (target_stamp_[current] == search_id_)
+                --targets;
+            forEachStep(current,
+                        [&](std::size_t next, float step_cells)
+                        {
+                            if (!improve(current, next, step_cells))
+                                return;
+                            buckets[static_cast<std::size_t>(cost_cells_[next]) % 3].push_back(
+                                static_cast<std::uint32_t>(next));
+                            ++pending;
+                        });
+        }
+        pending -= cells.size();
+        cells.clear();
+    }
+}
+
 std::vector<double> LatticePaths::distancesTo(std::size_t source, const std::vector<std::size_t> &targets) const
 {
-    std::vector<std::size_t> remaining = targets;
-    std::sort(remaining.begin(), remaining.end());
-    remaining.erase(std::unique(remaining.begin(), remaining.end()), remaining.end());
-    std::size_t unsettled = remaining.size();
-    search(source, -1,
-           [&](std::size_t cell)
-           { return std::binary_search(remaining.begin(), remaining.end(), cell) && --unsettled == 0; });
+    beginSearch(source);
+    std::size_t distinct = 0;
+    for (const std::size_t target : targets)
+        if (target_stamp_[target] != search_id_ && (passable(target) || target == source))
+        {
+            target_stamp_[target] = search_id_;
+            ++distinct;
+        }
+    settleUntil(source, distinct);
     std::vector<double> distances;
     for (const std::size_t target : targets)
         distances.push_back(stamp_[target] == search_id_ && closed_[target]
@@ -117,8 +169,7 @@ std::vector<double> LatticePaths::distancesTo(std::size_t source, const std::vec
 
 std::vector<std::size_t> LatticePaths::path(std::size_t source, std::size_t target) const
 {
-    const std::int64_t reached =
-        search(source, static_cast<std::int64_t>(target), [&](std::size_t cell) { return cell == target; });
+    const std::int64_t reached = searchTowards(source, target);
     std::vector<std::size_t> cells;
     for (std::int64_t cell = reached; cell >= 0; cell = parent_[cell])
         cells.push_back(static_cast<std::size_t>(cell));

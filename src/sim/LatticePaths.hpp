@@ -29,12 +29,19 @@ public:
     std::vector<Position> straightened(const std::vector<std::size_t> &cells) const;
 
 private:
-    /// Settles cells from `source` in order of distance until `done(cell)` says stop; returns the cell it stopped
-    /// at, or -1 when the passable region ran out. A* towards `goal` when one is given, Dijkstra otherwise.
-    template <typename Done>
-    std::int64_t search(std::size_t source, std::int64_t goal, Done &&done) const;
-    bool passable(std::size_t cell) const { return passable_[cell] != 0; }
+    /// Starts a search from `source`: a fresh id for the buffers' stamps.
+    void beginSearch(std::size_t source) const;
+    /// Calls `reached(next, step_cells)` for every passable neighbour a step from `current` may go to.
+    template <typename Reached>
+    void forEachStep(std::size_t current, Reached &&reached) const;
+    /// Lowers the cost of `next` to that through `current`, if that is cheaper; true if it did.
+    bool improve(std::size_t current, std::size_t next, float step_cells) const;
+    /// A* to `goal`; the goal's cell, or -1 when it cannot be reached.
+    std::int64_t searchTowards(std::size_t source, std::size_t goal) const;
+    /// Dijkstra from the search's source until `targets` cells marked in target_stamp_ with its id are settled.
+    void settleUntil(std::size_t source, std::size_t targets) const;
     bool segmentIsPassable(const Position &from_m, const Position &to_m) const;
+    bool passable(std::size_t cell) const { return passable_[cell] != 0; }
 
     const GridGeometry &grid_;
     std::vector<std::uint8_t> passable_;
@@ -43,6 +50,7 @@ private:
     std::ptrdiff_t row_{0};  // the linear step from a cell to the one above it
     mutable std::vector<std::uint32_t> stamp_;
     mutable std::vector<std::uint8_t> closed_;
+    mutable std::vector<std::uint32_t> target_stamp_;  // the cells a Dijkstra search waits for
     mutable std::uint32_t search_id_{0};
 };
 
