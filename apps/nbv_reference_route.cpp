@@ -27,7 +27,7 @@ struct ReferenceOptions
 };
 
 /// The reference routes as one JSON object: the map, the start, the observable area, the computation time, and per
-/// share the route's length, time and viewpoints.
+/// share when it is seen, the whole route's length and time, its viewpoints and its path.
 std::string toJson(const std::string &map_path, const nbv::Pose2 &start, const nbv::ReferenceRoutes &reference,
                    double computation_s)
 {
@@ -47,7 +47,10 @@ std::string toJson(const std::string &map_path, const nbv::Pose2 &start, const n
             << ", \"turn_time_s\": " << route.turn_time_s << ", \"viewpoints\": [";
         for (std::size_t v = 0; v < route.viewpoints.size(); ++v)
             out << (v ? ", " : "") << "[" << route.viewpoints[v].x() << ", " << route.viewpoints[v].y() << "]";
-        out << "]}";
+        out << "], \"path\": [";
+        for (std::size_t p = 0; p < route.path.size(); ++p)
+            out << (p ? ", " : "") << "[" << route.path[p].x() << ", " << route.path[p].y() << "]";
+        out << "], \"looks_around\": " << (route.looks_around ? "true" : "false") << "}";
     }
     out << "]}";
     return out.str();

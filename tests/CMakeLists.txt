@@ -58,6 +58,14 @@ nbv_add_run_test(nbv_explore.rejects_unwritable_out 1 "--out '/proc/nbv_explore_
 nbv_add_run_test(nbv_explore.rejects_mixed_thresholds 1 "--thresholds expects"
                  $<TARGET_FILE:nbv_explore> --thresholds 10%,20 --out ${NBV_TEST_OUT})
 
+# The full-knowledge reference route of the maze, and of a map whose start is drawn; a missing map is refused.
+nbv_add_run_test(nbv_reference_route.maze 0 "90 %: seen after [0-9.]+ m and [0-9.]+ s"
+                 $<TARGET_FILE:nbv_reference_route> --out ${NBV_TEST_OUT}/reference_route)
+nbv_add_run_test(nbv_reference_route.drawn_start 0 "share.: 0.9, .reached.: true"
+                 $<TARGET_FILE:nbv_reference_route> --map ${PROJECT_SOURCE_DIR}/maps/tb3_world.yaml --seed 3 --json)
+nbv_add_run_test(nbv_reference_route.rejects_missing_map 1 "cannot load map '/nonexistent.yaml'"
+                 $<TARGET_FILE:nbv_reference_route> --map /nonexistent.yaml)
+
 # Short episodes of every planner end normally (exit 0; 2 would be a collision).
 nbv_add_run_test(nbv_explore.short_episode 0 "overshoot_rrt on .* after 60 s simulated"
                  $<TARGET_FILE:nbv_explore> --time-limit 60 --quiet --out ${NBV_TEST_OUT}/short_episode)

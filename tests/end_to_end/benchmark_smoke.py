@@ -43,6 +43,12 @@ columns = {row[1] for row in c.execute("PRAGMA table_info(runs)")}
 for column in ["seed", "explored_area", "coverage", "path_length", "computation_time", "time_to_120",
                "path_length_to_360", "average_speed_to_240", "reached_360"]:
     assert column in columns, column
+# The reference route, per run: the maze's start is its own, so every run has the same one.
+for column in ["reference_path_length_to_90pct", "reference_time_to_90pct", "reference_path_length_to_99pct",
+               "reference_time_to_99pct"]:
+    assert column in columns, column
+references = c.execute("SELECT DISTINCT reference_time_to_90pct, reference_time_to_99pct FROM runs").fetchall()
+assert len(references) == 1 and 0 < references[0][0] < references[0][1], references
 progress_columns = {row[1] for row in c.execute("PRAGMA table_info(progress)")}
 assert {"time", "explored_area", "coverage", "path_length", "computation_time"} <= progress_columns
 # One sample per simulated second, from 0 s to 40 s, for each of the 4 runs.
@@ -57,6 +63,7 @@ report_text = open(out + "/report/table2.md").read()
 table, summary = report_text.split("## Across maps")
 assert table.count("| overshoot_rrt |") == 3 and table.count("| nearest_frontier |") == 3, table
 assert summary.count("| maze_20x20 |") == 2, summary
+assert "time / reference" in summary and "Reference route" in table, report_text
 for figure in ["fig4_maze_20x20.png", "coverage_maze_20x20.png"]:
     assert os.path.getsize(os.path.join(out, "report", figure)) > 10000, figure
 
