@@ -50,7 +50,8 @@ std::string toJson(const std::string &map_path, const nbv::Pose2 &start, const n
         out << "], \"path\": [";
         for (std::size_t p = 0; p < route.path.size(); ++p)
             out << (p ? ", " : "") << "[" << route.path[p].x() << ", " << route.path[p].y() << "]";
-        out << "], \"looks_around\": " << (route.looks_around ? "true" : "false") << "}";
+        out << "], \"looks_around\": " << (route.looks_around ? "true" : "false")
+            << ", \"next_best_view\": " << (route.next_best_view ? "true" : "false") << "}";
     }
     out << "]}";
     return out.str();
@@ -96,11 +97,12 @@ int run(const ReferenceOptions &options)
                 options.map_path.c_str(), config.start.x_m, config.start.y_m, config.start.yaw_rad,
                 reference.observable_area_m2, computation_s);
     for (const nbv::ReferenceRoute &route : reference.routes)
-        std::printf("  %g %%: %s after %.1f m and %.1f s; the whole route %.1f m, %.1f s (%.1f s driving, %.1f s "
-                    "turning), %zu viewpoints\n",
+        std::printf("  %g %%: %s after %.1f m and %.1f s; the route to its last viewpoint %.1f m, %.1f s (%.1f s "
+                    "driving, %.1f s turning), %zu viewpoints, %s, %s\n",
                     route.share * 100.0, route.reached ? "seen" : "NOT seen", route.path_length_to_share_m,
                     route.time_to_share_s, route.path_length_m, route.time(), route.drive_time_s, route.turn_time_s,
-                    route.viewpoints.size());
+                    route.viewpoints.size(), route.next_best_view ? "next best view" : "tour",
+                    route.looks_around ? "looking around" : "stopping");
     return 0;
 }
 

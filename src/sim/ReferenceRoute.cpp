@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "LatticePaths.hpp"
+#include "RouteDriver.hpp"
 #include "TourOrder.hpp"
 #include "ViewpointCover.hpp"
 
@@ -13,161 +16,6 @@ namespace nbv
 {
 namespace
 {
-/// Where the robot looks along the route: ahead with the laser's field of view while it drives, all around after
-/// each look around at a viewpoint.
-struct Sighting
-{
-    double time_s;
-    double path_length_m;
-    Position at_m;
-    double heading_rad;
-    bool all_around;
-};
-
-/// Robot and laser sample the route about this often while driving (m): every 1.7 s at 0.3 m/s.
-constexpr double kSightingSpacing_m = 0.5;
-/// Sightings during a look around, before the last (all around), the first where it stands before turning.
-constexpr int kSweepSightings = 4;
-
-/// The time (s) from standstill to `distance` along a move at the limits, before braking.
-double timeFromStandstill(double distance, double max_speed, double max_acceleration)
-{
-    const double ramp = 0.5 * max_speed * max_speed / max_acceleration;
-    if (distance <= ramp)
-        return std::sqrt(2.0 * distance / max_acceleration);
-    return max_speed / max_acceleration + (distance - ramp) / max_speed;
-}
-
-/// The time (s) at `distance` into a stop-to-stop move of `length` (symmetric: braking mirrors accelerating).
-double timeAlong(double distance, double length, double max_speed, double max_acceleration)
-{
-    if (!(max_acceleration > 0.0) || std::isinf(max_acceleration))
-        return distance / max_speed;
-    if (distance <= 0.5 * length)
-        return timeFromStandstill(distance, max_speed, max_acceleration);
-    return stopToStopTime(length, max_speed, max_acceleration) -
-           timeFromStandstill(length - distance, max_speed, max_acceleration);
-}
-
-/// Adds up a route driven stop and go: straight segments at the linear limits, turns on the spot at the angular
-/// ones, and at each viewpoint a turn through the laser's blind sector; and records where the robot looks.
-class RouteDriver
-{
-public:
-    /// Without `look_around` the robot only stops at each viewpoint, seeing what its laser sees ahead.
-    RouteDriver(const Pose2 &start, const ReferenceRouteConfig &config, bool look_around)
-      : look_around_(look_around)
-      , robot_(config.robot)
-      , scan_turn_rad_(std::max(0.0, 2.0 * M_PI - config.laser.field_of_view_rad))
-      , heading_rad_(start.yaw_rad)
-    {
-    }
-
-    /// Turns on the spot through the blind sector, looking as it turns, and so has seen all around `at_m`.
-    void lookAround(ReferenceRoute &route, const Position &at_m)
-    {
-        if (!look_around_)
-        {
-            sightings_.push_back({route.time(), route.path_length_m, at_m, heading_rad_, false});
-            return;
-        }
-        const double start_s = route.time();
-        const double w = robot_.max_angular_speed_radps, alpha = robot_.max_angular_acceleration_radps2;
-        for (int k = 0; k < kSweepSightings; ++k)
-        {
-            const double turned_rad = scan_turn_rad_ * k / kSweepSightings;
-            sightings_.push_back({start_s + timeAlong(turned_rad, scan_turn_rad_, w, alpha), route.path_length_m, at_m,
-                                  heading_rad_ + turned_rad, false});
-        }
-        route.turn_time_s += turnTime(scan_turn_rad_);
-        sightings_.push_back({route.time(), route.path_length_m, at_m, heading_rad_, true});
-        turned_around_ = true;
-    }
-
-    /// Drives straight from `from_m` to `to_m`, turning towards it first, looking ahead on the way.
-    void drive(ReferenceRoute &route, const Position &from_m, const Position &to_m)
-    {
-        const Position step = to_m - from_m;
-        const double length_m = step.norm();
-        if (length_m <= 0.0)
-            return;
-        turnTo(route, std::atan2(step.y(), step.x()));
-        const double v = robot_.max_linear_speed_mps, a = robot_.max_linear_acceleration_mps2;
-        for (double along_m = 0.0; along_m < length_m + kSightingSpacing_m; along_m += kSightingSpacing_m)
-        {
-            const double at_m = std::min(along_m, length_m);
-            sightings_.push_back({route.time() + timeAlong(at_m, length_m, v, a), route.path_length_m + at_m,
-                                  from_m + step * (at_m / length_m), heading_rad_, false});
-        }
-        route.drive_time_s += stopToStopTime(length_m, v, a);
-        route.path_length_m += length_m;
-    }
-
-    const std::vector<Sighting> &sightings() const { return sightings_; }
-
-private:
-    double turnTime(double angle_rad) const
-    {
-        return stopToStopTime(angle_rad, robot_.max_angular_speed_radps, robot_.max_angular_acceleration_radps2);
-    }
-
-    /// The turn to `heading_rad`; after a look around, which way it turned is chosen to leave the shorter turn.
-    void turnTo(ReferenceRoute &route, double heading_rad)
-    {
-        double turn_rad = std::abs(wrapAngle(heading_rad - heading_rad_));
-        if (turned_around_)
-            turn_rad = std::min(std::abs(wrapAngle(heading_rad - heading_rad_ - scan_turn_rad_)),
-                                std::abs(wrapAngle(heading_rad - heading_rad_ + scan_turn_rad_)));
-        turned_around_ = false;
-        route.turn_time_s += turnTime(turn_rad);
-        heading_rad_ = heading_rad;
-    }
-
-    bool look_around_;
-    RobotConfig robot_;
-    double scan_turn_rad_;
-    double heading_rad_;
-    bool turned_around_{false};
-    std::vector<Sighting> sightings_;
-};
-
-/// When, along the sightings, the robot has seen `target_cells` observable cells: sets the route's time and path
-/// length to its share (left at the whole route's when it never does); returns whether it does.
-bool findWhenSeen(const World &world, const ViewpointCover &cover, const ReferenceRouteConfig &config,
-                  const std::vector<Sighting> &sightings, std::size_t target_cells, ReferenceRoute &route)
-{
-    route.time_to_share_s = route.time();
-    route.path_length_to_share_m = route.path_length_m;
-    const ObservabilityModel &model = config.observability;
-    const double step_rad = 2.0 * M_PI / model.ray_count;
-    const int rays_ahead = static_cast<int>(std::floor(config.laser.field_of_view_rad / step_rad)) + 1;
-    std::vector<std::uint8_t> seen(world.geometry().cellCount(), 0);
-    std::size_t seen_cells = 0;
-    const auto see = [&](std::size_t cell)
-    {
-        if (!seen[cell] && cover.isObservable(cell))
-        {
-            seen[cell] = 1;
-            ++seen_cells;
-        }
-    };
-    for (const Sighting &sighting : sightings)
-    {
-        if (sighting.all_around)
-            forEachVisibleCell(world, sighting.at_m, model, see);
-        else
-            forEachCellAlongRays(world, sighting.at_m, sighting.heading_rad - 0.5 * config.laser.field_of_view_rad,
-                                 step_rad, std::min(rays_ahead, model.ray_count), model.sensor_range_m, see);
-        if (seen_cells >= target_cells)
-        {
-            route.time_to_share_s = sighting.time_s;
-            route.path_length_to_share_m = sighting.path_length_m;
-            return true;
-        }
-    }
-    return false;
-}
-
 /// Shortest lattice path lengths between every two of `cells` (m).
 std::vector<std::vector<double>> distanceMatrix(const LatticePaths &paths, const std::vector<std::size_t> &cells)
 {
@@ -192,27 +40,106 @@ std::vector<std::vector<double>> leadingBlock(const std::vector<std::vector<doub
     return block;
 }
 
-/// Drives the viewpoints `cells` (the start first) in the order `tour`, each leg the taut shortest lattice path;
-/// returns where the robot looked.
-std::vector<Sighting> driveTour(const LatticePaths &paths, const GridGeometry &grid,
-                                const std::vector<std::size_t> &cells, const std::vector<std::size_t> &tour,
-                                RouteDriver driver, ReferenceRoute &route)
+/// Drives from viewpoint cell `from` to viewpoint cell `to` along the taut shortest lattice path.
+void driveLeg(const LatticePaths &paths, std::size_t from, std::size_t to, RouteDriver &driver, ReferenceRoute &route)
 {
-    route.path = {grid.centerOf(grid.indexOfLinear(cells[tour.front()]))};
-    for (std::size_t k = 0; k < tour.size(); ++k)
+    const std::vector<Position> corners = paths.straightened(paths.path(from, to));
+    for (std::size_t c = 1; c < corners.size(); ++c)
     {
-        route.viewpoints.push_back(grid.centerOf(grid.indexOfLinear(cells[tour[k]])));
-        driver.lookAround(route, route.viewpoints.back());
-        if (k + 1 == tour.size())
-            break;
-        const std::vector<Position> corners = paths.straightened(paths.path(cells[tour[k]], cells[tour[k + 1]]));
-        for (std::size_t c = 1; c < corners.size(); ++c)
-        {
-            driver.drive(route, route.path.back(), corners[c]);
-            route.path.push_back(corners[c]);
-        }
+        driver.drive(route, route.path.back(), corners[c]);
+        route.path.push_back(corners[c]);
     }
-    return driver.sightings();
+}
+
+/// Arrives at viewpoint cell `cell`: notes it, looks (around), and counts what the robot saw since the last stop.
+void stopAt(const GridGeometry &grid, std::size_t cell, RouteDriver &driver, SightCounter &counter,
+            ReferenceRoute &route)
+{
+    route.viewpoints.push_back(grid.centerOf(grid.indexOfLinear(cell)));
+    if (route.path.empty())
+        route.path.push_back(route.viewpoints.back());
+    driver.lookAround(route, route.viewpoints.back());
+    for (const Sighting &sighting : driver.takeSightings())
+        counter.see(sighting, route);
+}
+
+/// Drives the viewpoints `cells` (the start first) in the order `tour`, each leg the taut shortest lattice path,
+/// until it has seen the counter's target or taken longer than `give_up_s`.
+void driveTour(const LatticePaths &paths, const GridGeometry &grid, const std::vector<std::size_t> &cells,
+               const std::vector<std::size_t> &tour, RouteDriver driver, SightCounter counter, double give_up_s,
+               ReferenceRoute &route)
+{
+    for (std::size_t k = 0; k < tour.size() && !counter.reached() && route.time() <= give_up_s; ++k)
+    {
+        if (k > 0)
+            driveLeg(paths, cells[tour[k - 1]], cells[tour[k]], driver, route);
+        stopAt(grid, cells[tour[k]], driver, counter, route);
+    }
+}
+
+/// What a next-best-view route needs of the cover: the viewpoints' cells and what each sees, and the travel
+/// costs between them.
+struct ViewpointSet
+{
+    const ViewpointCover &cover;
+    const std::vector<std::size_t> &candidates;  // cover candidates, the start first
+    const std::vector<std::size_t> &cells;       // their cells
+    const std::vector<std::vector<double>> &cost_m;
+};
+
+/// The unvisited viewpoint with the most not yet seen observable cells per second of travel (the look around
+/// included), or none when none sees anything new. Lazily: a stale count is an upper bound.
+std::optional<std::size_t> nextBestView(const ViewpointSet &views, const SightCounter &counter, std::size_t here,
+                                        double look_s, double speed_mps, std::vector<double> &stale_gain)
+{
+    const auto seconds = [&](std::size_t view) { return views.cost_m[here][view] / speed_mps + look_s + 1e-3; };
+    std::vector<std::pair<double, std::size_t>> bounds;
+    for (std::size_t view = 0; view < stale_gain.size(); ++view)
+        if (stale_gain[view] > 0.0)
+            bounds.emplace_back(stale_gain[view] / seconds(view), view);
+    std::sort(bounds.begin(), bounds.end(), [](const auto &a, const auto &b)
+              { return a.first > b.first || (a.first == b.first && a.second < b.second); });
+    std::optional<std::size_t> best;
+    double best_score = 0.0;
+    for (const auto &[bound, view] : bounds)
+    {
+        if (best && bound <= best_score)
+            break;
+        const auto [first, last] = views.cover.visibleCells(views.candidates[view]);
+        stale_gain[view] = static_cast<double>(std::count_if(first, last, [&](std::uint32_t c) { return !counter.isSeen(c); }));
+        const double score = stale_gain[view] / seconds(view);
+        if (stale_gain[view] > 0.0 && (!best || score > best_score))
+            best = view, best_score = score;
+    }
+    return best;
+}
+
+/// A route that goes, from the start, to the next best view each time (with the ground truth, so with exact gains)
+/// until it has seen the counter's target (or taken longer than `give_up_s`): aware of what it has seen on the
+/// way, where a tour over a fixed cover is not.
+void driveNextBestViews(const LatticePaths &paths, const GridGeometry &grid, const ViewpointSet &views,
+                        const ReferenceRouteConfig &config, RouteDriver driver, SightCounter counter, double give_up_s,
+                        ReferenceRoute &route)
+{
+    const double look_s = route.looks_around ? stopToStopTime(std::max(0.0, 2.0 * M_PI - config.laser.field_of_view_rad),
+                                                              config.robot.max_angular_speed_radps,
+                                                              config.robot.max_angular_acceleration_radps2)
+                                             : 0.0;
+    std::vector<double> stale_gain(views.cells.size(), std::numeric_limits<double>::max());
+    stale_gain[0] = 0.0;
+    std::size_t here = 0;
+    stopAt(grid, views.cells[here], driver, counter, route);
+    while (!counter.reached() && route.time() <= give_up_s)
+    {
+        const std::optional<std::size_t> next =
+            nextBestView(views, counter, here, look_s, config.robot.max_linear_speed_mps, stale_gain);
+        if (!next)
+            return;
+        driveLeg(paths, views.cells[here], views.cells[*next], driver, route);
+        stopAt(grid, views.cells[*next], driver, counter, route);
+        stale_gain[*next] = 0.0;
+        here = *next;
+    }
 }
 
 void requireUsable(const World &world, const Index &start, const ReferenceRouteConfig &config)
@@ -287,30 +214,37 @@ ReferenceRoutes computeReferenceRoutes(const World &world, const Pose2 &start, c
     {
         const std::size_t k = static_cast<std::size_t>(std::find(shares.begin(), shares.end(), share) - shares.begin());
         const std::vector<std::size_t> tour = shortOpenTour(leadingBlock(cost, chosen_count[k]));
-        // The route as the cover planned it, looking all around at each viewpoint, and the same route stopping only
-        // (what the robot saw driving in is mostly what lies behind it): the sooner of the two that sees the share.
+        const ViewpointSet views{cover, chosen, cells, cost};
+        // Four feasible routes, of which the one that sees the share soonest is the reference: the tour over the
+        // share's cover and the next-best-view route over all chosen viewpoints, each looking all around at its
+        // viewpoints (as the cover planned) or only stopping there (what lies behind the robot at a viewpoint is
+        // mostly what it saw driving in).
         ReferenceRoute best;
-        for (const bool look_around : {true, false})
-        {
-            ReferenceRoute route;
-            route.share = share;
-            route.looks_around = look_around;
-            const std::vector<Sighting> sightings =
-                driveTour(paths, grid, cells, tour, RouteDriver(start, config, look_around), route);
-            const bool seen = findWhenSeen(world, cover, config, sightings, targets[k], route);
-            if (look_around)
+        for (const bool next_best_view : {true, false})
+            for (const bool look_around : {false, true})
             {
-                route.seen_share = static_cast<double>(covered_at[k]) / static_cast<double>(cover.observableCells());
-                route.reached = seen || route.seen_share >= share;
-                best = route;
+                ReferenceRoute route;
+                route.share = share;
+                route.looks_around = look_around;
+                route.next_best_view = next_best_view;
+                const RouteDriver driver(start, config, look_around);
+                const SightCounter counter(world, cover, config, targets[k]);
+                // A route slower than the best so far can stop; the tour that looks around, the cover's own plan,
+                // always sees the share, so some route does.
+                const double give_up_s = best.reached ? best.time_to_share_s : std::numeric_limits<double>::infinity();
+                if (next_best_view)
+                    driveNextBestViews(paths, grid, views, config, driver, counter, give_up_s, route);
+                else
+                    driveTour(paths, grid, cells, tour, driver, counter, give_up_s, route);
+                if (route.reached && (!best.reached || route.time_to_share_s < best.time_to_share_s))
+                    best = route;
+                else if (!best.reached && !next_best_view && look_around)
+                    best = route;  // the share is not seen at all: the cover's plan, to its end
             }
-            else if (seen && route.time_to_share_s < best.time_to_share_s)
-            {
-                route.seen_share = best.seen_share;
-                route.reached = true;
-                best = route;
-            }
-        }
+        if (!best.reached)
+            best.time_to_share_s = best.time(), best.path_length_to_share_m = best.path_length_m;
+        best.seen_share = static_cast<double>(covered_at[k]) / static_cast<double>(cover.observableCells());
+        best.reached = best.reached || best.seen_share >= share;
         result.routes.push_back(best);
     }
     return result;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "nbv/sim/ExplorationMetrics.hpp"
@@ -21,6 +22,11 @@ public:
 
     /// How many world cells are observable: seen from some candidate, or reachable.
     std::size_t observableCells() const { return observable_cells_; }
+    /// The world cells (linear indices) candidate `index` sees, each once: [first, second).
+    std::pair<const std::uint32_t *, const std::uint32_t *> visibleCells(std::size_t index) const
+    {
+        return {visible_.data() + offsets_[index], visible_.data() + offsets_[index + 1]};
+    }
     /// True for an observable world cell (linear index).
     bool isObservable(std::size_t cell) const { return observable_[cell] != 0; }
     /// How many of them the viewpoints taken so far see.

@@ -48,11 +48,14 @@ ReferenceRouteConfig referenceRouteConfigFor(const EpisodeConfig &config);
 struct ReferenceRoute
 {
     double share{0.0};          ///< the share asked for
-    bool reached{false};        ///< whether the viewpoints see it (the laser model may not reach some cells)
+    /// Whether the route sees it (the laser model may not reach some cells); if not, the times to the share are the
+    /// whole route's.
+    bool reached{false};
     double seen_share{0.0};     ///< the share the viewpoints see
-    /// Whether the robot looks all around at each viewpoint, as the cover planned, or only stops there: the route
-    /// is driven both ways and the one that sees the share sooner is kept.
+    /// Whether the robot looks all around at each viewpoint, as the cover planned, or only stops there.
     bool looks_around{true};
+    /// Whether it takes the viewpoints in the order of the next-best-view rule rather than the tour's.
+    bool next_best_view{false};
     std::vector<Position> viewpoints;  ///< in the order driven, the start first
     std::vector<Position> path;        ///< the polyline driven, the start first, through every viewpoint
     double path_length_m{0.0};         ///< its length (m)
