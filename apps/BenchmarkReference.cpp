@@ -42,8 +42,8 @@ void TrialReferences::compute(unsigned int jobs)
             try
             {
                 Job &job = *pending[j];
-                job.routes = nbv::computeReferenceRoutes(*job.world, job.config.start,
-                                                         nbv::referenceRouteConfigFor(job.config));
+                job.routes =
+                    nbv::computeReferenceRoutes(*job.world, job.config.start, nbv::referenceRouteConfigFor(job.config));
             }
             catch (const std::exception &error)
             {

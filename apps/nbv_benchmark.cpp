@@ -551,15 +551,16 @@ std::pair<double, std::size_t> meanOf(const std::vector<double> &values)
 
 /// The map's reference routes (their mean over the trials' starts), and per planner how its time and path to 90 %
 /// of the observable area compare with them (the mean of each trial's ratio to its own start's route).
-void printReferenceSummary(const nbv_apps::BenchmarkOptions &options, const std::vector<Trial> &trials,
-                           std::size_t map, const nbv_apps::TrialReferences &references)
+void printReferenceSummary(const nbv_apps::BenchmarkOptions &options, const std::vector<Trial> &trials, std::size_t map,
+                           const nbv_apps::TrialReferences &references)
 {
     const std::vector<const nbv::ReferenceRoutes *> routes = references.ofMap(map);
     if (routes.empty())
         return;
-    std::printf("  reference route (full knowledge; an upper bound on the optimum, not the optimum), mean of %zu "
-                "start(s):",
-                routes.size());
+    std::printf(
+        "  reference route (full knowledge; an upper bound on the optimum, not the optimum), mean of %zu "
+        "start(s):",
+        routes.size());
     for (std::size_t r = 0; r < routes.front()->routes.size(); ++r)
     {
         std::vector<double> lengths, times;
@@ -603,7 +604,8 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
     nbv_apps::requireWritableDirectory("--out", options.out_dir);
     const SweepMaps sweep_maps = loadMaps(options);
     const std::vector<BenchmarkMap> &maps = sweep_maps.maps;
-    SweepRecord sweep{command_line, checkPlanners(options, maps.front().config), trialList(options, maps.size()), 0.0, {}};
+    SweepRecord sweep{
+        command_line, checkPlanners(options, maps.front().config), trialList(options, maps.size()), 0.0, {}};
     const unsigned int jobs = workerCount(options);
     computeReferences(maps, sweep.trials, jobs, sweep.references);
     sweep.total_s = runTrials(options, maps, jobs, sweep.trials);

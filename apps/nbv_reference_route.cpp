@@ -33,18 +33,19 @@ std::string toJson(const std::string &map_path, const nbv::Pose2 &start, const n
 {
     std::ostringstream out;
     out.precision(10);
-    out << "{\"map\": \"" << map_path << "\", \"start\": [" << start.x_m << ", " << start.y_m << ", "
-        << start.yaw_rad << "], \"observable_area_m2\": " << reference.observable_area_m2
-        << ", \"computation_s\": " << computation_s << ", \"routes\": [";
+    out << "{\"map\": \"" << map_path << "\", \"start\": [" << start.x_m << ", " << start.y_m << ", " << start.yaw_rad
+        << "], \"observable_area_m2\": " << reference.observable_area_m2 << ", \"computation_s\": " << computation_s
+        << ", \"routes\": [";
     for (std::size_t r = 0; r < reference.routes.size(); ++r)
     {
         const nbv::ReferenceRoute &route = reference.routes[r];
-        out << (r ? ", " : "") << "{\"share\": " << route.share << ", \"reached\": " << (route.reached ? "true" : "false")
-            << ", \"seen_share\": " << route.seen_share << ", \"time_to_share_s\": " << route.time_to_share_s
+        out << (r ? ", " : "") << "{\"share\": " << route.share
+            << ", \"reached\": " << (route.reached ? "true" : "false") << ", \"seen_share\": " << route.seen_share
+            << ", \"time_to_share_s\": " << route.time_to_share_s
             << ", \"path_length_to_share_m\": " << route.path_length_to_share_m
-            << ", \"path_length_m\": " << route.path_length_m
-            << ", \"time_s\": " << route.time() << ", \"drive_time_s\": " << route.drive_time_s
-            << ", \"turn_time_s\": " << route.turn_time_s << ", \"viewpoints\": [";
+            << ", \"path_length_m\": " << route.path_length_m << ", \"time_s\": " << route.time()
+            << ", \"drive_time_s\": " << route.drive_time_s << ", \"turn_time_s\": " << route.turn_time_s
+            << ", \"viewpoints\": [";
         for (std::size_t v = 0; v < route.viewpoints.size(); ++v)
             out << (v ? ", " : "") << "[" << route.viewpoints[v].x() << ", " << route.viewpoints[v].y() << "]";
         out << "], \"path\": [";
@@ -93,16 +94,16 @@ int run(const ReferenceOptions &options)
         std::cout << json << "\n";
         return 0;
     }
-    std::printf("%s from (%.2f, %.2f, %.2f): observable area %.1f m^2, computed in %.2f s\n",
-                options.map_path.c_str(), config.start.x_m, config.start.y_m, config.start.yaw_rad,
-                reference.observable_area_m2, computation_s);
+    std::printf("%s from (%.2f, %.2f, %.2f): observable area %.1f m^2, computed in %.2f s\n", options.map_path.c_str(),
+                config.start.x_m, config.start.y_m, config.start.yaw_rad, reference.observable_area_m2, computation_s);
     for (const nbv::ReferenceRoute &route : reference.routes)
-        std::printf("  %g %%: %s after %.1f m and %.1f s; the route to its last viewpoint %.1f m, %.1f s (%.1f s "
-                    "driving, %.1f s turning), %zu viewpoints, %s, %s\n",
-                    route.share * 100.0, route.reached ? "seen" : "NOT seen", route.path_length_to_share_m,
-                    route.time_to_share_s, route.path_length_m, route.time(), route.drive_time_s, route.turn_time_s,
-                    route.viewpoints.size(), route.next_best_view ? "next best view" : "tour",
-                    route.looks_around ? "looking around" : "stopping");
+        std::printf(
+            "  %g %%: %s after %.1f m and %.1f s; the route to its last viewpoint %.1f m, %.1f s (%.1f s "
+            "driving, %.1f s turning), %zu viewpoints, %s, %s\n",
+            route.share * 100.0, route.reached ? "seen" : "NOT seen", route.path_length_to_share_m,
+            route.time_to_share_s, route.path_length_m, route.time(), route.drive_time_s, route.turn_time_s,
+            route.viewpoints.size(), route.next_best_view ? "next best view" : "tour",
+            route.looks_around ? "looking around" : "stopping");
     return 0;
 }
 
@@ -118,8 +119,9 @@ int main(int argc, char **argv)
             "nbv_reference_route",
             "The route a robot with the ground-truth map would drive to see 90 % and 99 % of the observable area: an "
             "upper bound on the optimum, not the optimum.");
-        nbv_apps::addOption(*app, "--map", "FILE", options.map_path,
-                            [](const std::string &, const std::string &text) { return text; }, "map (any format)");
+        nbv_apps::addOption(
+            *app, "--map", "FILE", options.map_path, [](const std::string &, const std::string &text) { return text; },
+            "map (any format)");
         nbv_apps::addOption(*app, "--start", "X,Y,YAW", options.start, nbv_apps::parsePose,
                             "start pose (m, m, rad); default the map's start_pose, or one drawn from --seed");
         nbv_apps::addOption(*app, "--seed", "N", options.seed, nbv_apps::countAtLeast(0),

@@ -159,14 +159,13 @@ std::string thresholdLabel(const ThresholdResult &threshold)
     return label + text;
 }
 
-
 /// The layout of a map picture: the title on top, the map below it at whole pixels per cell (about 800 pixels on its
 /// longer side), the legend and the scale bar to its right.
 struct MapPicture
 {
     explicit MapPicture(const GridGeometry &grid)
-      : pixels_per_cell(std::max(1, (800 + std::max(grid.width(), grid.height()) - 1) /
-                                        std::max(grid.width(), grid.height())))
+      : pixels_per_cell(
+            std::max(1, (800 + std::max(grid.width(), grid.height()) - 1) / std::max(grid.width(), grid.height())))
       , map_width(grid.width() * pixels_per_cell)
       , map_height(grid.height() * pixels_per_cell)
       , canvas(map_width + kLegendWidth + 3 * kMargin, std::max(map_height, 260) + kTitleHeight + 2 * kMargin, kFree)
@@ -174,7 +173,26 @@ struct MapPicture
     {
     }
 
-    void drawTitle(const std::string &title) { canvas.text(kMargin, kMargin + 14, title, kInk, kTitlePx, TextAlign::Left, true); }
+    void drawTitle(const std::string &title)
+    {
+        canvas.text(kMargin, kMargin + 14, title, kInk, kTitlePx, TextAlign::Left, true);
+    }
+    /// The path blue, the goals as red dots, a start marker at its first point and an end marker at its last.
+    void drawPath(const std::vector<Position> &path_m, const std::vector<Position> &goals_m)
+    {
+        std::vector<PixelPoint> path;
+        path.reserve(path_m.size());
+        for (const Position &point : path_m)
+            path.push_back(view.at(point.x(), point.y()));
+        canvas.polyline(path, kPath, 2.0);
+        for (const Position &goal : goals_m)
+            canvas.disk(view.at(goal.x(), goal.y()), 3.5, kGoal);
+        if (!path.empty())
+        {
+            drawMarker(canvas, path.front(), kStart);
+            drawMarker(canvas, path.back(), kEnd);
+        }
+    }
     void drawLegendAndScale(const std::vector<LegendEntry> &entries)
     {
         const int legend_left = map_width + 2 * kMargin;
@@ -198,18 +216,11 @@ Image renderEpisodeMap(const OccupancyMap &map, const EpisodeResult &result, con
     MapPicture picture(map.geometry());
     picture.drawTitle(title);
     drawMapCells(picture.canvas, map, picture.view);
-    std::vector<PixelPoint> path;
+    std::vector<Position> path;
     path.reserve(result.trajectory.size());
     for (const auto &pose : result.trajectory)
-        path.push_back(picture.view.at(pose.x_m, pose.y_m));
-    picture.canvas.polyline(path, kPath, 2.0);
-    for (const Position &goal : result.goals)
-        picture.canvas.disk(picture.view.at(goal.x(), goal.y()), 3.5, kGoal);
-    if (!path.empty())
-    {
-        drawMarker(picture.canvas, path.front(), kStart);
-        drawMarker(picture.canvas, path.back(), kEnd);
-    }
+        path.push_back(pose.position());
+    picture.drawPath(path, result.goals);
     picture.drawLegendAndScale({{"free", kFree, 0},
                                 {"occupied", kOccupied, 0},
                                 {"unknown", kUnknown, 0},
@@ -226,18 +237,7 @@ Image renderReferenceRoute(const World &world, const ReferenceRoute &route, cons
     picture.drawTitle(title);
     drawCells(picture.canvas, world.geometry(), picture.view,
               [&](const Index &cell) { return world.isWall(cell) ? kOccupied : kFree; });
-    std::vector<PixelPoint> path;
-    path.reserve(route.path.size());
-    for (const Position &point : route.path)
-        path.push_back(picture.view.at(point.x(), point.y()));
-    picture.canvas.polyline(path, kPath, 2.0);
-    for (const Position &viewpoint : route.viewpoints)
-        picture.canvas.disk(picture.view.at(viewpoint.x(), viewpoint.y()), 3.5, kGoal);
-    if (!path.empty())
-    {
-        drawMarker(picture.canvas, path.front(), kStart);
-        drawMarker(picture.canvas, path.back(), kEnd);
-    }
+    picture.drawPath(route.path, route.viewpoints);
     picture.drawLegendAndScale({{"free", kFree, 0},
                                 {"wall", kOccupied, 0},
                                 {"reference route", kPath, 1},

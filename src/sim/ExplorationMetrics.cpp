@@ -39,11 +39,9 @@ std::vector<std::uint8_t> reachableWorldCells(const World &world, const Index &s
 }
 
 std::vector<Position> observationViewpoints(const GridGeometry &world_grid, const Index &start,
-                                            const std::vector<std::uint8_t> &reachable,
-                                            const ObservabilityModel &model)
+                                            const std::vector<std::uint8_t> &reachable, const ObservabilityModel &model)
 {
-    const int stride =
-        std::max(1, static_cast<int>(std::lround(model.viewpoint_spacing_m / world_grid.resolution())));
+    const int stride = std::max(1, static_cast<int>(std::lround(model.viewpoint_spacing_m / world_grid.resolution())));
     std::vector<Position> viewpoints{world_grid.centerOf(start)};
     for (std::size_t cell = 0; cell < reachable.size(); ++cell)
     {

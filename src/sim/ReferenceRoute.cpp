@@ -97,7 +97,8 @@ std::optional<std::size_t> nextBestView(const ViewpointSet &views, const SightCo
     for (std::size_t view = 0; view < stale_gain.size(); ++view)
         if (stale_gain[view] > 0.0)
             bounds.emplace_back(stale_gain[view] / seconds(view), view);
-    std::sort(bounds.begin(), bounds.end(), [](const auto &a, const auto &b)
+    std::sort(bounds.begin(), bounds.end(),
+              [](const auto &a, const auto &b)
               { return a.first > b.first || (a.first == b.first && a.second < b.second); });
     std::optional<std::size_t> best;
     double best_score = 0.0;
@@ -106,7 +107,8 @@ std::optional<std::size_t> nextBestView(const ViewpointSet &views, const SightCo
         if (best && bound <= best_score)
             break;
         const auto [first, last] = views.cover.visibleCells(views.candidates[view]);
-        stale_gain[view] = static_cast<double>(std::count_if(first, last, [&](std::uint32_t c) { return !counter.isSeen(c); }));
+        stale_gain[view] =
+            static_cast<double>(std::count_if(first, last, [&](std::uint32_t c) { return !counter.isSeen(c); }));
         const double score = stale_gain[view] / seconds(view);
         if (stale_gain[view] > 0.0 && (!best || score > best_score))
             best = view, best_score = score;
@@ -121,10 +123,11 @@ void driveNextBestViews(const LatticePaths &paths, const GridGeometry &grid, con
                         const ReferenceRouteConfig &config, RouteDriver driver, SightCounter counter, double give_up_s,
                         ReferenceRoute &route)
 {
-    const double look_s = route.looks_around ? stopToStopTime(std::max(0.0, 2.0 * M_PI - config.laser.field_of_view_rad),
-                                                              config.robot.max_angular_speed_radps,
-                                                              config.robot.max_angular_acceleration_radps2)
-                                             : 0.0;
+    const double look_s =
+        route.looks_around
+            ? stopToStopTime(std::max(0.0, 2.0 * M_PI - config.laser.field_of_view_rad),
+                             config.robot.max_angular_speed_radps, config.robot.max_angular_acceleration_radps2)
+            : 0.0;
     std::vector<double> stale_gain(views.cells.size(), std::numeric_limits<double>::max());
     stale_gain[0] = 0.0;
     std::size_t here = 0;

@@ -65,8 +65,7 @@ bool tryOrMove(OpenTour &open, std::size_t i, std::size_t length)
     std::vector<std::size_t> &tour = open.tour;
     const std::size_t last = i + length - 1;
     const std::size_t first_node = tour[i], last_node = tour[last];
-    const double removal_gain =
-        open.edge(i - 1, i) + open.edge(last, last + 1) - open.link(tour[i - 1], last + 1);
+    const double removal_gain = open.edge(i - 1, i) + open.edge(last, last + 1) - open.link(tour[i - 1], last + 1);
     for (std::size_t p = 0; p < tour.size(); ++p)
     {
         if (p + 1 >= i && p <= last)

@@ -35,8 +35,8 @@ struct ReferenceRouteConfig
     /// The laser's range, the rays it casts and the lattice of viewpoints; the robot radius is the navigation
     /// footprint's, as for the observable area (observabilityModelFor()).
     ObservabilityModel observability;
-    RobotConfig robot;   ///< speed and acceleration limits
-    LaserModel laser;    ///< its field of view sets the turn at each viewpoint
+    RobotConfig robot;  ///< speed and acceleration limits
+    LaserModel laser;   ///< its field of view sets the turn at each viewpoint
     /// Shares of the observable area (0 .. 1] to compute a route for, one route each.
     std::vector<double> shares{0.9, 0.99};
 };
@@ -47,11 +47,11 @@ ReferenceRouteConfig referenceRouteConfigFor(const EpisodeConfig &config);
 /// The route to one share of the observable area.
 struct ReferenceRoute
 {
-    double share{0.0};          ///< the share asked for
+    double share{0.0};  ///< the share asked for
     /// Whether the route sees it (the laser model may not reach some cells); if not, the times to the share are the
     /// whole route's.
     bool reached{false};
-    double seen_share{0.0};     ///< the share the viewpoints see
+    double seen_share{0.0};  ///< the share the viewpoints see
     /// Whether the robot looks all around at each viewpoint, as the cover planned, or only stops there.
     bool looks_around{true};
     /// Whether it takes the viewpoints in the order of the next-best-view rule rather than the tour's.
@@ -73,7 +73,7 @@ struct ReferenceRoute
 /// The reference routes over one world from one start.
 struct ReferenceRoutes
 {
-    double observable_area_m2{0.0};     ///< on the world's grid
+    double observable_area_m2{0.0};      ///< on the world's grid
     std::vector<ReferenceRoute> routes;  ///< one per share, in the configuration's order
 };
 
