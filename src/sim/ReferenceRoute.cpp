@@ -145,6 +145,90 @@ void driveNextBestViews(const LatticePaths &paths, const GridGeometry &grid, con
     }
 }
 
+/// The cover of one share: how many of the chosen viewpoints (the start first) it takes, how many cells they see,
+/// and how many it needs.
+struct CoverStep
+{
+    double share;
+    std::size_t chosen;
+    std::size_t covered;
+    std::size_t target;
+};
+
+/// The viewpoints the covers chose, in the order taken, and each share's step.
+struct CoverSteps
+{
+    std::vector<std::size_t> chosen;
+    std::vector<CoverStep> steps;
+
+    const CoverStep &at(double share) const
+    {
+        return *std::find_if(steps.begin(), steps.end(), [&](const CoverStep &step) { return step.share == share; });
+    }
+};
+
+/// The start, then the greedy picks to each share in increasing order (each continuing the last).
+CoverSteps coverShares(ViewpointCover &cover, std::vector<double> shares)
+{
+    CoverSteps result;
+    cover.take(0);
+    result.chosen.push_back(0);
+    std::sort(shares.begin(), shares.end());
+    for (const double share : shares)
+    {
+        const auto target = static_cast<std::size_t>(std::ceil(share * static_cast<double>(cover.observableCells())));
+        const std::vector<std::size_t> taken = cover.takeUntil(target);
+        result.chosen.insert(result.chosen.end(), taken.begin(), taken.end());
+        result.steps.push_back({share, result.chosen.size(), cover.coveredCells(), target});
+    }
+    return result;
+}
+
+/// Everything a route is driven with.
+struct RouteContext
+{
+    const World &world;
+    const Pose2 &start;
+    const ReferenceRouteConfig &config;
+    const LatticePaths &paths;
+    ViewpointSet views;
+};
+
+/// Four feasible routes to the share, of which the one that sees it soonest is the reference: the tour over the
+/// share's cover and the next-best-view route over all chosen viewpoints, each looking all around at its viewpoints
+/// (as the cover planned) or only stopping there (what lies behind the robot at a viewpoint is mostly what it saw
+/// driving in). The tour that looks around sees whatever the cover saw.
+ReferenceRoute soonestRoute(const RouteContext &context, double share, const CoverStep &step,
+                            const std::vector<std::size_t> &tour)
+{
+    const GridGeometry &grid = context.world.geometry();
+    ReferenceRoute best;
+    for (const bool next_best_view : {true, false})
+        for (const bool look_around : {false, true})
+        {
+            ReferenceRoute route;
+            route.share = share;
+            route.looks_around = look_around;
+            route.next_best_view = next_best_view;
+            const RouteDriver driver(context.start, context.config, look_around);
+            const SightCounter counter(context.world, context.views.cover, context.config, step.target);
+            // A route slower than the best so far may stop there.
+            const double give_up_s = best.reached ? best.time_to_share_s : std::numeric_limits<double>::infinity();
+            if (next_best_view)
+                driveNextBestViews(context.paths, grid, context.views, context.config, driver, counter, give_up_s,
+                                   route);
+            else
+                driveTour(context.paths, grid, context.views.cells, tour, driver, counter, give_up_s, route);
+            const bool cover_plan = !next_best_view && look_around;
+            if ((route.reached && (!best.reached || route.time_to_share_s < best.time_to_share_s)) ||
+                (!best.reached && cover_plan))
+                best = route;  // the soonest, or, when none sees the share, the cover's plan to its end
+        }
+    if (!best.reached)
+        best.time_to_share_s = best.time(), best.path_length_to_share_m = best.path_length_m;
+    return best;
+}
+
 void requireUsable(const World &world, const Index &start, const ReferenceRouteConfig &config)
 {
     if (world.isWall(start))
@@ -188,67 +272,23 @@ ReferenceRoutes computeReferenceRoutes(const World &world, const Pose2 &start, c
 
     // 1. Cover: the start's view, then greedy picks; the larger shares continue the smaller ones' picks.
     ViewpointCover cover(world, reachable, candidates, config.observability);
-    cover.take(0);
-    std::vector<std::size_t> chosen{0};
-    std::vector<double> shares = config.shares;
-    std::sort(shares.begin(), shares.end());
-    std::vector<std::size_t> chosen_count;
-    std::vector<std::size_t> covered_at;
-    std::vector<std::size_t> targets;
-    for (const double share : shares)
-    {
-        const auto target = static_cast<std::size_t>(std::ceil(share * static_cast<double>(cover.observableCells())));
-        targets.push_back(target);
-        const std::vector<std::size_t> taken = cover.takeUntil(target);
-        chosen.insert(chosen.end(), taken.begin(), taken.end());
-        chosen_count.push_back(chosen.size());
-        covered_at.push_back(cover.coveredCells());
-    }
+    const CoverSteps steps = coverShares(cover, config.shares);
     std::vector<std::size_t> cells;
-    for (const std::size_t index : chosen)
+    for (const std::size_t index : steps.chosen)
         cells.push_back(grid.linear(grid.indexOf(candidates[index])));
 
-    // 2 and 3. Order and drive, one tour per share over the viewpoints its cover chose.
+    // 2 to 4. Order, drive and watch: per share the route that sees it soonest.
     const LatticePaths paths(grid, reachable);
     const std::vector<std::vector<double>> cost = distanceMatrix(paths, cells);
+    const RouteContext context{world, start, config, paths, ViewpointSet{cover, steps.chosen, cells, cost}};
     ReferenceRoutes result;
     result.observable_area_m2 = static_cast<double>(cover.observableCells()) * grid.cellArea();
     for (const double share : config.shares)
     {
-        const std::size_t k = static_cast<std::size_t>(std::find(shares.begin(), shares.end(), share) - shares.begin());
-        const std::vector<std::size_t> tour = shortOpenTour(leadingBlock(cost, chosen_count[k]));
-        const ViewpointSet views{cover, chosen, cells, cost};
-        // Four feasible routes, of which the one that sees the share soonest is the reference: the tour over the
-        // share's cover and the next-best-view route over all chosen viewpoints, each looking all around at its
-        // viewpoints (as the cover planned) or only stopping there (what lies behind the robot at a viewpoint is
-        // mostly what it saw driving in).
-        ReferenceRoute best;
-        for (const bool next_best_view : {true, false})
-            for (const bool look_around : {false, true})
-            {
-                ReferenceRoute route;
-                route.share = share;
-                route.looks_around = look_around;
-                route.next_best_view = next_best_view;
-                const RouteDriver driver(start, config, look_around);
-                const SightCounter counter(world, cover, config, targets[k]);
-                // A route slower than the best so far can stop; the tour that looks around, the cover's own plan,
-                // always sees the share, so some route does.
-                const double give_up_s = best.reached ? best.time_to_share_s : std::numeric_limits<double>::infinity();
-                if (next_best_view)
-                    driveNextBestViews(paths, grid, views, config, driver, counter, give_up_s, route);
-                else
-                    driveTour(paths, grid, cells, tour, driver, counter, give_up_s, route);
-                if (route.reached && (!best.reached || route.time_to_share_s < best.time_to_share_s))
-                    best = route;
-                else if (!best.reached && !next_best_view && look_around)
-                    best = route;  // the share is not seen at all: the cover's plan, to its end
-            }
-        if (!best.reached)
-            best.time_to_share_s = best.time(), best.path_length_to_share_m = best.path_length_m;
-        best.seen_share = static_cast<double>(covered_at[k]) / static_cast<double>(cover.observableCells());
-        best.reached = best.reached || best.seen_share >= share;
-        result.routes.push_back(best);
+        const CoverStep &step = steps.at(share);
+        ReferenceRoute route = soonestRoute(context, share, step, shortOpenTour(leadingBlock(cost, step.chosen)));
+        route.seen_share = static_cast<double>(step.covered) / static_cast<double>(cover.observableCells());
+        result.routes.push_back(route);
     }
     return result;
 }
