@@ -120,6 +120,30 @@ TEST(MapRenderer, DrawsTheLegendAndTheTitle)
     EXPECT_EQ(darkPixels(image, kLegendLeft, kMapTop + 190, kLegendLeft + 200, kMapTop + 300), 0);
 }
 
+TEST(MapRenderer, DrawsAReferenceRouteOverTheGroundTruth)
+{
+    // The test map's cells as a world (unknown is free there), a route up x = 1 m with a viewpoint half way.
+    const nbv::World world = nbv_test::worldFromRows(
+        std::vector<std::string>(20, std::string(20, '.') + "####" + std::string(16, '.')), 0.25);
+    nbv::ReferenceRoute route;
+    route.path = {nbv::Position(1.0, 1.0), nbv::Position(1.0, 4.0)};
+    route.viewpoints = {nbv::Position(1.0, 1.0), nbv::Position(3.0, 2.5), nbv::Position(1.0, 4.0)};
+    const nbv::Image image = nbv::renderReferenceRoute(world, route, "reference route");
+    EXPECT_EQ(image.width(), 40 * kPixelsPerCell + 260 + 3 * kMapLeft);
+    const auto [wall_x, wall_y] = cellCentre(21, 10);
+    EXPECT_TRUE(colourAt(image, wall_x, wall_y, kBlack));
+    const auto [beyond_x, beyond_y] = cellCentre(30, 10);
+    EXPECT_TRUE(colourAt(image, beyond_x, beyond_y, kWhite));
+    const int path_x = kMapLeft + 4 * kPixelsPerCell;
+    EXPECT_TRUE(colourAt(image, path_x, cellCentre(4, 10).second, kPathBlue));
+    EXPECT_TRUE(colourAt(image, path_x, kMapTop + 16 * kPixelsPerCell, kStartGreen));
+    EXPECT_TRUE(colourAt(image, path_x, kMapTop + 4 * kPixelsPerCell, kEndYellow));
+    EXPECT_TRUE(colourAt(image, kMapLeft + 12 * kPixelsPerCell, kMapTop + 10 * kPixelsPerCell, kGoalRed));
+    // Its legend: free and wall swatches, then the route's line.
+    EXPECT_TRUE(colourAt(image, kLegendLeft + 10, kMapTop + 26 + 7, kBlack));
+    EXPECT_TRUE(colourAt(image, kLegendLeft + 10, kMapTop + 52 + 7, kPathBlue));
+}
+
 TEST(MapRenderer, PlotsCoverageWithItsThresholds)
 {
     nbv::EpisodeResult result;
