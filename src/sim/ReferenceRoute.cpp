@@ -106,9 +106,9 @@ std::optional<std::size_t> nextBestView(const ViewpointSet &views, const SightCo
     {
         if (best && bound <= best_score)
             break;
-        const auto [first, last] = views.cover.visibleCells(views.candidates[view]);
-        stale_gain[view] =
-            static_cast<double>(std::count_if(first, last, [&](std::uint32_t c) { return !counter.isSeen(c); }));
+        std::size_t gain = 0;
+        views.cover.forEachCellSeenBy(views.candidates[view], [&](std::size_t cell) { gain += !counter.isSeen(cell); });
+        stale_gain[view] = static_cast<double>(gain);
         const double score = stale_gain[view] / seconds(view);
         if (stale_gain[view] > 0.0 && (!best || score > best_score))
             best = view, best_score = score;

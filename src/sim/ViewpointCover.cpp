@@ -18,46 +18,71 @@ ViewpointCover::ViewpointCover(const World &world, const std::vector<std::uint8_
                                const std::vector<Position> &candidates, const ObservabilityModel &model)
   : observable_(reachable), covered_(reachable.size(), 0)
 {
-    // Each candidate's cells, once each (a stamp per cell says whether this candidate has it already).
+    // Each candidate's cells, once each (a stamp per cell says whether this candidate has them already), then as
+    // runs over the box that holds them.
+    const GridGeometry &grid = world.geometry();
     std::vector<std::uint32_t> stamp(reachable.size(), 0);
-    offsets_.push_back(0);
+    run_offsets_.push_back(0);
     for (std::size_t index = 0; index < candidates.size(); ++index)
     {
         const auto id = static_cast<std::uint32_t>(index + 1);
+        Index low(grid.width(), grid.height()), high(-1, -1);
         forEachVisibleCell(world, candidates[index], model,
                            [&](std::size_t cell)
                            {
                                if (stamp[cell] == id)
                                    return;
                                stamp[cell] = id;
-                               visible_.push_back(static_cast<std::uint32_t>(cell));
                                observable_[cell] = 1;
+                               const Index at = grid.indexOfLinear(cell);
+                               low = low.cwiseMin(at);
+                               high = high.cwiseMax(at);
                            });
-        offsets_.push_back(visible_.size());
+        appendRuns(grid, stamp, id, low, high);
+        run_offsets_.push_back(runs_.size());
     }
-    visible_.shrink_to_fit();
+    runs_.shrink_to_fit();
     observable_cells_ = static_cast<std::size_t>(std::count(observable_.begin(), observable_.end(), 1));
     for (std::size_t index = 0; index < candidates.size(); ++index)
         heap_.emplace_back(gainOf(index), index);
     std::make_heap(heap_.begin(), heap_.end(), lessPromising);
 }
 
+void ViewpointCover::appendRuns(const GridGeometry &grid, const std::vector<std::uint32_t> &stamp, std::uint32_t id,
+                                const Index &low, const Index &high)
+{
+    for (int y = low.y(); y <= high.y(); ++y)
+        for (int x = low.x(); x <= high.x(); ++x)
+        {
+            const auto cell = static_cast<std::uint32_t>(grid.linear(Index(x, y)));
+            if (stamp[cell] != id)
+                continue;
+            if (!runs_.empty() && runs_.size() > run_offsets_.back() &&
+                runs_.back().first + runs_.back().length == cell)
+                ++runs_.back().length;
+            else
+                runs_.push_back({cell, 1});
+        }
+}
+
 std::size_t ViewpointCover::gainOf(std::size_t index) const
 {
     std::size_t gain = 0;
-    for (std::size_t k = offsets_[index]; k < offsets_[index + 1]; ++k)
-        gain += covered_[visible_[k]] == 0;  // every cell a candidate sees is observable
-    return gain;
+    forEachCellSeenBy(index, [&](std::size_t cell) { gain += covered_[cell] == 0; });
+    return gain;  // every cell a candidate sees is observable
 }
 
 void ViewpointCover::take(std::size_t index)
 {
-    for (std::size_t k = offsets_[index]; k < offsets_[index + 1]; ++k)
-        if (!covered_[visible_[k]])
-        {
-            covered_[visible_[k]] = 1;
-            ++covered_cells_;
-        }
+    forEachCellSeenBy(index,
+                      [&](std::size_t cell)
+                      {
+                          if (!covered_[cell])
+                          {
+                              covered_[cell] = 1;
+                              ++covered_cells_;
+                          }
+                      });
 }
 
 std::vector<std::size_t> ViewpointCover::takeUntil(std::size_t target_cells)
