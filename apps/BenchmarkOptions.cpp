@@ -78,6 +78,10 @@ std::unique_ptr<CLI::App> benchmarkCommandLine(BenchmarkOptions &options, const 
                   "skip a map that fails to load or whose start is refused, run the rest, and exit with " +
                       std::to_string(kExitMapsSkipped));
     app->add_flag("--quiet", options.quiet, "no progress bar");
+    app->add_flag_callback(
+        "--no-reference", [&options] { options.reference = false; },
+        "skip the full-knowledge reference route of each trial's start (a few seconds per start on a large map) and "
+        "its log columns");
     app->footer(
         "A map's own start_pose and thresholds (its sidecar X.exploration.yaml, or a map_server YAML's own keys) win "
         "over --start and --thresholds, which apply to every other map; --time-limit, the sweep's budget, holds for "

@@ -29,6 +29,8 @@ struct BenchmarkOptions
     std::string out_dir{"results/benchmark"};
     /// Skip a map that cannot be loaded or set up, instead of stopping the run there.
     bool keep_going{false};
+    /// Compute the full-knowledge reference route of every trial's start (BenchmarkReference.hpp) and log it.
+    bool reference{true};
     bool quiet{false};
     bool help{false};
 };

@@ -59,6 +59,7 @@ void TrialReferences::compute(unsigned int jobs)
     for (const std::string &error : errors)
         if (!error.empty())
             throw std::runtime_error("reference route: " + error);
+    computed_ = true;
 }
 
 const nbv::ReferenceRoutes &TrialReferences::of(std::size_t map, const nbv::Pose2 &start) const

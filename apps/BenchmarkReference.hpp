@@ -21,6 +21,8 @@ public:
     void add(std::size_t map, const nbv::World &world, const nbv::EpisodeConfig &config);
     /// Computes every route asked for, on `jobs` threads. Throws the first error of any.
     void compute(unsigned int jobs);
+    /// True once compute() ran.
+    bool computed() const { return computed_; }
     /// The routes of map number `map` from `start` (added and computed before).
     const nbv::ReferenceRoutes &of(std::size_t map, const nbv::Pose2 &start) const;
     /// Every computed set of routes of map number `map`.
@@ -35,6 +37,7 @@ private:
         nbv::ReferenceRoutes routes;
     };
     std::map<Key, Job> jobs_;
+    bool computed_{false};
 };
 
 /// The run columns that carry a trial's reference: path length and time to 90 % and 99 % of the observable area.

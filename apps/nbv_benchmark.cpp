@@ -394,8 +394,9 @@ nbv::LogPlanner plannerBlock(const std::string &name, const std::map<std::string
     for (const auto &[parameter, value] : parameter_values)
         block.settings.push_back(parameter + " = " + value);
     block.run_columns = runColumns(thresholds);
-    for (const nbv::LogColumn &column : nbv_apps::referenceColumns())
-        block.run_columns.push_back(column);
+    if (references.computed())
+        for (const nbv::LogColumn &column : nbv_apps::referenceColumns())
+            block.run_columns.push_back(column);
     block.progress_columns = {{"time", "REAL"},
                               {"explored area", "REAL"},
                               {"coverage", "REAL"},
@@ -405,8 +406,9 @@ nbv::LogPlanner plannerBlock(const std::string &name, const std::map<std::string
     {
         const nbv::Pose2 &start = trial->result->trajectory.front();
         block.runs.push_back(runRow(trial->seed, start, *trial->result));
-        for (const std::string &value : nbv_apps::referenceValues(references.of(trial->map, start)))
-            block.runs.back().push_back(value);
+        if (references.computed())
+            for (const std::string &value : nbv_apps::referenceValues(references.of(trial->map, start)))
+                block.runs.back().push_back(value);
         block.progress.push_back(progressSeries(*trial->result));
     }
     return block;
@@ -607,7 +609,8 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
     SweepRecord sweep{
         command_line, checkPlanners(options, maps.front().config), trialList(options, maps.size()), 0.0, {}};
     const unsigned int jobs = workerCount(options);
-    computeReferences(maps, sweep.trials, jobs, sweep.references);
+    if (options.reference)
+        computeReferences(maps, sweep.trials, jobs, sweep.references);
     sweep.total_s = runTrials(options, maps, jobs, sweep.trials);
     checkTrials(options, maps, sweep.trials);
 

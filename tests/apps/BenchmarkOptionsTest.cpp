@@ -95,6 +95,8 @@ TEST(BenchmarkOptions, EpisodeSettingsAndKeepGoingAreUnsetByDefault)
     EXPECT_FALSE(options.episode.time_limit_s);
     EXPECT_FALSE(options.episode.thresholds);
     EXPECT_FALSE(options.keep_going);
+    EXPECT_TRUE(options.reference);
+    EXPECT_FALSE(Benchmark::parse({"--no-reference"}).reference);
 }
 
 TEST(BenchmarkOptions, RefusesBadEpisodeSettingsNamingTheOption)
