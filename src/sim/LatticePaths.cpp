@@ -160,6 +160,7 @@ std::vector<double> LatticePaths::distancesTo(std::size_t source, const std::vec
         }
     settleUntil(source, distinct);
     std::vector<double> distances;
+    distances.reserve(targets.size());
     for (const std::size_t target : targets)
         distances.push_back(stamp_[target] == search_id_ && closed_[target] ? cost_cells_[target] * grid_.resolution()
                                                                             : std::numeric_limits<double>::infinity());
