@@ -2,9 +2,11 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nbv/common/LaserScan.hpp"
+#include "nbv/common/RayTraversal.hpp"
 #include "nbv/common/RobotModel.hpp"
 #include "nbv/map/OccupancyMap.hpp"
 #include "nbv/sim/World.hpp"
@@ -24,6 +26,47 @@ struct ObservabilityModel
     /// Viewpoints lie on a lattice of this spacing (m) over the reachable cells.
     double viewpoint_spacing_m{0.5};
 };
+
+/// World cells where the robot's centre can be (1, else 0): those with room for a disk of `robot_radius_m`,
+/// 4-connected to the start (which always counts, so that a start close to a wall still has a reachable region).
+std::vector<std::uint8_t> reachableWorldCells(const World &world, const Index &start, double robot_radius_m);
+
+/// The places the observable area looks from: the start's cell centre first, then the centres of the reachable cells
+/// (`reachable`, as reachableWorldCells() gives it) on the lattice of the model's viewpoint spacing, row by row.
+std::vector<Position> observationViewpoints(const GridGeometry &world_grid, const Index &start,
+                                            const std::vector<std::uint8_t> &reachable,
+                                            const ObservabilityModel &model);
+
+/// Calls `visit(cell)` with the linear index of every world cell that `ray_count` rays from `origin_m`, the first at
+/// `first_angle_rad` and each next `step_rad` further counter-clockwise, see within `range_m`: the cells along each
+/// ray up to the wall cell that stops it. A cell may come more than once.
+template <typename Visitor>
+void forEachCellAlongRays(const World &world, const Position &origin_m, double first_angle_rad, double step_rad,
+                          int ray_count, double range_m, Visitor &&visit)
+{
+    for (int ray = 0; ray < ray_count; ++ray)
+    {
+        const double angle_rad = first_angle_rad + ray * step_rad;
+        const Position direction(std::cos(angle_rad), std::sin(angle_rad));
+        const double hit_m = world.castRay(origin_m, direction, range_m);
+        // A hair past the hit point lies in the wall cell that stopped the ray.
+        const double reach_m = std::isfinite(hit_m) ? hit_m + 1e-6 : range_m;
+        traverseRayInGrid(world.geometry(), origin_m, origin_m + reach_m * direction,
+                          [&](std::size_t cell)
+                          {
+                              visit(cell);
+                              return true;
+                          });
+    }
+}
+
+/// The cells the model's laser sees from `origin_m` all around (forEachCellAlongRays with its rays from angle 0).
+template <typename Visitor>
+void forEachVisibleCell(const World &world, const Position &origin_m, const ObservabilityModel &model, Visitor &&visit)
+{
+    forEachCellAlongRays(world, origin_m, 0.0, 2.0 * M_PI / model.ray_count, model.ray_count, model.sensor_range_m,
+                         std::forward<Visitor>(visit));
+}
 
 /// What the robot could ever see: the cells in line of sight, within the sensor's range, of some place its body fits
 /// and it can drive to from the start (found from a lattice of such places), expressed on the grid of the robot's
