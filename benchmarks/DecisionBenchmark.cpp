@@ -3,7 +3,7 @@
 // format.
 //
 //   nbv_decision_benchmark --make-snapshots DIR     explore the maze and save maps at about 10, 50 and 80 % coverage
-//   nbv_decision_benchmark SNAPSHOT.bt X Y YAW [--runs N] [--time S] [--out LOG]
+//   nbv_decision_benchmark SNAPSHOT.bt X Y YAW [--runs N] [--time S] [--out LOG] [--answers FILE]
 //   nbv_decision_benchmark --help
 
 #include <ompl/base/ScopedState.h>
@@ -15,6 +15,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -72,9 +73,34 @@ int makeSnapshots(const std::string &directory)
     return 0;
 }
 
-int benchmarkDecision(const std::string &snapshot, const nbv::Pose2 &pose, unsigned int runs, double time_s,
-                      const std::string &log)
+/// One line per run: the planner, the status and every state of the chosen path in hexadecimal floats (x y yaw),
+/// so that two builds can be compared bit for bit (`diff`).
+void writeAnswer(std::ostream &out, const ob::PlannerPtr &planner, const ompl::tools::Benchmark::RunProperties &run)
 {
+    const auto status = run.find("status ENUM");
+    out << planner->getName() << " status " << (status == run.end() ? "?" : status->second);
+    const ob::PathPtr solution = planner->getProblemDefinition()->getSolutionPath();
+    if (const auto *path = dynamic_cast<const og::PathGeometric *>(solution.get()))
+        for (std::size_t i = 0; i < path->getStateCount(); ++i)
+        {
+            const auto *state = path->getState(i)->as<ob::SE2StateSpace::StateType>();
+            char text[96];
+            std::snprintf(text, sizeof text, " %a %a %a", state->getX(), state->getY(), state->getYaw());
+            out << text;
+        }
+    out << "\n";
+}
+
+int benchmarkDecision(const std::string &snapshot, const nbv::Pose2 &pose, unsigned int runs, double time_s,
+                      const std::string &log, const std::string &answers_file)
+{
+    std::ofstream answers;
+    if (!answers_file.empty())
+    {
+        answers.open(answers_file);
+        if (!answers)
+            throw std::runtime_error("cannot write answers file '" + answers_file + "'");
+    }
     const auto map = std::make_shared<nbv::OccupancyMap>(nbv::OccupancyMap::load(snapshot));
     // The robot as an episode sees it: states checked with the footprint's navigation radius.
     const nbv::Footprint footprint(nbv::RobotConfig{}.radius_m, map->resolution());
@@ -104,7 +130,7 @@ int benchmarkDecision(const std::string &snapshot, const nbv::Pose2 &pose, unsig
     // For every planner alike: the paper's gain G at the view it chose (eqs. 5 and 6), which does not depend on how
     // many states its path has, and the path's cost under the objective (its information-weighted length).
     benchmark.setPostRunEvent(
-        [objective](const ob::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
+        [objective, &answers](const ob::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
         {
             const ob::ProblemDefinitionPtr &pdef = planner->getProblemDefinition();
             double view_gain = std::nan("");
@@ -117,6 +143,8 @@ int benchmarkDecision(const std::string &snapshot, const nbv::Pose2 &pose, unsig
             }
             run["view gain REAL"] = std::isfinite(view_gain) ? std::to_string(view_gain) : "nan";
             run["path cost REAL"] = std::isfinite(path_cost) ? std::to_string(path_cost) : "nan";
+            if (answers.is_open())
+                writeAnswer(answers, planner, run);
         });
     ompl::tools::Benchmark::Request request(time_s, 4096.0, runs, 0.05, false, false, false);
     benchmark.benchmark(request);
@@ -136,6 +164,7 @@ struct DecisionOptions
     unsigned int runs{50};
     double time_s{nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s};
     std::string log{"decision.log"};
+    std::string answers;
 };
 
 /// The options, or nothing when --help printed them; throws std::invalid_argument naming what is wrong.
@@ -157,6 +186,9 @@ std::optional<DecisionOptions> parseDecisionOptions(int argc, const char *const 
     nbv_apps::addOption(*app, "--time", "S", options.time_s, nbv_apps::parsePositive,
                         "wall-time budget (s) of one decision");
     app->add_option("--out", options.log, "benchmark log")->type_name("LOG")->capture_default_str();
+    app->add_option("--answers", options.answers,
+                    "also write every run's status and path (hexadecimal floats), to compare builds bit for bit")
+        ->type_name("FILE");
     if (!nbv_apps::parseOrPrintHelp(*app, argc, argv))
         return std::nullopt;
     if (options.snapshot_dir.empty() && !options.yaw_rad)
@@ -178,7 +210,7 @@ int main(int argc, char **argv)
         if (!options->snapshot_dir.empty())
             return makeSnapshots(options->snapshot_dir);
         return benchmarkDecision(options->snapshot, nbv::Pose2{*options->x_m, *options->y_m, *options->yaw_rad},
-                                 options->runs, options->time_s, options->log);
+                                 options->runs, options->time_s, options->log, options->answers);
     }
     catch (const std::exception &error)
     {
