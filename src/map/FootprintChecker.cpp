@@ -49,8 +49,17 @@ bool FootprintChecker::isKnownFree(const Position &center_m) const
     const Position margin = Position::Constant(radius_m_);
     if (!grid.containsPoint(center_m - margin) || !grid.containsPoint(center_m + margin))
         return false;
-    return forEachCellInDisk(grid, center_m, radius_m_,
-                             [&](const Index &cell) { return map_.state(cell) == CellState::Free; });
+    // Inside the map now: the disk's cells a row at a time, each row's run of states compared in one sweep.
+    return forEachRowOfDisk(grid, center_m, radius_m_,
+                            [&](int row, int first_column, int last_column)
+                            {
+                                const std::size_t start = grid.linear(Index(first_column, row));
+                                const std::size_t end = start + static_cast<std::size_t>(last_column - first_column);
+                                for (std::size_t cell = start; cell <= end; ++cell)
+                                    if (map_.stateOfLinear(cell) != CellState::Free)
+                                        return false;
+                                return true;
+                            });
 }
 
 bool FootprintChecker::collidesWithOctree(const Position &center_m) const

@@ -18,6 +18,9 @@ struct DdaWalk
 {
     int x, y;
     int remaining_x, remaining_y;
+    // Their sum, the boundaries left: done() tests this one register. Testing the two counts made GCC 12 store both
+    // and reload them as one 64-bit word on every step, a store-forwarding stall that cost most of a walk's time.
+    int remaining;
     int step_x, step_y;
     double t_max_x, t_max_y;
     double t_delta_x, t_delta_y;
@@ -29,16 +32,18 @@ struct DdaWalk
       , y(first_cell.y())
       , remaining_x(std::abs(last_cell.x() - first_cell.x()))
       , remaining_y(std::abs(last_cell.y() - first_cell.y()))
+      , remaining(remaining_x + remaining_y)
     {
         initAxis(start.x(), direction.x(), x, step_x, t_max_x, t_delta_x);
         initAxis(start.y(), direction.y(), y, step_y, t_max_y, t_delta_y);
     }
 
-    bool done() const { return remaining_x == 0 && remaining_y == 0; }
+    bool done() const { return remaining == 0; }
 
     /// Crosses the next boundary; returns true when it was one along x.
     bool advance()
     {
+        --remaining;
         if (remaining_y == 0 || (remaining_x != 0 && t_max_x < t_max_y))
         {
             x += step_x;

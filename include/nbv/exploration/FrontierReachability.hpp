@@ -14,7 +14,7 @@ std::vector<std::uint16_t> frontierCellsWithin(const OccupancyMap &map, double r
 
 /// Whether the robot can still reach a frontier: a flood fill from the start over the cells where its footprint is
 /// known free (4-connected) that stops at the first cell with at least `min_frontier_cells` frontier cells within
-/// `frontier_radius_m` (the FrontierGoal test). Linear in the map's size; it is the exact test a sampling planner
+/// `frontier_radius_m` (the FrontierGoal test). Linear in the cells it reaches; it is the exact test a sampling planner
 /// lacks before it says that exploration is complete.
 bool isFrontierReachable(const FootprintChecker &footprint, const Position &start_m, double frontier_radius_m,
                          unsigned int min_frontier_cells);

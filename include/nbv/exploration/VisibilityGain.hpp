@@ -38,9 +38,10 @@ private:
     const OccupancyMap &map_;
     Params params_;
     std::size_t ray_count_;
-    // Marks the cells counted by the current call; a cell is counted when its stamp is the call's id.
-    mutable std::vector<std::uint32_t> stamp_;
-    mutable std::uint32_t call_{0};
+    // Marks the cells counted by the current call; a cell is counted when its stamp is the call's id. One byte a
+    // cell, so that the stamps of the cells a call walks stay in the cache (cleared once every 255 calls).
+    mutable std::vector<std::uint8_t> stamp_;
+    mutable std::uint8_t call_{0};
 };
 
 }  // namespace nbv

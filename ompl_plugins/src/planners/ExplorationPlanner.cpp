@@ -47,7 +47,8 @@ void ExplorationPlanner::clear()
     start_ = nullptr;
     goal_ = nullptr;
     exploration_complete_ = false;
-    frontier_cells_ = 0;
+    frontier_cells_.reset();
+    count_frontier_cells_ = false;
     path_cost_.reset();
     reportProgress(0.0, 0, 0);
 }
@@ -65,7 +66,13 @@ void ExplorationPlanner::getPlannerData(ob::PlannerData &data) const
     data.properties["best gain REAL"] = std::to_string(best_score_.load());
     data.properties["iterations INTEGER"] = std::to_string(iterations_.load());
     data.properties["nodes INTEGER"] = std::to_string(nodes_.load());
-    data.properties["frontier cells INTEGER"] = std::to_string(frontier_cells_);
+    // Counted when first asked for, not in solve(): a whole-map scan that no decision needs.
+    if (count_frontier_cells_)
+    {
+        frontier_cells_ = map_->frontierCells().size();
+        count_frontier_cells_ = false;
+    }
+    data.properties["frontier cells INTEGER"] = std::to_string(frontier_cells_.value_or(0));
     data.properties["exploration complete BOOLEAN"] = exploration_complete_ ? "1" : "0";
     if (path_cost_)
         data.properties["path cost REAL"] = std::to_string(*path_cost_);
@@ -87,6 +94,8 @@ std::optional<ob::PlannerStatus> ExplorationPlanner::beginQuery()
     if (!pdef_)
         throw ompl::Exception(getName() + ": there is no problem definition");
     exploration_complete_ = false;
+    frontier_cells_.reset();
+    count_frontier_cells_ = false;
     path_cost_.reset();
     reportProgress(0.0, 0, 0);
     if (!pdef_->getGoal())
@@ -104,7 +113,7 @@ std::optional<ob::PlannerStatus> ExplorationPlanner::beginQuery()
         return refused;
     checkValidity();
 
-    frontier_cells_ = map_->frontierCells().size();
+    count_frontier_cells_ = true;
     if (!frontierReachable())
     {
         exploration_complete_ = true;

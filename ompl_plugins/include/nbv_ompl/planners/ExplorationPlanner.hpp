@@ -94,7 +94,8 @@ public:
     void clear() override;
     /// The results of the last solve() as planner data properties, which ompl::tools::Benchmark stores with each run:
     /// `best gain REAL` (the score of the chosen view in the planner's own terms), `iterations INTEGER`,
-    /// `nodes INTEGER`, `frontier cells INTEGER` (of the map at the query), `exploration complete BOOLEAN`, and
+    /// `nodes INTEGER`, `frontier cells INTEGER` (of the map when first asked after the query: the map of the query
+    /// unless the host changed it in between), `exploration complete BOOLEAN`, and
     /// `path cost REAL` (the answer's cost under the problem's optimization objective, when it has one).
     void getPlannerData(ompl::base::PlannerData &data) const override;
 
@@ -152,7 +153,9 @@ private:
     const FrontierGoal *goal_{nullptr};
     bool keep_between_queries_{false};
     bool exploration_complete_{false};
-    std::size_t frontier_cells_{0};
+    // The frontier cells of the map, counted by the first getPlannerData() after a query that got past its checks.
+    mutable std::optional<std::size_t> frontier_cells_;
+    mutable bool count_frontier_cells_{false};
     std::optional<double> path_cost_;  // of the last answer, under the problem's objective
     std::atomic<double> best_score_{0.0};
     std::atomic<unsigned int> iterations_{0};
