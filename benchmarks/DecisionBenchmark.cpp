@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -73,6 +74,14 @@ int makeSnapshots(const std::string &directory)
     return 0;
 }
 
+/// The CPU time (s) the process has used: unlike the wall time, hardly affected by other jobs on the machine.
+double processCpuSeconds()
+{
+    timespec now{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
 /// One line per run: the planner, the status and every state of the chosen path in hexadecimal floats (x y yaw),
 /// so that two builds can be compared bit for bit (`diff`).
 void writeAnswer(std::ostream &out, const ob::PlannerPtr &planner, const ompl::tools::Benchmark::RunProperties &run)
@@ -119,19 +128,24 @@ int benchmarkDecision(const std::string &snapshot, const nbv::Pose2 &pose, unsig
     for (const nbv_ompl::PlannerEntry &entry : nbv_ompl::plannerRegistry())
         benchmark.addPlanner(entry.create(setup.getSpaceInformation(), map));
     // Every run is one decision from scratch: no detector or kept branch from the previous run.
+    double run_start_cpu_s = 0.0;
     benchmark.setPreRunEvent(
-        [](const ob::PlannerPtr &planner)
+        [&run_start_cpu_s](const ob::PlannerPtr &planner)
         {
             if (auto *frontier = dynamic_cast<nbv_ompl::RrtFrontier *>(planner.get()))
                 frontier->clearDetectors();
             if (auto *rh_nbv = dynamic_cast<nbv_ompl::RhNbv *>(planner.get()))
                 rh_nbv->clearHistory();
+            run_start_cpu_s = processCpuSeconds();
         });
     // For every planner alike: the paper's gain G at the view it chose (eqs. 5 and 6), which does not depend on how
     // many states its path has, and the path's cost under the objective (its information-weighted length).
     benchmark.setPostRunEvent(
-        [objective, &answers](const ob::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
+        [objective, &answers, &run_start_cpu_s](const ob::PlannerPtr &planner,
+                                                ompl::tools::Benchmark::RunProperties &run)
         {
+            // The solve and the benchmark's own bookkeeping of the run (getPlannerData() among it).
+            run["cpu time REAL"] = std::to_string(processCpuSeconds() - run_start_cpu_s);
             const ob::ProblemDefinitionPtr &pdef = planner->getProblemDefinition();
             double view_gain = std::nan("");
             double path_cost = std::nan("");
