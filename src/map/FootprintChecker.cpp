@@ -55,10 +55,11 @@ bool FootprintChecker::isKnownFree(const Position &center_m) const
                             {
                                 const std::size_t start = grid.linear(Index(first_column, row));
                                 const std::size_t end = start + static_cast<std::size_t>(last_column - first_column);
+                                // No early exit inside a row: a short run is cheaper tested whole than branched.
+                                bool all_free = true;
                                 for (std::size_t cell = start; cell <= end; ++cell)
-                                    if (map_.stateOfLinear(cell) != CellState::Free)
-                                        return false;
-                                return true;
+                                    all_free &= map_.stateOfLinear(cell) == CellState::Free;
+                                return all_free;
                             });
 }
 

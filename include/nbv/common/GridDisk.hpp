@@ -37,8 +37,18 @@ bool forEachRowOfDisk(const GridGeometry &grid, const Position &center_m, double
     const Index low = grid.indexOf(center_m - Position::Constant(radius_m));
     const Index high = grid.indexOf(center_m + Position::Constant(radius_m));
     const double radius_squared = radius_m * radius_m;
+    // Each column's term once (on the stack for disks up to 64 cells wide), not once per row.
+    constexpr int kCachedColumns = 64;
+    double cached_terms[kCachedColumns];
+    const bool cached = high.x() - low.x() < kCachedColumns;
+    for (int column = low.x(); cached && column <= high.x(); ++column)
+        cached_terms[column - low.x()] =
+            squaredAxisDistanceToCell(grid.origin().x(), grid.resolution(), column, center_m.x());
     const auto column_term = [&](int column)
-    { return squaredAxisDistanceToCell(grid.origin().x(), grid.resolution(), column, center_m.x()); };
+    {
+        return cached ? cached_terms[column - low.x()]
+                      : squaredAxisDistanceToCell(grid.origin().x(), grid.resolution(), column, center_m.x());
+    };
     for (int row = low.y(); row <= high.y(); ++row)
     {
         const double row_term = squaredAxisDistanceToCell(grid.origin().y(), grid.resolution(), row, center_m.y());

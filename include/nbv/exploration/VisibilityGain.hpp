@@ -38,10 +38,10 @@ private:
     const OccupancyMap &map_;
     Params params_;
     std::size_t ray_count_;
-    // Marks the cells counted by the current call; a cell is counted when its stamp is the call's id. One byte a
-    // cell, so that the stamps of the cells a call walks stay in the cache (cleared once every 255 calls).
-    mutable std::vector<std::uint8_t> stamp_;
-    mutable std::uint8_t call_{0};
+    // The cells counted by the current call, a bit each, over the rows within range of its pose.
+    mutable std::vector<std::uint64_t> counted_;
+    // The cells of the ray being walked and of the one before it, in order, each as long as the longest walk.
+    mutable std::vector<std::size_t> ray_, previous_ray_;
 };
 
 }  // namespace nbv
