@@ -24,6 +24,21 @@ ExplorationTreePlanner::ExplorationTreePlanner(const ompl::base::SpaceInformatio
                  &ExplorationTreePlanner::getMaxIterations);
 }
 
+ExplorationTreePlanner::~ExplorationTreePlanner()
+{
+    for (ompl::base::State *state : scratch_)
+        if (state != nullptr)
+            si_->freeState(state);
+}
+
+ompl::base::State *ExplorationTreePlanner::scratchState(Scratch slot)
+{
+    ompl::base::State *&state = scratch_[static_cast<std::size_t>(slot)];
+    if (state == nullptr)
+        state = si_->allocState();
+    return state;
+}
+
 void ExplorationTreePlanner::setRange(double range_m)
 {
     kRangeParam.require(range_m);

@@ -144,25 +144,23 @@ OvershootRRT::Steer OvershootRRT::steerOvershoot(const ob::State *near, const ob
         return Steer::Rejected;
 
     // The way must be clear up to x_new + alpha.
-    ob::State *overshoot = si_->allocState();
+    ob::State *overshoot = scratchState(Scratch::Overshoot);
     statePosition_.set(overshoot, target + overshoot_m_ * direction, yaw);
     const double target_fraction = (target - from).norm() / ((target - from).norm() + overshoot_m_);
-    const Steer outcome =
-        si_->satisfiesBounds(overshoot) ? checkWayToOvershoot(near, overshoot, target_fraction, out) : Steer::Rejected;
-    si_->freeState(overshoot);
-    return outcome;
+    return si_->satisfiesBounds(overshoot) ? checkWayToOvershoot(near, overshoot, target_fraction, out)
+                                           : Steer::Rejected;
 }
 
 OvershootRRT::Steer OvershootRRT::checkWayToOvershoot(const ob::State *near, const ob::State *overshoot,
                                                       double target_fraction, ob::State *out)
 {
-    std::pair<ob::State *, double> last_valid(si_->allocState(), 0.0);
+    std::pair<ob::State *, double> last_valid(scratchState(Scratch::LastValid), 0.0);
     Steer outcome = Steer::Node;
     if (!si_->checkMotion(near, overshoot, last_valid))
     {
         // Stopped by unknown space only: the branch ends at the last valid state (or at x_new, if that came first).
         const unsigned int segments = std::max(1u, si_->getStateSpace()->validSegmentCount(near, overshoot));
-        ob::State *first_invalid = si_->allocState();
+        ob::State *first_invalid = scratchState(Scratch::FirstInvalid);
         si_->getStateSpace()->interpolate(near, overshoot, std::min(1.0, last_valid.second + 1.0 / segments),
                                           first_invalid);
         const auto *checker = dynamic_cast<const MapValidityChecker *>(si_->getStateValidityChecker().get());
@@ -175,9 +173,7 @@ OvershootRRT::Steer OvershootRRT::checkWayToOvershoot(const ob::State *near, con
             if (length >= 2.0 * map_->resolution())
                 outcome = Steer::FrontierLeaf;
         }
-        si_->freeState(first_invalid);
     }
-    si_->freeState(last_valid.first);
     return outcome;
 }
 
@@ -226,8 +222,8 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
         best_on_frontier_ = false;
     }
 
-    ob::State *random = si_->allocState();
-    ob::State *candidate = si_->allocState();
+    ob::State *random = scratchState(Scratch::Random);
+    ob::State *candidate = scratchState(Scratch::Candidate);
     Motion query;
     query.state = random;
     unsigned int iterations = 0;
@@ -258,8 +254,6 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
             best_on_frontier_ = on_frontier;
         }
     }
-    si_->freeState(random);
-    si_->freeState(candidate);
     reportProgress(best_->gain, iterations, nodes);
     if (best_->parent == nullptr)
     {

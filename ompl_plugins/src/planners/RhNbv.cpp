@@ -185,12 +185,10 @@ bool RhNbv::steer(const ob::State *near, const ob::State *random, ob::State *out
     const nbv::Position direction = (to - from) / distance;
     const nbv::Position target = from + std::min(distance, range_m_) * direction;
     statePosition_.set(out, target, statePosition_.yaw(random));
-    ob::State *overshoot = si_->allocState();
+    ob::State *overshoot = scratchState(Scratch::Overshoot);
     statePosition_.set(overshoot, target + overshoot_m_ * direction, statePosition_.yaw(random));
     // Unlike the overshoot RRT, a segment that meets anything but free space is simply discarded.
-    const bool free = si_->satisfiesBounds(out) && si_->satisfiesBounds(overshoot) && si_->checkMotion(near, overshoot);
-    si_->freeState(overshoot);
-    return free;
+    return si_->satisfiesBounds(out) && si_->satisfiesBounds(overshoot) && si_->checkMotion(near, overshoot);
 }
 
 void RhNbv::keepBranch(const Motion *best)
@@ -218,8 +216,8 @@ ob::PlannerStatus RhNbv::solve(const ob::PlannerTerminationCondition &ptc)
             best = motion.get();
 
     const nbv::Position center = statePosition_.position(root->state);
-    ob::State *random = si_->allocState();
-    ob::State *candidate = si_->allocState();
+    ob::State *random = scratchState(Scratch::Random);
+    ob::State *candidate = scratchState(Scratch::Candidate);
     Motion query;
     query.state = random;
     unsigned int iterations = 0;
@@ -245,8 +243,6 @@ ob::PlannerStatus RhNbv::solve(const ob::PlannerTerminationCondition &ptc)
         if (added->branch_gain > best->branch_gain)
             best = added;
     }
-    si_->freeState(random);
-    si_->freeState(candidate);
     reportProgress(best->branch_gain, iterations, motions_.size() - 1);
     if (best == root)
     {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 
@@ -38,6 +39,20 @@ protected:
     /// Declares the shared parameters; see ExplorationPlanner.
     ExplorationTreePlanner(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map,
                            const std::string &name);
+    ~ExplorationTreePlanner() override;
+
+    /// The working states of an iteration (the sample, the candidate node, the overshoot point, ...), one per slot.
+    /// Allocated on first use and kept until the planner goes, as OMPL's RRT keeps its own: no iteration allocates.
+    enum class Scratch
+    {
+        Random,
+        Candidate,
+        Overshoot,
+        LastValid,
+        FirstInvalid,
+        Count
+    };
+    ompl::base::State *scratchState(Scratch slot);
 
     /// Eq. 2's metric: the Euclidean distance between the positions of two states, whatever else they hold.
     double positionDistance(const ompl::base::State *a, const ompl::base::State *b) const;
@@ -46,6 +61,9 @@ protected:
     double overshoot_m_{0.3};            ///< alpha
     unsigned int min_nodes_{15};         ///< N_max
     unsigned int max_iterations_{2000};  ///< iteration cap per solve()
+
+private:
+    std::array<ompl::base::State *, static_cast<std::size_t>(Scratch::Count)> scratch_{};
 };
 
 }  // namespace nbv_ompl
