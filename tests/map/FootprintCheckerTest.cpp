@@ -1,6 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <random>
+#include <vector>
+
 #include "TestMaps.hpp"
+#include "nbv/common/FloodFill.hpp"
+#include "nbv/common/GridNeighbours.hpp"
 #include "nbv/exploration/FrontierReachability.hpp"
 #include "nbv/map/FootprintChecker.hpp"
 
@@ -50,4 +56,34 @@ TEST(FrontierReachability, FindsAFrontierOnlyThroughSpaceTheFootprintFits)
         rows[row][20] = '.';
     const nbv::OccupancyMap wide = nbv_test::mapFromRows(rows);
     EXPECT_TRUE(nbv::isFrontierReachable(FootprintChecker(wide, 0.2), Position(0.4, 0.5), 0.3, 3));
+}
+
+TEST(FrontierReachability, AgreesWithAFloodOverTheWholeMapsFrontierCounts)
+{
+    // The fill asks about frontier cells near the cells it reaches only; the answer must be that of the definition:
+    // a flood fill that stops where frontierCellsWithin() counts enough. Random rooms of free, wall and unknown cells.
+    std::mt19937 rng(5);
+    std::uniform_int_distribution<int> pick(0, 9);
+    for (int trial = 0; trial < 40; ++trial)
+    {
+        std::vector<std::string> rows = nbv_test::filledRows(30, 24, '.');
+        for (auto &row : rows)
+            for (char &cell : row)
+                cell = pick(rng) == 0 ? '#' : (pick(rng) == 0 ? '?' : '.');
+        const nbv::OccupancyMap map = nbv_test::mapFromRows(rows);
+        const FootprintChecker footprint(map, 0.1);
+        const nbv::GridGeometry &grid = map.geometry();
+        const Position start = grid.centerOf(Index(15, 12));
+        for (const unsigned int min_cells : {1u, 3u, 8u})
+        {
+            const std::vector<std::uint16_t> near = nbv::frontierCellsWithin(map, 0.2);
+            std::vector<std::uint8_t> marks(grid.cellCount(), nbv::kUnvisited);
+            const bool exhausted = nbv::floodFill(
+                grid, grid.indexOf(start), nbv::kFourNeighbours, marks,
+                [&](const Index &cell) { return footprint.isKnownFree(grid.centerOf(cell)); },
+                [&](const Index &cell) { return near[grid.linear(cell)] < min_cells; }, nbv::FillOrder::BreadthFirst);
+            EXPECT_EQ(nbv::isFrontierReachable(footprint, start, 0.2, min_cells), !exhausted)
+                << "trial " << trial << ", at least " << min_cells << " frontier cells";
+        }
+    }
 }

@@ -41,8 +41,8 @@ protected:
                            const std::string &name);
     ~ExplorationTreePlanner() override;
 
-    /// The working states of an iteration (the sample, the candidate node, the overshoot point, ...), one per slot.
-    /// Allocated on first use and kept until the planner goes, as OMPL's RRT keeps its own: no iteration allocates.
+    /// The working states of an iteration: the sample, the candidate node, the overshoot point, and the last valid
+    /// and first invalid states of a motion.
     enum class Scratch
     {
         Random,
@@ -52,6 +52,8 @@ protected:
         FirstInvalid,
         Count
     };
+    /// The state of `slot`: allocated on first use and kept until the planner goes, as OMPL's RRT keeps its own
+    /// working states, so that no iteration allocates.
     ompl::base::State *scratchState(Scratch slot);
 
     /// Eq. 2's metric: the Euclidean distance between the positions of two states, whatever else they hold.
