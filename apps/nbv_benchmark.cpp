@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <numeric>
 #include <optional>
 #include <sstream>
 #include <thread>
@@ -172,14 +173,28 @@ std::vector<std::vector<std::string>> progressSeries(const nbv::EpisodeResult &r
     return series;
 }
 
-void printProgress(std::size_t done, std::size_t total, double elapsed_s)
+/// How far a sweep has got: trials finished, and their share of the sweep's estimated work.
+struct SweepProgress
+{
+    std::size_t trial_count{0};
+    std::uint64_t work_total{0};
+    std::atomic<std::size_t> trials_done{0};
+    std::atomic<std::uint64_t> work_done{0};
+};
+
+void printProgress(const SweepProgress &progress, double elapsed_s)
 {
     constexpr int kWidth = 30;
-    const int filled = total == 0 ? kWidth : static_cast<int>(kWidth * done / total);
-    const double remaining_s = done == 0 ? 0.0 : elapsed_s * static_cast<double>(total - done) / done;
+    const std::size_t done = progress.trials_done;
+    const double share = progress.work_total == 0
+                             ? 1.0
+                             : static_cast<double>(progress.work_done) / static_cast<double>(progress.work_total);
+    const int filled = static_cast<int>(kWidth * share);
+    // Extrapolated from the work done, not from the trials done: the longest trials run first.
+    const double remaining_s = share <= 0.0 ? 0.0 : elapsed_s * (1.0 - share) / share;
     std::fprintf(stderr, "\r[%s%s] %zu/%zu trials, %.0f s elapsed, about %.0f s left ",
-                 std::string(filled, '#').c_str(), std::string(kWidth - filled, '-').c_str(), done, total, elapsed_s,
-                 remaining_s);
+                 std::string(filled, '#').c_str(), std::string(kWidth - filled, '-').c_str(), done,
+                 progress.trial_count, elapsed_s, remaining_s);
 }
 
 /// `reason`, with the map's path in front unless it names the map already (every loader's own errors do).
@@ -290,18 +305,19 @@ unsigned int workerCount(const nbv_apps::BenchmarkOptions &options)
     return options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
 }
 
-/// Redraws the progress bar until `done` reaches `total`. On a terminal the bar redraws in place; in a log file it
+/// Redraws the progress bar until every trial is done. On a terminal the bar redraws in place; in a log file it
 /// gets a line per tenth of the trials.
-void showProgressUntilDone(const std::atomic<std::size_t> &done, std::size_t total, Clock::time_point start)
+void showProgressUntilDone(const SweepProgress &progress, Clock::time_point start)
 {
     const bool terminal = isatty(STDERR_FILENO) != 0;
+    const std::size_t total = progress.trial_count;
     std::size_t reported = 0;
-    while (done < total)
+    while (progress.trials_done < total)
     {
-        const std::size_t finished = done;
+        const std::size_t finished = progress.trials_done;
         if (terminal || finished * 10 / total > reported * 10 / total)
         {
-            printProgress(finished, total, std::chrono::duration<double>(Clock::now() - start).count());
+            printProgress(progress, std::chrono::duration<double>(Clock::now() - start).count());
             if (!terminal)
                 std::fprintf(stderr, "\n");
             reported = finished;
@@ -310,17 +326,42 @@ void showProgressUntilDone(const std::atomic<std::size_t> &done, std::size_t tot
     }
 }
 
-/// Runs the trials on `jobs` threads, each taking the next trial not yet started, and stores every trial's result
-/// or error in it. Returns the wall time of the whole sweep (s).
+/// A trial's expected wall time, up to a common factor, to order the trials: simulated seconds times cells per
+/// metre of beam (a scan's ray walks grow with both). Only the order it gives matters.
+std::uint64_t estimatedWork(const BenchmarkMap &map)
+{
+    return static_cast<std::uint64_t>(map.config.time_limit_s / map.world.world.geometry().resolution()) + 1;
+}
+
+/// The trials, longest first: with N workers, the sweep then ends close to when its last long trial does, instead
+/// of one worker starting a long trial as the others run out of work.
+std::vector<std::size_t> longestFirst(const std::vector<BenchmarkMap> &maps, const std::vector<Trial> &trials)
+{
+    std::vector<std::size_t> order(trials.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b)
+                     { return estimatedWork(maps[trials[a].map]) > estimatedWork(maps[trials[b].map]); });
+    return order;
+}
+
+/// Runs the trials on `jobs` threads, longest first, each taking the next trial not yet started, and stores every
+/// trial's result or error in it. A trial's result depends only on its seed, never on this order. Returns the wall
+/// time of the whole sweep (s).
 double runTrials(const nbv_apps::BenchmarkOptions &options, const std::vector<BenchmarkMap> &maps, unsigned int jobs,
                  std::vector<Trial> &trials)
 {
-    std::atomic<std::size_t> next{0}, done{0};
+    const std::vector<std::size_t> order = longestFirst(maps, trials);
+    SweepProgress progress;
+    progress.trial_count = trials.size();
+    for (const Trial &trial : trials)
+        progress.work_total += estimatedWork(maps[trial.map]);
+    std::atomic<std::size_t> next{0};
     const auto work = [&]
     {
-        for (std::size_t t = next++; t < trials.size(); t = next++, ++done)
+        for (std::size_t n = next++; n < order.size(); n = next++)
         {
-            Trial &trial = trials[t];
+            Trial &trial = trials[order[n]];
             const std::string &planner = options.planners[trial.planner];
             try
             {
@@ -330,6 +371,8 @@ double runTrials(const nbv_apps::BenchmarkOptions &options, const std::vector<Be
             {
                 trial.error = error.what();
             }
+            progress.work_done += estimatedWork(maps[trial.map]);
+            ++progress.trials_done;
         }
     };
     const auto start = Clock::now();
@@ -337,13 +380,13 @@ double runTrials(const nbv_apps::BenchmarkOptions &options, const std::vector<Be
     for (unsigned int j = 0; j < std::min<std::size_t>(jobs, trials.size()); ++j)
         workers.emplace_back(work);
     if (!options.quiet)
-        showProgressUntilDone(done, trials.size(), start);
+        showProgressUntilDone(progress, start);
     for (std::thread &worker : workers)
         worker.join();
     const double total_s = std::chrono::duration<double>(Clock::now() - start).count();
     if (!options.quiet)
     {
-        printProgress(done, trials.size(), total_s);
+        printProgress(progress, total_s);
         std::fprintf(stderr, "\n");
     }
     return total_s;
