@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <cmath>
+
 namespace nbv
 {
 namespace
@@ -110,12 +112,31 @@ double Navigator::remainingPathLength(const Position &robot_m) const
     return (path_[path_index_] - robot_m).norm() + length_after_[path_index_];
 }
 
+bool Navigator::inClearSight(const Position &from_m, const Position &to_m) const
+{
+    const double step = 0.5 * map_.resolution();
+    const int steps = static_cast<int>(std::ceil((to_m - from_m).norm() / step));
+    for (int k = 1; k <= steps; ++k)
+        if (!clearance_.keepsClearance(from_m + (to_m - from_m) * (static_cast<double>(k) / steps),
+                                       footprint_.trackingClearance()))
+            return false;
+    return true;
+}
+
 Position Navigator::lookaheadTarget(const Position &robot_m) const
 {
+    // The farthest path point within the lookahead that the robot can drive to straight: a target across a wall's
+    // end would turn the robot into the wall instead of round it.
+    Position target = path_[path_index_];
     for (std::size_t i = path_index_; i < path_.size(); ++i)
+    {
+        if (i > path_index_ && !inClearSight(robot_m, path_[i]))
+            break;
+        target = path_[i];
         if ((path_[i] - robot_m).norm() >= config_.lookahead_m)
-            return path_[i];
-    return path_.back();
+            break;
+    }
+    return target;
 }
 
 Twist Navigator::computeCommand(const Pose2 &pose, const Twist &twist, double time_s, double control_period_s)

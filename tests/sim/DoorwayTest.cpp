@@ -71,6 +71,18 @@ nbv::World diagonalCorridor(double resolution)
                    });
 }
 
+/// Two 0.9 m corridors side by side, split by a 0.1 m wall that ends 0.8 m short of the far wall: the way from one
+/// to the other is a U-turn round the wall's end.
+nbv::World uTurnRoundAWallsEnd(double resolution)
+{
+    const int wall_from = static_cast<int>(std::round(1.0 / resolution));
+    const int wall_to = wall_from + cellsFor(0.1, resolution);
+    const int wall_top = static_cast<int>(std::round(3.1 / resolution));
+    return worldOf(2.1, 4.0, resolution,
+                   [=](const Index &cell)
+                   { return cell.x() >= wall_from && cell.x() < wall_to && cell.y() < wall_top; });
+}
+
 /// Sends the robot to each goal in turn, then says exploration is complete.
 class GoalsInTurn : public nbv::GoalPlanner
 {
@@ -131,6 +143,13 @@ TEST_P(Doorways, AlongADiagonalCorridor)
     const double resolution = GetParam();
     expectDrivesThrough(diagonalCorridor(resolution), nbv::Pose2{1.0, 1.0, M_PI / 4.0},
                         {Position(2.0, 2.0), Position(5.0, 5.0)});
+}
+
+TEST_P(Doorways, RoundAWallsEnd)
+{
+    const double resolution = GetParam();
+    expectDrivesThrough(uTurnRoundAWallsEnd(resolution), nbv::Pose2{0.55, 1.0, M_PI / 2.0},
+                        {Position(0.55, 3.5), Position(1.55, 3.5), Position(1.55, 1.0)});
 }
 
 INSTANTIATE_TEST_SUITE_P(AtEveryCellSize, Doorways, ::testing::Values(0.03, 0.05, 0.07, 0.1),

@@ -68,6 +68,7 @@ private:
     bool pathBlocked(const Pose2 &pose) const;
     void advanceAlongPath(const Position &robot_m);
     Position lookaheadTarget(const Position &robot_m) const;
+    bool inClearSight(const Position &from_m, const Position &to_m) const;
     /// From the robot to the path point it is at, then along the rest of the path.
     double remainingPathLength(const Position &robot_m) const;
 
