@@ -83,6 +83,17 @@ nbv::World uTurnRoundAWallsEnd(double resolution)
                    { return cell.x() >= wall_from && cell.x() < wall_to && cell.y() < wall_top; });
 }
 
+/// A 3 m room split by a 0.1 m wall from the west wall to x = 1.6 m, at y = 1.5 m.
+nbv::World wallEndingInARoom(double resolution)
+{
+    const int wall_end = static_cast<int>(std::round(1.6 / resolution));
+    const int wall_from = static_cast<int>(std::round(1.5 / resolution));
+    const int wall_to = wall_from + cellsFor(0.1, resolution);
+    return worldOf(3.0, 3.0, resolution,
+                   [=](const Index &cell)
+                   { return cell.x() < wall_end && cell.y() >= wall_from && cell.y() < wall_to; });
+}
+
 /// Sends the robot to each goal in turn, then says exploration is complete.
 class GoalsInTurn : public nbv::GoalPlanner
 {
@@ -150,6 +161,19 @@ TEST_P(Doorways, RoundAWallsEnd)
     const double resolution = GetParam();
     expectDrivesThrough(uTurnRoundAWallsEnd(resolution), nbv::Pose2{0.55, 1.0, M_PI / 2.0},
                         {Position(0.55, 3.5), Position(1.55, 3.5), Position(1.55, 1.0)});
+}
+
+// Found by the soak (maze_016_100mm): the robot stood 0.22 m below a wall's end, facing north, and its path rounded
+// the end to the east. A target 0.6 m along the path lay across the wall: the robot crept and turned until the
+// navigator gave up, goal after goal.
+TEST_P(Doorways, RoundAWallsEndItStandsBelow)
+{
+    const double resolution = GetParam();
+    // 0.07 m west of the wall's end and 0.22 m below its face, wherever the grid puts them.
+    const double end_x = std::round(1.6 / resolution) * resolution;
+    const double face_y = std::round(1.5 / resolution) * resolution;
+    expectDrivesThrough(wallEndingInARoom(resolution), nbv::Pose2{end_x - 0.07, face_y - 0.22, 1.17},
+                        {Position(1.9, 2.2), Position(1.0, 2.3)});
 }
 
 INSTANTIATE_TEST_SUITE_P(AtEveryCellSize, Doorways, ::testing::Values(0.03, 0.05, 0.07, 0.1),
