@@ -15,7 +15,8 @@ struct NavigatorConfig
 {
     AStarConfig global;  ///< the global path planner
     DwaConfig local;     ///< the local controller
-    /// The local planner steers towards the path point this far ahead of the robot.
+    /// The local planner steers towards the path point this far ahead of the robot, or the farthest one before it
+    /// that the robot can drive to straight with its tracking clearance (so never across a wall's end).
     double lookahead_m{0.6};
     /// The goal counts as reached when the robot's centre is this close to the end of the path.
     double goal_tolerance_m{0.25};
@@ -68,6 +69,7 @@ private:
     bool pathBlocked(const Pose2 &pose) const;
     void advanceAlongPath(const Position &robot_m);
     Position lookaheadTarget(const Position &robot_m) const;
+    /// True when the straight segment keeps the tracking clearance all along (checked every half cell).
     bool inClearSight(const Position &from_m, const Position &to_m) const;
     /// From the robot to the path point it is at, then along the rest of the path.
     double remainingPathLength(const Position &robot_m) const;
