@@ -1,7 +1,6 @@
 #include "nbv/navigation/Navigator.hpp"
 
 #include <algorithm>
-
 #include <cmath>
 
 namespace nbv
