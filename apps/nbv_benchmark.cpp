@@ -243,6 +243,7 @@ BenchmarkMap prepareMap(const std::string &path, const nbv_apps::BenchmarkOption
 struct SweepMaps
 {
     std::vector<BenchmarkMap> maps;
+    std::vector<std::size_t> positions;  ///< each loaded map's place in --maps
     std::vector<std::string> skipped;
 };
 
@@ -251,11 +252,12 @@ struct SweepMaps
 SweepMaps loadMaps(const nbv_apps::BenchmarkOptions &options)
 {
     SweepMaps sweep_maps;
-    for (const std::string &path : options.maps)
+    for (std::size_t position = 0; position < options.maps.size(); ++position)
     {
         try
         {
-            sweep_maps.maps.push_back(prepareMap(path, options));
+            sweep_maps.maps.push_back(prepareMap(options.maps[position], options));
+            sweep_maps.positions.push_back(position);
         }
         catch (const std::exception &error)
         {
@@ -287,16 +289,21 @@ std::vector<std::map<std::string, std::string>> checkPlanners(const nbv_apps::Be
     return parameter_values;
 }
 
-/// Trials k = 0 .. N-1 of every planner on every map, seeded base + k; with --shard, only this shard's share.
-std::vector<Trial> trialList(const nbv_apps::BenchmarkOptions &options, std::size_t map_count)
+/// Trials k = 0 .. N-1 of every planner on every loaded map, seeded base + k; with --shard, only this shard's share.
+/// A trial's shard follows from its map's place in --maps (`map_positions`, per loaded map), not from which maps
+/// loaded: shards run where different maps fail to load (--keep-going) still split one list.
+std::vector<Trial> trialList(const nbv_apps::BenchmarkOptions &options, const std::vector<std::size_t> &map_positions)
 {
+    const std::size_t trials_per_map = options.planners.size() * options.trials;
     std::vector<Trial> trials;
-    std::size_t index = 0;
-    for (std::size_t map = 0; map < map_count; ++map)
+    for (std::size_t map = 0; map < map_positions.size(); ++map)
         for (std::size_t planner = 0; planner < options.planners.size(); ++planner)
-            for (unsigned int k = 0; k < options.trials; ++k, ++index)
+            for (unsigned int k = 0; k < options.trials; ++k)
+            {
+                const std::size_t index = map_positions[map] * trials_per_map + planner * options.trials + k;
                 if (index % options.shard_count == options.shard_index - 1)
                     trials.push_back(Trial{map, planner, options.base_seed + k, std::nullopt, {}});
+            }
     return trials;
 }
 
@@ -650,7 +657,7 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
     const SweepMaps sweep_maps = loadMaps(options);
     const std::vector<BenchmarkMap> &maps = sweep_maps.maps;
     SweepRecord sweep{
-        command_line, checkPlanners(options, maps.front().config), trialList(options, maps.size()), 0.0, {}};
+        command_line, checkPlanners(options, maps.front().config), trialList(options, sweep_maps.positions), 0.0, {}};
     const unsigned int jobs = workerCount(options);
     if (options.reference)
         computeReferences(maps, sweep.trials, jobs, sweep.references);

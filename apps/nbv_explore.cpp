@@ -49,11 +49,22 @@ std::string describe(const nbv::ThresholdResult &threshold)
     return threshold.label + area;
 }
 
+/// Where the episode's start came from, as the message refusing it says.
+std::string startOrigin(const nbv::WorldFile &world, const nbv_apps::ExploreOptions &options)
+{
+    if (options.episode.start)
+        return "--start";
+    if (world.defaults.start_pose)
+        return "start_pose";
+    return "the start drawn from seed " + std::to_string(options.seed);
+}
+
 int run(const nbv_apps::ExploreOptions &options)
 {
     nbv_apps::requireWritableDirectory("--out", options.out_dir);
     const nbv::WorldFile world = nbv::loadWorld(options.map_path, options.load);
     nbv::EpisodeConfig config = nbv_apps::episodeConfigFor(world, options.seed, options.episode);
+    nbv_apps::requireStartOnMap(world, config, startOrigin(world, options));
     config.charge_planning_time = options.charge_planning_time;
     if (!options.initial_map.empty())
         config.initial_map = std::make_shared<nbv::OccupancyMap>(nbv::OccupancyMap::load(options.initial_map));

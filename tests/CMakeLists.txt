@@ -203,6 +203,11 @@ nbv_add_benchmark_maps_test(keep_going_skips_a_broken_map 3
                             "^nbv_benchmark: skipping map: cannot load map '[^']*/broken\\.yaml': .+"
                             "--maps ${broken_map},${plain_maze} --keep-going"
                             "grep -q 'time_limit_source VARCHAR(16) = command line' OUT/plain_maze.log")
+# A shard's trials follow from the maps' places in --maps, not from which loaded: the plain maze, second in the
+# list, is trial 2 of 2 and runs in shard 2/2 although the broken map before it was skipped.
+nbv_add_benchmark_maps_test(shards_keep_their_trials_when_a_map_is_skipped 3 "^nbv_benchmark: skipping map: .+"
+                            "--maps ${broken_map},${plain_maze} --keep-going --shard 2/2 --no-reference"
+                            "grep -q '^1 runs$' OUT/plain_maze.shard2-of-2.log")
 # A start in the maze's outer wall: the maze's own start_pose wins over it, the map without one refuses it by name.
 nbv_add_benchmark_maps_test(start_is_checked_per_map 3
                             "^nbv_benchmark: skipping map: --start \\(0\\.00, 0\\.00\\) puts the robot inside or against a wall of map '[^']*/plain_maze\\.yaml'$"

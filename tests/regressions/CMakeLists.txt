@@ -49,8 +49,9 @@ nbv_add_refused_file(yaml_rotated_nan_covering yaml_rotated_nan_covering.yaml
 nbv_add_regression(start_yaw_3_2 0 "start \\(1\\.25, 1\\.00, -3\\.08\\).* after 5 s simulated" --start 1.25,1.0,3.2)
 nbv_add_regression(start_yaw_pi 0 "start \\(1\\.25, 1\\.00, -3\\.14\\).* after 5 s simulated"
                    --start 1.25,1.0,3.141592653589793)
-# At (0, 0) the maze's outer wall is what refuses the start, not its heading.
-nbv_add_regression(start_yaw_pi_in_wall 1 "start pose \\(0\\.000000, 0\\.000000\\) puts the robot inside or against a wall"
+# At (0, 0) the maze's outer wall is what refuses the start, not its heading; the refusal names the map.
+nbv_add_regression(start_yaw_pi_in_wall 1
+                   "--start \\(0\\.00, 0\\.00\\) puts the robot inside or against a wall of map '[^']*maze_20x20\\.yaml'"
                    --start 0,0,3.141592653589793)
 # The sidecar's start_pose yaw of 4 rad, beside a copy of the maze.
 set(yaw4_dir ${CMAKE_CURRENT_BINARY_DIR}/start_pose_yaw4)
