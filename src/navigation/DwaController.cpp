@@ -1,10 +1,10 @@
 #include "nbv/navigation/DwaController.hpp"
 
-#include <optional>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <vector>
 
 namespace nbv
 {
@@ -57,13 +57,28 @@ Twist DwaController::computeCommand(const Pose2 &pose, const Twist &current, con
     if (!clearance_.keepsClearance(pose.position(), footprint_.trackingClearance()))
         return escape(pose, clearance_.distanceAt(pose.position())).value_or(turnTowards(pose, target_m));
     Twist best{0.0, 0.0};
+    // A turn rate's headings are the same at every forward speed: their sines and cosines, computed once here,
+    // were most of the trigonometry of a control step.
+    const int steps = predictionSteps();
+    std::vector<HeadingStep> headings(static_cast<std::size_t>(config_.angular_samples * steps));
+    for (int j = 0; j < config_.angular_samples; ++j)
+    {
+        double yaw = pose.yaw_rad;
+        for (int step = 0; step < steps; ++step)
+        {
+            HeadingStep &heading = headings[static_cast<std::size_t>(j * steps + step)];
+            heading = headingStep(yaw, sampleAt(w_low, w_high, j, config_.angular_samples), config_.predict_step_s);
+            yaw = heading.end_yaw_rad;
+        }
+    }
+
     double best_cost = std::numeric_limits<double>::infinity();
     for (int i = 0; i < config_.linear_samples; ++i)
         for (int j = 0; j < config_.angular_samples; ++j)
         {
             const Twist candidate{sampleAt(v_low, v_high, i, config_.linear_samples),
                                   sampleAt(w_low, w_high, j, config_.angular_samples)};
-            const double cost = score(pose, candidate, target_m);
+            const double cost = score(pose, candidate, &headings[static_cast<std::size_t>(j * steps)], target_m);
             if (cost < best_cost)
             {
                 best_cost = cost;
@@ -109,14 +124,20 @@ std::optional<Twist> DwaController::escape(const Pose2 &pose, double start_clear
     return best;
 }
 
-double DwaController::score(const Pose2 &pose, const Twist &candidate, const Position &target_m) const
+int DwaController::predictionSteps() const
+{
+    return static_cast<int>(std::ceil(config_.predict_time_s / config_.predict_step_s));
+}
+
+double DwaController::score(const Pose2 &pose, const Twist &candidate, const HeadingStep *headings,
+                            const Position &target_m) const
 {
     double min_clearance = std::numeric_limits<double>::infinity();
     Pose2 predicted = pose;
-    const int steps = static_cast<int>(std::ceil(config_.predict_time_s / config_.predict_step_s));
+    const int steps = predictionSteps();
     for (int step = 0; step < steps; ++step)
     {
-        predicted = integrateUnicycle(predicted, candidate, config_.predict_step_s);
+        predicted = advanceAlong(predicted, candidate.linear_mps, headings[step]);
         const Index cell = map_.geometry().indexOf(predicted.position());
         if (map_.state(cell) != CellState::Free ||
             !clearance_.keepsClearance(predicted.position(), footprint_.trackingClearance()))

@@ -24,4 +24,22 @@ struct Twist
 /// The pose reached after moving for `dt_s` at a constant twist (an exact arc).
 Pose2 integrateUnicycle(const Pose2 &pose, const Twist &twist, double dt_s);
 
+/// The heading part of one integrateUnicycle step: it depends on the turn rate, not on the forward speed, so a
+/// controller that tries many speeds at one turn rate computes its sines and cosines once.
+struct HeadingStep
+{
+    double angular_radps;         ///< the turn rate
+    double dt_s;                  ///< the step's duration
+    double sin_start, cos_start;  ///< of the heading at the step's start
+    double sin_end, cos_end;      ///< of the heading at its end, before wrapping (the start's when not turning)
+    double end_yaw_rad;           ///< the heading at its end, wrapped
+};
+
+/// The step from heading `yaw_rad` at `angular_radps` for `dt_s`.
+HeadingStep headingStep(double yaw_rad, double angular_radps, double dt_s);
+
+/// The pose reached from `pose` at `linear_mps` over `step`, which starts at `pose`'s heading: bit for bit
+/// integrateUnicycle's answer.
+Pose2 advanceAlong(const Pose2 &pose, double linear_mps, const HeadingStep &step);
+
 }  // namespace nbv

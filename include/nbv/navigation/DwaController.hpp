@@ -51,8 +51,12 @@ public:
                          double control_period_s) const;
 
 private:
-    /// Cost of one candidate (lower is better), or +infinity if it is not admissible.
-    double score(const Pose2 &pose, const Twist &candidate, const Position &target_m) const;
+    /// Steps of a predicted trajectory.
+    int predictionSteps() const;
+    /// Cost of one candidate (lower is better), or +infinity if it is not admissible. `headings` are the
+    /// predictionSteps() heading steps of its turn rate from `pose`'s heading.
+    double score(const Pose2 &pose, const Twist &candidate, const HeadingStep *headings,
+                 const Position &target_m) const;
     Twist turnTowards(const Pose2 &pose, const Position &target_m) const;
     /// The motion, reverse allowed, that ends farthest from the obstacles without ever coming closer, if any gains.
     std::optional<Twist> escape(const Pose2 &pose, double start_clearance) const;
