@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -67,14 +68,27 @@ ObservableArea::ObservableArea(const World &world, const GridGeometry &map_grid,
             "viewpoint spacing, and at least one ray");
     const std::vector<std::uint8_t> world_observable = observableWorldCells(world, start, model);
     const GridGeometry &world_grid = world.geometry();
+    // The world cell under a map cell's centre, if it is observable (else nullopt), and whether it is a wall.
+    const auto observed = [&](const Index &map_cell) -> std::optional<bool>
+    {
+        const Index world_cell = world_grid.indexOf(map_grid.centerOf(map_cell));
+        if (!world_grid.contains(world_cell) || !world_observable[world_grid.linear(world_cell)])
+            return std::nullopt;
+        return world.isWall(world_cell);
+    };
     for (std::size_t cell = 0; cell < map_grid.cellCount(); ++cell)
     {
-        const Index world_cell = world_grid.indexOf(map_grid.centerOf(map_grid.indexOfLinear(cell)));
-        if (world_grid.contains(world_cell) && world_observable[world_grid.linear(world_cell)])
-        {
-            observable_[cell] = 1;
-            ++cell_count_;
-        }
+        const Index map_cell = map_grid.indexOfLinear(cell);
+        const std::optional<bool> wall = observed(map_cell);
+        if (!wall)
+            continue;
+        // A laser sees a wall's surface, not its inside: on a map finer than the world, the parts of a seen wall
+        // cell behind its first layer of map cells stay unknown however the robot looks.
+        if (*wall && std::none_of(kFourNeighbours.begin(), kFourNeighbours.end(),
+                                  [&](const Index &step) { return observed(map_cell + step) == false; }))
+            continue;
+        observable_[cell] = 1;
+        ++cell_count_;
     }
 }
 

@@ -100,3 +100,19 @@ TEST(ObservableArea, CountsEveryFreeCellOfACoarseMaze)
     EXPECT_FALSE(observable.isObservable(Index(8, 5)));
     EXPECT_FALSE(observable.isObservable(Index(8, 4)));
 }
+
+TEST(ObservableArea, CountsOnlyTheSurfaceOfAWallCellOnAFinerMap)
+{
+    // A 3 x 1 m room of 1 m cells, seen on a map of 0.5 m cells: each free world cell is four map cells, and each of
+    // the 8 wall cells that face the room is two, the half facing it; a laser never sees the half behind.
+    const nbv::World room = nbv_test::worldFromRows({"#####", "#...#", "#####"}, 1.0);
+    nbv::ObservabilityModel model;
+    model.robot_radius_m = 0.2;
+    const nbv::GridGeometry map_grid(room.geometry().origin(), 0.5, 10, 6);
+    const nbv::ObservableArea observable(room, map_grid, Position(2.5, 1.5), model);
+    EXPECT_EQ(observable.cellCount(), 3u * 4u + 8u * 2u);
+    EXPECT_TRUE(observable.isObservable(Index(1, 2)));   // the left wall's half facing the room
+    EXPECT_FALSE(observable.isObservable(Index(0, 2)));  // its half behind
+    EXPECT_TRUE(observable.isObservable(Index(4, 1)));   // the floor wall's half facing the room
+    EXPECT_FALSE(observable.isObservable(Index(4, 0)));
+}
