@@ -20,7 +20,7 @@ target_link_libraries(nbv_explore PRIVATE nbv_app_support nbv_ompl_adapter nbv_r
 target_compile_definitions(nbv_explore PRIVATE ${NBV_APP_DEFINITIONS})
 target_compile_options(nbv_explore PRIVATE ${NBV_WARNINGS})
 
-add_executable(nbv_benchmark nbv_benchmark.cpp)
+add_executable(nbv_benchmark nbv_benchmark.cpp BenchmarkLog.cpp)
 target_link_libraries(nbv_benchmark PRIVATE nbv_app_support nbv_ompl_adapter nbv_report Threads::Threads)
 target_compile_definitions(nbv_benchmark PRIVATE ${NBV_APP_DEFINITIONS})
 target_compile_options(nbv_benchmark PRIVATE ${NBV_WARNINGS})

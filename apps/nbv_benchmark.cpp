@@ -7,90 +7,30 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <ctime>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <numeric>
 #include <optional>
-#include <sstream>
 #include <thread>
 
+#include "BenchmarkLog.hpp"
 #include "BenchmarkOptions.hpp"
 #include "BenchmarkReference.hpp"
+#include "BenchmarkSweep.hpp"
 #include "DefaultMap.hpp"
 #include "EpisodeSetup.hpp"
 #include "OmplGoalPlanner.hpp"
 #include "OptionParsing.hpp"
 #include "nbv/io/WorldLoader.hpp"
-#include "nbv/report/OmplBenchmarkLog.hpp"
 #include "nbv/sim/Episode.hpp"
 
 namespace
 {
 using Clock = std::chrono::steady_clock;
-
-/// One map of the sweep, loaded once for all its trials.
-struct BenchmarkMap
-{
-    std::string path;
-    nbv::WorldFile world;
-    nbv_apps::MapEpisodeSettings settings;
-    /// The configuration with the base seed: its time limit, thresholds and laser go into the map's log.
-    nbv::EpisodeConfig config;
-};
-
-/// One episode of the sweep and, once it ran, what it measured or why it failed.
-struct Trial
-{
-    std::size_t map;
-    std::size_t planner;
-    unsigned int seed;
-    std::optional<nbv::EpisodeResult> result;
-    std::string error;
-};
-
-std::string number(double value)
-{
-    if (!std::isfinite(value))
-        return "nan";
-    std::ostringstream out;
-    out.precision(10);
-    out << value;
-    return out.str();
-}
-
-std::string hostName()
-{
-    char name[256] = {0};
-    if (gethostname(name, sizeof name - 1) != 0 || name[0] == '\0')
-        return "unknown";
-    std::string host(name);
-    for (char &c : host)
-        if (c == ' ')
-            c = '_';
-    return host;
-}
-
-std::string cpuInfo()
-{
-    std::ifstream cpuinfo("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(cpuinfo, line))
-        if (line.rfind("model name", 0) == 0)
-            return line.substr(line.find(':') + 2) + " x " + std::to_string(std::thread::hardware_concurrency());
-    return "unknown";
-}
-
-std::string now()
-{
-    const std::time_t t = std::time(nullptr);
-    char text[64];
-    std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S", std::localtime(&t));
-    return text;
-}
+using nbv_apps::BenchmarkMap;
+using nbv_apps::SweepRecord;
+using nbv_apps::Trial;
+using nbv_apps::trialsOf;
 
 std::map<std::string, std::string> parametersOf(const nbv_apps::BenchmarkOptions &options, const std::string &planner)
 {
@@ -115,62 +55,6 @@ nbv::EpisodeResult runTrial(const BenchmarkMap &map, const std::string &planner_
     nbv_ompl::OmplGoalPlanner planner(plannerConfigFor(planner_name, parameters, config, seed));
     nbv::Episode episode(map.world.world, planner, config);
     return episode.run();
-}
-
-std::vector<nbv::LogColumn> runColumns(const nbv::CoverageThresholds &thresholds)
-{
-    std::vector<nbv::LogColumn> columns = {
-        {"seed", "INTEGER"},      {"start x", "REAL"},        {"start y", "REAL"},          {"start yaw", "REAL"},
-        {"time", "REAL"},         {"outcome", "VARCHAR(32)"}, {"complete", "BOOLEAN"},      {"explored area", "REAL"},
-        {"coverage", "REAL"},     {"path length", "REAL"},    {"computation time", "REAL"}, {"wall time", "REAL"},
-        {"decisions", "INTEGER"}, {"failed goals", "INTEGER"}};
-    for (std::size_t i = 0; i < thresholds.values.size(); ++i)
-    {
-        const std::string label = thresholds.columnLabel(i);
-        columns.push_back({"reached " + label, "BOOLEAN"});
-        columns.push_back({"time to " + label, "REAL"});
-        columns.push_back({"path length to " + label, "REAL"});
-        columns.push_back({"computation time to " + label, "REAL"});
-        columns.push_back({"average speed to " + label, "REAL"});
-    }
-    return columns;
-}
-
-std::vector<std::string> runRow(unsigned int seed, const nbv::Pose2 &start, const nbv::EpisodeResult &result)
-{
-    std::vector<std::string> row = {std::to_string(seed),
-                                    number(start.x_m),
-                                    number(start.y_m),
-                                    number(start.yaw_rad),
-                                    number(result.simulated_time_s),
-                                    nbv::toString(result.outcome),
-                                    result.outcome == nbv::EpisodeOutcome::ExplorationComplete ? "1" : "0",
-                                    number(result.explored_area_m2),
-                                    number(result.coverage),
-                                    number(result.path_length_m),
-                                    number(result.computation_s),
-                                    number(result.wall_time_s),
-                                    std::to_string(result.decisions),
-                                    std::to_string(result.failed_goals)};
-    for (const nbv::ThresholdResult &threshold : result.thresholds)
-    {
-        const double missing = std::nan("");
-        row.emplace_back(threshold.reached ? "1" : "0");
-        row.push_back(number(threshold.reached ? threshold.time_s : missing));
-        row.push_back(number(threshold.reached ? threshold.path_length_m : missing));
-        row.push_back(number(threshold.reached ? threshold.computation_s : missing));
-        row.push_back(number(threshold.reached ? threshold.averageSpeed() : missing));
-    }
-    return row;
-}
-
-std::vector<std::vector<std::string>> progressSeries(const nbv::EpisodeResult &result)
-{
-    std::vector<std::vector<std::string>> series;
-    for (const nbv::CoverageSample &sample : result.coverage_log)
-        series.push_back({number(sample.time_s), number(sample.explored_m2), number(sample.coverage),
-                          number(sample.path_length_m), number(sample.computation_s)});
-    return series;
 }
 
 /// How far a sweep has got: trials finished, and their share of the sweep's estimated work.
@@ -409,123 +293,6 @@ void checkTrials(const nbv_apps::BenchmarkOptions &options, const std::vector<Be
                                      " with seed " + std::to_string(trial.seed) + " failed: " + trial.error);
 }
 
-/// The experiment properties of a map's log: the map, the laser its episodes used, the shard, the thresholds, and
-/// where the start, time limit and thresholds came from.
-std::vector<std::pair<nbv::LogColumn, std::string>> experimentProperties(const nbv_apps::BenchmarkOptions &options,
-                                                                         const BenchmarkMap &map)
-{
-    const nbv::LaserConfig &laser = map.config.laser;
-    const nbv::CoverageThresholds &thresholds = map.config.thresholds;
-    std::vector<std::pair<nbv::LogColumn, std::string>> properties = {
-        {{"map", "VARCHAR(512)"}, map.path},
-        {{"resolution_m", "REAL"}, number(map.world.world.geometry().resolution())},
-        {{"laser_beams", "INTEGER"}, std::to_string(laser.beam_count)},
-        {{"laser_field_of_view_deg", "REAL"}, number(laser.field_of_view_rad * 180.0 / M_PI)},
-        {{"laser_range_m", "REAL"}, number(laser.range_max_m)},
-        {{"scan_rate_hz", "REAL"}, number(laser.scan_rate_hz)},
-        {{"shard", "VARCHAR(32)"}, std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count)},
-        {{"threshold_unit", "VARCHAR(16)"},
-         thresholds.unit == nbv::CoverageThresholds::Unit::SquareMetres ? "m2" : "percent"}};
-    for (std::size_t i = 0; i < thresholds.values.size(); ++i)
-        properties.push_back({{"threshold_" + std::to_string(i + 1), "REAL"}, number(thresholds.values[i])});
-    properties.push_back({{"start_source", "VARCHAR(16)"}, nbv_apps::toString(map.settings.start.source)});
-    properties.push_back({{"time_limit_source", "VARCHAR(16)"}, nbv_apps::toString(map.settings.time_limit_s.source)});
-    properties.push_back({{"thresholds_source", "VARCHAR(16)"}, nbv_apps::toString(map.settings.thresholds.source)});
-    return properties;
-}
-
-/// The block of one planner on one map: its parameter values and a run with its progress per trial.
-nbv::LogPlanner plannerBlock(const std::string &name, const std::map<std::string, std::string> &parameter_values,
-                             const nbv::CoverageThresholds &thresholds, const std::vector<const Trial *> &trials,
-                             const nbv_apps::TrialReferences &references)
-{
-    nbv::LogPlanner block;
-    block.name = name;
-    for (const auto &[parameter, value] : parameter_values)
-        block.settings.push_back(parameter + " = " + value);
-    block.run_columns = runColumns(thresholds);
-    if (references.computed())
-        for (const nbv::LogColumn &column : nbv_apps::referenceColumns())
-            block.run_columns.push_back(column);
-    block.progress_columns = {{"time", "REAL"},
-                              {"explored area", "REAL"},
-                              {"coverage", "REAL"},
-                              {"path length", "REAL"},
-                              {"computation time", "REAL"}};
-    for (const Trial *trial : trials)
-    {
-        const nbv::Pose2 &start = trial->result->trajectory.front();
-        block.runs.push_back(runRow(trial->seed, start, *trial->result));
-        if (references.computed())
-            for (const std::string &value : nbv_apps::referenceValues(references.of(trial->map, start)))
-                block.runs.back().push_back(value);
-        block.progress.push_back(progressSeries(*trial->result));
-    }
-    return block;
-}
-
-/// The trials of one planner on one map.
-std::vector<const Trial *> trialsOf(const std::vector<Trial> &trials, std::size_t map, std::size_t planner)
-{
-    std::vector<const Trial *> selected;
-    for (const Trial &trial : trials)
-        if (trial.map == map && trial.planner == planner)
-            selected.push_back(&trial);
-    return selected;
-}
-
-/// What the sweep as a whole puts into every map's log.
-struct SweepRecord
-{
-    std::string command_line;
-    std::vector<std::map<std::string, std::string>> parameter_values;  // per planner
-    std::vector<Trial> trials;
-    double total_s{0.0};
-    nbv_apps::TrialReferences references;
-};
-
-/// The log of map number `map`: its properties, and one block per planner that ran on it in this shard.
-nbv::LogExperiment experimentFor(const nbv_apps::BenchmarkOptions &options, const std::vector<BenchmarkMap> &maps,
-                                 std::size_t map, const SweepRecord &sweep)
-{
-    nbv::LogExperiment experiment;
-    experiment.name = std::filesystem::path(maps[map].path).stem().string();
-    experiment.properties = experimentProperties(options, maps[map]);
-    experiment.hostname = hostName();
-    experiment.date = now();
-    experiment.setup = sweep.command_line;
-    experiment.cpu_info = cpuInfo();
-    experiment.seed = std::to_string(options.base_seed);
-    experiment.time_limit_s = maps[map].config.time_limit_s;
-    experiment.run_count = static_cast<int>(options.trials);
-    experiment.total_time_s = sweep.total_s;
-    for (std::size_t planner = 0; planner < options.planners.size(); ++planner)
-    {
-        const std::vector<const Trial *> trials = trialsOf(sweep.trials, map, planner);
-        if (!trials.empty())
-            experiment.planners.push_back(plannerBlock(options.planners[planner], sweep.parameter_values[planner],
-                                                       maps[map].config.thresholds, trials, sweep.references));
-    }
-    return experiment;
-}
-
-/// OUT/<map>.log, or OUT/<map>.shardK-of-N.log for a shard.
-std::string logPath(const nbv_apps::BenchmarkOptions &options, const std::string &experiment_name)
-{
-    const std::string shard_suffix = options.shard_count > 1 ? ".shard" + std::to_string(options.shard_index) + "-of-" +
-                                                                   std::to_string(options.shard_count)
-                                                             : "";
-    return options.out_dir + "/" + experiment_name + shard_suffix + ".log";
-}
-
-void writeLog(const nbv::LogExperiment &experiment, const std::string &path)
-{
-    std::ofstream log(path);
-    if (!log)
-        throw std::runtime_error("cannot write benchmark log '" + path + "'");
-    nbv::writeOmplBenchmarkLog(log, experiment);
-}
-
 /// Per planner that ran on map number `map`, how many of its trials reached each threshold and their mean time.
 void printThresholdSummary(const nbv_apps::BenchmarkOptions &options, const nbv::CoverageThresholds &thresholds,
                            const std::vector<Trial> &trials, std::size_t map)
@@ -570,8 +337,8 @@ std::string describeSettings(const nbv_apps::MapEpisodeSettings &settings)
     if (const std::optional<nbv::Pose2> &pose = settings.start.value)
         std::snprintf(start, sizeof start, "start (%.2f, %.2f, %.2f)", pose->x_m, pose->y_m, pose->yaw_rad);
     std::string description = start + fromSource(settings.start.source);
-    description +=
-        ", time limit " + number(settings.time_limit_s.value) + " s" + fromSource(settings.time_limit_s.source);
+    description += ", time limit " + nbv_apps::logNumber(settings.time_limit_s.value) + " s" +
+                   fromSource(settings.time_limit_s.source);
     const nbv::CoverageThresholds &thresholds = settings.thresholds.value;
     description += ", thresholds ";
     for (std::size_t i = 0; i < thresholds.values.size(); ++i)
@@ -666,9 +433,9 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
 
     for (std::size_t map = 0; map < maps.size(); ++map)
     {
-        const nbv::LogExperiment experiment = experimentFor(options, maps, map, sweep);
-        const std::string path = logPath(options, experiment.name);
-        writeLog(experiment, path);
+        const nbv::LogExperiment experiment = nbv_apps::experimentFor(options, maps, map, sweep);
+        const std::string path = nbv_apps::logPath(options, experiment.name);
+        nbv_apps::writeLog(experiment, path);
         std::printf("%s: %zu planners, written to %s\n  %s\n", experiment.name.c_str(), experiment.planners.size(),
                     path.c_str(), describeSettings(maps[map].settings).c_str());
         printThresholdSummary(options, maps[map].config.thresholds, sweep.trials, map);

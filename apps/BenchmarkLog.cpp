@@ -1,0 +1,210 @@
+#include "BenchmarkLog.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace nbv_apps
+{
+namespace
+{
+std::string hostName()
+{
+    char name[256] = {0};
+    if (gethostname(name, sizeof name - 1) != 0 || name[0] == '\0')
+        return "unknown";
+    std::string host(name);
+    for (char &c : host)
+        if (c == ' ')
+            c = '_';
+    return host;
+}
+
+std::string cpuInfo()
+{
+    std::ifstream cpuinfo("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(cpuinfo, line))
+        if (line.rfind("model name", 0) == 0)
+            return line.substr(line.find(':') + 2) + " x " + std::to_string(std::thread::hardware_concurrency());
+    return "unknown";
+}
+
+std::string now()
+{
+    const std::time_t t = std::time(nullptr);
+    char text[64];
+    std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S", std::localtime(&t));
+    return text;
+}
+
+std::vector<nbv::LogColumn> runColumns(const nbv::CoverageThresholds &thresholds)
+{
+    std::vector<nbv::LogColumn> columns = {
+        {"seed", "INTEGER"},      {"start x", "REAL"},        {"start y", "REAL"},          {"start yaw", "REAL"},
+        {"time", "REAL"},         {"outcome", "VARCHAR(32)"}, {"complete", "BOOLEAN"},      {"explored area", "REAL"},
+        {"coverage", "REAL"},     {"path length", "REAL"},    {"computation time", "REAL"}, {"wall time", "REAL"},
+        {"decisions", "INTEGER"}, {"failed goals", "INTEGER"}};
+    for (std::size_t i = 0; i < thresholds.values.size(); ++i)
+    {
+        const std::string label = thresholds.columnLabel(i);
+        columns.push_back({"reached " + label, "BOOLEAN"});
+        columns.push_back({"time to " + label, "REAL"});
+        columns.push_back({"path length to " + label, "REAL"});
+        columns.push_back({"computation time to " + label, "REAL"});
+        columns.push_back({"average speed to " + label, "REAL"});
+    }
+    return columns;
+}
+
+std::vector<std::string> runRow(unsigned int seed, const nbv::Pose2 &start, const nbv::EpisodeResult &result)
+{
+    std::vector<std::string> row = {std::to_string(seed),
+                                    logNumber(start.x_m),
+                                    logNumber(start.y_m),
+                                    logNumber(start.yaw_rad),
+                                    logNumber(result.simulated_time_s),
+                                    nbv::toString(result.outcome),
+                                    result.outcome == nbv::EpisodeOutcome::ExplorationComplete ? "1" : "0",
+                                    logNumber(result.explored_area_m2),
+                                    logNumber(result.coverage),
+                                    logNumber(result.path_length_m),
+                                    logNumber(result.computation_s),
+                                    logNumber(result.wall_time_s),
+                                    std::to_string(result.decisions),
+                                    std::to_string(result.failed_goals)};
+    for (const nbv::ThresholdResult &threshold : result.thresholds)
+    {
+        const double missing = std::nan("");
+        row.emplace_back(threshold.reached ? "1" : "0");
+        row.push_back(logNumber(threshold.reached ? threshold.time_s : missing));
+        row.push_back(logNumber(threshold.reached ? threshold.path_length_m : missing));
+        row.push_back(logNumber(threshold.reached ? threshold.computation_s : missing));
+        row.push_back(logNumber(threshold.reached ? threshold.averageSpeed() : missing));
+    }
+    return row;
+}
+
+std::vector<std::vector<std::string>> progressSeries(const nbv::EpisodeResult &result)
+{
+    std::vector<std::vector<std::string>> series;
+    for (const nbv::CoverageSample &sample : result.coverage_log)
+        series.push_back({logNumber(sample.time_s), logNumber(sample.explored_m2), logNumber(sample.coverage),
+                          logNumber(sample.path_length_m), logNumber(sample.computation_s)});
+    return series;
+}
+
+/// The experiment properties of a map's log: the map, the laser its episodes used, the shard, the thresholds, and
+/// where the start, time limit and thresholds came from.
+std::vector<std::pair<nbv::LogColumn, std::string>> experimentProperties(const BenchmarkOptions &options,
+                                                                         const BenchmarkMap &map)
+{
+    const nbv::LaserConfig &laser = map.config.laser;
+    const nbv::CoverageThresholds &thresholds = map.config.thresholds;
+    std::vector<std::pair<nbv::LogColumn, std::string>> properties = {
+        {{"map", "VARCHAR(512)"}, map.path},
+        {{"resolution_m", "REAL"}, logNumber(map.world.world.geometry().resolution())},
+        {{"laser_beams", "INTEGER"}, std::to_string(laser.beam_count)},
+        {{"laser_field_of_view_deg", "REAL"}, logNumber(laser.field_of_view_rad * 180.0 / M_PI)},
+        {{"laser_range_m", "REAL"}, logNumber(laser.range_max_m)},
+        {{"scan_rate_hz", "REAL"}, logNumber(laser.scan_rate_hz)},
+        {{"shard", "VARCHAR(32)"}, std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count)},
+        {{"threshold_unit", "VARCHAR(16)"},
+         thresholds.unit == nbv::CoverageThresholds::Unit::SquareMetres ? "m2" : "percent"}};
+    for (std::size_t i = 0; i < thresholds.values.size(); ++i)
+        properties.push_back({{"threshold_" + std::to_string(i + 1), "REAL"}, logNumber(thresholds.values[i])});
+    properties.push_back({{"start_source", "VARCHAR(16)"}, toString(map.settings.start.source)});
+    properties.push_back({{"time_limit_source", "VARCHAR(16)"}, toString(map.settings.time_limit_s.source)});
+    properties.push_back({{"thresholds_source", "VARCHAR(16)"}, toString(map.settings.thresholds.source)});
+    return properties;
+}
+
+/// The block of one planner on one map: its parameter values and a run with its progress per trial.
+nbv::LogPlanner plannerBlock(const std::string &name, const std::map<std::string, std::string> &parameter_values,
+                             const nbv::CoverageThresholds &thresholds, const std::vector<const Trial *> &trials,
+                             const TrialReferences &references)
+{
+    nbv::LogPlanner block;
+    block.name = name;
+    for (const auto &[parameter, value] : parameter_values)
+        block.settings.push_back(parameter + " = " + value);
+    block.run_columns = runColumns(thresholds);
+    if (references.computed())
+        for (const nbv::LogColumn &column : referenceColumns())
+            block.run_columns.push_back(column);
+    block.progress_columns = {{"time", "REAL"},
+                              {"explored area", "REAL"},
+                              {"coverage", "REAL"},
+                              {"path length", "REAL"},
+                              {"computation time", "REAL"}};
+    for (const Trial *trial : trials)
+    {
+        const nbv::Pose2 &start = trial->result->trajectory.front();
+        block.runs.push_back(runRow(trial->seed, start, *trial->result));
+        if (references.computed())
+            for (const std::string &value : referenceValues(references.of(trial->map, start)))
+                block.runs.back().push_back(value);
+        block.progress.push_back(progressSeries(*trial->result));
+    }
+    return block;
+}
+
+}  // namespace
+
+std::string logNumber(double value)
+{
+    if (!std::isfinite(value))
+        return "nan";
+    std::ostringstream out;
+    out.precision(10);
+    out << value;
+    return out.str();
+}
+
+nbv::LogExperiment experimentFor(const BenchmarkOptions &options, const std::vector<BenchmarkMap> &maps,
+                                 std::size_t map, const SweepRecord &sweep)
+{
+    nbv::LogExperiment experiment;
+    experiment.name = std::filesystem::path(maps[map].path).stem().string();
+    experiment.properties = experimentProperties(options, maps[map]);
+    experiment.hostname = hostName();
+    experiment.date = now();
+    experiment.setup = sweep.command_line;
+    experiment.cpu_info = cpuInfo();
+    experiment.seed = std::to_string(options.base_seed);
+    experiment.time_limit_s = maps[map].config.time_limit_s;
+    experiment.run_count = static_cast<int>(options.trials);
+    experiment.total_time_s = sweep.total_s;
+    for (std::size_t planner = 0; planner < options.planners.size(); ++planner)
+    {
+        const std::vector<const Trial *> trials = trialsOf(sweep.trials, map, planner);
+        if (!trials.empty())
+            experiment.planners.push_back(plannerBlock(options.planners[planner], sweep.parameter_values[planner],
+                                                       maps[map].config.thresholds, trials, sweep.references));
+    }
+    return experiment;
+}
+
+std::string logPath(const BenchmarkOptions &options, const std::string &experiment_name)
+{
+    const std::string shard_suffix = options.shard_count > 1 ? ".shard" + std::to_string(options.shard_index) + "-of-" +
+                                                                   std::to_string(options.shard_count)
+                                                             : "";
+    return options.out_dir + "/" + experiment_name + shard_suffix + ".log";
+}
+
+void writeLog(const nbv::LogExperiment &experiment, const std::string &path)
+{
+    std::ofstream log(path);
+    if (!log)
+        throw std::runtime_error("cannot write benchmark log '" + path + "'");
+    nbv::writeOmplBenchmarkLog(log, experiment);
+}
+
+}  // namespace nbv_apps
