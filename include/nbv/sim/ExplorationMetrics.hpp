@@ -70,9 +70,11 @@ void forEachVisibleCell(const World &world, const Position &origin_m, const Obse
 
 /// What the robot could ever see: the cells in line of sight, within the sensor's range, of some place its body fits
 /// and it can drive to from the start (found from a lattice of such places), expressed on the grid of the robot's
-/// map. Free space the robot can neither enter nor look into (a room behind a gap narrower than the robot, a
-/// scanning artefact) is not observable, so a percentage of this area is reachable on any map. Explored area counts
-/// the observable cells that the map knows.
+/// map: a map cell counts when the world cell under its centre is seen, and, for a wall cell, when it faces a seen
+/// free one (a laser marks a wall's surface, not the inside of a wall cell coarser than the map). Free space the robot
+/// can neither enter nor look into (a room behind a gap narrower than the robot, a scanning artefact) is not
+/// observable, so a percentage of this area is reachable on any map. Explored area counts the observable cells that the
+/// map knows.
 class ObservableArea
 {
 public:
