@@ -20,7 +20,7 @@ nbv_add_layer(common
     PUBLIC_DEPS Eigen3::Eigen)
 
 nbv_add_layer(map
-    SOURCES map/ClearanceMap.cpp map/FootprintChecker.cpp map/GridAlignment.cpp map/MapsFromMemory.cpp
+    SOURCES map/ClearanceMap.cpp map/FootprintChecker.cpp map/FootprintVerdicts.cpp map/GridAlignment.cpp map/MapsFromMemory.cpp
             map/OccupancyMap.cpp map/OctreeFile.cpp map/OctreeSlice.cpp map/SliceOctreeWriter.cpp
     PUBLIC_DEPS nbv_common octomap octomath fcl)
 target_include_directories(nbv_map SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})

@@ -39,6 +39,7 @@ FootprintChecker::FootprintChecker(const OccupancyMap &map, double radius_m) : m
     auto cylinder = std::make_shared<fcl::Cylinderd>(radius_m, kFootprintHeightFraction * resolution);
     fcl_ = std::unique_ptr<FclObjects>(new FclObjects{fcl::CollisionObjectd(tree), fcl::CollisionObjectd(cylinder),
                                                       0.5 * resolution, kFootprintHeightFraction * resolution});
+    verdicts_ = std::make_unique<FootprintVerdicts>(map, radius_m);
 }
 
 FootprintChecker::~FootprintChecker() = default;
@@ -49,7 +50,17 @@ bool FootprintChecker::isKnownFree(const Position &center_m) const
     const Position margin = Position::Constant(radius_m_);
     if (!grid.containsPoint(center_m - margin) || !grid.containsPoint(center_m + margin))
         return false;
-    // Inside the map now: the disk's cells a row at a time, each row's run of states compared in one sweep.
+    // Inside the map now: the cell's verdict, when the centre's place in it does not matter.
+    switch (verdicts_->of(grid.indexOf(center_m)))
+    {
+        case FootprintVerdicts::Verdict::Free:
+            return true;
+        case FootprintVerdicts::Verdict::Blocked:
+            return false;
+        case FootprintVerdicts::Verdict::Mixed:
+            break;
+    }
+    // Then the disk's cells a row at a time, each row's run of states compared in one sweep.
     return forEachRowOfDisk(grid, center_m, radius_m_,
                             [&](int row, int first_column, int last_column)
                             {

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "nbv/common/Types.hpp"
+#include "nbv/map/FootprintVerdicts.hpp"
 #include "nbv/map/OccupancyMap.hpp"
 
 namespace nbv
@@ -13,6 +14,9 @@ namespace nbv
 /// (FCL cannot say this: it treats unknown octree space as free) and (3) FCL finds no contact between the footprint
 /// cylinder and the map's octree, which it shares without a copy. In a map built from 2D scans (3) follows from (2);
 /// it matters when the octree holds 3D obstacles above or below the slice.
+///
+/// The slice test keeps, per cell of the map, whether it passes or fails wherever in the cell the centre lies
+/// (nbv::FootprintVerdicts): most positions then cost one look-up, the same answer as the disk's own test.
 class FootprintChecker
 {
 public:
@@ -26,6 +30,9 @@ public:
     const OccupancyMap &map() const { return map_; }
     /// (1) and (2) only: the cheap test on the slice.
     bool isKnownFree(const Position &center_m) const;
+    /// Forgets the kept verdicts of the slice test, as a change of the map does: a planner's query starts afresh,
+    /// so that its cost does not depend on the queries before it.
+    void forgetVerdicts() const { verdicts_->forget(); }
     /// (3) only: FCL collision of the footprint with the octree.
     bool collidesWithOctree(const Position &center_m) const;
     /// (3) for the straight sweep of the footprint from `from_m` to `to_m`, less the disks at the two ends: one FCL
@@ -40,6 +47,7 @@ private:
     const OccupancyMap &map_;
     double radius_m_;
     std::unique_ptr<FclObjects> fcl_;
+    std::unique_ptr<FootprintVerdicts> verdicts_;
 };
 
 }  // namespace nbv

@@ -109,6 +109,7 @@ std::optional<ob::PlannerStatus> ExplorationPlanner::beginQuery()
             getName().c_str());
         return ob::PlannerStatus(ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
     }
+    forgetFootprintVerdicts();
     if (const std::optional<ob::PlannerStatus> refused = checkStart())
         return refused;
     checkValidity();
@@ -121,6 +122,16 @@ std::optional<ob::PlannerStatus> ExplorationPlanner::beginQuery()
         return ob::PlannerStatus(kExplorationComplete);
     }
     return std::nullopt;
+}
+
+void ExplorationPlanner::forgetFootprintVerdicts()
+{
+    // What the footprint tests kept from the query before holds while the map is the same, but a query that found
+    // it would cost less than one from scratch: every query starts from scratch.
+    if (const auto *checker = dynamic_cast<const MapValidityChecker *>(si_->getStateValidityChecker().get()))
+        checker->footprint().forgetVerdicts();
+    if (route_)
+        route_->forgetVerdicts();
 }
 
 std::optional<ob::PlannerStatus> ExplorationPlanner::checkStart()

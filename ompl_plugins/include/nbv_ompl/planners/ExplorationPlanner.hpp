@@ -143,6 +143,7 @@ protected:
     ompl::RNG rng_;                                 ///< this planner's generator (setSeed())
 
 private:
+    void forgetFootprintVerdicts();
     std::optional<ompl::base::PlannerStatus> checkStart();
     bool touchesKnownObstacle(const ompl::base::State *state) const;
     bool frontierReachable() const;

@@ -49,6 +49,12 @@ public:
     /// that is not known free (with a host's checker or curved motions: when it is valid): a view a navigator that
     /// keeps a margin from walls can reach.
     bool isRoomy(const nbv::Index &cell);
+    /// Forgets what the footprint tests kept (nbv::FootprintChecker::forgetVerdicts()).
+    void forgetVerdicts() const
+    {
+        if (grown_footprint_)
+            grown_footprint_->forgetVerdicts();
+    }
     /// True when the termination condition stopped the last route() search.
     bool stopped() const { return stopped_; }
 

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "nbv/common/Types.hpp"
+#include "nbv/map/OccupancyMap.hpp"
+
+namespace nbv
+{
+/// What the slice test of a round footprint (every cell the open disk overlaps known free) answers for a centre
+/// anywhere in a cell, when the answer is the same wherever in the cell the centre lies: per cell of the map, worked
+/// out the first time a centre falls in it and kept until the map changes or forget() is called.
+///
+/// A cell is Free when every cell that a disk centred anywhere in it could overlap is known free, Blocked when a
+/// cell that is not known free lies within the disk wherever in it the centre lies, and Mixed otherwise (about three
+/// cells along walls and unknown space at 0.05 m); only a Mixed cell needs the disk itself tested. Both sets are
+/// taken with a margin of a millionth of a cell, far above the rounding of the exact test, so that a verdict never
+/// differs from it. The verdict does not look at the map's edge: the caller tests that the disk lies inside first.
+///
+/// Safe to ask from several threads at once while the map does not change (what OMPL asks of a validity checker).
+class FootprintVerdicts
+{
+public:
+    enum class Verdict : std::uint8_t
+    {
+        Free = 1,
+        Blocked = 2,
+        Mixed = 3
+    };
+
+    /// Verdicts for a footprint of `radius_m` on `map`, which must outlive this object.
+    FootprintVerdicts(const OccupancyMap &map, double radius_m);
+    ~FootprintVerdicts();
+
+    /// The verdict for centres in `cell`, which must lie inside the map.
+    Verdict of(const Index &cell) const;
+    /// Forgets every verdict, as a change of the map does.
+    void forget() const;
+
+private:
+    /// Per row offset from the centre's cell, the half width (cells) of the run of cells the disk may overlap and
+    /// of the run it certainly overlaps, -1 for none.
+    struct RowRuns
+    {
+        int may;
+        int certain;
+    };
+    Verdict workOut(const Index &cell) const;
+    /// The stamp of the verdicts that still hold, after forgetting the others if the map changed.
+    std::uint8_t currentEpoch() const;
+    void advanceEpoch() const;
+
+    const OccupancyMap &map_;
+    std::vector<RowRuns> rows_;  // row offsets -(size - 1) / 2 .. (size - 1) / 2
+    int reach_rows_;
+    // Per cell: epoch << 2 | verdict; an epoch of 0 is never current.
+    std::unique_ptr<std::atomic<std::uint8_t>[]> verdicts_;
+    mutable std::mutex forgetting_;
+    mutable std::atomic<std::uint64_t> revision_seen_;
+    mutable std::atomic<std::uint8_t> epoch_{1};
+};
+
+}  // namespace nbv
