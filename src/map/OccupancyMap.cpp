@@ -18,6 +18,19 @@ namespace nbv
 {
 namespace
 {
+/// isFrontier() for cell `column` of the row of states `here`, `below` and `above` the rows next to it (the row
+/// itself where there is none), without a branch per neighbour: a scan of the whole map in a few cycles per cell.
+bool isFrontierInRow(const std::uint8_t *below, const std::uint8_t *here, const std::uint8_t *above, int column,
+                     int width)
+{
+    constexpr auto kUnknown = static_cast<std::uint8_t>(CellState::Unknown);
+    const int left = column > 0 ? column - 1 : column;
+    const int right = column + 1 < width ? column + 1 : column;
+    return here[column] == static_cast<std::uint8_t>(CellState::Free) &&
+           ((here[left] == kUnknown) | (here[right] == kUnknown) | (below[column] == kUnknown) |
+            (above[column] == kUnknown));
+}
+
 std::shared_ptr<octomap::OcTree> makeTree(double resolution_m, const SensorModel &model)
 {
     auto tree = std::make_shared<octomap::OcTree>(resolution_m);
@@ -195,11 +208,38 @@ bool OccupancyMap::isFrontier(const Index &cell) const
 std::vector<Index> OccupancyMap::frontierCells() const
 {
     std::vector<Index> frontier;
-    for (int row = 0; row < geometry_.height(); ++row)
-        for (int column = 0; column < geometry_.width(); ++column)
-            if (isFrontier(Index(column, row)))
-                frontier.emplace_back(column, row);
+    forEachRowOfStates(
+        [&](int row, const std::uint8_t *below, const std::uint8_t *here, const std::uint8_t *above)
+        {
+            for (int column = 0; column < geometry_.width(); ++column)
+                if (isFrontierInRow(below, here, above, column, geometry_.width()))
+                    frontier.emplace_back(column, row);
+        });
     return frontier;
+}
+
+std::size_t OccupancyMap::frontierCellCount() const
+{
+    std::size_t count = 0;
+    forEachRowOfStates(
+        [&](int, const std::uint8_t *below, const std::uint8_t *here, const std::uint8_t *above)
+        {
+            for (int column = 0; column < geometry_.width(); ++column)
+                count += isFrontierInRow(below, here, above, column, geometry_.width()) ? 1 : 0;
+        });
+    return count;
+}
+
+template <typename Visitor>
+void OccupancyMap::forEachRowOfStates(Visitor &&visit) const
+{
+    // Where a row has no neighbour row the row itself stands in: a free cell is not unknown, so it adds nothing.
+    const auto width = static_cast<std::size_t>(geometry_.width());
+    for (int row = 0; row < geometry_.height(); ++row)
+    {
+        const std::uint8_t *here = state_.data() + static_cast<std::size_t>(row) * width;
+        visit(row, row > 0 ? here - width : here, here, row + 1 < geometry_.height() ? here + width : here);
+    }
 }
 
 const std::vector<Index> &OccupancyMap::insertScan(const Pose2 &T_world_sensor, const LaserScan &scan)

@@ -190,6 +190,28 @@ TEST(OccupancyMap, FrontierIsAKnownFreeCellWithAnUnknownNeighbour)
     EXPECT_EQ(map.frontierCells().size(), 4u);  // (1,1), (1,2), (2,2), (3,2)
 }
 
+TEST(OccupancyMap, ListsAndCountsTheCellsIsFrontierAccepts)
+{
+    // The whole-map scans test a row at a time; they must find what isFrontier() finds, at the edges too.
+    std::mt19937 rng(3);
+    std::uniform_int_distribution<int> pick(0, 2);
+    for (int trial = 0; trial < 20; ++trial)
+    {
+        std::vector<std::string> rows = nbv_test::filledRows(1 + trial % 7, 1 + trial % 5, '.');
+        for (auto &row : rows)
+            for (char &cell : row)
+                cell = ".?#"[pick(rng)];
+        const OccupancyMap map = nbv_test::mapFromRows(rows);
+        std::vector<Index> expected;
+        for (int row = 0; row < map.geometry().height(); ++row)
+            for (int column = 0; column < map.geometry().width(); ++column)
+                if (map.isFrontier(Index(column, row)))
+                    expected.emplace_back(column, row);
+        EXPECT_EQ(map.frontierCells(), expected) << "trial " << trial;
+        EXPECT_EQ(map.frontierCellCount(), expected.size()) << "trial " << trial;
+    }
+}
+
 TEST(OccupancyMap, SavesAndLoadsBothOctomapFormats)
 {
     OccupancyMap map(smallGrid());

@@ -92,6 +92,8 @@ public:
     bool isFrontier(const Index &cell) const;
     /// All frontier cells, row by row.
     std::vector<Index> frontierCells() const;
+    /// How many there are: frontierCells().size() without the list.
+    std::size_t frontierCellCount() const;
     /// Number of known (free or occupied) cells, and their area in square metres.
     std::size_t knownCellCount() const { return known_cells_; }
     /// (see knownCellCount)
@@ -103,6 +105,10 @@ public:
 private:
     OccupancyMap(const GridGeometry &bounds, std::shared_ptr<octomap::OcTree> tree, const SensorModel &model);
     void rebuildSliceFromTree();
+    /// Calls visit(row, below, here, above) with each row's states and its neighbour rows' (the row itself where
+    /// there is none).
+    template <typename Visitor>
+    void forEachRowOfStates(Visitor &&visit) const;
     void markBeam(const Position &origin_m, const Position &end_m, bool hit);
     void markHit(std::size_t cell, std::uint32_t free_stamp);
     void applyUpdate(std::size_t cell, bool hit);

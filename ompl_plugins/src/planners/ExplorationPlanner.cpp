@@ -69,7 +69,7 @@ void ExplorationPlanner::getPlannerData(ob::PlannerData &data) const
     // Counted when first asked for, not in solve(): a whole-map scan that no decision needs.
     if (count_frontier_cells_)
     {
-        frontier_cells_ = map_->frontierCells().size();
+        frontier_cells_ = map_->frontierCellCount();
         count_frontier_cells_ = false;
     }
     data.properties["frontier cells INTEGER"] = std::to_string(frontier_cells_.value_or(0));
