@@ -43,12 +43,18 @@ namespace
 /// Whether a cell has at least `min_cells` frontier cells within `radius_m` of its centre, measured as
 /// frontierCellsWithin() measures (the distance from the centre to the frontier cell's square), asked only of the
 /// cells a flood fill reaches: a fill that stops a few metres from the start then looks at a few thousand cells, not
-/// at every cell of the map. Each cell's frontier test is made once and kept.
+/// at every cell of the map. The frontier cells are kept as bits, 64 cells of a row to a word, each word tested the
+/// first time a disk reaches it, so that a row of the disk costs a population count or two, not a test per cell.
 class NearFrontierTest
 {
 public:
     NearFrontierTest(const OccupancyMap &map, double radius_m, unsigned int min_cells)
-      : map_(map), radius_m_(radius_m), min_cells_(min_cells), frontier_(map.geometry().cellCount(), kUntested)
+      : map_(map)
+      , radius_m_(radius_m)
+      , min_cells_(min_cells)
+      , words_per_row_((static_cast<std::size_t>(map.geometry().width()) + kWordCells - 1) / kWordCells)
+      , frontier_bits_(words_per_row_ * static_cast<std::size_t>(map.geometry().height()), 0)
+      , word_tested_(frontier_bits_.size(), 0)
     {
     }
 
@@ -65,34 +71,50 @@ public:
                                  {
                                      if (row < 0 || row >= grid.height())
                                          return true;
-                                     for (int column = std::max(first_column, 0);
-                                          column <= std::min(last_column, grid.width() - 1); ++column)
-                                         if (isFrontier(Index(column, row)) && ++found >= min_cells_)
-                                             return false;
-                                     return true;
+                                     found += frontierCellsInRun(row, std::max(first_column, 0),
+                                                                 std::min(last_column, grid.width() - 1));
+                                     return found < min_cells_;
                                  });
     }
 
 private:
-    enum : std::uint8_t
-    {
-        kUntested = 0,
-        kNotFrontier = 1,
-        kFrontier = 2
-    };
+    static constexpr int kWordCells = 64;
 
-    bool isFrontier(const Index &cell)
+    /// The number of frontier cells among columns first..last (inside the map) of a row.
+    unsigned int frontierCellsInRun(int row, int first, int last)
     {
-        std::uint8_t &known = frontier_[map_.geometry().linear(cell)];
-        if (known == kUntested)
-            known = map_.isFrontier(cell) ? kFrontier : kNotFrontier;
-        return known == kFrontier;
+        unsigned int count = 0;
+        for (int word = first / kWordCells; word <= last / kWordCells && first <= last; ++word)
+        {
+            const int low = std::max(first, word * kWordCells) - word * kWordCells;
+            const int high = std::min(last, word * kWordCells + kWordCells - 1) - word * kWordCells;
+            const std::uint64_t run = (~std::uint64_t{0} >> (kWordCells - 1 - high)) & (~std::uint64_t{0} << low);
+            count += static_cast<unsigned int>(__builtin_popcountll(frontierWord(row, word) & run));
+        }
+        return count;
+    }
+
+    /// Bit k: whether cell word * 64 + k of the row is a frontier cell.
+    std::uint64_t frontierWord(int row, int word)
+    {
+        const std::size_t at = static_cast<std::size_t>(row) * words_per_row_ + static_cast<std::size_t>(word);
+        if (word_tested_[at] == 0)
+        {
+            const int end = std::min(map_.geometry().width(), (word + 1) * kWordCells);
+            for (int column = word * kWordCells; column < end; ++column)
+                if (map_.isFrontier(Index(column, row)))
+                    frontier_bits_[at] |= std::uint64_t{1} << (column - word * kWordCells);
+            word_tested_[at] = 1;
+        }
+        return frontier_bits_[at];
     }
 
     const OccupancyMap &map_;
     double radius_m_;
     unsigned int min_cells_;
-    std::vector<std::uint8_t> frontier_;
+    std::size_t words_per_row_;
+    std::vector<std::uint64_t> frontier_bits_;
+    std::vector<std::uint8_t> word_tested_;
 };
 
 }  // namespace

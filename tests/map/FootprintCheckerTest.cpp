@@ -66,7 +66,8 @@ TEST(FrontierReachability, AgreesWithAFloodOverTheWholeMapsFrontierCounts)
     std::uniform_int_distribution<int> pick(0, 9);
     for (int trial = 0; trial < 40; ++trial)
     {
-        std::vector<std::string> rows = nbv_test::filledRows(30, 24, '.');
+        // Narrow maps and maps over a few 64-cell words of frontier bits per row.
+        std::vector<std::string> rows = nbv_test::filledRows(trial % 2 == 0 ? 30 : 150, 24, '.');
         for (auto &row : rows)
             for (char &cell : row)
                 cell = pick(rng) == 0 ? '#' : (pick(rng) == 0 ? '?' : '.');
