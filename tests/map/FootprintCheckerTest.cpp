@@ -1,6 +1,13 @@
+#include <fcl/geometry/octree/octree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -86,5 +93,72 @@ TEST(FrontierReachability, AgreesWithAFloodOverTheWholeMapsFrontierCounts)
             EXPECT_EQ(nbv::isFrontierReachable(footprint, start, 0.2, min_cells), !exhausted)
                 << "trial " << trial << ", at least " << min_cells << " frontier cells";
         }
+    }
+}
+
+namespace
+{
+/// FCL asked directly, as nbv::FootprintChecker asks it: a cylinder of the footprint, or a box swept between two
+/// centres, 0.8 cells tall in the middle of the slice layer, against the map's octree.
+bool fclCollides(const nbv::OccupancyMap &map, const std::shared_ptr<fcl::CollisionGeometryd> &shape,
+                 const fcl::Transform3d &pose)
+{
+    const fcl::CollisionObjectd octree(std::make_shared<fcl::OcTreed>(map.octree()));
+    const fcl::CollisionObjectd object(shape, pose);
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(&object, &octree, request, result);
+    return result.isCollision();
+}
+
+bool fclDiskCollides(const nbv::OccupancyMap &map, const Position &center, double radius)
+{
+    fcl::Transform3d pose = fcl::Transform3d::Identity();
+    pose.translate(fcl::Vector3d(center.x(), center.y(), 0.5 * map.resolution()));
+    return fclCollides(map, std::make_shared<fcl::Cylinderd>(radius, 0.8 * map.resolution()), pose);
+}
+
+bool fclSweepCollides(const nbv::OccupancyMap &map, const Position &from, const Position &to, double radius)
+{
+    const Position delta = to - from;
+    const Position middle = 0.5 * (from + to);
+    fcl::Transform3d pose = fcl::Transform3d::Identity();
+    pose.translate(fcl::Vector3d(middle.x(), middle.y(), 0.5 * map.resolution()));
+    pose.rotate(Eigen::AngleAxisd(std::atan2(delta.y(), delta.x()), fcl::Vector3d::UnitZ()));
+    return fclCollides(map, std::make_shared<fcl::Boxd>(delta.norm(), 2.0 * radius, 0.8 * map.resolution()), pose);
+}
+
+}  // namespace
+
+TEST(FootprintChecker, AnswersAsFclWhereverItSparesFclTheQuery)
+{
+    // The checker leaves FCL out where no occupied voxel comes near; where one does, FCL decides. Random rooms, with
+    // disks and sweeps both near walls and far from them, against FCL asked every time.
+    std::mt19937 rng(9);
+    std::uniform_int_distribution<int> pick(0, 99);
+    std::uniform_real_distribution<double> coordinate(0.3, 1.7);
+    std::uniform_real_distribution<double> step(-0.6, 0.6);
+    for (int trial = 0; trial < 10; ++trial)
+    {
+        std::vector<std::string> rows = nbv_test::filledRows(40, 40, '.');
+        for (auto &row : rows)
+            for (char &cell : row)
+                cell = pick(rng) < 1 ? '#' : (pick(rng) < 5 ? '?' : '.');
+        const nbv::OccupancyMap map = nbv_test::mapFromRows(rows);
+        const double radius = trial % 2 == 0 ? 0.2 : 0.24;
+        const FootprintChecker checker(map, radius);
+        int collisions = 0;
+        for (int probe = 0; probe < 300; ++probe)
+        {
+            const Position from(coordinate(rng), coordinate(rng));
+            const Position to = from + Position(step(rng), step(rng));
+            const bool disk = fclDiskCollides(map, from, radius);
+            ASSERT_EQ(checker.collidesWithOctree(from), disk) << "trial " << trial << ", centre " << from.transpose();
+            ASSERT_EQ(checker.sweepCollidesWithOctree(from, to), fclSweepCollides(map, from, to, radius))
+                << "trial " << trial << ", from " << from.transpose() << " to " << to.transpose();
+            collisions += disk ? 1 : 0;
+        }
+        EXPECT_GT(collisions, 0) << "trial " << trial << ": the walls should be hit sometimes";
+        EXPECT_LT(collisions, 300) << "trial " << trial << ": and missed sometimes";
     }
 }

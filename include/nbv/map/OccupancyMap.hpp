@@ -88,6 +88,8 @@ public:
     CellState stateOfLinear(std::size_t cell) const { return static_cast<CellState>(state_[cell]); }
     /// Clamped log-odds of a known cell (0 for unknown cells).
     float logOdds(const Index &cell) const;
+    /// The same by a cell's row-major index inside the map.
+    float logOddsOfLinear(std::size_t cell) const { return log_odds_[cell]; }
     /// A known-free cell with at least one unknown 4-neighbour inside the map.
     bool isFrontier(const Index &cell) const;
     /// All frontier cells, row by row.
