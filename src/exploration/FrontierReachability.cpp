@@ -40,6 +40,15 @@ bool isFrontierReachable(const FootprintChecker &footprint, const Position &star
 
 namespace
 {
+/// The number of set bits of a word, in a few instructions: GCC's builtin is a library call on plain x86-64.
+unsigned int setBits(std::uint64_t word)
+{
+    word -= (word >> 1) & 0x5555555555555555u;
+    word = (word & 0x3333333333333333u) + ((word >> 2) & 0x3333333333333333u);
+    word = (word + (word >> 4)) & 0x0f0f0f0f0f0f0f0fu;
+    return static_cast<unsigned int>((word * 0x0101010101010101u) >> 56);
+}
+
 /// Whether a cell has at least `min_cells` frontier cells within `radius_m` of its centre, measured as
 /// frontierCellsWithin() measures (the distance from the centre to the frontier cell's square), asked only of the
 /// cells a flood fill reaches: a fill that stops a few metres from the start then looks at a few thousand cells, not
@@ -89,7 +98,7 @@ private:
             const int low = std::max(first, word * kWordCells) - word * kWordCells;
             const int high = std::min(last, word * kWordCells + kWordCells - 1) - word * kWordCells;
             const std::uint64_t run = (~std::uint64_t{0} >> (kWordCells - 1 - high)) & (~std::uint64_t{0} << low);
-            count += static_cast<unsigned int>(__builtin_popcountll(frontierWord(row, word) & run));
+            count += setBits(frontierWord(row, word) & run);
         }
         return count;
     }
