@@ -78,6 +78,13 @@ bool segmentComesWithin(const Position &a, const Position &b, const Position &lo
     return false;
 }
 
+/// True when the voxel of a slice cell may be one FCL collides with: known and at or above FCL's threshold.
+bool mayCollide(const OccupancyMap &map, std::size_t cell, double occupied_log_odds)
+{
+    return map.stateOfLinear(cell) != CellState::Unknown &&
+           static_cast<double>(map.logOddsOfLinear(cell)) >= occupied_log_odds;
+}
+
 /// The range of the segment from `a` to `b` along x where its y lies in [low_y, high_y]; false when it has none.
 bool xRangeWhereYWithin(const Position &a, const Position &b, double low_y, double high_y, double &min_x, double &max_x)
 {
@@ -168,12 +175,6 @@ bool FootprintChecker::sweepCollidesWithOctree(const Position &from_m, const Pos
     return result.isCollision();
 }
 
-bool FootprintChecker::mayCollide(std::size_t cell) const
-{
-    return map_.stateOfLinear(cell) != CellState::Unknown &&
-           static_cast<double>(map_.logOddsOfLinear(cell)) >= fcl_->occupied_log_odds;
-}
-
 bool FootprintChecker::surelyClearOfOctree(const Position &from_m, const Position &to_m) const
 {
     // FCL collides the footprint's layer of the octree only, whose voxels are the slice's cells (the layers above
@@ -197,7 +198,7 @@ bool FootprintChecker::surelyClearOfOctree(const Position &from_m, const Positio
         const std::size_t row_start = grid.linear(Index(0, row));
         for (int column = first; column <= last; ++column)
         {
-            if (!mayCollide(row_start + static_cast<std::size_t>(column)))
+            if (!mayCollide(map_, row_start + static_cast<std::size_t>(column), fcl_->occupied_log_odds))
                 continue;
             const Position cell_low = grid.origin() + Index(column, row).cast<double>() * grid.resolution();
             if (segmentComesWithin(from_m, to_m, cell_low, cell_low + Position::Constant(grid.resolution()), reach))

@@ -50,15 +50,11 @@ FootprintVerdicts::FootprintVerdicts(const OccupancyMap &map, double radius_m)
 
 FootprintVerdicts::~FootprintVerdicts() = default;
 
-FootprintVerdicts::Verdict FootprintVerdicts::of(const Index &cell) const
+FootprintVerdicts::Verdict FootprintVerdicts::workOutAndKeep(const Index &cell, std::uint8_t epoch) const
 {
-    const std::uint8_t epoch = currentEpoch();
-    std::atomic<std::uint8_t> &slot = verdicts_[map_.geometry().linear(cell)];
-    const std::uint8_t stored = slot.load(std::memory_order_relaxed);
-    if (stored >> 2 == epoch)
-        return static_cast<Verdict>(stored & 3);
     const Verdict verdict = workOut(cell);
-    slot.store(static_cast<std::uint8_t>(epoch << 2 | static_cast<std::uint8_t>(verdict)), std::memory_order_relaxed);
+    verdicts_[map_.geometry().linear(cell)].store(
+        static_cast<std::uint8_t>(epoch << 2 | static_cast<std::uint8_t>(verdict)), std::memory_order_relaxed);
     return verdict;
 }
 
@@ -98,18 +94,14 @@ FootprintVerdicts::Verdict FootprintVerdicts::workOut(const Index &cell) const
     return mixed ? Verdict::Mixed : Verdict::Free;
 }
 
-std::uint8_t FootprintVerdicts::currentEpoch() const
+void FootprintVerdicts::forgetOlderMap(std::uint64_t revision) const
 {
-    const std::uint64_t revision = map_.revision();
-    if (revision == revision_seen_.load(std::memory_order_acquire))
-        return epoch_.load(std::memory_order_relaxed);
     const std::lock_guard<std::mutex> lock(forgetting_);
     if (revision != revision_seen_.load(std::memory_order_relaxed))
     {
         advanceEpoch();
         revision_seen_.store(revision, std::memory_order_release);
     }
-    return epoch_.load(std::memory_order_relaxed);
 }
 
 void FootprintVerdicts::advanceEpoch() const

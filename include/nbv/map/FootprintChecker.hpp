@@ -48,8 +48,6 @@ private:
     /// tolerance, of the segment from `from_m` to `to_m`: then FCL finds nothing in the disk at either end or in the
     /// box between, and need not be asked.
     bool surelyClearOfOctree(const Position &from_m, const Position &to_m) const;
-    /// True when the voxel of a slice cell may be one FCL collides with: known and at or above FCL's threshold.
-    bool mayCollide(std::size_t cell) const;
     const OccupancyMap &map_;
     double radius_m_;
     std::unique_ptr<FclObjects> fcl_;

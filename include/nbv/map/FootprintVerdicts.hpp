@@ -50,8 +50,10 @@ private:
         int certain;
     };
     Verdict workOut(const Index &cell) const;
-    /// The stamp of the verdicts that still hold, after forgetting the others if the map changed.
-    std::uint8_t currentEpoch() const;
+    /// Works the verdict out and keeps it under `epoch`.
+    Verdict workOutAndKeep(const Index &cell, std::uint8_t epoch) const;
+    /// Forgets the verdicts of an older map, once, whichever thread sees the change first.
+    void forgetOlderMap(std::uint64_t revision) const;
     void advanceEpoch() const;
 
     const OccupancyMap &map_;
@@ -63,5 +65,18 @@ private:
     mutable std::atomic<std::uint64_t> revision_seen_;
     mutable std::atomic<std::uint8_t> epoch_{1};
 };
+
+// Inline: most calls end at the look-up, and the call itself would cost as much.
+inline FootprintVerdicts::Verdict FootprintVerdicts::of(const Index &cell) const
+{
+    const std::uint64_t revision = map_.revision();
+    if (revision != revision_seen_.load(std::memory_order_acquire))
+        forgetOlderMap(revision);
+    const std::uint8_t epoch = epoch_.load(std::memory_order_relaxed);
+    const std::uint8_t stored = verdicts_[map_.geometry().linear(cell)].load(std::memory_order_relaxed);
+    if (stored >> 2 == epoch)
+        return static_cast<Verdict>(stored & 3);
+    return workOutAndKeep(cell, epoch);
+}
 
 }  // namespace nbv
