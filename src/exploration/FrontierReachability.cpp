@@ -73,6 +73,8 @@ public:
         if (min_cells_ > UINT16_MAX)
             return false;
         const GridGeometry &grid = map_.geometry();
+        if (!enoughInBoundingSquare(grid.centerOf(cell)))
+            return false;
         unsigned int found = 0;
         // The frontier cells whose squares come within the radius of the centre, as frontierCellsWithin() counts.
         return !forEachRowOfDisk(grid, grid.centerOf(cell), radius_m_,
@@ -88,6 +90,21 @@ public:
 
 private:
     static constexpr int kWordCells = 64;
+
+    /// Whether the square of cells that forEachRowOfDisk() looks at holds enough frontier cells: most cells of a
+    /// fill lie far from any frontier, and a row of the square costs a population count or two, where a row of the
+    /// disk costs the search for its ends first.
+    bool enoughInBoundingSquare(const Position &center_m)
+    {
+        const GridGeometry &grid = map_.geometry();
+        const Index low = grid.indexOf(center_m - Position::Constant(radius_m_)).cwiseMax(Index::Zero());
+        const Index high =
+            grid.indexOf(center_m + Position::Constant(radius_m_)).cwiseMin(Index(grid.width() - 1, grid.height() - 1));
+        unsigned int found = 0;
+        for (int row = low.y(); row <= high.y() && found < min_cells_; ++row)
+            found += frontierCellsInRun(row, low.x(), high.x());
+        return found >= min_cells_;
+    }
 
     /// The number of frontier cells among columns first..last (inside the map) of a row.
     unsigned int frontierCellsInRun(int row, int first, int last)
