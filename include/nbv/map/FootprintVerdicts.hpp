@@ -25,11 +25,12 @@ namespace nbv
 class FootprintVerdicts
 {
 public:
+    /// What the slice test answers for centres in a cell.
     enum class Verdict : std::uint8_t
     {
-        Free = 1,
-        Blocked = 2,
-        Mixed = 3
+        Free = 1,     ///< passes wherever in the cell the centre lies
+        Blocked = 2,  ///< fails wherever in the cell the centre lies
+        Mixed = 3     ///< depends on where: test the disk itself
     };
 
     /// Verdicts for a footprint of `radius_m` on `map`, which must outlive this object.
