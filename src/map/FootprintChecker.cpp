@@ -12,8 +12,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "nbv/common/GridDisk.hpp"
-
 namespace nbv
 {
 struct FootprintChecker::FclObjects
@@ -122,8 +120,9 @@ bool FootprintChecker::isKnownFree(const Position &center_m) const
     const Position margin = Position::Constant(radius_m_);
     if (!grid.containsPoint(center_m - margin) || !grid.containsPoint(center_m + margin))
         return false;
-    // Inside the map now: the cell's verdict, when the centre's place in it does not matter.
-    switch (verdicts_->of(grid.indexOf(center_m)))
+    // Inside the map now: the cell's verdict, and the disk's own test only where the centre's place in it matters.
+    const Index cell = grid.indexOf(center_m);
+    switch (verdicts_->of(cell))
     {
         case FootprintVerdicts::Verdict::Free:
             return true;
@@ -132,18 +131,7 @@ bool FootprintChecker::isKnownFree(const Position &center_m) const
         case FootprintVerdicts::Verdict::Mixed:
             break;
     }
-    // Then the disk's cells a row at a time, each row's run of states compared in one sweep.
-    return forEachRowOfDisk(grid, center_m, radius_m_,
-                            [&](int row, int first_column, int last_column)
-                            {
-                                const std::size_t start = grid.linear(Index(first_column, row));
-                                const std::size_t end = start + static_cast<std::size_t>(last_column - first_column);
-                                // No early exit inside a row: a short run is cheaper tested whole than branched.
-                                bool all_free = true;
-                                for (std::size_t cell = start; cell <= end; ++cell)
-                                    all_free &= map_.stateOfLinear(cell) == CellState::Free;
-                                return all_free;
-                            });
+    return verdicts_->mixedDiskIsFree(cell, center_m);
 }
 
 bool FootprintChecker::collidesWithOctree(const Position &center_m) const

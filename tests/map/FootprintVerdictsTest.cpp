@@ -46,12 +46,12 @@ nbv::OccupancyMap randomRoom(std::mt19937 &rng)
 TEST(FootprintVerdicts, NeverDisagreeWithTheDisksOwnTest)
 {
     // Centres anywhere, and on the places where the exact test is closest to a tie: cell boundaries, quarter cells,
-    // and the radius a whole number of cells (0.25 m at 0.05 m).
+    // and the radius a whole number of cells (0.25 m at 0.05 m); 0.85 m reaches over more rows than a verdict marks.
     std::mt19937 rng(11);
     for (int trial = 0; trial < 20; ++trial)
     {
         const nbv::OccupancyMap map = randomRoom(rng);
-        for (const double radius : {0.05, 0.1, 0.24, 0.25, 0.2621})
+        for (const double radius : {0.05, 0.1, 0.24, 0.25, 0.2621, 0.85})
         {
             const nbv::FootprintChecker checker(map, radius);
             std::uniform_real_distribution<double> coordinate(0.0, 2.5);
