@@ -28,11 +28,13 @@ Pose2 integrateUnicycle(const Pose2 &pose, const Twist &twist, double dt_s);
 /// controller that tries many speeds at one turn rate computes its sines and cosines once.
 struct HeadingStep
 {
-    double angular_radps;         ///< the turn rate
-    double dt_s;                  ///< the step's duration
-    double sin_start, cos_start;  ///< of the heading at the step's start
-    double sin_end, cos_end;      ///< of the heading at its end, before wrapping (the start's when not turning)
-    double end_yaw_rad;           ///< the heading at its end, wrapped
+    double angular_radps;  ///< the turn rate
+    double dt_s;           ///< the step's duration
+    double sin_start;      ///< sine of the heading at the step's start
+    double cos_start;      ///< its cosine
+    double sin_end;        ///< sine of the heading at its end, before wrapping (the start's when not turning)
+    double cos_end;        ///< its cosine
+    double end_yaw_rad;    ///< the heading at its end, wrapped
 };
 
 /// The step from heading `yaw_rad` at `angular_radps` for `dt_s`.
