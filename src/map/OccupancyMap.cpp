@@ -192,17 +192,30 @@ float OccupancyMap::logOdds(const Index &cell) const
     return state(cell) == CellState::Unknown ? 0.f : log_odds_[geometry_.linear(cell)];
 }
 
+template <typename Visitor>
+void OccupancyMap::visitRowOfStates(int row, Visitor &&visit) const
+{
+    // Where a row has no neighbour row the row itself stands in: a free cell is not unknown, so it adds nothing.
+    const auto width = static_cast<std::size_t>(geometry_.width());
+    const std::uint8_t *here = state_.data() + static_cast<std::size_t>(row) * width;
+    visit(row, row > 0 ? here - width : here, here, row + 1 < geometry_.height() ? here + width : here);
+}
+
+template <typename Visitor>
+void OccupancyMap::forEachRowOfStates(Visitor &&visit) const
+{
+    for (int row = 0; row < geometry_.height(); ++row)
+        visitRowOfStates(row, visit);
+}
+
 bool OccupancyMap::isFrontier(const Index &cell) const
 {
-    if (state(cell) != CellState::Free)
+    if (!geometry_.contains(cell))
         return false;
-    for (const Index &offset : kFourNeighbours)
-    {
-        const Index neighbour = cell + offset;
-        if (geometry_.contains(neighbour) && state(neighbour) == CellState::Unknown)
-            return true;
-    }
-    return false;
+    bool frontier = false;
+    visitRowOfStates(cell.y(), [&](int, const std::uint8_t *below, const std::uint8_t *here, const std::uint8_t *above)
+                     { frontier = isFrontierInRow(below, here, above, cell.x(), geometry_.width()); });
+    return frontier;
 }
 
 std::vector<Index> OccupancyMap::frontierCells() const
@@ -228,18 +241,6 @@ std::size_t OccupancyMap::frontierCellCount() const
                 count += isFrontierInRow(below, here, above, column, geometry_.width()) ? 1 : 0;
         });
     return count;
-}
-
-template <typename Visitor>
-void OccupancyMap::forEachRowOfStates(Visitor &&visit) const
-{
-    // Where a row has no neighbour row the row itself stands in: a free cell is not unknown, so it adds nothing.
-    const auto width = static_cast<std::size_t>(geometry_.width());
-    for (int row = 0; row < geometry_.height(); ++row)
-    {
-        const std::uint8_t *here = state_.data() + static_cast<std::size_t>(row) * width;
-        visit(row, row > 0 ? here - width : here, here, row + 1 < geometry_.height() ? here + width : here);
-    }
 }
 
 const std::vector<Index> &OccupancyMap::insertScan(const Pose2 &T_world_sensor, const LaserScan &scan)

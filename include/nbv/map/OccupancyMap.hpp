@@ -111,6 +111,9 @@ private:
     /// there is none).
     template <typename Visitor>
     void forEachRowOfStates(Visitor &&visit) const;
+    /// The same for one row.
+    template <typename Visitor>
+    void visitRowOfStates(int row, Visitor &&visit) const;
     void markBeam(const Position &origin_m, const Position &end_m, bool hit);
     void markHit(std::size_t cell, std::uint32_t free_stamp);
     void applyUpdate(std::size_t cell, bool hit);
