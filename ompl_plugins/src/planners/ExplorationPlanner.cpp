@@ -131,7 +131,7 @@ void ExplorationPlanner::forgetFootprintVerdicts()
     if (const auto *checker = dynamic_cast<const MapValidityChecker *>(si_->getStateValidityChecker().get()))
         checker->footprint().forgetVerdicts();
     if (route_)
-        route_->forgetVerdicts();
+        route_->forgetMap();
 }
 
 std::optional<ob::PlannerStatus> ExplorationPlanner::checkStart()
@@ -228,6 +228,8 @@ std::optional<og::PathGeometric> ExplorationPlanner::routeToView(
                 statePosition_.set(probe, grid.centerOf(cell));
                 return goal_->isSatisfied(probe);
             };
+            if (!someViewReachable(region, is_view))
+                continue;
             route = route_->route(startState(), aim_m, goal_->radius(), is_view, ptc);
             if (route || route_->stopped())
             {
@@ -237,6 +239,18 @@ std::optional<og::PathGeometric> ExplorationPlanner::routeToView(
         }
     si_->freeState(probe);
     return route;
+}
+
+bool ExplorationPlanner::someViewReachable(const std::unordered_set<std::size_t> &region,
+                                           const std::function<bool(const nbv::Index &)> &is_view) const
+{
+    // A search for a view no route reaches would settle every reachable cell again: on a large map that costs more
+    // than the rest of the decision.
+    if (!route_->knowsReach(startState()))
+        return true;
+    const nbv::GridGeometry &grid = map_->geometry();
+    return std::any_of(region.begin(), region.end(),
+                       [&](std::size_t cell) { return route_->reaches(cell) && is_view(grid.indexOfLinear(cell)); });
 }
 
 bool ExplorationPlanner::routeStopped() const

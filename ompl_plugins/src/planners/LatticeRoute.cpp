@@ -87,6 +87,18 @@ bool LatticeRoute::acceptStep(std::size_t from, const ob::State *from_state, std
     return si_->checkMotion(from_state, to_state);
 }
 
+void LatticeRoute::forgetMap()
+{
+    if (grown_footprint_)
+        grown_footprint_->forgetVerdicts();
+    reach_known_ = false;
+}
+
+bool LatticeRoute::knowsReach(const ob::State *start) const
+{
+    return reach_known_ && si_->equalStates(start_, start);
+}
+
 bool LatticeRoute::isRoomy(const nbv::Index &cell)
 {
     const CellClass known = classify(map_.geometry().linear(cell));
@@ -126,6 +138,7 @@ std::optional<og::PathGeometric> LatticeRoute::route(const ob::State *start, con
     stopped_ = false;
     if (start_ == nullptr)
         start_ = si_->allocState();
+    reach_known_ = knowsReach(start);
     si_->copyState(start_, start);
     const auto guide = [&](std::size_t cell)
     { return static_cast<float>(std::max(0.0, (centerOf(cell) - aim_m).norm() - aim_radius_m)); };
@@ -185,6 +198,13 @@ std::optional<og::PathGeometric> LatticeRoute::route(const ob::State *start, con
     }
     si_->freeState(from_state);
     si_->freeState(to_state);
+    if (!found && !stopped_ && fast_)
+    {
+        // Every cell the start reaches is settled: later searches from it for targets among none of these would
+        // only repeat this one.
+        reached_ = settled_;
+        reach_known_ = true;
+    }
     if (!found)
         return std::nullopt;
     return pathTo(*found);

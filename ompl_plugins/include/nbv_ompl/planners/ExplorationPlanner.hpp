@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include <ompl/base/Planner.h>
@@ -147,6 +148,8 @@ private:
     std::optional<ompl::base::PlannerStatus> checkStart();
     bool touchesKnownObstacle(const ompl::base::State *state) const;
     bool frontierReachable() const;
+    bool someViewReachable(const std::unordered_set<std::size_t> &region,
+                           const std::function<bool(const nbv::Index &)> &is_view) const;
     ompl::geometric::PathGeometric checkedPrefix(const ompl::geometric::PathGeometric &path) const;
 
     std::unique_ptr<LatticeRoute> route_;

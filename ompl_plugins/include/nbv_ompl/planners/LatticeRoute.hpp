@@ -49,12 +49,15 @@ public:
     /// that is not known free (with a host's checker or curved motions: when it is valid): a view a navigator that
     /// keeps a margin from walls can reach.
     bool isRoomy(const nbv::Index &cell);
-    /// Forgets what the footprint tests kept (nbv::FootprintChecker::forgetVerdicts()).
-    void forgetVerdicts() const
-    {
-        if (grown_footprint_)
-            grown_footprint_->forgetVerdicts();
-    }
+    /// Forgets what the searches learned from the map: the footprint tests' verdicts
+    /// (nbv::FootprintChecker::forgetVerdicts()) and the cells the start reaches. Call it when the map has changed.
+    void forgetMap();
+    /// True when a search from `start` since forgetMap() ran out of cells without finding its target, so that
+    /// reaches() knows every cell a route from `start` can end in. Only with our checker in a space of straight
+    /// motions, where whether a step is taken does not depend on the route to it.
+    bool knowsReach(const ompl::base::State *start) const;
+    /// When knowsReach(): true when a route from that start can end in `cell`.
+    bool reaches(std::size_t cell) const { return reached_[cell] != 0; }
     /// True when the termination condition stopped the last route() search.
     bool stopped() const { return stopped_; }
 
@@ -92,6 +95,9 @@ private:
     std::vector<float> yaw_rad_;
     std::vector<std::uint8_t> settled_;
     std::vector<std::size_t> touched_;
+    // The cells a search from start_ settled when it ran out of cells: all that start reaches, until forgetMap().
+    std::vector<std::uint8_t> reached_;
+    bool reach_known_{false};
 };
 
 }  // namespace nbv_ompl
