@@ -138,7 +138,10 @@ nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const 
     if (status == ExplorationPlanner::kPlannerGaveUp)
     {
         decision.status = nbv::GoalDecision::Status::GaveUp;
+        const auto *exploration = dynamic_cast<const ExplorationPlanner *>(planner_.get());
         decision.message = "the planner gave up: frontiers are within reach, but none it will go to";
+        if (exploration != nullptr && !exploration->giveUpReason().empty())
+            decision.message += " (" + exploration->giveUpReason() + ")";
         return decision;
     }
     const ob::PathPtr path = pdef->getSolutionPath();

@@ -83,6 +83,8 @@ TEST(NearestFrontier, SkipsSmallFrontiersAndBlacklistedGoals)
     // Both frontiers are still within reach: the planner gives up, it does not claim completion.
     EXPECT_EQ(status, NearestFrontier::kPlannerGaveUp) << status.asString();
     EXPECT_FALSE(corridor.planner->explorationComplete());
+    EXPECT_EQ(corridor.planner->giveUpReason(), "every reachable frontier is too small or blacklisted");
     corridor.planner->clearBlacklist();
     EXPECT_NEAR(corridor.solve().second, 0.45, 1e-9);
+    EXPECT_EQ(corridor.planner->giveUpReason(), "");  // the reason belongs to the query that gave up
 }

@@ -47,6 +47,7 @@ void ExplorationPlanner::clear()
     start_ = nullptr;
     goal_ = nullptr;
     exploration_complete_ = false;
+    give_up_reason_.clear();
     frontier_cells_.reset();
     count_frontier_cells_ = false;
     path_cost_.reset();
@@ -85,7 +86,13 @@ ob::PlannerStatus ExplorationPlanner::answerWithoutView(const std::string &reaso
         OMPL_INFORM("%s: the start lies at a frontier and no valid motion leads to another view", getName().c_str());
         return publish(og::PathGeometric(si_, start_), 0.0);
     }
+    return giveUp(reason);
+}
+
+ob::PlannerStatus ExplorationPlanner::giveUp(const std::string &reason)
+{
     OMPL_INFORM("%s: %s", getName().c_str(), reason.c_str());
+    give_up_reason_ = reason;
     return ob::PlannerStatus(kPlannerGaveUp);
 }
 
@@ -94,6 +101,7 @@ std::optional<ob::PlannerStatus> ExplorationPlanner::beginQuery()
     if (!pdef_)
         throw ompl::Exception(getName() + ": there is no problem definition");
     exploration_complete_ = false;
+    give_up_reason_.clear();
     frontier_cells_.reset();
     count_frontier_cells_ = false;
     path_cost_.reset();

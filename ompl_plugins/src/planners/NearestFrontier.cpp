@@ -93,10 +93,7 @@ ob::PlannerStatus NearestFrontier::solve(const ob::PlannerTerminationCondition &
     }
     std::stable_sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
     if (ranked.empty())
-    {
-        OMPL_INFORM("%s: every reachable frontier is too small or blacklisted", getName().c_str());
-        return ob::PlannerStatus(kPlannerGaveUp);
-    }
+        return giveUp("every reachable frontier is too small or blacklisted");
 
     for (const auto &[cost, frontier] : ranked)
         candidates_.add(frontier.middle_m, robot, static_cast<int>(frontier.cells.size()));

@@ -390,12 +390,13 @@ ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
         return answerWithoutView("every frontier cluster lies under the robot");
 
     const auto notBlacklisted = [&](const nbv::Position &view_m) { return !blacklist_.contains(view_m); };
-    // The route through known space to a view of the best cluster that has one.
+    // The route through known space to a view of the best cluster that has one: of the point nearest its centre,
+    // the reference's goal, else of any of its points (the point nearest the centre may lie where the laser saw
+    // through a gap the robot cannot pass, while others lie at the gap).
     for (const auto &[revenue, cluster] : ranked)
     {
         const nbv::Position point = pointNearestCenter(clusters_[cluster]);
-        std::optional<og::PathGeometric> route =
-            routeToView({map_->geometry().indexOf(point)}, point, notBlacklisted, ptc);
+        std::optional<og::PathGeometric> route = routeToView(cellsOf(clusters_[cluster]), point, notBlacklisted, ptc);
         if (routeStopped())
             return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
         if (!route)
@@ -422,6 +423,15 @@ std::vector<std::pair<double, std::size_t>> RrtFrontier::rankClusters(const nbv:
     }
     std::stable_sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
     return ranked;
+}
+
+std::vector<nbv::Index> RrtFrontier::cellsOf(const Cluster &cluster) const
+{
+    std::vector<nbv::Index> cells;
+    cells.reserve(cluster.points.size());
+    for (const nbv::Position &point : cluster.points)
+        cells.push_back(map_->geometry().indexOf(point));
+    return cells;
 }
 
 nbv::Position RrtFrontier::pointNearestCenter(const Cluster &cluster)

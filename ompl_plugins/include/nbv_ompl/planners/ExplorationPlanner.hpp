@@ -70,6 +70,9 @@ public:
     /// so that a planner may avoid it; the default ignores it.
     virtual void reportFailedGoal(const nbv::Position & /*goal_m*/) {}
 
+    /// Why the last query ended with kPlannerGaveUp, in the planner's words; empty when it ended otherwise.
+    const std::string &giveUpReason() const { return give_up_reason_; }
+
     /// Called between queries (every control step of an episode) with the robot's position, for planners that work
     /// in the background while the robot moves; the default does nothing.
     virtual void update(const nbv::Position & /*robot_m*/) {}
@@ -126,6 +129,8 @@ protected:
     /// solution (the robot already stands at a frontier, typically with its footprint on unknown space it cannot
     /// leave by a valid motion, and looking around is the answer); otherwise kPlannerGaveUp, with `reason` logged.
     ompl::base::PlannerStatus answerWithoutView(const std::string &reason);
+    /// Ends the query with kPlannerGaveUp: logs `reason` and keeps it for giveUpReason().
+    ompl::base::PlannerStatus giveUp(const std::string &reason);
     /// Progress, read by ompl::tools::Benchmark while the planner runs.
     void reportProgress(double best_score, unsigned int iterations, std::size_t nodes);
 
@@ -157,6 +162,7 @@ private:
     const FrontierGoal *goal_{nullptr};
     bool keep_between_queries_{false};
     bool exploration_complete_{false};
+    std::string give_up_reason_;  // of the last query, when it gave up
     // The frontier cells of the map, counted by the first getPlannerData() after a query that got past its checks.
     mutable std::optional<std::size_t> frontier_cells_;
     mutable bool count_frontier_cells_{false};

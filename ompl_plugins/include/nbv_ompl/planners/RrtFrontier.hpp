@@ -28,7 +28,8 @@ namespace nbv_ompl
    cost is the straight- line distance from the robot, as in the reference (cheap, and it lets the detectors' points be
    ranked without a path search for each). The goal is the cluster point nearest the winning cluster's centre; the
    solution path is the shortest route through known space (LatticeRoute) to the valid state within the goal's
-   radius of that point nearest to it. A cluster without a reachable view is passed over for the next best.
+   radius of that point nearest to it, else within that radius of any of the cluster's points. A cluster without a
+   reachable view is passed over for the next best.
    @par External documentation
    H. Umari and S. Mukhopadhyay, Autonomous robotic exploration based on multiple rapidly-exploring randomized
    trees, IROS 2017 (hasauino/rrt_exploration). Defaults: local eta = the paper's epsilon 1.5 m, global eta 15 m
@@ -145,6 +146,8 @@ private:
     bool isStillFrontier(const nbv::Position &point_m) const;
     std::vector<std::pair<double, std::size_t>> rankClusters(const nbv::Position &robot_m) const;
     static nbv::Position pointNearestCenter(const Cluster &cluster);
+    /// The cells of the cluster's points.
+    std::vector<nbv::Index> cellsOf(const Cluster &cluster) const;
 
     std::unique_ptr<Detector> global_;
     std::unique_ptr<Detector> local_;
