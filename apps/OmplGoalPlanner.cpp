@@ -10,6 +10,7 @@
 
 #include "nbv/common/Footprint.hpp"
 #include "nbv/common/GridDisk.hpp"
+#include "nbv/exploration/FrontierReachability.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
 #include "nbv_ompl/base/ExplorationSpace.hpp"
 #include "nbv_ompl/base/FrontierGoal.hpp"
@@ -115,6 +116,8 @@ nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const 
     auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
     ob::ScopedState<ob::SE2StateSpace> start(si_);
     const nbv::Position start_m = plannerStart(robot.position());
+    if (!first_start_m_)
+        first_start_m_ = start_m;
     start->setXY(start_m.x(), start_m.y());
     start->setYaw(nbv::wrapYaw(robot.yaw_rad));  // SO(2) asserts on [-pi, pi); any GoalPlanner caller may pass more
     pdef->addStartState(start);
@@ -131,6 +134,14 @@ nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const 
     decision.message = status.asString();
     if (ExplorationPlanner::isExplorationComplete(status))
     {
+        if (frontierReachableFrom(*first_start_m_))
+        {
+            decision.status = nbv::GoalDecision::Status::GaveUp;
+            decision.message =
+                "the robot is boxed in by its map: no frontier is within reach of where it stands, "
+                "but one is of where it started";
+            return decision;
+        }
         decision.status = nbv::GoalDecision::Status::ExplorationComplete;
         decision.message = "no frontier within reach";
         return decision;
@@ -152,6 +163,19 @@ nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const 
     decision.status = nbv::GoalDecision::Status::Goal;
     decision.goal_m = nbv::Position(view->getX(), view->getY());
     return decision;
+}
+
+bool OmplGoalPlanner::frontierReachableFrom(const nbv::Position &start_m) const
+{
+    // The planner's own completion test (ExplorationPlanner's), from another start.
+    const FrontierGoal goal(si_, map_, frontier_reach_m_);
+    ob::ScopedState<ob::SE2StateSpace> probe(si_);
+    return nbv::isFrontierReachable(*map_, start_m, goal.radius(), goal.minCells(),
+                                    [&](const nbv::Position &center_m)
+                                    {
+                                        probe->setXY(center_m.x(), center_m.y());
+                                        return si_->isValid(probe.get());
+                                    });
 }
 
 void OmplGoalPlanner::observe(const nbv::OccupancyMap &map, const nbv::Pose2 &robot)

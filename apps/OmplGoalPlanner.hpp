@@ -2,6 +2,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <ompl/base/Planner.h>
@@ -59,6 +60,7 @@ private:
     void setUpFor(const nbv::OccupancyMap &map);
     nbv::Position plannerStart(const nbv::Position &robot_m) const;
     bool touchesObstacle(const nbv::Position &position_m) const;
+    bool frontierReachableFrom(const nbv::Position &start_m) const;
 
     OmplPlannerConfig config_;
     std::map<std::string, std::string> parameter_values_;
@@ -68,6 +70,10 @@ private:
     double frontier_reach_m_{0.0};  // FrontierGoal radius on the current map
     ompl::base::PlannerPtr planner_;
     unsigned int decisions_{0};
+    // Where the first decision started. The robot drove from there, so the world lets it back: when the planner
+    // finds no frontier within reach of the robot but one is within reach of this start, the robot's map has
+    // closed the way it came (cells seen occupied since), and exploration is not complete.
+    std::optional<nbv::Position> first_start_m_;
 };
 
 }  // namespace nbv_ompl

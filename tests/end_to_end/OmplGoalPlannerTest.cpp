@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "OmplGoalPlanner.hpp"
+#include "TestMaps.hpp"
 #include "nbv/io/MapServerLoader.hpp"
 #include "nbv/sim/Episode.hpp"
 
@@ -60,4 +61,30 @@ TEST(OmplGoalPlanner, GivesRhNbvTheEpisodesLaserUnlessTheUserSetsIt)
 
     config.parameters["sensor_range"] = "3";
     EXPECT_DOUBLE_EQ(std::stod(nbv_ompl::OmplGoalPlanner(config).parameterValues().at("sensor_range")), 3.0);
+}
+
+TEST(OmplGoalPlanner, DoesNotCallARobotBoxedInByItsMapComplete)
+{
+    // A room with unknown space at its left end and, behind a wall, a sealed room: a robot that stands there (its
+    // map has closed the way it came) has no frontier within reach, but its first decision's start had one.
+    std::vector<std::string> rows(30, std::string(60, '.'));
+    for (std::string &row : rows)
+    {
+        row.replace(0, 3, "???");
+        row[30] = row[59] = '#';
+    }
+    rows.front() = rows.back() = std::string(60, '#');
+    const nbv::OccupancyMap map = nbv_test::mapFromRows(rows, 0.1);
+    const nbv::Pose2 in_the_open{1.55, 1.55, 0.0};
+    const nbv::Pose2 boxed_in{4.55, 1.55, 0.0};
+
+    nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{"nearest_frontier", {}, 0.2, 5.0, 1, {}});
+    EXPECT_EQ(planner.nextGoal(map, in_the_open).status, nbv::GoalDecision::Status::Goal);
+    const nbv::GoalDecision decision = planner.nextGoal(map, boxed_in);
+    EXPECT_EQ(decision.status, nbv::GoalDecision::Status::GaveUp);
+    EXPECT_NE(decision.message.find("boxed in"), std::string::npos) << decision.message;
+
+    // From the sealed room alone nothing is within reach: that is complete.
+    nbv_ompl::OmplGoalPlanner sealed(nbv_ompl::OmplPlannerConfig{"nearest_frontier", {}, 0.2, 5.0, 1, {}});
+    EXPECT_EQ(sealed.nextGoal(map, boxed_in).status, nbv::GoalDecision::Status::ExplorationComplete);
 }

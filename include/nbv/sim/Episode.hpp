@@ -62,7 +62,8 @@ enum class EpisodeOutcome
     Collision,
     /// Frontiers were within reach, but the planner would go to none of them, several decisions in a row (RH-NBV's
     /// cutoff, every frontier blacklisted, no frontier point detected), or its goals kept lying where the robot
-    /// stood (no progress): not complete.
+    /// stood (no progress), or the robot's map boxed it in (a frontier is within reach of the episode's start but not
+    /// of the robot): not complete.
     PlannerGaveUp
 };
 
