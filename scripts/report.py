@@ -16,6 +16,8 @@ Writes to OUT_DIR:
   fig4_<map>.png   time, distance and computation to 70 % coverage per method (mean, std error bars)
   coverage_<map>.png  explored area over simulated time per method (mean, with a +- std band)
   montage_<map>.png   each method's final map for one seed, side by side (with --explore: runs nbv_explore)
+  outcomes.md      every run: its outcome, when it ended, its final coverage of the observable area (the ground
+                   truth the outcome is checked against), its time to 90 % and the reference's from its start
 """
 import argparse
 import json
@@ -268,6 +270,35 @@ def summary(cursor, all_experiments, references, coverage=0.9):
     return "\n".join(lines) + "\n"
 
 
+def outcomes(cursor, all_experiments, references, coverage=0.9):
+    """One row per run: how it ended, against the ground truth (its final coverage of the observable area), and its
+    time and path to the coverage against the reference route from its own start."""
+    share = round(coverage * 100)
+    lines = ["## Every run: its outcome and its time to the reference's", "",
+             "`exploration_complete` is honest when the coverage is (about) 100 %: nothing observable is left. A "
+             f"`-` is a run that did not reach {share} %, or a log without the reference route.", "",
+             f"| map | method | seed | outcome | ended at | coverage | time to {share} % | reference time to {share} % | "
+             "time / reference | path / reference |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for experiment in all_experiments:
+        by_run = references.of_experiment(experiment)
+        for planner in planners(cursor, experiment["id"]):
+            series = progress_by_runid(cursor, experiment["id"], planner)
+            for runid, seed, outcome, ended_s, final in cursor.execute(
+                    "SELECT runs.id, runs.seed, runs.outcome, runs.time, runs.coverage FROM runs "
+                    "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+                    "WHERE runs.experimentid = ? AND plannerConfigs.name = ? ORDER BY runs.seed",
+                    (experiment["id"], planner)).fetchall():
+                hit = first_reaching(series.get(runid, []), coverage)
+                reference = by_run.get(runid)
+                ratios = ("-", "-")
+                if hit and reference and reference[0] > 0 and reference[1] > 0:
+                    ratios = (f"{hit[0] / reference[1]:.2f}", f"{hit[1] / reference[0]:.2f}")
+                lines.append(f"| {experiment['name']} | {planner} | {seed} | {outcome} | {ended_s:.1f} s | "
+                             f"{100 * final:.2f} % | {f'{hit[0]:.1f} s' if hit else '-'} | "
+                             f"{f'{reference[1]:.1f} s' if reference else '-'} | {ratios[0]} | {ratios[1]} |")
+    return "\n".join(lines) + "\n"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("database")
@@ -294,6 +325,8 @@ def main():
     with open(os.path.join(arguments.out, "table2.md"), "w") as out:
         out.write("## Table II, reproduced, one section per map\n\n" + "\n".join(tables))
         out.write("\n" + summary(cursor, all_experiments, references))
+    with open(os.path.join(arguments.out, "outcomes.md"), "w") as out:
+        out.write(outcomes(cursor, all_experiments, references))
     print(f"report written to {arguments.out}")
 
 

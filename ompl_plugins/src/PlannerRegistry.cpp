@@ -1,6 +1,9 @@
 #include "nbv_ompl/PlannerRegistry.hpp"
 
+#include <optional>
+#include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "nbv_ompl/base/ExplorationSpace.hpp"
 #include "nbv_ompl/planners/NearestFrontier.hpp"
@@ -14,12 +17,47 @@ namespace nbv_ompl
 {
 namespace
 {
+/// The number `text` holds, all of it, or nothing.
+std::optional<double> numberIn(const std::string &text)
+{
+    std::istringstream stream(text);
+    double value = 0.0;
+    if (!(stream >> value) || !(stream >> std::ws).eof())
+        return std::nullopt;
+    return value;
+}
+
 template <typename PlannerType>
 PlannerEntry entry(const char *name, const char *description)
 {
     return {name, description, [](const ob::SpaceInformationPtr &si, std::shared_ptr<const nbv::OccupancyMap> map) {
                 return std::make_shared<PlannerType>(si, std::move(map));
             }};
+}
+
+/// The interval of OMPL's range suggestion "low:high" or "low:step:high", when it is one.
+std::optional<std::pair<double, double>> rangeOf(const std::string &suggestion)
+{
+    const std::size_t first = suggestion.find(':');
+    const std::size_t last = suggestion.rfind(':');
+    if (first == std::string::npos)
+        return std::nullopt;
+    const std::optional<double> low = numberIn(suggestion.substr(0, first));
+    const std::optional<double> high = numberIn(suggestion.substr(last + 1));
+    if (!low || !high)
+        return std::nullopt;
+    return std::make_pair(*low, *high);
+}
+
+/// "[low, high]" for a message, or OMPL's suggestion as it is ("one of 0,1").
+std::string rangeText(const std::string &suggestion)
+{
+    const auto range = rangeOf(suggestion);
+    if (!range)
+        return suggestion.find(',') != std::string::npos ? "one of " + suggestion : "in the range " + suggestion;
+    std::ostringstream text;
+    text << "in [" << range->first << ", " << range->second << "]";
+    return text.str();
 }
 
 }  // namespace
@@ -77,10 +115,14 @@ void applyParameters(ob::Planner &planner, const std::map<std::string, std::stri
             throw std::invalid_argument("planner " + planner.getName() + " has no parameter '" + name +
                                         "' (parameters: " + known + ")");
         }
-        bool accepted = false;
+        const std::string suggestion = params[name].getRangeSuggestion();
+        const auto range = rangeOf(suggestion);
+        const std::optional<double> number = numberIn(value);
+        // Refused here, OMPL would print a warning of its own before the error.
+        bool accepted = !(range && number && (*number < range->first || *number > range->second));
         try
         {
-            accepted = params.setParam(name, value);
+            accepted = accepted && params.setParam(name, value);
         }
         catch (const std::exception &)
         {
@@ -88,7 +130,7 @@ void applyParameters(ob::Planner &planner, const std::map<std::string, std::stri
         }
         if (!accepted)
             throw std::invalid_argument("invalid value '" + value + "' for parameter '" + name + "' of planner " +
-                                        planner.getName() + " (range " + params[name].getRangeSuggestion() + ")");
+                                        planner.getName() + ": it must be " + rangeText(suggestion));
     }
 }
 

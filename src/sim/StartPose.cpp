@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -48,8 +49,11 @@ Pose2 chooseStartPose(const World &world, double clearance_m, unsigned seed)
         eligible[cell] = world.diskCollides(grid.centerOf(grid.indexOfLinear(cell)), clearance_m) ? 0 : 1;
     std::vector<std::size_t> region = largestRegion(grid, eligible);
     if (region.empty())
-        throw std::invalid_argument("no free cell of the map is " + std::to_string(clearance_m) +
-                                    " m from every wall: no room for the robot to start");
+    {
+        std::ostringstream message;
+        message << "no free cell of the map is " << clearance_m << " m from every wall: no room for the robot to start";
+        throw std::invalid_argument(message.str());
+    }
     std::sort(region.begin(), region.end());  // the draw must not depend on the flood fill's order
     // mt19937's output sequence is fixed by the standard; the distributions' are not, so map it by hand.
     std::mt19937 random(seed);

@@ -64,6 +64,8 @@ table, summary = report_text.split("## Across maps")
 assert table.count("| overshoot_rrt |") == 3 and table.count("| nearest_frontier |") == 3, table
 assert summary.count("| maze_20x20 |") == 2, summary
 assert "time / reference" in summary and "Reference route" in table, report_text
+outcomes = open(out + "/report/outcomes.md").read()
+assert outcomes.count("| maze_20x20 | overshoot_rrt |") == 2 and "reference time to 90 %" in outcomes, outcomes
 for figure in ["fig4_maze_20x20.png", "coverage_maze_20x20.png"]:
     assert os.path.getsize(os.path.join(out, "report", figure)) > 10000, figure
 

@@ -32,7 +32,18 @@ TEST(PlannerRegistry, NamesWhatIsWrong)
     }
     const auto planner = nbv_ompl::createPlanner("overshoot_rrt", si, map);
     EXPECT_THROW(nbv_ompl::applyParameters(*planner, {{"no_such_parameter", "1"}}), std::invalid_argument);
-    EXPECT_THROW(nbv_ompl::applyParameters(*planner, {{"range", "-3"}}), std::invalid_argument);
+    try
+    {
+        nbv_ompl::applyParameters(*planner, {{"range", "-3"}});
+        FAIL();
+    }
+    catch (const std::invalid_argument &error)
+    {
+        // Refused before OMPL sees it (OMPL would warn first), with the range as an interval.
+        EXPECT_NE(std::string(error.what()).find("'range' of planner overshoot_rrt: it must be in [0.1, 10]"),
+                  std::string::npos)
+            << error.what();
+    }
     EXPECT_THROW(nbv_ompl::applyParameters(*planner, {{"range", "far"}}), std::invalid_argument);
     EXPECT_THROW(nbv_ompl::applyParameters(*planner, {{"cell_weighting", "entropy"}}), std::invalid_argument);
     nbv_ompl::applyParameters(*planner, {{"range", "2.5"}, {"cell_weighting", "unknown_peak"}});
