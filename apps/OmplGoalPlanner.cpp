@@ -77,7 +77,8 @@ void OmplGoalPlanner::setUpFor(const nbv::OccupancyMap &map)
     // Work between decisions (update()) draws random numbers too: seed the planner before any of it happens.
     if (auto *exploration = dynamic_cast<ExplorationPlanner *>(planner_.get()))
         exploration->setSeed(config_.seed * 1000003u + 999983u);
-    map_ = shared;  // only once everything above succeeded
+    map_ = shared;           // only once everything above succeeded
+    first_start_m_.reset();  // a new map is a new episode
 }
 
 nbv::Position OmplGoalPlanner::plannerStart(const nbv::Position &robot_m) const
@@ -138,8 +139,8 @@ nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const 
         {
             decision.status = nbv::GoalDecision::Status::GaveUp;
             decision.message =
-                "the robot is boxed in by its map: no frontier is within reach of where it stands, "
-                "but one is of where it started";
+                "the robot is boxed in by its map: no frontier is within reach of where it stands, though one is "
+                "within reach of where it started";
             return decision;
         }
         decision.status = nbv::GoalDecision::Status::ExplorationComplete;

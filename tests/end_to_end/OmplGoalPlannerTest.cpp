@@ -84,7 +84,10 @@ TEST(OmplGoalPlanner, DoesNotCallARobotBoxedInByItsMapComplete)
     EXPECT_EQ(decision.status, nbv::GoalDecision::Status::GaveUp);
     EXPECT_NE(decision.message.find("boxed in"), std::string::npos) << decision.message;
 
-    // From the sealed room alone nothing is within reach: that is complete.
+    // From the sealed room alone nothing is within reach: that is complete, for a new planner or for a new
+    // episode's map (its first decision starts there).
     nbv_ompl::OmplGoalPlanner sealed(nbv_ompl::OmplPlannerConfig{"nearest_frontier", {}, 0.2, 5.0, 1, {}});
     EXPECT_EQ(sealed.nextGoal(map, boxed_in).status, nbv::GoalDecision::Status::ExplorationComplete);
+    const nbv::OccupancyMap next_episode = nbv_test::mapFromRows(rows, 0.1);
+    EXPECT_EQ(planner.nextGoal(next_episode, boxed_in).status, nbv::GoalDecision::Status::ExplorationComplete);
 }

@@ -117,7 +117,7 @@ std::optional<ob::PlannerStatus> ExplorationPlanner::beginQuery()
             getName().c_str());
         return ob::PlannerStatus(ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
     }
-    forgetFootprintVerdicts();
+    forgetWhatTheMapTaught();
     if (const std::optional<ob::PlannerStatus> refused = checkStart())
         return refused;
     checkValidity();
@@ -132,10 +132,10 @@ std::optional<ob::PlannerStatus> ExplorationPlanner::beginQuery()
     return std::nullopt;
 }
 
-void ExplorationPlanner::forgetFootprintVerdicts()
+void ExplorationPlanner::forgetWhatTheMapTaught()
 {
-    // What the footprint tests kept from the query before holds while the map is the same, but a query that found
-    // it would cost less than one from scratch: every query starts from scratch.
+    // What the footprint tests and the route searches kept from the query before holds while the map is the same,
+    // but a query that found it would cost less than one from scratch: every query starts from scratch.
     if (const auto *checker = dynamic_cast<const MapValidityChecker *>(si_->getStateValidityChecker().get()))
         checker->footprint().forgetVerdicts();
     if (route_)

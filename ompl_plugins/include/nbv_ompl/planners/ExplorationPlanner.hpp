@@ -149,7 +149,7 @@ protected:
     ompl::RNG rng_;                                 ///< this planner's generator (setSeed())
 
 private:
-    void forgetFootprintVerdicts();
+    void forgetWhatTheMapTaught();
     std::optional<ompl::base::PlannerStatus> checkStart();
     bool touchesKnownObstacle(const ompl::base::State *state) const;
     bool frontierReachable() const;
