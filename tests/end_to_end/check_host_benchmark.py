@@ -27,7 +27,8 @@ for planner in OURS:
         assert correct == 1, f"{planner} run {run_id}: correct_solution {correct} (status {status})"
         assert complete == 0, f"{planner} run {run_id} says exploration is complete"
         progress_rows += db.execute("SELECT COUNT(*) FROM progress WHERE runid = ?", (run_id,)).fetchone()[0]
-# OMPL's collector thread takes its first sample when it starts, and our answers take a few milliseconds, so a
-# single run may end before the thread ever ran (more often on a loaded machine); across all runs there are rows.
+# OMPL's collector thread takes its first sample one period (0.5 ms here) after a run starts, and our answers take a
+# few milliseconds, so a single run may end before it (more often on a loaded machine); across all runs there are
+# rows.
 assert progress_rows > 0, "no progress rows for any run of our planners"
 print("host benchmark: ours", "with", progress_rows, "progress rows,", {p: len(runs_of(p)) for p in OURS}, "and OMPL's", {p: len(runs_of(p)) for p in OMPL})

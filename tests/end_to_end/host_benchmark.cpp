@@ -80,7 +80,10 @@ int main(int argc, char **argv)
     benchmark.addPlanner(std::make_shared<og::RRTstar>(si));
     ompl::tools::Benchmark::Request request(1.0, 1024.0, runs);
     request.displayProgress = false;
-    request.timeBetweenUpdates = 0.005;  // progress rows even for our quick answers
+    // OMPL's collector takes its first sample one period after the run starts, and our answers take 1 to 6 ms: a
+    // period of 0.5 ms gives each run a few rows (5 ms gave rows only to runs longer than that, none once the
+    // planners got faster).
+    request.timeBetweenUpdates = 0.0005;
     request.saveConsoleOutput = false;
     benchmark.benchmark(request);
     if (!benchmark.saveResultsToFile(argv[1]))
