@@ -10,7 +10,6 @@
 
 #include "nbv/common/Footprint.hpp"
 #include "nbv/common/GridDisk.hpp"
-#include "nbv/exploration/FrontierReachability.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
 #include "nbv_ompl/base/ExplorationSpace.hpp"
 #include "nbv_ompl/base/FrontierGoal.hpp"
@@ -135,7 +134,8 @@ nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const 
     decision.message = status.asString();
     if (ExplorationPlanner::isExplorationComplete(status))
     {
-        if (frontierReachableFrom(*first_start_m_))
+        const auto *exploration = dynamic_cast<const ExplorationPlanner *>(planner_.get());
+        if (exploration != nullptr && exploration->frontierReachableFrom(*first_start_m_))
         {
             decision.status = nbv::GoalDecision::Status::GaveUp;
             decision.message =
@@ -164,19 +164,6 @@ nbv::GoalDecision OmplGoalPlanner::nextGoal(const nbv::OccupancyMap &map, const 
     decision.status = nbv::GoalDecision::Status::Goal;
     decision.goal_m = nbv::Position(view->getX(), view->getY());
     return decision;
-}
-
-bool OmplGoalPlanner::frontierReachableFrom(const nbv::Position &start_m) const
-{
-    // The planner's own completion test (ExplorationPlanner's), from another start.
-    const FrontierGoal goal(si_, map_, frontier_reach_m_);
-    ob::ScopedState<ob::SE2StateSpace> probe(si_);
-    return nbv::isFrontierReachable(*map_, start_m, goal.radius(), goal.minCells(),
-                                    [&](const nbv::Position &center_m)
-                                    {
-                                        probe->setXY(center_m.x(), center_m.y());
-                                        return si_->isValid(probe.get());
-                                    });
 }
 
 void OmplGoalPlanner::observe(const nbv::OccupancyMap &map, const nbv::Pose2 &robot)

@@ -60,7 +60,6 @@ private:
     void setUpFor(const nbv::OccupancyMap &map);
     nbv::Position plannerStart(const nbv::Position &robot_m) const;
     bool touchesObstacle(const nbv::Position &position_m) const;
-    bool frontierReachableFrom(const nbv::Position &start_m) const;
 
     OmplPlannerConfig config_;
     std::map<std::string, std::string> parameter_values_;

@@ -181,18 +181,21 @@ bool ExplorationPlanner::frontierReachable() const
     // first cell where a state would satisfy the goal: the exact answer a sampling planner cannot give. It is not
     // cut short by the termination condition, so that completion never depends on the budget. It is breadth first,
     // so it stops at the nearest frontier; only a map with no reachable frontier is flooded whole.
+    return frontierReachableFrom(statePosition_.position(start_));
+}
+
+bool ExplorationPlanner::frontierReachableFrom(const nbv::Position &start_m) const
+{
     const auto *checker = dynamic_cast<const MapValidityChecker *>(si_->getStateValidityChecker().get());
     if (checker != nullptr)
-        return nbv::isFrontierReachable(checker->footprint(), statePosition_.position(start_), goal_->radius(),
-                                        goal_->minCells());
+        return nbv::isFrontierReachable(checker->footprint(), start_m, goal_->radius(), goal_->minCells());
     ob::State *probe = si_->allocState();
-    const bool reachable =
-        nbv::isFrontierReachable(*map_, statePosition_.position(start_), goal_->radius(), goal_->minCells(),
-                                 [&](const nbv::Position &center_m)
-                                 {
-                                     statePosition_.set(probe, center_m);
-                                     return si_->isValid(probe);
-                                 });
+    const bool reachable = nbv::isFrontierReachable(*map_, start_m, goal_->radius(), goal_->minCells(),
+                                                    [&](const nbv::Position &center_m)
+                                                    {
+                                                        statePosition_.set(probe, center_m);
+                                                        return si_->isValid(probe);
+                                                    });
     si_->freeState(probe);
     return reachable;
 }

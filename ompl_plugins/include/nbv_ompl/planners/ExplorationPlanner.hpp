@@ -70,6 +70,9 @@ public:
     /// so that a planner may avoid it; the default ignores it.
     virtual void reportFailedGoal(const nbv::Position & /*goal_m*/) {}
 
+    /// The completion test of the last query (a frontier within reach: see the class description) asked from
+    /// `start_m` instead of the query's start; valid once a query got past its start and goal checks.
+    bool frontierReachableFrom(const nbv::Position &start_m) const;
     /// Why the last query ended with kPlannerGaveUp, in the planner's words; empty when it ended otherwise.
     const std::string &giveUpReason() const { return give_up_reason_; }
 
