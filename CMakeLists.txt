@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(nbv_explore VERSION 0.1.0 LANGUAGES C CXX)
+project(nbv_explore VERSION 0.2.0 LANGUAGES C CXX)
 
 # Release unless the user asks otherwise: the simulator and benchmarks are meaningless in Debug.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -54,7 +54,8 @@ set(NBV_WARNINGS -Wall -Wextra -Wpedantic)
 
 add_subdirectory(src)           # the core layers, no OMPL
 add_subdirectory(ompl_plugins)  # the planners and what they share
-add_subdirectory(apps)          # the tools and the simulator-to-OMPL adapter
+add_subdirectory(src/session)   # episodes and sweeps as the tools run them, the OMPL adapter
+add_subdirectory(apps)          # the tools: argument parsing and main
 
 include(cmake/Install.cmake)
 

@@ -92,58 +92,7 @@ std::unique_ptr<CLI::App> benchmarkCommandLine(BenchmarkOptions &options, const 
     return app;
 }
 
-/// The first value given, the map's before the command line's, and where it came from.
-template <typename T>
-MapSetting<std::optional<T>> firstGiven(const std::optional<T> &map_value, const std::optional<T> &command_line)
-{
-    if (map_value)
-        return {map_value, SettingSource::Sidecar};
-    if (command_line)
-        return {command_line, SettingSource::CommandLine};
-    return {std::nullopt, SettingSource::Default};
-}
-
-/// firstGiven, or `fallback` when neither is given.
-template <typename T>
-MapSetting<T> firstGivenOr(const std::optional<T> &map_value, const std::optional<T> &command_line, const T &fallback)
-{
-    const MapSetting<std::optional<T>> given = firstGiven(map_value, command_line);
-    return {given.value.value_or(fallback), given.source};
-}
-
-/// The command line's value when given, else the map's, else `fallback`: for the budget of a sweep, which whoever
-/// runs it sets for all its maps.
-template <typename T>
-MapSetting<T> commandLineFirstOr(const std::optional<T> &map_value, const std::optional<T> &command_line,
-                                 const T &fallback)
-{
-    if (command_line)
-        return {*command_line, SettingSource::CommandLine};
-    return firstGivenOr(map_value, std::optional<T>{}, fallback);
-}
-
 }  // namespace
-
-const char *toString(SettingSource source)
-{
-    // In the order of the enumerators.
-    static const char *const kNames[] = {"sidecar", "command line", "default"};
-    return kNames[static_cast<int>(source)];
-}
-
-EpisodeOverrides MapEpisodeSettings::asOverrides() const
-{
-    return EpisodeOverrides{start.value, time_limit_s.value, thresholds.value};
-}
-
-MapEpisodeSettings resolveMapSettings(const nbv::MapDefaults &map, const EpisodeOverrides &command_line)
-{
-    return MapEpisodeSettings{
-        firstGiven(map.start_pose, command_line.start),
-        commandLineFirstOr(map.time_limit_s, command_line.time_limit_s, kDefaultTimeLimit_s),
-        firstGivenOr(map.thresholds, command_line.thresholds, nbv::CoverageThresholds{}),
-    };
-}
 
 std::string benchmarkUsage(const std::string &default_map)
 {

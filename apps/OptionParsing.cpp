@@ -203,7 +203,7 @@ CLI::Option *addRepeatableOption(CLI::App &app, const std::string &name, const s
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
-void addEpisodeOptions(CLI::App &app, EpisodeOverrides &episode, const EpisodeOptionHelp &help)
+void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const EpisodeOptionHelp &help)
 {
     addOption(app, "--start", "X,Y,YAW", episode.start, parsePose, "start pose (m, m, rad)" + help.start);
     addOption(app, "--time-limit", "S", episode.time_limit_s, parsePositive, "simulated seconds" + help.time_limit);

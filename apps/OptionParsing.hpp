@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "EpisodeSetup.hpp"
+#include "nbv/session/EpisodeSetup.hpp"
 #include "nbv/io/MapDefaults.hpp"
 #include "nbv/io/OctoMapWorld.hpp"
 
@@ -116,6 +116,6 @@ struct EpisodeOptionHelp
 };
 
 /// Adds --start, --time-limit and --thresholds, the episode settings both tools take, parsed into `episode`.
-void addEpisodeOptions(CLI::App &app, EpisodeOverrides &episode, const EpisodeOptionHelp &help);
+void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const EpisodeOptionHelp &help);
 
 }  // namespace nbv_apps

@@ -8,12 +8,10 @@
 #include <iostream>
 
 #include "CommandLine.hpp"
-#include "DefaultMap.hpp"
-#include "OmplGoalPlanner.hpp"
 #include "OptionParsing.hpp"
-#include "nbv/io/WorldLoader.hpp"
 #include "nbv/report/EpisodeOutput.hpp"
-#include "nbv/sim/Episode.hpp"
+#include "nbv/session/BundledMaps.hpp"
+#include "nbv/session/ExplorationSession.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
 
 namespace
@@ -49,32 +47,13 @@ std::string describe(const nbv::ThresholdResult &threshold)
     return threshold.label + area;
 }
 
-/// Where the episode's start came from, as the message refusing it says.
-std::string startOrigin(const nbv::WorldFile &world, const nbv_apps::ExploreOptions &options)
-{
-    if (options.episode.start)
-        return "--start";
-    if (world.defaults.start_pose)
-        return "start_pose";
-    return "the start drawn from seed " + std::to_string(options.seed);
-}
-
 int run(const nbv_apps::ExploreOptions &options)
 {
     nbv_apps::requireWritableDirectory("--out", options.out_dir);
-    const nbv::WorldFile world = nbv::loadWorld(options.map_path, options.load);
-    nbv::EpisodeConfig config = nbv_apps::episodeConfigFor(world, options.seed, options.episode);
-    nbv_apps::requireStartOnMap(world, config, startOrigin(world, options));
-    config.charge_planning_time = options.charge_planning_time;
-    if (!options.initial_map.empty())
-        config.initial_map = std::make_shared<nbv::OccupancyMap>(nbv::OccupancyMap::load(options.initial_map));
-
-    nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{options.planner, options.parameters,
-                                                                  config.robot.radius_m, options.planner_time_limit_s,
-                                                                  options.seed, config.laser});
-    nbv::Episode episode(world.world, planner, config);
+    nbv::ExplorationSession session(options);
+    const nbv::EpisodeConfig &config = session.config();
     const bool terminal = isatty(STDERR_FILENO) != 0;
-    const nbv::EpisodeResult result = episode.run(
+    const nbv::EpisodeResult result = session.run(
         [&](const nbv::CoverageSample &sample)
         {
             if (!options.quiet)
@@ -82,10 +61,7 @@ int run(const nbv_apps::ExploreOptions &options)
         });
     if (!options.quiet && terminal)
         std::fprintf(stderr, "\n");
-
-    const nbv::EpisodeInfo info{options.map_path, options.planner, options.seed, config.time_limit_s,
-                                planner.parameterValues()};
-    nbv::writeEpisodeOutputs(options.out_dir, info, episode.map(), result);
+    nbv::writeEpisodeOutputs(options.out_dir, session.info(), session.map(), result);
 
     std::printf("%s on %s, seed %u, start (%.2f, %.2f, %.2f): %s after %.0f s simulated (%.2f s wall)\n",
                 options.planner.c_str(), options.map_path.c_str(), options.seed, config.start.x_m, config.start.y_m,
@@ -119,10 +95,10 @@ int main(int argc, char **argv)
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     try
     {
-        const nbv_apps::ExploreOptions options = nbv_apps::parseExploreOptions(argc, argv, nbv_apps::defaultMapPath());
+        const nbv_apps::ExploreOptions options = nbv_apps::parseExploreOptions(argc, argv, nbv::defaultMapPath());
         if (options.help)
         {
-            std::cout << nbv_apps::exploreUsage(nbv_apps::defaultMapPath());
+            std::cout << nbv_apps::exploreUsage(nbv::defaultMapPath());
             return 0;
         }
         if (options.list_planners)

@@ -7,8 +7,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "DefaultMap.hpp"
-#include "EpisodeSetup.hpp"
+#include "nbv/session/BundledMaps.hpp"
+#include "nbv/session/EpisodeSetup.hpp"
 #include "OptionParsing.hpp"
 #include "nbv/io/WorldLoader.hpp"
 #include "nbv/report/MapRenderer.hpp"
@@ -78,10 +78,10 @@ void writeOutputs(const ReferenceOptions &options, const nbv::World &world, cons
 int run(const ReferenceOptions &options)
 {
     const nbv::WorldFile world = nbv::loadWorld(options.map_path, options.load);
-    nbv_apps::EpisodeOverrides overrides;
+    nbv::EpisodeOverrides overrides;
     overrides.start = options.start;
-    const nbv::EpisodeConfig config = nbv_apps::episodeConfigFor(world, options.seed, overrides);
-    nbv_apps::requireStartOnMap(world, config, options.start ? "--start" : "the map's start");
+    const nbv::EpisodeConfig config = nbv::episodeConfigFor(world, options.seed, overrides);
+    nbv::requireStartOnMap(world, config, options.start ? "--start" : "the map's start");
     const auto begin = std::chrono::steady_clock::now();
     const nbv::ReferenceRoutes reference =
         nbv::computeReferenceRoutes(world.world, config.start, nbv::referenceRouteConfigFor(config));
@@ -114,7 +114,7 @@ int main(int argc, char **argv)
     try
     {
         ReferenceOptions options;
-        options.map_path = nbv_apps::defaultMapPath();
+        options.map_path = nbv::defaultMapPath();
         auto app = nbv_apps::makeCommandLine(
             "nbv_reference_route",
             "The route a robot with the ground-truth map would drive to see 90 % and 99 % of the observable area: an "

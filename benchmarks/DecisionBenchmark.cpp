@@ -23,7 +23,7 @@
 #include <optional>
 #include <string>
 
-#include "OmplGoalPlanner.hpp"
+#include "nbv/session/OmplGoalPlanner.hpp"
 #include "OptionParsing.hpp"
 #include "nbv/common/Footprint.hpp"
 #include "nbv/io/MapServerLoader.hpp"
@@ -47,7 +47,7 @@ int makeSnapshots(const std::string &directory)
     const nbv::WorldFile maze = nbv::loadMapServerWorld(NBV_MAZE);
     nbv::EpisodeConfig config;
     config.start = *maze.defaults.start_pose;
-    nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{});
+    nbv::OmplGoalPlanner planner(nbv::OmplPlannerConfig{});
     nbv::Episode episode(maze.world, planner, config);
     const double levels[] = {0.1, 0.5, 0.8};
     std::size_t next = 0;
@@ -176,7 +176,7 @@ struct DecisionOptions
     std::string snapshot;
     std::optional<double> x_m, y_m, yaw_rad;
     unsigned int runs{50};
-    double time_s{nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s};
+    double time_s{nbv::OmplPlannerConfig::kDefaultTimeLimit_s};
     std::string log{"decision.log"};
     std::string answers;
 };

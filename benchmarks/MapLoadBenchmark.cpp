@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "OmplGoalPlanner.hpp"
+#include "nbv/session/OmplGoalPlanner.hpp"
 #include "OptionParsing.hpp"
 #include "nbv/io/WorldLoader.hpp"
 #include "nbv/sim/Episode.hpp"
@@ -70,8 +70,8 @@ void measureMap(const std::string &path, unsigned int repeat, double episode_s)
     nbv::EpisodeConfig config;
     config.start = start;
     config.time_limit_s = episode_s;
-    nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{
-        "overshoot_rrt", {}, config.robot.radius_m, nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s, 1, config.laser});
+    nbv::OmplGoalPlanner planner(nbv::OmplPlannerConfig{
+        "overshoot_rrt", {}, config.robot.radius_m, nbv::OmplPlannerConfig::kDefaultTimeLimit_s, 1, config.laser});
     nbv::Episode episode(file.world, planner, config);
     const nbv::EpisodeResult result = episode.run();
     std::printf("  episode: %.0f s simulated in %.2f s of wall time = %.0fx real time (%s, %.1f %% explored)\n",

@@ -5,7 +5,7 @@ include(CMakePackageConfigHelpers)
 set(NBV_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/nbv_explore)
 set(NBV_INSTALL_MAPS_DIR ${CMAKE_INSTALL_DATADIR}/nbv_explore/maps)
 
-install(TARGETS ${NBV_CORE_LAYERS} nbv_ompl_plugins EXPORT nbv_exploreTargets
+install(TARGETS ${NBV_CORE_LAYERS} nbv_ompl_plugins nbv_session EXPORT nbv_exploreTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

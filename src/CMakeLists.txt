@@ -34,7 +34,7 @@ nbv_add_layer(navigation
     PUBLIC_DEPS nbv_map)
 
 nbv_add_layer(sim
-    SOURCES sim/CoverageThresholds.cpp sim/Episode.cpp sim/ExplorationMetrics.cpp sim/LaserScanner.cpp
+    SOURCES sim/Agent.cpp sim/CoverageThresholds.cpp sim/Episode.cpp sim/ExplorationMetrics.cpp sim/LaserScanner.cpp
             sim/LatticePaths.cpp sim/ReferenceRoute.cpp sim/RouteDriver.cpp sim/TourOrder.cpp
             sim/ViewpointCover.cpp
             sim/Robot.cpp sim/StartPose.cpp sim/World.cpp

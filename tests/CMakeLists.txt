@@ -30,7 +30,7 @@ add_test(NAME report.pictures_without_fonts COMMAND test_report --gtest_filter=M
 set_tests_properties(report.pictures_without_fonts PROPERTIES LABELS unit
                      ENVIRONMENT FONTCONFIG_FILE=${CMAKE_CURRENT_SOURCE_DIR}/report/no_fonts.conf)
 nbv_add_layer_tests(ompl_plugins nbv_ompl_plugins)
-nbv_add_layer_tests(end_to_end nbv_ompl_adapter nbv_io)
+nbv_add_layer_tests(end_to_end nbv_session)
 nbv_add_layer_tests(apps nbv_app_support)
 
 # The command-line tool, as a user runs it. nbv_add_run_test(NAME EXIT REGEX COMMAND...) passes only when COMMAND

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
+#include <optional>
 #include <stdexcept>
 
 namespace nbv
@@ -75,16 +75,13 @@ const char *toString(EpisodeOutcome outcome)
     return "unknown";
 }
 
-/// The state of one running episode.
+/// The state of one running episode: its agents on one clock, the map they build, and what it measures.
 struct Episode::Loop
 {
     const World &world;
-    GoalPlanner &planner;
     const EpisodeConfig &config;
     OccupancyMap &map;
-    LaserScanner laser;
-    DiffDriveRobot robot;
-    Navigator navigator;
+    std::vector<Agent> agents;
     ObservableArea observable;
     ExploredAreaCounter explored;
     EpisodeResult result;
@@ -92,27 +89,21 @@ struct Episode::Loop
     double time_s{0.0};
     double next_scan_s{0.0};
     double next_record_s{0.0};
-    bool needs_goal{true};
-    unsigned int give_ups_in_a_row{0};
-    unsigned int goals_underfoot_in_a_row{0};
-    double recovery_until_s{-1.0};
 
-    Loop(const World &world_in, GoalPlanner &planner_in, const EpisodeConfig &config_in, OccupancyMap &map_in)
+    Loop(const World &world_in, GoalPlanner &planner, const EpisodeConfig &config_in, OccupancyMap &map_in)
       : world(world_in)
-      , planner(planner_in)
       , config(config_in)
       , map(map_in)
-      , laser(config_in.laser, config_in.seed)
-      , robot(config_in.robot, config_in.start)
-      , navigator(map_in, config_in.robot, config_in.navigation)
       , observable(world_in, map_in.geometry(), config_in.start.position(), observabilityModelFor(config_in))
       , explored(observable, map_in.geometry())
     {
+        agents.emplace_back(config, config.start, planner, map, config.seed);
         result.observable_area_m2 = observable.area();
         const std::vector<Index> known = knownCells(map);
         if (!known.empty())
         {
-            navigator.onMapUpdate(known, robot.pose());
+            for (Agent &agent : agents)
+                agent.onInitialMap(known);
             explored.update(map, known);
         }
         const std::vector<double> areas = config.thresholds.areas(result.observable_area_m2);
@@ -120,133 +111,81 @@ struct Episode::Loop
             result.thresholds.push_back(ThresholdResult{config.thresholds.label(i), areas[i]});
     }
 
+    /// The team's distance driven and planner time so far.
+    double pathLength() const
+    {
+        double sum_m = 0.0;
+        for (const Agent &agent : agents)
+            sum_m += agent.record().path_length_m;
+        return sum_m;
+    }
+    double computation() const
+    {
+        double sum_s = 0.0;
+        for (const Agent &agent : agents)
+            sum_s += agent.record().computation_s;
+        return sum_s;
+    }
+
+    /// Every agent scans; every navigator hears of every change, since the robots share the map.
     void scanAndIntegrate()
     {
-        const std::vector<Index> &changed = map.insertScan(robot.pose(), laser.scan(world, robot.pose()));
-        navigator.onMapUpdate(changed, robot.pose());
-        explored.update(map, changed);
+        for (Agent &scanning : agents)
+        {
+            const std::vector<Index> &changed = map.insertScan(scanning.pose(), scanning.scan(world));
+            for (Agent &agent : agents)
+                agent.onMapUpdate(changed);
+            explored.update(map, changed);
+        }
         result.explored_area_m2 = explored.exploredArea();
         for (ThresholdResult &threshold : result.thresholds)
             if (!threshold.reached && result.explored_area_m2 >= threshold.area_m2)
-                threshold = ThresholdResult{threshold.label, threshold.area_m2,    true,
-                                            time_s,          result.path_length_m, result.computation_s};
+                threshold =
+                    ThresholdResult{threshold.label, threshold.area_m2, true, time_s, pathLength(), computation()};
     }
 
     void record(const Episode::ProgressCallback &progress)
     {
         const CoverageSample sample{time_s, result.explored_area_m2,
-                                    result.explored_area_m2 / result.observable_area_m2, result.path_length_m,
-                                    result.computation_s};
+                                    result.explored_area_m2 / result.observable_area_m2, pathLength(), computation()};
         result.coverage_log.push_back(sample);
         if (progress)
             progress(sample);
     }
 
-    /// The robot turns on the spot for a while, scanning, before the next decision.
-    void turnOnTheSpot() { recovery_until_s = time_s + config.recovery_turn_s; }
-
-    void startRecovery(const Position &failed_goal)
+    /// One control period of every agent: the planner's work, a decision where one is due, the drive. Returns the
+    /// end of the episode when an agent's planner or a collision ends it.
+    std::optional<EpisodeEnd> step()
     {
-        ++result.failed_goals;
-        planner.onGoalFailed(failed_goal);
-        needs_goal = true;
-        turnOnTheSpot();
+        for (Agent &agent : agents)
+        {
+            agent.observe();
+            if (agent.wantsDecision(time_s))
+                if (std::optional<EpisodeEnd> end = agent.decide(time_s))
+                    return end;
+            if (std::optional<EpisodeEnd> end = agent.drive(agent.command(time_s), world, time_s))
+                return end;
+        }
+        return std::nullopt;
     }
 
-    /// Lets the planner work while the robot moves. Its wall time counts as computation; it never passes on the
-    /// simulated clock, since on a robot it runs beside the controller.
-    void observe()
+    /// The team's totals and the robot's record, at the end.
+    void finish(const std::optional<EpisodeEnd> &end)
     {
-        const auto start = Clock::now();
-        planner.observe(map, robot.pose());
-        result.computation_s += secondsSince(start);
-    }
-
-    /// Asks the planner for the next goal; returns false when the episode is over.
-    bool decide()
-    {
-        const auto start = Clock::now();
-        const GoalDecision decision = planner.nextGoal(map, robot.pose());
-        const double planning_s = secondsSince(start);
-        result.computation_s += planning_s;
-        ++result.decisions;
-        if (config.charge_planning_time)
-            time_s += planning_s;
-        if (decision.status == GoalDecision::Status::ExplorationComplete)
+        if (end)
         {
-            result.outcome = EpisodeOutcome::ExplorationComplete;
-            result.message = decision.message;
-            return false;
+            result.outcome = end->outcome;
+            result.message = end->message;
         }
-        give_ups_in_a_row = decision.status == GoalDecision::Status::GaveUp ? give_ups_in_a_row + 1 : 0;
-        if (give_ups_in_a_row >= config.max_planner_give_ups)
-        {
-            result.outcome = EpisodeOutcome::PlannerGaveUp;
-            result.message = decision.message;
-            return false;
-        }
-        if (decision.status == GoalDecision::Status::NoGoal || decision.status == GoalDecision::Status::GaveUp)
-        {
-            turnOnTheSpot();
-            return true;
-        }
-        result.goals.push_back(decision.goal_m);
-        if ((decision.goal_m - robot.pose().position()).norm() <= config.navigation.goal_tolerance_m)
-        {
-            if (++goals_underfoot_in_a_row >= config.max_goals_underfoot)
-            {
-                result.outcome = EpisodeOutcome::PlannerGaveUp;
-                result.message = "its last " + std::to_string(goals_underfoot_in_a_row) +
-                                 " goals lay where the robot stood: no progress";
-                return false;
-            }
-            // A goal under the robot's feet: what is left to see there lies behind the laser's blind sector.
-            turnOnTheSpot();
-            return true;
-        }
-        goals_underfoot_in_a_row = 0;
-        if (navigator.setGoal(decision.goal_m, robot.pose(), time_s) == NavigationStatus::Unreachable)
-            startRecovery(decision.goal_m);
-        else
-            needs_goal = false;
-        return true;
-    }
-
-    Twist command()
-    {
-        if (time_s < recovery_until_s)
-            return {0.0, config.robot.max_angular_speed_radps};
-        if (needs_goal)
-            return {};
-        const Twist twist = navigator.computeCommand(robot.pose(), robot.twist(), time_s, config.control_period_s);
-        const NavigationStatus status = navigator.status();
-        if (status == NavigationStatus::Reached)
-            needs_goal = true;
-        else if (status == NavigationStatus::Unreachable || status == NavigationStatus::Stalled)
-            startRecovery(result.goals.back());
-        return twist;
-    }
-
-    /// Moves the robot for one control period; returns false on a collision with the world.
-    bool drive(const Twist &twist)
-    {
-        const int substeps =
-            std::max(1, static_cast<int>(std::lround(config.control_period_s / config.physics_step_s)));
-        const double dt = config.control_period_s / substeps;
-        for (int i = 0; i < substeps; ++i)
-        {
-            result.path_length_m += robot.step(twist, dt);
-            if (world.diskCollides(robot.pose().position(), config.robot.radius_m))
-            {
-                std::ostringstream message;
-                message << "robot collided with a wall at (" << robot.pose().x_m << ", " << robot.pose().y_m
-                        << ") at t = " << time_s << " s";
-                result.outcome = EpisodeOutcome::Collision;
-                result.message = message.str();
-                return false;
-            }
-        }
-        return true;
+        result.simulated_time_s = std::min(time_s, config.time_limit_s);
+        result.coverage = result.explored_area_m2 / result.observable_area_m2;
+        result.path_length_m = pathLength();
+        result.computation_s = computation();
+        AgentRecord robot = agents.front().takeRecord();
+        result.decisions = robot.decisions;
+        result.failed_goals = robot.failed_goals;
+        result.trajectory = std::move(robot.trajectory);
+        result.goals = std::move(robot.goals);
     }
 };
 
@@ -286,21 +225,20 @@ EpisodeResult Episode::run(const ProgressCallback &progress)
     const auto wall_start = Clock::now();
     Loop loop(world_, planner_, config_, *map_);
     const double scan_period_s = 1.0 / config_.laser.scan_rate_hz;
-    loop.result.trajectory.push_back(loop.robot.pose());
     loop.scanAndIntegrate();
     loop.next_scan_s = scan_period_s;
     loop.record(progress);
     loop.next_record_s = config_.record_period_s;
 
-    while (loop.time_s < config_.time_limit_s)
+    std::optional<EpisodeEnd> end;
+    while (!end && loop.time_s < config_.time_limit_s)
     {
-        loop.observe();
-        if (loop.needs_goal && loop.time_s >= loop.recovery_until_s && !loop.decide())
-            break;
-        if (!loop.drive(loop.command()))
+        end = loop.step();
+        if (end)
             break;
         loop.time_s += config_.control_period_s;
-        loop.result.trajectory.push_back(loop.robot.pose());
+        for (Agent &agent : loop.agents)
+            agent.recordPose();
         while (loop.time_s + 1e-9 >= loop.next_scan_s)
         {
             loop.scanAndIntegrate();
@@ -312,8 +250,7 @@ EpisodeResult Episode::run(const ProgressCallback &progress)
             loop.next_record_s += config_.record_period_s;
         }
     }
-    loop.result.simulated_time_s = std::min(loop.time_s, config_.time_limit_s);
-    loop.result.coverage = loop.result.explored_area_m2 / loop.result.observable_area_m2;
+    loop.finish(end);
     loop.result.wall_time_s = secondsSince(wall_start);
     return loop.result;
 }

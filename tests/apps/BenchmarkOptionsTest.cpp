@@ -119,9 +119,9 @@ TEST(BenchmarkOptions, HelpSaysThatAMapsOwnSettingsWinAndWhatTheExitCodesAre)
 
 namespace
 {
-nbv_apps::EpisodeOverrides commandLineSettings()
+nbv::EpisodeOverrides commandLineSettings()
 {
-    return nbv_apps::EpisodeOverrides{nbv::Pose2{1.0, 2.0, 0.5}, 20.0, nbv::CoverageThresholds::squareMetres({10.0})};
+    return nbv::EpisodeOverrides{nbv::Pose2{1.0, 2.0, 0.5}, 20.0, nbv::CoverageThresholds::squareMetres({10.0})};
 }
 
 nbv::MapDefaults sidecarWithEverything()
@@ -136,27 +136,27 @@ nbv::MapDefaults sidecarWithEverything()
 
 TEST(MapSettings, TheMapsOwnStartAndThresholdsWinOverTheCommandLine)
 {
-    const nbv_apps::MapEpisodeSettings settings =
-        nbv_apps::resolveMapSettings(sidecarWithEverything(), commandLineSettings());
+    const nbv::MapEpisodeSettings settings =
+        nbv::resolveMapSettings(sidecarWithEverything(), commandLineSettings());
     ASSERT_TRUE(settings.start.value);
     EXPECT_EQ(settings.start.value->x_m, 3.0);
     EXPECT_EQ(settings.thresholds.value.values, std::vector<double>{80.0});
-    EXPECT_EQ(settings.start.source, nbv_apps::SettingSource::Sidecar);
-    EXPECT_EQ(settings.thresholds.source, nbv_apps::SettingSource::Sidecar);
+    EXPECT_EQ(settings.start.source, nbv::SettingSource::Sidecar);
+    EXPECT_EQ(settings.thresholds.source, nbv::SettingSource::Sidecar);
 }
 
 TEST(MapSettings, TheCommandLinesTimeLimitHoldsForEveryMap)
 {
     // The time limit is the sweep's budget: given on the command line, it holds over the map's own.
-    const nbv_apps::MapEpisodeSettings given =
-        nbv_apps::resolveMapSettings(sidecarWithEverything(), commandLineSettings());
+    const nbv::MapEpisodeSettings given =
+        nbv::resolveMapSettings(sidecarWithEverything(), commandLineSettings());
     EXPECT_EQ(given.time_limit_s.value, 20.0);
-    EXPECT_EQ(given.time_limit_s.source, nbv_apps::SettingSource::CommandLine);
-    nbv_apps::EpisodeOverrides without_time_limit = commandLineSettings();
+    EXPECT_EQ(given.time_limit_s.source, nbv::SettingSource::CommandLine);
+    nbv::EpisodeOverrides without_time_limit = commandLineSettings();
     without_time_limit.time_limit_s.reset();
-    const nbv_apps::MapEpisodeSettings own = nbv_apps::resolveMapSettings(sidecarWithEverything(), without_time_limit);
+    const nbv::MapEpisodeSettings own = nbv::resolveMapSettings(sidecarWithEverything(), without_time_limit);
     EXPECT_EQ(own.time_limit_s.value, 600.0);
-    EXPECT_EQ(own.time_limit_s.source, nbv_apps::SettingSource::Sidecar);
+    EXPECT_EQ(own.time_limit_s.source, nbv::SettingSource::Sidecar);
 }
 
 TEST(MapSettings, TheCommandLineFillsInWhatTheMapLeavesOpen)
@@ -164,28 +164,28 @@ TEST(MapSettings, TheCommandLineFillsInWhatTheMapLeavesOpen)
     nbv::MapDefaults sidecar = sidecarWithEverything();
     sidecar.start_pose.reset();
     sidecar.thresholds.reset();
-    const nbv_apps::MapEpisodeSettings settings = nbv_apps::resolveMapSettings(sidecar, commandLineSettings());
+    const nbv::MapEpisodeSettings settings = nbv::resolveMapSettings(sidecar, commandLineSettings());
     ASSERT_TRUE(settings.start.value);
     EXPECT_EQ(settings.start.value->y_m, 2.0);
-    EXPECT_EQ(settings.start.source, nbv_apps::SettingSource::CommandLine);
+    EXPECT_EQ(settings.start.source, nbv::SettingSource::CommandLine);
     EXPECT_EQ(settings.thresholds.value.unit, nbv::CoverageThresholds::Unit::SquareMetres);
-    EXPECT_EQ(settings.thresholds.source, nbv_apps::SettingSource::CommandLine);
+    EXPECT_EQ(settings.thresholds.source, nbv::SettingSource::CommandLine);
 }
 
 TEST(MapSettings, DefaultsWhereNeitherSetsAValue)
 {
-    const nbv_apps::MapEpisodeSettings settings = nbv_apps::resolveMapSettings({}, {});
+    const nbv::MapEpisodeSettings settings = nbv::resolveMapSettings({}, {});
     EXPECT_FALSE(settings.start.value);  // drawn from each trial's seed
-    EXPECT_EQ(settings.time_limit_s.value, nbv_apps::kDefaultTimeLimit_s);
+    EXPECT_EQ(settings.time_limit_s.value, nbv::kDefaultEpisodeTimeLimit_s);
     EXPECT_EQ(settings.thresholds.value.values, (std::vector<double>{50.0, 70.0, 90.0}));
-    EXPECT_EQ(settings.start.source, nbv_apps::SettingSource::Default);
-    EXPECT_EQ(settings.time_limit_s.source, nbv_apps::SettingSource::Default);
-    EXPECT_EQ(settings.thresholds.source, nbv_apps::SettingSource::Default);
+    EXPECT_EQ(settings.start.source, nbv::SettingSource::Default);
+    EXPECT_EQ(settings.time_limit_s.source, nbv::SettingSource::Default);
+    EXPECT_EQ(settings.thresholds.source, nbv::SettingSource::Default);
 }
 
 TEST(MapSettings, SourcesAreNamedForTheLog)
 {
-    EXPECT_STREQ(nbv_apps::toString(nbv_apps::SettingSource::Sidecar), "sidecar");
-    EXPECT_STREQ(nbv_apps::toString(nbv_apps::SettingSource::CommandLine), "command line");
-    EXPECT_STREQ(nbv_apps::toString(nbv_apps::SettingSource::Default), "default");
+    EXPECT_STREQ(nbv::toString(nbv::SettingSource::Sidecar), "sidecar");
+    EXPECT_STREQ(nbv::toString(nbv::SettingSource::CommandLine), "command line");
+    EXPECT_STREQ(nbv::toString(nbv::SettingSource::Default), "default");
 }

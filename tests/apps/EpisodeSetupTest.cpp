@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "EpisodeSetup.hpp"
+#include "nbv/session/EpisodeSetup.hpp"
 #include "TestMaps.hpp"
 
 namespace
@@ -29,7 +29,7 @@ std::string refusal(double x_m, double y_m)
 {
     try
     {
-        nbv_apps::requireStartOnMap(roomWithPillar(), startingAt(x_m, y_m), "--start");
+        nbv::requireStartOnMap(roomWithPillar(), startingAt(x_m, y_m), "--start");
     }
     catch (const std::runtime_error &error)
     {

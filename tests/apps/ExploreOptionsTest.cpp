@@ -14,7 +14,7 @@ TEST(ExploreOptions, DefaultsWithoutArguments)
     EXPECT_EQ(options.map_path, "default.yaml");
     EXPECT_EQ(options.planner, "overshoot_rrt");
     EXPECT_EQ(options.seed, 1u);
-    EXPECT_EQ(options.planner_time_limit_s, nbv_ompl::OmplPlannerConfig::kDefaultTimeLimit_s);
+    EXPECT_EQ(options.planner_time_limit_s, nbv::OmplPlannerConfig::kDefaultTimeLimit_s);
     EXPECT_FALSE(options.episode.time_limit_s);
     EXPECT_FALSE(options.help);
 }

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "OmplGoalPlanner.hpp"
+#include "nbv/session/OmplGoalPlanner.hpp"
 #include "TestMaps.hpp"
 #include "nbv/io/MapServerLoader.hpp"
 #include "nbv/sim/Episode.hpp"
@@ -10,7 +10,7 @@ namespace
 nbv::EpisodeResult exploreMaze(unsigned int seed, double time_limit_s)
 {
     const nbv::WorldFile maze = nbv::loadMapServerWorld(std::string(NBV_MAPS_DIR) + "/maze_20x20.yaml");
-    nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{"overshoot_rrt", {}, 0.2, 5.0, seed, {}});
+    nbv::OmplGoalPlanner planner(nbv::OmplPlannerConfig{"overshoot_rrt", {}, 0.2, 5.0, seed, {}});
     nbv::EpisodeConfig config;
     config.start = *maze.defaults.start_pose;
     config.time_limit_s = time_limit_s;
@@ -41,26 +41,26 @@ TEST(OmplGoalPlanner, ExploresTheMazeReproducibly)
 
 TEST(OmplGoalPlanner, RefusesABadConfigurationUpFront)
 {
-    EXPECT_THROW(nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{"no_such_planner", {}, 0.2, 5.0, 1, {}}),
+    EXPECT_THROW(nbv::OmplGoalPlanner(nbv::OmplPlannerConfig{"no_such_planner", {}, 0.2, 5.0, 1, {}}),
                  std::invalid_argument);
     EXPECT_THROW(
-        nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{"overshoot_rrt", {{"range", "0"}}, 0.2, 5.0, 1, {}}),
+        nbv::OmplGoalPlanner(nbv::OmplPlannerConfig{"overshoot_rrt", {{"range", "0"}}, 0.2, 5.0, 1, {}}),
         std::invalid_argument);
-    EXPECT_THROW(nbv_ompl::OmplGoalPlanner(nbv_ompl::OmplPlannerConfig{"overshoot_rrt", {}, 0.2, 0.0, 1, {}}),
+    EXPECT_THROW(nbv::OmplGoalPlanner(nbv::OmplPlannerConfig{"overshoot_rrt", {}, 0.2, 0.0, 1, {}}),
                  std::invalid_argument);
 }
 
 TEST(OmplGoalPlanner, GivesRhNbvTheEpisodesLaserUnlessTheUserSetsIt)
 {
-    nbv_ompl::OmplPlannerConfig config{"rh_nbv", {}, 0.2, 5.0, 1, {}};
+    nbv::OmplPlannerConfig config{"rh_nbv", {}, 0.2, 5.0, 1, {}};
     config.sensor.range_max_m = 5.0;
     config.sensor.field_of_view_rad = M_PI;
-    const auto values = nbv_ompl::OmplGoalPlanner(config).parameterValues();
+    const auto values = nbv::OmplGoalPlanner(config).parameterValues();
     EXPECT_DOUBLE_EQ(std::stod(values.at("sensor_range")), 5.0);
     EXPECT_DOUBLE_EQ(std::stod(values.at("sensor_fov_deg")), 180.0);
 
     config.parameters["sensor_range"] = "3";
-    EXPECT_DOUBLE_EQ(std::stod(nbv_ompl::OmplGoalPlanner(config).parameterValues().at("sensor_range")), 3.0);
+    EXPECT_DOUBLE_EQ(std::stod(nbv::OmplGoalPlanner(config).parameterValues().at("sensor_range")), 3.0);
 }
 
 TEST(OmplGoalPlanner, DoesNotCallARobotBoxedInByItsMapComplete)
@@ -78,7 +78,7 @@ TEST(OmplGoalPlanner, DoesNotCallARobotBoxedInByItsMapComplete)
     const nbv::Pose2 in_the_open{1.55, 1.55, 0.0};
     const nbv::Pose2 boxed_in{4.55, 1.55, 0.0};
 
-    nbv_ompl::OmplGoalPlanner planner(nbv_ompl::OmplPlannerConfig{"nearest_frontier", {}, 0.2, 5.0, 1, {}});
+    nbv::OmplGoalPlanner planner(nbv::OmplPlannerConfig{"nearest_frontier", {}, 0.2, 5.0, 1, {}});
     EXPECT_EQ(planner.nextGoal(map, in_the_open).status, nbv::GoalDecision::Status::Goal);
     const nbv::GoalDecision decision = planner.nextGoal(map, boxed_in);
     EXPECT_EQ(decision.status, nbv::GoalDecision::Status::GaveUp);
@@ -86,7 +86,7 @@ TEST(OmplGoalPlanner, DoesNotCallARobotBoxedInByItsMapComplete)
 
     // From the sealed room alone nothing is within reach: that is complete, for a new planner or for a new
     // episode's map (its first decision starts there).
-    nbv_ompl::OmplGoalPlanner sealed(nbv_ompl::OmplPlannerConfig{"nearest_frontier", {}, 0.2, 5.0, 1, {}});
+    nbv::OmplGoalPlanner sealed(nbv::OmplPlannerConfig{"nearest_frontier", {}, 0.2, 5.0, 1, {}});
     EXPECT_EQ(sealed.nextGoal(map, boxed_in).status, nbv::GoalDecision::Status::ExplorationComplete);
     const nbv::OccupancyMap next_episode = nbv_test::mapFromRows(rows, 0.1);
     EXPECT_EQ(planner.nextGoal(next_episode, boxed_in).status, nbv::GoalDecision::Status::ExplorationComplete);

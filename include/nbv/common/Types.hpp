@@ -4,6 +4,9 @@
 
 namespace nbv
 {
+/// pi, as M_PI (which standard C++ does not promise) spells it.
+inline constexpr double kPi = 3.14159265358979323846;
+
 /// A point in the world frame, metres.
 using Position = Eigen::Vector2d;
 /// A cell of a 2D grid: (column, row), column along x, row along y.

@@ -1,4 +1,4 @@
-#include "BenchmarkLog.hpp"
+#include "nbv/session/SweepLog.hpp"
 
 #include <unistd.h>
 
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace nbv_apps
+namespace nbv
 {
 namespace
 {
@@ -44,9 +44,9 @@ std::string now()
     return text;
 }
 
-std::vector<nbv::LogColumn> runColumns(const nbv::CoverageThresholds &thresholds)
+std::vector<LogColumn> runColumns(const CoverageThresholds &thresholds)
 {
-    std::vector<nbv::LogColumn> columns = {
+    std::vector<LogColumn> columns = {
         {"seed", "INTEGER"},      {"start x", "REAL"},        {"start y", "REAL"},          {"start yaw", "REAL"},
         {"time", "REAL"},         {"outcome", "VARCHAR(32)"}, {"complete", "BOOLEAN"},      {"explored area", "REAL"},
         {"coverage", "REAL"},     {"path length", "REAL"},    {"computation time", "REAL"}, {"wall time", "REAL"},
@@ -63,15 +63,15 @@ std::vector<nbv::LogColumn> runColumns(const nbv::CoverageThresholds &thresholds
     return columns;
 }
 
-std::vector<std::string> runRow(unsigned int seed, const nbv::Pose2 &start, const nbv::EpisodeResult &result)
+std::vector<std::string> runRow(unsigned int seed, const Pose2 &start, const EpisodeResult &result)
 {
     std::vector<std::string> row = {std::to_string(seed),
                                     logNumber(start.x_m),
                                     logNumber(start.y_m),
                                     logNumber(start.yaw_rad),
                                     logNumber(result.simulated_time_s),
-                                    nbv::toString(result.outcome),
-                                    result.outcome == nbv::EpisodeOutcome::ExplorationComplete ? "1" : "0",
+                                    toString(result.outcome),
+                                    result.outcome == EpisodeOutcome::ExplorationComplete ? "1" : "0",
                                     logNumber(result.explored_area_m2),
                                     logNumber(result.coverage),
                                     logNumber(result.path_length_m),
@@ -79,7 +79,7 @@ std::vector<std::string> runRow(unsigned int seed, const nbv::Pose2 &start, cons
                                     logNumber(result.wall_time_s),
                                     std::to_string(result.decisions),
                                     std::to_string(result.failed_goals)};
-    for (const nbv::ThresholdResult &threshold : result.thresholds)
+    for (const ThresholdResult &threshold : result.thresholds)
     {
         const double missing = std::nan("");
         row.emplace_back(threshold.reached ? "1" : "0");
@@ -91,10 +91,10 @@ std::vector<std::string> runRow(unsigned int seed, const nbv::Pose2 &start, cons
     return row;
 }
 
-std::vector<std::vector<std::string>> progressSeries(const nbv::EpisodeResult &result)
+std::vector<std::vector<std::string>> progressSeries(const EpisodeResult &result)
 {
     std::vector<std::vector<std::string>> series;
-    for (const nbv::CoverageSample &sample : result.coverage_log)
+    for (const CoverageSample &sample : result.coverage_log)
         series.push_back({logNumber(sample.time_s), logNumber(sample.explored_m2), logNumber(sample.coverage),
                           logNumber(sample.path_length_m), logNumber(sample.computation_s)});
     return series;
@@ -102,21 +102,21 @@ std::vector<std::vector<std::string>> progressSeries(const nbv::EpisodeResult &r
 
 /// The experiment properties of a map's log: the map, the laser its episodes used, the shard, the thresholds, and
 /// where the start, time limit and thresholds came from.
-std::vector<std::pair<nbv::LogColumn, std::string>> experimentProperties(const BenchmarkOptions &options,
-                                                                         const BenchmarkMap &map)
+std::vector<std::pair<LogColumn, std::string>> experimentProperties(const SweepOptions &options,
+                                                                         const SweepMap &map)
 {
-    const nbv::LaserConfig &laser = map.config.laser;
-    const nbv::CoverageThresholds &thresholds = map.config.thresholds;
-    std::vector<std::pair<nbv::LogColumn, std::string>> properties = {
+    const LaserConfig &laser = map.config.laser;
+    const CoverageThresholds &thresholds = map.config.thresholds;
+    std::vector<std::pair<LogColumn, std::string>> properties = {
         {{"map", "VARCHAR(512)"}, map.path},
         {{"resolution_m", "REAL"}, logNumber(map.world.world.geometry().resolution())},
         {{"laser_beams", "INTEGER"}, std::to_string(laser.beam_count)},
-        {{"laser_field_of_view_deg", "REAL"}, logNumber(laser.field_of_view_rad * 180.0 / M_PI)},
+        {{"laser_field_of_view_deg", "REAL"}, logNumber(laser.field_of_view_rad * 180.0 / kPi)},
         {{"laser_range_m", "REAL"}, logNumber(laser.range_max_m)},
         {{"scan_rate_hz", "REAL"}, logNumber(laser.scan_rate_hz)},
         {{"shard", "VARCHAR(32)"}, std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count)},
         {{"threshold_unit", "VARCHAR(16)"},
-         thresholds.unit == nbv::CoverageThresholds::Unit::SquareMetres ? "m2" : "percent"}};
+         thresholds.unit == CoverageThresholds::Unit::SquareMetres ? "m2" : "percent"}};
     for (std::size_t i = 0; i < thresholds.values.size(); ++i)
         properties.push_back({{"threshold_" + std::to_string(i + 1), "REAL"}, logNumber(thresholds.values[i])});
     properties.push_back({{"start_source", "VARCHAR(16)"}, toString(map.settings.start.source)});
@@ -126,17 +126,17 @@ std::vector<std::pair<nbv::LogColumn, std::string>> experimentProperties(const B
 }
 
 /// The block of one planner on one map: its parameter values and a run with its progress per trial.
-nbv::LogPlanner plannerBlock(const std::string &name, const std::map<std::string, std::string> &parameter_values,
-                             const nbv::CoverageThresholds &thresholds, const std::vector<const Trial *> &trials,
+LogPlanner plannerBlock(const std::string &name, const std::map<std::string, std::string> &parameter_values,
+                             const CoverageThresholds &thresholds, const std::vector<const Trial *> &trials,
                              const TrialReferences &references)
 {
-    nbv::LogPlanner block;
+    LogPlanner block;
     block.name = name;
     for (const auto &[parameter, value] : parameter_values)
         block.settings.push_back(parameter + " = " + value);
     block.run_columns = runColumns(thresholds);
     if (references.computed())
-        for (const nbv::LogColumn &column : referenceColumns())
+        for (const LogColumn &column : referenceColumns())
             block.run_columns.push_back(column);
     block.progress_columns = {{"time", "REAL"},
                               {"explored area", "REAL"},
@@ -145,7 +145,7 @@ nbv::LogPlanner plannerBlock(const std::string &name, const std::map<std::string
                               {"computation time", "REAL"}};
     for (const Trial *trial : trials)
     {
-        const nbv::Pose2 &start = trial->result->trajectory.front();
+        const Pose2 &start = trial->result->trajectory.front();
         block.runs.push_back(runRow(trial->seed, start, *trial->result));
         if (references.computed())
             for (const std::string &value : referenceValues(references.of(trial->map, start)))
@@ -167,10 +167,10 @@ std::string logNumber(double value)
     return out.str();
 }
 
-nbv::LogExperiment experimentFor(const BenchmarkOptions &options, const std::vector<BenchmarkMap> &maps,
+LogExperiment experimentFor(const SweepOptions &options, const std::vector<SweepMap> &maps,
                                  std::size_t map, const SweepRecord &sweep)
 {
-    nbv::LogExperiment experiment;
+    LogExperiment experiment;
     experiment.name = std::filesystem::path(maps[map].path).stem().string();
     experiment.properties = experimentProperties(options, maps[map]);
     experiment.hostname = hostName();
@@ -191,20 +191,20 @@ nbv::LogExperiment experimentFor(const BenchmarkOptions &options, const std::vec
     return experiment;
 }
 
-std::string logPath(const BenchmarkOptions &options, const std::string &experiment_name)
+std::string logPath(const std::string &out_dir, const SweepOptions &options, const std::string &experiment_name)
 {
     const std::string shard_suffix = options.shard_count > 1 ? ".shard" + std::to_string(options.shard_index) + "-of-" +
                                                                    std::to_string(options.shard_count)
                                                              : "";
-    return options.out_dir + "/" + experiment_name + shard_suffix + ".log";
+    return out_dir + "/" + experiment_name + shard_suffix + ".log";
 }
 
-void writeLog(const nbv::LogExperiment &experiment, const std::string &path)
+void writeLog(const LogExperiment &experiment, const std::string &path)
 {
     std::ofstream log(path);
     if (!log)
         throw std::runtime_error("cannot write benchmark log '" + path + "'");
-    nbv::writeOmplBenchmarkLog(log, experiment);
+    writeOmplBenchmarkLog(log, experiment);
 }
 
-}  // namespace nbv_apps
+}  // namespace nbv

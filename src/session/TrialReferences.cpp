@@ -1,4 +1,4 @@
-#include "BenchmarkReference.hpp"
+#include "nbv/session/TrialReferences.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -6,11 +6,11 @@
 #include <stdexcept>
 #include <thread>
 
-namespace nbv_apps
+namespace nbv
 {
 namespace
 {
-std::string value(const nbv::ReferenceRoute &route, double number)
+std::string value(const ReferenceRoute &route, double number)
 {
     if (!route.reached || !std::isfinite(number))
         return "nan";
@@ -22,10 +22,10 @@ std::string value(const nbv::ReferenceRoute &route, double number)
 
 }  // namespace
 
-void TrialReferences::add(std::size_t map, const nbv::World &world, const nbv::EpisodeConfig &config)
+void TrialReferences::add(std::size_t map, const World &world, const EpisodeConfig &config)
 {
     jobs_.emplace(Key{map, config.start.x_m, config.start.y_m, config.start.yaw_rad},
-                  Job{&world, config, nbv::ReferenceRoutes{}});
+                  Job{&world, config, ReferenceRoutes{}});
 }
 
 void TrialReferences::compute(unsigned int jobs)
@@ -43,7 +43,7 @@ void TrialReferences::compute(unsigned int jobs)
             {
                 Job &job = *pending[j];
                 job.routes =
-                    nbv::computeReferenceRoutes(*job.world, job.config.start, nbv::referenceRouteConfigFor(job.config));
+                    computeReferenceRoutes(*job.world, job.config.start, referenceRouteConfigFor(job.config));
             }
             catch (const std::exception &error)
             {
@@ -62,21 +62,21 @@ void TrialReferences::compute(unsigned int jobs)
     computed_ = true;
 }
 
-const nbv::ReferenceRoutes &TrialReferences::of(std::size_t map, const nbv::Pose2 &start) const
+const ReferenceRoutes &TrialReferences::of(std::size_t map, const Pose2 &start) const
 {
     return jobs_.at(Key{map, start.x_m, start.y_m, start.yaw_rad}).routes;
 }
 
-std::vector<const nbv::ReferenceRoutes *> TrialReferences::ofMap(std::size_t map) const
+std::vector<const ReferenceRoutes *> TrialReferences::ofMap(std::size_t map) const
 {
-    std::vector<const nbv::ReferenceRoutes *> routes;
+    std::vector<const ReferenceRoutes *> routes;
     for (const auto &[key, job] : jobs_)
         if (std::get<0>(key) == map)
             routes.push_back(&job.routes);
     return routes;
 }
 
-std::vector<nbv::LogColumn> referenceColumns()
+std::vector<LogColumn> referenceColumns()
 {
     return {{"reference path length to 90pct", "REAL"},
             {"reference time to 90pct", "REAL"},
@@ -84,10 +84,10 @@ std::vector<nbv::LogColumn> referenceColumns()
             {"reference time to 99pct", "REAL"}};
 }
 
-std::vector<std::string> referenceValues(const nbv::ReferenceRoutes &routes)
+std::vector<std::string> referenceValues(const ReferenceRoutes &routes)
 {
     std::vector<std::string> values;
-    for (const nbv::ReferenceRoute &route : routes.routes)
+    for (const ReferenceRoute &route : routes.routes)
     {
         values.push_back(value(route, route.path_length_to_share_m));
         values.push_back(value(route, route.time_to_share_s));
@@ -95,9 +95,9 @@ std::vector<std::string> referenceValues(const nbv::ReferenceRoutes &routes)
     return values;
 }
 
-bool firstReaching(const nbv::EpisodeResult &result, double coverage, double &time_s, double &path_length_m)
+bool firstReaching(const EpisodeResult &result, double coverage, double &time_s, double &path_length_m)
 {
-    for (const nbv::CoverageSample &sample : result.coverage_log)
+    for (const CoverageSample &sample : result.coverage_log)
         if (sample.coverage >= coverage)
         {
             time_s = sample.time_s;
@@ -107,4 +107,4 @@ bool firstReaching(const nbv::EpisodeResult &result, double coverage, double &ti
     return false;
 }
 
-}  // namespace nbv_apps
+}  // namespace nbv

@@ -2,7 +2,6 @@
 
 #include <map>
 #include <memory>
-#include <optional>
 #include <string>
 
 #include <ompl/base/Planner.h>
@@ -12,7 +11,7 @@
 #include "nbv/common/RobotModel.hpp"
 #include "nbv/exploration/GoalPlanner.hpp"
 
-namespace nbv_ompl
+namespace nbv
 {
 /// How the episode runs an OMPL exploration planner.
 struct OmplPlannerConfig
@@ -25,21 +24,21 @@ struct OmplPlannerConfig
     /// OMPL parameters of the planner, by name.
     std::map<std::string, std::string> parameters;
     /// The robot's body radius (m). On each map the planner checks states with the footprint's navigation radius
-    /// and counts frontier cells within its frontier reach (nbv::Footprint), as navigation sees the robot.
-    double robot_radius_m{nbv::RobotConfig{}.radius_m};
+    /// and counts frontier cells within its frontier reach (Footprint), as navigation sees the robot.
+    double robot_radius_m{RobotConfig{}.radius_m};
     /// Wall-time budget of one decision; the planner returns within it.
     double time_limit_s{kDefaultTimeLimit_s};
     /// Decision k of an episode is seeded with a value derived from (seed, k).
     unsigned int seed{1};
     /// The episode's laser: planners that model a sensor (rh_nbv's sensor_range and sensor_fov_deg) get it, unless
     /// `parameters` sets them.
-    nbv::LaserModel sensor;
+    LaserModel sensor;
 };
 
-/// The episode's GoalPlanner, answered by an ompl::base::Planner: each decision is one OMPL query over an
+/// The episode's GoalPlanner, answered by an ompl::base::Planner (the adapter between the core's episode and OMPL): each decision is one OMPL query over an
 /// SE2StateSpace bounded by the map, with the robot's pose as start, a FrontierGoal, and a MapValidityChecker;
 /// the next-best view is the last state of the solution path.
-class OmplGoalPlanner : public nbv::GoalPlanner
+class OmplGoalPlanner : public GoalPlanner
 {
 public:
     /// Throws std::invalid_argument naming the planner or parameter when the configuration is not usable.
@@ -48,31 +47,30 @@ public:
 
     /// The planner's registry name.
     std::string name() const override { return config_.planner; }
-    nbv::GoalDecision nextGoal(const nbv::OccupancyMap &map, const nbv::Pose2 &robot) override;
-    void observe(const nbv::OccupancyMap &map, const nbv::Pose2 &robot) override;
-    void onGoalFailed(const nbv::Position &goal_m) override;
+    GoalDecision nextGoal(const OccupancyMap &map, const Pose2 &robot) override;
+    void observe(const OccupancyMap &map, const Pose2 &robot) override;
+    void onGoalFailed(const Position &goal_m) override;
+    /// By the planner's own completion test (nbv_ompl::ExplorationPlanner::frontierReachableFrom), from the nearest
+    /// place to `position_m` where the planner would start; false before the first decision on `map`.
+    bool frontierReachableFrom(const OccupancyMap &map, const Position &position_m) override;
     /// The planner's parameters with their values (defaults and the configured ones).
     const std::map<std::string, std::string> &parameterValues() const { return parameter_values_; }
     /// The planner of the last decision (for its tree, through getPlannerData).
     const ompl::base::PlannerPtr &planner() const { return planner_; }
 
 private:
-    void setUpFor(const nbv::OccupancyMap &map);
-    nbv::Position plannerStart(const nbv::Position &robot_m) const;
-    bool touchesObstacle(const nbv::Position &position_m) const;
+    void setUpFor(const OccupancyMap &map);
+    Position plannerStart(const Position &robot_m) const;
+    bool touchesObstacle(const Position &position_m) const;
 
     OmplPlannerConfig config_;
     std::map<std::string, std::string> parameter_values_;
     // The episode's map, shared without ownership: the episode outlives its decisions.
-    std::shared_ptr<const nbv::OccupancyMap> map_;
+    std::shared_ptr<const OccupancyMap> map_;
     ompl::base::SpaceInformationPtr si_;
     double frontier_reach_m_{0.0};  // FrontierGoal radius on the current map
     ompl::base::PlannerPtr planner_;
     unsigned int decisions_{0};
-    // Where the first decision started. The robot drove from there, so the world lets it back: when the planner
-    // finds no frontier within reach of the robot but one is within reach of this start, the robot's map has
-    // closed the way it came (cells seen occupied since), and exploration is not complete.
-    std::optional<nbv::Position> first_start_m_;
 };
 
-}  // namespace nbv_ompl
+}  // namespace nbv

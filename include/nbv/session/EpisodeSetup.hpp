@@ -1,0 +1,72 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "nbv/io/MapDefaults.hpp"
+#include "nbv/io/WorldLoader.hpp"
+#include "nbv/sim/Episode.hpp"
+
+namespace nbv
+{
+/// Used where neither the command line nor the map's sidecar sets a time limit.
+constexpr double kDefaultEpisodeTimeLimit_s = 900.0;
+
+/// What the command line may set for an episode; anything unset comes from the map's defaults. (nbv_explore's values
+/// win over the map's; nbv_benchmark's start and thresholds apply to the maps without their own, its time limit to
+/// every map, see resolveMapSettings.)
+struct EpisodeOverrides
+{
+    std::optional<Pose2> start;
+    std::optional<double> time_limit_s;
+    std::optional<CoverageThresholds> thresholds;
+};
+
+/// The start pose: the override, else the map's `start_pose`, else one drawn from the seed
+/// (chooseStartPose with the footprint's start clearance).
+Pose2 startPoseFor(const WorldFile &world, const EpisodeConfig &config,
+                        const std::optional<Pose2> &start, unsigned seed);
+double timeLimitFor(const WorldFile &world, const std::optional<double> &time_limit_s);
+
+/// Throws std::runtime_error naming the map when `config.start` lies outside `world` or puts the robot inside or
+/// against a wall; `origin` says where the start came from ("--start", "start_pose"), for the message.
+void requireStartOnMap(const WorldFile &world, const EpisodeConfig &config, const std::string &origin);
+
+/// An episode's configuration on `world` with `seed`, the overrides applied.
+EpisodeConfig episodeConfigFor(const WorldFile &world, unsigned seed, const EpisodeOverrides &overrides);
+
+/// Where one map's episode setting came from.
+enum class SettingSource
+{
+    Sidecar,      ///< the map's own: its sidecar, or a map_server YAML's own keys
+    CommandLine,  ///< --start, --time-limit or --thresholds
+    Default       ///< the tool's: 900 s, 50 %,70 %,90 %, a start drawn from each trial's seed
+};
+/// "sidecar", "command line" or "default".
+const char *toString(SettingSource source);
+
+/// A map's value of one setting and where it came from.
+template <typename T>
+struct MapSetting
+{
+    T value;
+    SettingSource source;
+};
+
+/// The start, time limit and thresholds of one map's trials.
+struct MapEpisodeSettings
+{
+    MapSetting<std::optional<Pose2>> start;  ///< unset: drawn from each trial's seed
+    MapSetting<double> time_limit_s;
+    MapSetting<CoverageThresholds> thresholds;
+
+    /// The settings in the form episodeConfigFor takes.
+    EpisodeOverrides asOverrides() const;
+};
+
+/// nbv_benchmark's rule. For the start and the thresholds, which describe a map, the map's own value wins, so that a
+/// sweep over the bundled maps keeps their curated values; the command line's applies to every map without one; the
+/// default to the rest. The time limit is the sweep's budget: the command line's, if given, holds for every map.
+MapEpisodeSettings resolveMapSettings(const MapDefaults &map, const EpisodeOverrides &command_line);
+
+}  // namespace nbv

@@ -1,0 +1,68 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "nbv/io/WorldLoader.hpp"
+#include "nbv/report/EpisodeOutput.hpp"
+#include "nbv/session/EpisodeSetup.hpp"
+#include "nbv/session/OmplGoalPlanner.hpp"
+#include "nbv/sim/Episode.hpp"
+
+namespace nbv
+{
+/// One exploration episode as nbv_explore runs it: a map file with its sidecar, a planner by name, a seed, and what
+/// the caller sets over the map's defaults.
+struct EpisodeSpec
+{
+    std::string map_path;
+    /// Cell size and height band for formats without their own (MovingAI, HouseExpo, OctoMap).
+    WorldLoadOptions load;
+    std::string planner{"overshoot_rrt"};
+    /// OMPL parameters of the planner, by name.
+    std::map<std::string, std::string> parameters;
+    unsigned int seed{1};
+    /// Start, time limit and thresholds when given; otherwise the map's.
+    EpisodeOverrides episode;
+    /// A .bt / .ot partial map to start from, or empty.
+    std::string initial_map;
+    /// The planner's wall time passes on the simulated clock (EpisodeConfig::charge_planning_time).
+    bool charge_planning_time{false};
+    /// Wall-time budget of one decision (s).
+    double planner_time_limit_s{OmplPlannerConfig::kDefaultTimeLimit_s};
+};
+
+/// Builds the episode of an EpisodeSpec the way the tools do (the world loaded, the sidecar's defaults under the
+/// spec's settings, the start checked, the planner made through the OMPL adapter) and runs it.
+class ExplorationSession
+{
+public:
+    /// Throws std::runtime_error or std::invalid_argument naming the file, option or parameter when the spec cannot
+    /// be used: a map that does not load, a start inside a wall or off the map, an unknown planner or parameter.
+    explicit ExplorationSession(const EpisodeSpec &spec);
+    ~ExplorationSession();
+
+    /// Runs the episode to its end; `progress` (optional) is called at every recorded sample.
+    EpisodeResult run(const Episode::ProgressCallback &progress = {});
+
+    const EpisodeSpec &spec() const { return spec_; }
+    const WorldFile &world() const { return world_; }
+    /// The episode's configuration: the start, time limit and thresholds it runs with.
+    const EpisodeConfig &config() const { return config_; }
+    /// The robot's map, as the episode left it.
+    const OccupancyMap &map() const { return episode_->map(); }
+    /// The planner's parameters with their values (defaults and the spec's).
+    const std::map<std::string, std::string> &parameterValues() const { return planner_->parameterValues(); }
+    /// What the episode's outputs name (writeEpisodeOutputs).
+    EpisodeInfo info() const;
+
+private:
+    EpisodeSpec spec_;
+    WorldFile world_;
+    EpisodeConfig config_;
+    std::unique_ptr<OmplGoalPlanner> planner_;
+    std::unique_ptr<Episode> episode_;
+};
+
+}  // namespace nbv

@@ -1,0 +1,27 @@
+#pragma once
+
+// A sweep's OMPL benchmark logs (what nbv_benchmark writes): one per map, with a block per planner and a run per
+// trial, which ompl_benchmark_statistics loads into its SQLite database.
+
+#include <string>
+#include <vector>
+
+#include "nbv/session/TrialSweep.hpp"
+#include "nbv/report/OmplBenchmarkLog.hpp"
+
+namespace nbv
+{
+/// A number as the logs write it: ten significant digits, "nan" for one that is not finite.
+std::string logNumber(double value);
+
+/// The log of map number `map`: its properties, and one block per planner that ran on it in this shard.
+LogExperiment experimentFor(const SweepOptions &options, const std::vector<SweepMap> &maps,
+                                 std::size_t map, const SweepRecord &sweep);
+
+/// OUT/<map>.log, or OUT/<map>.shardK-of-N.log for a shard, in `out_dir`.
+std::string logPath(const std::string &out_dir, const SweepOptions &options, const std::string &experiment_name);
+
+/// Writes `experiment` to `path`; throws std::runtime_error naming the file when it cannot.
+void writeLog(const LogExperiment &experiment, const std::string &path);
+
+}  // namespace nbv

@@ -1,0 +1,140 @@
+#pragma once
+
+// A sweep of exploration trials, as nbv_benchmark runs it: the maps, loaded once, the trials over them (planner x
+// map x seed, in shards), run in parallel, longest first; and what the sweep records for its logs.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "nbv/io/WorldLoader.hpp"
+#include "nbv/session/EpisodeSetup.hpp"
+#include "nbv/session/TrialReferences.hpp"
+#include "nbv/sim/Episode.hpp"
+
+namespace nbv
+{
+/// What a sweep runs: which planners on which maps, how many trials, with which seeds and settings.
+struct SweepOptions
+{
+    std::vector<std::string> maps;
+    std::vector<std::string> planners{"overshoot_rrt", "rh_nbv", "rrt_frontier", "nearest_frontier"};
+    /// Per planner name, OMPL parameters by name.
+    std::map<std::string, std::map<std::string, std::string>> parameters;
+    /// Cell size and height band for formats without their own.
+    WorldLoadOptions load;
+    unsigned int trials{20};
+    /// Start and thresholds for the maps that do not set them themselves, and the time limit (resolveMapSettings).
+    EpisodeOverrides episode;
+    unsigned int base_seed{1};  ///< trial k runs seed base_seed + k
+    unsigned int jobs{0};       ///< parallel trials; 0: one per core
+    unsigned int shard_index{1};  ///< this sweep runs shard K of N (from 1) of the trial list
+    unsigned int shard_count{1};
+    /// Skip a map that cannot be loaded or set up, instead of stopping the sweep there.
+    bool keep_going{false};
+    /// Compute the full-knowledge reference route of every trial's start (TrialReferences) and log it.
+    bool reference{true};
+};
+
+/// One map of the sweep, loaded once for all its trials.
+struct SweepMap
+{
+    std::string path;
+    WorldFile world;
+    MapEpisodeSettings settings;
+    /// The configuration with the base seed: its time limit, thresholds and laser go into the map's log.
+    EpisodeConfig config;
+};
+
+/// One episode of the sweep and, once it ran, what it measured or why it failed.
+struct Trial
+{
+    std::size_t map;
+    std::size_t planner;
+    unsigned int seed;
+    std::optional<EpisodeResult> result;
+    std::string error;
+};
+
+/// What the sweep as a whole puts into every map's log.
+struct SweepRecord
+{
+    std::string command_line;
+    std::vector<std::map<std::string, std::string>> parameter_values;  // per planner
+    std::vector<Trial> trials;
+    double total_s{0.0};
+    TrialReferences references;
+};
+
+/// The maps a sweep's trials run on, and why each of the others was skipped.
+struct SweepMaps
+{
+    std::vector<SweepMap> maps;
+    std::vector<std::size_t> positions;  ///< each loaded map's place in SweepOptions::maps
+    std::vector<std::string> skipped;    ///< the reason for each skipped map, naming it
+};
+
+/// How far a sweep has got: trials finished, and their share of the sweep's estimated work. Read it from another
+/// thread while runTrials() works.
+struct SweepProgress
+{
+    std::size_t trial_count{0};
+    std::uint64_t work_total{0};
+    std::atomic<std::size_t> trials_done{0};
+    std::atomic<std::uint64_t> work_done{0};
+
+    /// The share of the estimated work done, in [0, 1].
+    double share() const;
+    bool done() const { return trials_done >= trial_count; }
+};
+
+/// The planner's OMPL parameters that `options` sets, by name.
+std::map<std::string, std::string> parametersOf(const SweepOptions &options, const std::string &planner);
+
+/// Loads the map at `path` and sets up its episodes with the base seed, so that a map which cannot be used fails
+/// here, before any trial. Throws std::runtime_error naming the map and the reason.
+SweepMap prepareSweepMap(const std::string &path, const SweepOptions &options);
+/// Every map of `options` that can be used. Without keep_going the first that cannot throws (naming it); with it,
+/// the map is skipped (its reason passed to `on_skip`, when given, and kept) unless none is left.
+SweepMaps loadSweepMaps(const SweepOptions &options,
+                        const std::function<void(const std::string &reason)> &on_skip = {});
+
+/// Every planner with its parameters is built once, so a bad name or value fails before any trial runs; returns
+/// each planner's parameter values (defaults and the given ones) for the log. Throws std::invalid_argument.
+std::vector<std::map<std::string, std::string>> checkPlanners(const SweepOptions &options,
+                                                              const EpisodeConfig &config);
+
+/// Trials k = 0 .. N-1 of every planner on every loaded map, seeded base + k; of a shard, only its share. A trial's
+/// shard follows from its map's place in the options' list (`map_positions`, per loaded map), not from which maps
+/// loaded: shards run where different maps fail to load still split one list.
+std::vector<Trial> trialList(const SweepOptions &options, const std::vector<std::size_t> &map_positions);
+
+/// One trial: the episode of `planner_name` with `parameters` on `map`, seeded `seed`.
+EpisodeResult runTrial(const SweepMap &map, const std::string &planner_name,
+                       const std::map<std::string, std::string> &parameters, unsigned int seed);
+
+/// The number of threads a sweep uses: options.jobs, or one per core.
+unsigned int workerCount(const SweepOptions &options);
+
+/// Runs the trials on `jobs` threads, longest first (so that the sweep ends close to when its last long trial
+/// does), and stores every trial's result or error in it. A trial's result depends only on its seed, never on this
+/// order. `progress` is set up here and advanced as trials finish; `watch`, when given, runs on the calling thread
+/// meanwhile and should return once progress.done(). Returns the wall time of the whole sweep (s).
+double runTrials(const SweepOptions &options, const std::vector<SweepMap> &maps, unsigned int jobs,
+                 std::vector<Trial> &trials, SweepProgress &progress, const std::function<void()> &watch = {});
+
+/// Throws std::runtime_error naming the first trial that failed, if any did.
+void checkTrials(const SweepOptions &options, const std::vector<SweepMap> &maps, const std::vector<Trial> &trials);
+
+/// Asks for the reference route of every trial's start and computes them on `jobs` threads.
+void computeReferences(const std::vector<SweepMap> &maps, const std::vector<Trial> &trials, unsigned int jobs,
+                       TrialReferences &references);
+
+/// The trials of one planner on one map.
+std::vector<const Trial *> trialsOf(const std::vector<Trial> &trials, std::size_t map, std::size_t planner);
+
+}  // namespace nbv

@@ -1,0 +1,101 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "nbv/exploration/GoalPlanner.hpp"
+#include "nbv/map/OccupancyMap.hpp"
+#include "nbv/navigation/Navigator.hpp"
+#include "nbv/sim/EpisodeConfig.hpp"
+#include "nbv/sim/LaserScanner.hpp"
+#include "nbv/sim/Robot.hpp"
+#include "nbv/sim/World.hpp"
+
+namespace nbv
+{
+/// What one robot of an episode did.
+struct AgentRecord
+{
+    double path_length_m{0.0};  ///< distance driven (m)
+    /// Wall time spent inside its planner: its decisions and its work between them (s).
+    double computation_s{0.0};
+    int decisions{0};                ///< planner queries
+    int failed_goals{0};             ///< goals navigation gave up on
+    std::vector<Pose2> trajectory;   ///< the pose every control period, the start first
+    std::vector<Position> goals;     ///< every goal its planner chose, in order
+};
+
+/// How and why an episode ends, when one of its agents ends it.
+struct EpisodeEnd
+{
+    EpisodeOutcome outcome{EpisodeOutcome::TimeLimit};
+    std::string message;
+};
+
+/// One robot of an episode: its body, its laser, its navigation on the episode's map, and what it keeps of its
+/// planner's answers (the goal it drives to, the recovery turn, its give-ups in a row, where it first asked). An
+/// episode steps its agents on one simulated clock; the agent never advances the clock itself.
+class Agent
+{
+public:
+    /// `planner` and `map` must outlive the agent; `config` gives the robot, laser, navigation and decision rules;
+    /// `laser_seed` seeds the laser's noise.
+    Agent(const EpisodeConfig &config, const Pose2 &start, GoalPlanner &planner, OccupancyMap &map,
+          unsigned laser_seed);
+
+    /// The robot's pose now.
+    const Pose2 &pose() const { return robot_.pose(); }
+    /// What the robot did so far.
+    const AgentRecord &record() const { return record_; }
+    /// Hands the record over at the end of the episode.
+    AgentRecord takeRecord() { return std::move(record_); }
+
+    /// Lets the planner work while the robot moves (its wall time counts as computation).
+    void observe();
+    /// Whether the robot waits for a goal at `time_s` (it has none, and is not turning on the spot).
+    bool wantsDecision(double time_s) const { return needs_goal_ && time_s >= recovery_until_s_; }
+    /// Asks the planner for the next goal at `time_s`; with charge_planning_time its wall time passes on `time_s`.
+    /// Returns how the episode ends when the planner's answer ends it.
+    std::optional<EpisodeEnd> decide(double &time_s);
+    /// The command of the next control period at `time_s`: a recovery turn, a stop while waiting for a goal, or
+    /// navigation's.
+    Twist command(double time_s);
+    /// Moves the robot for one control period at the physics step; returns the collision when it touched a wall.
+    std::optional<EpisodeEnd> drive(const Twist &twist, const World &world, double time_s);
+    /// Appends the pose to the trajectory (once per control period).
+    void recordPose() { record_.trajectory.push_back(robot_.pose()); }
+
+    /// A scan of `world` from the robot's pose.
+    LaserScan scan(const World &world) { return laser_.scan(world, robot_.pose()); }
+    /// Tells navigation which cells of the map changed (by any robot's scan).
+    void onMapUpdate(const std::vector<Index> &changed_cells) { navigator_.onMapUpdate(changed_cells, pose()); }
+    /// Tells navigation that the map was set up before the first scan (an initial map).
+    void onInitialMap(const std::vector<Index> &known_cells) { onMapUpdate(known_cells); }
+
+private:
+    /// The robot turns on the spot for a while, scanning, before the next decision.
+    void turnOnTheSpot(double time_s) { recovery_until_s_ = time_s + config_.recovery_turn_s; }
+    void startRecovery(const Position &failed_goal, double time_s);
+    /// The planner's decision, with "complete" turned into a give-up when the robot's map boxed it in.
+    GoalDecision askPlanner();
+
+    const EpisodeConfig &config_;
+    GoalPlanner &planner_;
+    const OccupancyMap &map_;
+    LaserScanner laser_;
+    DiffDriveRobot robot_;
+    Navigator navigator_;
+    AgentRecord record_;
+
+    bool needs_goal_{true};
+    unsigned int give_ups_in_a_row_{0};
+    unsigned int goals_underfoot_in_a_row_{0};
+    double recovery_until_s_{-1.0};
+    // Where the robot first asked for a goal. It drove from there, so the world lets it back: when the planner finds
+    // no frontier within reach of the robot but one within reach of this place, the robot's map has closed the way
+    // it came, and exploration is not complete.
+    std::optional<Position> first_decision_m_;
+};
+
+}  // namespace nbv

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <memory>
+
+#include "nbv/map/OccupancyMap.hpp"
+#include "nbv/navigation/Navigator.hpp"
+#include "nbv/sim/CoverageThresholds.hpp"
+#include "nbv/sim/LaserScanner.hpp"
+#include "nbv/sim/Robot.hpp"
+
+namespace nbv
+{
+/// Everything that defines one exploration episode besides the world and the planner.
+struct EpisodeConfig
+{
+    Pose2 start;                 ///< the robot's start pose in the world
+    double time_limit_s{900.0};  ///< simulated seconds
+    /// Coverage levels whose metrics are recorded; the paper's maze uses 120, 240 and 360 m^2.
+    CoverageThresholds thresholds;
+    double map_resolution_m{0.05};  ///< cell size of the robot's map (m)
+    double control_period_s{0.1};   ///< the navigator computes a command this often (simulated s)
+    /// The robot's motion is integrated, and checked against the walls, at this step.
+    double physics_step_s{0.05};
+    /// Coverage is recorded at this simulated period.
+    double record_period_s{1.0};
+    /// Off (the default): planning takes no simulated time, so a seed gives the same episode on any machine.
+    /// On: the planner's measured wall time passes on the simulated clock, with the robot standing still.
+    bool charge_planning_time{false};
+    /// After navigation gives up on a goal, or when a goal lies where the robot already stands, the robot turns on
+    /// the spot this long, scanning, before it asks again.
+    double recovery_turn_s{1.0};
+    /// The episode ends as PlannerGaveUp after this many decisions in a row in which the planner gave up (each
+    /// followed by a recovery turn, which may show it something new).
+    unsigned int max_planner_give_ups{3};
+    /// The episode ends as PlannerGaveUp after this many goals in a row that lie where the robot already stands
+    /// (each followed by a turn on the spot): a planner that answers so again and again makes no progress.
+    unsigned int max_goals_underfoot{10};
+    unsigned seed{1};  ///< seeds the laser noise and, through the adapter, the planner
+    /// A partial map the robot starts with (for example a `.bt` from an earlier run), or none. Its known cells are
+    /// copied into the episode's map, which must have the same resolution, and count as explored from the start.
+    std::shared_ptr<const OccupancyMap> initial_map;
+    RobotConfig robot;           ///< body and velocity limits
+    LaserConfig laser;           ///< the scanner
+    NavigatorConfig navigation;  ///< A*, DWA and how they are tied together
+};
+
+/// How an episode ended.
+enum class EpisodeOutcome
+{
+    /// The simulated time ran out.
+    TimeLimit,
+    /// The planner said nothing reachable is left to explore.
+    ExplorationComplete,
+    /// The robot touched a wall of the world: a bug in navigation, reported loudly.
+    Collision,
+    /// Frontiers were within reach, but the planner would go to none of them, several decisions in a row (RH-NBV's
+    /// cutoff, every frontier blacklisted, no frontier point detected), or its goals kept lying where the robot
+    /// stood (no progress), or the robot's map boxed it in (a frontier is within reach of the episode's start but not
+    /// of the robot): not complete.
+    PlannerGaveUp
+};
+
+}  // namespace nbv

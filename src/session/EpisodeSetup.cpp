@@ -1,0 +1,121 @@
+#include "nbv/session/EpisodeSetup.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "nbv/sim/Episode.hpp"
+#include "nbv/sim/StartPose.hpp"
+
+namespace nbv
+{
+namespace
+{
+/// "1.25", or "1e+300" for a number too long to print in full.
+std::string metres(double value)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, std::abs(value) < 1e9 ? "%.2f" : "%.3g", value);
+    return text;
+}
+/// The first value given, the map's before the command line's, and where it came from.
+template <typename T>
+MapSetting<std::optional<T>> firstGiven(const std::optional<T> &map_value, const std::optional<T> &command_line)
+{
+    if (map_value)
+        return {map_value, SettingSource::Sidecar};
+    if (command_line)
+        return {command_line, SettingSource::CommandLine};
+    return {std::nullopt, SettingSource::Default};
+}
+
+/// firstGiven, or `fallback` when neither is given.
+template <typename T>
+MapSetting<T> firstGivenOr(const std::optional<T> &map_value, const std::optional<T> &command_line, const T &fallback)
+{
+    const MapSetting<std::optional<T>> given = firstGiven(map_value, command_line);
+    return {given.value.value_or(fallback), given.source};
+}
+
+/// The command line's value when given, else the map's, else `fallback`: for the budget of a sweep, which whoever
+/// runs it sets for all its maps.
+template <typename T>
+MapSetting<T> commandLineFirstOr(const std::optional<T> &map_value, const std::optional<T> &command_line,
+                                 const T &fallback)
+{
+    if (command_line)
+        return {*command_line, SettingSource::CommandLine};
+    return firstGivenOr(map_value, std::optional<T>{}, fallback);
+}
+
+}  // namespace
+
+Pose2 startPoseFor(const WorldFile &world, const EpisodeConfig &config,
+                        const std::optional<Pose2> &start, unsigned seed)
+{
+    if (start)
+        return *start;
+    if (world.defaults.start_pose)
+        return *world.defaults.start_pose;
+    try
+    {
+        return chooseStartPose(world.world, footprintOf(config).startClearance(), seed);
+    }
+    catch (const std::invalid_argument &error)
+    {
+        // The reason is the map's (too narrow everywhere, or too small): say which map.
+        throw std::runtime_error("cannot start on map '" + world.path + "': " + error.what());
+    }
+}
+
+double timeLimitFor(const WorldFile &world, const std::optional<double> &time_limit_s)
+{
+    return time_limit_s.value_or(world.defaults.time_limit_s.value_or(kDefaultEpisodeTimeLimit_s));
+}
+
+void requireStartOnMap(const WorldFile &world, const EpisodeConfig &config, const std::string &origin)
+{
+    const Position position = config.start.position();
+    const Position low = world.world.geometry().minCorner(), high = world.world.geometry().maxCorner();
+    const std::string where = origin + " (" + metres(position.x()) + ", " + metres(position.y()) + ")";
+    // Compared in metres: a start far off the map would overflow the cast to a cell index.
+    if (!((position.array() >= low.array()).all() && (position.array() < high.array()).all()))
+        throw std::runtime_error(where + " lies outside map '" + world.path + "' (x " + metres(low.x()) + " .. " +
+                                 metres(high.x()) + " m, y " + metres(low.y()) + " .. " + metres(high.y()) + " m)");
+    if (world.world.diskCollides(position, config.robot.radius_m))
+        throw std::runtime_error(where + " puts the robot inside or against a wall of map '" + world.path + "'");
+}
+
+EpisodeConfig episodeConfigFor(const WorldFile &world, unsigned seed, const EpisodeOverrides &overrides)
+{
+    EpisodeConfig config;
+    config.seed = seed;
+    episodeMapBounds(world.world, config.map_resolution_m);  // refuse an oversized map before the start search
+    config.start = startPoseFor(world, config, overrides.start, seed);
+    config.time_limit_s = timeLimitFor(world, overrides.time_limit_s);
+    config.thresholds = overrides.thresholds.value_or(world.defaults.thresholds.value_or(CoverageThresholds{}));
+    return config;
+}
+
+const char *toString(SettingSource source)
+{
+    // In the order of the enumerators.
+    static const char *const kNames[] = {"sidecar", "command line", "default"};
+    return kNames[static_cast<int>(source)];
+}
+
+EpisodeOverrides MapEpisodeSettings::asOverrides() const
+{
+    return EpisodeOverrides{start.value, time_limit_s.value, thresholds.value};
+}
+
+MapEpisodeSettings resolveMapSettings(const MapDefaults &map, const EpisodeOverrides &command_line)
+{
+    return MapEpisodeSettings{
+        firstGiven(map.start_pose, command_line.start),
+        commandLineFirstOr(map.time_limit_s, command_line.time_limit_s, kDefaultEpisodeTimeLimit_s),
+        firstGivenOr(map.thresholds, command_line.thresholds, CoverageThresholds{}),
+    };
+}
+
+}  // namespace nbv

@@ -1,0 +1,44 @@
+#include "nbv/session/ExplorationSession.hpp"
+
+namespace nbv
+{
+namespace
+{
+/// Where the episode's start came from, as the message refusing it says.
+std::string startOrigin(const WorldFile &world, const EpisodeSpec &spec)
+{
+    if (spec.episode.start)
+        return "--start";
+    if (world.defaults.start_pose)
+        return "start_pose";
+    return "the start drawn from seed " + std::to_string(spec.seed);
+}
+
+}  // namespace
+
+ExplorationSession::ExplorationSession(const EpisodeSpec &spec)
+  : spec_(spec), world_(loadWorld(spec.map_path, spec.load)), config_(episodeConfigFor(world_, spec.seed, spec.episode))
+{
+    requireStartOnMap(world_, config_, startOrigin(world_, spec));
+    config_.charge_planning_time = spec.charge_planning_time;
+    if (!spec.initial_map.empty())
+        config_.initial_map = std::make_shared<OccupancyMap>(OccupancyMap::load(spec.initial_map));
+    planner_ = std::make_unique<OmplGoalPlanner>(OmplPlannerConfig{spec.planner, spec.parameters,
+                                                                   config_.robot.radius_m, spec.planner_time_limit_s,
+                                                                   spec.seed, config_.laser});
+    episode_ = std::make_unique<Episode>(world_.world, *planner_, config_);
+}
+
+ExplorationSession::~ExplorationSession() = default;
+
+EpisodeResult ExplorationSession::run(const Episode::ProgressCallback &progress)
+{
+    return episode_->run(progress);
+}
+
+EpisodeInfo ExplorationSession::info() const
+{
+    return EpisodeInfo{spec_.map_path, spec_.planner, spec_.seed, config_.time_limit_s, parameterValues()};
+}
+
+}  // namespace nbv

@@ -1,0 +1,231 @@
+#include "nbv/session/TrialSweep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+#include <stdexcept>
+#include <thread>
+
+#include "nbv/session/OmplGoalPlanner.hpp"
+
+namespace nbv
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+/// The planner as an episode with `config` runs it: for its robot and its laser.
+OmplPlannerConfig plannerConfigFor(const std::string &planner_name,
+                                   const std::map<std::string, std::string> &parameters, const EpisodeConfig &config,
+                                   unsigned int seed)
+{
+    return OmplPlannerConfig{planner_name, parameters, config.robot.radius_m, OmplPlannerConfig::kDefaultTimeLimit_s,
+                             seed,         config.laser};
+}
+
+/// `reason`, with the map's path in front unless it names the map already (every loader's own errors do).
+std::string namingMap(const std::string &path, const std::string &reason)
+{
+    if (reason.find("'" + path + "'") != std::string::npos)
+        return reason;
+    return "cannot use map '" + path + "': " + reason;
+}
+
+/// Where a start came from, as the message refusing it says.
+std::string startOrigin(const MapSetting<std::optional<Pose2>> &start, unsigned int seed)
+{
+    switch (start.source)
+    {
+        case SettingSource::Sidecar:
+            return "start_pose";
+        case SettingSource::CommandLine:
+            return "--start";
+        case SettingSource::Default:
+            break;
+    }
+    return "the start drawn from seed " + std::to_string(seed);
+}
+
+/// A trial's expected wall time, up to a common factor, to order the trials: simulated seconds times cells per
+/// metre of beam (a scan's ray walks grow with both). Only the order it gives matters.
+std::uint64_t estimatedWork(const SweepMap &map)
+{
+    return static_cast<std::uint64_t>(map.config.time_limit_s / map.world.world.geometry().resolution()) + 1;
+}
+
+/// The trials, longest first: with N workers, the sweep then ends close to when its last long trial does, instead
+/// of one worker starting a long trial as the others run out of work.
+std::vector<std::size_t> longestFirst(const std::vector<SweepMap> &maps, const std::vector<Trial> &trials)
+{
+    std::vector<std::size_t> order(trials.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b)
+                     { return estimatedWork(maps[trials[a].map]) > estimatedWork(maps[trials[b].map]); });
+    return order;
+}
+
+}  // namespace
+
+double SweepProgress::share() const
+{
+    return work_total == 0 ? 1.0 : static_cast<double>(work_done) / static_cast<double>(work_total);
+}
+
+std::map<std::string, std::string> parametersOf(const SweepOptions &options, const std::string &planner)
+{
+    const auto found = options.parameters.find(planner);
+    return found == options.parameters.end() ? std::map<std::string, std::string>{} : found->second;
+}
+
+SweepMap prepareSweepMap(const std::string &path, const SweepOptions &options)
+{
+    try
+    {
+        SweepMap map{path, loadWorld(path, options.load), {}, {}};
+        map.settings = resolveMapSettings(map.world.defaults, options.episode);
+        map.config = episodeConfigFor(map.world, options.base_seed, map.settings.asOverrides());
+        // A start that is given, not drawn, is the same for every trial: refuse it once, naming the map.
+        requireStartOnMap(map.world, map.config, startOrigin(map.settings.start, options.base_seed));
+        return map;
+    }
+    catch (const std::exception &error)
+    {
+        throw std::runtime_error(namingMap(path, error.what()));
+    }
+}
+
+SweepMaps loadSweepMaps(const SweepOptions &options, const std::function<void(const std::string &reason)> &on_skip)
+{
+    SweepMaps sweep_maps;
+    for (std::size_t position = 0; position < options.maps.size(); ++position)
+    {
+        try
+        {
+            sweep_maps.maps.push_back(prepareSweepMap(options.maps[position], options));
+            sweep_maps.positions.push_back(position);
+        }
+        catch (const std::exception &error)
+        {
+            if (!options.keep_going)
+                throw;
+            if (on_skip)
+                on_skip(error.what());
+            sweep_maps.skipped.push_back(error.what());
+        }
+    }
+    if (sweep_maps.maps.empty())
+        throw std::runtime_error("no map left to run: all " + std::to_string(options.maps.size()) +
+                                 " were skipped (see above)");
+    return sweep_maps;
+}
+
+std::vector<std::map<std::string, std::string>> checkPlanners(const SweepOptions &options, const EpisodeConfig &config)
+{
+    for (const auto &[planner, parameters] : options.parameters)
+        if (std::find(options.planners.begin(), options.planners.end(), planner) == options.planners.end())
+            throw std::invalid_argument("--param names planner '" + planner + "', which is not in --planners");
+    std::vector<std::map<std::string, std::string>> parameter_values;
+    for (const std::string &planner : options.planners)
+        parameter_values.push_back(
+            OmplGoalPlanner(plannerConfigFor(planner, parametersOf(options, planner), config, config.seed))
+                .parameterValues());
+    return parameter_values;
+}
+
+std::vector<Trial> trialList(const SweepOptions &options, const std::vector<std::size_t> &map_positions)
+{
+    const std::size_t trials_per_map = options.planners.size() * options.trials;
+    std::vector<Trial> trials;
+    for (std::size_t map = 0; map < map_positions.size(); ++map)
+        for (std::size_t planner = 0; planner < options.planners.size(); ++planner)
+            for (unsigned int k = 0; k < options.trials; ++k)
+            {
+                const std::size_t index = map_positions[map] * trials_per_map + planner * options.trials + k;
+                if (index % options.shard_count == options.shard_index - 1)
+                    trials.push_back(Trial{map, planner, options.base_seed + k, std::nullopt, {}});
+            }
+    return trials;
+}
+
+EpisodeResult runTrial(const SweepMap &map, const std::string &planner_name,
+                       const std::map<std::string, std::string> &parameters, unsigned int seed)
+{
+    const EpisodeConfig config = episodeConfigFor(map.world, seed, map.settings.asOverrides());
+    OmplGoalPlanner planner(plannerConfigFor(planner_name, parameters, config, seed));
+    Episode episode(map.world.world, planner, config);
+    return episode.run();
+}
+
+unsigned int workerCount(const SweepOptions &options)
+{
+    return options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+}
+
+double runTrials(const SweepOptions &options, const std::vector<SweepMap> &maps, unsigned int jobs,
+                 std::vector<Trial> &trials, SweepProgress &progress, const std::function<void()> &watch)
+{
+    const std::vector<std::size_t> order = longestFirst(maps, trials);
+    progress.trial_count = trials.size();
+    progress.work_total = 0;
+    for (const Trial &trial : trials)
+        progress.work_total += estimatedWork(maps[trial.map]);
+    std::atomic<std::size_t> next{0};
+    const auto work = [&]
+    {
+        for (std::size_t n = next++; n < order.size(); n = next++)
+        {
+            Trial &trial = trials[order[n]];
+            const std::string &planner = options.planners[trial.planner];
+            try
+            {
+                trial.result = runTrial(maps[trial.map], planner, parametersOf(options, planner), trial.seed);
+            }
+            catch (const std::exception &error)
+            {
+                trial.error = error.what();
+            }
+            progress.work_done += estimatedWork(maps[trial.map]);
+            ++progress.trials_done;
+        }
+    };
+    const auto start = Clock::now();
+    std::vector<std::thread> workers;
+    for (unsigned int j = 0; j < std::min<std::size_t>(jobs, trials.size()); ++j)
+        workers.emplace_back(work);
+    if (watch)
+        watch();
+    for (std::thread &worker : workers)
+        worker.join();
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void checkTrials(const SweepOptions &options, const std::vector<SweepMap> &maps, const std::vector<Trial> &trials)
+{
+    for (const Trial &trial : trials)
+        if (!trial.error.empty())
+            throw std::runtime_error("trial of " + options.planners[trial.planner] + " on " + maps[trial.map].path +
+                                     " with seed " + std::to_string(trial.seed) + " failed: " + trial.error);
+}
+
+void computeReferences(const std::vector<SweepMap> &maps, const std::vector<Trial> &trials, unsigned int jobs,
+                       TrialReferences &references)
+{
+    for (const Trial &trial : trials)
+    {
+        const SweepMap &map = maps[trial.map];
+        references.add(trial.map, map.world.world, episodeConfigFor(map.world, trial.seed, map.settings.asOverrides()));
+    }
+    references.compute(jobs);
+}
+
+std::vector<const Trial *> trialsOf(const std::vector<Trial> &trials, std::size_t map, std::size_t planner)
+{
+    std::vector<const Trial *> selected;
+    for (const Trial &trial : trials)
+        if (trial.map == map && trial.planner == planner)
+            selected.push_back(&trial);
+    return selected;
+}
+
+}  // namespace nbv
