@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds the loaders' libFuzzer harnesses with clang, ASan and UBSan into build-fuzz/, then runs each for SECONDS
-# (default 20) over its committed seed corpus (tests/fuzz/corpus/<loader>/). New inputs go to build-fuzz/corpus/,
-# findings to build-fuzz/findings/; a finding fails the run. A crash worth keeping goes into the seed corpus once
-# it is fixed.
+# (default 20) over its committed seed corpus (tests/fuzz/corpus/<loader>/; tests/fuzz/harnesses.txt lists both).
+# New inputs go to build-fuzz/corpus/, findings to build-fuzz/findings/; a finding fails the run. A crash worth
+# keeping goes into the seed corpus once it is fixed.
 #   scripts/fuzz.sh [SECONDS] [HARNESS...]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -12,15 +12,23 @@ shift || true
 build="$root/build-fuzz"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 \
       -DCMAKE_CXX_COMPILER=clang++-14 -DNBV_FUZZ=ON -DNBV_BUILD_TESTS=OFF -DNBV_BUILD_BENCHMARKS=OFF > /dev/null
-cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target FuzzMapServerYaml FuzzPgm FuzzPng FuzzOctoMap \
-      FuzzOctoMapFull FuzzHouseExpo FuzzMovingAi FuzzSidecar > "$build/fuzz_build.log"
+cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target fuzz_harnesses > "$build/fuzz_build.log"
 
-declare -A corpus=([FuzzMapServerYaml]=map_server_yaml [FuzzPgm]=pgm [FuzzPng]=png [FuzzOctoMap]=octomap
-                   [FuzzOctoMapFull]=octomap_full [FuzzHouseExpo]=houseexpo [FuzzMovingAi]=movingai
-                   [FuzzSidecar]=sidecar)
+# Every harness with its seed corpus, from the one list that the build reads too.
+declare -A corpus=()
+all=()
+while read -r harness folder; do
+    corpus[$harness]=$folder
+    all+=("$harness")
+done < <(grep '^Fuzz' "$root/tests/fuzz/harnesses.txt")
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(FuzzMapServerYaml FuzzPgm FuzzPng FuzzOctoMap FuzzOctoMapFull FuzzHouseExpo
-                                         FuzzMovingAi FuzzSidecar)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=("${all[@]}")
+for harness in "${harnesses[@]}"; do
+    if [ -z "${corpus[$harness]:-}" ]; then
+        echo "fuzz: unknown harness '$harness' (tests/fuzz/harnesses.txt lists: ${all[*]})" >&2
+        exit 1
+    fi
+done
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 failed=0

@@ -43,7 +43,7 @@ nbv_add_layer(sim
 nbv_add_layer(io
     SOURCES io/GreyImage.cpp io/HouseExpoWorld.cpp io/LoaderSupport.cpp io/MapDefaults.cpp
             io/MapDefaultsParsing.cpp io/MapServerLoader.cpp io/MovingAiWorld.cpp io/OctoMapWorld.cpp
-            io/PgmReader.cpp io/PngReader.cpp io/WorldLoader.cpp io/YamlFile.cpp
+            io/PgmReader.cpp io/PngReader.cpp io/WorldFormats.cpp io/WorldLoader.cpp io/YamlFile.cpp
     PUBLIC_DEPS nbv_sim
     PRIVATE_DEPS PNG::PNG yaml-cpp nlohmann_json::nlohmann_json)
 

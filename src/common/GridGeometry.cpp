@@ -37,18 +37,23 @@ bool withinIndexRange(const Eigen::Vector2d &cells)
 
 double wrapAngle(double angle_rad)
 {
-    angle_rad = std::fmod(angle_rad + M_PI, 2.0 * M_PI);
+    angle_rad = std::fmod(angle_rad + kPi, 2.0 * kPi);
     if (angle_rad < 0.0)
-        angle_rad += 2.0 * M_PI;
+        angle_rad += 2.0 * kPi;
     // A tiny negative remainder plus 2 pi rounds to 2 pi: that is -pi again, not pi.
-    return angle_rad >= 2.0 * M_PI ? -M_PI : angle_rad - M_PI;
+    return angle_rad >= 2.0 * kPi ? -kPi : angle_rad - kPi;
 }
 
 double wrapYaw(double yaw_rad)
 {
     if (!std::isfinite(yaw_rad))
         throw std::invalid_argument("a heading must be a finite number of radians, got " + format(yaw_rad));
-    return yaw_rad >= -M_PI && yaw_rad < M_PI ? yaw_rad : wrapAngle(yaw_rad);
+    return yaw_rad >= -kPi && yaw_rad < kPi ? yaw_rad : wrapAngle(yaw_rad);
+}
+
+bool sameResolution(double a_m, double b_m)
+{
+    return std::abs(a_m - b_m) <= 1e-9 * std::max(std::abs(a_m), std::abs(b_m));
 }
 
 void checkWorldCells(double width_cells, double height_cells, const std::string &what, std::size_t max_cells)

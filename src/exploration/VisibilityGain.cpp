@@ -52,7 +52,7 @@ VisibilityGain::VisibilityGain(const OccupancyMap &map, const Params &params) : 
 {
     if (!(params.range_m > 0.0))
         throw std::invalid_argument("visibility gain range must be positive, got " + std::to_string(params.range_m));
-    if (!(params.field_of_view_rad > 0.0 && params.field_of_view_rad <= 2.0 * M_PI))
+    if (!(params.field_of_view_rad > 0.0 && params.field_of_view_rad <= 2.0 * kPi))
         throw std::invalid_argument("visibility gain field of view must lie in (0, 2 pi]");
     // Rays half a cell apart at full range reach every cell of the fan.
     ray_count_ =

@@ -1,6 +1,7 @@
 #include "nbv/io/WorldLoader.hpp"
 
 #include "LoaderSupport.hpp"
+#include "nbv/io/WorldFormats.hpp"
 
 namespace nbv
 {
@@ -22,19 +23,13 @@ HeightBand heightBand(const WorldLoadOptions &options, const MapDefaults &sideca
 
 WorldFile loadByFormat(const std::string &path, const WorldLoadOptions &options, const MapDefaults &sidecar)
 {
-    const double cell_size_m = options.cell_size_m.value_or(sidecar.cell_size_m.value_or(kDefaultCellSize_m));
     if (endsWith(path, ".exploration.yaml"))
         loader::fail(path, "this is a map's sidecar of exploration defaults, not a map: pass the map beside it");
-    if (endsWith(path, ".yaml") || endsWith(path, ".yml"))
-        return loadMapServerWorld(path);
-    if (endsWith(path, ".map"))
-        return loadMovingAiWorld(path, cell_size_m);
-    if (endsWith(path, ".bt") || endsWith(path, ".ot"))
-        return loadOctoMapWorld(path, heightBand(options, sidecar));
-    if (endsWith(path, ".json"))
-        return loadHouseExpoWorld(path, cell_size_m);
-    loader::fail(path,
-                 "unknown map format (supported: map_server .yaml, MovingAI .map, OctoMap .bt / .ot, HouseExpo .json)");
+    const WorldFormat *format = worldFormatFor(path);
+    if (format == nullptr)
+        loader::fail(path, "unknown map format (supported: " + supportedWorldFormats() + ")");
+    const double cell_size_m = options.cell_size_m.value_or(sidecar.cell_size_m.value_or(kDefaultCellSize_m));
+    return format->load(path, WorldFormatSettings{cell_size_m, heightBand(options, sidecar)});
 }
 
 }  // namespace

@@ -10,8 +10,6 @@ namespace nbv::alignment
 {
 namespace
 {
-/// Resolutions read from a file or a message may differ in the last bits; anything larger is a different grid.
-constexpr double kResolutionTolerance = 1e-9;
 /// How far (in cells) an offset may lie from a whole number of cells and still count as one: rounding only.
 constexpr double kCellTolerance = 1e-6;
 
@@ -32,7 +30,7 @@ std::string format(const Position &point)
 void requireSameResolution(double resolution_m, const std::string &what, double source_resolution_m,
                            const std::string &source)
 {
-    if (!(std::abs(resolution_m - source_resolution_m) <= kResolutionTolerance * source_resolution_m))
+    if (!sameResolution(resolution_m, source_resolution_m))
         throw std::invalid_argument(what + " has cells of " + format(resolution_m) + " m, " + source +
                                     " has cells of " + format(source_resolution_m) + " m: they must be equal");
 }

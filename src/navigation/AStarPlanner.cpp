@@ -59,7 +59,7 @@ AStarPlanner::AStarPlanner(const OccupancyMap &map, const ClearanceMap &clearanc
                            const AStarConfig &config)
   : map_(map), clearance_(clearance), footprint_(footprint), config_(config)
 {
-    if (std::abs(footprint.cellSize() - map.resolution()) > 1e-9)
+    if (!sameResolution(footprint.cellSize(), map.resolution()))
         throw std::invalid_argument("A* footprint is for " + std::to_string(footprint.cellSize()) +
                                     " m cells, the map has " + std::to_string(map.resolution()) + " m cells");
     if (clearance.maxDistance() <= footprint.pathClearance())

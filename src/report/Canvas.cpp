@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "nbv/common/Types.hpp"
+
 namespace nbv
 {
 namespace
@@ -93,7 +95,7 @@ void Canvas::polyline(const std::vector<PixelPoint> &points, Rgb colour, double 
 void Canvas::disk(PixelPoint centre, double radius_px, Rgb colour)
 {
     cairo_new_sub_path(shapes_);
-    cairo_arc(shapes_, centre.x, centre.y, radius_px, 0.0, 2.0 * M_PI);
+    cairo_arc(shapes_, centre.x, centre.y, radius_px, 0.0, 2.0 * kPi);
     setColour(shapes_, colour);
     cairo_fill(shapes_);
 }

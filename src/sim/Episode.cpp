@@ -36,7 +36,7 @@ std::vector<Index> knownCells(const OccupancyMap &map)
 /// Copies the known cells of `source` that lie inside `target`; the grids must share their cell size.
 void copyKnownCells(const OccupancyMap &source, OccupancyMap &target)
 {
-    if (std::abs(source.resolution() - target.resolution()) > 1e-9)
+    if (!sameResolution(source.resolution(), target.resolution()))
         throw std::invalid_argument("initial_map has cells of " + std::to_string(source.resolution()) +
                                     " m, the episode's map " + std::to_string(target.resolution()) + " m");
     for (const Index &cell : knownCells(source))

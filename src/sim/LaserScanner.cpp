@@ -7,7 +7,7 @@ namespace nbv
 {
 LaserScanner::LaserScanner(const LaserConfig &config, unsigned seed) : config_(config), noise_rng_(seed)
 {
-    if (!(config.field_of_view_rad > 0.0 && config.field_of_view_rad <= 2.0 * M_PI))
+    if (!(config.field_of_view_rad > 0.0 && config.field_of_view_rad <= 2.0 * kPi))
         throw std::invalid_argument("laser field_of_view_rad must lie in (0, 2 pi], got " +
                                     std::to_string(config.field_of_view_rad));
     if (config.beam_count < 2)

@@ -123,11 +123,10 @@ void driveNextBestViews(const LatticePaths &paths, const GridGeometry &grid, con
                         const ReferenceRouteConfig &config, RouteDriver driver, SightCounter counter, double give_up_s,
                         ReferenceRoute &route)
 {
-    const double look_s =
-        route.looks_around
-            ? stopToStopTime(std::max(0.0, 2.0 * M_PI - config.laser.field_of_view_rad),
-                             config.robot.max_angular_speed_radps, config.robot.max_angular_acceleration_radps2)
-            : 0.0;
+    const double look_s = route.looks_around ? stopToStopTime(std::max(0.0, 2.0 * kPi - config.laser.field_of_view_rad),
+                                                              config.robot.max_angular_speed_radps,
+                                                              config.robot.max_angular_acceleration_radps2)
+                                             : 0.0;
     std::vector<double> stale_gain(views.cells.size(), std::numeric_limits<double>::max());
     stale_gain[0] = 0.0;
     std::size_t here = 0;

@@ -37,7 +37,7 @@ double timeAlong(double distance, double length, double max_speed, double max_ac
 RouteDriver::RouteDriver(const Pose2 &start, const ReferenceRouteConfig &config, bool look_around)
   : look_around_(look_around)
   , robot_(config.robot)
-  , scan_turn_rad_(std::max(0.0, 2.0 * M_PI - config.laser.field_of_view_rad))
+  , scan_turn_rad_(std::max(0.0, 2.0 * kPi - config.laser.field_of_view_rad))
   , heading_rad_(start.yaw_rad)
 {
 }

@@ -58,7 +58,7 @@ Pose2 chooseStartPose(const World &world, double clearance_m, unsigned seed)
     // mt19937's output sequence is fixed by the standard; the distributions' are not, so map it by hand.
     std::mt19937 random(seed);
     const std::size_t cell = region[random() % region.size()];
-    const double yaw = -M_PI + 2.0 * M_PI * (static_cast<double>(random()) / 4294967296.0);
+    const double yaw = -kPi + 2.0 * kPi * (static_cast<double>(random()) / 4294967296.0);
     const Position position = grid.centerOf(grid.indexOfLinear(cell));
     return Pose2{position.x(), position.y(), wrapYaw(yaw)};  // the draw lies in [-pi, pi) already: kept exactly
 }

@@ -41,8 +41,8 @@ TEST(GridGeometry, RejectsBadSizes)
 
 TEST(WrapAngle, WrapsIntoHalfOpenInterval)
 {
-    EXPECT_NEAR(nbv::wrapAngle(3.0 * M_PI), -M_PI, 1e-12);
-    EXPECT_NEAR(nbv::wrapAngle(-M_PI), -M_PI, 1e-12);
+    EXPECT_NEAR(nbv::wrapAngle(3.0 * nbv::kPi), -nbv::kPi, 1e-12);
+    EXPECT_NEAR(nbv::wrapAngle(-nbv::kPi), -nbv::kPi, 1e-12);
     EXPECT_NEAR(nbv::wrapAngle(0.5), 0.5, 1e-12);
-    EXPECT_NEAR(nbv::wrapAngle(-7.0), -7.0 + 2.0 * M_PI, 1e-12);
+    EXPECT_NEAR(nbv::wrapAngle(-7.0), -7.0 + 2.0 * nbv::kPi, 1e-12);
 }

@@ -107,25 +107,25 @@ TEST(FiniteGrid, TheConstructorRefusesOriginsBeyondTheIndexRange)
 
 TEST(WrapAngle, LandsInOmplsHalfOpenRange)
 {
-    EXPECT_DOUBLE_EQ(nbv::wrapAngle(M_PI), -M_PI);
-    EXPECT_DOUBLE_EQ(nbv::wrapAngle(-M_PI), -M_PI);
-    EXPECT_NEAR(nbv::wrapAngle(3.2), 3.2 - 2.0 * M_PI, 1e-12);
-    EXPECT_NEAR(nbv::wrapAngle(4.0), 4.0 - 2.0 * M_PI, 1e-12);
-    for (double angle : {3.0 * M_PI, -3.0 * M_PI, 1e6, -1e6, std::nextafter(M_PI, 0.0), -1e-300, 1e-300})
+    EXPECT_DOUBLE_EQ(nbv::wrapAngle(nbv::kPi), -nbv::kPi);
+    EXPECT_DOUBLE_EQ(nbv::wrapAngle(-nbv::kPi), -nbv::kPi);
+    EXPECT_NEAR(nbv::wrapAngle(3.2), 3.2 - 2.0 * nbv::kPi, 1e-12);
+    EXPECT_NEAR(nbv::wrapAngle(4.0), 4.0 - 2.0 * nbv::kPi, 1e-12);
+    for (double angle : {3.0 * nbv::kPi, -3.0 * nbv::kPi, 1e6, -1e6, std::nextafter(nbv::kPi, 0.0), -1e-300, 1e-300})
     {
         const double wrapped = nbv::wrapAngle(angle);
-        EXPECT_GE(wrapped, -M_PI) << angle;
-        EXPECT_LT(wrapped, M_PI) << angle;
+        EXPECT_GE(wrapped, -nbv::kPi) << angle;
+        EXPECT_LT(wrapped, nbv::kPi) << angle;
     }
 }
 
 TEST(WrapYaw, KeepsHeadingsInRangeBitForBitAndWrapsTheRest)
 {
-    for (double yaw : {0.0, 0.3, -M_PI, std::nextafter(M_PI, 0.0), -2.5})
+    for (double yaw : {0.0, 0.3, -nbv::kPi, std::nextafter(nbv::kPi, 0.0), -2.5})
         EXPECT_EQ(nbv::wrapYaw(yaw), yaw);
-    EXPECT_DOUBLE_EQ(nbv::wrapYaw(M_PI), -M_PI);
-    EXPECT_NEAR(nbv::wrapYaw(3.2), 3.2 - 2.0 * M_PI, 1e-12);
-    EXPECT_NEAR(nbv::wrapYaw(-4.0), -4.0 + 2.0 * M_PI, 1e-12);
+    EXPECT_DOUBLE_EQ(nbv::wrapYaw(nbv::kPi), -nbv::kPi);
+    EXPECT_NEAR(nbv::wrapYaw(3.2), 3.2 - 2.0 * nbv::kPi, 1e-12);
+    EXPECT_NEAR(nbv::wrapYaw(-4.0), -4.0 + 2.0 * nbv::kPi, 1e-12);
     EXPECT_THROW(nbv::wrapYaw(kNaN), std::invalid_argument);
     EXPECT_THROW(nbv::wrapYaw(kInfinity), std::invalid_argument);
 }

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "nbv/session/OmplGoalPlanner.hpp"
 #include "TestMaps.hpp"
 #include "nbv/io/MapServerLoader.hpp"
+#include "nbv/session/OmplGoalPlanner.hpp"
 #include "nbv/sim/Episode.hpp"
 
 namespace
@@ -43,9 +43,8 @@ TEST(OmplGoalPlanner, RefusesABadConfigurationUpFront)
 {
     EXPECT_THROW(nbv::OmplGoalPlanner(nbv::OmplPlannerConfig{"no_such_planner", {}, 0.2, 5.0, 1, {}}),
                  std::invalid_argument);
-    EXPECT_THROW(
-        nbv::OmplGoalPlanner(nbv::OmplPlannerConfig{"overshoot_rrt", {{"range", "0"}}, 0.2, 5.0, 1, {}}),
-        std::invalid_argument);
+    EXPECT_THROW(nbv::OmplGoalPlanner(nbv::OmplPlannerConfig{"overshoot_rrt", {{"range", "0"}}, 0.2, 5.0, 1, {}}),
+                 std::invalid_argument);
     EXPECT_THROW(nbv::OmplGoalPlanner(nbv::OmplPlannerConfig{"overshoot_rrt", {}, 0.2, 0.0, 1, {}}),
                  std::invalid_argument);
 }
@@ -54,7 +53,7 @@ TEST(OmplGoalPlanner, GivesRhNbvTheEpisodesLaserUnlessTheUserSetsIt)
 {
     nbv::OmplPlannerConfig config{"rh_nbv", {}, 0.2, 5.0, 1, {}};
     config.sensor.range_max_m = 5.0;
-    config.sensor.field_of_view_rad = M_PI;
+    config.sensor.field_of_view_rad = nbv::kPi;
     const auto values = nbv::OmplGoalPlanner(config).parameterValues();
     EXPECT_DOUBLE_EQ(std::stod(values.at("sensor_range")), 5.0);
     EXPECT_DOUBLE_EQ(std::stod(values.at("sensor_fov_deg")), 180.0);
@@ -63,10 +62,11 @@ TEST(OmplGoalPlanner, GivesRhNbvTheEpisodesLaserUnlessTheUserSetsIt)
     EXPECT_DOUBLE_EQ(std::stod(nbv::OmplGoalPlanner(config).parameterValues().at("sensor_range")), 3.0);
 }
 
-TEST(OmplGoalPlanner, DoesNotCallARobotBoxedInByItsMapComplete)
+TEST(OmplGoalPlanner, AsksThePlannersOwnTestWhetherAFrontierIsWithinReach)
 {
-    // A room with unknown space at its left end and, behind a wall, a sealed room: a robot that stands there (its
-    // map has closed the way it came) has no frontier within reach, but its first decision's start had one.
+    // A room with unknown space at its left end and, behind a wall, a sealed room: from the sealed room the planner
+    // finds nothing within reach, but from the open room its completion test finds the frontier (the episode then
+    // calls a robot in the sealed room boxed in, not done: EpisodeTest).
     std::vector<std::string> rows(30, std::string(60, '.'));
     for (std::string &row : rows)
     {
@@ -75,19 +75,29 @@ TEST(OmplGoalPlanner, DoesNotCallARobotBoxedInByItsMapComplete)
     }
     rows.front() = rows.back() = std::string(60, '#');
     const nbv::OccupancyMap map = nbv_test::mapFromRows(rows, 0.1);
-    const nbv::Pose2 in_the_open{1.55, 1.55, 0.0};
+    const nbv::Position in_the_open{1.55, 1.55};
     const nbv::Pose2 boxed_in{4.55, 1.55, 0.0};
 
     nbv::OmplGoalPlanner planner(nbv::OmplPlannerConfig{"nearest_frontier", {}, 0.2, 5.0, 1, {}});
-    EXPECT_EQ(planner.nextGoal(map, in_the_open).status, nbv::GoalDecision::Status::Goal);
-    const nbv::GoalDecision decision = planner.nextGoal(map, boxed_in);
-    EXPECT_EQ(decision.status, nbv::GoalDecision::Status::GaveUp);
-    EXPECT_NE(decision.message.find("boxed in"), std::string::npos) << decision.message;
+    EXPECT_FALSE(planner.frontierReachableFrom(map, in_the_open)) << "no decision yet: no goal to test with";
+    EXPECT_EQ(planner.nextGoal(map, boxed_in).status, nbv::GoalDecision::Status::ExplorationComplete);
+    EXPECT_TRUE(planner.frontierReachableFrom(map, in_the_open));
+    EXPECT_FALSE(planner.frontierReachableFrom(map, boxed_in.position()));
+}
 
-    // From the sealed room alone nothing is within reach: that is complete, for a new planner or for a new
-    // episode's map (its first decision starts there).
-    nbv::OmplGoalPlanner sealed(nbv::OmplPlannerConfig{"nearest_frontier", {}, 0.2, 5.0, 1, {}});
-    EXPECT_EQ(sealed.nextGoal(map, boxed_in).status, nbv::GoalDecision::Status::ExplorationComplete);
-    const nbv::OccupancyMap next_episode = nbv_test::mapFromRows(rows, 0.1);
-    EXPECT_EQ(planner.nextGoal(next_episode, boxed_in).status, nbv::GoalDecision::Status::ExplorationComplete);
+TEST(OmplGoalPlanner, AnEpisodeInTheSealedRoomIsCompleteOnlyFromThere)
+{
+    // The same rooms as a world: a robot that starts in the sealed room has nothing within reach, and the episode
+    // calls that complete.
+    std::vector<std::string> rows(30, std::string(60, '.'));
+    for (std::string &row : rows)
+        row[0] = row[30] = row[59] = '#';
+    rows.front() = rows.back() = std::string(60, '#');
+    const nbv::World world = nbv_test::worldFromRows(rows, 0.1);
+    nbv::OmplGoalPlanner planner(nbv::OmplPlannerConfig{"nearest_frontier", {}, 0.2, 5.0, 1, {}});
+    nbv::EpisodeConfig config;
+    config.start = nbv::Pose2{4.55, 1.55, 0.0};
+    config.time_limit_s = 120.0;
+    const nbv::EpisodeResult result = nbv::Episode(world, planner, config).run();
+    EXPECT_EQ(result.outcome, nbv::EpisodeOutcome::ExplorationComplete) << result.message;
 }

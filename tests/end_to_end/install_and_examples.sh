@@ -9,8 +9,9 @@ prefix="$work/prefix"
 cmake --install "$build" --prefix "$prefix" > "$work/install.log"
 test -f "$prefix/lib/cmake/nbv_explore/nbv_exploreConfigVersion.cmake"
 test -L "$prefix/lib/libnbv_ompl_plugins.so.0"
+test -L "$prefix/lib/libnbv_session.so.0"
 
-for example in next_best_view benchmark; do
+for example in next_best_view benchmark episode; do
     cmake -S "$source/examples/$example" -B "$work/$example" -DCMAKE_PREFIX_PATH="$prefix" \
           -DCMAKE_BUILD_TYPE=Release > "$work/$example.configure.log"
     cmake --build "$work/$example" -j 2 > "$work/$example.build.log"
@@ -18,6 +19,13 @@ done
 
 (cd / && "$work/next_best_view/next_best_view") | tee "$work/next_best_view.out"  # from any folder
 grep -q "^Exact solution: next-best view from" "$work/next_best_view.out"
+
+# The session layer finds the installed maze from the installed library, whatever folder the host runs in, and a
+# bad map is refused with its name.
+(cd / && "$work/episode/episode") | tee "$work/episode.out"
+grep -qE "^nearest_frontier on $prefix/share/nbv_explore/maps/maze_20x20.yaml: time_limit after 120 s" "$work/episode.out"
+if "$work/episode/episode" /nonexistent.yaml 2> "$work/episode.err"; then exit 1; fi
+grep -q "cannot load map '/nonexistent.yaml'" "$work/episode.err"
 
 (cd "$work" && "$work/benchmark/decision_benchmark" "$work/decision.log" 3)
 ompl_benchmark_statistics "$work/decision.log" -d "$work/decision.db" > "$work/statistics.log"

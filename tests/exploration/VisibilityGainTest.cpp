@@ -23,7 +23,7 @@ VisibilityGain::Params narrowSensor()
 {
     VisibilityGain::Params params;
     params.range_m = 0.5;
-    params.field_of_view_rad = 10.0 * M_PI / 180.0;
+    params.field_of_view_rad = 10.0 * nbv::kPi / 180.0;
     return params;
 }
 
@@ -36,7 +36,7 @@ TEST(VisibilityGain, CountsTheUnknownCellsInRange)
     // From the centre of cell 0 along +x for 0.5 m: cells 0 to 10; cell 0 is free, 1 to 10 unknown.
     EXPECT_NEAR(gain.gain(Pose2{0.025, 0.025, 0.0}), 10 * 0.0025, 1e-12);
     // Looking the other way it sees only its own, free cell.
-    EXPECT_NEAR(gain.gain(Pose2{0.025, 0.025, M_PI}), 0.0, 1e-12);
+    EXPECT_NEAR(gain.gain(Pose2{0.025, 0.025, nbv::kPi}), 0.0, 1e-12);
 }
 
 TEST(VisibilityGain, AWallHidesWhatLiesBehindIt)
@@ -54,9 +54,9 @@ TEST(VisibilityGain, SeesTheWholeDiskWithAFullFieldOfView)
     const nbv::OccupancyMap map = nbv_test::mapFromRows(nbv_test::filledRows(100, 100, '?'));
     VisibilityGain::Params params;
     params.range_m = 2.0;
-    params.field_of_view_rad = 2.0 * M_PI;
+    params.field_of_view_rad = 2.0 * nbv::kPi;
     const double seen = VisibilityGain(map, params).gain(Pose2{2.5, 2.5, 0.0});
-    EXPECT_NEAR(seen, M_PI * 4.0, 0.05 * M_PI * 4.0);  // the cells the rays touch make a slightly ragged disk
+    EXPECT_NEAR(seen, nbv::kPi * 4.0, 0.05 * nbv::kPi * 4.0);  // the cells the rays touch make a slightly ragged disk
     params.range_m = 0.0;
     EXPECT_THROW(VisibilityGain(map, params), std::invalid_argument);
 }

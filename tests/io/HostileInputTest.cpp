@@ -174,9 +174,9 @@ TEST(HostileInput, ASidecarStartHeadingIsWrappedIntoOmplsRange)
     const std::string path = writeTempFile("yaw4.exploration.yaml", "start_pose: [1.25, 1.0, 4.0]\n");
     const nbv::MapDefaults defaults = nbv::loadMapDefaults(path);
     ASSERT_TRUE(defaults.start_pose);
-    EXPECT_NEAR(defaults.start_pose->yaw_rad, 4.0 - 2.0 * M_PI, 1e-12);
+    EXPECT_NEAR(defaults.start_pose->yaw_rad, 4.0 - 2.0 * nbv::kPi, 1e-12);
     const std::string pi = writeTempFile("yaw_pi.exploration.yaml", "start_pose: [1.25, 1.0, 3.141592653589793]\n");
-    EXPECT_DOUBLE_EQ(nbv::loadMapDefaults(pi).start_pose->yaw_rad, -M_PI);
+    EXPECT_DOUBLE_EQ(nbv::loadMapDefaults(pi).start_pose->yaw_rad, -nbv::kPi);
     const std::string kept = writeTempFile("yaw_kept.exploration.yaml", "start_pose: [1.25, 1.0, 0.3]\n");
     EXPECT_EQ(nbv::loadMapDefaults(kept).start_pose->yaw_rad, 0.3);  // bit for bit
 }

@@ -142,7 +142,7 @@ TEST(MapServerLoader, ResamplesARotatedOriginIntoTheWorldAxes)
     writeFile("rotated.pgm", "P2\n4 2\n255\n255 0 0 0\n255 0 0 0\n");
     const nbv::WorldFile file =
         loadMapServerWorld(writeFile("rotated.yaml", "image: rotated.pgm\nresolution: 0.5\norigin: [1.0, -2.0, " +
-                                                         std::to_string(M_PI / 2) + "]\n"));
+                                                         std::to_string(nbv::kPi / 2) + "]\n"));
     const nbv::GridGeometry &grid = file.world.geometry();
     EXPECT_NEAR(grid.maxCorner().x() - grid.minCorner().x(), 1.0, 1e-9);
     EXPECT_NEAR(grid.maxCorner().y() - grid.minCorner().y(), 2.0, 1e-9);

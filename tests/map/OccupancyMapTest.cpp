@@ -107,7 +107,7 @@ TEST(OccupancyMap, AReturnOnACellBoundaryMarksTheCellBehindIt)
     OccupancyMap map(smallGrid());
     // Looking along -x from x = 0.575, a return at 0.175 m lies exactly on the boundary x = 0.40 between cell 8
     // (in front, free) and cell 7 (behind: the obstacle's surface).
-    map.insertScan(Pose2{0.575, 0.525, M_PI}, singleBeam(0.175));
+    map.insertScan(Pose2{0.575, 0.525, nbv::kPi}, singleBeam(0.175));
     EXPECT_EQ(map.state(Index(7, 10)), CellState::Occupied);
     EXPECT_EQ(map.state(Index(8, 10)), CellState::Free);
 }
@@ -156,13 +156,13 @@ TEST(OccupancyMap, SliceEqualsOctreeAfterRandomScans)
 {
     OccupancyMap map(GridGeometry(Position(-1.0, -1.0), 0.05, 80, 60));
     std::mt19937 rng(3);
-    std::uniform_real_distribution<double> x(-0.9, 2.9), y(-0.9, 1.9), angle(-M_PI, M_PI), range(0.05, 3.0);
+    std::uniform_real_distribution<double> x(-0.9, 2.9), y(-0.9, 1.9), angle(-nbv::kPi, nbv::kPi), range(0.05, 3.0);
     for (int scan_index = 0; scan_index < 40; ++scan_index)
     {
         LaserScan scan;
         scan.range_max_m = 2.5;
-        scan.angle_min_rad = -M_PI;
-        scan.angle_increment_rad = 2.0 * M_PI / 90.0;
+        scan.angle_min_rad = -nbv::kPi;
+        scan.angle_increment_rad = 2.0 * nbv::kPi / 90.0;
         for (int beam = 0; beam < 90; ++beam)
             scan.ranges_m.push_back(range(rng));
         map.insertScan(Pose2{x(rng), y(rng), angle(rng)}, scan);

@@ -70,9 +70,9 @@ TEST(MapMotionValidator, AcceptsAMotionThatTurnsToFaceWest)
     const nbv_ompl::MapMotionValidator validator(si);
     ob::ScopedState<ob::SE2StateSpace> from(si), to(si);
     from->setXY(1.05, 1.0);
-    from->setYaw(0.75 * M_PI);
+    from->setYaw(0.75 * nbv::kPi);
     to->setXY(1.0, 1.0);
-    to->setYaw(-M_PI);
+    to->setYaw(-nbv::kPi);
     ASSERT_TRUE(si->isValid(from.get()) && si->isValid(to.get()));
     EXPECT_TRUE(validator.checkMotion(from.get(), to.get()));
     std::pair<ob::State *, double> last_valid(nullptr, 0.0);

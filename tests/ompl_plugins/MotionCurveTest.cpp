@@ -117,10 +117,10 @@ TEST(MotionCurve, ReedsSheppPiecesFollowTheSpaceInterpolation)
 
 TEST(MotionCurve, AnArcKeepsItsCentreWhicheverWayItIsDriven)
 {
-    const CurvePiece forwards{Position(1.0, 0.0), M_PI / 2.0, 1, M_PI / 2.0, 1.0};  // a quarter circle about 0
+    const CurvePiece forwards{Position(1.0, 0.0), nbv::kPi / 2.0, 1, nbv::kPi / 2.0, 1.0};  // a quarter circle about 0
     EXPECT_NEAR(forwards.centre().norm(), 0.0, 1e-12);
     EXPECT_NEAR((forwards.end() - Position(0.0, 1.0)).norm(), 0.0, 1e-12);
-    EXPECT_NEAR(forwards.endHeading(), M_PI, 1e-12);
+    EXPECT_NEAR(forwards.endHeading(), nbv::kPi, 1e-12);
     const CurvePiece backwards{forwards.end(), forwards.endHeading(), 1, -forwards.length_m, 1.0};
     EXPECT_NEAR(backwards.centre().norm(), 0.0, 1e-12);
     EXPECT_NEAR((backwards.end() - Position(1.0, 0.0)).norm(), 0.0, 1e-12);

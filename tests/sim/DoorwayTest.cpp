@@ -152,14 +152,14 @@ TEST_P(Doorways, ThroughADoorAndAlongACorridor)
 TEST_P(Doorways, AlongADiagonalCorridor)
 {
     const double resolution = GetParam();
-    expectDrivesThrough(diagonalCorridor(resolution), nbv::Pose2{1.0, 1.0, M_PI / 4.0},
+    expectDrivesThrough(diagonalCorridor(resolution), nbv::Pose2{1.0, 1.0, nbv::kPi / 4.0},
                         {Position(2.0, 2.0), Position(5.0, 5.0)});
 }
 
 TEST_P(Doorways, RoundAWallsEnd)
 {
     const double resolution = GetParam();
-    expectDrivesThrough(uTurnRoundAWallsEnd(resolution), nbv::Pose2{0.55, 1.0, M_PI / 2.0},
+    expectDrivesThrough(uTurnRoundAWallsEnd(resolution), nbv::Pose2{0.55, 1.0, nbv::kPi / 2.0},
                         {Position(0.55, 3.5), Position(1.55, 3.5), Position(1.55, 1.0)});
 }
 

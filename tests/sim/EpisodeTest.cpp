@@ -175,6 +175,44 @@ TEST(Episode, EndsWhenThePlannersGoalsKeepLyingWhereTheRobotStands)
     EXPECT_NE(result.message.find("no progress"), std::string::npos) << result.message;
 }
 
+TEST(Episode, DoesNotCallARobotBoxedInByItsMapComplete)
+{
+    // A planner that says "complete" from the start, but whose own test finds a frontier within reach of where the
+    // robot first asked: the episode takes that as a give-up (the map closed the way back), never as complete.
+    class BoxedIn : public nbv::GoalPlanner
+    {
+    public:
+        std::string name() const override { return "boxed_in"; }
+        GoalDecision nextGoal(const nbv::OccupancyMap &, const nbv::Pose2 &) override
+        {
+            GoalDecision decision;
+            decision.status = GoalDecision::Status::ExplorationComplete;
+            return decision;
+        }
+        bool frontierReachableFrom(const nbv::OccupancyMap &, const Position &position_m) override
+        {
+            asked_from.push_back(position_m);
+            return true;
+        }
+        std::vector<Position> asked_from;
+    };
+    const nbv::World world = twoRooms();
+    BoxedIn planner;
+    const EpisodeConfig episode_config = config();
+    Episode episode(world, planner, episode_config);
+    const nbv::EpisodeResult result = episode.run();
+    EXPECT_EQ(result.outcome, nbv::EpisodeOutcome::PlannerGaveUp);
+    EXPECT_NE(result.message.find("boxed in by its map"), std::string::npos) << result.message;
+    EXPECT_EQ(result.decisions, static_cast<int>(episode_config.max_planner_give_ups));
+    ASSERT_FALSE(planner.asked_from.empty());
+    for (const Position &position_m : planner.asked_from)
+        EXPECT_EQ(position_m, episode_config.start.position());
+
+    // A planner without the test (the default answer) keeps its "complete".
+    WaypointPlanner done({});
+    EXPECT_EQ(Episode(world, done, episode_config).run().outcome, nbv::EpisodeOutcome::ExplorationComplete);
+}
+
 TEST(Episode, IsReproducibleBitForBit)
 {
     const nbv::World world = twoRooms();

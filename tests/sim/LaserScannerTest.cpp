@@ -15,8 +15,8 @@ TEST(LaserScanner, HasThePapersGeometry)
     LaserScanner laser;
     const nbv::LaserScan scan = laser.scan(world, Pose2{10.0, 10.0, 0.0});
     ASSERT_EQ(scan.ranges_m.size(), 720u);
-    EXPECT_NEAR(scan.beamAngle(0), -2.0 * M_PI / 3.0, 1e-12);
-    EXPECT_NEAR(scan.beamAngle(719), 2.0 * M_PI / 3.0, 1e-12);
+    EXPECT_NEAR(scan.beamAngle(0), -2.0 * nbv::kPi / 3.0, 1e-12);
+    EXPECT_NEAR(scan.beamAngle(719), 2.0 * nbv::kPi / 3.0, 1e-12);
     EXPECT_DOUBLE_EQ(scan.range_max_m, 8.0);
     for (std::size_t beam = 0; beam < scan.ranges_m.size(); ++beam)
         EXPECT_FALSE(scan.isReturn(beam));  // the world's edge is 10 m away
@@ -35,10 +35,10 @@ TEST(LaserScanner, MeasuresTheDistanceToAWallInTheSensorFrame)
         1.0);
     LaserConfig config;
     config.beam_count = 3;
-    config.field_of_view_rad = M_PI;
+    config.field_of_view_rad = nbv::kPi;
     LaserScanner laser(config);
     // Heading +y: beam 0 looks along -x, beam 1 along +y, beam 2 along +x.
-    const nbv::LaserScan scan = laser.scan(world, Pose2{2.5, 2.5, M_PI / 2.0});
+    const nbv::LaserScan scan = laser.scan(world, Pose2{2.5, 2.5, nbv::kPi / 2.0});
     EXPECT_NEAR(scan.ranges_m[0], 1.5, 1e-9);
     EXPECT_NEAR(scan.ranges_m[1], 1.5, 1e-9);
     EXPECT_NEAR(scan.ranges_m[2], 1.5, 1e-9);

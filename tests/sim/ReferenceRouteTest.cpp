@@ -11,7 +11,7 @@ namespace
 {
 /// The time of one look around at the default limits: 120 degrees (the 240-degree laser's blind sector) at 1 rad/s,
 /// plus 0.5 s to reach that rate at 2 rad/s^2 and to stop from it.
-const double kLookAround_s = 2.0 * M_PI / 3.0 + 0.5;
+const double kLookAround_s = 2.0 * nbv::kPi / 3.0 + 0.5;
 
 /// A corridor 10 m long at 0.1 m whose free rows 3 to 7 leave room for the robot's centre (navigation radius
 /// 0.24 m) on row 5 only, y = 0.55 m, the row of the viewpoint lattice (every fifth cell).

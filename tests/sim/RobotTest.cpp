@@ -24,11 +24,11 @@ TEST(DiffDriveRobot, RespectsAccelerationAndSpeedLimits)
 TEST(DiffDriveRobot, MovesAlongExactArcs)
 {
     // A quarter circle of radius 1 m: v = 1, w = 1 for pi / 2 s.
-    const Pose2 end = nbv::integrateUnicycle(Pose2{0.0, 0.0, 0.0}, Twist{1.0, 1.0}, M_PI / 2.0);
+    const Pose2 end = nbv::integrateUnicycle(Pose2{0.0, 0.0, 0.0}, Twist{1.0, 1.0}, nbv::kPi / 2.0);
     EXPECT_NEAR(end.x_m, 1.0, 1e-12);
     EXPECT_NEAR(end.y_m, 1.0, 1e-12);
-    EXPECT_NEAR(end.yaw_rad, M_PI / 2.0, 1e-12);
-    const Pose2 straight = nbv::integrateUnicycle(Pose2{1.0, 2.0, M_PI}, Twist{0.5, 0.0}, 2.0);
+    EXPECT_NEAR(end.yaw_rad, nbv::kPi / 2.0, 1e-12);
+    const Pose2 straight = nbv::integrateUnicycle(Pose2{1.0, 2.0, nbv::kPi}, Twist{0.5, 0.0}, 2.0);
     EXPECT_NEAR(straight.x_m, 0.0, 1e-12);
     EXPECT_NEAR(straight.y_m, 2.0, 1e-12);
 }

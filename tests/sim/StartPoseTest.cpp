@@ -42,8 +42,8 @@ TEST(StartPose, StartsWithClearanceInTheLargestRegion)
         const nbv::Pose2 pose = nbv::chooseStartPose(world, 0.2, seed);
         EXPECT_FALSE(world.diskCollides(pose.position(), 0.2)) << "seed " << seed;
         EXPECT_LT(pose.x_m, 2.1) << "seed " << seed << " started in the closet";
-        EXPECT_GE(pose.yaw_rad, -M_PI);
-        EXPECT_LT(pose.yaw_rad, M_PI);
+        EXPECT_GE(pose.yaw_rad, -nbv::kPi);
+        EXPECT_LT(pose.yaw_rad, nbv::kPi);
         distinct.insert({pose.x_m, pose.y_m});
     }
     EXPECT_GT(distinct.size(), 40u);

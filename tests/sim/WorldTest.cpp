@@ -54,9 +54,9 @@ TEST(World, CastsRaysExactlyAgainstSquareCells)
         },
         1.0);
     EXPECT_NEAR(world.castRay(Position(2.5, 2.5), 0.0, 20.0), 6.5, 1e-12);
-    EXPECT_NEAR(world.castRay(Position(2.5, 2.5), M_PI / 2.0, 20.0), 1.5, 1e-12);
-    EXPECT_NEAR(world.castRay(Position(2.5, 2.5), M_PI, 20.0), 1.5, 1e-12);
-    EXPECT_NEAR(world.castRay(Position(2.5, 2.5), M_PI / 4.0, 20.0), 1.5 * M_SQRT2, 1e-12);
+    EXPECT_NEAR(world.castRay(Position(2.5, 2.5), nbv::kPi / 2.0, 20.0), 1.5, 1e-12);
+    EXPECT_NEAR(world.castRay(Position(2.5, 2.5), nbv::kPi, 20.0), 1.5, 1e-12);
+    EXPECT_NEAR(world.castRay(Position(2.5, 2.5), nbv::kPi / 4.0, 20.0), 1.5 * M_SQRT2, 1e-12);
     EXPECT_TRUE(std::isinf(world.castRay(Position(2.5, 2.5), 0.0, 6.0)));
 }
 
@@ -64,7 +64,7 @@ TEST(World, SphereTracedRaysEqualTheCellByCellWalk)
 {
     const nbv::WorldFile maze = nbv::loadMapServerWorld(std::string(NBV_MAPS_DIR) + "/maze_20x20.yaml");
     std::mt19937 rng(11);
-    std::uniform_real_distribution<double> coordinate(0.3, 19.7), angle(-M_PI, M_PI);
+    std::uniform_real_distribution<double> coordinate(0.3, 19.7), angle(-nbv::kPi, nbv::kPi);
     int compared = 0;
     while (compared < 3000)
     {

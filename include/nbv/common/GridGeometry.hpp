@@ -27,6 +27,10 @@ constexpr std::size_t kMaxWorldCells = 25'000'000u;
 void checkWorldCells(double width_cells, double height_cells, const std::string &what,
                      std::size_t max_cells = kMaxWorldCells);
 
+/// Whether two cell sizes are the same up to rounding (a relative 1e-9): the one test of every place where two grids
+/// must share their cells (a map and its footprint, an initial map and the episode's, a source and its bounds).
+bool sameResolution(double a_m, double b_m);
+
 /// The placement of a 2D raster in the world: origin of cell (0, 0)'s lower-left corner, cell size and extent.
 /// Cell (i, j) covers [origin + i * resolution, origin + (i + 1) * resolution) along each axis.
 class GridGeometry

@@ -11,9 +11,9 @@ namespace nbv
 /// gain and the observable area share. The defaults are the paper's Hokuyo UST-05LX (Table I and section IV-A).
 struct LaserModel
 {
-    double field_of_view_rad{240.0 * M_PI / 180.0};  ///< centred on the heading
-    int beam_count{720};                             ///< beams spread evenly over the field of view
-    double range_max_m{8.0};                         ///< the range (m)
+    double field_of_view_rad{240.0 * kPi / 180.0};  ///< centred on the heading
+    int beam_count{720};                            ///< beams spread evenly over the field of view
+    double range_max_m{8.0};                        ///< the range (m)
 };
 
 /// One planar laser scan in the sensor frame (the sensor sits at the robot's centre, looking along its heading).

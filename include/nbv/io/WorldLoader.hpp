@@ -20,8 +20,8 @@ struct WorldLoadOptions
     std::optional<HeightBand> height_band;
 };
 
-/// One entry point for every supported world format, picked by the file's extension: `.yaml` / `.yml`
-/// (map_server), `.map` (MovingAI), `.bt` / `.ot` (OctoMap, sliced), `.json` (HouseExpo). The map's sidecar
+/// One entry point for every supported world format (worldFormats()), picked by the file's extension: `.yaml` /
+/// `.yml` (map_server), `.map` (MovingAI), `.bt` / `.ot` (OctoMap, sliced), `.json` (HouseExpo). The map's sidecar
 /// (sidecarPathFor) is read when it exists; its keys override those in a map_server YAML.
 /// Throws std::runtime_error naming the file for an unknown format or a file that cannot be read.
 WorldFile loadWorld(const std::string &path, const WorldLoadOptions &options = {});

@@ -17,15 +17,15 @@ constexpr double kDefaultEpisodeTimeLimit_s = 900.0;
 /// every map, see resolveMapSettings.)
 struct EpisodeOverrides
 {
-    std::optional<Pose2> start;
-    std::optional<double> time_limit_s;
-    std::optional<CoverageThresholds> thresholds;
+    std::optional<Pose2> start;                    ///< the robot's start pose
+    std::optional<double> time_limit_s;            ///< simulated seconds
+    std::optional<CoverageThresholds> thresholds;  ///< the coverage levels whose metrics are recorded
 };
 
 /// The start pose: the override, else the map's `start_pose`, else one drawn from the seed
 /// (chooseStartPose with the footprint's start clearance).
-Pose2 startPoseFor(const WorldFile &world, const EpisodeConfig &config,
-                        const std::optional<Pose2> &start, unsigned seed);
+Pose2 startPoseFor(const WorldFile &world, const EpisodeConfig &config, const std::optional<Pose2> &start,
+                   unsigned seed);
 double timeLimitFor(const WorldFile &world, const std::optional<double> &time_limit_s);
 
 /// Throws std::runtime_error naming the map when `config.start` lies outside `world` or puts the robot inside or
@@ -49,16 +49,16 @@ const char *toString(SettingSource source);
 template <typename T>
 struct MapSetting
 {
-    T value;
-    SettingSource source;
+    T value;               ///< the value the trials use
+    SettingSource source;  ///< where it came from
 };
 
 /// The start, time limit and thresholds of one map's trials.
 struct MapEpisodeSettings
 {
-    MapSetting<std::optional<Pose2>> start;  ///< unset: drawn from each trial's seed
-    MapSetting<double> time_limit_s;
-    MapSetting<CoverageThresholds> thresholds;
+    MapSetting<std::optional<Pose2>> start;     ///< unset: drawn from each trial's seed
+    MapSetting<double> time_limit_s;            ///< simulated seconds per trial
+    MapSetting<CoverageThresholds> thresholds;  ///< the coverage levels whose metrics are recorded
 
     /// The settings in the form episodeConfigFor takes.
     EpisodeOverrides asOverrides() const;

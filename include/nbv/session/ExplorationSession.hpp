@@ -16,13 +16,13 @@ namespace nbv
 /// the caller sets over the map's defaults.
 struct EpisodeSpec
 {
-    std::string map_path;
+    std::string map_path;  ///< the map, in any format loadWorld() reads
     /// Cell size and height band for formats without their own (MovingAI, HouseExpo, OctoMap).
     WorldLoadOptions load;
-    std::string planner{"overshoot_rrt"};
+    std::string planner{"overshoot_rrt"};  ///< a name from the planner registry
     /// OMPL parameters of the planner, by name.
     std::map<std::string, std::string> parameters;
-    unsigned int seed{1};
+    unsigned int seed{1};  ///< seeds the start (when drawn), the laser and the planner
     /// Start, time limit and thresholds when given; otherwise the map's.
     EpisodeOverrides episode;
     /// A .bt / .ot partial map to start from, or empty.
@@ -46,7 +46,9 @@ public:
     /// Runs the episode to its end; `progress` (optional) is called at every recorded sample.
     EpisodeResult run(const Episode::ProgressCallback &progress = {});
 
+    /// What the session was built from.
     const EpisodeSpec &spec() const { return spec_; }
+    /// The world, as loaded, with its sidecar's defaults.
     const WorldFile &world() const { return world_; }
     /// The episode's configuration: the start, time limit and thresholds it runs with.
     const EpisodeConfig &config() const { return config_; }

@@ -21,19 +21,20 @@ namespace nbv
 /// What a sweep runs: which planners on which maps, how many trials, with which seeds and settings.
 struct SweepOptions
 {
-    std::vector<std::string> maps;
+    std::vector<std::string> maps;  ///< map files, in any format loadWorld() reads
+    /// Planners by registry name.
     std::vector<std::string> planners{"overshoot_rrt", "rh_nbv", "rrt_frontier", "nearest_frontier"};
     /// Per planner name, OMPL parameters by name.
     std::map<std::string, std::map<std::string, std::string>> parameters;
     /// Cell size and height band for formats without their own.
     WorldLoadOptions load;
-    unsigned int trials{20};
+    unsigned int trials{20};  ///< trials per planner and map
     /// Start and thresholds for the maps that do not set them themselves, and the time limit (resolveMapSettings).
     EpisodeOverrides episode;
-    unsigned int base_seed{1};  ///< trial k runs seed base_seed + k
-    unsigned int jobs{0};       ///< parallel trials; 0: one per core
-    unsigned int shard_index{1};  ///< this sweep runs shard K of N (from 1) of the trial list
-    unsigned int shard_count{1};
+    unsigned int base_seed{1};    ///< trial k runs seed base_seed + k
+    unsigned int jobs{0};         ///< parallel trials; 0: one per core
+    unsigned int shard_index{1};  ///< this sweep runs shard K (from 1) ...
+    unsigned int shard_count{1};  ///< ... of N of the trial list
     /// Skip a map that cannot be loaded or set up, instead of stopping the sweep there.
     bool keep_going{false};
     /// Compute the full-knowledge reference route of every trial's start (TrialReferences) and log it.
@@ -43,9 +44,9 @@ struct SweepOptions
 /// One map of the sweep, loaded once for all its trials.
 struct SweepMap
 {
-    std::string path;
-    WorldFile world;
-    MapEpisodeSettings settings;
+    std::string path;             ///< the file, as the options name it
+    WorldFile world;              ///< the world, loaded once
+    MapEpisodeSettings settings;  ///< the start, time limit and thresholds of its trials, and their sources
     /// The configuration with the base seed: its time limit, thresholds and laser go into the map's log.
     EpisodeConfig config;
 };
@@ -53,27 +54,28 @@ struct SweepMap
 /// One episode of the sweep and, once it ran, what it measured or why it failed.
 struct Trial
 {
-    std::size_t map;
-    std::size_t planner;
-    unsigned int seed;
-    std::optional<EpisodeResult> result;
-    std::string error;
+    std::size_t map;                      ///< index into the sweep's maps
+    std::size_t planner;                  ///< index into SweepOptions::planners
+    unsigned int seed;                    ///< the episode's seed
+    std::optional<EpisodeResult> result;  ///< what it measured, once it ran
+    std::string error;                    ///< why it failed, when it did
 };
 
 /// What the sweep as a whole puts into every map's log.
 struct SweepRecord
 {
-    std::string command_line;
-    std::vector<std::map<std::string, std::string>> parameter_values;  // per planner
-    std::vector<Trial> trials;
-    double total_s{0.0};
-    TrialReferences references;
+    std::string command_line;  ///< how the sweep was started, for the log's setup line
+    /// Per planner, its parameter values (defaults and the given ones).
+    std::vector<std::map<std::string, std::string>> parameter_values;
+    std::vector<Trial> trials;   ///< this shard's trials
+    double total_s{0.0};         ///< wall time of the whole sweep (s)
+    TrialReferences references;  ///< the reference routes of the trials' starts
 };
 
 /// The maps a sweep's trials run on, and why each of the others was skipped.
 struct SweepMaps
 {
-    std::vector<SweepMap> maps;
+    std::vector<SweepMap> maps;          ///< the maps that loaded
     std::vector<std::size_t> positions;  ///< each loaded map's place in SweepOptions::maps
     std::vector<std::string> skipped;    ///< the reason for each skipped map, naming it
 };
@@ -82,13 +84,14 @@ struct SweepMaps
 /// thread while runTrials() works.
 struct SweepProgress
 {
-    std::size_t trial_count{0};
-    std::uint64_t work_total{0};
-    std::atomic<std::size_t> trials_done{0};
-    std::atomic<std::uint64_t> work_done{0};
+    std::size_t trial_count{0};               ///< trials in the sweep
+    std::uint64_t work_total{0};              ///< their estimated work, in arbitrary units
+    std::atomic<std::size_t> trials_done{0};  ///< trials finished
+    std::atomic<std::uint64_t> work_done{0};  ///< the estimated work of the finished trials
 
     /// The share of the estimated work done, in [0, 1].
     double share() const;
+    /// Whether every trial finished.
     bool done() const { return trials_done >= trial_count; }
 };
 
@@ -105,8 +108,7 @@ SweepMaps loadSweepMaps(const SweepOptions &options,
 
 /// Every planner with its parameters is built once, so a bad name or value fails before any trial runs; returns
 /// each planner's parameter values (defaults and the given ones) for the log. Throws std::invalid_argument.
-std::vector<std::map<std::string, std::string>> checkPlanners(const SweepOptions &options,
-                                                              const EpisodeConfig &config);
+std::vector<std::map<std::string, std::string>> checkPlanners(const SweepOptions &options, const EpisodeConfig &config);
 
 /// Trials k = 0 .. N-1 of every planner on every loaded map, seeded base + k; of a shard, only its share. A trial's
 /// shard follows from its map's place in the options' list (`map_positions`, per loaded map), not from which maps

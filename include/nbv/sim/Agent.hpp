@@ -20,17 +20,17 @@ struct AgentRecord
     double path_length_m{0.0};  ///< distance driven (m)
     /// Wall time spent inside its planner: its decisions and its work between them (s).
     double computation_s{0.0};
-    int decisions{0};                ///< planner queries
-    int failed_goals{0};             ///< goals navigation gave up on
-    std::vector<Pose2> trajectory;   ///< the pose every control period, the start first
-    std::vector<Position> goals;     ///< every goal its planner chose, in order
+    int decisions{0};               ///< planner queries
+    int failed_goals{0};            ///< goals navigation gave up on
+    std::vector<Pose2> trajectory;  ///< the pose every control period, the start first
+    std::vector<Position> goals;    ///< every goal its planner chose, in order
 };
 
 /// How and why an episode ends, when one of its agents ends it.
 struct EpisodeEnd
 {
-    EpisodeOutcome outcome{EpisodeOutcome::TimeLimit};
-    std::string message;
+    EpisodeOutcome outcome{EpisodeOutcome::TimeLimit};  ///< how it ends
+    std::string message;                                ///< why, in words (the planner's or the collision's)
 };
 
 /// One robot of an episode: its body, its laser, its navigation on the episode's map, and what it keeps of its

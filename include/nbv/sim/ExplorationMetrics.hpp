@@ -64,7 +64,7 @@ void forEachCellAlongRays(const World &world, const Position &origin_m, double f
 template <typename Visitor>
 void forEachVisibleCell(const World &world, const Position &origin_m, const ObservabilityModel &model, Visitor &&visit)
 {
-    forEachCellAlongRays(world, origin_m, 0.0, 2.0 * M_PI / model.ray_count, model.ray_count, model.sensor_range_m,
+    forEachCellAlongRays(world, origin_m, 0.0, 2.0 * kPi / model.ray_count, model.ray_count, model.sensor_range_m,
                          std::forward<Visitor>(visit));
 }
 

@@ -67,10 +67,10 @@ double shareInCell(const Eigen::Vector2d &start, const Eigen::Vector2d &way, con
 /// An angle in [0, 2 pi).
 double wrapToTurn(double angle_rad)
 {
-    double wrapped = std::fmod(angle_rad, 2.0 * M_PI);
+    double wrapped = std::fmod(angle_rad, 2.0 * nbv::kPi);
     if (wrapped < 0.0)
-        wrapped += 2.0 * M_PI;
-    return wrapped < 2.0 * M_PI ? wrapped : 0.0;
+        wrapped += 2.0 * nbv::kPi;
+    return wrapped < 2.0 * nbv::kPi ? wrapped : 0.0;
 }
 
 /// Adds the fractions (0 to 1) of an arc, from `start_rad` through the signed `sweep_rad`, at which it passes the
@@ -79,7 +79,7 @@ void addPassages(double angle_rad, double start_rad, double sweep_rad, std::vect
 {
     const double span = std::abs(sweep_rad);
     for (double along = wrapToTurn(std::copysign(1.0, sweep_rad) * (angle_rad - start_rad)); along < span;
-         along += 2.0 * M_PI)
+         along += 2.0 * nbv::kPi)
         if (along > 0.0)
             fractions.push_back(along / span);
 }
@@ -102,7 +102,7 @@ std::vector<double> gridCrossings(const nbv::GridGeometry &grid, const nbv::Posi
             // A vertical line x = X meets the circle where cos(angle) = offset, a horizontal one where sin does.
             const double angle = axis == 0 ? std::acos(offset) : std::asin(offset);
             addPassages(angle, start_rad, sweep_rad, fractions);
-            addPassages(axis == 0 ? -angle : M_PI - angle, start_rad, sweep_rad, fractions);
+            addPassages(axis == 0 ? -angle : nbv::kPi - angle, start_rad, sweep_rad, fractions);
         }
     }
     std::sort(fractions.begin(), fractions.end());
@@ -226,7 +226,7 @@ double ExplorationGainObjective::cellGain(const nbv::Position &position_m) const
     {
         // Uniform in the disk: the radius goes with the square root of a uniform variable.
         const double radius = params_.radius_m * std::sqrt(nextUnit(state));
-        const double angle = 2.0 * M_PI * nextUnit(state);
+        const double angle = 2.0 * nbv::kPi * nextUnit(state);
         gain += cellWeight(map_->probabilityAt(position_m + radius * nbv::Position(std::cos(angle), std::sin(angle))));
     }
     return gain;

@@ -81,7 +81,7 @@ void FrontierGoal::sampleGoal(ob::State *state) const
     if (candidates.empty())
         throw std::logic_error("FrontierGoal::sampleGoal: no valid state lies at a frontier (check maxSampleCount)");
     const auto index = static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(candidates.size()) - 1));
-    position_.set(state, candidates[index], rng_.uniformReal(-M_PI, M_PI));
+    position_.set(state, candidates[index], rng_.uniformReal(-nbv::kPi, nbv::kPi));
 }
 
 unsigned int FrontierGoal::maxSampleCount() const

@@ -83,7 +83,7 @@ nbv::Position CurvePiece::centre() const
 
 double CurvePiece::centreAngle() const
 {
-    return heading_rad - turn * M_PI / 2.0;
+    return heading_rad - turn * nbv::kPi / 2.0;
 }
 
 MotionCurve::MotionCurve(const ob::StateSpacePtr &space) : space_(space), position_(space), kind_(Kind::Straight)

@@ -57,9 +57,9 @@ void StatePosition::set(ob::State *state, const nbv::Position &position_m, doubl
         auto *se2 = state->as<ob::SE2StateSpace::StateType>();
         se2->setXY(position_m.x(), position_m.y());
         // OMPL's SO2 holds [-pi, pi): atan2 may return pi itself.
-        double yaw = std::remainder(yaw_rad, 2.0 * M_PI);
-        if (yaw >= M_PI)
-            yaw -= 2.0 * M_PI;
+        double yaw = std::remainder(yaw_rad, 2.0 * nbv::kPi);
+        if (yaw >= nbv::kPi)
+            yaw -= 2.0 * nbv::kPi;
         se2->setYaw(yaw);
         return;
     }

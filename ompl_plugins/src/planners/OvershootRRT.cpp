@@ -114,7 +114,7 @@ bool OvershootRRT::sampleKnown(ob::State *out)
         const nbv::Position sample(rng_.uniformReal(low.x(), high.x()), rng_.uniformReal(low.y(), high.y()));
         if (map_->stateAt(sample) == nbv::CellState::Unknown)
             continue;
-        statePosition_.set(out, sample, rng_.uniformReal(-M_PI, M_PI));
+        statePosition_.set(out, sample, rng_.uniformReal(-nbv::kPi, nbv::kPi));
         return true;
     }
     return false;

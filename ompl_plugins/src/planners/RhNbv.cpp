@@ -74,7 +74,7 @@ void RhNbv::setSensorRange(double range_m)
 void RhNbv::setSensorFieldOfView(double degrees)
 {
     kSensorFovDegParam.require(degrees);
-    gain_params_.field_of_view_rad = degrees * M_PI / 180.0;
+    gain_params_.field_of_view_rad = degrees * nbv::kPi / 180.0;
 }
 
 void RhNbv::setUnknownWeight(double weight)
@@ -171,7 +171,7 @@ bool RhNbv::sample(ob::State *out, const nbv::Position &center)
         high = high.cwiseMin(center + nbv::Position::Constant(0.5 * sample_box_m_));
     }
     statePosition_.set(out, nbv::Position(rng_.uniformReal(low.x(), high.x()), rng_.uniformReal(low.y(), high.y())),
-                       rng_.uniformReal(-M_PI, M_PI));
+                       rng_.uniformReal(-nbv::kPi, nbv::kPi));
     return true;
 }
 

@@ -70,7 +70,7 @@ public:
     ///@{
     /// Field of view of the gain's sensor (degrees).
     void setSensorFieldOfView(double degrees);
-    double getSensorFieldOfView() const { return gain_params_.field_of_view_rad * 180.0 / M_PI; }
+    double getSensorFieldOfView() const { return gain_params_.field_of_view_rad * 180.0 / nbv::kPi; }
     ///@}
     ///@{
     /// Weight of an unknown cell in the gain. nbvplanner: 1.
