@@ -13,7 +13,7 @@ install(TARGETS nbv_explore nbv_benchmark nbv_reference_route RUNTIME DESTINATIO
 install(DIRECTORY include/nbv ompl_plugins/include/nbv_ompl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY maps/ DESTINATION ${NBV_INSTALL_MAPS_DIR})
 install(PROGRAMS scripts/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/nbv_explore/scripts)
-install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md")
 
 install(EXPORT nbv_exploreTargets NAMESPACE nbv_explore:: DESTINATION ${NBV_INSTALL_CMAKE_DIR})

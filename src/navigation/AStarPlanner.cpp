@@ -23,7 +23,7 @@ double octileDistance(const Index &a, const Index &b)
 {
     const double dx = std::abs(a.x() - b.x());
     const double dy = std::abs(a.y() - b.y());
-    return std::max(dx, dy) + (M_SQRT2 - 1.0) * std::min(dx, dy);
+    return std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy);
 }
 
 }  // namespace
@@ -66,11 +66,7 @@ AStarPlanner::AStarPlanner(const OccupancyMap &map, const ClearanceMap &clearanc
         throw std::invalid_argument("the clearance field's range (" + std::to_string(clearance.maxDistance()) +
                                     " m) must exceed the footprint's path clearance (" +
                                     std::to_string(footprint.pathClearance()) + " m: the robot radius plus 4 cm)");
-    const std::size_t cells = map.geometry().cellCount();
-    cost_to_come_.resize(cells);
-    parent_.resize(cells);
-    stamp_.assign(cells, 0);
-    closed_.resize(cells);
+    search_.resize(map.geometry().cellCount());
 }
 
 bool AStarPlanner::isTraversable(const Index &cell) const
@@ -102,20 +98,11 @@ std::optional<std::vector<Position>> AStarPlanner::plan(const Position &start_m,
     search.escape_cells = config_.escape_radius_m / grid.resolution();
     search.escape_clearance = std::min(
         footprint_.pathClearance(), std::max(footprint_.escapeClearance(), clearance_.clearance(search.start) - 1e-3));
-    beginSearch();
+    search_.begin();
     const std::int32_t reached = expand(search);
     if (reached < 0)
         return std::nullopt;
     return tracePath(search, reached);
-}
-
-void AStarPlanner::beginSearch() const
-{
-    if (++search_id_ == 0)
-    {
-        std::fill(stamp_.begin(), stamp_.end(), 0);
-        search_id_ = 1;
-    }
 }
 
 std::int32_t AStarPlanner::expand(const Search &search) const
@@ -123,18 +110,14 @@ std::int32_t AStarPlanner::expand(const Search &search) const
     const GridGeometry &grid = map_.geometry();
     std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open;
     const auto start_linear = static_cast<std::int32_t>(grid.linear(search.start));
-    stamp_[start_linear] = search_id_;
-    cost_to_come_[start_linear] = 0.f;
-    parent_[start_linear] = -1;
-    closed_[start_linear] = 0;
+    search_.reach(static_cast<std::size_t>(start_linear), 0.f, GridSearch::kNoParent);
     open.push({search.heuristic(search.start), start_linear});
     while (!open.empty())
     {
         const OpenEntry entry = open.top();
         open.pop();
-        if (closed_[entry.cell])
+        if (!search_.settle(static_cast<std::size_t>(entry.cell)))
             continue;
-        closed_[entry.cell] = 1;
         const Index cell = grid.indexOfLinear(static_cast<std::size_t>(entry.cell));
         if ((cell - search.goal).cast<double>().norm() <= search.tolerance_cells)
             return entry.cell;
@@ -157,24 +140,18 @@ void AStarPlanner::relax(const Search &search, const Index &cell, std::int32_t c
                              !search.passable(*this, Index(cell.x(), cell.y() + step.y()))))
         return;
     const auto next_linear = static_cast<std::int32_t>(grid.linear(next));
-    const float step_cost = static_cast<float>((isDiagonal(step) ? M_SQRT2 : 1.0) * stepPenalty(next));
-    const float candidate = cost_to_come_[cell_linear] + step_cost;
-    if (stamp_[next_linear] == search_id_ && (closed_[next_linear] || candidate >= cost_to_come_[next_linear]))
-        return;
-    stamp_[next_linear] = search_id_;
-    closed_[next_linear] = 0;
-    cost_to_come_[next_linear] = candidate;
-    parent_[next_linear] = cell_linear;
-    open.push({candidate + search.heuristic(next), next_linear});
+    const float step_cost = static_cast<float>((isDiagonal(step) ? kSqrt2 : 1.0) * stepPenalty(next));
+    const float candidate = search_.cost(static_cast<std::size_t>(cell_linear)) + step_cost;
+    if (search_.improve(static_cast<std::size_t>(next_linear), candidate, cell_linear))
+        open.push({candidate + search.heuristic(next), next_linear});
 }
 
 std::vector<Position> AStarPlanner::tracePath(const Search &search, std::int32_t reached) const
 {
     const GridGeometry &grid = map_.geometry();
     std::vector<Position> path;
-    for (std::int32_t cell = reached; cell >= 0; cell = parent_[cell])
-        path.push_back(grid.centerOf(grid.indexOfLinear(static_cast<std::size_t>(cell))));
-    std::reverse(path.begin(), path.end());
+    for (const std::size_t cell : search_.pathTo(static_cast<std::size_t>(reached)))
+        path.push_back(grid.centerOf(grid.indexOfLinear(cell)));
     path.front() = search.start_m;
     if (search.goal_passable && path.size() > 1)
         path.back() = search.goal_m;

@@ -25,7 +25,7 @@ float octileCells(const Index &a, const Index &b)
 {
     const int dx = std::abs(a.x() - b.x());
     const int dy = std::abs(a.y() - b.y());
-    return static_cast<float>(std::max(dx, dy) + (M_SQRT2 - 1.0) * std::min(dx, dy));
+    return static_cast<float>(std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
 }
 
 }  // namespace
@@ -33,12 +33,8 @@ float octileCells(const Index &a, const Index &b)
 LatticePaths::LatticePaths(const GridGeometry &grid, const std::vector<std::uint8_t> &passable)
   : grid_(grid)
   , passable_(passable)
-  , cost_cells_(grid.cellCount())
-  , parent_(grid.cellCount())
   , row_(grid.width())
-  , stamp_(grid.cellCount(), 0)
-  , closed_(grid.cellCount())
-  , target_stamp_(grid.cellCount(), 0)
+  , search_(grid.cellCount())
 {
     for (int x = 0; x < grid.width(); ++x)
         passable_[grid.linear(Index(x, 0))] = passable_[grid.linear(Index(x, grid.height() - 1))] = 0;
@@ -48,16 +44,8 @@ LatticePaths::LatticePaths(const GridGeometry &grid, const std::vector<std::uint
 
 void LatticePaths::beginSearch(std::size_t source) const
 {
-    if (++search_id_ == 0)
-    {
-        std::fill(stamp_.begin(), stamp_.end(), 0);
-        std::fill(target_stamp_.begin(), target_stamp_.end(), 0);
-        search_id_ = 1;
-    }
-    stamp_[source] = search_id_;
-    cost_cells_[source] = 0.f;
-    parent_[source] = -1;
-    closed_[source] = 0;
+    search_.begin();
+    search_.reach(source, 0.f, GridSearch::kNoParent);
 }
 
 template <typename Reached>
@@ -74,19 +62,12 @@ void LatticePaths::forEachStep(std::size_t current, Reached &&reached) const
             reached(current + step, 1.f);
     for (const auto &step : diagonal)
         if (passable(current + step[0]) && passable(current + step[1]) && passable(current + step[2]))
-            reached(current + step[0], static_cast<float>(M_SQRT2));
+            reached(current + step[0], static_cast<float>(kSqrt2));
 }
 
 inline bool LatticePaths::improve(std::size_t current, std::size_t next, float step_cells) const
 {
-    const float candidate = cost_cells_[current] + step_cells;
-    if (stamp_[next] == search_id_ && (closed_[next] || candidate >= cost_cells_[next]))
-        return false;
-    stamp_[next] = search_id_;
-    closed_[next] = 0;
-    cost_cells_[next] = candidate;
-    parent_[next] = static_cast<std::int64_t>(current);
-    return true;
+    return search_.improve(next, search_.cost(current) + step_cells, static_cast<std::int64_t>(current));
 }
 
 std::int64_t LatticePaths::searchTowards(std::size_t source, std::size_t goal) const
@@ -100,16 +81,15 @@ std::int64_t LatticePaths::searchTowards(std::size_t source, std::size_t goal) c
     {
         const std::size_t current = open.top().cell;
         open.pop();
-        if (closed_[current])
+        if (!search_.settle(current))
             continue;
-        closed_[current] = 1;
         if (current == goal)
             return static_cast<std::int64_t>(current);
         forEachStep(current,
                     [&](std::size_t next, float step_cells)
                     {
                         if (improve(current, next, step_cells))
-                            open.push({cost_cells_[next] + heuristic(next), static_cast<std::uint32_t>(next)});
+                            open.push({search_.cost(next) + heuristic(next), static_cast<std::uint32_t>(next)});
                     });
     }
     return -1;
@@ -128,17 +108,17 @@ void LatticePaths::settleUntil(std::size_t source, std::size_t targets) const
         for (std::size_t k = 0; k < cells.size() && targets > 0; ++k)
         {
             const std::size_t current = cells[k];
-            if (closed_[current] || static_cast<std::size_t>(cost_cells_[current]) != bucket)
+            if (search_.settled(current) || static_cast<std::size_t>(search_.cost(current)) != bucket)
                 continue;  // settled already, or a stale entry of a cell that got cheaper since
-            closed_[current] = 1;
-            if (target_stamp_[current] == search_id_)
+            search_.settle(current);
+            if (search_.marked(current))
                 --targets;
             forEachStep(current,
                         [&](std::size_t next, float step_cells)
                         {
                             if (!improve(current, next, step_cells))
                                 return;
-                            buckets[static_cast<std::size_t>(cost_cells_[next]) % 3].push_back(
+                            buckets[static_cast<std::size_t>(search_.cost(next)) % 3].push_back(
                                 static_cast<std::uint32_t>(next));
                             ++pending;
                         });
@@ -153,28 +133,23 @@ std::vector<double> LatticePaths::distancesTo(std::size_t source, const std::vec
     beginSearch(source);
     std::size_t distinct = 0;
     for (const std::size_t target : targets)
-        if (target_stamp_[target] != search_id_ && (passable(target) || target == source))
-        {
-            target_stamp_[target] = search_id_;
+        if ((passable(target) || target == source) && search_.mark(target))
             ++distinct;
-        }
     settleUntil(source, distinct);
     std::vector<double> distances;
     distances.reserve(targets.size());
     for (const std::size_t target : targets)
-        distances.push_back(stamp_[target] == search_id_ && closed_[target] ? cost_cells_[target] * grid_.resolution()
-                                                                            : std::numeric_limits<double>::infinity());
+        distances.push_back(search_.settled(target) ? search_.cost(target) * grid_.resolution()
+                                                    : std::numeric_limits<double>::infinity());
     return distances;
 }
 
 std::vector<std::size_t> LatticePaths::path(std::size_t source, std::size_t target) const
 {
     const std::int64_t reached = searchTowards(source, target);
-    std::vector<std::size_t> cells;
-    for (std::int64_t cell = reached; cell >= 0; cell = parent_[cell])
-        cells.push_back(static_cast<std::size_t>(cell));
-    std::reverse(cells.begin(), cells.end());
-    return cells;
+    if (reached < 0)
+        return {};
+    return search_.pathTo(static_cast<std::size_t>(reached));
 }
 
 bool LatticePaths::segmentIsPassable(const Position &from_m, const Position &to_m) const

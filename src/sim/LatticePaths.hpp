@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "nbv/common/GridGeometry.hpp"
+#include "nbv/common/GridSearch.hpp"
 
 namespace nbv
 {
@@ -29,7 +30,7 @@ public:
     std::vector<Position> straightened(const std::vector<std::size_t> &cells) const;
 
 private:
-    /// Starts a search from `source`: a fresh id for the buffers' stamps.
+    /// Starts a search from `source`.
     void beginSearch(std::size_t source) const;
     /// Calls `reached(next, step_cells)` for every passable neighbour a step from `current` may go to.
     template <typename Reached>
@@ -38,20 +39,16 @@ private:
     bool improve(std::size_t current, std::size_t next, float step_cells) const;
     /// A* to `goal`; the goal's cell, or -1 when it cannot be reached.
     std::int64_t searchTowards(std::size_t source, std::size_t goal) const;
-    /// Dijkstra from the search's source until `targets` cells marked in target_stamp_ with its id are settled.
+    /// Dijkstra from the search's source until `targets` cells marked in the search are settled.
     void settleUntil(std::size_t source, std::size_t targets) const;
     bool segmentIsPassable(const Position &from_m, const Position &to_m) const;
     bool passable(std::size_t cell) const { return passable_[cell] != 0; }
 
     const GridGeometry &grid_;
     std::vector<std::uint8_t> passable_;
-    mutable std::vector<float> cost_cells_;
-    mutable std::vector<std::int64_t> parent_;
     std::ptrdiff_t row_{0};  // the linear step from a cell to the one above it
-    mutable std::vector<std::uint32_t> stamp_;
-    mutable std::vector<std::uint8_t> closed_;
-    mutable std::vector<std::uint32_t> target_stamp_;  // the cells a Dijkstra search waits for
-    mutable std::uint32_t search_id_{0};
+    // Costs in cells; a Dijkstra search marks the cells it waits for.
+    mutable GridSearch search_;
 };
 
 }  // namespace nbv

@@ -59,7 +59,7 @@ void World::computeCellFreeRadii()
             const std::size_t cell = geometry_.linear(Index(column, row));
             const int cells_to_edge =
                 std::min({column, row, geometry_.width() - 1 - column, geometry_.height() - 1 - row});
-            const double to_wall = wall_distance_m_[cell] - M_SQRT2 * resolution;
+            const double to_wall = wall_distance_m_[cell] - kSqrt2 * resolution;
             cell_free_radius_m_[cell] =
                 walls_[cell] ? kWallMark
                              : static_cast<float>(std::max(0.0, std::min(to_wall, cells_to_edge * resolution)));
@@ -73,7 +73,7 @@ double World::freeRadius(const Position &point_m) const
         return 0.0;
     // From any point of this cell to any point of the nearest wall cell is at least the distance between their
     // centres less two half diagonals; the world ends at the grid's edge.
-    const double to_wall = wall_distance_m_[geometry_.linear(cell)] - M_SQRT2 * geometry_.resolution();
+    const double to_wall = wall_distance_m_[geometry_.linear(cell)] - kSqrt2 * geometry_.resolution();
     const Position low = point_m - geometry_.minCorner();
     const Position high = geometry_.maxCorner() - point_m;
     return std::max(0.0, std::min({to_wall, low.minCoeff(), high.minCoeff()}));

@@ -56,7 +56,7 @@ TEST(World, CastsRaysExactlyAgainstSquareCells)
     EXPECT_NEAR(world.castRay(Position(2.5, 2.5), 0.0, 20.0), 6.5, 1e-12);
     EXPECT_NEAR(world.castRay(Position(2.5, 2.5), nbv::kPi / 2.0, 20.0), 1.5, 1e-12);
     EXPECT_NEAR(world.castRay(Position(2.5, 2.5), nbv::kPi, 20.0), 1.5, 1e-12);
-    EXPECT_NEAR(world.castRay(Position(2.5, 2.5), nbv::kPi / 4.0, 20.0), 1.5 * M_SQRT2, 1e-12);
+    EXPECT_NEAR(world.castRay(Position(2.5, 2.5), nbv::kPi / 4.0, 20.0), 1.5 * nbv::kSqrt2, 1e-12);
     EXPECT_TRUE(std::isinf(world.castRay(Position(2.5, 2.5), 0.0, 6.0)));
 }
 

@@ -6,6 +6,8 @@ namespace nbv
 {
 /// pi, as M_PI (which standard C++ does not promise) spells it.
 inline constexpr double kPi = 3.14159265358979323846;
+/// The square root of 2, the length of a diagonal step on a grid of unit cells (as M_SQRT2 spells it).
+inline constexpr double kSqrt2 = 1.41421356237309504880;
 
 /// A point in the world frame, metres.
 using Position = Eigen::Vector2d;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "nbv/common/Footprint.hpp"
+#include "nbv/common/GridSearch.hpp"
 #include "nbv/map/ClearanceMap.hpp"
 #include "nbv/map/OccupancyMap.hpp"
 
@@ -49,8 +50,6 @@ private:
     /// What one search needs besides the buffers: its ends, the goal tolerance and the escape allowance.
     struct Search;
     double stepPenalty(const Index &cell) const;
-    /// Opens a new search: a fresh id for the buffers' stamps.
-    void beginSearch() const;
     /// Runs the search; the reached cell (linear index), or -1.
     std::int32_t expand(const Search &search) const;
     /// Relaxes the step from `cell` to its neighbour `cell + step` (the open list gets the neighbour if it improved).
@@ -64,12 +63,8 @@ private:
     const ClearanceMap &clearance_;
     Footprint footprint_;
     AStarConfig config_;
-    // Search buffers reused between calls; a cell's entries are valid when its stamp equals the search id.
-    mutable std::vector<float> cost_to_come_;
-    mutable std::vector<std::int32_t> parent_;
-    mutable std::vector<std::uint32_t> stamp_;
-    mutable std::vector<std::uint8_t> closed_;
-    mutable std::uint32_t search_id_{0};
+    // The search's bookkeeping, reused between calls.
+    mutable GridSearch search_;
 };
 
 }  // namespace nbv

@@ -111,21 +111,14 @@ void LatticeRoute::forget()
     if (class_.size() != cells)
     {
         class_.assign(cells, kUnclassified);
-        distance_m_.assign(cells, std::numeric_limits<float>::infinity());
-        parent_.assign(cells, kNoParent);
         yaw_rad_.assign(cells, 0.f);
-        settled_.assign(cells, 0);
+        search_.resize(cells);
         touched_.clear();
-        return;
     }
     for (std::size_t cell : touched_)
-    {
         class_[cell] = kUnclassified;
-        distance_m_[cell] = std::numeric_limits<float>::infinity();
-        parent_[cell] = kNoParent;
-        settled_[cell] = 0;
-    }
     touched_.clear();
+    search_.begin();
 }
 
 std::optional<og::PathGeometric> LatticeRoute::route(const ob::State *start, const nbv::Position &aim_m,
@@ -156,14 +149,13 @@ std::optional<og::PathGeometric> LatticeRoute::route(const ob::State *start, con
         const std::size_t to = grid.linear(next);
         const nbv::Position step = grid.centerOf(next) - position_.position(from_position);
         const float distance = from_distance + static_cast<float>(step.norm());
-        if (settled_[to] || distance >= distance_m_[to])
+        if (!search_.wouldImprove(to, distance))
             return;
         const double yaw = std::atan2(step.y(), step.x());
         setCellState(to_state, to, yaw);
         if (!acceptStep(from, from_position, to, to_state))
             return;
-        distance_m_[to] = distance;
-        parent_[to] = from == kFromStart ? kStartParent : static_cast<std::int32_t>(from);
+        search_.reach(to, distance, from == kFromStart ? nbv::GridSearch::kNoParent : static_cast<std::int64_t>(from));
         yaw_rad_[to] = static_cast<float>(yaw);
         open.emplace(distance + guide(to), to);
     };
@@ -178,9 +170,8 @@ std::optional<og::PathGeometric> LatticeRoute::route(const ob::State *start, con
     {
         const std::size_t cell = open.top().second;
         open.pop();
-        if (settled_[cell])
+        if (!search_.settle(cell))
             continue;
-        settled_[cell] = 1;
         if (++settled % kCellsPerTerminationCheck == 0 && ptc)
         {
             stopped_ = true;
@@ -194,7 +185,7 @@ std::optional<og::PathGeometric> LatticeRoute::route(const ob::State *start, con
         }
         setCellState(from_state, cell, yaw_rad_[cell]);
         for (const nbv::Index &step : nbv::kEightNeighbours)
-            relax(cell, from_state, distance_m_[cell], index + step);
+            relax(cell, from_state, search_.cost(cell), index + step);
     }
     si_->freeState(from_state);
     si_->freeState(to_state);
@@ -202,7 +193,9 @@ std::optional<og::PathGeometric> LatticeRoute::route(const ob::State *start, con
     {
         // Every cell the start reaches is settled: later searches from it for targets among none of these would
         // only repeat this one.
-        reached_ = settled_;
+        reached_.assign(search_.cellCount(), 0);
+        for (std::size_t cell = 0; cell < reached_.size(); ++cell)
+            reached_[cell] = search_.settled(cell) ? 1 : 0;
         reach_known_ = true;
     }
     if (!found)
@@ -212,10 +205,7 @@ std::optional<og::PathGeometric> LatticeRoute::route(const ob::State *start, con
 
 og::PathGeometric LatticeRoute::pathTo(std::size_t cell) const
 {
-    std::vector<std::size_t> cells;
-    for (std::int32_t at = static_cast<std::int32_t>(cell); at != kStartParent; at = parent_[at])
-        cells.push_back(static_cast<std::size_t>(at));
-    std::reverse(cells.begin(), cells.end());
+    const std::vector<std::size_t> cells = search_.pathTo(cell);
     if (fast_)
         return shortcut(cells);
     // Curved motions or a host's checker: the states exactly as the search checked them.

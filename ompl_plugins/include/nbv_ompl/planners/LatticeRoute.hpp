@@ -10,6 +10,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include "nbv/common/GridSearch.hpp"
 #include "nbv/map/FootprintChecker.hpp"
 #include "nbv/map/OccupancyMap.hpp"
 #include "nbv_ompl/base/StatePosition.hpp"
@@ -77,9 +78,6 @@ private:
     ompl::geometric::PathGeometric pathTo(std::size_t cell) const;
     ompl::geometric::PathGeometric shortcut(const std::vector<std::size_t> &cells) const;
 
-    static constexpr std::int32_t kNoParent = -1;
-    static constexpr std::int32_t kStartParent = -2;
-
     ompl::base::SpaceInformationPtr si_;
     const nbv::OccupancyMap &map_;
     StatePosition position_;
@@ -88,13 +86,13 @@ private:
     std::unique_ptr<nbv::FootprintChecker> grown_footprint_;
     ompl::base::State *start_{nullptr};
     bool stopped_{false};
-    // Per cell, for the cells the last search touched (touched_ lists them, to reset them).
+    // Distances (m), parents and settled cells of the last search; a cell reached from the start state has no parent.
+    nbv::GridSearch search_;
+    // Per cell, the class the last search gave it (touched_ lists the classified cells, to reset them), and the
+    // heading with which it was reached.
     std::vector<std::uint8_t> class_;
-    std::vector<float> distance_m_;
-    std::vector<std::int32_t> parent_;
-    std::vector<float> yaw_rad_;
-    std::vector<std::uint8_t> settled_;
     std::vector<std::size_t> touched_;
+    std::vector<float> yaw_rad_;
     // The cells a search from start_ settled when it ran out of cells: all that start reaches, until forgetMap().
     std::vector<std::uint8_t> reached_;
     bool reach_known_{false};
