@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "nbv/session/EpisodeSetup.hpp"
 #include "nbv/io/MapDefaults.hpp"
 #include "nbv/io/OctoMapWorld.hpp"
+#include "nbv/session/EpisodeSetup.hpp"
 
 namespace nbv_apps
 {

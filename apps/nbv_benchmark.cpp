@@ -4,12 +4,9 @@
 
 #include <unistd.h>
 
-#include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <numeric>
 #include <optional>
 #include <thread>
 
@@ -106,8 +103,8 @@ std::string describeSettings(const nbv::MapEpisodeSettings &settings)
     if (const std::optional<nbv::Pose2> &pose = settings.start.value)
         std::snprintf(start, sizeof start, "start (%.2f, %.2f, %.2f)", pose->x_m, pose->y_m, pose->yaw_rad);
     std::string description = start + fromSource(settings.start.source);
-    description += ", time limit " + nbv::logNumber(settings.time_limit_s.value) + " s" +
-                   fromSource(settings.time_limit_s.source);
+    description +=
+        ", time limit " + nbv::logNumber(settings.time_limit_s.value) + " s" + fromSource(settings.time_limit_s.source);
     const nbv::CoverageThresholds &thresholds = settings.thresholds.value;
     description += ", thresholds ";
     for (std::size_t i = 0; i < thresholds.values.size(); ++i)
@@ -177,11 +174,15 @@ void printReferenceSummary(const nbv_apps::BenchmarkOptions &options, const std:
 int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_line)
 {
     nbv_apps::requireWritableDirectory("--out", options.out_dir);
-    const nbv::SweepMaps sweep_maps = nbv::loadSweepMaps(
-        options, [](const std::string &reason) { std::fprintf(stderr, "nbv_benchmark: skipping map: %s\n", reason.c_str()); });
+    const nbv::SweepMaps sweep_maps =
+        nbv::loadSweepMaps(options, [](const std::string &reason)
+                           { std::fprintf(stderr, "nbv_benchmark: skipping map: %s\n", reason.c_str()); });
     const std::vector<SweepMap> &maps = sweep_maps.maps;
-    SweepRecord sweep{command_line, nbv::checkPlanners(options, maps.front().config),
-                      nbv::trialList(options, sweep_maps.positions), 0.0, {}};
+    SweepRecord sweep{command_line,
+                      nbv::checkPlanners(options, maps.front().config),
+                      nbv::trialList(options, sweep_maps.positions),
+                      0.0,
+                      {}};
     const unsigned int jobs = nbv::workerCount(options);
     if (options.reference)
         nbv::computeReferences(maps, sweep.trials, jobs, sweep.references);
@@ -226,8 +227,7 @@ int main(int argc, char **argv)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     try
     {
-        const nbv_apps::BenchmarkOptions options =
-            nbv_apps::parseBenchmarkOptions(argc, argv, nbv::defaultMapPath());
+        const nbv_apps::BenchmarkOptions options = nbv_apps::parseBenchmarkOptions(argc, argv, nbv::defaultMapPath());
         if (options.help)
         {
             std::cout << nbv_apps::benchmarkUsage(nbv::defaultMapPath());

@@ -3,15 +3,14 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
+#include <filesystem>
 #include <iostream>
-#include <sstream>
 
-#include "nbv/session/BundledMaps.hpp"
-#include "nbv/session/EpisodeSetup.hpp"
 #include "OptionParsing.hpp"
 #include "nbv/io/WorldLoader.hpp"
-#include "nbv/report/MapRenderer.hpp"
+#include "nbv/report/ReferenceRouteOutput.hpp"
+#include "nbv/session/BundledMaps.hpp"
+#include "nbv/session/EpisodeSetup.hpp"
 #include "nbv/sim/ReferenceRoute.hpp"
 
 namespace
@@ -26,55 +25,6 @@ struct ReferenceOptions
     bool json{false};
 };
 
-/// The reference routes as one JSON object: the map, the start, the observable area, the computation time, and per
-/// share when it is seen, the whole route's length and time, its viewpoints and its path.
-std::string toJson(const std::string &map_path, const nbv::Pose2 &start, const nbv::ReferenceRoutes &reference,
-                   double computation_s)
-{
-    std::ostringstream out;
-    out.precision(10);
-    out << "{\"map\": \"" << map_path << "\", \"start\": [" << start.x_m << ", " << start.y_m << ", " << start.yaw_rad
-        << "], \"observable_area_m2\": " << reference.observable_area_m2 << ", \"computation_s\": " << computation_s
-        << ", \"routes\": [";
-    for (std::size_t r = 0; r < reference.routes.size(); ++r)
-    {
-        const nbv::ReferenceRoute &route = reference.routes[r];
-        out << (r ? ", " : "") << "{\"share\": " << route.share
-            << ", \"reached\": " << (route.reached ? "true" : "false") << ", \"seen_share\": " << route.seen_share
-            << ", \"time_to_share_s\": " << route.time_to_share_s
-            << ", \"path_length_to_share_m\": " << route.path_length_to_share_m
-            << ", \"path_length_m\": " << route.path_length_m << ", \"time_s\": " << route.time()
-            << ", \"drive_time_s\": " << route.drive_time_s << ", \"turn_time_s\": " << route.turn_time_s
-            << ", \"viewpoints\": [";
-        for (std::size_t v = 0; v < route.viewpoints.size(); ++v)
-            out << (v ? ", " : "") << "[" << route.viewpoints[v].x() << ", " << route.viewpoints[v].y() << "]";
-        out << "], \"path\": [";
-        for (std::size_t p = 0; p < route.path.size(); ++p)
-            out << (p ? ", " : "") << "[" << route.path[p].x() << ", " << route.path[p].y() << "]";
-        out << "], \"looks_around\": " << (route.looks_around ? "true" : "false")
-            << ", \"next_best_view\": " << (route.next_best_view ? "true" : "false") << "}";
-    }
-    out << "]}";
-    return out.str();
-}
-
-void writeOutputs(const ReferenceOptions &options, const nbv::World &world, const std::string &name,
-                  const std::string &json, const nbv::ReferenceRoutes &reference)
-{
-    nbv_apps::requireWritableDirectory("--out", options.out_dir);
-    std::ofstream(options.out_dir + "/reference.json") << json << "\n";
-    for (const nbv::ReferenceRoute &route : reference.routes)
-    {
-        char title[160];
-        std::snprintf(title, sizeof title, "%s: reference route to %g %%: seen after %.1f m, %.0f s (%zu viewpoints)",
-                      name.c_str(), route.share * 100.0, route.path_length_to_share_m, route.time_to_share_s,
-                      route.viewpoints.size());
-        char file[64];
-        std::snprintf(file, sizeof file, "/route_%g.png", route.share * 100.0);
-        nbv::renderReferenceRoute(world, route, title).writePng(options.out_dir + file);
-    }
-}
-
 int run(const ReferenceOptions &options)
 {
     const nbv::WorldFile world = nbv::loadWorld(options.map_path, options.load);
@@ -86,9 +36,13 @@ int run(const ReferenceOptions &options)
     const nbv::ReferenceRoutes reference =
         nbv::computeReferenceRoutes(world.world, config.start, nbv::referenceRouteConfigFor(config));
     const double computation_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    const std::string json = toJson(options.map_path, config.start, reference, computation_s);
+    const std::string json = nbv::referenceRoutesJson(options.map_path, config.start, reference, computation_s);
     if (!options.out_dir.empty())
-        writeOutputs(options, world.world, std::filesystem::path(options.map_path).stem().string(), json, reference);
+    {
+        nbv_apps::requireWritableDirectory("--out", options.out_dir);
+        nbv::writeReferenceRouteOutputs(options.out_dir, world.world,
+                                        std::filesystem::path(options.map_path).stem().string(), json, reference);
+    }
     if (options.json)
     {
         std::cout << json << "\n";

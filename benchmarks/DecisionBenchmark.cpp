@@ -23,10 +23,10 @@
 #include <optional>
 #include <string>
 
-#include "nbv/session/OmplGoalPlanner.hpp"
 #include "OptionParsing.hpp"
 #include "nbv/common/Footprint.hpp"
 #include "nbv/io/MapServerLoader.hpp"
+#include "nbv/session/OmplGoalPlanner.hpp"
 #include "nbv/sim/Episode.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
 #include "nbv_ompl/base/ExplorationGainObjective.hpp"

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "nbv/session/OmplGoalPlanner.hpp"
 #include "OptionParsing.hpp"
 #include "nbv/io/WorldLoader.hpp"
+#include "nbv/session/OmplGoalPlanner.hpp"
 #include "nbv/sim/Episode.hpp"
 #include "nbv/sim/StartPose.hpp"
 

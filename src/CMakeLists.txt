@@ -49,7 +49,7 @@ nbv_add_layer(io
 
 nbv_add_layer(report
     SOURCES report/Canvas.cpp report/EpisodeOutput.cpp report/Image.cpp report/MapRenderer.cpp
-            report/OmplBenchmarkLog.cpp
+            report/OmplBenchmarkLog.cpp report/ReferenceRouteOutput.cpp
     PUBLIC_DEPS nbv_sim
     PRIVATE_DEPS PNG::PNG PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 

@@ -50,8 +50,8 @@ MapSetting<T> commandLineFirstOr(const std::optional<T> &map_value, const std::o
 
 }  // namespace
 
-Pose2 startPoseFor(const WorldFile &world, const EpisodeConfig &config,
-                        const std::optional<Pose2> &start, unsigned seed)
+Pose2 startPoseFor(const WorldFile &world, const EpisodeConfig &config, const std::optional<Pose2> &start,
+                   unsigned seed)
 {
     if (start)
         return *start;

@@ -23,9 +23,8 @@ ExplorationSession::ExplorationSession(const EpisodeSpec &spec)
     config_.charge_planning_time = spec.charge_planning_time;
     if (!spec.initial_map.empty())
         config_.initial_map = std::make_shared<OccupancyMap>(OccupancyMap::load(spec.initial_map));
-    planner_ = std::make_unique<OmplGoalPlanner>(OmplPlannerConfig{spec.planner, spec.parameters,
-                                                                   config_.robot.radius_m, spec.planner_time_limit_s,
-                                                                   spec.seed, config_.laser});
+    planner_ = std::make_unique<OmplGoalPlanner>(OmplPlannerConfig{
+        spec.planner, spec.parameters, config_.robot.radius_m, spec.planner_time_limit_s, spec.seed, config_.laser});
     episode_ = std::make_unique<Episode>(world_.world, *planner_, config_);
 }
 

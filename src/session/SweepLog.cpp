@@ -102,8 +102,7 @@ std::vector<std::vector<std::string>> progressSeries(const EpisodeResult &result
 
 /// The experiment properties of a map's log: the map, the laser its episodes used, the shard, the thresholds, and
 /// where the start, time limit and thresholds came from.
-std::vector<std::pair<LogColumn, std::string>> experimentProperties(const SweepOptions &options,
-                                                                         const SweepMap &map)
+std::vector<std::pair<LogColumn, std::string>> experimentProperties(const SweepOptions &options, const SweepMap &map)
 {
     const LaserConfig &laser = map.config.laser;
     const CoverageThresholds &thresholds = map.config.thresholds;
@@ -127,8 +126,8 @@ std::vector<std::pair<LogColumn, std::string>> experimentProperties(const SweepO
 
 /// The block of one planner on one map: its parameter values and a run with its progress per trial.
 LogPlanner plannerBlock(const std::string &name, const std::map<std::string, std::string> &parameter_values,
-                             const CoverageThresholds &thresholds, const std::vector<const Trial *> &trials,
-                             const TrialReferences &references)
+                        const CoverageThresholds &thresholds, const std::vector<const Trial *> &trials,
+                        const TrialReferences &references)
 {
     LogPlanner block;
     block.name = name;
@@ -167,8 +166,8 @@ std::string logNumber(double value)
     return out.str();
 }
 
-LogExperiment experimentFor(const SweepOptions &options, const std::vector<SweepMap> &maps,
-                                 std::size_t map, const SweepRecord &sweep)
+LogExperiment experimentFor(const SweepOptions &options, const std::vector<SweepMap> &maps, std::size_t map,
+                            const SweepRecord &sweep)
 {
     LogExperiment experiment;
     experiment.name = std::filesystem::path(maps[map].path).stem().string();

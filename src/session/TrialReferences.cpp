@@ -42,8 +42,7 @@ void TrialReferences::compute(unsigned int jobs)
             try
             {
                 Job &job = *pending[j];
-                job.routes =
-                    computeReferenceRoutes(*job.world, job.config.start, referenceRouteConfigFor(job.config));
+                job.routes = computeReferenceRoutes(*job.world, job.config.start, referenceRouteConfigFor(job.config));
             }
             catch (const std::exception &error)
             {

@@ -19,7 +19,7 @@ OmplPlannerConfig plannerConfigFor(const std::string &planner_name,
                                    const std::map<std::string, std::string> &parameters, const EpisodeConfig &config,
                                    unsigned int seed)
 {
-    return OmplPlannerConfig{planner_name, parameters, config.robot.radius_m, OmplPlannerConfig::kDefaultTimeLimit_s,
+    return OmplPlannerConfig{planner_name, parameters,  config.robot.radius_m, OmplPlannerConfig::kDefaultTimeLimit_s,
                              seed,         config.laser};
 }
 

@@ -55,8 +55,9 @@ GoalDecision Agent::askPlanner()
         planner_.frontierReachableFrom(map_, *first_decision_m_))
     {
         decision.status = GoalDecision::Status::GaveUp;
-        decision.message = "the robot is boxed in by its map: no frontier is within reach of where it stands, though "
-                           "one is within reach of where it started";
+        decision.message =
+            "the robot is boxed in by its map: no frontier is within reach of where it stands, though "
+            "one is within reach of where it started";
     }
     return decision;
 }
@@ -84,9 +85,8 @@ std::optional<EpisodeEnd> Agent::decide(double &time_s)
     if ((decision.goal_m - robot_.pose().position()).norm() <= config_.navigation.goal_tolerance_m)
     {
         if (++goals_underfoot_in_a_row_ >= config_.max_goals_underfoot)
-            return EpisodeEnd{EpisodeOutcome::PlannerGaveUp,
-                              "its last " + std::to_string(goals_underfoot_in_a_row_) +
-                                  " goals lay where the robot stood: no progress"};
+            return EpisodeEnd{EpisodeOutcome::PlannerGaveUp, "its last " + std::to_string(goals_underfoot_in_a_row_) +
+                                                                 " goals lay where the robot stood: no progress"};
         // A goal under the robot's feet: what is left to see there lies behind the laser's blind sector.
         turnOnTheSpot(time_s);
         return std::nullopt;

@@ -31,10 +31,7 @@ float octileCells(const Index &a, const Index &b)
 }  // namespace
 
 LatticePaths::LatticePaths(const GridGeometry &grid, const std::vector<std::uint8_t> &passable)
-  : grid_(grid)
-  , passable_(passable)
-  , row_(grid.width())
-  , search_(grid.cellCount())
+  : grid_(grid), passable_(passable), row_(grid.width()), search_(grid.cellCount())
 {
     for (int x = 0; x < grid.width(); ++x)
         passable_[grid.linear(Index(x, 0))] = passable_[grid.linear(Index(x, grid.height() - 1))] = 0;

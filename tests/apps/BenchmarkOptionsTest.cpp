@@ -136,8 +136,7 @@ nbv::MapDefaults sidecarWithEverything()
 
 TEST(MapSettings, TheMapsOwnStartAndThresholdsWinOverTheCommandLine)
 {
-    const nbv::MapEpisodeSettings settings =
-        nbv::resolveMapSettings(sidecarWithEverything(), commandLineSettings());
+    const nbv::MapEpisodeSettings settings = nbv::resolveMapSettings(sidecarWithEverything(), commandLineSettings());
     ASSERT_TRUE(settings.start.value);
     EXPECT_EQ(settings.start.value->x_m, 3.0);
     EXPECT_EQ(settings.thresholds.value.values, std::vector<double>{80.0});
@@ -148,8 +147,7 @@ TEST(MapSettings, TheMapsOwnStartAndThresholdsWinOverTheCommandLine)
 TEST(MapSettings, TheCommandLinesTimeLimitHoldsForEveryMap)
 {
     // The time limit is the sweep's budget: given on the command line, it holds over the map's own.
-    const nbv::MapEpisodeSettings given =
-        nbv::resolveMapSettings(sidecarWithEverything(), commandLineSettings());
+    const nbv::MapEpisodeSettings given = nbv::resolveMapSettings(sidecarWithEverything(), commandLineSettings());
     EXPECT_EQ(given.time_limit_s.value, 20.0);
     EXPECT_EQ(given.time_limit_s.source, nbv::SettingSource::CommandLine);
     nbv::EpisodeOverrides without_time_limit = commandLineSettings();

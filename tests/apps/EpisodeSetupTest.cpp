@@ -3,8 +3,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "nbv/session/EpisodeSetup.hpp"
 #include "TestMaps.hpp"
+#include "nbv/session/EpisodeSetup.hpp"
 
 namespace
 {

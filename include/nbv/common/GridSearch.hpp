@@ -22,6 +22,7 @@ public:
     explicit GridSearch(std::size_t cell_count = 0) { resize(cell_count); }
     /// Sizes the buffers for `cell_count` cells and forgets every search.
     void resize(std::size_t cell_count);
+    /// The number of cells it is sized for.
     std::size_t cellCount() const { return stamp_.size(); }
 
     /// Starts a new search: every cell unreached and unmarked.

@@ -35,9 +35,9 @@ struct OmplPlannerConfig
     LaserModel sensor;
 };
 
-/// The episode's GoalPlanner, answered by an ompl::base::Planner (the adapter between the core's episode and OMPL): each decision is one OMPL query over an
-/// SE2StateSpace bounded by the map, with the robot's pose as start, a FrontierGoal, and a MapValidityChecker;
-/// the next-best view is the last state of the solution path.
+/// The episode's GoalPlanner, answered by an ompl::base::Planner (the adapter between the core's episode and OMPL):
+/// each decision is one OMPL query over an SE2StateSpace bounded by the map, with the robot's pose as start, a
+/// FrontierGoal, and a MapValidityChecker; the next-best view is the last state of the solution path.
 class OmplGoalPlanner : public GoalPlanner
 {
 public:

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "nbv/session/TrialSweep.hpp"
 #include "nbv/report/OmplBenchmarkLog.hpp"
+#include "nbv/session/TrialSweep.hpp"
 
 namespace nbv
 {
@@ -15,8 +15,8 @@ namespace nbv
 std::string logNumber(double value);
 
 /// The log of map number `map`: its properties, and one block per planner that ran on it in this shard.
-LogExperiment experimentFor(const SweepOptions &options, const std::vector<SweepMap> &maps,
-                                 std::size_t map, const SweepRecord &sweep);
+LogExperiment experimentFor(const SweepOptions &options, const std::vector<SweepMap> &maps, std::size_t map,
+                            const SweepRecord &sweep);
 
 /// OUT/<map>.log, or OUT/<map>.shardK-of-N.log for a shard, in `out_dir`.
 std::string logPath(const std::string &out_dir, const SweepOptions &options, const std::string &experiment_name);
