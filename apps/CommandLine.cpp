@@ -1,6 +1,7 @@
 #include "CommandLine.hpp"
 
 #include "OptionParsing.hpp"
+#include "nbv/io/WorldFormats.hpp"
 
 #include <stdexcept>
 
@@ -23,8 +24,7 @@ std::unique_ptr<CLI::App> exploreCommandLine(ExploreOptions &options)
     auto app = makeCommandLine("nbv_explore",
                                "Explores a map with a simulated robot and writes map.png, coverage.png, coverage.csv,"
                                " map.bt and summary.json.");
-    app->add_option("--map", options.map_path,
-                    "world map: map_server .yaml, OctoMap .bt/.ot, HouseExpo .json, MovingAI .map")
+    app->add_option("--map", options.map_path, "world map: " + nbv::supportedWorldFormats())
         ->type_name("FILE")
         ->capture_default_str();
     addOption(*app, "--cell-size", "M", options.load.cell_size_m, parsePositive,

@@ -9,6 +9,8 @@ namespace nbv_apps
 /// The options of nbv_explore: the episode to run, and where and how it reports.
 struct ExploreOptions : nbv::EpisodeSpec
 {
+    ExploreOptions() { start_name = "--start"; }
+
     std::string out_dir{"results/explore"};
     bool quiet{false};
     bool help{false};

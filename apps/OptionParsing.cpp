@@ -209,6 +209,9 @@ void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const Epis
     addOption(app, "--time-limit", "S", episode.time_limit_s, parsePositive, "simulated seconds" + help.time_limit);
     addOption(app, "--thresholds", "A,B,...|A%,B%,...", episode.thresholds, parseThresholds,
               "coverage thresholds in m^2, or in % of the observable area" + help.thresholds);
+    app.add_flag("--exact", episode.exact,
+                 "exact sensing and motion from the exact start, as before version 0.3: no range noise, dropouts, "
+                 "wheel slip or start jitter (default: the Hokuyo UST-05LX's errors and wheel slip, seeded)");
 }
 
 }  // namespace nbv_apps

@@ -115,7 +115,7 @@ struct EpisodeOptionHelp
     std::string thresholds;
 };
 
-/// Adds --start, --time-limit and --thresholds, the episode settings both tools take, parsed into `episode`.
+/// Adds --start, --time-limit, --thresholds and --exact, the episode settings both tools take, parsed into `episode`.
 void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const EpisodeOptionHelp &help);
 
 }  // namespace nbv_apps

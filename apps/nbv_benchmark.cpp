@@ -174,32 +174,24 @@ void printReferenceSummary(const nbv_apps::BenchmarkOptions &options, const std:
 int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_line)
 {
     nbv_apps::requireWritableDirectory("--out", options.out_dir);
-    const nbv::SweepMaps sweep_maps =
-        nbv::loadSweepMaps(options, [](const std::string &reason)
-                           { std::fprintf(stderr, "nbv_benchmark: skipping map: %s\n", reason.c_str()); });
-    const std::vector<SweepMap> &maps = sweep_maps.maps;
-    SweepRecord sweep{command_line,
-                      nbv::checkPlanners(options, maps.front().config),
-                      nbv::trialList(options, sweep_maps.positions),
-                      0.0,
-                      {}};
-    const unsigned int jobs = nbv::workerCount(options);
-    if (options.reference)
-        nbv::computeReferences(maps, sweep.trials, jobs, sweep.references);
     SweepProgress progress;
     const auto start = Clock::now();
-    sweep.total_s = nbv::runTrials(options, maps, jobs, sweep.trials, progress,
-                                   [&]
-                                   {
-                                       if (!options.quiet)
-                                           showProgressUntilDone(progress, start);
-                                   });
+    const nbv::Sweep run = nbv::runSweep(
+        options, command_line, progress,
+        [&]
+        {
+            if (!options.quiet)
+                showProgressUntilDone(progress, start);
+        },
+        [](const std::string &reason) { std::fprintf(stderr, "nbv_benchmark: skipping map: %s\n", reason.c_str()); });
+    const nbv::SweepMaps &sweep_maps = run.maps;
+    const std::vector<SweepMap> &maps = sweep_maps.maps;
+    const SweepRecord &sweep = run.record;
     if (!options.quiet)
     {
         printProgress(progress, sweep.total_s);
         std::fprintf(stderr, "\n");
     }
-    nbv::checkTrials(options, maps, sweep.trials);
 
     for (std::size_t map = 0; map < maps.size(); ++map)
     {
@@ -211,7 +203,8 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
         printThresholdSummary(options, maps[map].config.thresholds, sweep.trials, map);
         printReferenceSummary(options, sweep.trials, map, sweep.references);
     }
-    std::printf("%zu trials in %.1f s of wall time on %u threads\n", sweep.trials.size(), sweep.total_s, jobs);
+    std::printf("%zu trials in %.1f s of wall time on %u threads\n", sweep.trials.size(), sweep.total_s,
+                nbv::workerCount(options));
     if (sweep_maps.skipped.empty())
         return 0;
     std::printf("%zu of %zu maps skipped:\n", sweep_maps.skipped.size(), options.maps.size());

@@ -11,6 +11,8 @@ install(TARGETS ${NBV_CORE_LAYERS} nbv_ompl_plugins nbv_session EXPORT nbv_explo
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS nbv_explore nbv_benchmark nbv_reference_route RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/nbv ompl_plugins/include/nbv_ompl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_BINARY_DIR}/include/nbv/Version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/nbv)
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 install(DIRECTORY maps/ DESTINATION ${NBV_INSTALL_MAPS_DIR})
 install(PROGRAMS scripts/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/nbv_explore/scripts)
 install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

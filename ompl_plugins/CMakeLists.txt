@@ -28,7 +28,6 @@ target_include_directories(nbv_ompl_plugins SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(nbv_ompl_plugins PUBLIC nbv_map nbv_exploration ${OMPL_LIBRARIES} ${CMAKE_DL_LIBS})
 target_compile_features(nbv_ompl_plugins PUBLIC cxx_std_17)
 target_compile_options(nbv_ompl_plugins PRIVATE ${NBV_WARNINGS})
-target_compile_definitions(nbv_ompl_plugins PRIVATE NBV_EXPLORE_VERSION="${PROJECT_VERSION}")
 set_target_properties(nbv_ompl_plugins PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                                   EXPORT_NAME ompl_plugins)
 add_library(nbv_explore::ompl_plugins ALIAS nbv_ompl_plugins)

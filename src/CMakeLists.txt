@@ -1,11 +1,15 @@
 # The core: one shared library per layer, no OMPL. A layer links only the layers below it (docs/architecture.md).
 
+# The package version as a header (nbv/Version.hpp), generated into the build tree and installed with the others.
+configure_file(${PROJECT_SOURCE_DIR}/cmake/Version.hpp.in ${PROJECT_BINARY_DIR}/include/nbv/Version.hpp @ONLY)
+
 # nbv_add_layer(NAME SOURCES... PUBLIC_DEPS deps... PRIVATE_DEPS deps...)
 function(nbv_add_layer name)
     cmake_parse_arguments(LAYER "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
     add_library(nbv_${name} SHARED ${LAYER_SOURCES})
     target_include_directories(nbv_${name} PUBLIC
         $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+        $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_link_libraries(nbv_${name} PUBLIC ${LAYER_PUBLIC_DEPS} PRIVATE ${LAYER_PRIVATE_DEPS})
     target_compile_features(nbv_${name} PUBLIC cxx_std_17)

@@ -3,15 +3,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "nbv/Version.hpp"
 #include "nbv_ompl/PlannerFactory.hpp"
 #include "nbv_ompl/base/ExplorationGainObjective.hpp"
 #include "nbv_ompl/base/ExplorationSpace.hpp"
 #include "nbv_ompl/base/FrontierGoal.hpp"
 #include "nbv_ompl/planners/ExplorationPlanner.hpp"
-
-#ifndef NBV_EXPLORE_VERSION
-#define NBV_EXPLORE_VERSION "unknown"
-#endif
 
 namespace nbv_ompl
 {
@@ -103,7 +100,7 @@ const PlannerFactory &plannerFactory()
 extern "C" const nbv_plugin *nbv_explore_plugin(void)
 {
     static const nbv_plugin plugin = {NBV_PLUGIN_ABI_VERSION,
-                                      NBV_EXPLORE_VERSION,
+                                      nbv::kVersion,
                                       static_cast<unsigned int>(nbv_ompl::plannerRegistry().size()),
                                       &nbv_ompl::plannerName,
                                       &nbv_ompl::plannerDescription,

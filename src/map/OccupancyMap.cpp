@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 
@@ -126,15 +127,26 @@ OccupancyMap OccupancyMap::load(const std::string &path)
 
 void OccupancyMap::save(const std::string &path) const
 {
-    bool written = false;
-    if (loader::endsWith(path, ".bt"))
-        written = tree_->writeBinaryConst(path);
-    else if (loader::endsWith(path, ".ot"))
-        written = tree_->write(path);
-    else
+    const bool binary = loader::endsWith(path, ".bt");
+    if (!binary && !loader::endsWith(path, ".ot"))
         throw std::runtime_error("cannot write map '" + path + "': expected a .bt or .ot file name");
-    if (!written)
-        throw std::runtime_error("cannot write map '" + path + "'");
+    // Through a stream of our own, so that only its state after the close says whether every byte reached the file;
+    // a binary tree with OctoMap's own header but without OctoMap's writer, which prints " done." to stderr.
+    std::ofstream file(path, std::ios::binary | std::ios::trunc);
+    bool written = static_cast<bool>(file);
+    if (written && binary)
+    {
+        file << "# Octomap OcTree binary file\n# (feel free to add / change comments, but leave the first line as it "
+                "is!)\n#\nid "
+             << tree_->getTreeType() << "\nsize " << tree_->size() << "\nres " << tree_->getResolution() << "\ndata\n";
+        written = static_cast<bool>(tree_->writeBinaryData(file));
+    }
+    else if (written)
+        written = tree_->write(file);
+    file.close();
+    if (!written || !file)
+        throw std::runtime_error("cannot write map '" + path +
+                                 "': " + (file ? "OctoMap refused the tree" : "write failed"));
 }
 
 std::shared_ptr<const octomap::OcTree> OccupancyMap::octree() const
@@ -261,6 +273,8 @@ const std::vector<Index> &OccupancyMap::insertScan(const Pose2 &T_world_sensor, 
     forEachBeamDirection(scan.ranges_m.size(), T_world_sensor.yaw_rad, scan.angle_min_rad, scan.angle_increment_rad,
                          [&](std::size_t beam, const Position &direction)
                          {
+                             if (scan.isDropout(beam))
+                                 return;
                              const bool hit = scan.isReturn(beam);
                              const double range = hit ? scan.ranges_m[beam] + surface_depth_m : scan.range_max_m;
                              markBeam(origin, origin + range * direction, hit);

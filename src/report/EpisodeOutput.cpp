@@ -75,7 +75,11 @@ Json episodeSummary(const EpisodeInfo &info, const EpisodeResult &result)
                  {"decisions", result.decisions},
                  {"failed_goals", result.failed_goals},
                  {"parameters", Json::object()},
+                 {"exact", info.exact},
+                 {"sensing", Json::object()},
                  {"thresholds", Json::array()}};
+    for (const auto &[name, value] : info.sensing)
+        summary["sensing"][name] = summaryNumber(value);
     for (const auto &[name, value] : info.parameters)
         summary["parameters"][name] = value;
     for (const ThresholdResult &t : result.thresholds)

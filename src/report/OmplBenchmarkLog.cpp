@@ -1,5 +1,7 @@
 #include "nbv/report/OmplBenchmarkLog.hpp"
 
+#include "nbv/Version.hpp"
+
 #include <stdexcept>
 
 namespace nbv
@@ -78,7 +80,7 @@ void writeOmplBenchmarkLog(std::ostream &out, const LogExperiment &experiment)
 {
     requireNoSpace("experiment name", experiment.name);
     requireNoSpace("host name", experiment.hostname);
-    out << "nbv_explore version 0.1.0\n";
+    out << "nbv_explore version " << kVersion << "\n";
     out << "Experiment " << experiment.name << '\n';
     out << experiment.properties.size() << " experiment properties\n";
     for (const auto &[column, value] : experiment.properties)

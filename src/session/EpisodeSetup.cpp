@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <stdexcept>
 
 #include "nbv/sim/Episode.hpp"
@@ -86,12 +87,36 @@ void requireStartOnMap(const WorldFile &world, const EpisodeConfig &config, cons
         throw std::runtime_error(where + " puts the robot inside or against a wall of map '" + world.path + "'");
 }
 
+Pose2 jitteredStart(const World &world, const Pose2 &nominal, const EpisodeConfig &config, unsigned seed)
+{
+    const GridGeometry &grid = world.geometry();
+    const auto has_room = [&](const Pose2 &start)
+    { return grid.containsPoint(start.position()) && !world.diskCollides(start.position(), config.robot.radius_m); };
+    // A start without room stays as it is, for requireStartOnMap() to refuse with the coordinates it was given.
+    if (!has_room(nominal) || (!(config.start_jitter_m > 0.0) && !(config.start_jitter_yaw_rad > 0.0)))
+        return nominal;
+    std::mt19937 rng(seed * 2246822519u + 3266489917u);  // a stream apart from the laser's and the slip's
+    const auto offset = [&](double std) { return std > 0.0 ? std::normal_distribution<double>(0.0, std)(rng) : 0.0; };
+    for (int draw = 0; draw < 32; ++draw)
+    {
+        const double dx = offset(config.start_jitter_m), dy = offset(config.start_jitter_m);
+        const Pose2 start{nominal.x_m + dx, nominal.y_m + dy,
+                          wrapAngle(nominal.yaw_rad + offset(config.start_jitter_yaw_rad))};
+        if (has_room(start))
+            return start;
+    }
+    return nominal;
+}
+
 EpisodeConfig episodeConfigFor(const WorldFile &world, unsigned seed, const EpisodeOverrides &overrides)
 {
     EpisodeConfig config;
     config.seed = seed;
+    config.exact = overrides.exact;
     episodeMapBounds(world.world, config.map_resolution_m);  // refuse an oversized map before the start search
     config.start = startPoseFor(world, config, overrides.start, seed);
+    if (!config.exact && (overrides.start || world.defaults.start_pose))
+        config.start = jitteredStart(world.world, config.start, config, seed);
     config.time_limit_s = timeLimitFor(world, overrides.time_limit_s);
     config.thresholds = overrides.thresholds.value_or(world.defaults.thresholds.value_or(CoverageThresholds{}));
     return config;
@@ -106,7 +131,7 @@ const char *toString(SettingSource source)
 
 EpisodeOverrides MapEpisodeSettings::asOverrides() const
 {
-    return EpisodeOverrides{start.value, time_limit_s.value, thresholds.value};
+    return EpisodeOverrides{start.value, time_limit_s.value, thresholds.value, exact};
 }
 
 MapEpisodeSettings resolveMapSettings(const MapDefaults &map, const EpisodeOverrides &command_line)
@@ -115,6 +140,7 @@ MapEpisodeSettings resolveMapSettings(const MapDefaults &map, const EpisodeOverr
         firstGiven(map.start_pose, command_line.start),
         commandLineFirstOr(map.time_limit_s, command_line.time_limit_s, kDefaultEpisodeTimeLimit_s),
         firstGivenOr(map.thresholds, command_line.thresholds, CoverageThresholds{}),
+        command_line.exact,
     };
 }
 

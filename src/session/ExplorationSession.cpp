@@ -1,5 +1,7 @@
 #include "nbv/session/ExplorationSession.hpp"
 
+#include <stdexcept>
+
 namespace nbv
 {
 namespace
@@ -8,7 +10,7 @@ namespace
 std::string startOrigin(const WorldFile &world, const EpisodeSpec &spec)
 {
     if (spec.episode.start)
-        return "--start";
+        return spec.start_name;
     if (world.defaults.start_pose)
         return "start_pose";
     return "the start drawn from seed " + std::to_string(spec.seed);
@@ -32,12 +34,16 @@ ExplorationSession::~ExplorationSession() = default;
 
 EpisodeResult ExplorationSession::run(const Episode::ProgressCallback &progress)
 {
+    if (ran_)
+        throw std::logic_error("ExplorationSession::run: the episode ran already; a session runs one episode");
+    ran_ = true;
     return episode_->run(progress);
 }
 
 EpisodeInfo ExplorationSession::info() const
 {
-    return EpisodeInfo{spec_.map_path, spec_.planner, spec_.seed, config_.time_limit_s, parameterValues()};
+    return EpisodeInfo{spec_.map_path, spec_.planner,           spec_.seed, config_.time_limit_s, parameterValues(),
+                       config_.exact,  sensingSettings(config_)};
 }
 
 }  // namespace nbv

@@ -118,6 +118,9 @@ std::vector<std::pair<LogColumn, std::string>> experimentProperties(const SweepO
          thresholds.unit == CoverageThresholds::Unit::SquareMetres ? "m2" : "percent"}};
     for (std::size_t i = 0; i < thresholds.values.size(); ++i)
         properties.push_back({{"threshold_" + std::to_string(i + 1), "REAL"}, logNumber(thresholds.values[i])});
+    properties.push_back({{"exact", "BOOLEAN"}, map.config.exact ? "1" : "0"});
+    for (const auto &[name, value] : sensingSettings(map.config))
+        properties.push_back({{name, "REAL"}, logNumber(value)});
     properties.push_back({{"start_source", "VARCHAR(16)"}, toString(map.settings.start.source)});
     properties.push_back({{"time_limit_source", "VARCHAR(16)"}, toString(map.settings.time_limit_s.source)});
     properties.push_back({{"thresholds_source", "VARCHAR(16)"}, toString(map.settings.thresholds.source)});
@@ -169,6 +172,14 @@ std::string logNumber(double value)
 LogExperiment experimentFor(const SweepOptions &options, const std::vector<SweepMap> &maps, std::size_t map,
                             const SweepRecord &sweep)
 {
+    if (map >= maps.size() || sweep.parameter_values.size() != options.planners.size())
+        throw std::invalid_argument("experimentFor: the sweep record needs map " + std::to_string(map) + " of " +
+                                    std::to_string(maps.size()) + " and the parameter values of each of the " +
+                                    std::to_string(options.planners.size()) +
+                                    " planners (checkPlanners(), or runSweep(), gives them)");
+    for (const Trial &trial : sweep.trials)
+        if (!trial.result)
+            throw std::invalid_argument("experimentFor: a trial of the record has not run (runTrials() runs them)");
     LogExperiment experiment;
     experiment.name = std::filesystem::path(maps[map].path).stem().string();
     experiment.properties = experimentProperties(options, maps[map]);

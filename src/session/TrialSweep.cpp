@@ -82,9 +82,10 @@ SweepMap prepareSweepMap(const std::string &path, const SweepOptions &options)
 {
     try
     {
-        SweepMap map{path, loadWorld(path, options.load), {}, {}};
-        map.settings = resolveMapSettings(map.world.defaults, options.episode);
-        map.config = episodeConfigFor(map.world, options.base_seed, map.settings.asOverrides());
+        WorldFile world = loadWorld(path, options.load);
+        MapEpisodeSettings settings = resolveMapSettings(world.defaults, options.episode);
+        EpisodeConfig config = episodeConfigFor(world, options.base_seed, settings.asOverrides());
+        SweepMap map{path, std::move(world), std::move(settings), std::move(config)};
         // A start that is given, not drawn, is the same for every trial: refuse it once, naming the map.
         requireStartOnMap(map.world, map.config, startOrigin(map.settings.start, options.base_seed));
         return map;
@@ -217,6 +218,22 @@ void computeReferences(const std::vector<SweepMap> &maps, const std::vector<Tria
         references.add(trial.map, map.world.world, episodeConfigFor(map.world, trial.seed, map.settings.asOverrides()));
     }
     references.compute(jobs);
+}
+
+Sweep runSweep(const SweepOptions &options, const std::string &command_line, SweepProgress &progress,
+               const std::function<void()> &watch, const std::function<void(const std::string &reason)> &on_skip)
+{
+    Sweep sweep{loadSweepMaps(options, on_skip), {}};
+    const std::vector<SweepMap> &maps = sweep.maps.maps;
+    sweep.record.command_line = command_line;
+    sweep.record.parameter_values = checkPlanners(options, maps.front().config);
+    sweep.record.trials = trialList(options, sweep.maps.positions);
+    const unsigned int jobs = workerCount(options);
+    if (options.reference)
+        computeReferences(maps, sweep.record.trials, jobs, sweep.record.references);
+    sweep.record.total_s = runTrials(options, maps, jobs, sweep.record.trials, progress, watch);
+    checkTrials(options, maps, sweep.record.trials);
+    return sweep;
 }
 
 std::vector<const Trial *> trialsOf(const std::vector<Trial> &trials, std::size_t map, std::size_t planner)

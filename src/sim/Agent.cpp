@@ -18,13 +18,14 @@ double secondsSince(Clock::time_point start)
 
 }  // namespace
 
-Agent::Agent(const EpisodeConfig &config, const Pose2 &start, GoalPlanner &planner, OccupancyMap &map,
-             unsigned laser_seed)
+Agent::Agent(const EpisodeConfig &config, const Pose2 &start, GoalPlanner &planner, OccupancyMap &map, unsigned seed)
   : config_(config)
   , planner_(planner)
   , map_(map)
-  , laser_(config.laser, laser_seed)
+  , laser_(config.exact ? config.laser.exact() : config.laser, seed)
   , robot_(config.robot, start)
+  , motion_noise_(config.exact ? MotionNoise{} : config.motion_noise)
+  , slip_rng_(seed * 2654435761u + 40503u)  // a stream apart from the laser's
   , navigator_(map, config.robot, config.navigation)
 {
     record_.trajectory.push_back(start);
@@ -114,13 +115,24 @@ Twist Agent::command(double time_s)
     return twist;
 }
 
+Slip Agent::drawSlip()
+{
+    if (motion_noise_.isExact())
+        return {};
+    const auto draw = [&](double std)
+    { return std > 0.0 ? 1.0 + std::normal_distribution<double>(0.0, std)(slip_rng_) : 1.0; };
+    const double linear = draw(motion_noise_.linear_slip_std);
+    return Slip{linear, draw(motion_noise_.angular_slip_std)};
+}
+
 std::optional<EpisodeEnd> Agent::drive(const Twist &twist, const World &world, double time_s)
 {
     const int substeps = std::max(1, static_cast<int>(std::lround(config_.control_period_s / config_.physics_step_s)));
     const double dt = config_.control_period_s / substeps;
+    const Slip slip = drawSlip();
     for (int i = 0; i < substeps; ++i)
     {
-        record_.path_length_m += robot_.step(twist, dt);
+        record_.path_length_m += robot_.step(twist, dt, slip);
         if (world.diskCollides(robot_.pose().position(), config_.robot.radius_m))
         {
             std::ostringstream message;

@@ -189,6 +189,23 @@ struct Episode::Loop
     }
 };
 
+std::vector<std::pair<std::string, double>> sensingSettings(const EpisodeConfig &config)
+{
+    const LaserConfig laser = config.exact ? config.laser.exact() : config.laser;
+    const MotionNoise motion = config.exact ? MotionNoise{} : config.motion_noise;
+    const double jitter_m = config.exact ? 0.0 : config.start_jitter_m;
+    const double jitter_rad = config.exact ? 0.0 : config.start_jitter_yaw_rad;
+    return {{"range_noise_std_m", laser.range_noise_std_m},
+            {"range_min_m", laser.range_min_m},
+            {"dropout_probability", laser.dropout_probability},
+            {"grazing_incidence_deg", laser.grazing_incidence_rad * 180.0 / kPi},
+            {"grazing_dropout_probability", laser.grazing_dropout_probability},
+            {"linear_slip_std", motion.linear_slip_std},
+            {"angular_slip_std", motion.angular_slip_std},
+            {"start_jitter_m", jitter_m},
+            {"start_jitter_yaw_deg", jitter_rad * 180.0 / kPi}};
+}
+
 Footprint footprintOf(const EpisodeConfig &config)
 {
     return Footprint(config.robot.radius_m, config.map_resolution_m);

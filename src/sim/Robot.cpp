@@ -31,7 +31,7 @@ DiffDriveRobot::DiffDriveRobot(const RobotConfig &config, const Pose2 &start) : 
     requirePositive(config.max_angular_acceleration_radps2, "max_angular_acceleration_radps2");
 }
 
-double DiffDriveRobot::step(const Twist &command, double dt_s)
+double DiffDriveRobot::step(const Twist &command, double dt_s, const Slip &slip)
 {
     const double v_target = std::clamp(command.linear_mps, -config_.max_linear_speed_mps, config_.max_linear_speed_mps);
     const double w_target =
@@ -39,8 +39,11 @@ double DiffDriveRobot::step(const Twist &command, double dt_s)
     twist_.linear_mps = approach(twist_.linear_mps, v_target, config_.max_linear_acceleration_mps2 * dt_s);
     twist_.angular_radps = approach(twist_.angular_radps, w_target, config_.max_angular_acceleration_radps2 * dt_s);
 
-    pose_ = integrateUnicycle(pose_, twist_, dt_s);
-    return std::abs(twist_.linear_mps) * dt_s;
+    // The wheels keep their speeds (the acceleration limits act on them); the ground moves the robot by the slipped
+    // ones.
+    const Twist executed{twist_.linear_mps * slip.linear, twist_.angular_radps * slip.angular};
+    pose_ = integrateUnicycle(pose_, executed, dt_s);
+    return std::abs(executed.linear_mps) * dt_s;
 }
 
 }  // namespace nbv

@@ -59,3 +59,46 @@ TEST(StartOnMap, RefusesAStartFarOffTheMap)
 {
     EXPECT_NE(refusal(1e300, 1.0).find("lies outside map 'room.yaml'"), std::string::npos);
 }
+
+TEST(JitteredStart, MovesAGivenStartALittleForEachSeed)
+{
+    const nbv::WorldFile room = roomWithPillar();
+    const nbv::EpisodeConfig config = startingAt(0.5, 0.5);
+    const nbv::Pose2 first = nbv::jitteredStart(room.world, config.start, config, 1);
+    const nbv::Pose2 again = nbv::jitteredStart(room.world, config.start, config, 1);
+    const nbv::Pose2 other = nbv::jitteredStart(room.world, config.start, config, 2);
+    EXPECT_EQ(first.x_m, again.x_m);
+    EXPECT_EQ(first.yaw_rad, again.yaw_rad);
+    EXPECT_NE(first.x_m, other.x_m);
+    for (const nbv::Pose2 &start : {first, other})
+    {
+        EXPECT_LT((start.position() - config.start.position()).norm(), 5.0 * config.start_jitter_m);
+        EXPECT_LT(std::abs(start.yaw_rad), 5.0 * config.start_jitter_yaw_rad);
+        EXPECT_FALSE(room.world.diskCollides(start.position(), config.robot.radius_m));
+    }
+}
+
+TEST(JitteredStart, LeavesAStartWithoutRoomForTheCheckToRefuse)
+{
+    // A start in the pillar stays where it was given, so that requireStartOnMap names it as given.
+    const nbv::WorldFile room = roomWithPillar();
+    const nbv::EpisodeConfig config = startingAt(1.6, 1.0);
+    const nbv::Pose2 start = nbv::jitteredStart(room.world, config.start, config, 1);
+    EXPECT_EQ(start.x_m, 1.6);
+    EXPECT_EQ(start.y_m, 1.0);
+}
+
+TEST(EpisodeConfigFor, JittersAGivenStartUnlessExact)
+{
+    const nbv::WorldFile room = roomWithPillar();
+    nbv::EpisodeOverrides overrides;
+    overrides.start = nbv::Pose2{0.5, 0.5, 0.0};
+    const nbv::EpisodeConfig realistic = nbv::episodeConfigFor(room, 4, overrides);
+    EXPECT_FALSE(realistic.exact);
+    EXPECT_NE(realistic.start.x_m, 0.5);
+    overrides.exact = true;
+    const nbv::EpisodeConfig exact = nbv::episodeConfigFor(room, 4, overrides);
+    EXPECT_TRUE(exact.exact);
+    EXPECT_EQ(exact.start.x_m, 0.5);
+    EXPECT_EQ(exact.start.yaw_rad, 0.0);
+}

@@ -43,12 +43,13 @@ columns = {row[1] for row in c.execute("PRAGMA table_info(runs)")}
 for column in ["seed", "explored_area", "coverage", "path_length", "computation_time", "time_to_120",
                "path_length_to_360", "average_speed_to_240", "reached_360"]:
     assert column in columns, column
-# The reference route, per run: the maze's start is its own, so every run has the same one.
+# The reference route, per run: the maze's start is its own, jittered per seed (realistic sensing), so the two seeds
+# have one each, shared by both planners.
 for column in ["reference_path_length_to_90pct", "reference_time_to_90pct", "reference_path_length_to_99pct",
                "reference_time_to_99pct"]:
     assert column in columns, column
 references = c.execute("SELECT DISTINCT reference_time_to_90pct, reference_time_to_99pct FROM runs").fetchall()
-assert len(references) == 1 and 0 < references[0][0] < references[0][1], references
+assert len(references) == 2 and all(0 < at_90 < at_99 for at_90, at_99 in references), references
 progress_columns = {row[1] for row in c.execute("PRAGMA table_info(progress)")}
 assert {"time", "explored_area", "coverage", "path_length", "computation_time"} <= progress_columns
 # One sample per simulated second, from 0 s to 40 s, for each of the 4 runs.

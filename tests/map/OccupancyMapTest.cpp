@@ -121,6 +121,16 @@ TEST(OccupancyMap, BeamWithoutReturnClearsToMaximumRangeAndMarksNothing)
     EXPECT_EQ(map.state(Index(23, 10)), CellState::Unknown);
 }
 
+TEST(OccupancyMap, ADropoutNeitherClearsNorMarks)
+{
+    // NaN is no measurement (REP 117), unlike +infinity: the beam says nothing about the cells along it.
+    OccupancyMap map(smallGrid());
+    const std::vector<Index> &changed =
+        map.insertScan(Pose2{0.125, 0.525, 0.0}, singleBeam(std::numeric_limits<double>::quiet_NaN(), 1.0));
+    EXPECT_TRUE(changed.empty());
+    EXPECT_EQ(map.knownCellCount(), 0u);
+}
+
 TEST(OccupancyMap, HitWinsOverMissWithinOneScanAndEachCellUpdatesOnce)
 {
     OccupancyMap map(smallGrid());

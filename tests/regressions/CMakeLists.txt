@@ -45,10 +45,10 @@ nbv_add_refused_file(yaml_rotated_nan_covering yaml_rotated_nan_covering.yaml
                      "'origin' and 'resolution' give no usable grid: no finite grid of 1e-300 m cells")
 
 # Start headings outside [-pi, pi) aborted in OMPL's SO2 assertion (exit 134); they are headings like any other and
-# run, wrapped (3.2 rad is printed as 3.2 - 2 pi, pi as -pi).
-nbv_add_regression(start_yaw_3_2 0 "start \\(1\\.25, 1\\.00, -3\\.08\\).* after 5 s simulated" --start 1.25,1.0,3.2)
+# run, wrapped (3.2 rad is printed as 3.2 - 2 pi, pi as -pi). Exact, so that the start is not jittered.
+nbv_add_regression(start_yaw_3_2 0 "start \\(1\\.25, 1\\.00, -3\\.08\\).* after 5 s simulated" --start 1.25,1.0,3.2 --exact)
 nbv_add_regression(start_yaw_pi 0 "start \\(1\\.25, 1\\.00, -3\\.14\\).* after 5 s simulated"
-                   --start 1.25,1.0,3.141592653589793)
+                   --start 1.25,1.0,3.141592653589793 --exact)
 # At (0, 0) the maze's outer wall is what refuses the start, not its heading; the refusal names the map.
 nbv_add_regression(start_yaw_pi_in_wall 1
                    "--start \\(0\\.00, 0\\.00\\) puts the robot inside or against a wall of map '[^']*maze_20x20\\.yaml'"
@@ -58,7 +58,7 @@ set(yaw4_dir ${CMAKE_CURRENT_BINARY_DIR}/start_pose_yaw4)
 file(COPY ${PROJECT_SOURCE_DIR}/maps/maze_20x20.yaml ${PROJECT_SOURCE_DIR}/maps/maze_20x20.pgm DESTINATION ${yaw4_dir})
 configure_file(${NBV_REGRESSION_DATA}/start_pose_yaw4.exploration.yaml ${yaw4_dir}/maze_20x20.exploration.yaml COPYONLY)
 nbv_add_regression(sidecar_start_yaw_4 0 "start \\(1\\.25, 1\\.00, -2\\.28\\).* after 5 s simulated"
-                   --map ${yaw4_dir}/maze_20x20.yaml)
+                   --map ${yaw4_dir}/maze_20x20.yaml --exact)
 
 # Height bands reaching beyond the octree's key range (segfault): sliced within the range, which holds every voxel.
 nbv_add_regression(slice_z_below_key_range 0 "geb079\\.bt.* after 5 s simulated"

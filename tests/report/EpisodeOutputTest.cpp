@@ -42,10 +42,26 @@ TEST(EpisodeOutput, TheSummaryKeepsItsKeysInOrderAndNullsWhatWasNotReached)
     std::vector<std::string> keys;
     for (const auto &item : summary.items())
         keys.push_back(item.key());
-    EXPECT_EQ(keys, (std::vector<std::string>{"map", "planner", "seed", "time_limit_s", "outcome", "message",
-                                              "complete", "simulated_time_s", "explored_area_m2", "observable_area_m2",
-                                              "coverage", "path_length_m", "computation_s", "wall_time_s", "decisions",
-                                              "failed_goals", "parameters", "thresholds"}));
+    EXPECT_EQ(keys, (std::vector<std::string>{"map",
+                                              "planner",
+                                              "seed",
+                                              "time_limit_s",
+                                              "outcome",
+                                              "message",
+                                              "complete",
+                                              "simulated_time_s",
+                                              "explored_area_m2",
+                                              "observable_area_m2",
+                                              "coverage",
+                                              "path_length_m",
+                                              "computation_s",
+                                              "wall_time_s",
+                                              "decisions",
+                                              "failed_goals",
+                                              "parameters",
+                                              "exact",
+                                              "sensing",
+                                              "thresholds"}));
     EXPECT_EQ(summary["message"], "said \"done\"\n");
     EXPECT_TRUE(summary["complete"].get<bool>());
     EXPECT_TRUE(summary["coverage"].is_null());                       // not finite

@@ -125,6 +125,7 @@ void expectDrivesThrough(const nbv::World &world, const nbv::Pose2 &start, const
     config.time_limit_s = 300.0;
     config.map_resolution_m = world.geometry().resolution();
     config.thresholds = nbv::CoverageThresholds::squareMetres({1.0});
+    config.exact = true;  // navigation's geometry at each cell size, not the sensor's errors
     nbv::Episode episode(world, planner, config);
     const nbv::EpisodeResult result = episode.run();
     EXPECT_EQ(result.outcome, nbv::EpisodeOutcome::ExplorationComplete) << result.message;

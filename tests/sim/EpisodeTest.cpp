@@ -114,7 +114,9 @@ TEST(Episode, TheEdgeOfAnOpenWorldIsAWall)
     // No wall drawn on the border: the grid's edge is the end of the world, for the laser and for navigation.
     const nbv::World world = nbv_test::worldFromRows(nbv_test::filledRows(80, 60, '.'), 0.05);
     WaypointPlanner planner({Position(3.99, 1.5), Position(2.0, 2.99), Position(0.01, 0.01)});
-    Episode episode(world, planner, config());
+    EpisodeConfig exact = config();
+    exact.exact = true;  // the edge as navigation sees it, without the laser's errors moving it
+    Episode episode(world, planner, exact);
     const nbv::EpisodeResult result = episode.run();
     EXPECT_EQ(result.outcome, nbv::EpisodeOutcome::ExplorationComplete) << result.message;
     for (const nbv::Pose2 &pose : result.trajectory)
@@ -233,6 +235,27 @@ TEST(Episode, IsReproducibleBitForBit)
     }
     EXPECT_EQ(first.explored_area_m2, second.explored_area_m2);
     EXPECT_EQ(first.path_length_m, second.path_length_m);
+}
+
+TEST(Episode, RealisticSensingMakesEachSeedASampleAndExactSensingMakesNone)
+{
+    const nbv::World world = twoRooms();
+    const auto run = [&](unsigned seed, bool exact)
+    {
+        WaypointPlanner planner({Position(2.0, 1.0), Position(4.5, 3.0)});
+        EpisodeConfig episode_config = config();
+        episode_config.seed = seed;
+        episode_config.exact = exact;
+        return Episode(world, planner, episode_config).run();
+    };
+    // The same start and goals: the laser's errors and the wheel slip alone tell the seeds apart.
+    const nbv::EpisodeResult one = run(1, false), two = run(2, false);
+    EXPECT_NE(one.path_length_m, two.path_length_m);
+    EXPECT_NE(one.explored_area_m2, two.explored_area_m2);
+    const nbv::EpisodeResult exact_one = run(1, true), exact_two = run(2, true);
+    EXPECT_EQ(exact_one.path_length_m, exact_two.path_length_m);
+    EXPECT_EQ(exact_one.explored_area_m2, exact_two.explored_area_m2);
+    EXPECT_EQ(exact_one.trajectory.size(), exact_two.trajectory.size());
 }
 
 TEST(Episode, ChargesPlanningTimeOnlyWhenAsked)

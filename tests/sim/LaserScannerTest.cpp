@@ -68,3 +68,79 @@ TEST(LaserScanner, RejectsBadConfiguration)
     config.scan_rate_hz = -1.0;
     EXPECT_THROW(LaserScanner{config}, std::invalid_argument);
 }
+
+TEST(LaserScanner, TheHokuyoModelBlursRangesAsItsDataSheetSays)
+{
+    // A wall 3 m ahead, seen by 720 beams 20 times: the ranges spread by the model's 20 mm around the truth.
+    const nbv::World world = nbv_test::worldFromRows(nbv_test::filledRows(200, 100, '.'), 0.05);
+    LaserConfig config = LaserConfig::hokuyoUst05lx();
+    config.dropout_probability = 0.0;
+    config.grazing_dropout_probability = 0.0;
+    LaserScanner laser(config, 3);
+    double sum = 0.0, sum_of_squares = 0.0;
+    int count = 0;
+    for (int scan_index = 0; scan_index < 20; ++scan_index)
+    {
+        const nbv::LaserScan scan = laser.scan(world, Pose2{7.0, 2.5, 0.0});
+        const double truth = LaserScanner(config.exact()).scan(world, Pose2{7.0, 2.5, 0.0}).ranges_m[360];
+        const double error = scan.ranges_m[360] - truth;
+        sum += error;
+        sum_of_squares += error * error;
+        ++count;
+    }
+    const double mean = sum / count;
+    EXPECT_NEAR(mean, 0.0, 0.015);
+    EXPECT_NEAR(std::sqrt(sum_of_squares / count - mean * mean), 0.02, 0.01);
+}
+
+TEST(LaserScanner, LosesBeamsAtGrazingIncidenceMoreThanHeadOn)
+{
+    // A 10 m x 2 m hall, the robot 0.3 m above its south wall looking north: the beam straight ahead hits the north
+    // wall head-on, beams 60 to 84 hit the south wall 80 to 88 degrees off its normal (2 to 10 degrees from it).
+    std::vector<std::string> rows(40, "#" + std::string(198, '.') + "#");
+    rows.front() = rows.back() = std::string(200, '#');
+    const nbv::World world = nbv_test::worldFromRows(rows, 0.05);
+    LaserConfig config = LaserConfig::hokuyoUst05lx();
+    config.dropout_probability = 0.0;
+    LaserScanner laser(config, 7);
+    int head_on_lost = 0, grazing_lost = 0, grazing_beams = 0;
+    for (int scan_index = 0; scan_index < 50; ++scan_index)
+    {
+        const nbv::LaserScan scan = laser.scan(world, Pose2{5.0, 0.3, nbv::kPi / 2.0});
+        head_on_lost += scan.isDropout(360) ? 1 : 0;
+        for (std::size_t beam = 60; beam <= 84; ++beam)
+        {
+            ++grazing_beams;
+            grazing_lost += scan.isDropout(beam) ? 1 : 0;
+        }
+    }
+    // Beyond 70 degrees the loss grows linearly to 50 % at 90: 25 to 45 % here, none head-on.
+    EXPECT_EQ(head_on_lost, 0);
+    EXPECT_GT(grazing_lost, grazing_beams / 5);
+    EXPECT_LT(grazing_lost, grazing_beams / 2);
+}
+
+TEST(LaserScanner, MeasuresNothingCloserThanItsMinimumRange)
+{
+    const nbv::World world = nbv_test::worldFromRows({"#####", "#...#", "#####"}, 0.02);
+    LaserConfig config = LaserConfig{}.exact();
+    config.range_min_m = 0.06;
+    LaserScanner laser(config);
+    // 0.03 m from the wall ahead: no measurement there, but the beams along the corridor still see its far walls.
+    const nbv::LaserScan scan = laser.scan(world, Pose2{0.05, 0.03, -nbv::kPi / 2.0});
+    EXPECT_TRUE(scan.isDropout(360));
+    EXPECT_FALSE(scan.isReturn(360));
+}
+
+TEST(LaserScanner, TheExactSensorHasNoErrors)
+{
+    EXPECT_TRUE(LaserConfig{}.isExact());
+    EXPECT_FALSE(LaserConfig::hokuyoUst05lx().isExact());
+    EXPECT_TRUE(LaserConfig::hokuyoUst05lx().exact().isExact());
+    LaserConfig bad = LaserConfig::hokuyoUst05lx();
+    bad.dropout_probability = 1.5;
+    EXPECT_THROW(LaserScanner{bad}, std::invalid_argument);
+    bad = LaserConfig::hokuyoUst05lx();
+    bad.range_min_m = bad.range_max_m;
+    EXPECT_THROW(LaserScanner{bad}, std::invalid_argument);
+}

@@ -48,3 +48,22 @@ TEST(DiffDriveRobot, RejectsNonPositiveLimits)
     config.radius_m = 0.0;
     EXPECT_THROW(DiffDriveRobot(config, Pose2{}), std::invalid_argument);
 }
+
+TEST(DiffDriveRobot, SlipMovesTheRobotOtherThanItsWheels)
+{
+    nbv::DiffDriveRobot exact(nbv::RobotConfig{}, nbv::Pose2{});
+    nbv::DiffDriveRobot slipping(nbv::RobotConfig{}, nbv::Pose2{});
+    const nbv::Twist command{0.3, 0.5};
+    double exact_m = 0.0, slipping_m = 0.0;
+    for (int step = 0; step < 100; ++step)
+    {
+        exact_m += exact.step(command, 0.05);
+        slipping_m += slipping.step(command, 0.05, nbv::Slip{0.9, 1.2});
+    }
+    // The wheels' speeds are the same (the slip acts on the ground), the robot went 10 % less far and turned 20 % more.
+    EXPECT_DOUBLE_EQ(exact.twist().linear_mps, slipping.twist().linear_mps);
+    EXPECT_NEAR(slipping_m, 0.9 * exact_m, 1e-9);
+    EXPECT_NEAR(slipping.pose().yaw_rad, nbv::wrapAngle(1.2 * exact.pose().yaw_rad), 1e-9);
+    EXPECT_TRUE(nbv::MotionNoise{}.isExact());
+    EXPECT_FALSE(nbv::MotionNoise::wheelSlip().isExact());
+}

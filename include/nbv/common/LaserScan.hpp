@@ -17,8 +17,9 @@ struct LaserModel
 };
 
 /// One planar laser scan in the sensor frame (the sensor sits at the robot's centre, looking along its heading).
-/// Beam k points at angle_min_rad + k * angle_increment_rad. A range that is not finite or exceeds range_max_m
-/// means "no return": the beam saw free space up to range_max_m and no obstacle.
+/// Beam k points at angle_min_rad + k * angle_increment_rad. As in ROS (REP 117): NaN is no measurement (a dropout:
+/// the beam tells nothing and is skipped); any other range that is not finite or exceeds range_max_m means "no
+/// return": the beam saw free space up to range_max_m and no obstacle.
 struct LaserScan
 {
     double angle_min_rad{0.0};                     ///< angle of beam 0 from the sensor's heading
@@ -30,6 +31,8 @@ struct LaserScan
     double beamAngle(std::size_t beam) const { return angle_min_rad + static_cast<double>(beam) * angle_increment_rad; }
     /// True when the beam hit something within range.
     bool isReturn(std::size_t beam) const { return std::isfinite(ranges_m[beam]) && ranges_m[beam] <= range_max_m; }
+    /// True when the beam measured nothing (NaN): it neither clears nor marks a cell.
+    bool isDropout(std::size_t beam) const { return std::isnan(ranges_m[beam]); }
 };
 
 /// Calls `visit(beam, direction)` for each of `beam_count` beams with the unit direction, in the world frame, of beam

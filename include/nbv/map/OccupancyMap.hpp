@@ -55,8 +55,9 @@ public:
     void save(const std::string &path) const;
 
     /// Integrates one scan taken at `T_world_sensor`: every beam clears the cells it passes and marks its end cell
-    /// occupied; a beam without a return clears up to the maximum range. A cell is updated at most once per scan,
-    /// and a hit wins over a miss (as in OctoMap's insertPointCloud). Returns the cells whose state changed.
+    /// occupied; a beam without a return clears up to the maximum range; a dropout (NaN) does nothing. A cell is
+    /// updated at most once per scan, and a hit wins over a miss (as in OctoMap's insertPointCloud). Returns the cells
+    /// whose state changed.
     const std::vector<Index> &insertScan(const Pose2 &T_world_sensor, const LaserScan &scan);
 
     /// Sets one cell outright: Free and Occupied take the clamping values of the sensor model, Unknown removes the

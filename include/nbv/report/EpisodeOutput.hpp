@@ -2,6 +2,8 @@
 
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "nbv/sim/Episode.hpp"
 
@@ -16,6 +18,10 @@ struct EpisodeInfo
     double time_limit_s{900.0};  ///< simulated seconds
     /// Planner parameters as the planner reports them.
     std::map<std::string, std::string> parameters;
+    /// Whether sensing and motion were exact (EpisodeConfig::exact).
+    bool exact{false};
+    /// The sensing and motion errors in effect, by name (nbv::sensingSettings).
+    std::vector<std::pair<std::string, double>> sensing;
 };
 
 /// `coverage.csv`: one row per recorded sample (simulated time, explored m^2, coverage, path length, computation).

@@ -4,8 +4,9 @@
 
 namespace nbv
 {
-/// The bundled maze, the tools' default map: beside an installed tool (PREFIX/share/nbv_explore/maps, found from the
-/// running executable), else in the source tree the package was built from.
+/// The bundled maze, the tools' default map: in the installed package (PREFIX/share/nbv_explore/maps, found from
+/// the installed session library, so any program that links it finds it), else in the source tree the package was
+/// built from.
 std::string defaultMapPath();
 
 }  // namespace nbv

@@ -20,6 +20,8 @@ struct EpisodeOverrides
     std::optional<Pose2> start;                    ///< the robot's start pose
     std::optional<double> time_limit_s;            ///< simulated seconds
     std::optional<CoverageThresholds> thresholds;  ///< the coverage levels whose metrics are recorded
+    /// Exact sensing and motion from the exact start (EpisodeConfig::exact), instead of the realistic default.
+    bool exact{false};
 };
 
 /// The start pose: the override, else the map's `start_pose`, else one drawn from the seed
@@ -32,7 +34,14 @@ double timeLimitFor(const WorldFile &world, const std::optional<double> &time_li
 /// against a wall; `origin` says where the start came from ("--start", "start_pose"), for the message.
 void requireStartOnMap(const WorldFile &world, const EpisodeConfig &config, const std::string &origin);
 
-/// An episode's configuration on `world` with `seed`, the overrides applied.
+/// A start near `nominal` for `seed`: offsets drawn from Gaussians of config.start_jitter_m and
+/// config.start_jitter_yaw_rad, the first of 32 draws with room for the robot (`nominal` if none has, or if `nominal`
+/// itself has none: requireStartOnMap() then refuses it as given).
+Pose2 jitteredStart(const World &world, const Pose2 &nominal, const EpisodeConfig &config, unsigned seed);
+
+/// An episode's configuration on `world` with `seed`, the overrides applied. Unless `overrides.exact`, a start that
+/// is given (by the overrides or the map) is jittered for the seed (jitteredStart), as a trial would start a little
+/// elsewhere each time; a start drawn from the seed is random already.
 EpisodeConfig episodeConfigFor(const WorldFile &world, unsigned seed, const EpisodeOverrides &overrides);
 
 /// Where one map's episode setting came from.
@@ -59,6 +68,7 @@ struct MapEpisodeSettings
     MapSetting<std::optional<Pose2>> start;     ///< unset: drawn from each trial's seed
     MapSetting<double> time_limit_s;            ///< simulated seconds per trial
     MapSetting<CoverageThresholds> thresholds;  ///< the coverage levels whose metrics are recorded
+    bool exact{false};                          ///< exact sensing and motion (the command line's)
 
     /// The settings in the form episodeConfigFor takes.
     EpisodeOverrides asOverrides() const;

@@ -31,10 +31,15 @@ struct EpisodeSpec
     bool charge_planning_time{false};
     /// Wall-time budget of one decision (s).
     double planner_time_limit_s{OmplPlannerConfig::kDefaultTimeLimit_s};
+    /// What messages call a start given in `episode.start` ("--start" for the tools).
+    std::string start_name{"the given start"};
 };
 
 /// Builds the episode of an EpisodeSpec the way the tools do (the world loaded, the sidecar's defaults under the
 /// spec's settings, the start checked, the planner made through the OMPL adapter) and runs it.
+///
+/// OMPL's messages go to its log as the host sets it: the tools call ompl::msg::setLogLevel(ompl::msg::LOG_WARN)
+/// first, so that the planners' informational lines and OMPL's parameter echoes stay quiet.
 class ExplorationSession
 {
 public:
@@ -43,7 +48,8 @@ public:
     explicit ExplorationSession(const EpisodeSpec &spec);
     ~ExplorationSession();
 
-    /// Runs the episode to its end; `progress` (optional) is called at every recorded sample.
+    /// Runs the episode to its end, once; `progress` (optional) is called at every recorded sample. Throws
+    /// std::logic_error when called again: a session is one episode (make a new one to run another).
     EpisodeResult run(const Episode::ProgressCallback &progress = {});
 
     /// What the session was built from.
@@ -65,6 +71,7 @@ private:
     EpisodeConfig config_;
     std::unique_ptr<OmplGoalPlanner> planner_;
     std::unique_ptr<Episode> episode_;
+    bool ran_{false};
 };
 
 }  // namespace nbv

@@ -14,7 +14,9 @@ namespace nbv
 /// A number as the logs write it: ten significant digits, "nan" for one that is not finite.
 std::string logNumber(double value);
 
-/// The log of map number `map`: its properties, and one block per planner that ran on it in this shard.
+/// The log of map number `map`: its properties, and one block per planner that ran on it in this shard, with the
+/// reference-route columns when sweep.references were computed. Throws std::invalid_argument when the record lacks
+/// what a log needs (the planners' parameter values, a result per trial): runSweep() gives a complete one.
 LogExperiment experimentFor(const SweepOptions &options, const std::vector<SweepMap> &maps, std::size_t map,
                             const SweepRecord &sweep);
 

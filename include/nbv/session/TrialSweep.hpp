@@ -1,7 +1,8 @@
 #pragma once
 
 // A sweep of exploration trials, as nbv_benchmark runs it: the maps, loaded once, the trials over them (planner x
-// map x seed, in shards), run in parallel, longest first; and what the sweep records for its logs.
+// map x seed, in shards), run in parallel, longest first; and what the sweep records for its logs. runSweep() does it
+// all; the steps it takes are here for a host that wants them one by one.
 
 #include <atomic>
 #include <cstdint>
@@ -135,6 +136,21 @@ void checkTrials(const SweepOptions &options, const std::vector<SweepMap> &maps,
 /// Asks for the reference route of every trial's start and computes them on `jobs` threads.
 void computeReferences(const std::vector<SweepMap> &maps, const std::vector<Trial> &trials, unsigned int jobs,
                        TrialReferences &references);
+
+/// A sweep that ran: its maps and its record, ready for experimentFor() (SweepLog.hpp).
+struct Sweep
+{
+    SweepMaps maps;      ///< the maps that loaded, and why the others did not
+    SweepRecord record;  ///< the planners' parameters, the trials with their results, the reference routes
+};
+
+/// Runs a whole sweep as nbv_benchmark does, in this order: loads the maps (loadSweepMaps, `on_skip` told of each map
+/// skipped), checks the planners, lists this shard's trials, computes their reference routes (when
+/// options.reference), runs them (runTrials, with `progress` and `watch`) and checks them. Throws what the first
+/// failing step throws, naming the map, planner or trial.
+Sweep runSweep(const SweepOptions &options, const std::string &command_line, SweepProgress &progress,
+               const std::function<void()> &watch = {},
+               const std::function<void(const std::string &reason)> &on_skip = {});
 
 /// The trials of one planner on one map.
 std::vector<const Trial *> trialsOf(const std::vector<Trial> &trials, std::size_t map, std::size_t planner);

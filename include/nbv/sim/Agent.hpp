@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -39,10 +40,9 @@ struct EpisodeEnd
 class Agent
 {
 public:
-    /// `planner` and `map` must outlive the agent; `config` gives the robot, laser, navigation and decision rules;
-    /// `laser_seed` seeds the laser's noise.
-    Agent(const EpisodeConfig &config, const Pose2 &start, GoalPlanner &planner, OccupancyMap &map,
-          unsigned laser_seed);
+    /// `planner` and `map` must outlive the agent; `config` gives the robot, laser, navigation and decision rules
+    /// (and, unless config.exact, the laser's errors and the wheel slip); `seed` seeds those errors.
+    Agent(const EpisodeConfig &config, const Pose2 &start, GoalPlanner &planner, OccupancyMap &map, unsigned seed);
 
     /// The robot's pose now.
     const Pose2 &pose() const { return robot_.pose(); }
@@ -77,6 +77,8 @@ private:
     /// The robot turns on the spot for a while, scanning, before the next decision.
     void turnOnTheSpot(double time_s) { recovery_until_s_ = time_s + config_.recovery_turn_s; }
     void startRecovery(const Position &failed_goal, double time_s);
+    /// What the ground makes of the next control period's speeds.
+    Slip drawSlip();
     /// The planner's decision, with "complete" turned into a give-up when the robot's map boxed it in.
     GoalDecision askPlanner();
 
@@ -85,6 +87,8 @@ private:
     const OccupancyMap &map_;
     LaserScanner laser_;
     DiffDriveRobot robot_;
+    MotionNoise motion_noise_;
+    std::mt19937 slip_rng_;
     Navigator navigator_;
     AgentRecord record_;
 

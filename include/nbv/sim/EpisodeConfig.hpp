@@ -1,6 +1,9 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "nbv/map/OccupancyMap.hpp"
 #include "nbv/navigation/Navigator.hpp"
@@ -35,14 +38,33 @@ struct EpisodeConfig
     /// The episode ends as PlannerGaveUp after this many goals in a row that lie where the robot already stands
     /// (each followed by a turn on the spot): a planner that answers so again and again makes no progress.
     unsigned int max_goals_underfoot{10};
-    unsigned seed{1};  ///< seeds the laser noise and, through the adapter, the planner
+    /// Seeds the laser's errors, the wheel slip, the start's jitter (nbv::episodeConfigFor) and, through the adapter,
+    /// the planner.
+    unsigned seed{1};
     /// A partial map the robot starts with (for example a `.bt` from an earlier run), or none. Its known cells are
     /// copied into the episode's map, which must have the same resolution, and count as explored from the start.
     std::shared_ptr<const OccupancyMap> initial_map;
-    RobotConfig robot;           ///< body and velocity limits
-    LaserConfig laser;           ///< the scanner
+    RobotConfig robot;  ///< body and velocity limits
+    /// The scanner: the paper's Hokuyo with its range noise and dropouts unless `exact`.
+    LaserConfig laser{LaserConfig::hokuyoUst05lx()};
+    /// Wheel slip, unless `exact`.
+    MotionNoise motion_noise{MotionNoise::wheelSlip()};
+    /// Off (the default): the laser's errors and wheel slip act, seeded, and a start given by the map or the caller
+    /// is moved by up to a few centimetres and degrees per seed (start_jitter_m, start_jitter_yaw_rad), so that
+    /// trials with different seeds are different samples. On: exact sensing and motion from the exact start, as
+    /// every episode ran before version 0.3.
+    bool exact{false};
+    /// Standard deviation of the start's offset from a given start, per axis (m).
+    double start_jitter_m{0.05};
+    /// Standard deviation of the start heading's offset from a given one (rad; 0.05 is about 3 degrees).
+    double start_jitter_yaw_rad{0.05};
     NavigatorConfig navigation;  ///< A*, DWA and how they are tied together
 };
+
+/// The settings that make an episode's sensing and motion realistic, by name with their unit (as summary.json and
+/// the benchmark logs record them): the laser's errors, the wheel slip and the start's jitter; all 0 when
+/// config.exact.
+std::vector<std::pair<std::string, double>> sensingSettings(const EpisodeConfig &config);
 
 /// How an episode ended.
 enum class EpisodeOutcome

@@ -8,12 +8,33 @@
 
 namespace nbv
 {
-/// The simulated laser: the sensor (LaserModel: field of view, beams, range) and how it is sampled.
+/// The simulated laser: the sensor (LaserModel: field of view, beams, range), how it is sampled, and how its
+/// measurements depart from the truth. The defaults are an exact sensor; hokuyoUst05lx() is the paper's laser with
+/// its errors, what an episode uses unless told to be exact (EpisodeConfig::exact).
 struct LaserConfig : LaserModel
 {
     double scan_rate_hz{10.0};  ///< scans per simulated second
-    /// Standard deviation of Gaussian range noise; 0 keeps the sensor exact.
+    /// Standard deviation of Gaussian range noise; 0 keeps the ranges exact.
     double range_noise_std_m{0.0};
+    /// A wall closer than this gives no measurement (a dropout); 0: none too close.
+    double range_min_m{0.0};
+    /// Every beam independently measures nothing with this probability (dark or absorbing surfaces).
+    double dropout_probability{0.0};
+    /// Beyond this angle between a beam and the normal of the wall it hits, dropouts grow linearly ...
+    double grazing_incidence_rad{0.5 * kPi};
+    /// ... to this probability at a beam parallel to the wall (shiny surfaces at grazing angles).
+    double grazing_dropout_probability{0.0};
+
+    /// The paper's Hokuyo UST-05LX with its errors: the field of view, beams and range of LaserModel (the paper's
+    /// 240 degrees, 720 beams, 8 m), 10 Hz, range noise of 20 mm standard deviation (the data sheet's accuracy of
+    /// +-40 mm taken as two standard deviations), no return within 0.06 m (its minimum range), 1 % of beams lost at
+    /// random, and beyond 70 degrees of incidence dropouts rising to 50 % at grazing (dark and shiny surfaces lose
+    /// returns, most at grazing incidence: Kneip et al., ICRA 2009, for Hokuyo's URG series).
+    static LaserConfig hokuyoUst05lx();
+    /// The same sensor without errors: noise and dropouts off.
+    LaserConfig exact() const;
+    /// Whether every error is off.
+    bool isExact() const;
 };
 
 /// Simulates scans by ray casting against the ground-truth world.
@@ -29,6 +50,10 @@ public:
     LaserScan scan(const World &world, const Pose2 &T_world_sensor);
 
 private:
+    /// The probability that a beam of `direction` that hit the wall at `range_m` from `origin_m` measures nothing.
+    double dropoutProbability(const World &world, const Position &origin_m, const Position &direction,
+                              double range_m) const;
+
     LaserConfig config_;
     std::mt19937 noise_rng_;
 };
