@@ -33,7 +33,7 @@ double incidenceCosine(const GridGeometry &grid, const Position &hit_m, const Po
 LaserConfig LaserConfig::hokuyoUst05lx()
 {
     LaserConfig laser;
-    laser.range_noise_std_m = 0.02;
+    laser.range_noise_std_m = 0.01;
     laser.range_min_m = 0.06;
     laser.dropout_probability = 0.01;
     laser.grazing_incidence_rad = 70.0 * kPi / 180.0;
@@ -87,12 +87,14 @@ double LaserScanner::dropoutProbability(const World &world, const Position &orig
     double probability = config_.dropout_probability;
     if (config_.grazing_dropout_probability > 0.0 && config_.grazing_incidence_rad < 0.5 * kPi)
     {
-        const double incidence_rad =
-            std::acos(std::min(1.0, incidenceCosine(world.geometry(), origin_m + range_m * direction, direction)));
-        const double grazing =
-            (incidence_rad - config_.grazing_incidence_rad) / (0.5 * kPi - config_.grazing_incidence_rad);
-        if (grazing > 0.0)
+        // Compared as cosines first: most beams meet their wall well inside the grazing angle, and need no acos.
+        const double cosine = incidenceCosine(world.geometry(), origin_m + range_m * direction, direction);
+        if (cosine < std::cos(config_.grazing_incidence_rad))
+        {
+            const double grazing =
+                (std::acos(cosine) - config_.grazing_incidence_rad) / (0.5 * kPi - config_.grazing_incidence_rad);
             probability = std::max(probability, std::min(1.0, grazing) * config_.grazing_dropout_probability);
+        }
     }
     return probability;
 }

@@ -71,7 +71,7 @@ TEST(LaserScanner, RejectsBadConfiguration)
 
 TEST(LaserScanner, TheHokuyoModelBlursRangesAsItsDataSheetSays)
 {
-    // A wall 3 m ahead, seen by 720 beams 20 times: the ranges spread by the model's 20 mm around the truth.
+    // A wall 3 m ahead, seen 20 times: the ranges spread by the model's 10 mm around the truth.
     const nbv::World world = nbv_test::worldFromRows(nbv_test::filledRows(200, 100, '.'), 0.05);
     LaserConfig config = LaserConfig::hokuyoUst05lx();
     config.dropout_probability = 0.0;
@@ -89,8 +89,8 @@ TEST(LaserScanner, TheHokuyoModelBlursRangesAsItsDataSheetSays)
         ++count;
     }
     const double mean = sum / count;
-    EXPECT_NEAR(mean, 0.0, 0.015);
-    EXPECT_NEAR(std::sqrt(sum_of_squares / count - mean * mean), 0.02, 0.01);
+    EXPECT_NEAR(mean, 0.0, 0.008);
+    EXPECT_NEAR(std::sqrt(sum_of_squares / count - mean * mean), 0.01, 0.005);
 }
 
 TEST(LaserScanner, LosesBeamsAtGrazingIncidenceMoreThanHeadOn)

@@ -26,10 +26,12 @@ struct LaserConfig : LaserModel
     double grazing_dropout_probability{0.0};
 
     /// The paper's Hokuyo UST-05LX with its errors: the field of view, beams and range of LaserModel (the paper's
-    /// 240 degrees, 720 beams, 8 m), 10 Hz, range noise of 20 mm standard deviation (the data sheet's accuracy of
-    /// +-40 mm taken as two standard deviations), no return within 0.06 m (its minimum range), 1 % of beams lost at
-    /// random, and beyond 70 degrees of incidence dropouts rising to 50 % at grazing (dark and shiny surfaces lose
-    /// returns, most at grazing incidence: Kneip et al., ICRA 2009, for Hokuyo's URG series).
+    /// 240 degrees, 720 beams, 8 m), 10 Hz, Gaussian range noise of 10 mm standard deviation (the random part of the
+    /// data sheet's +-40 mm accuracy, which bounds the systematic errors of surface and temperature too; small lasers'
+    /// characterisations measure about 10 mm), no measurement within 0.06 m (the data sheet's minimum range), 1 % of
+    /// beams lost at random, and beyond 70 degrees of incidence losses rising to 50 % at grazing (dark and shiny
+    /// surfaces lose returns, most at grazing incidence: Kneip et al., ICRA 2009, for Hokuyo's URG series). The
+    /// dropout figures are a model of that behaviour, not measurements.
     static LaserConfig hokuyoUst05lx();
     /// The same sensor without errors: noise and dropouts off.
     LaserConfig exact() const;
