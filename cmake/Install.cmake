@@ -15,6 +15,7 @@ install(FILES ${CMAKE_BINARY_DIR}/include/nbv/Version.hpp DESTINATION ${CMAKE_IN
 install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 install(DIRECTORY maps/ DESTINATION ${NBV_INSTALL_MAPS_DIR})
 install(PROGRAMS scripts/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/nbv_explore/scripts)
+install(FILES scripts/trial_stats.py DESTINATION ${CMAKE_INSTALL_DATADIR}/nbv_explore/scripts)
 install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md")
 

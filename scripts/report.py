@@ -6,7 +6,9 @@ usage: report.py DATABASE OUT_DIR [--explore NBV_EXPLORE] [--seed N] [--referenc
 
 Writes to OUT_DIR:
   table2.md        per map: rows method x threshold; successful iterations, path length, execution time,
-                   computation time (mean +- std over the trials that reached the threshold), average speed;
+                   computation time (mean +- std [95 % bootstrap confidence interval of the mean] over the trials
+                   that reached the threshold), average speed; every pair of methods compared on the time to the
+                   last threshold (Mann-Whitney U, with the trials a difference would need, scripts/trial_stats.py);
                    and a summary across maps: runs reaching 90 % coverage, time and path to it, the full-knowledge
                    reference route's time and path to 90 % and each planner's ratios to it (mean +- std of each
                    run's ratio to the reference from its own start). The reference is an upper bound on the
@@ -26,20 +28,30 @@ import sqlite3
 import statistics
 import subprocess
 
+import math
+
 import matplotlib
+
+import trial_stats
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
 def mean_std(values):
+    """(mean, standard deviation, 95 % confidence interval of the mean or None), or None for no values."""
     if not values:
         return None
-    return statistics.mean(values), statistics.stdev(values) if len(values) > 1 else 0.0
+    return (statistics.mean(values), statistics.stdev(values) if len(values) > 1 else 0.0,
+            trial_stats.mean_ci(values))
 
 
-def fmt(pair, unit):
-    return "NaN" if pair is None else f"{pair[0]:.2f} +- {pair[1]:.2f} {unit}"
+def fmt(stats, unit):
+    """"12.30 +- 1.20 s [11.70, 12.90]": mean +- standard deviation [95 % confidence interval of the mean]."""
+    if stats is None:
+        return "NaN"
+    interval = "" if stats[2] is None else f" [{stats[2][0]:.2f}, {stats[2][1]:.2f}]"
+    return f"{stats[0]:.2f} +- {stats[1]:.2f} {unit}{interval}"
 
 
 def experiments(cursor):
@@ -174,7 +186,7 @@ def figure4(cursor, experiment, out):
         hits = [h for h in (first_reaching(s, 0.7) for s in progress_by_run(cursor, experiment["id"], planner)) if h]
         names.append(f"{planner}\n({len(hits)} reached)")
         for key, index in (("time (s)", 0), ("distance (m)", 1), ("computation (s)", 2)):
-            values[key].append(mean_std([h[index] for h in hits]) or (0.0, 0.0))
+            values[key].append((mean_std([h[index] for h in hits]) or (0.0, 0.0, None))[:2])
     figure, axes = plt.subplots(1, 3, figsize=(13, 4))
     for axis, (key, series) in zip(axes, values.items()):
         axis.bar(range(len(names)), [m for m, _ in series], yerr=[s for _, s in series], capsize=4,
@@ -237,8 +249,50 @@ def montage(cursor, experiment, out, explore, seed):
     plt.close(figure)
 
 
-def ratio_text(pair):
-    return "NaN" if pair is None else f"{pair[0]:.2f} +- {pair[1]:.2f}"
+def ratio_text(stats):
+    if stats is None:
+        return "NaN"
+    interval = "" if stats[2] is None else f" [{stats[2][0]:.2f}, {stats[2][1]:.2f}]"
+    return f"{stats[0]:.2f} +- {stats[1]:.2f}{interval}"
+
+
+def times_to_threshold(cursor, experiment, planner, value):
+    """Per run of `planner`, its time to the threshold `value`; math.inf for a run that never got there."""
+    t = column_label(experiment, value)
+    return [time if reached == 1 and time is not None else math.inf for reached, time in cursor.execute(
+        f"SELECT reached_{t}, time_to_{t} FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+        "WHERE experimentid = ? AND plannerConfigs.name = ? ORDER BY runs.seed", (experiment["id"], planner))]
+
+
+def comparisons(cursor, experiment, alpha=0.05):
+    """Every pair of planners on one map: which reaches the highest threshold that some run reached sooner, with a
+    two-sided Mann-Whitney U test over their runs (a run that never reached it ranks last), and the trials per planner
+    that the observed difference would need to be significant at `alpha` with 80 % power."""
+    names = planners(cursor, experiment["id"])
+    reached = [value for value in experiment["thresholds"]
+               if any(math.isfinite(t) for name in names for t in times_to_threshold(cursor, experiment, name, value))]
+    if not reached:
+        return ""
+    level = threshold_text(experiment, reached[-1])
+    lines = [f"Which is faster to {level} (Mann-Whitney U over the runs, two-sided; a run that never got there counts "
+             f"as slowest; \"needs\" is the trials per planner the observed difference of means would need for "
+             f"p < {alpha} with 80 % power):", "",
+             "| faster | slower | median times | p | verdict | needs |", "|---|---|---|---|---|---|"]
+    times = {name: times_to_threshold(cursor, experiment, name, reached[-1]) for name in names}
+    for i, first in enumerate(names):
+        for second in names[i + 1:]:
+            a, b = times[first], times[second]
+            _, p = trial_stats.mann_whitney(a, b)
+            if p is None:
+                continue
+            faster, slower = (first, second) if statistics.median(a) <= statistics.median(b) else (second, first)
+            needed = trial_stats.trials_needed(times[faster], times[slower])
+            medians = " vs ".join("never" if math.isinf(statistics.median(times[n])) else
+                                  f"{statistics.median(times[n]):.0f} s" for n in (faster, slower))
+            verdict = "faster" if p < alpha else "not significant"
+            lines.append(f"| {faster} | {slower} | {medians} | {p:.3g} | {verdict} | "
+                         f"{'-' if needed is None else needed} |")
+    return "\n".join(lines) + "\n"
 
 
 def summary(cursor, all_experiments, references, coverage=0.9):
@@ -317,7 +371,8 @@ def main():
     references = References(cursor, arguments.reference_tool, arguments.maps_dir)
     for experiment in all_experiments:
         line = reference_line(references.of_experiment(experiment))
-        tables.append(table(cursor, experiment) + ("\n" + line if line else ""))
+        tables.append(table(cursor, experiment) + ("\n" + line if line else "") + "\n" +
+                      comparisons(cursor, experiment))
         figure4(cursor, experiment, arguments.out)
         coverage_plot(cursor, experiment, arguments.out)
         if arguments.explore:

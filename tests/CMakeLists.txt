@@ -96,6 +96,12 @@ if(TARGET scan_integration_benchmark)
              COMMAND scan_integration_benchmark --benchmark_min_time=0.01 --benchmark_filter=Steady)
 endif()
 
+# The report's statistics (scripts/trial_stats.py), with Debian's Python and its pytest (scripts/setup.sh).
+find_program(NBV_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME scripts.trial_stats COMMAND ${NBV_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider
+                                          ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+set_tests_properties(scripts.trial_stats PROPERTIES LABELS unit)
+
 # nbv_benchmark end to end: OMPL logs into ompl_benchmark_statistics' SQLite tables, -j independence, shards.
 add_test(NAME nbv_benchmark.smoke
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/benchmark_smoke.py $<TARGET_FILE:nbv_benchmark>

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <random>
 #include <stdexcept>
 
 namespace nbv
@@ -219,18 +220,45 @@ ObservabilityModel observabilityModelFor(const EpisodeConfig &config)
     return model;
 }
 
-Episode::Episode(const World &world, GoalPlanner &planner, const EpisodeConfig &config)
-  : world_(world), planner_(planner), config_(config)
+namespace
 {
+/// The world at an offset of less than a map cell along each axis, drawn from the seed: the first of 8 draws that
+/// leaves the start clear of the walls (none: the world as it is).
+std::optional<World> worldUnderTheMap(const World &world, const EpisodeConfig &config)
+{
+    if (config.exact || !(config.map_resolution_m > 0.0) || !std::isfinite(config.map_resolution_m))
+        return std::nullopt;  // a bad cell size is refused with its name by the constructor
+    std::mt19937 rng(config.seed * 3266489917u + 668265263u);  // a stream apart from the laser's, slip's and start's
+    std::uniform_real_distribution<double> fraction(0.0, 1.0);
+    for (int draw = 0; draw < 8; ++draw)
+    {
+        const double dx = fraction(rng), dy = fraction(rng);
+        World moved = world.translated(config.map_resolution_m * Position(dx, dy));
+        if (!moved.diskCollides(config.start.position(), config.robot.radius_m))
+            return moved;
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+Episode::Episode(const World &world, GoalPlanner &planner, const EpisodeConfig &config)
+  : translated_world_(worldUnderTheMap(world, config))
+  , world_(translated_world_ ? *translated_world_ : world)
+  , planner_(planner)
+  , config_(config)
+{
+    if (translated_world_)
+        world_offset_m_ = translated_world_->geometry().origin() - world.geometry().origin();
     requirePositive(config.time_limit_s, "time_limit_s");
     requirePositive(config.control_period_s, "control_period_s");
     requirePositive(config.physics_step_s, "physics_step_s");
     requirePositive(config.record_period_s, "record_period_s");
     requirePositive(config.map_resolution_m, "map_resolution_m");
-    if (world.diskCollides(config.start.position(), config.robot.radius_m))
+    if (world_.diskCollides(config.start.position(), config.robot.radius_m))
         throw std::invalid_argument("start pose (" + std::to_string(config.start.x_m) + ", " +
                                     std::to_string(config.start.y_m) + ") puts the robot inside or against a wall");
-    map_ = std::make_unique<OccupancyMap>(episodeMapBounds(world, config.map_resolution_m));
+    map_ = std::make_unique<OccupancyMap>(episodeMapBounds(world_, config.map_resolution_m));
     if (config.initial_map)
         copyKnownCells(*config.initial_map, *map_);
 }

@@ -47,6 +47,14 @@ World::World(const GridGeometry &geometry, std::vector<std::uint8_t> walls)
     computeCellFreeRadii();
 }
 
+World World::translated(const Position &offset_m) const
+{
+    World moved = *this;
+    moved.geometry_ =
+        GridGeometry(geometry_.origin() + offset_m, geometry_.resolution(), geometry_.width(), geometry_.height());
+    return moved;
+}
+
 void World::computeCellFreeRadii()
 {
     // The same bound as freeRadius(), made to hold for every point of the cell's closed square: the ray caster

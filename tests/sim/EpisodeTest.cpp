@@ -252,6 +252,16 @@ TEST(Episode, RealisticSensingMakesEachSeedASampleAndExactSensingMakesNone)
     const nbv::EpisodeResult one = run(1, false), two = run(2, false);
     EXPECT_NE(one.path_length_m, two.path_length_m);
     EXPECT_NE(one.explored_area_m2, two.explored_area_m2);
+    // The world lies under the map at a sub-cell offset per seed, unless exact.
+    WaypointPlanner none({});
+    EpisodeConfig realistic = config();
+    const Position offset = Episode(world, none, realistic).worldOffset();
+    EXPECT_GT(offset.norm(), 0.0);
+    EXPECT_TRUE((offset.array() >= 0.0).all() && (offset.array() < realistic.map_resolution_m).all());
+    realistic.seed = 2;
+    EXPECT_NE(Episode(world, none, realistic).worldOffset(), offset);
+    realistic.exact = true;
+    EXPECT_EQ(Episode(world, none, realistic).worldOffset(), Position(0.0, 0.0));
     const nbv::EpisodeResult exact_one = run(1, true), exact_two = run(2, true);
     EXPECT_EQ(exact_one.path_length_m, exact_two.path_length_m);
     EXPECT_EQ(exact_one.explored_area_m2, exact_two.explored_area_m2);

@@ -127,3 +127,15 @@ TEST(World, DiskCollisionAgreesWithTheCellByCellTestEverywhere)
     EXPECT_GT(collisions, 2000);
     EXPECT_LT(collisions, 18000);
 }
+
+TEST(World, TranslatedMovesTheWallsAndNothingElse)
+{
+    const nbv::World world = nbv_test::worldFromRows({"#...", "....", "...."}, 1.0);
+    const nbv::World moved = world.translated(Position(0.25, -0.5));
+    // The wall cell spans x 0 .. 1, y 2 .. 3, and moved x 0.25 .. 1.25, y 1.5 .. 2.5.
+    EXPECT_FALSE(world.isWallAt(Position(1.1, 2.0)));
+    EXPECT_TRUE(moved.isWallAt(Position(1.1, 2.0)));
+    EXPECT_DOUBLE_EQ(world.castRay(Position(3.0, 2.2), nbv::kPi, 5.0), 2.0);
+    EXPECT_DOUBLE_EQ(moved.castRay(Position(3.0, 2.2), nbv::kPi, 5.0), 1.75);
+    EXPECT_EQ(moved.freeCellCount(), world.freeCellCount());
+}

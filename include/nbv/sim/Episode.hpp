@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -84,12 +85,17 @@ public:
     EpisodeResult run(const ProgressCallback &progress = {});
     /// The robot's map, as the episode left it.
     const OccupancyMap &map() const { return *map_; }
+    /// Where the world lies under the robot's map: (0, 0) when exact, else the offset drawn from the seed (at most
+    /// a map cell along each axis); the robot's poses and map are in the map's frame.
+    const Position &worldOffset() const { return world_offset_m_; }
 
 private:
     struct Loop;
+    std::optional<World> translated_world_;  // the world at its offset, unless exact
     const World &world_;
     GoalPlanner &planner_;
     EpisodeConfig config_;
+    Position world_offset_m_{0.0, 0.0};
     std::unique_ptr<OccupancyMap> map_;
 };
 

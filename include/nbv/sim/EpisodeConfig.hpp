@@ -49,10 +49,13 @@ struct EpisodeConfig
     LaserConfig laser{LaserConfig::hokuyoUst05lx()};
     /// Wheel slip, unless `exact`.
     MotionNoise motion_noise{MotionNoise::wheelSlip()};
-    /// Off (the default): the laser's errors and wheel slip act, seeded, and a start given by the map or the caller
-    /// is moved by up to a few centimetres and degrees per seed (start_jitter_m, start_jitter_yaw_rad), so that
-    /// trials with different seeds are different samples. On: exact sensing and motion from the exact start, as
-    /// every episode ran before version 0.3.
+    /// Off (the default): the laser's errors and wheel slip act, seeded; a start given by the map or the caller is
+    /// moved by up to a few centimetres and degrees per seed (start_jitter_m, start_jitter_yaw_rad); and the world
+    /// lies under the robot's map at an offset of a fraction of a map cell drawn from the seed, as a building's walls
+    /// never line up with a map's cells (a wall on a cell boundary would be seen a cell thicker from wherever the
+    /// robot looks at it, since half of its noisy returns fall in front of it). So trials with different seeds are
+    /// different samples. On: exact sensing and motion from the exact start on the world as it is, as every episode
+    /// ran before version 0.3.
     bool exact{false};
     /// Standard deviation of the start's offset from a given start, per axis (m).
     double start_jitter_m{0.05};

@@ -17,6 +17,9 @@ public:
     /// `walls` holds one flag per cell, row-major, row 0 at the bottom (smallest y).
     World(const GridGeometry &geometry, std::vector<std::uint8_t> walls);
 
+    /// The same walls moved by `offset_m` (the grid's origin moved; nothing is resampled).
+    World translated(const Position &offset_m) const;
+
     /// The grid of the ground truth.
     const GridGeometry &geometry() const { return geometry_; }
     /// True for a wall cell and for any cell outside the grid.
