@@ -276,7 +276,7 @@ def comparisons(cursor, experiment, alpha=0.05):
     level = threshold_text(experiment, reached[-1])
     lines = [f"Which is faster to {level} (Mann-Whitney U over the runs, two-sided; a run that never got there counts "
              f"as slowest; \"needs\" is the trials per planner the observed difference of means would need for "
-             f"p < {alpha} with 80 % power):", "",
+             f"p < {alpha} with 80 % power, where every run of both got there):", "",
              "| faster | slower | median times | p | verdict | needs |", "|---|---|---|---|---|---|"]
     times = {name: times_to_threshold(cursor, experiment, name, reached[-1]) for name in names}
     for i, first in enumerate(names):
@@ -286,7 +286,9 @@ def comparisons(cursor, experiment, alpha=0.05):
             if p is None:
                 continue
             faster, slower = (first, second) if statistics.median(a) <= statistics.median(b) else (second, first)
-            needed = trial_stats.trials_needed(times[faster], times[slower])
+            # From the means of the times: only where every run got there (a failure has no time to average).
+            complete = all(math.isfinite(t) for t in times[faster] + times[slower])
+            needed = trial_stats.trials_needed(times[faster], times[slower]) if complete else None
             medians = " vs ".join("never" if math.isinf(statistics.median(times[n])) else
                                   f"{statistics.median(times[n]):.0f} s" for n in (faster, slower))
             verdict = "faster" if p < alpha else "not significant"

@@ -18,7 +18,8 @@ double secondsSince(Clock::time_point start)
 
 }  // namespace
 
-Agent::Agent(const EpisodeConfig &config, const Pose2 &start, GoalPlanner &planner, OccupancyMap &map, unsigned seed)
+Agent::Agent(const EpisodeConfig &config, const Pose2 &start, GoalPlanner &planner, const OccupancyMap &map,
+             unsigned seed)
   : config_(config)
   , planner_(planner)
   , map_(map)

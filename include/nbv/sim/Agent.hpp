@@ -36,13 +36,15 @@ struct EpisodeEnd
 
 /// One robot of an episode: its body, its laser, its navigation on the episode's map, and what it keeps of its
 /// planner's answers (the goal it drives to, the recovery turn, its give-ups in a row, where it first asked). An
-/// episode steps its agents on one simulated clock; the agent never advances the clock itself.
+/// episode steps its agents on one simulated clock, which an agent moves only by its planner's wall time, when
+/// that is charged.
 class Agent
 {
 public:
     /// `planner` and `map` must outlive the agent; `config` gives the robot, laser, navigation and decision rules
     /// (and, unless config.exact, the laser's errors and the wheel slip); `seed` seeds those errors.
-    Agent(const EpisodeConfig &config, const Pose2 &start, GoalPlanner &planner, OccupancyMap &map, unsigned seed);
+    Agent(const EpisodeConfig &config, const Pose2 &start, GoalPlanner &planner, const OccupancyMap &map,
+          unsigned seed);
 
     /// The robot's pose now.
     const Pose2 &pose() const { return robot_.pose(); }
