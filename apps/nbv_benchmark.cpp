@@ -103,6 +103,8 @@ std::string describeSettings(const nbv::MapEpisodeSettings &settings)
     if (const std::optional<nbv::Pose2> &pose = settings.start.value)
         std::snprintf(start, sizeof start, "start (%.2f, %.2f, %.2f)", pose->x_m, pose->y_m, pose->yaw_rad);
     std::string description = start + fromSource(settings.start.source);
+    if (settings.start.value && !settings.exact)
+        description += " (jittered per trial)";
     description +=
         ", time limit " + nbv::logNumber(settings.time_limit_s.value) + " s" + fromSource(settings.time_limit_s.source);
     const nbv::CoverageThresholds &thresholds = settings.thresholds.value;
@@ -189,7 +191,7 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
     const SweepRecord &sweep = run.record;
     if (!options.quiet)
     {
-        printProgress(progress, sweep.total_s);
+        printProgress(progress, std::chrono::duration<double>(Clock::now() - start).count());
         std::fprintf(stderr, "\n");
     }
 
@@ -203,8 +205,9 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
         printThresholdSummary(options, maps[map].config.thresholds, sweep.trials, map);
         printReferenceSummary(options, sweep.trials, map, sweep.references);
     }
-    std::printf("%zu trials in %.1f s of wall time on %u threads\n", sweep.trials.size(), sweep.total_s,
-                nbv::workerCount(options));
+    const unsigned int threads = nbv::workerCount(options);
+    std::printf("%zu trials in %.1f s of wall time on %u thread%s\n", sweep.trials.size(), sweep.total_s, threads,
+                threads == 1 ? "" : "s");
     if (sweep_maps.skipped.empty())
         return 0;
     std::printf("%zu of %zu maps skipped:\n", sweep_maps.skipped.size(), options.maps.size());

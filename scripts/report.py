@@ -38,6 +38,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+NOTATION = ("A cell reads mean +- standard deviation [95 % confidence interval of the mean, a seeded percentile "
+            "bootstrap] over the trials that got there; with few trials the interval is little more than their range. "
+            "A p value is the Mann-Whitney U test's normal approximation, marked \"approx.\" below 8 trials a side, "
+            "where it is rough.\n\n")
+
+
 def mean_std(values):
     """(mean, standard deviation, 95 % confidence interval of the mean or None), or None for no values."""
     if not values:
@@ -292,6 +298,8 @@ def comparisons(cursor, experiment, alpha=0.05):
             medians = " vs ".join("never" if math.isinf(statistics.median(times[n])) else
                                   f"{statistics.median(times[n]):.0f} s" for n in (faster, slower))
             verdict = "faster" if p < alpha else "not significant"
+            if min(len(a), len(b)) < 8:
+                verdict += " (approx.)"
             lines.append(f"| {faster} | {slower} | {medians} | {p:.3g} | {verdict} | "
                          f"{'-' if needed is None else needed} |")
     return "\n".join(lines) + "\n"
@@ -380,7 +388,7 @@ def main():
         if arguments.explore:
             montage(cursor, experiment, arguments.out, arguments.explore, arguments.seed)
     with open(os.path.join(arguments.out, "table2.md"), "w") as out:
-        out.write("## Table II, reproduced, one section per map\n\n" + "\n".join(tables))
+        out.write("## Table II, reproduced, one section per map\n\n" + NOTATION + "\n".join(tables))
         out.write("\n" + summary(cursor, all_experiments, references))
     with open(os.path.join(arguments.out, "outcomes.md"), "w") as out:
         out.write(outcomes(cursor, all_experiments, references))

@@ -1,5 +1,5 @@
-// One exploration episode of the bundled maze, built as nbv_explore builds it (the map's sidecar, the planner by
-// name through the OMPL adapter), then the same episode again with another planner and a start of our own.
+// One exploration episode, built as nbv_explore builds it (the map's sidecar, the planner by name through the OMPL
+// adapter): the bundled maze and nearest_frontier unless told otherwise, 120 simulated seconds.
 //   episode [MAP] [PLANNER]
 #include <cstdio>
 #include <exception>

@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -213,7 +215,7 @@ void writeLog(const LogExperiment &experiment, const std::string &path)
 {
     std::ofstream log(path);
     if (!log)
-        throw std::runtime_error("cannot write benchmark log '" + path + "'");
+        throw std::runtime_error("cannot write benchmark log '" + path + "': " + std::strerror(errno));
     writeOmplBenchmarkLog(log, experiment);
 }
 

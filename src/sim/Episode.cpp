@@ -199,12 +199,12 @@ std::vector<std::pair<std::string, double>> sensingSettings(const EpisodeConfig 
     return {{"range_noise_std_m", laser.range_noise_std_m},
             {"range_min_m", laser.range_min_m},
             {"dropout_probability", laser.dropout_probability},
-            {"grazing_incidence_deg", laser.grazing_incidence_rad * 180.0 / kPi},
+            {"grazing_incidence_rad", laser.grazing_incidence_rad},
             {"grazing_dropout_probability", laser.grazing_dropout_probability},
             {"linear_slip_std", motion.linear_slip_std},
             {"angular_slip_std", motion.angular_slip_std},
             {"start_jitter_m", jitter_m},
-            {"start_jitter_yaw_deg", jitter_rad * 180.0 / kPi}};
+            {"start_jitter_yaw_rad", jitter_rad}};
 }
 
 Footprint footprintOf(const EpisodeConfig &config)

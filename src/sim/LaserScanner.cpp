@@ -47,6 +47,7 @@ LaserConfig LaserConfig::exact() const
     laser.range_noise_std_m = 0.0;
     laser.range_min_m = 0.0;
     laser.dropout_probability = 0.0;
+    laser.grazing_incidence_rad = 0.5 * kPi;
     laser.grazing_dropout_probability = 0.0;
     return laser;
 }
