@@ -23,9 +23,9 @@ Agent::Agent(const EpisodeConfig &config, const Pose2 &start, GoalPlanner &plann
   : config_(config)
   , planner_(planner)
   , map_(map)
-  , laser_(config.exact ? config.laser.exact() : config.laser, seed)
+  , laser_(laserInEffect(config), seed)
   , robot_(config.robot, start)
-  , motion_noise_(config.exact ? MotionNoise{} : config.motion_noise)
+  , motion_noise_(motionNoiseInEffect(config))
   , slip_rng_(seed * 2654435761u + 40503u)  // a stream apart from the laser's
   , navigator_(map, config.robot, config.navigation)
 {

@@ -104,7 +104,7 @@ struct Episode::Loop
         if (!known.empty())
         {
             for (Agent &agent : agents)
-                agent.onInitialMap(known);
+                agent.onMapUpdate(known);
             explored.update(map, known);
         }
         const std::vector<double> areas = config.thresholds.areas(result.observable_area_m2);
@@ -190,10 +190,20 @@ struct Episode::Loop
     }
 };
 
+LaserConfig laserInEffect(const EpisodeConfig &config)
+{
+    return config.exact ? config.laser.exact() : config.laser;
+}
+
+MotionNoise motionNoiseInEffect(const EpisodeConfig &config)
+{
+    return config.exact ? MotionNoise{} : config.motion_noise;
+}
+
 std::vector<std::pair<std::string, double>> sensingSettings(const EpisodeConfig &config)
 {
-    const LaserConfig laser = config.exact ? config.laser.exact() : config.laser;
-    const MotionNoise motion = config.exact ? MotionNoise{} : config.motion_noise;
+    const LaserConfig laser = laserInEffect(config);
+    const MotionNoise motion = motionNoiseInEffect(config);
     const double jitter_m = config.exact ? 0.0 : config.start_jitter_m;
     const double jitter_rad = config.exact ? 0.0 : config.start_jitter_yaw_rad;
     return {{"range_noise_std_m", laser.range_noise_std_m},

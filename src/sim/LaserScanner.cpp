@@ -58,7 +58,8 @@ bool LaserConfig::isExact() const
            grazing_dropout_probability == 0.0;
 }
 
-LaserScanner::LaserScanner(const LaserConfig &config, unsigned seed) : config_(config), noise_rng_(seed)
+LaserScanner::LaserScanner(const LaserConfig &config, unsigned seed)
+  : config_(config), grazing_cosine_(std::cos(config.grazing_incidence_rad)), noise_rng_(seed)
 {
     if (!(config.field_of_view_rad > 0.0 && config.field_of_view_rad <= 2.0 * kPi))
         throw std::invalid_argument("laser field_of_view_rad must lie in (0, 2 pi], got " +
@@ -90,7 +91,7 @@ double LaserScanner::dropoutProbability(const World &world, const Position &orig
     {
         // Compared as cosines first: most beams meet their wall well inside the grazing angle, and need no acos.
         const double cosine = incidenceCosine(world.geometry(), origin_m + range_m * direction, direction);
-        if (cosine < std::cos(config_.grazing_incidence_rad))
+        if (cosine < grazing_cosine_)
         {
             const double grazing =
                 (std::acos(cosine) - config_.grazing_incidence_rad) / (0.5 * kPi - config_.grazing_incidence_rad);

@@ -70,10 +70,8 @@ public:
 
     /// A scan of `world` from the robot's pose.
     LaserScan scan(const World &world) { return laser_.scan(world, robot_.pose()); }
-    /// Tells navigation which cells of the map changed (by any robot's scan).
+    /// Tells navigation which cells of the map changed (by any robot's scan, or an initial map before the first).
     void onMapUpdate(const std::vector<Index> &changed_cells) { navigator_.onMapUpdate(changed_cells, pose()); }
-    /// Tells navigation that the map was set up before the first scan (an initial map).
-    void onInitialMap(const std::vector<Index> &known_cells) { onMapUpdate(known_cells); }
 
 private:
     /// The robot turns on the spot for a while, scanning, before the next decision.

@@ -64,6 +64,11 @@ struct EpisodeConfig
     NavigatorConfig navigation;  ///< A*, DWA and how they are tied together
 };
 
+/// The laser an episode with `config` simulates: config.laser, without its errors when config.exact.
+LaserConfig laserInEffect(const EpisodeConfig &config);
+/// The wheel slip an episode with `config` simulates: none when config.exact.
+MotionNoise motionNoiseInEffect(const EpisodeConfig &config);
+
 /// The settings that make an episode's sensing and motion realistic, by name with their unit (as summary.json and
 /// the benchmark logs record them): the laser's errors, the wheel slip and the start's jitter; all 0 when
 /// config.exact.

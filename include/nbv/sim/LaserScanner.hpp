@@ -57,6 +57,7 @@ private:
                               double range_m) const;
 
     LaserConfig config_;
+    double grazing_cosine_;  // cos(config_.grazing_incidence_rad), once rather than per beam
     std::mt19937 noise_rng_;
 };
 
