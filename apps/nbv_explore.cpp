@@ -67,9 +67,10 @@ int run(const nbv_apps::ExploreOptions &options)
                 options.planner.c_str(), options.map_path.c_str(), options.seed, config.start.x_m, config.start.y_m,
                 config.start.yaw_rad, nbv::toString(result.outcome), result.simulated_time_s, result.wall_time_s);
     std::printf(
-        "  explored %.1f of %.1f m^2 (%.1f %%), path %.1f m, planning %.2f s over %d decisions, %d failed goals\n",
+        "  explored %.1f of %.1f m^2 (%.1f %%), path %.1f m, planning %.2f s over %d decisions, %d failed goals, "
+        "%d retraces\n",
         result.explored_area_m2, result.observable_area_m2, 100.0 * result.coverage, result.path_length_m,
-        result.computation_s, result.decisions, result.failed_goals);
+        result.computation_s, result.decisions, result.failed_goals, result.retraces);
     for (const nbv::ThresholdResult &threshold : result.thresholds)
     {
         if (threshold.reached)

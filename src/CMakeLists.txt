@@ -39,7 +39,7 @@ nbv_add_layer(navigation
 
 nbv_add_layer(sim
     SOURCES sim/Agent.cpp sim/CoverageThresholds.cpp sim/Episode.cpp sim/ExplorationMetrics.cpp sim/LaserScanner.cpp
-            sim/LatticePaths.cpp sim/ReferenceRoute.cpp sim/RouteDriver.cpp sim/TourOrder.cpp
+            sim/LatticePaths.cpp sim/ReferenceRoute.cpp sim/RouteDriver.cpp sim/TourOrder.cpp sim/TrailBack.cpp
             sim/ViewpointCover.cpp
             sim/Robot.cpp sim/StartPose.cpp sim/World.cpp
     PUBLIC_DEPS nbv_exploration nbv_navigation)

@@ -38,6 +38,22 @@ bool isFrontierReachable(const FootprintChecker &footprint, const Position &star
                                [&](const Position &center_m) { return footprint.isKnownFree(center_m); });
 }
 
+std::vector<std::uint8_t> reachableCells(const FootprintChecker &footprint, const std::vector<Position> &starts_m)
+{
+    const GridGeometry &grid = footprint.map().geometry();
+    std::vector<std::uint8_t> marks(grid.cellCount(), kUnvisited);
+    for (const Position &start_m : starts_m)
+    {
+        const Index start = grid.indexOf(start_m);
+        if (grid.contains(start) && marks[grid.linear(start)] != kReached)
+            floodFill(
+                grid, start, kFourNeighbours, marks,
+                [&](const Index &cell) { return footprint.isKnownFree(grid.centerOf(cell)); },
+                [](const Index &) { return true; });
+    }
+    return marks;
+}
+
 namespace
 {
 /// The number of set bits of a word, in a few instructions: GCC's builtin is a library call on plain x86-64.

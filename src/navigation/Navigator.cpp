@@ -49,21 +49,39 @@ NavigationStatus Navigator::setGoal(const Position &goal_m, const Pose2 &pose, d
     return status_;
 }
 
+NavigationStatus Navigator::retrace(const std::vector<Position> &trail, const Pose2 &pose, double time_s)
+{
+    if (trail.empty())
+        return status_ = NavigationStatus::Unreachable;
+    if (setGoal(trail.back(), pose, time_s) == NavigationStatus::Driving)
+        return status_;
+    followPath(trail, pose);
+    on_trail_ = true;
+    status_ = pathBlocked(pose) ? NavigationStatus::Unreachable : NavigationStatus::Driving;
+    return status_;
+}
+
 bool Navigator::replan(const Pose2 &pose)
 {
+    on_trail_ = false;
     auto path = global_planner_.plan(pose.position(), goal_m_);
     if (!path)
     {
         path_.clear();
         return false;
     }
-    path_ = std::move(*path);
+    followPath(std::move(*path), pose);
+    return true;
+}
+
+void Navigator::followPath(std::vector<Position> path, const Pose2 &pose)
+{
+    path_ = std::move(path);
     path_index_ = 0;
     length_after_.assign(path_.size(), 0.0);
     for (std::size_t i = path_.size(); i-- > 1;)
         length_after_[i - 1] = length_after_[i] + (path_[i] - path_[i - 1]).norm();
     best_remaining_m_ = remainingPathLength(pose.position());
-    return true;
 }
 
 void Navigator::onMapUpdate(const std::vector<Index> &changed_cells, const Pose2 &pose)
@@ -82,6 +100,14 @@ bool Navigator::pathBlocked(const Pose2 &pose) const
     const double escape_radius = config_.global.escape_radius_m;
     for (std::size_t i = path_index_; i < path_.size(); ++i)
     {
+        if (on_trail_)
+        {
+            // The robot stood there: only a wall the map puts inside its body blocks the way back.
+            if (map_.state(grid.indexOf(path_[i])) != CellState::Free ||
+                !clearance_.keepsClearance(path_[i], footprint_.radius()))
+                return true;
+            continue;
+        }
         const Index cell = grid.indexOf(path_[i]);
         if (map_.state(cell) != CellState::Free || clearance_.clearance(cell) < footprint_.escapeClearance())
             return true;

@@ -74,6 +74,7 @@ Json episodeSummary(const EpisodeInfo &info, const EpisodeResult &result)
                  {"wall_time_s", summaryNumber(result.wall_time_s)},
                  {"decisions", result.decisions},
                  {"failed_goals", result.failed_goals},
+                 {"retraces", result.retraces},
                  {"parameters", Json::object()},
                  {"exact", info.exact},
                  {"sensing", Json::object()},

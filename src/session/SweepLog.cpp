@@ -49,10 +49,10 @@ std::string now()
 std::vector<LogColumn> runColumns(const CoverageThresholds &thresholds)
 {
     std::vector<LogColumn> columns = {
-        {"seed", "INTEGER"},      {"start x", "REAL"},        {"start y", "REAL"},          {"start yaw", "REAL"},
-        {"time", "REAL"},         {"outcome", "VARCHAR(32)"}, {"complete", "BOOLEAN"},      {"explored area", "REAL"},
-        {"coverage", "REAL"},     {"path length", "REAL"},    {"computation time", "REAL"}, {"wall time", "REAL"},
-        {"decisions", "INTEGER"}, {"failed goals", "INTEGER"}};
+        {"seed", "INTEGER"},      {"start x", "REAL"},         {"start y", "REAL"},          {"start yaw", "REAL"},
+        {"time", "REAL"},         {"outcome", "VARCHAR(32)"},  {"complete", "BOOLEAN"},      {"explored area", "REAL"},
+        {"coverage", "REAL"},     {"path length", "REAL"},     {"computation time", "REAL"}, {"wall time", "REAL"},
+        {"decisions", "INTEGER"}, {"failed goals", "INTEGER"}, {"retraces", "INTEGER"}};
     for (std::size_t i = 0; i < thresholds.values.size(); ++i)
     {
         const std::string label = thresholds.columnLabel(i);
@@ -80,7 +80,8 @@ std::vector<std::string> runRow(unsigned int seed, const Pose2 &start, const Epi
                                     logNumber(result.computation_s),
                                     logNumber(result.wall_time_s),
                                     std::to_string(result.decisions),
-                                    std::to_string(result.failed_goals)};
+                                    std::to_string(result.failed_goals),
+                                    std::to_string(result.retraces)};
     for (const ThresholdResult &threshold : result.thresholds)
     {
         const double missing = std::nan("");

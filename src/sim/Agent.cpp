@@ -5,11 +5,38 @@
 #include <cmath>
 #include <sstream>
 
+#include "nbv/common/FloodFill.hpp"
+#include "nbv/common/Footprint.hpp"
+#include "nbv/exploration/FrontierReachability.hpp"
+#include "nbv/map/FootprintChecker.hpp"
+#include "nbv/sim/TrailBack.hpp"
+
 namespace nbv
 {
 namespace
 {
 using Clock = std::chrono::steady_clock;
+
+/// The places on the trail tried as a way back: one every half metre of the trail, none closer than a metre to the
+/// robot, at most 80 (and the start): a pocket the map closed is left within 40 m of trail.
+constexpr double kTrailSpacing_m = 0.5;
+constexpr double kTrailMinDistance_m = 1.0;
+constexpr std::size_t kTrailPlacesTried = 80;
+/// The way back goes this much further along the trail than the place found, so that navigation, which stops
+/// within its goal tolerance, stops past the place rather than short of it, in the gap that closed.
+constexpr double kTrailOvershoot_m = 0.5;
+
+/// The index of `trajectory` at least `distance_m` of path before `index` (or the first).
+std::size_t beyond(const std::vector<Pose2> &trajectory, std::size_t index, double distance_m)
+{
+    double driven_m = 0.0;
+    while (index > 0 && driven_m < distance_m)
+    {
+        driven_m += (trajectory[index].position() - trajectory[index - 1].position()).norm();
+        --index;
+    }
+    return index;
+}
 
 double secondsSince(Clock::time_point start)
 {
@@ -48,42 +75,81 @@ void Agent::startRecovery(const Position &failed_goal, double time_s)
     turnOnTheSpot(time_s);
 }
 
-GoalDecision Agent::askPlanner()
+std::optional<std::vector<Position>> Agent::wayBackToAFrontier()
 {
-    if (!first_decision_m_)
-        first_decision_m_ = robot_.pose().position();
-    GoalDecision decision = planner_.nextGoal(map_, robot_.pose());
-    if (decision.status == GoalDecision::Status::ExplorationComplete &&
-        planner_.frontierReachableFrom(map_, *first_decision_m_))
+    const std::vector<Pose2> &trail = record_.trajectory;
+    const GridGeometry &grid = map_.geometry();
+    const FootprintChecker footprint(map_, Footprint(config_.robot.radius_m, map_.resolution()).navigationRadius());
+    // From a place the map still connects to where the robot stands, or to where its planner gave up since its last
+    // goal, the planner reaches what it reached there.
+    std::vector<Position> tried = give_up_places_;
+    tried.push_back(pose().position());
+    const std::vector<std::uint8_t> tried_cells = reachableCells(footprint, tried);
+    for (std::size_t index : trailCandidates(trail, kTrailSpacing_m, kTrailMinDistance_m, kTrailPlacesTried))
     {
-        decision.status = GoalDecision::Status::GaveUp;
-        decision.message =
-            "the robot is boxed in by its map: no frontier is within reach of where it stands, though "
-            "one is within reach of where it started";
+        const Index cell = grid.indexOf(trail[index].position());
+        if (!grid.contains(cell) || tried_cells[grid.linear(cell)] == kReached)
+            continue;
+        if (planner_.frontierReachableFrom(map_, trail[index].position()))
+            return trailBack(trail, beyond(trail, index, kTrailOvershoot_m), grid);
     }
-    return decision;
+    return std::nullopt;
+}
+
+std::optional<EpisodeEnd> Agent::giveUp(const std::string &message, std::optional<std::vector<Position>> way_back,
+                                        double time_s)
+{
+    if (++give_ups_in_a_row_ >= config_.max_planner_give_ups)
+        return EpisodeEnd{EpisodeOutcome::PlannerGaveUp, message};
+    give_up_places_.push_back(pose().position());
+    if (!way_back)
+        way_back = wayBackToAFrontier();
+    if (way_back && navigator_.retrace(*way_back, robot_.pose(), time_s) == NavigationStatus::Driving)
+    {
+        ++record_.retraces;
+        retracing_ = true;
+        needs_goal_ = false;
+        return std::nullopt;
+    }
+    turnOnTheSpot(time_s);
+    return std::nullopt;
 }
 
 std::optional<EpisodeEnd> Agent::decide(double &time_s)
 {
     const auto start = Clock::now();
-    const GoalDecision decision = askPlanner();
+    const GoalDecision decision = planner_.nextGoal(map_, robot_.pose());
     const double planning_s = secondsSince(start);
     record_.computation_s += planning_s;
     ++record_.decisions;
     if (config_.charge_planning_time)
         time_s += planning_s;
     if (decision.status == GoalDecision::Status::ExplorationComplete)
-        return EpisodeEnd{EpisodeOutcome::ExplorationComplete, decision.message};
-    give_ups_in_a_row_ = decision.status == GoalDecision::Status::GaveUp ? give_ups_in_a_row_ + 1 : 0;
-    if (give_ups_in_a_row_ >= config_.max_planner_give_ups)
-        return EpisodeEnd{EpisodeOutcome::PlannerGaveUp, decision.message};
-    if (decision.status == GoalDecision::Status::NoGoal || decision.status == GoalDecision::Status::GaveUp)
+    {
+        if (planner_.frontierReachableFrom(map_, pose().position()))
+            return giveUp(
+                "the planner says exploration is complete, though its own test finds a frontier within "
+                "reach of the robot",
+                std::nullopt, time_s);
+        std::optional<std::vector<Position>> way_back = wayBackToAFrontier();
+        if (!way_back)
+            return EpisodeEnd{EpisodeOutcome::ExplorationComplete, decision.message};
+        return giveUp(
+            "the robot is boxed in by its map: no frontier is within reach of where it stands, nor of "
+            "where its trail leads back to",
+            std::move(way_back), time_s);
+    }
+    if (decision.status == GoalDecision::Status::GaveUp)
+        return giveUp(decision.message, std::nullopt, time_s);
+    give_ups_in_a_row_ = 0;
+    give_up_places_.clear();
+    if (decision.status == GoalDecision::Status::NoGoal)
     {
         turnOnTheSpot(time_s);
         return std::nullopt;
     }
     record_.goals.push_back(decision.goal_m);
+    retracing_ = false;
     if ((decision.goal_m - robot_.pose().position()).norm() <= config_.navigation.goal_tolerance_m)
     {
         if (++goals_underfoot_in_a_row_ >= config_.max_goals_underfoot)
@@ -111,6 +177,11 @@ Twist Agent::command(double time_s)
     const NavigationStatus status = navigator_.status();
     if (status == NavigationStatus::Reached)
         needs_goal_ = true;
+    else if ((status == NavigationStatus::Unreachable || status == NavigationStatus::Stalled) && retracing_)
+    {
+        needs_goal_ = true;  // the way back is no goal of the planner's: nothing to report to it
+        turnOnTheSpot(time_s);
+    }
     else if (status == NavigationStatus::Unreachable || status == NavigationStatus::Stalled)
         startRecovery(record_.goals.back(), time_s);
     return twist;

@@ -185,6 +185,7 @@ struct Episode::Loop
         AgentRecord robot = agents.front().takeRecord();
         result.decisions = robot.decisions;
         result.failed_goals = robot.failed_goals;
+        result.retraces = robot.retraces;
         result.trajectory = std::move(robot.trajectory);
         result.goals = std::move(robot.goals);
     }

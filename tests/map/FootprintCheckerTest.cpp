@@ -65,6 +65,27 @@ TEST(FrontierReachability, FindsAFrontierOnlyThroughSpaceTheFootprintFits)
     EXPECT_TRUE(nbv::isFrontierReachable(FootprintChecker(wide, 0.2), Position(0.4, 0.5), 0.3, 3));
 }
 
+TEST(FrontierReachability, ReachableCellsJoinTheSidesOfEveryStartAndStopAtAGapTooNarrow)
+{
+    // Two rooms split by a wall at column 20 with a 0.3 m gap: too narrow for a 0.2 m radius.
+    std::vector<std::string> rows = nbv_test::filledRows(40, 20, '.');
+    for (int row = 0; row < 20; ++row)
+        rows[row][20] = (row >= 8 && row < 14) ? '.' : '#';
+    const nbv::OccupancyMap map = nbv_test::mapFromRows(rows);
+    const FootprintChecker footprint(map, 0.2);
+    const nbv::GridGeometry &grid = map.geometry();
+    const auto reached = [&](const std::vector<std::uint8_t> &marks, const Position &position)
+    { return marks[grid.linear(grid.indexOf(position))] == nbv::kReached; };
+    const Position left(0.5, 0.5), right(1.5, 0.5);
+    const std::vector<std::uint8_t> from_left = nbv::reachableCells(footprint, {left});
+    EXPECT_TRUE(reached(from_left, Position(0.5, 0.7)));
+    EXPECT_FALSE(reached(from_left, right));
+    const std::vector<std::uint8_t> from_both = nbv::reachableCells(footprint, {left, right});
+    EXPECT_TRUE(reached(from_both, Position(0.5, 0.7)));
+    EXPECT_TRUE(reached(from_both, Position(1.5, 0.7)));
+    EXPECT_FALSE(reached(from_both, Position(1.02, 0.45))) << "the gap itself is too narrow to stand in";
+}
+
 TEST(FrontierReachability, AgreesWithAFloodOverTheWholeMapsFrontierCounts)
 {
     // The fill asks about frontier cells near the cells it reaches only; the answer must be that of the definition:

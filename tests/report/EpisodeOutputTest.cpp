@@ -58,6 +58,7 @@ TEST(EpisodeOutput, TheSummaryKeepsItsKeysInOrderAndNullsWhatWasNotReached)
                                               "wall_time_s",
                                               "decisions",
                                               "failed_goals",
+                                              "retraces",
                                               "parameters",
                                               "exact",
                                               "sensing",

@@ -177,14 +177,15 @@ TEST(Episode, EndsWhenThePlannersGoalsKeepLyingWhereTheRobotStands)
     EXPECT_NE(result.message.find("no progress"), std::string::npos) << result.message;
 }
 
-TEST(Episode, DoesNotCallARobotBoxedInByItsMapComplete)
+TEST(Episode, DoesNotCallExplorationCompleteWhileThePlannersOwnTestFindsAFrontier)
 {
-    // A planner that says "complete" from the start, but whose own test finds a frontier within reach of where the
-    // robot first asked: the episode takes that as a give-up (the map closed the way back), never as complete.
-    class BoxedIn : public nbv::GoalPlanner
+    // A planner that says "complete" from the start, but whose own test finds a frontier within reach of the robot:
+    // the episode takes that as a give-up, never as complete (agents drive back along their trail when the map
+    // closed the way to a frontier: AgentTest).
+    class SaysCompleteAndSeesAFrontier : public nbv::GoalPlanner
     {
     public:
-        std::string name() const override { return "boxed_in"; }
+        std::string name() const override { return "says_complete"; }
         GoalDecision nextGoal(const nbv::OccupancyMap &, const nbv::Pose2 &) override
         {
             GoalDecision decision;
@@ -199,16 +200,17 @@ TEST(Episode, DoesNotCallARobotBoxedInByItsMapComplete)
         std::vector<Position> asked_from;
     };
     const nbv::World world = twoRooms();
-    BoxedIn planner;
+    SaysCompleteAndSeesAFrontier planner;
     const EpisodeConfig episode_config = config();
     Episode episode(world, planner, episode_config);
     const nbv::EpisodeResult result = episode.run();
     EXPECT_EQ(result.outcome, nbv::EpisodeOutcome::PlannerGaveUp);
-    EXPECT_NE(result.message.find("boxed in by its map"), std::string::npos) << result.message;
+    EXPECT_NE(result.message.find("its own test finds a frontier"), std::string::npos) << result.message;
     EXPECT_EQ(result.decisions, static_cast<int>(episode_config.max_planner_give_ups));
+    EXPECT_EQ(result.retraces, 0) << "the robot never left its start: no trail to go back along";
     ASSERT_FALSE(planner.asked_from.empty());
     for (const Position &position_m : planner.asked_from)
-        EXPECT_EQ(position_m, episode_config.start.position());
+        EXPECT_LT((position_m - episode_config.start.position()).norm(), 0.05) << "asked where the robot stands";
 
     // A planner without the test (the default answer) keeps its "complete".
     WaypointPlanner done({});

@@ -18,6 +18,9 @@ std::vector<std::uint16_t> frontierCellsWithin(const OccupancyMap &map, double r
 /// lacks before it says that exploration is complete.
 bool isFrontierReachable(const FootprintChecker &footprint, const Position &start_m, double frontier_radius_m,
                          unsigned int min_frontier_cells);
+/// The cells the robot can reach from any of `starts_m` with its footprint on known free space: the flood fill of
+/// isFrontierReachable() run to its end, as FloodMarks (kReached for a cell it can reach; each start's cell always).
+std::vector<std::uint8_t> reachableCells(const FootprintChecker &footprint, const std::vector<Position> &starts_m);
 /// The same flood fill with the caller's test of where the robot may stand (`can_stand` gets a cell centre).
 bool isFrontierReachable(const OccupancyMap &map, const Position &start_m, double frontier_radius_m,
                          unsigned int min_frontier_cells, const std::function<bool(const Position &)> &can_stand);

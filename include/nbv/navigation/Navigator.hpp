@@ -52,6 +52,11 @@ public:
 
     /// Plans to a new goal; returns Driving or Unreachable.
     NavigationStatus setGoal(const Position &goal_m, const Pose2 &pose, double time_s);
+    /// Drives back along the robot's own trail (its position first, as nbv::trailBack gives it) to the trail's
+    /// end: by an A* path when there is one, else along the trail itself, which counts as blocked only where the
+    /// map leaves less than the robot's radius around it (a gap the robot drove through, narrowed in the map by a
+    /// range error, still lets it back). Returns Driving or Unreachable.
+    NavigationStatus retrace(const std::vector<Position> &trail, const Pose2 &pose, double time_s);
     /// Folds in the cells a scan changed, and replans if they block the current path.
     void onMapUpdate(const std::vector<Index> &changed_cells, const Pose2 &pose);
     /// The command for the next control period; updates status().
@@ -66,6 +71,7 @@ public:
 
 private:
     bool replan(const Pose2 &pose);
+    void followPath(std::vector<Position> path, const Pose2 &pose);
     bool pathBlocked(const Pose2 &pose) const;
     void advanceAlongPath(const Position &robot_m);
     Position lookaheadTarget(const Position &robot_m) const;
@@ -84,6 +90,7 @@ private:
     NavigationStatus status_{NavigationStatus::Idle};
     Position goal_m_{0.0, 0.0};
     std::vector<Position> path_;
+    bool on_trail_{false};  // path_ is the robot's own trail (retrace), not an A* path
     std::size_t path_index_{0};
     std::vector<double> length_after_;  // path length from each path point to the end
     double best_remaining_m_{0.0};

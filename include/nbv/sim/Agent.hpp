@@ -21,8 +21,10 @@ struct AgentRecord
     double path_length_m{0.0};  ///< distance driven (m)
     /// Wall time spent inside its planner: its decisions and its work between them (s).
     double computation_s{0.0};
-    int decisions{0};               ///< planner queries
-    int failed_goals{0};            ///< goals navigation gave up on
+    int decisions{0};     ///< planner queries
+    int failed_goals{0};  ///< goals navigation gave up on
+    /// Times the robot drove back along its own trail to where its planner could reach a frontier again.
+    int retraces{0};
     std::vector<Pose2> trajectory;  ///< the pose every control period, the start first
     std::vector<Position> goals;    ///< every goal its planner chose, in order
 };
@@ -35,9 +37,13 @@ struct EpisodeEnd
 };
 
 /// One robot of an episode: its body, its laser, its navigation on the episode's map, and what it keeps of its
-/// planner's answers (the goal it drives to, the recovery turn, its give-ups in a row, where it first asked). An
-/// episode steps its agents on one simulated clock, which an agent moves only by its planner's wall time, when
-/// that is charged.
+/// planner's answers (the goal it drives to, the recovery turn, its give-ups in a row). An episode steps its agents
+/// on one simulated clock, which an agent moves only by its planner's wall time, when that is charged.
+///
+/// When its planner gives up, or finds no frontier within reach, while one is within reach of a place on the
+/// robot's trail that the robot's map no longer connects to where it stands (a range error closed a gap it came
+/// through), the robot drives back along its trail to the latest such place and asks again (nbv::trailBack,
+/// Navigator::retrace). Exploration is complete only when no place on the trail reaches a frontier.
 class Agent
 {
 public:
@@ -79,8 +85,13 @@ private:
     void startRecovery(const Position &failed_goal, double time_s);
     /// What the ground makes of the next control period's speeds.
     Slip drawSlip();
-    /// The planner's decision, with "complete" turned into a give-up when the robot's map boxed it in.
-    GoalDecision askPlanner();
+    /// A give-up by the planner: the episode's end after max_planner_give_ups in a row; before that the way back
+    /// along the trail when there is one, else a turn on the spot.
+    std::optional<EpisodeEnd> giveUp(const std::string &message, std::optional<std::vector<Position>> way_back,
+                                     double time_s);
+    /// The path back along the trail to the latest place the robot's map no longer connects to where it stands, and
+    /// from which the planner reaches a frontier; nothing when there is no such place.
+    std::optional<std::vector<Position>> wayBackToAFrontier();
 
     const EpisodeConfig &config_;
     GoalPlanner &planner_;
@@ -96,10 +107,9 @@ private:
     unsigned int give_ups_in_a_row_{0};
     unsigned int goals_underfoot_in_a_row_{0};
     double recovery_until_s_{-1.0};
-    // Where the robot first asked for a goal. It drove from there, so the world lets it back: when the planner finds
-    // no frontier within reach of the robot but one within reach of this place, the robot's map has closed the way
-    // it came, and exploration is not complete.
-    std::optional<Position> first_decision_m_;
+    bool retracing_{false};  // navigation drives the way back, not to a goal of the planner
+    // Where the planner gave up since its last goal: the way back never leads to a place connected to them.
+    std::vector<Position> give_up_places_;
 };
 
 }  // namespace nbv

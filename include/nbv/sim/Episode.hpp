@@ -53,6 +53,7 @@ struct EpisodeResult
     double wall_time_s{0.0};
     int decisions{0};                          ///< planner queries
     int failed_goals{0};                       ///< goals navigation gave up on
+    int retraces{0};                           ///< drives back along the trail (Agent)
     std::vector<ThresholdResult> thresholds;   ///< the metrics at each coverage threshold
     std::vector<CoverageSample> coverage_log;  ///< one sample per record period
     std::vector<Pose2> trajectory;             ///< the robot's pose every control period, the start first
