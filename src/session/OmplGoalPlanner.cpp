@@ -149,6 +149,16 @@ GoalDecision OmplGoalPlanner::nextGoal(const OccupancyMap &map, const Pose2 &rob
             decision.message += " (" + exploration->giveUpReason() + ")";
         return decision;
     }
+    if (status == ob::PlannerStatus::INVALID_START)
+    {
+        // plannerStart() found no place for the planner's footprint next to the robot: it stands in a gap its map
+        // narrowed below the planner's clearance. Asking again from there gives the same answer.
+        decision.status = GoalDecision::Status::GaveUp;
+        decision.message =
+            "the planner refused the robot's position as a start: the robot stands closer to a wall "
+            "than the planner's clearance";
+        return decision;
+    }
     const ob::PathPtr path = pdef->getSolutionPath();
     if (!status || !path)
         return decision;

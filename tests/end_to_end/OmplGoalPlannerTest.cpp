@@ -101,3 +101,23 @@ TEST(OmplGoalPlanner, AnEpisodeInTheSealedRoomIsCompleteOnlyFromThere)
     const nbv::EpisodeResult result = nbv::Episode(world, planner, config).run();
     EXPECT_EQ(result.outcome, nbv::EpisodeOutcome::ExplorationComplete) << result.message;
 }
+
+TEST(OmplGoalPlanner, GivesUpWhereTheRobotStandsCloserToAWallThanThePlannersClearance)
+{
+    // A corridor 0.44 m wide at 2 cm cells, open to unknown space at its right end: a 0.2 m robot fits, but no
+    // place in it leaves the planner's 0.24 m, so the planner refuses every start there. That is a give-up (the
+    // episode then drives the robot back along its trail), not a decision to ask again from the same place.
+    std::vector<std::string> rows(30, std::string(100, '.'));
+    for (int row = 0; row < 30; ++row)
+        for (int column = 0; column < 100; ++column)
+            rows[row][column] = row < 4 || row >= 26 ? '#' : (column >= 90 ? '?' : '.');
+    const nbv::OccupancyMap map = nbv_test::mapFromRows(rows, 0.02);
+    for (const char *name : {"overshoot_rrt", "nearest_frontier"})
+    {
+        nbv::OmplGoalPlanner planner(nbv::OmplPlannerConfig{name, {}, 0.2, 1.0, 1, {}});
+        const nbv::GoalDecision decision = planner.nextGoal(map, nbv::Pose2{0.5, 0.3, 0.0});
+        EXPECT_EQ(decision.status, nbv::GoalDecision::Status::GaveUp) << name << ": " << decision.message;
+        EXPECT_NE(decision.message.find("closer to a wall than the planner's clearance"), std::string::npos)
+            << decision.message;
+    }
+}

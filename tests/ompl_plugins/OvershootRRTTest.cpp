@@ -288,3 +288,66 @@ TEST(OvershootRRT, DoesNotClaimCompletionWhileAFrontierIsReachable)
     const ob::PlannerStatus status = corridor.planner->solve(ob::timedPlannerTerminationCondition(1.0));
     EXPECT_FALSE(OvershootRRT::isExplorationComplete(status)) << status.asString();
 }
+
+namespace
+{
+/// A 1 m x 1 m room with a 0.6 m door into a corridor 0.65 m wide that turns at once and leads to unknown space
+/// 1.5 m up: no straight line from the room runs 2.1 m through free space, so with epsilon 0.1 and alpha 2.0 no
+/// extension from the room's centre passes eq. 3, though a lattice route leads to the frontier.
+std::shared_ptr<const nbv::OccupancyMap> roomThatNoStraightLineLeaves()
+{
+    std::vector<std::string> rows(60, std::string(40, '#'));
+    const auto set = [&rows](int column, int row, char cell) { rows[59 - row][column] = cell; };
+    for (int row = 0; row < 60; ++row)
+        for (int column = 0; column < 40; ++column)
+        {
+            const bool room = column < 20 && row < 20;
+            const bool door = column == 20 && row >= 4 && row < 16;
+            const bool corridor = column >= 21 && column < 34;
+            if (room || door || corridor)
+                set(column, row, corridor && row >= 50 ? '?' : '.');
+        }
+    return std::make_shared<nbv::OccupancyMap>(nbv_test::mapFromRows(rows));
+}
+
+ob::PlannerStatus solveFromTheRoom(const std::shared_ptr<const nbv::OccupancyMap> &map, bool lattice_fallback,
+                                   og::PathGeometric *path_out)
+{
+    const ob::SpaceInformationPtr si = nbv_ompl::makeExplorationSpaceInformation(map, 0.24);
+    auto planner = std::make_shared<OvershootRRT>(si, map);
+    planner->setRange(0.1);
+    planner->setOvershoot(2.0);
+    planner->setMaxIterations(500);
+    planner->setLatticeFallback(lattice_fallback);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<ob::SE2StateSpace> start(si);
+    start->setXY(0.5, 0.5);
+    pdef->addStartState(start);
+    pdef->setGoal(std::make_shared<nbv_ompl::FrontierGoal>(si, map));
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(5.0));
+    ob::PlannerData data(si);
+    planner->getPlannerData(data);
+    EXPECT_EQ(data.properties["lattice fallback BOOLEAN"], lattice_fallback && status ? "1" : "0");
+    if (status && path_out != nullptr)
+        *path_out = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    return status;
+}
+
+}  // namespace
+
+TEST(OvershootRRT, FallsBackToALatticeRouteWhenItsTreeCannotLeaveTheStart)
+{
+    const auto map = roomThatNoStraightLineLeaves();
+    og::PathGeometric path(nbv_ompl::makeExplorationSpaceInformation(map, 0.24));
+    const ob::PlannerStatus status = solveFromTheRoom(map, true, &path);
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << status.asString();
+    ASSERT_GE(path.getStateCount(), 2u);
+    EXPECT_TRUE(path.check()) << "every state valid and every motion checked";
+    const auto *view = path.getState(path.getStateCount() - 1)->as<ob::SE2StateSpace::StateType>();
+    EXPECT_GT(view->getY(), 1.5) << "the view lies up the corridor, near the frontier";
+
+    const ob::PlannerStatus literal = solveFromTheRoom(map, false, nullptr);
+    EXPECT_EQ(literal, OvershootRRT::kPlannerGaveUp) << "Algorithm 1 as written gives up: " << literal.asString();
+}

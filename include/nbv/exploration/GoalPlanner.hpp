@@ -44,10 +44,11 @@ public:
     virtual void observe(const OccupancyMap & /*map*/, const Pose2 & /*robot*/) {}
     /// Told when navigation gave up on a goal, so that a planner may avoid it next time.
     virtual void onGoalFailed(const Position & /*goal_m*/) {}
-    /// Asked after nextGoal() answered ExplorationComplete: whether, by the planner's own completion test, a frontier
-    /// is within reach of `position_m` (where the robot first asked for a goal). When one is, the robot's map has boxed
-    /// it in (cells seen occupied since it drove through them) and the episode does not call exploration complete. The
-    /// default, for planners without such a test, lets the answer stand.
+    /// Whether, by the planner's own completion test, a frontier is within reach of `position_m` on `map`. Asked
+    /// after nextGoal() answered ExplorationComplete or GaveUp, of where the robot stands and of places on its
+    /// trail: when one reaches a frontier the robot drives back there (its map closed a gap it came through, see
+    /// nbv::Agent) and the episode does not call exploration complete. The default, for planners without such a
+    /// test, lets every answer stand.
     virtual bool frontierReachableFrom(const OccupancyMap & /*map*/, const Position & /*position_m*/) { return false; }
 };
 

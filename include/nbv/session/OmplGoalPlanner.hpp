@@ -47,6 +47,9 @@ public:
 
     /// The planner's registry name.
     std::string name() const override { return config_.planner; }
+    /// ExplorationComplete for the planner's exact "no frontier within reach", GaveUp for its give-up and for a start
+    /// it refuses (the robot closer to a wall than the planner's clearance, with no place for it within the
+    /// difference), Goal with the view, else NoGoal with OMPL's status as the message.
     GoalDecision nextGoal(const OccupancyMap &map, const Pose2 &robot) override;
     void observe(const OccupancyMap &map, const Pose2 &robot) override;
     void onGoalFailed(const Position &goal_m) override;

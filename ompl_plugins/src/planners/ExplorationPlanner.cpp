@@ -13,6 +13,7 @@
 
 #include "nbv/common/GridDisk.hpp"
 #include "nbv/exploration/FrontierReachability.hpp"
+#include "nbv/exploration/FrontierSearch.hpp"
 #include "nbv_ompl/base/FrontierGoal.hpp"
 #include "nbv_ompl/base/MapValidityChecker.hpp"
 #include "nbv_ompl/planners/LatticeRoute.hpp"
@@ -250,6 +251,18 @@ std::optional<og::PathGeometric> ExplorationPlanner::routeToView(
         }
     si_->freeState(probe);
     return route;
+}
+
+std::optional<og::PathGeometric> ExplorationPlanner::routeToNearestFrontier(const ob::PlannerTerminationCondition &ptc)
+{
+    const auto anywhere = [](const nbv::Position &) { return true; };
+    for (const nbv::Frontier &frontier : nbv::searchFrontiers(*map_, statePosition_.position(start_)))
+    {
+        std::optional<og::PathGeometric> route = routeToView(frontier.cells, frontier.middle_m, anywhere, ptc);
+        if (route || routeStopped())
+            return route;
+    }
+    return std::nullopt;
 }
 
 bool ExplorationPlanner::someViewReachable(const std::unordered_set<std::size_t> &region,

@@ -126,6 +126,12 @@ protected:
                                                               const nbv::Position &aim_m,
                                                               const std::function<bool(const nbv::Position &)> &allowed,
                                                               const ompl::base::PlannerTerminationCondition &ptc);
+    /// The route (routeToView()) to a view of the first frontier that has one, in the order nbv::searchFrontiers
+    /// meets them from the start: the nearest through known free space first. The lattice fallback of a planner whose
+    /// own search found no view. Nothing when no frontier has a reachable view or `ptc` stopped the search
+    /// (routeStopped() says which).
+    std::optional<ompl::geometric::PathGeometric> routeToNearestFrontier(
+        const ompl::base::PlannerTerminationCondition &ptc);
     /// True when the termination condition stopped the last routeToView().
     bool routeStopped() const;
     /// What a planner that found no view answers: when the start itself satisfies the goal, the one-state exact
