@@ -212,6 +212,9 @@ void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const Epis
     app.add_flag("--exact", episode.exact,
                  "exact sensing and motion from the exact start, as before version 0.3: no range noise, dropouts, "
                  "wheel slip or start jitter (default: the Hokuyo UST-05LX's errors and wheel slip, seeded)");
+    addOption(app, "--replan-period", "S", episode.replan_period_s, parseNonNegative,
+              "decisions on the move: while the robot drives, the planner is asked again every S simulated seconds "
+              "and at once when the goal's frontier has been seen; 0 asks only at the goal, the paper's loop");
 }
 
 }  // namespace nbv_apps

@@ -77,6 +77,7 @@ Json episodeSummary(const EpisodeInfo &info, const EpisodeResult &result)
                  {"retraces", result.retraces},
                  {"parameters", Json::object()},
                  {"exact", info.exact},
+                 {"replan_period_s", summaryNumber(info.replan_period_s)},
                  {"sensing", Json::object()},
                  {"thresholds", Json::array()}};
     for (const auto &[name, value] : info.sensing)

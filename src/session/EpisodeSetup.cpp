@@ -113,6 +113,7 @@ EpisodeConfig episodeConfigFor(const WorldFile &world, unsigned seed, const Epis
     EpisodeConfig config;
     config.seed = seed;
     config.exact = overrides.exact;
+    config.replan_period_s = overrides.replan_period_s;
     episodeMapBounds(world.world, config.map_resolution_m);  // refuse an oversized map before the start search
     config.start = startPoseFor(world, config, overrides.start, seed);
     if (!config.exact && (overrides.start || world.defaults.start_pose))
@@ -131,7 +132,7 @@ const char *toString(SettingSource source)
 
 EpisodeOverrides MapEpisodeSettings::asOverrides() const
 {
-    return EpisodeOverrides{start.value, time_limit_s.value, thresholds.value, exact};
+    return EpisodeOverrides{start.value, time_limit_s.value, thresholds.value, exact, replan_period_s};
 }
 
 MapEpisodeSettings resolveMapSettings(const MapDefaults &map, const EpisodeOverrides &command_line)
@@ -141,6 +142,7 @@ MapEpisodeSettings resolveMapSettings(const MapDefaults &map, const EpisodeOverr
         commandLineFirstOr(map.time_limit_s, command_line.time_limit_s, kDefaultEpisodeTimeLimit_s),
         firstGivenOr(map.thresholds, command_line.thresholds, CoverageThresholds{}),
         command_line.exact,
+        command_line.replan_period_s,
     };
 }
 

@@ -78,6 +78,8 @@ void OmplGoalPlanner::setUpFor(const OccupancyMap &map)
     planner_ = nbv_ompl::createPlanner(config_.planner, si_, shared);
     nbv_ompl::applyParameters(*planner_, parametersFor(*planner_, config_));
     planner_->setup();
+    last_goal_.reset();  // a goal chosen on another map has no reason on this one
+    goal_at_frontier_ = false;
     // Work between decisions (update()) draws random numbers too: seed the planner before any of it happens.
     if (auto *exploration = dynamic_cast<ExplorationPlanner *>(planner_.get()))
         exploration->setSeed(config_.seed * 1000003u + 999983u);
@@ -123,7 +125,9 @@ GoalDecision OmplGoalPlanner::nextGoal(const OccupancyMap &map, const Pose2 &rob
     start->setXY(start_m.x(), start_m.y());
     start->setYaw(wrapYaw(robot.yaw_rad));  // SO(2) asserts on [-pi, pi); any GoalPlanner caller may pass more
     pdef->addStartState(start);
-    pdef->setGoal(std::make_shared<FrontierGoal>(si_, map_, frontier_reach_m_));
+    last_goal_ = std::make_shared<FrontierGoal>(si_, map_, frontier_reach_m_);
+    goal_at_frontier_ = false;
+    pdef->setGoal(last_goal_);
 
     planner_->clear();
     planner_->setProblemDefinition(pdef);
@@ -166,6 +170,7 @@ GoalDecision OmplGoalPlanner::nextGoal(const OccupancyMap &map, const Pose2 &rob
     const auto *view = geometric.getState(geometric.getStateCount() - 1)->as<ob::SE2StateSpace::StateType>();
     decision.status = GoalDecision::Status::Goal;
     decision.goal_m = Position(view->getX(), view->getY());
+    goal_at_frontier_ = status == ob::PlannerStatus::EXACT_SOLUTION;
     return decision;
 }
 
@@ -180,6 +185,18 @@ void OmplGoalPlanner::onGoalFailed(const Position &goal_m)
 {
     if (auto *exploration = dynamic_cast<ExplorationPlanner *>(planner_.get()))
         exploration->reportFailedGoal(goal_m);
+}
+
+bool OmplGoalPlanner::goalLostItsReason(const OccupancyMap &map, const Position &goal_m)
+{
+    // Only a view that lay on a frontier when chosen has a reason the map can take away; an approximate answer
+    // (RH-NBV's receding-horizon step, a budget cut short) is kept until it is reached or the period is up.
+    if (!goal_at_frontier_ || !last_goal_)
+        return false;
+    setUpFor(map);
+    ob::ScopedState<ob::SE2StateSpace> state(si_);
+    state->setXY(goal_m.x(), goal_m.y());
+    return !last_goal_->isSatisfied(state.get());
 }
 
 bool OmplGoalPlanner::frontierReachableFrom(const OccupancyMap &map, const Position &position_m)

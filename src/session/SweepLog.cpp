@@ -122,6 +122,7 @@ std::vector<std::pair<LogColumn, std::string>> experimentProperties(const SweepO
     for (std::size_t i = 0; i < thresholds.values.size(); ++i)
         properties.push_back({{"threshold_" + std::to_string(i + 1), "REAL"}, logNumber(thresholds.values[i])});
     properties.push_back({{"exact", "BOOLEAN"}, map.config.exact ? "1" : "0"});
+    properties.push_back({{"replan_period_s", "REAL"}, logNumber(map.config.replan_period_s)});
     for (const auto &[name, value] : sensingSettings(map.config))
         properties.push_back({{name, "REAL"}, logNumber(value)});
     properties.push_back({{"start_source", "VARCHAR(16)"}, toString(map.settings.start.source)});

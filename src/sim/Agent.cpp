@@ -115,8 +115,18 @@ std::optional<EpisodeEnd> Agent::giveUp(const std::string &message, std::optiona
     return std::nullopt;
 }
 
+bool Agent::wantsDecision(double time_s) const
+{
+    if (time_s < recovery_until_s_)
+        return false;
+    if (needs_goal_)
+        return true;
+    return onTheMove() && (time_s >= next_decision_s_ || planner_.goalLostItsReason(map_, record_.goals.back()));
+}
+
 std::optional<EpisodeEnd> Agent::decide(double &time_s)
 {
+    const bool driving = !needs_goal_;
     const auto start = Clock::now();
     const GoalDecision decision = planner_.nextGoal(map_, robot_.pose());
     const double planning_s = secondsSince(start);
@@ -124,21 +134,33 @@ std::optional<EpisodeEnd> Agent::decide(double &time_s)
     ++record_.decisions;
     if (config_.charge_planning_time)
         time_s += planning_s;
+    next_decision_s_ = time_s + config_.replan_period_s;
     if (decision.status == GoalDecision::Status::ExplorationComplete)
-    {
-        if (planner_.frontierReachableFrom(map_, pose().position()))
-            return giveUp(
-                "the planner says exploration is complete, though its own test finds a frontier within "
-                "reach of the robot",
-                std::nullopt, time_s);
-        std::optional<std::vector<Position>> way_back = wayBackToAFrontier();
-        if (!way_back)
-            return EpisodeEnd{EpisodeOutcome::ExplorationComplete, decision.message};
+        return checkComplete(decision, time_s);
+    if (!driving)
+        return actAtRest(decision, time_s);
+    actOnTheMove(decision, time_s);
+    return std::nullopt;
+}
+
+std::optional<EpisodeEnd> Agent::checkComplete(const GoalDecision &decision, double time_s)
+{
+    if (planner_.frontierReachableFrom(map_, pose().position()))
         return giveUp(
-            "the robot is boxed in by its map: no frontier is within reach of where it stands, nor of "
-            "where its trail leads back to",
-            std::move(way_back), time_s);
-    }
+            "the planner says exploration is complete, though its own test finds a frontier within "
+            "reach of the robot",
+            std::nullopt, time_s);
+    std::optional<std::vector<Position>> way_back = wayBackToAFrontier();
+    if (!way_back)
+        return EpisodeEnd{EpisodeOutcome::ExplorationComplete, decision.message};
+    return giveUp(
+        "the robot is boxed in by its map: no frontier is within reach of where it stands, nor of "
+        "where its trail leads back to",
+        std::move(way_back), time_s);
+}
+
+std::optional<EpisodeEnd> Agent::actAtRest(const GoalDecision &decision, double time_s)
+{
     if (decision.status == GoalDecision::Status::GaveUp)
         return giveUp(decision.message, std::nullopt, time_s);
     give_ups_in_a_row_ = 0;
@@ -165,6 +187,29 @@ std::optional<EpisodeEnd> Agent::decide(double &time_s)
     else
         needs_goal_ = false;
     return std::nullopt;
+}
+
+void Agent::actOnTheMove(const GoalDecision &decision, double time_s)
+{
+    // A give-up or no answer while a goal is being driven to leaves that goal: it still had a reason when chosen.
+    if (decision.status != GoalDecision::Status::Goal)
+        return;
+    give_ups_in_a_row_ = 0;
+    give_up_places_.clear();
+    const Position current = record_.goals.back();
+    const double tolerance_m = config_.navigation.goal_tolerance_m;
+    if ((decision.goal_m - current).norm() <= tolerance_m ||
+        (decision.goal_m - robot_.pose().position()).norm() <= tolerance_m)
+        return;  // the same goal, or one the robot stands at: driving on loses nothing
+    if (navigator_.setGoal(decision.goal_m, robot_.pose(), time_s) == NavigationStatus::Driving)
+    {
+        record_.goals.push_back(decision.goal_m);
+        return;
+    }
+    ++record_.failed_goals;
+    planner_.onGoalFailed(decision.goal_m);
+    if (navigator_.setGoal(current, robot_.pose(), time_s) == NavigationStatus::Unreachable)
+        startRecovery(current, time_s);
 }
 
 Twist Agent::command(double time_s)

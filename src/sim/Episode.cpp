@@ -266,6 +266,11 @@ Episode::Episode(const World &world, GoalPlanner &planner, const EpisodeConfig &
     requirePositive(config.physics_step_s, "physics_step_s");
     requirePositive(config.record_period_s, "record_period_s");
     requirePositive(config.map_resolution_m, "map_resolution_m");
+    if (!(config.replan_period_s >= 0.0) || !std::isfinite(config.replan_period_s))
+        throw std::invalid_argument(
+            "episode setting replan_period_s must be 0 (decisions at the goal) or a positive "
+            "number, got " +
+            std::to_string(config.replan_period_s));
     if (world_.diskCollides(config.start.position(), config.robot.radius_m))
         throw std::invalid_argument("start pose (" + std::to_string(config.start.x_m) + ", " +
                                     std::to_string(config.start.y_m) + ") puts the robot inside or against a wall");

@@ -121,3 +121,25 @@ TEST(OmplGoalPlanner, GivesUpWhereTheRobotStandsCloserToAWallThanThePlannersClea
             << decision.message;
     }
 }
+
+TEST(OmplGoalPlanner, AFrontierViewLosesItsReasonWhenItsFrontierIsSeen)
+{
+    // A room with unknown space along its right end: nearest_frontier's goal is a view of it, which holds until
+    // the unknown cells become known.
+    std::vector<std::string> rows(30, std::string(60, '.'));
+    for (std::string &row : rows)
+    {
+        row.replace(50, 10, "??????????");
+        row[0] = '#';
+    }
+    rows.front() = rows.back() = std::string(60, '#');
+    nbv::OccupancyMap map = nbv_test::mapFromRows(rows, 0.05);
+    nbv::OmplGoalPlanner planner(nbv::OmplPlannerConfig{"nearest_frontier", {}, 0.2, 5.0, 1, {}});
+    const nbv::GoalDecision decision = planner.nextGoal(map, nbv::Pose2{0.5, 0.75, 0.0});
+    ASSERT_EQ(decision.status, nbv::GoalDecision::Status::Goal) << decision.message;
+    EXPECT_FALSE(planner.goalLostItsReason(map, decision.goal_m));
+    for (int column = 50; column < 60; ++column)
+        for (int row = 1; row < 29; ++row)
+            map.setCellState(nbv::Index(column, row), nbv::CellState::Free);
+    EXPECT_TRUE(planner.goalLostItsReason(map, decision.goal_m));
+}

@@ -61,6 +61,7 @@ TEST(EpisodeOutput, TheSummaryKeepsItsKeysInOrderAndNullsWhatWasNotReached)
                                               "retraces",
                                               "parameters",
                                               "exact",
+                                              "replan_period_s",
                                               "sensing",
                                               "thresholds"}));
     EXPECT_EQ(summary["message"], "said \"done\"\n");

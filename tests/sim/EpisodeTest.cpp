@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -333,4 +334,95 @@ TEST(Episode, AnInitialMapCountsAsExploredFromTheStart)
     EpisodeConfig coarse = with_map;
     coarse.initial_map = std::make_shared<nbv::OccupancyMap>(nbv::GridGeometry(Position(0, 0), 0.1, 10, 10));
     EXPECT_THROW(Episode(world, planner, coarse), std::invalid_argument);
+}
+
+namespace
+{
+/// Answers with its goals in turn, one per question, then with the last one again until the robot stands there,
+/// then says exploration is complete; its first goal loses its reason once `reason_lost_after` questions of
+/// goalLostItsReason() have been answered.
+class ReplanningPlanner : public nbv::GoalPlanner
+{
+public:
+    explicit ReplanningPlanner(std::vector<Position> goals, int reason_lost_after = -1)
+      : goals_(std::move(goals)), reason_lost_after_(reason_lost_after)
+    {
+    }
+    std::string name() const override { return "replanning"; }
+    GoalDecision nextGoal(const nbv::OccupancyMap &, const nbv::Pose2 &pose) override
+    {
+        GoalDecision decision;
+        decision.status = GoalDecision::Status::Goal;
+        if (next_ < goals_.size())
+            decision.goal_m = goals_[next_++];
+        else if ((pose.position() - goals_.back()).norm() > 0.3)
+            decision.goal_m = goals_.back();
+        else
+            decision.status = GoalDecision::Status::ExplorationComplete;
+        return decision;
+    }
+    bool goalLostItsReason(const nbv::OccupancyMap &, const Position &) override
+    {
+        return reason_lost_after_ >= 0 && next_ == 1 && ++reason_questions_ > reason_lost_after_;
+    }
+
+private:
+    std::vector<Position> goals_;
+    std::size_t next_{0};
+    int reason_lost_after_;
+    int reason_questions_{0};
+};
+
+}  // namespace
+
+TEST(Episode, DecisionsOnTheMoveReplaceTheGoalWithoutAStop)
+{
+    const nbv::World world = twoRooms();
+    const std::vector<Position> goals{Position(5.0, 1.0), Position(1.0, 3.0)};
+    EpisodeConfig at_goal = config();
+    at_goal.exact = true;
+    ReplanningPlanner patient(goals);
+    const nbv::EpisodeResult paper_loop = Episode(world, patient, at_goal).run();
+    ASSERT_EQ(paper_loop.goals.size(), 2u);
+    const auto reached = [](const nbv::EpisodeResult &result, const Position &goal)
+    {
+        return std::any_of(result.trajectory.begin(), result.trajectory.end(),
+                           [&](const nbv::Pose2 &pose) { return (pose.position() - goal).norm() < 0.3; });
+    };
+    EXPECT_TRUE(reached(paper_loop, goals[0])) << "at the goal only: the first goal is reached first";
+
+    EpisodeConfig on_the_move = at_goal;
+    on_the_move.replan_period_s = 2.0;
+    ReplanningPlanner eager(goals);
+    const nbv::EpisodeResult moving = Episode(world, eager, on_the_move).run();
+    EXPECT_EQ(moving.outcome, nbv::EpisodeOutcome::ExplorationComplete) << moving.message;
+    ASSERT_EQ(moving.goals.size(), 2u);
+    EXPECT_FALSE(reached(moving, goals[0])) << "asked again after 2 s, the robot turned to the second goal";
+    EXPECT_TRUE(reached(moving, goals[1]));
+    EXPECT_LT(moving.simulated_time_s, paper_loop.simulated_time_s);
+}
+
+TEST(Episode, AGoalThatLostItsReasonIsReplacedAtOnce)
+{
+    const nbv::World world = twoRooms();
+    const std::vector<Position> goals{Position(5.0, 1.0), Position(1.0, 3.0)};
+    EpisodeConfig on_the_move = config();
+    on_the_move.exact = true;
+    on_the_move.replan_period_s = 1000.0;  // never by the period
+    ReplanningPlanner planner(goals, 5);   // its first goal's reason is gone after half a second
+    const nbv::EpisodeResult result = Episode(world, planner, on_the_move).run();
+    ASSERT_EQ(result.goals.size(), 2u);
+    ASSERT_GE(result.trajectory.size(), 10u);
+    EXPECT_LT((result.trajectory[10].position() - on_the_move.start.position()).norm(), 0.3)
+        << "the robot had hardly left when it turned to the second goal";
+    EXPECT_LT(result.decisions, 6) << "asked again when the reason was lost, not at every control period";
+}
+
+TEST(Episode, RefusesANegativeReplanPeriod)
+{
+    const nbv::World world = twoRooms();
+    EpisodeConfig bad = config();
+    bad.replan_period_s = -1.0;
+    WaypointPlanner planner({});
+    EXPECT_THROW(Episode(world, planner, bad), std::invalid_argument);
 }

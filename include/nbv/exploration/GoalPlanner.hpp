@@ -44,6 +44,10 @@ public:
     virtual void observe(const OccupancyMap & /*map*/, const Pose2 & /*robot*/) {}
     /// Told when navigation gave up on a goal, so that a planner may avoid it next time.
     virtual void onGoalFailed(const Position & /*goal_m*/) {}
+    /// Whether `goal_m`, the last goal nextGoal() gave, has lost the reason it was chosen for on `map` (a view of a
+    /// frontier whose frontier has since been seen): with decisions on the move (EpisodeConfig::replan_period_s)
+    /// the episode then asks for a new goal at once. The default never says so.
+    virtual bool goalLostItsReason(const OccupancyMap & /*map*/, const Position & /*goal_m*/) { return false; }
     /// Whether, by the planner's own completion test, a frontier is within reach of `position_m` on `map`. Asked
     /// after nextGoal() answered ExplorationComplete or GaveUp, of where the robot stands and of places on its
     /// trail: when one reaches a frontier the robot drives back there (its map closed a gap it came through, see

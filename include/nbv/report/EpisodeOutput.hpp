@@ -22,6 +22,8 @@ struct EpisodeInfo
     bool exact{false};
     /// The sensing and motion errors in effect, by name (nbv::sensingSettings).
     std::vector<std::pair<std::string, double>> sensing;
+    /// Decisions on the move at this period (EpisodeConfig::replan_period_s); 0: at the goal only.
+    double replan_period_s{0.0};
 };
 
 /// `coverage.csv`: one row per recorded sample (simulated time, explored m^2, coverage, path length, computation).

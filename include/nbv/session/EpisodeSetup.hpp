@@ -22,6 +22,8 @@ struct EpisodeOverrides
     std::optional<CoverageThresholds> thresholds;  ///< the coverage levels whose metrics are recorded
     /// Exact sensing and motion from the exact start (EpisodeConfig::exact), instead of the realistic default.
     bool exact{false};
+    /// Decisions on the move at this period (EpisodeConfig::replan_period_s); 0 asks at the goal only.
+    double replan_period_s{0.0};
 };
 
 /// The start pose: the override, else the map's `start_pose`, else one drawn from the seed
@@ -69,6 +71,7 @@ struct MapEpisodeSettings
     MapSetting<double> time_limit_s;            ///< simulated seconds per trial
     MapSetting<CoverageThresholds> thresholds;  ///< the coverage levels whose metrics are recorded
     bool exact{false};                          ///< exact sensing and motion (the command line's)
+    double replan_period_s{0.0};                ///< decisions on the move (the command line's); 0: at the goal
 
     /// The settings in the form episodeConfigFor takes.
     EpisodeOverrides asOverrides() const;

@@ -11,6 +11,11 @@
 #include "nbv/common/RobotModel.hpp"
 #include "nbv/exploration/GoalPlanner.hpp"
 
+namespace nbv_ompl
+{
+class FrontierGoal;
+}
+
 namespace nbv
 {
 /// How the episode runs an OMPL exploration planner.
@@ -53,6 +58,9 @@ public:
     GoalDecision nextGoal(const OccupancyMap &map, const Pose2 &robot) override;
     void observe(const OccupancyMap &map, const Pose2 &robot) override;
     void onGoalFailed(const Position &goal_m) override;
+    /// True when the last goal was a view of a frontier (an exact solution) and the query's FrontierGoal no longer
+    /// holds at `goal_m`: its frontier has been seen.
+    bool goalLostItsReason(const OccupancyMap &map, const Position &goal_m) override;
     /// By the planner's own completion test (nbv_ompl::ExplorationPlanner::frontierReachableFrom), from the nearest
     /// place to `position_m` where the planner would start; false before the first decision on `map`.
     bool frontierReachableFrom(const OccupancyMap &map, const Position &position_m) override;
@@ -71,7 +79,9 @@ private:
     // The episode's map, shared without ownership: the episode outlives its decisions.
     std::shared_ptr<const OccupancyMap> map_;
     ompl::base::SpaceInformationPtr si_;
-    double frontier_reach_m_{0.0};  // FrontierGoal radius on the current map
+    double frontier_reach_m_{0.0};                       // FrontierGoal radius on the current map
+    std::shared_ptr<nbv_ompl::FrontierGoal> last_goal_;  // the goal of the last query
+    bool goal_at_frontier_{false};                       // its answer's view satisfied it
     ompl::base::PlannerPtr planner_;
     unsigned int decisions_{0};
 };

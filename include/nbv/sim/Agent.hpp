@@ -61,10 +61,13 @@ public:
 
     /// Lets the planner work while the robot moves (its wall time counts as computation).
     void observe();
-    /// Whether the robot waits for a goal at `time_s` (it has none, and is not turning on the spot).
-    bool wantsDecision(double time_s) const { return needs_goal_ && time_s >= recovery_until_s_; }
+    /// Whether the planner is to be asked at `time_s`: the robot has no goal and is not turning on the spot, or,
+    /// with decisions on the move, it drives to a goal of the planner's and the period is up or the goal has lost
+    /// its reason.
+    bool wantsDecision(double time_s) const;
     /// Asks the planner for the next goal at `time_s`; with charge_planning_time its wall time passes on `time_s`.
-    /// Returns how the episode ends when the planner's answer ends it.
+    /// On the move, a new goal replaces the one the robot drives to, and an answer without one leaves it (a
+    /// "complete" is taken as at rest). Returns how the episode ends when the planner's answer ends it.
     std::optional<EpisodeEnd> decide(double &time_s);
     /// The command of the next control period at `time_s`: a recovery turn, a stop while waiting for a goal, or
     /// navigation's.
@@ -82,9 +85,17 @@ public:
 private:
     /// The robot turns on the spot for a while, scanning, before the next decision.
     void turnOnTheSpot(double time_s) { recovery_until_s_ = time_s + config_.recovery_turn_s; }
+    /// Whether the planner is asked while the robot drives to a goal of the planner's (not back along its trail).
+    bool onTheMove() const { return config_.replan_period_s > 0.0 && !retracing_; }
     void startRecovery(const Position &failed_goal, double time_s);
     /// What the ground makes of the next control period's speeds.
     Slip drawSlip();
+    /// The planner's answer while the robot stands (no goal): drive to it, turn, or end.
+    std::optional<EpisodeEnd> actAtRest(const GoalDecision &decision, double time_s);
+    /// The planner's answer while the robot drives to a goal: a new goal replaces it, anything else leaves it.
+    void actOnTheMove(const GoalDecision &decision, double time_s);
+    /// A "complete" from the planner: the end, unless its own test or the trail finds a frontier within reach.
+    std::optional<EpisodeEnd> checkComplete(const GoalDecision &decision, double time_s);
     /// A give-up by the planner: the episode's end after max_planner_give_ups in a row; before that the way back
     /// along the trail when there is one, else a turn on the spot.
     std::optional<EpisodeEnd> giveUp(const std::string &message, std::optional<std::vector<Position>> way_back,
@@ -107,7 +118,8 @@ private:
     unsigned int give_ups_in_a_row_{0};
     unsigned int goals_underfoot_in_a_row_{0};
     double recovery_until_s_{-1.0};
-    bool retracing_{false};  // navigation drives the way back, not to a goal of the planner
+    bool retracing_{false};        // navigation drives the way back, not to a goal of the planner
+    double next_decision_s_{0.0};  // with decisions on the move: when the planner is asked again
     // Where the planner gave up since its last goal: the way back never leads to a place connected to them.
     std::vector<Position> give_up_places_;
 };

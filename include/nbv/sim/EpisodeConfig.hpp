@@ -29,6 +29,11 @@ struct EpisodeConfig
     /// Off (the default): planning takes no simulated time, so a seed gives the same episode on any machine.
     /// On: the planner's measured wall time passes on the simulated clock, with the robot standing still.
     bool charge_planning_time{false};
+    /// Decisions on the move. 0 (the default): the planner is asked only when the robot has reached its goal or
+    /// navigation gave up on it, the paper's go-to-goal loop (Table II). A positive period (simulated s): while the
+    /// robot drives to a goal the planner is asked again at this period, and at once when the goal has lost its
+    /// reason (GoalPlanner::goalLostItsReason: its frontier seen); a new goal replaces the old without a stop.
+    double replan_period_s{0.0};
     /// After navigation gives up on a goal, or when a goal lies where the robot already stands, the robot turns on
     /// the spot this long, scanning, before it asks again.
     double recovery_turn_s{1.0};
