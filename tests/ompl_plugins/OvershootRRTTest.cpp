@@ -291,25 +291,6 @@ TEST(OvershootRRT, DoesNotClaimCompletionWhileAFrontierIsReachable)
 
 namespace
 {
-/// A 1 m x 1 m room with a 0.6 m door into a corridor 0.65 m wide that turns at once and leads to unknown space
-/// 1.5 m up: no straight line from the room runs 2.1 m through free space, so with epsilon 0.1 and alpha 2.0 no
-/// extension from the room's centre passes eq. 3, though a lattice route leads to the frontier.
-std::shared_ptr<const nbv::OccupancyMap> roomThatNoStraightLineLeaves()
-{
-    std::vector<std::string> rows(60, std::string(40, '#'));
-    const auto set = [&rows](int column, int row, char cell) { rows[59 - row][column] = cell; };
-    for (int row = 0; row < 60; ++row)
-        for (int column = 0; column < 40; ++column)
-        {
-            const bool room = column < 20 && row < 20;
-            const bool door = column == 20 && row >= 4 && row < 16;
-            const bool corridor = column >= 21 && column < 34;
-            if (room || door || corridor)
-                set(column, row, corridor && row >= 50 ? '?' : '.');
-        }
-    return std::make_shared<nbv::OccupancyMap>(nbv_test::mapFromRows(rows));
-}
-
 ob::PlannerStatus solveFromTheRoom(const std::shared_ptr<const nbv::OccupancyMap> &map, bool lattice_fallback,
                                    og::PathGeometric *path_out)
 {
@@ -339,7 +320,7 @@ ob::PlannerStatus solveFromTheRoom(const std::shared_ptr<const nbv::OccupancyMap
 
 TEST(OvershootRRT, FallsBackToALatticeRouteWhenItsTreeCannotLeaveTheStart)
 {
-    const auto map = roomThatNoStraightLineLeaves();
+    const auto map = std::make_shared<const nbv::OccupancyMap>(nbv_test::roomThatNoStraightLineLeaves());
     og::PathGeometric path(nbv_ompl::makeExplorationSpaceInformation(map, 0.24));
     const ob::PlannerStatus status = solveFromTheRoom(map, true, &path);
     ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << status.asString();

@@ -131,3 +131,38 @@ TEST(RrtFrontier, SaysExplorationIsCompleteWhenNoFrontierIsLeft)
     hall.planner->setQueryIterations(300);
     EXPECT_TRUE(RrtFrontier::isExplorationComplete(hall.solveFrom(Position(1.0, 1.5)).first));
 }
+
+TEST(RrtFrontier, FallsBackToTheNearestFrontierWhenItsDetectorsHoldNoPoint)
+{
+    // One detector iteration cannot reach round the corridor's corner: no point, though a frontier is in reach.
+    const auto map = std::make_shared<const nbv::OccupancyMap>(nbv_test::roomThatNoStraightLineLeaves());
+    const ob::SpaceInformationPtr si = nbv_ompl::makeExplorationSpaceInformation(map, 0.24);
+    for (const bool fallback : {true, false})
+    {
+        auto planner = std::make_shared<RrtFrontier>(si, map);
+        planner->setIterationsPerUpdate(1);
+        planner->setQueryIterations(1);
+        planner->setLatticeFallback(fallback);
+        planner->setSeed(1);
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+        ob::ScopedState<ob::SE2StateSpace> start(si);
+        start->setXY(0.5, 0.5);
+        pdef->addStartState(start);
+        planner->setProblemDefinition(pdef);
+        const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(2.0));
+        ASSERT_TRUE(planner->frontierPoints().empty()) << "the test needs detectors without a point";
+        ob::PlannerData data(si);
+        planner->getPlannerData(data);
+        if (!fallback)
+        {
+            EXPECT_EQ(status, RrtFrontier::kPlannerGaveUp) << status.asString();
+            EXPECT_EQ(data.properties["lattice fallback BOOLEAN"], "0");
+            continue;
+        }
+        ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << status.asString();
+        EXPECT_EQ(data.properties["lattice fallback BOOLEAN"], "1");
+        auto &path = static_cast<og::PathGeometric &>(*pdef->getSolutionPath());
+        EXPECT_TRUE(path.check());
+        EXPECT_GT(path.getState(path.getStateCount() - 1)->as<ob::SE2StateSpace::StateType>()->getY(), 1.5);
+    }
+}

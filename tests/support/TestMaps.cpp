@@ -46,4 +46,19 @@ std::vector<std::string> filledRows(int columns, int rows, char cell)
                                     std::string(static_cast<std::size_t>(columns), cell));
 }
 
+nbv::OccupancyMap roomThatNoStraightLineLeaves()
+{
+    std::vector<std::string> rows(60, std::string(40, '#'));
+    for (int row = 0; row < 60; ++row)
+        for (int column = 0; column < 40; ++column)
+        {
+            const bool room = column < 20 && row < 20;
+            const bool door = column == 20 && row >= 4 && row < 16;
+            const bool corridor = column >= 21 && column < 34;
+            if (room || door || corridor)
+                rows[59 - row][column] = corridor && row >= 50 ? '?' : '.';
+        }
+    return mapFromRows(rows);
+}
+
 }  // namespace nbv_test

@@ -48,6 +48,7 @@ void ExplorationPlanner::clear()
     start_ = nullptr;
     goal_ = nullptr;
     exploration_complete_ = false;
+    used_lattice_fallback_ = false;
     give_up_reason_.clear();
     frontier_cells_.reset();
     count_frontier_cells_ = false;
@@ -76,6 +77,7 @@ void ExplorationPlanner::getPlannerData(ob::PlannerData &data) const
     }
     data.properties["frontier cells INTEGER"] = std::to_string(frontier_cells_.value_or(0));
     data.properties["exploration complete BOOLEAN"] = exploration_complete_ ? "1" : "0";
+    data.properties["lattice fallback BOOLEAN"] = used_lattice_fallback_ ? "1" : "0";
     if (path_cost_)
         data.properties["path cost REAL"] = std::to_string(*path_cost_);
 }
@@ -102,6 +104,7 @@ std::optional<ob::PlannerStatus> ExplorationPlanner::beginQuery()
     if (!pdef_)
         throw ompl::Exception(getName() + ": there is no problem definition");
     exploration_complete_ = false;
+    used_lattice_fallback_ = false;
     give_up_reason_.clear();
     frontier_cells_.reset();
     count_frontier_cells_ = false;
@@ -253,16 +256,31 @@ std::optional<og::PathGeometric> ExplorationPlanner::routeToView(
     return route;
 }
 
-std::optional<og::PathGeometric> ExplorationPlanner::routeToNearestFrontier(const ob::PlannerTerminationCondition &ptc)
+std::optional<og::PathGeometric> ExplorationPlanner::routeToNearestFrontier(
+    const std::function<bool(const nbv::Position &)> &allowed, const ob::PlannerTerminationCondition &ptc)
 {
-    const auto anywhere = [](const nbv::Position &) { return true; };
     for (const nbv::Frontier &frontier : nbv::searchFrontiers(*map_, statePosition_.position(start_)))
     {
-        std::optional<og::PathGeometric> route = routeToView(frontier.cells, frontier.middle_m, anywhere, ptc);
+        std::optional<og::PathGeometric> route = routeToView(frontier.cells, frontier.middle_m, allowed, ptc);
         if (route || routeStopped())
             return route;
     }
     return std::nullopt;
+}
+
+ob::PlannerStatus ExplorationPlanner::answerByLatticeFallback(const std::string &reason,
+                                                              const std::function<bool(const nbv::Position &)> &allowed,
+                                                              const ob::PlannerTerminationCondition &ptc)
+{
+    std::optional<og::PathGeometric> route = routeToNearestFrontier(allowed, ptc);
+    if (routeStopped())
+        return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
+    if (!route)
+        return answerWithoutView(reason + ", and no view of a frontier can be reached on the lattice of cell centres");
+    OMPL_INFORM("%s: %s; the view of the nearest frontier by a lattice route instead", getName().c_str(),
+                reason.c_str());
+    used_lattice_fallback_ = true;
+    return publish(std::move(*route), 0.0);
 }
 
 bool ExplorationPlanner::someViewReachable(const std::unordered_set<std::size_t> &region,

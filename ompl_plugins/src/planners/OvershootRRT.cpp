@@ -101,7 +101,6 @@ void OvershootRRT::freeMemory()
 void OvershootRRT::clear()
 {
     ExplorationPlanner::clear();
-    used_lattice_fallback_ = false;
     freeMemory();
     if (nn_)
         nn_->clear();
@@ -262,29 +261,15 @@ ob::PlannerStatus OvershootRRT::solve(const ob::PlannerTerminationCondition &ptc
     {
         if (ptc)
             return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
-        return answerWithoutTree(iterations, ptc);
+        // A frontier is within reach (beginQuery() said so), but no straight extension from the robot's pose
+        // clears epsilon + alpha of free space: in clutter the tree cannot start.
+        const std::string reason = std::to_string(iterations) + " iterations grew no node";
+        if (!lattice_fallback_)
+            return answerWithoutView(reason);
+        return answerByLatticeFallback(
+            reason, [](const nbv::Position &) { return true; }, ptc);
     }
     return publish(branchTo(extractNextBestView(best_)), best_->gain);
-}
-
-ob::PlannerStatus OvershootRRT::answerWithoutTree(unsigned int iterations, const ob::PlannerTerminationCondition &ptc)
-{
-    const std::string reason = std::to_string(iterations) + " iterations grew no node";
-    used_lattice_fallback_ = false;
-    if (!lattice_fallback_)
-        return answerWithoutView(reason);
-    // A frontier is within reach (beginQuery() said so), but no straight extension from the robot's pose clears
-    // epsilon + alpha of free space: in clutter the tree cannot start. The nearest frontier's view by a lattice
-    // route keeps the robot exploring; from there the tree usually grows again.
-    std::optional<og::PathGeometric> route = routeToNearestFrontier(ptc);
-    if (routeStopped())
-        return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
-    if (!route)
-        return answerWithoutView(reason + ", and no view of a frontier can be reached on the lattice of cell centres");
-    OMPL_INFORM("%s: %s; the view of the nearest frontier by a lattice route instead", getName().c_str(),
-                reason.c_str());
-    used_lattice_fallback_ = true;
-    return publish(std::move(*route), 0.0);
 }
 
 bool OvershootRRT::isBetterThanBest(const Motion *candidate, bool candidate_on_frontier) const
@@ -328,7 +313,6 @@ void OvershootRRT::getPlannerData(ob::PlannerData &data) const
     }
     if (best_ != nullptr && best_->parent != nullptr)
         data.markGoalState(best_->state);
-    data.properties["lattice fallback BOOLEAN"] = used_lattice_fallback_ ? "1" : "0";
 }
 
 }  // namespace nbv_ompl

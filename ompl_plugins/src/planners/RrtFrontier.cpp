@@ -124,6 +124,8 @@ RrtFrontier::RrtFrontier(const ob::SpaceInformationPtr &si, std::shared_ptr<cons
     declareParam(kMinGoalDistanceParam, this, &RrtFrontier::setMinGoalDistance, &RrtFrontier::getMinGoalDistance);
     declareParam(kBlacklistRadiusParam, this, &RrtFrontier::setBlacklistRadius, &RrtFrontier::getBlacklistRadius);
     declareParam(kMinInfoGainParam, this, &RrtFrontier::setMinInfoGain, &RrtFrontier::getMinInfoGain);
+    Planner::declareParam<bool>("lattice_fallback", this, &RrtFrontier::setLatticeFallback,
+                                &RrtFrontier::getLatticeFallback, "0,1");
 }
 
 RrtFrontier::~RrtFrontier() = default;
@@ -373,12 +375,14 @@ ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
         update(robot);
         filterFrontierPoints();
     }
+    const auto notBlacklisted = [&](const nbv::Position &view_m) { return !blacklist_.contains(view_m); };
     if (frontier_points_.empty())
     {
         if (ptc)
             return ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
-        return answerWithoutView("the detectors found no frontier point in " + std::to_string(query_iterations_) +
-                                 " iterations");
+        return answerWithoutPoint(
+            "the detectors found no frontier point in " + std::to_string(query_iterations_) + " iterations",
+            notBlacklisted, ptc);
     }
 
     clusters_ = clusterFrontierPoints();
@@ -389,7 +393,6 @@ ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
     if (ranked.empty())
         return answerWithoutView("every frontier cluster lies under the robot");
 
-    const auto notBlacklisted = [&](const nbv::Position &view_m) { return !blacklist_.contains(view_m); };
     // The route through known space to a view of the best cluster that has one: of the point nearest its centre,
     // the reference's goal, else of any of its points (the point nearest the centre may lie where the laser saw
     // through a gap the robot cannot pass, while others lie at the gap).
@@ -406,7 +409,18 @@ ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
         reportProgress(revenue, 0, frontier_points_.size());
         return publish(std::move(*route), revenue);
     }
-    return answerWithoutView("no view of a frontier point can be reached on the lattice of cell centres");
+    return answerWithoutPoint("no view of a frontier point can be reached on the lattice of cell centres",
+                              notBlacklisted, ptc);
+}
+
+ob::PlannerStatus RrtFrontier::answerWithoutPoint(const std::string &reason,
+                                                  const std::function<bool(const nbv::Position &)> &allowed,
+                                                  const ob::PlannerTerminationCondition &ptc)
+{
+    // The reference's robot waits while its detectors grow; here it drives to the nearest frontier meanwhile.
+    if (!lattice_fallback_)
+        return answerWithoutView(reason);
+    return answerByLatticeFallback(reason, allowed, ptc);
 }
 
 std::vector<std::pair<double, std::size_t>> RrtFrontier::rankClusters(const nbv::Position &robot_m) const

@@ -102,7 +102,8 @@ public:
     /// The results of the last solve() as planner data properties, which ompl::tools::Benchmark stores with each run:
     /// `best gain REAL` (the score of the chosen view in the planner's own terms), `iterations INTEGER`,
     /// `nodes INTEGER`, `frontier cells INTEGER` (of the map when first asked after the query: the map of the query
-    /// unless the host changed it in between), `exploration complete BOOLEAN`, and
+    /// unless the host changed it in between), `exploration complete BOOLEAN`, `lattice fallback BOOLEAN` (the answer
+    /// came from answerByLatticeFallback()), and
     /// `path cost REAL` (the answer's cost under the problem's optimization objective, when it has one).
     void getPlannerData(ompl::base::PlannerData &data) const override;
 
@@ -126,12 +127,17 @@ protected:
                                                               const nbv::Position &aim_m,
                                                               const std::function<bool(const nbv::Position &)> &allowed,
                                                               const ompl::base::PlannerTerminationCondition &ptc);
-    /// The route (routeToView()) to a view of the first frontier that has one, in the order nbv::searchFrontiers
-    /// meets them from the start: the nearest through known free space first. The lattice fallback of a planner whose
-    /// own search found no view. Nothing when no frontier has a reachable view or `ptc` stopped the search
-    /// (routeStopped() says which).
+    /// The route (routeToView()) to a view `allowed` accepts of the first frontier that has one, in the order
+    /// nbv::searchFrontiers meets them from the start: the nearest through known free space first. Nothing when no
+    /// frontier has such a view or `ptc` stopped the search (routeStopped() says which).
     std::optional<ompl::geometric::PathGeometric> routeToNearestFrontier(
-        const ompl::base::PlannerTerminationCondition &ptc);
+        const std::function<bool(const nbv::Position &)> &allowed, const ompl::base::PlannerTerminationCondition &ptc);
+    /// The lattice fallback of a planner whose own search found no view though a frontier is within reach: the
+    /// route to the nearest frontier's view (routeToNearestFrontier()), published, and marked in the planner data
+    /// (`lattice fallback BOOLEAN`); `TIMEOUT` when `ptc` stopped it; else answerWithoutView(reason).
+    ompl::base::PlannerStatus answerByLatticeFallback(const std::string &reason,
+                                                      const std::function<bool(const nbv::Position &)> &allowed,
+                                                      const ompl::base::PlannerTerminationCondition &ptc);
     /// True when the termination condition stopped the last routeToView().
     bool routeStopped() const;
     /// What a planner that found no view answers: when the start itself satisfies the goal, the one-state exact
@@ -171,7 +177,8 @@ private:
     const FrontierGoal *goal_{nullptr};
     bool keep_between_queries_{false};
     bool exploration_complete_{false};
-    std::string give_up_reason_;  // of the last query, when it gave up
+    bool used_lattice_fallback_{false};  // the last answer came from answerByLatticeFallback()
+    std::string give_up_reason_;         // of the last query, when it gave up
     // The frontier cells of the map, counted by the first getPlannerData() after a query that got past its checks.
     mutable std::optional<std::size_t> frontier_cells_;
     mutable bool count_frontier_cells_{false};

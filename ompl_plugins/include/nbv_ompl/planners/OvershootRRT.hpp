@@ -91,7 +91,7 @@ public:
     ///@{
     /// When set (the default), a query whose tree grew no node from the robot's pose (clutter leaves no straight
     /// extension of epsilon + alpha in free space) answers with the view of the nearest frontier by a lattice
-    /// route (ExplorationPlanner::routeToNearestFrontier) instead of giving up; the planner data property
+    /// route (ExplorationPlanner::answerByLatticeFallback) instead of giving up; the planner data property
     /// `lattice fallback BOOLEAN` says when it did. Cleared, the planner gives up there, as Algorithm 1 would.
     void setLatticeFallback(bool fallback) { lattice_fallback_ = fallback; }
     bool getLatticeFallback() const { return lattice_fallback_; }
@@ -133,9 +133,6 @@ protected:
     bool isBetterThanBest(const Motion *candidate, bool candidate_on_frontier) const;
     bool treeReachesFrontier() const;
     ompl::geometric::PathGeometric branchTo(const Motion *node) const;
-    /// The answer of a query whose tree grew no node in `iterations`: the lattice fallback, or a give-up.
-    ompl::base::PlannerStatus answerWithoutTree(unsigned int iterations,
-                                                const ompl::base::PlannerTerminationCondition &ptc);
 
     std::shared_ptr<ompl::NearestNeighbors<Motion *>> nn_;
     std::vector<std::unique_ptr<Motion>> motions_;
@@ -149,7 +146,6 @@ protected:
     bool return_best_node_{true};
     bool frontier_best_{true};
     bool lattice_fallback_{true};
-    bool used_lattice_fallback_{false};  // the last query's answer came from the lattice fallback
     /// @endcond
 };
 

@@ -122,6 +122,15 @@ public:
     double getMinInfoGain() const { return min_info_gain_m2_; }
     ///@}
 
+    ///@{
+    /// When set (the default), a query whose detectors hold no point, or whose clusters have no reachable view,
+    /// answers with the view of the nearest frontier that is not blacklisted, by a lattice route
+    /// (ExplorationPlanner::answerByLatticeFallback), where the reference's robot would wait for its detectors.
+    /// Cleared, the planner gives up there.
+    void setLatticeFallback(bool fallback) { lattice_fallback_ = fallback; }
+    bool getLatticeFallback() const { return lattice_fallback_; }
+    ///@}
+
     /// Adds a detected frontier point (one per map cell). The detectors call it; so may a detector of the user's.
     void addFrontierPoint(const nbv::Position &point_m);
     /// The detected frontier points not yet filtered out.
@@ -148,6 +157,10 @@ private:
     static nbv::Position pointNearestCenter(const Cluster &cluster);
     /// The cells of the cluster's points.
     std::vector<nbv::Index> cellsOf(const Cluster &cluster) const;
+    /// The answer of a query without a point to go to: the lattice fallback, or a give-up with `reason`.
+    ompl::base::PlannerStatus answerWithoutPoint(const std::string &reason,
+                                                 const std::function<bool(const nbv::Position &)> &allowed,
+                                                 const ompl::base::PlannerTerminationCondition &ptc);
 
     std::unique_ptr<Detector> global_;
     std::unique_ptr<Detector> local_;
@@ -170,6 +183,7 @@ private:
     nbv::GoalBlacklist blacklist_{0.5};
     double min_info_gain_m2_{0.05};
     double robot_radius_m_{0.2};
+    bool lattice_fallback_{true};
     /// @endcond
 };
 
