@@ -132,6 +132,17 @@ void Navigator::advanceAlongPath(const Position &robot_m)
     }
 }
 
+std::optional<double> Navigator::pathLengthTo(const Position &goal_m, const Position &robot_m) const
+{
+    const std::optional<std::vector<Position>> path = global_planner_.plan(robot_m, goal_m);
+    if (!path)
+        return std::nullopt;
+    double length_m = 0.0;
+    for (std::size_t i = 1; i < path->size(); ++i)
+        length_m += ((*path)[i] - (*path)[i - 1]).norm();
+    return length_m;
+}
+
 double Navigator::remainingPathLength(const Position &robot_m) const
 {
     return (path_[path_index_] - robot_m).norm() + length_after_[path_index_];

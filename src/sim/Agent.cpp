@@ -25,6 +25,9 @@ constexpr std::size_t kTrailPlacesTried = 80;
 /// The way back goes this much further along the trail than the place found, so that navigation, which stops
 /// within its goal tolerance, stops past the place rather than short of it, in the gap that closed.
 constexpr double kTrailOvershoot_m = 0.5;
+/// With decisions on the move, how much shorter than the way left to the current goal the path to a goal found by
+/// the period must be to replace it.
+constexpr double kSwitchMargin_m = 1.0;
 
 /// The index of `trajectory` at least `distance_m` of path before `index` (or the first).
 std::size_t beyond(const std::vector<Pose2> &trajectory, std::size_t index, double distance_m)
@@ -127,6 +130,7 @@ bool Agent::wantsDecision(double time_s) const
 std::optional<EpisodeEnd> Agent::decide(double &time_s)
 {
     const bool driving = !needs_goal_;
+    const bool reason_lost = driving && planner_.goalLostItsReason(map_, record_.goals.back());
     const auto start = Clock::now();
     const GoalDecision decision = planner_.nextGoal(map_, robot_.pose());
     const double planning_s = secondsSince(start);
@@ -139,7 +143,7 @@ std::optional<EpisodeEnd> Agent::decide(double &time_s)
         return checkComplete(decision, time_s);
     if (!driving)
         return actAtRest(decision, time_s);
-    actOnTheMove(decision, time_s);
+    actOnTheMove(decision, reason_lost, time_s);
     return std::nullopt;
 }
 
@@ -189,7 +193,7 @@ std::optional<EpisodeEnd> Agent::actAtRest(const GoalDecision &decision, double 
     return std::nullopt;
 }
 
-void Agent::actOnTheMove(const GoalDecision &decision, double time_s)
+void Agent::actOnTheMove(const GoalDecision &decision, bool reason_lost, double time_s)
 {
     // A give-up or no answer while a goal is being driven to leaves that goal: it still had a reason when chosen.
     if (decision.status != GoalDecision::Status::Goal)
@@ -201,6 +205,16 @@ void Agent::actOnTheMove(const GoalDecision &decision, double time_s)
     if ((decision.goal_m - current).norm() <= tolerance_m ||
         (decision.goal_m - robot_.pose().position()).norm() <= tolerance_m)
         return;  // the same goal, or one the robot stands at: driving on loses nothing
+    // Asked by the period only, the planner's new goal must be clearly nearer, by A*'s path, than the one the robot
+    // drives to: otherwise a planner whose best goal changes as the robot moves (a revenue that falls with
+    // distance, a new random tree) swings it between two goals and it reaches neither.
+    const Position robot = robot_.pose().position();
+    if (!reason_lost)
+    {
+        const std::optional<double> new_path_m = navigator_.pathLengthTo(decision.goal_m, robot);
+        if (!new_path_m || *new_path_m + kSwitchMargin_m > navigator_.pathLengthLeft(robot))
+            return;
+    }
     if (navigator_.setGoal(decision.goal_m, robot_.pose(), time_s) == NavigationStatus::Driving)
     {
         record_.goals.push_back(decision.goal_m);

@@ -402,6 +402,23 @@ TEST(Episode, DecisionsOnTheMoveReplaceTheGoalWithoutAStop)
     EXPECT_LT(moving.simulated_time_s, paper_loop.simulated_time_s);
 }
 
+TEST(Episode, DecisionsOnTheMoveKeepTheGoalUnlessTheNewOneIsClearlyNearer)
+{
+    // Asked again after 2 s, the planner offers a goal farther than the one the robot drives to: the robot keeps
+    // its goal (a planner whose best goal changes as the robot moves would otherwise swing it between the two).
+    const nbv::World world = twoRooms();
+    const std::vector<Position> goals{Position(3.5, 1.0), Position(1.0, 3.5)};
+    EpisodeConfig on_the_move = config();
+    on_the_move.exact = true;
+    on_the_move.replan_period_s = 2.0;
+    ReplanningPlanner planner(goals);
+    const nbv::EpisodeResult result = Episode(world, planner, on_the_move).run();
+    EXPECT_EQ(result.outcome, nbv::EpisodeOutcome::ExplorationComplete) << result.message;
+    EXPECT_TRUE(std::any_of(result.trajectory.begin(), result.trajectory.end(),
+                            [&](const nbv::Pose2 &pose) { return (pose.position() - goals[0]).norm() < 0.3; }))
+        << "the first goal is reached before the second";
+}
+
 TEST(Episode, AGoalThatLostItsReasonIsReplacedAtOnce)
 {
     const nbv::World world = twoRooms();

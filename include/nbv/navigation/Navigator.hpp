@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "nbv/common/RobotModel.hpp"
@@ -68,6 +69,10 @@ public:
     const std::vector<Position> &path() const { return path_; }
     /// The clearance field both planners use.
     const ClearanceMap &clearance() const { return clearance_; }
+    /// The length of the way still ahead on the current path, from `robot_m` (0 without a path).
+    double pathLengthLeft(const Position &robot_m) const { return path_.empty() ? 0.0 : remainingPathLength(robot_m); }
+    /// The length of the path A* finds from `robot_m` to `goal_m`, without driving it (nothing when there is none).
+    std::optional<double> pathLengthTo(const Position &goal_m, const Position &robot_m) const;
 
 private:
     bool replan(const Pose2 &pose);

@@ -92,8 +92,9 @@ private:
     Slip drawSlip();
     /// The planner's answer while the robot stands (no goal): drive to it, turn, or end.
     std::optional<EpisodeEnd> actAtRest(const GoalDecision &decision, double time_s);
-    /// The planner's answer while the robot drives to a goal: a new goal replaces it, anything else leaves it.
-    void actOnTheMove(const GoalDecision &decision, double time_s);
+    /// The planner's answer while the robot drives to a goal: a new goal replaces it when the old one lost its
+    /// reason, or when it is clearly nearer; anything else leaves it.
+    void actOnTheMove(const GoalDecision &decision, bool reason_lost, double time_s);
     /// A "complete" from the planner: the end, unless its own test or the trail finds a frontier within reach.
     std::optional<EpisodeEnd> checkComplete(const GoalDecision &decision, double time_s);
     /// A give-up by the planner: the episode's end after max_planner_give_ups in a row; before that the way back

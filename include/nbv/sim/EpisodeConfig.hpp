@@ -32,7 +32,10 @@ struct EpisodeConfig
     /// Decisions on the move. 0 (the default): the planner is asked only when the robot has reached its goal or
     /// navigation gave up on it, the paper's go-to-goal loop (Table II). A positive period (simulated s): while the
     /// robot drives to a goal the planner is asked again at this period, and at once when the goal has lost its
-    /// reason (GoalPlanner::goalLostItsReason: its frontier seen); a new goal replaces the old without a stop.
+    /// reason (GoalPlanner::goalLostItsReason: its frontier seen). A new goal replaces the old without a stop: always
+    /// when the old one lost its reason, else only when its path is at least 1 m shorter than the way left to the old
+    /// one (so that a planner whose best goal
+    /// changes as the robot moves does not swing it between two goals).
     double replan_period_s{0.0};
     /// After navigation gives up on a goal, or when a goal lies where the robot already stands, the robot turns on
     /// the spot this long, scanning, before it asks again.
