@@ -21,9 +21,11 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "OptionParsing.hpp"
+#include "nbv/common/AtomicFile.hpp"
 #include "nbv/common/Footprint.hpp"
 #include "nbv/io/MapServerLoader.hpp"
 #include "nbv/session/OmplGoalPlanner.hpp"
@@ -162,8 +164,12 @@ int benchmarkDecision(const std::string &snapshot, const nbv::Pose2 &pose, unsig
         });
     ompl::tools::Benchmark::Request request(time_s, 4096.0, runs, 0.05, false, false, false);
     benchmark.benchmark(request);
-    if (!benchmark.saveResultsToFile(log.c_str()))
-        throw std::runtime_error("cannot write benchmark log '" + log + "'");
+    // OMPL's saveResultsToFile() writes elsewhere, under its own name, when the file cannot be opened, and never
+    // checks the bytes reached the disk: the log goes through our own writer.
+    std::ostringstream results;
+    if (!benchmark.saveResultsToStream(results))
+        throw std::runtime_error("cannot write benchmark log '" + log + "': OMPL could not format the results");
+    nbv::writeFileAtomically(log, results.str());
     std::cout << "decision benchmark of " << snapshot << ": " << runs << " runs per planner, written to " << log
               << "\n";
     return 0;

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "GridAlignment.hpp"
 #include "SliceOctreeWriter.hpp"
+#include "nbv/common/AtomicFile.hpp"
 #include "nbv/common/GridNeighbours.hpp"
 #include "nbv/common/LoadError.hpp"
 #include "nbv/common/RayTraversal.hpp"
@@ -130,23 +132,22 @@ void OccupancyMap::save(const std::string &path) const
     const bool binary = loader::endsWith(path, ".bt");
     if (!binary && !loader::endsWith(path, ".ot"))
         throw std::runtime_error("cannot write map '" + path + "': expected a .bt or .ot file name");
-    // Through a stream of our own, so that only its state after the close says whether every byte reached the file;
-    // a binary tree with OctoMap's own header but without OctoMap's writer, which prints " done." to stderr.
-    std::ofstream file(path, std::ios::binary | std::ios::trunc);
-    bool written = static_cast<bool>(file);
-    if (written && binary)
+    // Into memory first, then to the file whole (writeFileAtomically); a binary tree with OctoMap's own header but
+    // without OctoMap's writer, which prints " done." to stderr.
+    std::ostringstream bytes(std::ios::out | std::ios::binary);
+    bool written = true;
+    if (binary)
     {
-        file << "# Octomap OcTree binary file\n# (feel free to add / change comments, but leave the first line as it "
-                "is!)\n#\nid "
-             << tree_->getTreeType() << "\nsize " << tree_->size() << "\nres " << tree_->getResolution() << "\ndata\n";
-        written = static_cast<bool>(tree_->writeBinaryData(file));
+        bytes << "# Octomap OcTree binary file\n# (feel free to add / change comments, but leave the first line as it "
+                 "is!)\n#\nid "
+              << tree_->getTreeType() << "\nsize " << tree_->size() << "\nres " << tree_->getResolution() << "\ndata\n";
+        written = static_cast<bool>(tree_->writeBinaryData(bytes));
     }
-    else if (written)
-        written = tree_->write(file);
-    file.close();
-    if (!written || !file)
-        throw std::runtime_error("cannot write map '" + path +
-                                 "': " + (file ? "OctoMap refused the tree" : "write failed"));
+    else
+        written = tree_->write(bytes);
+    if (!written)
+        throw std::runtime_error("cannot write map '" + path + "': OctoMap refused the tree");
+    writeFileAtomically(path, bytes.str());
 }
 
 std::shared_ptr<const octomap::OcTree> OccupancyMap::octree() const

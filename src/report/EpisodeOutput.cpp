@@ -5,24 +5,18 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "nbv/common/AtomicFile.hpp"
 #include "nbv/report/MapRenderer.hpp"
 
 namespace nbv
 {
 namespace
 {
-std::ofstream openForWriting(const std::string &path)
-{
-    std::ofstream file(path);
-    if (!file)
-        throw std::runtime_error("cannot write '" + path + "': cannot open the file for writing");
-    file << std::setprecision(10);
-    return file;
-}
 
 using Json = nlohmann::ordered_json;
 
@@ -93,22 +87,18 @@ Json episodeSummary(const EpisodeInfo &info, const EpisodeResult &result)
 
 void writeCoverageCsv(const std::string &path, const EpisodeResult &result)
 {
-    std::ofstream file = openForWriting(path);
-    file << "time_s,explored_m2,coverage,path_length_m,computation_s\n";
+    std::ostringstream csv;
+    csv << std::setprecision(10) << "time_s,explored_m2,coverage,path_length_m,computation_s\n";
     for (const CoverageSample &sample : result.coverage_log)
-        file << sample.time_s << ',' << sample.explored_m2 << ',' << sample.coverage << ',' << sample.path_length_m
-             << ',' << sample.computation_s << '\n';
-    if (!file)
-        throw std::runtime_error("cannot write '" + path + "'");
+        csv << sample.time_s << ',' << sample.explored_m2 << ',' << sample.coverage << ',' << sample.path_length_m
+            << ',' << sample.computation_s << '\n';
+    writeFileAtomically(path, csv.str());
 }
 
 void writeSummaryJson(const std::string &path, const EpisodeInfo &info, const EpisodeResult &result)
 {
-    std::ofstream file = openForWriting(path);
     // Bytes that are not UTF-8 (a map path in Latin-1) are replaced rather than failing the whole summary.
-    file << episodeSummary(info, result).dump(2, ' ', false, Json::error_handler_t::replace) << '\n';
-    if (!file)
-        throw std::runtime_error("cannot write '" + path + "'");
+    writeFileAtomically(path, episodeSummary(info, result).dump(2, ' ', false, Json::error_handler_t::replace) + '\n');
 }
 
 void writeEpisodeOutputs(const std::string &directory, const EpisodeInfo &info, const OccupancyMap &map,

@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
+#include <string>
+
+#include "nbv/common/AtomicFile.hpp"
 
 namespace nbv
 {
@@ -25,11 +28,21 @@ void Image::set(int x, int y, Rgb colour)
         pixels_[index(x, y)] = colour;
 }
 
+namespace
+{
+/// libpng's write callback: the encoded bytes go to a string, which is written to the file whole.
+void appendToString(png_structp png, png_bytep data, png_size_t length)
+{
+    static_cast<std::string *>(png_get_io_ptr(png))->append(reinterpret_cast<const char *>(data), length);
+}
+
+void noFlush(png_structp) {}
+
+}  // namespace
+
 void Image::writePng(const std::string &path) const
 {
-    std::unique_ptr<std::FILE, int (*)(std::FILE *)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
-    if (!file)
-        throw std::runtime_error("cannot write image '" + path + "': cannot open the file for writing");
+    std::string encoded;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (png == nullptr || info == nullptr || setjmp(png_jmpbuf(png)))
@@ -37,7 +50,7 @@ void Image::writePng(const std::string &path) const
         png_destroy_write_struct(&png, &info);
         throw std::runtime_error("cannot write image '" + path + "': libpng failed");
     }
-    png_init_io(png, file.get());
+    png_set_write_fn(png, &encoded, &appendToString, &noFlush);
     png_set_IHDR(png, info, static_cast<png_uint_32>(width_), static_cast<png_uint_32>(height_), 8, PNG_COLOR_TYPE_RGB,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
@@ -45,6 +58,7 @@ void Image::writePng(const std::string &path) const
         png_write_row(png, reinterpret_cast<png_const_bytep>(&pixels_[index(0, y)]));
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
+    writeFileAtomically(path, encoded);
 }
 
 }  // namespace nbv

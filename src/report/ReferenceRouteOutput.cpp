@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "nbv/common/AtomicFile.hpp"
 #include "nbv/report/MapRenderer.hpp"
 
 namespace nbv
@@ -42,11 +43,7 @@ std::string referenceRoutesJson(const std::string &map_path, const Pose2 &start,
 void writeReferenceRouteOutputs(const std::string &out_dir, const World &world, const std::string &name,
                                 const std::string &json, const ReferenceRoutes &reference)
 {
-    std::ofstream file(out_dir + "/reference.json");
-    file << json << "\n";
-    file.close();
-    if (!file)
-        throw std::runtime_error("cannot write '" + out_dir + "/reference.json'");
+    writeFileAtomically(out_dir + "/reference.json", json + "\n");
     for (const ReferenceRoute &route : reference.routes)
     {
         char title[160];

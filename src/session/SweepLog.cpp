@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "nbv/common/AtomicFile.hpp"
+
 namespace nbv
 {
 namespace
@@ -215,10 +217,9 @@ std::string logPath(const std::string &out_dir, const SweepOptions &options, con
 
 void writeLog(const LogExperiment &experiment, const std::string &path)
 {
-    std::ofstream log(path);
-    if (!log)
-        throw std::runtime_error("cannot write benchmark log '" + path + "': " + std::strerror(errno));
+    std::ostringstream log;
     writeOmplBenchmarkLog(log, experiment);
+    writeFileAtomically(path, log.str());
 }
 
 }  // namespace nbv
