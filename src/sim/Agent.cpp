@@ -124,13 +124,15 @@ bool Agent::wantsDecision(double time_s) const
         return false;
     if (needs_goal_)
         return true;
-    return onTheMove() && (time_s >= next_decision_s_ || planner_.goalLostItsReason(map_, record_.goals.back()));
+    return onTheMove() && !record_.goals.empty() &&
+           (time_s >= next_decision_s_ || planner_.goalLostItsReason(map_, record_.goals.back()));
 }
 
 std::optional<EpisodeEnd> Agent::decide(double &time_s)
 {
     const bool driving = !needs_goal_;
-    const bool reason_lost = driving && planner_.goalLostItsReason(map_, record_.goals.back());
+    const bool reason_lost =
+        driving && !record_.goals.empty() && planner_.goalLostItsReason(map_, record_.goals.back());
     const auto start = Clock::now();
     const GoalDecision decision = planner_.nextGoal(map_, robot_.pose());
     const double planning_s = secondsSince(start);
@@ -196,7 +198,7 @@ std::optional<EpisodeEnd> Agent::actAtRest(const GoalDecision &decision, double 
 void Agent::actOnTheMove(const GoalDecision &decision, bool reason_lost, double time_s)
 {
     // A give-up or no answer while a goal is being driven to leaves that goal: it still had a reason when chosen.
-    if (decision.status != GoalDecision::Status::Goal)
+    if (decision.status != GoalDecision::Status::Goal || record_.goals.empty())
         return;
     give_ups_in_a_row_ = 0;
     give_up_places_.clear();
