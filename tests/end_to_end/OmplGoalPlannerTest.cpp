@@ -66,7 +66,7 @@ TEST(OmplGoalPlanner, AsksThePlannersOwnTestWhetherAFrontierIsWithinReach)
 {
     // A room with unknown space at its left end and, behind a wall, a sealed room: from the sealed room the planner
     // finds nothing within reach, but from the open room its completion test finds the frontier (the episode then
-    // calls a robot in the sealed room boxed in, not done: EpisodeTest).
+    // drives a robot whose trail leads back to the open room there, instead of calling it done: AgentTest).
     std::vector<std::string> rows(30, std::string(60, '.'));
     for (std::string &row : rows)
     {
