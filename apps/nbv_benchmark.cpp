@@ -12,6 +12,7 @@
 
 #include "BenchmarkOptions.hpp"
 #include "OptionParsing.hpp"
+#include "nbv/common/OutputLock.hpp"
 #include "nbv/session/BundledMaps.hpp"
 #include "nbv/session/SweepLog.hpp"
 #include "nbv/session/TrialSweep.hpp"
@@ -176,6 +177,12 @@ void printReferenceSummary(const nbv_apps::BenchmarkOptions &options, const std:
 int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_line)
 {
     nbv_apps::requireWritableDirectory("--out", options.out_dir);
+    // One lock per shard: the shards of one sweep write their own logs into one folder, side by side.
+    const std::string shard = options.shard_count > 1 ? ".shard" + std::to_string(options.shard_index) + "-of-" +
+                                                            std::to_string(options.shard_count)
+                                                      : "";
+    const nbv::OutputLock lock(options.out_dir + "/.nbv_benchmark" + shard + ".lock",
+                               "the benchmark logs" + shard + " in '" + options.out_dir + "'");
     SweepProgress progress;
     const auto start = Clock::now();
     const nbv::Sweep run = nbv::runSweep(

@@ -9,6 +9,7 @@
 
 #include "CommandLine.hpp"
 #include "OptionParsing.hpp"
+#include "nbv/common/OutputLock.hpp"
 #include "nbv/report/EpisodeOutput.hpp"
 #include "nbv/session/BundledMaps.hpp"
 #include "nbv/session/ExplorationSession.hpp"
@@ -50,6 +51,8 @@ std::string describe(const nbv::ThresholdResult &threshold)
 int run(const nbv_apps::ExploreOptions &options)
 {
     nbv_apps::requireWritableDirectory("--out", options.out_dir);
+    const nbv::OutputLock lock(options.out_dir + "/.nbv_explore.lock",
+                               "the episode outputs in '" + options.out_dir + "'");
     nbv::ExplorationSession session(options);
     const nbv::EpisodeConfig &config = session.config();
     const bool terminal = isatty(STDERR_FILENO) != 0;

@@ -20,7 +20,7 @@ function(nbv_add_layer name)
 endfunction()
 
 nbv_add_layer(common
-    SOURCES common/AtomicFile.cpp common/DistanceTransform.cpp common/Footprint.cpp common/GridGeometry.cpp common/GridSearch.cpp common/LoadError.cpp common/RobotModel.cpp
+    SOURCES common/AtomicFile.cpp common/DistanceTransform.cpp common/Footprint.cpp common/OutputLock.cpp common/GridGeometry.cpp common/GridSearch.cpp common/LoadError.cpp common/RobotModel.cpp
     PUBLIC_DEPS Eigen3::Eigen)
 
 nbv_add_layer(map
