@@ -42,16 +42,30 @@ namespace og = ompl::geometric;
 
 namespace
 {
-/// Explores the maze with the overshoot RRT (seed 1) and saves the map when coverage first passes each level,
-/// with the robot's pose in `<level>.pose` beside `<level>.bt`.
-int makeSnapshots(const std::string &directory)
+/// The file of the snapshot at a coverage level, with extension `extension`.
+std::string snapshotPath(const std::string &directory, double level, const char *extension)
 {
+    return directory + "/maze_coverage_" + std::to_string(int(level * 100)) + extension;
+}
+
+/// Explores the maze with the overshoot RRT (seed 1, exact sensing) and saves the map when coverage first passes
+/// each level, with the robot's pose in `<level>.pose` beside `<level>.bt`. Snapshots already in `directory` (the
+/// committed ones in maps/, which the decision tests pin) are kept unless `overwrite`.
+int makeSnapshots(const std::string &directory, bool overwrite)
+{
+    const double levels[] = {0.1, 0.5, 0.8};
+    std::filesystem::create_directories(directory);
+    for (const double level : levels)
+        for (const char *extension : {".bt", ".pose"})
+            if (!overwrite && std::filesystem::exists(snapshotPath(directory, level, extension)))
+                throw std::runtime_error("'" + snapshotPath(directory, level, extension) +
+                                         "' exists: give another folder, or --overwrite to replace it");
     const nbv::WorldFile maze = nbv::loadMapServerWorld(NBV_MAZE);
     nbv::EpisodeConfig config;
     config.start = *maze.defaults.start_pose;
+    config.exact = true;  // no sensing errors: the snapshots do not depend on them
     nbv::OmplGoalPlanner planner(nbv::OmplPlannerConfig{});
     nbv::Episode episode(maze.world, planner, config);
-    const double levels[] = {0.1, 0.5, 0.8};
     std::size_t next = 0;
     std::vector<double> times;
     const nbv::EpisodeResult result = episode.run(
@@ -59,7 +73,7 @@ int makeSnapshots(const std::string &directory)
         {
             if (next < 3 && sample.coverage >= levels[next])
             {
-                episode.map().save(directory + "/maze_coverage_" + std::to_string(int(levels[next] * 100)) + ".bt");
+                episode.map().save(snapshotPath(directory, levels[next], ".bt"));
                 times.push_back(sample.time_s);
                 ++next;
             }
@@ -68,8 +82,9 @@ int makeSnapshots(const std::string &directory)
     {
         const auto step = static_cast<std::size_t>(std::lround(times[i] / config.control_period_s));
         const nbv::Pose2 &pose = result.trajectory[std::min(step, result.trajectory.size() - 1)];
-        std::ofstream(directory + "/maze_coverage_" + std::to_string(int(levels[i] * 100)) + ".pose")
-            << pose.x_m << ' ' << pose.y_m << ' ' << pose.yaw_rad << '\n';
+        std::ostringstream text;
+        text << pose.x_m << ' ' << pose.y_m << ' ' << pose.yaw_rad << '\n';
+        nbv::writeFileAtomically(snapshotPath(directory, levels[i], ".pose"), text.str());
         std::cout << "coverage " << levels[i] << " at " << times[i] << " s, pose " << pose.x_m << " " << pose.y_m << " "
                   << pose.yaw_rad << "\n";
     }
@@ -179,6 +194,7 @@ int benchmarkDecision(const std::string &snapshot, const nbv::Pose2 &pose, unsig
 struct DecisionOptions
 {
     std::string snapshot_dir;
+    bool overwrite{false};
     std::string snapshot;
     std::optional<double> x_m, y_m, yaw_rad;
     unsigned int runs{50};
@@ -196,8 +212,9 @@ std::optional<DecisionOptions> parseDecisionOptions(int argc, const char *const 
         "Solves one next-best-view decision many times with every planner, from a pose of a saved partial map, and "
         "logs it in OMPL's benchmark format; or, with --make-snapshots, saves such maps of the maze.");
     app->add_option("--make-snapshots", options.snapshot_dir,
-                    "explore the maze and save maps at about 10, 50 and 80 % coverage into DIR")
+                    "explore the maze and save maps at about 10, 50 and 80 % coverage into DIR (exact sensing)")
         ->type_name("DIR");
+    app->add_flag("--overwrite", options.overwrite, "let --make-snapshots replace snapshots already in DIR");
     app->add_option("SNAPSHOT", options.snapshot, "saved partial map (.bt) to plan on")->type_name("FILE");
     nbv_apps::addOption(*app, "X", "M", options.x_m, nbv_apps::parseNumber, "robot x (m)");
     nbv_apps::addOption(*app, "Y", "M", options.y_m, nbv_apps::parseNumber, "robot y (m)");
@@ -228,7 +245,7 @@ int main(int argc, char **argv)
         if (!options)
             return 0;
         if (!options->snapshot_dir.empty())
-            return makeSnapshots(options->snapshot_dir);
+            return makeSnapshots(options->snapshot_dir, options->overwrite);
         return benchmarkDecision(options->snapshot, nbv::Pose2{*options->x_m, *options->y_m, *options->yaw_rad},
                                  options->runs, options->time_s, options->log, options->answers);
     }

@@ -114,6 +114,12 @@ nbv_add_run_test(soak.smoke 0 "\\| overshoot_rrt \\| 3 \\| 0 \\|"
                  sh -c "NBV_BENCHMARK=$<TARGET_FILE:nbv_benchmark> ${PROJECT_SOURCE_DIR}/scripts/soak.sh \
 ${NBV_TEST_OUT}/soak 3 1 --time-limit 20 --planners overshoot_rrt,nearest_frontier -j 2")
 
+# --make-snapshots never replaces the committed snapshots the decision tests pin, nor writes where it cannot.
+nbv_add_run_test(nbv_decision_benchmark.keeps_committed_snapshots 1 "maze_coverage_10.bt' exists: give another folder"
+                 $<TARGET_FILE:nbv_decision_benchmark> --make-snapshots ${PROJECT_SOURCE_DIR}/maps)
+nbv_add_run_test(nbv_decision_benchmark.names_an_unwritable_log 1 "cannot write '/proc/decision.log'"
+                 $<TARGET_FILE:nbv_decision_benchmark> ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.bt
+                 10.5475 12.4575 0.0435714 --runs 1 --time 0.2 --out /proc/decision.log)
 # The decision benchmark: every planner solves one decision on a shipped partial map; the log loads into SQLite.
 nbv_add_run_test(nbv_decision_benchmark.smoke 0 "Parsing data for geometric_nearest_frontier"
                  sh -c "$<TARGET_FILE:nbv_decision_benchmark> ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.bt \
