@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <optional>
 #include <thread>
@@ -41,15 +43,44 @@ void printProgress(const SweepProgress &progress, double elapsed_s)
 
 /// Redraws the progress bar until every trial is done. On a terminal the bar redraws in place; in a log file it
 /// gets a line per tenth of the trials.
-void showProgressUntilDone(const SweepProgress &progress, Clock::time_point start)
+/// The signal that asked the sweep to stop (SIGINT, SIGTERM or SIGHUP), or 0.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void onStopSignal(int signal)
+{
+    g_stop_signal = signal;
+}
+
+/// INT, TERM and HUP stop the sweep and let it write the logs of the trials that finished; a second one, with the
+/// handler gone (SA_RESETHAND), ends the process at once.
+void installStopHandlers()
+{
+    struct sigaction action = {};
+    action.sa_handler = &onStopSignal;
+    action.sa_flags = SA_RESETHAND;
+    sigemptyset(&action.sa_mask);
+    for (const int signal : {SIGINT, SIGTERM, SIGHUP})
+        sigaction(signal, &action, nullptr);
+}
+
+/// Watches the sweep until it is done: passes a stop signal on to it, and shows the progress unless `quiet`.
+void watchSweep(SweepProgress &progress, Clock::time_point start, bool quiet)
 {
     const bool terminal = isatty(STDERR_FILENO) != 0;
     const std::size_t total = progress.trial_count;
     std::size_t reported = 0;
     while (!progress.done())
     {
+        if (g_stop_signal != 0 && !progress.stop)
+        {
+            progress.stop = true;
+            std::fprintf(stderr,
+                         "\nnbv_benchmark: %s: stopping; the logs will hold the %zu trials that finished "
+                         "(again to end at once)\n",
+                         strsignal(g_stop_signal), static_cast<std::size_t>(progress.trials_done));
+        }
         const std::size_t finished = progress.trials_done;
-        if (terminal || finished * 10 / total > reported * 10 / total)
+        if (!quiet && (terminal || finished * 10 / total > reported * 10 / total))
         {
             printProgress(progress, std::chrono::duration<double>(Clock::now() - start).count());
             if (!terminal)
@@ -186,12 +217,7 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
     SweepProgress progress;
     const auto start = Clock::now();
     const nbv::Sweep run = nbv::runSweep(
-        options, command_line, progress,
-        [&]
-        {
-            if (!options.quiet)
-                showProgressUntilDone(progress, start);
-        },
+        options, command_line, progress, [&] { watchSweep(progress, start, options.quiet); },
         [](const std::string &reason) { std::fprintf(stderr, "nbv_benchmark: skipping map: %s\n", reason.c_str()); });
     const nbv::SweepMaps &sweep_maps = run.maps;
     const std::vector<SweepMap> &maps = sweep_maps.maps;
@@ -215,6 +241,12 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
     const unsigned int threads = nbv::workerCount(options);
     std::printf("%zu trials in %.1f s of wall time on %u thread%s\n", sweep.trials.size(), sweep.total_s, threads,
                 threads == 1 ? "" : "s");
+    if (sweep.stopped)
+    {
+        std::printf("stopped by %s after %zu of %zu trials: the logs hold those (experiment property stopped_early)\n",
+                    strsignal(g_stop_signal), static_cast<std::size_t>(progress.trials_done), sweep.trials.size());
+        return 128 + g_stop_signal;  // the shell's convention for a process ended by a signal
+    }
     if (sweep_maps.skipped.empty())
         return 0;
     std::printf("%zu of %zu maps skipped:\n", sweep_maps.skipped.size(), options.maps.size());
@@ -239,6 +271,7 @@ int main(int argc, char **argv)
         std::string command_line;
         for (int i = 0; i < argc; ++i)
             command_line += (i ? " " : "") + std::string(argv[i]);
+        installStopHandlers();
         return run(options, command_line);
     }
     catch (const std::exception &error)

@@ -183,6 +183,10 @@ nbv_add_run_test(nbv_explore.equals_form 0 "seed 3, start .* after 5 s simulated
                  $<TARGET_FILE:nbv_explore> --seed=3 --time-limit=5 --quiet --out=${NBV_TEST_OUT}/equals_form)
 nbv_add_run_test(nbv_explore.rejects_unknown_option 1 "unknown option '--no-such-option' \\(see --help\\)"
                  $<TARGET_FILE:nbv_explore> --no-such-option=1)
+# SIGTERM stops a sweep: it writes the logs of the trials that finished, marked stopped_early, and exits 143.
+nbv_add_run_test(nbv_benchmark.stops_on_sigterm_with_its_logs 0 "exit=143 loaded"
+                 sh ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/stops_on_sigterm.sh $<TARGET_FILE:nbv_benchmark>
+                 ${NBV_TEST_OUT}/stopped)
 nbv_add_run_test(nbv_benchmark.help 0 "-j N +parallel trials, 0: one per core" $<TARGET_FILE:nbv_benchmark> --help)
 nbv_add_run_test(nbv_benchmark.rejects_bad_jobs 1 "-j expects a whole number of at least 0, got 'x'"
                  $<TARGET_FILE:nbv_benchmark> -jx)

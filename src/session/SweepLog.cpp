@@ -184,11 +184,13 @@ LogExperiment experimentFor(const SweepOptions &options, const std::vector<Sweep
                                     std::to_string(options.planners.size()) +
                                     " planners (checkPlanners(), or runSweep(), gives them)");
     for (const Trial &trial : sweep.trials)
-        if (!trial.result)
+        if (!trial.result && !sweep.stopped)
             throw std::invalid_argument("experimentFor: a trial of the record has not run (runTrials() runs them)");
     LogExperiment experiment;
     experiment.name = std::filesystem::path(maps[map].path).stem().string();
     experiment.properties = experimentProperties(options, maps[map]);
+    // A stopped sweep's log holds the trials that finished: a reader must be able to tell it from a whole one.
+    experiment.properties.push_back({{"stopped_early", "BOOLEAN"}, sweep.stopped ? "1" : "0"});
     experiment.hostname = hostName();
     experiment.date = now();
     experiment.setup = sweep.command_line;

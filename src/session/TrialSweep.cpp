@@ -149,13 +149,30 @@ std::vector<Trial> trialList(const SweepOptions &options, const std::vector<std:
     return trials;
 }
 
-EpisodeResult runTrial(const SweepMap &map, const std::string &planner_name,
-                       const std::map<std::string, std::string> &parameters, unsigned int seed)
+std::optional<EpisodeResult> runTrial(const SweepMap &map, const std::string &planner_name,
+                                      const std::map<std::string, std::string> &parameters, unsigned int seed,
+                                      const std::atomic<bool> *stop)
 {
     const EpisodeConfig config = episodeConfigFor(map.world, seed, map.settings.asOverrides());
     OmplGoalPlanner planner(plannerConfigFor(planner_name, parameters, config, seed));
     Episode episode(map.world.world, planner, config);
-    return episode.run();
+    // The episode has no way out but its end: a stop leaves it from its progress callback.
+    struct Stopped
+    {
+    };
+    try
+    {
+        return episode.run(
+            [stop](const CoverageSample &)
+            {
+                if (stop != nullptr && *stop)
+                    throw Stopped{};
+            });
+    }
+    catch (const Stopped &)
+    {
+        return std::nullopt;
+    }
 }
 
 unsigned int workerCount(const SweepOptions &options)
@@ -174,25 +191,31 @@ double runTrials(const SweepOptions &options, const std::vector<SweepMap> &maps,
     std::atomic<std::size_t> next{0};
     const auto work = [&]
     {
-        for (std::size_t n = next++; n < order.size(); n = next++)
+        for (std::size_t n = next++; n < order.size() && !progress.stop; n = next++)
         {
             Trial &trial = trials[order[n]];
             const std::string &planner = options.planners[trial.planner];
             try
             {
-                trial.result = runTrial(maps[trial.map], planner, parametersOf(options, planner), trial.seed);
+                trial.result =
+                    runTrial(maps[trial.map], planner, parametersOf(options, planner), trial.seed, &progress.stop);
             }
             catch (const std::exception &error)
             {
                 trial.error = error.what();
             }
+            if (!trial.result && trial.error.empty())
+                break;  // stopped
             progress.work_done += estimatedWork(maps[trial.map]);
             ++progress.trials_done;
         }
+        --progress.workers_running;
     };
     const auto start = Clock::now();
     std::vector<std::thread> workers;
-    for (unsigned int j = 0; j < std::min<std::size_t>(jobs, trials.size()); ++j)
+    const auto worker_count = static_cast<unsigned int>(std::min<std::size_t>(jobs, trials.size()));
+    progress.workers_running = worker_count;
+    for (unsigned int j = 0; j < worker_count; ++j)
         workers.emplace_back(work);
     if (watch)
         watch();
@@ -232,6 +255,7 @@ Sweep runSweep(const SweepOptions &options, const std::string &command_line, Swe
     if (options.reference)
         computeReferences(maps, sweep.record.trials, jobs, sweep.record.references);
     sweep.record.total_s = runTrials(options, maps, jobs, sweep.record.trials, progress, watch);
+    sweep.record.stopped = progress.stop && progress.trials_done < progress.trial_count;
     checkTrials(options, maps, sweep.record.trials);
     return sweep;
 }
@@ -240,7 +264,7 @@ std::vector<const Trial *> trialsOf(const std::vector<Trial> &trials, std::size_
 {
     std::vector<const Trial *> selected;
     for (const Trial &trial : trials)
-        if (trial.map == map && trial.planner == planner)
+        if (trial.map == map && trial.planner == planner && trial.result)
             selected.push_back(&trial);
     return selected;
 }

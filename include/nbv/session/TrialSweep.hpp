@@ -68,8 +68,10 @@ struct SweepRecord
     std::string command_line;  ///< how the sweep was started, for the log's setup line
     /// Per planner, its parameter values (defaults and the given ones).
     std::vector<std::map<std::string, std::string>> parameter_values;
-    std::vector<Trial> trials;   ///< this shard's trials
-    double total_s{0.0};         ///< wall time of the whole sweep (s)
+    std::vector<Trial> trials;  ///< this shard's trials
+    double total_s{0.0};        ///< wall time of the whole sweep (s)
+    /// The sweep was stopped (SweepProgress::stop) before every trial ran: the trials without a result did not.
+    bool stopped{false};
     TrialReferences references;  ///< the reference routes of the trials' starts
 };
 
@@ -92,8 +94,13 @@ struct SweepProgress
 
     /// The share of the estimated work done, in [0, 1].
     double share() const;
-    /// Whether every trial finished.
-    bool done() const { return trials_done >= trial_count; }
+    /// Set from any thread (a signal's watcher, say) to stop the sweep: no trial starts after it, and the running
+    /// ones are abandoned at their next coverage record (about a simulated second), without a result.
+    std::atomic<bool> stop{false};
+    /// The worker threads still running trials.
+    std::atomic<unsigned int> workers_running{0};
+    /// Whether every trial finished, or the sweep was stopped and its workers are done.
+    bool done() const { return trials_done >= trial_count || (stop && workers_running == 0); }
 };
 
 /// The planner's OMPL parameters that `options` sets, by name.
@@ -116,9 +123,11 @@ std::vector<std::map<std::string, std::string>> checkPlanners(const SweepOptions
 /// loaded: shards run where different maps fail to load still split one list.
 std::vector<Trial> trialList(const SweepOptions &options, const std::vector<std::size_t> &map_positions);
 
-/// One trial: the episode of `planner_name` with `parameters` on `map`, seeded `seed`.
-EpisodeResult runTrial(const SweepMap &map, const std::string &planner_name,
-                       const std::map<std::string, std::string> &parameters, unsigned int seed);
+/// One trial: the episode of `planner_name` with `parameters` on `map`, seeded `seed`. When `stop` is given and
+/// becomes true, the episode is abandoned at its next coverage record: nothing is returned.
+std::optional<EpisodeResult> runTrial(const SweepMap &map, const std::string &planner_name,
+                                      const std::map<std::string, std::string> &parameters, unsigned int seed,
+                                      const std::atomic<bool> *stop = nullptr);
 
 /// The number of threads a sweep uses: options.jobs, or one per core.
 unsigned int workerCount(const SweepOptions &options);
@@ -152,7 +161,7 @@ Sweep runSweep(const SweepOptions &options, const std::string &command_line, Swe
                const std::function<void()> &watch = {},
                const std::function<void(const std::string &reason)> &on_skip = {});
 
-/// The trials of one planner on one map.
+/// The trials of one planner on one map that ran (a stopped sweep leaves some without a result).
 std::vector<const Trial *> trialsOf(const std::vector<Trial> &trials, std::size_t map, std::size_t planner);
 
 }  // namespace nbv
