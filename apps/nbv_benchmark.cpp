@@ -209,11 +209,11 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
 {
     nbv_apps::requireWritableDirectory("--out", options.out_dir);
     // One lock per shard: the shards of one sweep write their own logs into one folder, side by side.
-    const std::string shard = options.shard_count > 1 ? ".shard" + std::to_string(options.shard_index) + "-of-" +
-                                                            std::to_string(options.shard_count)
-                                                      : "";
-    const nbv::OutputLock lock(options.out_dir + "/.nbv_benchmark" + shard + ".lock",
-                               "the benchmark logs" + shard + " in '" + options.out_dir + "'");
+    const bool sharded = options.shard_count > 1;
+    const std::string shard = std::to_string(options.shard_index) + "-of-" + std::to_string(options.shard_count);
+    const nbv::OutputLock lock(
+        options.out_dir + "/.nbv_benchmark" + (sharded ? ".shard" + shard : "") + ".lock",
+        (sharded ? "the logs of shard " + shard : std::string("the benchmark logs")) + " in '" + options.out_dir + "'");
     SweepProgress progress;
     const auto start = Clock::now();
     const nbv::Sweep run = nbv::runSweep(
@@ -239,14 +239,17 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
         printReferenceSummary(options, sweep.trials, map, sweep.references);
     }
     const unsigned int threads = nbv::workerCount(options);
-    std::printf("%zu trials in %.1f s of wall time on %u thread%s\n", sweep.trials.size(), sweep.total_s, threads,
-                threads == 1 ? "" : "s");
     if (sweep.stopped)
     {
-        std::printf("stopped by %s after %zu of %zu trials: the logs hold those (experiment property stopped_early)\n",
-                    strsignal(g_stop_signal), static_cast<std::size_t>(progress.trials_done), sweep.trials.size());
+        std::printf(
+            "stopped by %s after %zu of %zu trials, in %.1f s of wall time on %u thread%s: the logs hold those "
+            "(experiment property stopped_early)\n",
+            strsignal(g_stop_signal), static_cast<std::size_t>(progress.trials_done), sweep.trials.size(),
+            sweep.total_s, threads, threads == 1 ? "" : "s");
         return 128 + g_stop_signal;  // the shell's convention for a process ended by a signal
     }
+    std::printf("%zu trials in %.1f s of wall time on %u thread%s\n", sweep.trials.size(), sweep.total_s, threads,
+                threads == 1 ? "" : "s");
     if (sweep_maps.skipped.empty())
         return 0;
     std::printf("%zu of %zu maps skipped:\n", sweep_maps.skipped.size(), options.maps.size());

@@ -48,6 +48,9 @@ nbv_add_run_test(nbv_explore.rejects_unknown_planner 1 "unknown planner 'no_such
                  $<TARGET_FILE:nbv_explore> --planner no_such_planner --out ${NBV_TEST_OUT})
 nbv_add_run_test(nbv_explore.rejects_bad_parameter 1 "invalid value '-1' for parameter 'range'"
                  $<TARGET_FILE:nbv_explore> --param range=-1 --out ${NBV_TEST_OUT})
+nbv_add_run_test(nbv_explore.rejects_a_flag_that_is_not_0_or_1 1
+                 "invalid value '2' for parameter 'lattice_fallback' of planner overshoot_rrt: it must be one of 0,1"
+                 $<TARGET_FILE:nbv_explore> --param lattice_fallback=2 --out ${NBV_TEST_OUT})
 nbv_add_run_test(nbv_explore.rejects_missing_map 1 "cannot load map '/nonexistent.yaml': file not found"
                  $<TARGET_FILE:nbv_explore> --map /nonexistent.yaml --out ${NBV_TEST_OUT})
 nbv_add_run_test(nbv_explore.rejects_a_directory_as_map 1 "cannot load map '[^']*/not_a_map.yaml': is a directory"

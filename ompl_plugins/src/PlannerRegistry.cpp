@@ -49,6 +49,19 @@ std::optional<std::pair<double, double>> rangeOf(const std::string &suggestion)
     return std::make_pair(*low, *high);
 }
 
+/// Whether `value` is one of the choices a suggestion such as "0,1" or "paper,unknown_peak" lists (any value when
+/// the suggestion lists none). A boolean's "0,1" also takes "true" and "false", as OMPL reads them.
+bool isOneOfTheChoices(const std::string &suggestion, const std::string &value)
+{
+    if (suggestion.find(',') == std::string::npos || suggestion.find(':') != std::string::npos)
+        return true;
+    std::stringstream choices(suggestion);
+    for (std::string choice; std::getline(choices, choice, ',');)
+        if (choice == value)
+            return true;
+    return suggestion == "0,1" && (value == "true" || value == "false");
+}
+
 /// "[low, high]" for a message, or OMPL's suggestion as it is ("one of 0,1").
 std::string rangeText(const std::string &suggestion)
 {
@@ -119,7 +132,8 @@ void applyParameters(ob::Planner &planner, const std::map<std::string, std::stri
         const auto range = rangeOf(suggestion);
         const std::optional<double> number = numberIn(value);
         // Refused here, OMPL would print a warning of its own before the error.
-        bool accepted = !(range && number && (*number < range->first || *number > range->second));
+        bool accepted = !(range && number && (*number < range->first || *number > range->second)) &&
+                        isOneOfTheChoices(suggestion, value);
         try
         {
             accepted = accepted && params.setParam(name, value);

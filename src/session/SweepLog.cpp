@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -198,6 +199,13 @@ LogExperiment experimentFor(const SweepOptions &options, const std::vector<Sweep
     experiment.seed = std::to_string(options.base_seed);
     experiment.time_limit_s = maps[map].config.time_limit_s;
     experiment.run_count = static_cast<int>(options.trials);
+    if (sweep.stopped)  // the header's runs per planner: those that ran, at most
+    {
+        experiment.run_count = 0;
+        for (std::size_t planner = 0; planner < options.planners.size(); ++planner)
+            experiment.run_count =
+                std::max(experiment.run_count, static_cast<int>(trialsOf(sweep.trials, map, planner).size()));
+    }
     experiment.total_time_s = sweep.total_s;
     for (std::size_t planner = 0; planner < options.planners.size(); ++planner)
     {
