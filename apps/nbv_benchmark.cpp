@@ -209,11 +209,10 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
 {
     nbv_apps::requireWritableDirectory("--out", options.out_dir);
     // One lock per shard: the shards of one sweep write their own logs into one folder, side by side.
-    const bool sharded = options.shard_count > 1;
-    const std::string shard = std::to_string(options.shard_index) + "-of-" + std::to_string(options.shard_count);
-    const nbv::OutputLock lock(
-        options.out_dir + "/.nbv_benchmark" + (sharded ? ".shard" + shard : "") + ".lock",
-        (sharded ? "the logs of shard " + shard : std::string("the benchmark logs")) + " in '" + options.out_dir + "'");
+    const std::string shard = nbv::shardSuffix(options);
+    const nbv::OutputLock lock(options.out_dir + "/.nbv_benchmark" + shard + ".lock",
+                               (shard.empty() ? std::string("the benchmark logs") : "the logs of " + shard.substr(1)) +
+                                   " in '" + options.out_dir + "'");
     SweepProgress progress;
     const auto start = Clock::now();
     const nbv::Sweep run = nbv::runSweep(

@@ -217,12 +217,16 @@ LogExperiment experimentFor(const SweepOptions &options, const std::vector<Sweep
     return experiment;
 }
 
+std::string shardSuffix(const SweepOptions &options)
+{
+    return options.shard_count > 1
+               ? ".shard" + std::to_string(options.shard_index) + "-of-" + std::to_string(options.shard_count)
+               : "";
+}
+
 std::string logPath(const std::string &out_dir, const SweepOptions &options, const std::string &experiment_name)
 {
-    const std::string shard_suffix = options.shard_count > 1 ? ".shard" + std::to_string(options.shard_index) + "-of-" +
-                                                                   std::to_string(options.shard_count)
-                                                             : "";
-    return out_dir + "/" + experiment_name + shard_suffix + ".log";
+    return out_dir + "/" + experiment_name + shardSuffix(options) + ".log";
 }
 
 void writeLog(const LogExperiment &experiment, const std::string &path)

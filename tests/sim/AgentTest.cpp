@@ -65,6 +65,33 @@ private:
     bool frontier_seen_{false};
 };
 
+/// The robot in the first room of twoRoomsWithADoor(), on a map known from the start, with exact sensing and
+/// ThroughTheDoorPlanner.
+struct TwoRoomsAgent
+{
+    const std::vector<std::string> rows = twoRoomsWithADoor();
+    const nbv::World world = nbv_test::worldFromRows(rows, kCell_m);
+    nbv::OccupancyMap map = nbv_test::mapFromRows(rows, kCell_m);
+    const nbv::EpisodeConfig config = exactConfig();
+    ThroughTheDoorPlanner planner;
+    nbv::Agent agent{config, nbv::Pose2{1.0, kDoorY_m, 0.0}, planner, map, 1};
+
+    TwoRoomsAgent()
+    {
+        std::vector<Index> known;
+        for (std::size_t cell = 0; cell < map.geometry().cellCount(); ++cell)
+            known.push_back(map.geometry().indexOfLinear(cell));
+        agent.onMapUpdate(known);
+    }
+
+    static nbv::EpisodeConfig exactConfig()
+    {
+        nbv::EpisodeConfig config;
+        config.exact = true;
+        return config;
+    }
+};
+
 /// The agent's loop of an episode without scans (its map is known from the start): returns how it ended.
 std::optional<nbv::EpisodeEnd> runFor(nbv::Agent &agent, const nbv::World &world, double &time_s, double until_s,
                                       const std::function<bool()> &stop)
@@ -86,17 +113,10 @@ std::optional<nbv::EpisodeEnd> runFor(nbv::Agent &agent, const nbv::World &world
 
 TEST(Agent, DrivesBackThroughAGapItsMapNarrowedBehindIt)
 {
-    const std::vector<std::string> rows = twoRoomsWithADoor();
-    const nbv::World world = nbv_test::worldFromRows(rows, kCell_m);
-    nbv::OccupancyMap map = nbv_test::mapFromRows(rows, kCell_m);
-    nbv::EpisodeConfig config;
-    config.exact = true;
-    ThroughTheDoorPlanner planner;
-    nbv::Agent agent(config, nbv::Pose2{1.0, kDoorY_m, 0.0}, planner, map, 1);
-    std::vector<Index> known;
-    for (std::size_t cell = 0; cell < map.geometry().cellCount(); ++cell)
-        known.push_back(map.geometry().indexOfLinear(cell));
-    agent.onMapUpdate(known);
+    TwoRoomsAgent scene;
+    nbv::Agent &agent = scene.agent;
+    nbv::OccupancyMap &map = scene.map;
+    const nbv::World &world = scene.world;
 
     double time_s = 0.0;
     ASSERT_FALSE(runFor(agent, world, time_s, 60.0, [&] { return agent.pose().x_m > 4.0; }));
@@ -111,7 +131,7 @@ TEST(Agent, DrivesBackThroughAGapItsMapNarrowedBehindIt)
     for (const Index &cell : narrowed)
         map.setCellState(cell, nbv::CellState::Occupied);
     agent.onMapUpdate(narrowed);
-    const nbv::FootprintChecker footprint(map, nbv::Footprint(config.robot.radius_m, kCell_m).navigationRadius());
+    const nbv::FootprintChecker footprint(map, nbv::Footprint(scene.config.robot.radius_m, kCell_m).navigationRadius());
     const std::vector<std::uint8_t> reached = nbv::reachableCells(footprint, {agent.pose().position()});
     ASSERT_NE(reached[map.geometry().linear(map.geometry().indexOf(Position(1.0, kDoorY_m)))], nbv::kReached)
         << "the map no longer connects the robot to the first room";
@@ -128,17 +148,9 @@ TEST(Agent, TrustsCompleteWhenNoPlaceOnItsTrailReachesAFrontier)
 {
     // The same drive without the narrowed door: the whole trail is connected to the robot, so the planner's
     // "complete" in the second room stands, whatever its test says of the first.
-    const std::vector<std::string> rows = twoRoomsWithADoor();
-    const nbv::World world = nbv_test::worldFromRows(rows, kCell_m);
-    nbv::OccupancyMap map = nbv_test::mapFromRows(rows, kCell_m);
-    nbv::EpisodeConfig config;
-    config.exact = true;
-    ThroughTheDoorPlanner planner;
-    nbv::Agent agent(config, nbv::Pose2{1.0, kDoorY_m, 0.0}, planner, map, 1);
-    std::vector<Index> known;
-    for (std::size_t cell = 0; cell < map.geometry().cellCount(); ++cell)
-        known.push_back(map.geometry().indexOfLinear(cell));
-    agent.onMapUpdate(known);
+    TwoRoomsAgent scene;
+    nbv::Agent &agent = scene.agent;
+    const nbv::World &world = scene.world;
     double time_s = 0.0;
     const std::optional<nbv::EpisodeEnd> end = runFor(agent, world, time_s, 200.0, [] { return false; });
     ASSERT_TRUE(end);

@@ -20,6 +20,8 @@ std::string logNumber(double value);
 LogExperiment experimentFor(const SweepOptions &options, const std::vector<SweepMap> &maps, std::size_t map,
                             const SweepRecord &sweep);
 
+/// ".shardK-of-N" for a shard of a sweep, "" for a whole sweep: what a shard's output names carry.
+std::string shardSuffix(const SweepOptions &options);
 /// OUT/<map>.log, or OUT/<map>.shardK-of-N.log for a shard, in `out_dir`.
 std::string logPath(const std::string &out_dir, const SweepOptions &options, const std::string &experiment_name);
 
