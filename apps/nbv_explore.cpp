@@ -51,9 +51,10 @@ std::string describe(const nbv::ThresholdResult &threshold)
 int run(const nbv_apps::ExploreOptions &options)
 {
     nbv_apps::requireWritableDirectory("--out", options.out_dir);
+    nbv::ExplorationSession session(options);
+    // Taken once the map and the planner are accepted: bad input is reported as such, whoever else writes there.
     const nbv::OutputLock lock(options.out_dir + "/.nbv_explore.lock",
                                "the episode outputs in '" + options.out_dir + "'");
-    nbv::ExplorationSession session(options);
     const nbv::EpisodeConfig &config = session.config();
     const bool terminal = isatty(STDERR_FILENO) != 0;
     const nbv::EpisodeResult result = session.run(
