@@ -19,6 +19,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 option(NBV_BUILD_TESTS "Build the unit tests" ON)
 option(NBV_BUILD_BENCHMARKS "Build the micro-benchmarks" ON)
+option(NBV_BUILD_PYTHON "Build the Python module nbv_explore (pybind11, numpy)" ON)
 option(NBV_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 
 option(NBV_FUZZ "Build the loaders' libFuzzer harnesses (tests/fuzz/, clang only; scripts/fuzz.sh)" OFF)
@@ -56,6 +57,9 @@ add_subdirectory(src)           # the core layers, no OMPL
 add_subdirectory(ompl_plugins)  # the planners and what they share
 add_subdirectory(src/session)   # episodes and sweeps as the tools run them, the OMPL adapter
 add_subdirectory(apps)          # the tools: argument parsing and main
+if(NBV_BUILD_PYTHON)
+    add_subdirectory(python)    # the Python module, binding the session layer
+endif()
 
 include(cmake/Install.cmake)
 

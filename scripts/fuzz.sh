@@ -11,7 +11,7 @@ shift || true
 "$root/scripts/setup.sh"
 build="$root/build-fuzz"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 \
-      -DCMAKE_CXX_COMPILER=clang++-14 -DNBV_FUZZ=ON -DNBV_BUILD_TESTS=OFF -DNBV_BUILD_BENCHMARKS=OFF > /dev/null
+      -DCMAKE_CXX_COMPILER=clang++-14 -DNBV_FUZZ=ON -DNBV_BUILD_TESTS=OFF -DNBV_BUILD_BENCHMARKS=OFF -DNBV_BUILD_PYTHON=OFF > /dev/null
 cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target fuzz_harnesses > "$build/fuzz_build.log"
 
 # Every harness with its seed corpus, from the one list that the build reads too.

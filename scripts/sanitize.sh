@@ -4,7 +4,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/setup.sh"
-cmake -S "$root" -B "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNBV_SANITIZE=ON
+cmake -S "$root" -B "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNBV_SANITIZE=ON -DNBV_BUILD_PYTHON=OFF
 cmake --build "$root/build-sanitize" -j "$(nproc 2>/dev/null || echo 2)"
 cd "$root/build-sanitize"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1

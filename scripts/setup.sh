@@ -12,7 +12,7 @@ packages=(
     libpng-dev zlib1g-dev
     libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libcairo2-dev
     clang-tidy clang-14 libclang-rt-14-dev
-    python3 python3-matplotlib python3-pytest
+    python3 python3-matplotlib python3-pytest python3-dev python3-numpy python3-pybind11
     doxygen
 )
 

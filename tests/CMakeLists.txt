@@ -105,6 +105,14 @@ add_test(NAME scripts.trial_stats COMMAND ${NBV_SYSTEM_PYTHON} -m pytest -q -p n
                                           ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
 set_tests_properties(scripts.trial_stats PROPERTIES LABELS unit)
 
+# The Python module (python/tests), from the build tree, with the interpreter it was built for.
+if(NBV_BUILD_PYTHON)
+    add_test(NAME python.module COMMAND ${NBV_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                                        ${PROJECT_SOURCE_DIR}/python/tests)
+    set_tests_properties(python.module PROPERTIES
+        ENVIRONMENT "PYTHONPATH=${NBV_PYTHON_BUILD_DIR};NBV_EXPLORE=$<TARGET_FILE:nbv_explore>" TIMEOUT 300)
+endif()
+
 # nbv_benchmark end to end: OMPL logs into ompl_benchmark_statistics' SQLite tables, -j independence, shards.
 add_test(NAME nbv_benchmark.smoke
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/benchmark_smoke.py $<TARGET_FILE:nbv_benchmark>

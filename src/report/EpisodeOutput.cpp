@@ -95,10 +95,15 @@ void writeCoverageCsv(const std::string &path, const EpisodeResult &result)
     writeFileAtomically(path, csv.str());
 }
 
-void writeSummaryJson(const std::string &path, const EpisodeInfo &info, const EpisodeResult &result)
+std::string summaryJson(const EpisodeInfo &info, const EpisodeResult &result)
 {
     // Bytes that are not UTF-8 (a map path in Latin-1) are replaced rather than failing the whole summary.
-    writeFileAtomically(path, episodeSummary(info, result).dump(2, ' ', false, Json::error_handler_t::replace) + '\n');
+    return episodeSummary(info, result).dump(2, ' ', false, Json::error_handler_t::replace) + '\n';
+}
+
+void writeSummaryJson(const std::string &path, const EpisodeInfo &info, const EpisodeResult &result)
+{
+    writeFileAtomically(path, summaryJson(info, result));
 }
 
 void writeEpisodeOutputs(const std::string &directory, const EpisodeInfo &info, const OccupancyMap &map,

@@ -1,6 +1,7 @@
 #include "nbv/session/ExplorationSession.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 namespace nbv
 {
@@ -19,7 +20,12 @@ std::string startOrigin(const WorldFile &world, const EpisodeSpec &spec)
 }  // namespace
 
 ExplorationSession::ExplorationSession(const EpisodeSpec &spec)
-  : spec_(spec), world_(loadWorld(spec.map_path, spec.load)), config_(episodeConfigFor(world_, spec.seed, spec.episode))
+  : ExplorationSession(spec, loadWorld(spec.map_path, spec.load))
+{
+}
+
+ExplorationSession::ExplorationSession(const EpisodeSpec &spec, WorldFile world)
+  : spec_(spec), world_(std::move(world)), config_(episodeConfigFor(world_, spec.seed, spec.episode))
 {
     requireStartOnMap(world_, config_, startOrigin(world_, spec));
     config_.charge_planning_time = spec.charge_planning_time;

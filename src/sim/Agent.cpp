@@ -118,6 +118,13 @@ std::optional<EpisodeEnd> Agent::giveUp(const std::string &message, std::optiona
     return std::nullopt;
 }
 
+void Agent::dropGoal()
+{
+    needs_goal_ = true;
+    retracing_ = false;
+    recovery_until_s_ = -1.0;
+}
+
 bool Agent::wantsDecision(double time_s) const
 {
     if (time_s < recovery_until_s_)

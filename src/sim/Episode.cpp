@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -90,6 +91,9 @@ struct Episode::Loop
     double time_s{0.0};
     double next_scan_s{0.0};
     double next_record_s{0.0};
+    double wall_time_s{0.0};        // spent in begin() and advance()
+    std::optional<EpisodeEnd> end;  // set when an agent's planner or a collision ended the episode
+    bool finished{false};           // finish() has filled the result
 
     Loop(const World &world_in, GoalPlanner &planner, const EpisodeConfig &config_in, OccupancyMap &map_in)
       : world(world_in)
@@ -145,10 +149,15 @@ struct Episode::Loop
                     ThresholdResult{threshold.label, threshold.area_m2, true, time_s, pathLength(), computation()};
     }
 
+    CoverageSample sample() const
+    {
+        return CoverageSample{time_s, result.explored_area_m2, result.explored_area_m2 / result.observable_area_m2,
+                              pathLength(), computation()};
+    }
+
     void record(const Episode::ProgressCallback &progress)
     {
-        const CoverageSample sample{time_s, result.explored_area_m2,
-                                    result.explored_area_m2 / result.observable_area_m2, pathLength(), computation()};
+        const CoverageSample sample = this->sample();
         result.coverage_log.push_back(sample);
         if (progress)
             progress(sample);
@@ -171,8 +180,10 @@ struct Episode::Loop
     }
 
     /// The team's totals and the robot's record, at the end.
-    void finish(const std::optional<EpisodeEnd> &end)
+    void finish()
     {
+        finished = true;
+        result.wall_time_s = wall_time_s;
         if (end)
         {
             result.outcome = end->outcome;
@@ -281,21 +292,36 @@ Episode::Episode(const World &world, GoalPlanner &planner, const EpisodeConfig &
 
 Episode::~Episode() = default;
 
-EpisodeResult Episode::run(const ProgressCallback &progress)
+void Episode::begin(const ProgressCallback &progress)
 {
+    if (loop_)
+        return;
     const auto wall_start = Clock::now();
-    Loop loop(world_, planner_, config_, *map_);
-    const double scan_period_s = 1.0 / config_.laser.scan_rate_hz;
-    loop.scanAndIntegrate();
-    loop.next_scan_s = scan_period_s;
-    loop.record(progress);
-    loop.next_record_s = config_.record_period_s;
+    loop_ = std::make_unique<Loop>(world_, planner_, config_, *map_);
+    loop_->scanAndIntegrate();
+    loop_->next_scan_s = scanPeriod();
+    loop_->record(progress);
+    loop_->next_record_s = config_.record_period_s;
+    loop_->wall_time_s += secondsSince(wall_start);
+}
 
-    std::optional<EpisodeEnd> end;
-    while (!end && loop.time_s < config_.time_limit_s)
+double Episode::scanPeriod() const
+{
+    return 1.0 / config_.laser.scan_rate_hz;
+}
+
+bool Episode::advance(double until_s, const std::function<bool()> &stop_before_decision,
+                      const ProgressCallback &progress)
+{
+    begin(progress);
+    Loop &loop = *loop_;
+    const auto wall_start = Clock::now();
+    while (!ended() && loop.time_s < until_s)
     {
-        end = loop.step();
-        if (end)
+        if (stop_before_decision && loop.agents.front().wantsDecision(loop.time_s) && stop_before_decision())
+            break;
+        loop.end = loop.step();
+        if (loop.end)
             break;
         loop.time_s += config_.control_period_s;
         for (Agent &agent : loop.agents)
@@ -303,7 +329,7 @@ EpisodeResult Episode::run(const ProgressCallback &progress)
         while (loop.time_s + 1e-9 >= loop.next_scan_s)
         {
             loop.scanAndIntegrate();
-            loop.next_scan_s += scan_period_s;
+            loop.next_scan_s += scanPeriod();
         }
         while (loop.time_s + 1e-9 >= loop.next_record_s)
         {
@@ -311,9 +337,59 @@ EpisodeResult Episode::run(const ProgressCallback &progress)
             loop.next_record_s += config_.record_period_s;
         }
     }
-    loop.finish(end);
-    loop.result.wall_time_s = secondsSince(wall_start);
-    return loop.result;
+    loop.wall_time_s += secondsSince(wall_start);
+    return !ended();
+}
+
+void Episode::dropGoal()
+{
+    begin();
+    loop_->agents.front().dropGoal();
+}
+
+bool Episode::ended() const
+{
+    return loop_ && (loop_->finished || loop_->end || loop_->time_s >= config_.time_limit_s);
+}
+
+std::optional<EpisodeEnd> Episode::endedBy() const
+{
+    return loop_ ? loop_->end : std::nullopt;
+}
+
+CoverageSample Episode::current() const
+{
+    return loop_ ? loop_->sample() : CoverageSample{};
+}
+
+double Episode::observableArea() const
+{
+    return loop_ ? loop_->result.observable_area_m2 : 0.0;
+}
+
+Pose2 Episode::robotPose() const
+{
+    return loop_ ? loop_->agents.front().pose() : config_.start;
+}
+
+const AgentRecord &Episode::robotRecord() const
+{
+    static const AgentRecord nothing_yet;
+    return loop_ && !loop_->finished ? loop_->agents.front().record() : nothing_yet;
+}
+
+EpisodeResult Episode::finish()
+{
+    begin();
+    if (!loop_->finished)
+        loop_->finish();
+    return loop_->result;
+}
+
+EpisodeResult Episode::run(const ProgressCallback &progress)
+{
+    advance(std::numeric_limits<double>::infinity(), {}, progress);
+    return finish();
 }
 
 }  // namespace nbv

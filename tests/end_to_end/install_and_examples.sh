@@ -67,4 +67,19 @@ g++ -O1 "$source/examples/next_best_view/next_best_view.cpp" -DNBV_MAPS_DIR="\"$
     $(pkg-config --cflags --libs nbv_explore) -std=c++17 -Wl,-rpath,"$libdir" -o "$work/next_best_view_pkgconfig"
 readelf -d "$work/next_best_view_pkgconfig" | grep -E "R(UN)?PATH" | grep -qF "$libdir"
 env -u LD_LIBRARY_PATH "$work/next_best_view_pkgconfig" | grep -q "next-best view from"
+# The Python module imports from the prefix alone (not from the build tree), and finds the installed maps.
+python_dir="$(ls -d "$prefix"/lib/python3*/dist-packages 2>/dev/null | head -n 1)"
+if [ -n "$python_dir" ]; then
+    (cd "$work" && env PYTHONPATH="$python_dir" /usr/bin/python3 - "$prefix" <<'PY'
+import sys
+import nbv_explore
+prefix = sys.argv[1]
+assert nbv_explore.__file__.startswith(prefix), nbv_explore.__file__
+assert nbv_explore.default_map_path().startswith(prefix), nbv_explore.default_map_path()
+summary = nbv_explore.run_episode(nbv_explore.default_map_path(), planner="nearest_frontier", time_limit=30)
+assert summary["coverage"] > 0.0, summary
+print("python module from the prefix:", nbv_explore.__version__, summary["outcome"])
+PY
+    )
+fi
 echo "install and examples passed"

@@ -443,3 +443,59 @@ TEST(Episode, RefusesANegativeReplanPeriod)
     WaypointPlanner planner({});
     EXPECT_THROW(Episode(world, planner, bad), std::invalid_argument);
 }
+
+TEST(Episode, AdvancedInPiecesGivesWhatRunGives)
+{
+    const nbv::World world = twoRooms();
+    const std::vector<Position> goals{Position(2.0, 1.0), Position(3.0, 0.8), Position(4.5, 3.0), Position(1.0, 3.0)};
+    WaypointPlanner whole_planner(goals);
+    Episode whole(world, whole_planner, config());
+    const nbv::EpisodeResult expected = whole.run();
+
+    WaypointPlanner piece_planner(goals);
+    Episode pieces(world, piece_planner, config());
+    EXPECT_EQ(pieces.current().time_s, 0.0);
+    EXPECT_EQ(pieces.robotPose().x_m, config().start.x_m);
+    for (double until_s = 7.3; pieces.advance(until_s); until_s += 7.3)
+        EXPECT_NEAR(pieces.current().time_s, until_s, config().control_period_s + 1e-9);
+    ASSERT_TRUE(pieces.ended());
+    ASSERT_TRUE(pieces.endedBy());
+    EXPECT_EQ(pieces.endedBy()->outcome, nbv::EpisodeOutcome::ExplorationComplete);
+    const nbv::EpisodeResult result = pieces.finish();
+    EXPECT_EQ(result.outcome, expected.outcome);
+    ASSERT_EQ(result.trajectory.size(), expected.trajectory.size());
+    EXPECT_EQ(result.trajectory.back().x_m, expected.trajectory.back().x_m);
+    EXPECT_EQ(result.explored_area_m2, expected.explored_area_m2);
+    EXPECT_EQ(result.coverage_log.size(), expected.coverage_log.size());
+    EXPECT_FALSE(pieces.advance(1e9));  // nothing more after finish()
+}
+
+TEST(Episode, StopsBeforeADecisionWhenTheHostSaysSo)
+{
+    const nbv::World world = twoRooms();
+    WaypointPlanner planner({Position(2.0, 1.0), Position(3.0, 0.8)});
+    Episode episode(world, planner, config());
+    episode.advance(0.0);  // the first scan only
+    EXPECT_GT(episode.current().explored_m2, 0.0);
+    EXPECT_EQ(episode.robotRecord().decisions, 0);
+    int asked = 0;
+    // The first period asks for the first goal; the episode then stops before the second question.
+    episode.advance(1e9, [&] { return ++asked > 1; });
+    EXPECT_EQ(episode.robotRecord().decisions, 1);
+    EXPECT_FALSE(episode.ended());
+    EXPECT_NEAR(episode.robotPose().x_m, 2.0, config().navigation.goal_tolerance_m + 0.05);
+    EXPECT_DOUBLE_EQ(episode.observableArea(), episode.finish().observable_area_m2);
+}
+
+TEST(Episode, ADroppedGoalIsAskedForAgainAtOnce)
+{
+    const nbv::World world = twoRooms();
+    WaypointPlanner planner({Position(4.5, 1.0), Position(1.0, 3.0)});
+    Episode episode(world, planner, config());
+    episode.advance(2.0);  // on its way to the first goal
+    EXPECT_EQ(episode.robotRecord().decisions, 1);
+    episode.dropGoal();
+    episode.advance(episode.current().time_s + config().control_period_s);
+    EXPECT_EQ(episode.robotRecord().decisions, 2);
+    EXPECT_EQ(episode.robotRecord().goals.back().y(), 3.0);
+}

@@ -87,6 +87,9 @@ public:
     CellState stateAt(const Position &position_m) const { return state(geometry_.indexOf(position_m)); }
     /// State of a cell by its row-major index inside the map (for ray walks that already have it).
     CellState stateOfLinear(std::size_t cell) const { return static_cast<CellState>(state_[cell]); }
+    /// Every cell's state (a CellState value), row-major like the slice's grid: for a host that reads the whole map
+    /// at once (the Python module's view of it). Valid while the map lives; insertScan() changes it in place.
+    const std::vector<std::uint8_t> &states() const { return state_; }
     /// Clamped log-odds of a known cell (0 for unknown cells).
     float logOdds(const Index &cell) const;
     /// The same by a cell's row-major index inside the map.

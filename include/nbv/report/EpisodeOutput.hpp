@@ -28,6 +28,8 @@ struct EpisodeInfo
 
 /// `coverage.csv`: one row per recorded sample (simulated time, explored m^2, coverage, path length, computation).
 void writeCoverageCsv(const std::string &path, const EpisodeResult &result);
+/// The text of `summary.json` (writeSummaryJson), for a host that keeps it in memory.
+std::string summaryJson(const EpisodeInfo &info, const EpisodeResult &result);
 /// `summary.json`: the episode's totals and, per threshold, the metrics at the moment it was first reached
 /// (null where it was not reached).
 void writeSummaryJson(const std::string &path, const EpisodeInfo &info, const EpisodeResult &result);

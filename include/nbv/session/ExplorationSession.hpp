@@ -46,6 +46,9 @@ public:
     /// Throws std::runtime_error or std::invalid_argument naming the file, option or parameter when the spec cannot
     /// be used: a map that does not load, a start inside a wall or off the map, an unknown planner or parameter.
     explicit ExplorationSession(const EpisodeSpec &spec);
+    /// The same on a world the caller made or loaded already (spec.map_path and spec.load are then only the name
+    /// the outputs give it).
+    ExplorationSession(const EpisodeSpec &spec, WorldFile world);
     ~ExplorationSession();
 
     /// Runs the episode to its end, once; `progress` (optional) is called at every recorded sample. Throws

@@ -74,6 +74,8 @@ public:
     Twist command(double time_s);
     /// Moves the robot for one control period at the physics step; returns the collision when it touched a wall.
     std::optional<EpisodeEnd> drive(const Twist &twist, const World &world, double time_s);
+    /// Forgets the goal (and a turn on the spot): the robot stops and asks its planner at the next period.
+    void dropGoal();
     /// Appends the pose to the trajectory (once per control period).
     void recordPose() { record_.trajectory.push_back(robot_.pose()); }
 

@@ -84,6 +84,32 @@ public:
 
     /// Runs to the end; `progress` (optional) is called at every recorded sample.
     EpisodeResult run(const ProgressCallback &progress = {});
+
+    // The same a piece at a time, for hosts that step the episode (the Python environment); run() is
+    // advance(infinity) and finish().
+
+    /// Runs control periods until the simulated clock reaches `until_s` or the episode ends, and, when
+    /// `stop_before_decision` is given and returns true, before a period in which the robot would ask its planner.
+    /// The first call scans from the start and records the first sample. Returns false once the episode has ended.
+    bool advance(double until_s, const std::function<bool()> &stop_before_decision = {},
+                 const ProgressCallback &progress = {});
+    /// The robot stops driving to its goal (or turning) and asks its planner at the next period: for a host that
+    /// gives goals of its own at times of its own (an environment's step).
+    void dropGoal();
+    /// Whether the episode has ended: its time limit reached, or ended by the planner or a collision.
+    bool ended() const;
+    /// How and why an agent's planner or a collision ended the episode, if one did.
+    std::optional<EpisodeEnd> endedBy() const;
+    /// The episode's figures now (all zero before the first advance()).
+    CoverageSample current() const;
+    /// What the episode counts as observable (m^2; 0 before the first advance()).
+    double observableArea() const;
+    /// The robot's pose now (the start before the first advance()).
+    Pose2 robotPose() const;
+    /// What the robot did so far (nothing before the first advance() and after finish()).
+    const AgentRecord &robotRecord() const;
+    /// What the episode measured up to now; the episode is over after it (advance() does nothing more).
+    EpisodeResult finish();
     /// The robot's map, as the episode left it.
     const OccupancyMap &map() const { return *map_; }
     /// Where the world lies under the robot's map: (0, 0) when exact, else the offset drawn from the seed (at most
@@ -92,12 +118,15 @@ public:
 
 private:
     struct Loop;
+    void begin(const ProgressCallback &progress = {});
+    double scanPeriod() const;
     std::optional<World> translated_world_;  // the world at its offset, unless exact
     const World &world_;
     GoalPlanner &planner_;
     EpisodeConfig config_;
     Position world_offset_m_{0.0, 0.0};
     std::unique_ptr<OccupancyMap> map_;
+    std::unique_ptr<Loop> loop_;  // the running episode, from the first advance()
 };
 
 }  // namespace nbv

@@ -1,0 +1,230 @@
+"""ExplorationEnv: 2D exploration with the Gymnasium API, on nbv_explore's simulator.
+
+One step is one goal: the robot drives to the action (x, y), in metres in the map's frame, with its A* and DWA
+navigation, scanning and mapping as it goes, until it gets there, gives the goal up (unreachable, or stalled), or
+`max_step_time` simulated seconds pass. With `planner=NAME` a planner of the library chooses each step's goal
+instead and the action is ignored (its answer is asked afresh at every step).
+
+Observation (a dict):
+    map        the robot's map, (rows, columns) uint8: 0 unknown, 1 free, 2 occupied; row 0 at the map's origin y.
+               A read-only view of the simulator's own memory, not a copy: it changes as the episode goes on (copy it
+               to keep it). map_info() gives its resolution and origin.
+    crop       a crop_size x crop_size window of the same, centred on the robot's cell (a copy; off the map: 0).
+    pose       (x, y, yaw) of the robot, float64.
+    frontiers  the frontier cells (known free with an unknown 4-neighbour), (K, 2) int32 of (row, column).
+
+Reward: the area newly seen in the step (m^2 of the observable area), unless `reward` is given: a function
+reward(previous_info, info) -> float of the info dicts before and after the step.
+
+terminated: nothing reachable is left to explore (no frontier within the navigation footprint's reach of the robot
+on its map, the planners' own test), or, with a planner, the episode ended by its rules (its outcome is in the
+info). truncated: the episode's time limit (the map's sidecar's, or `time_limit`) was reached.
+
+Info: time_s, explored_m2, coverage (over the observable area), path_length_m, computation_s, decisions,
+failed_goals, pose, time_limit_s, outcome, message, and step: how the step ended ("reached", "failed", "time_up",
+"episode_ended").
+
+When gymnasium can be imported, ExplorationEnv is a gymnasium.Env and its spaces are gymnasium's; nothing requires it.
+"""
+import concurrent.futures
+import os
+
+import numpy as np
+
+from . import _core, spaces
+
+try:  # pragma: no cover - depends on what is installed
+    import gymnasium as _gymnasium
+
+    _EnvBase = _gymnasium.Env
+except ImportError:  # pragma: no cover
+    _EnvBase = object
+
+_SEED_RANGE = 2**31 - 1
+
+
+def _world(world, cell_size=None):
+    if isinstance(world, _core.World):
+        return world
+    return _core.load_world(os.fspath(world), cell_size=cell_size)
+
+
+class ExplorationEnv(_EnvBase):
+    """A robot with a laser exploring one world, a goal per step. See the module's docstring."""
+
+    metadata = {"render_modes": ["rgb_array"]}
+
+    def __init__(self, world=None, planner=None, params=None, time_limit=None, max_step_time=30.0, crop_size=64,
+                 exact=False, reward=None, planner_time_limit=1.0, cell_size=None, render_mode=None):
+        """world: a World, or a map file in any format (default: the bundled maze). planner: None (the actions are
+        the goals) or a planner's name (nbv_explore.planners()), with `params` its OMPL parameters by name.
+        time_limit: simulated seconds per episode (default: the map's). exact: exact sensing and motion instead of
+        the realistic default."""
+        if crop_size < 1:
+            raise ValueError("crop_size must be at least 1 cell, got %r" % (crop_size,))
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError("render_mode must be None or 'rgb_array', got %r" % (render_mode,))
+        self.world = _world(world if world is not None else _core.default_map_path(), cell_size)
+        self.render_mode = render_mode
+        self._planner = planner
+        self._crop_size = int(crop_size)
+        self._reward = reward
+        self._sim = _core.Simulation(self.world, planner or "", {k: str(v) for k, v in (params or {}).items()},
+                                     time_limit, exact, max_step_time, planner_time_limit)
+        self._rng = np.random.default_rng()
+        self._info = None
+        self._sim.reset(1)  # to learn the map's geometry for the spaces
+        self._geometry = self._sim.map_geometry()
+        self._make_spaces()
+
+    def _make_spaces(self):
+        rows, columns = self._geometry["shape"]
+        x0, y0 = self._geometry["origin"]
+        resolution = self._geometry["resolution"]
+        self.action_space = spaces.box(np.array([x0, y0]), np.array([x0 + columns * resolution,
+                                                                      y0 + rows * resolution]), (2,), np.float64)
+        cell = spaces.box(0, max(rows, columns), (2,), np.int32)
+        self.observation_space = spaces.dict_space({
+            "map": spaces.box(0, 2, (rows, columns), np.uint8),
+            "crop": spaces.box(0, 2, (self._crop_size, self._crop_size), np.uint8),
+            "pose": spaces.box(-np.inf, np.inf, (3,), np.float64),
+            "frontiers": spaces.sequence(cell),
+        })
+
+    def map_info(self):
+        """The robot map's resolution (m), origin (x, y) of cell (0, 0)'s corner, shape (rows, columns), and the
+        episode's observable area (m^2)."""
+        return dict(self._geometry)
+
+    def reset(self, seed=None, options=None):
+        """Starts a new episode. A given seed seeds it as nbv_explore --seed does (and the environment's generator
+        for later resets without one); options may hold "start": (x, y, yaw)."""
+        if seed is not None:
+            self._rng = np.random.default_rng(seed)
+            episode_seed = int(seed)
+        else:
+            episode_seed = int(self._rng.integers(1, _SEED_RANGE))
+        if episode_seed < 0:
+            raise ValueError("seed must be at least 0, got %r" % (seed,))
+        start = (options or {}).get("start")
+        self._sim.reset(episode_seed, start)
+        self._geometry = self._sim.map_geometry()
+        self._info = self._status("reset")
+        return self._observation(), dict(self._info)
+
+    def step(self, action):
+        """Drives to the goal `action` (x, y) (ignored with a planner); returns (observation, reward, terminated,
+        truncated, info)."""
+        return self._finish_step(self._advance(action))
+
+    # The two halves of a step: the simulation, which releases the GIL (VectorExplorationEnv runs it on threads),
+    # and what Python makes of it.
+    def _advance(self, action):
+        if self._info is None:
+            raise RuntimeError("ExplorationEnv.step: call reset() first")
+        if self._planner:
+            return self._sim.step(None)
+        try:
+            goal = np.asarray(action, dtype=np.float64).reshape(-1)
+        except (TypeError, ValueError):
+            goal = None
+        if goal is None or goal.shape != (2,) or not np.all(np.isfinite(goal)):
+            raise ValueError("ExplorationEnv.step: the action must be a goal (x, y) of two finite numbers, got %r"
+                             % (action,))
+        return self._sim.step((float(goal[0]), float(goal[1])))
+
+    def _finish_step(self, step_end):
+        previous, info = self._info, self._status(step_end)
+        self._info = info
+        reward = (self._reward(previous, info) if self._reward is not None
+                  else info["explored_m2"] - previous["explored_m2"])
+        truncated = info["outcome"] == "time_limit"
+        terminated = info["outcome"] in ("exploration_complete", "collision", "planner_gave_up")
+        if not terminated and not truncated and not self._planner and self._sim.nothing_reachable_left():
+            terminated = True
+            info["outcome"] = "exploration_complete"
+            info["message"] = "no frontier is within reach of the robot"
+        return self._observation(), float(reward), terminated, truncated, dict(info)
+
+    def _status(self, step_end):
+        info = self._sim.status()
+        info["step"] = step_end
+        return info
+
+    def _observation(self):
+        return {
+            "map": self._sim.map_view(),
+            "crop": self._sim.crop(self._crop_size),
+            "pose": np.array(self._info["pose"], dtype=np.float64),
+            "frontiers": self._sim.frontier_cells(),
+        }
+
+    def occupancy_grid(self):
+        """The robot's map now in the ROS OccupancyGrid convention (int8: -1 unknown, 0 free, 100 occupied)."""
+        return self._sim.occupancy_grid()
+
+    def render(self):
+        """An RGB picture of the robot's map (grey unknown, white free, black occupied, the robot red), row 0 at the
+        top as images are."""
+        if self._info is None:
+            raise RuntimeError("ExplorationEnv.render: call reset() first")
+        palette = np.array([[128, 128, 128], [255, 255, 255], [0, 0, 0]], dtype=np.uint8)
+        picture = palette[self._sim.map_view()]
+        x, y, _ = self._info["pose"]
+        x0, y0 = self._geometry["origin"]
+        resolution = self._geometry["resolution"]
+        row, column = int((y - y0) / resolution), int((x - x0) / resolution)
+        radius = max(1, int(round(0.2 / resolution)))
+        picture[max(0, row - radius):row + radius + 1, max(0, column - radius):column + radius + 1] = [220, 0, 0]
+        return picture[::-1].copy()
+
+    def close(self):
+        pass
+
+
+class VectorExplorationEnv:
+    """Several ExplorationEnvs stepped at once, each step's simulation on its own thread without the GIL.
+
+    `envs` is a list of ExplorationEnv, or of functions that make one. step(actions) takes one action per
+    environment and returns (observations, rewards, terminated, truncated, infos): observations and infos as lists
+    (the worlds' maps differ in size), the rest as numpy arrays. An environment whose episode ended is reset at once
+    (seeded from its own generator); its last observation and info are in infos[i]["final_observation"] and
+    infos[i]["final_info"], as Gymnasium's vector environments did before 1.0.
+    """
+
+    def __init__(self, envs, threads=None):
+        self.envs = [env() if callable(env) and not isinstance(env, ExplorationEnv) else env for env in envs]
+        if not self.envs:
+            raise ValueError("VectorExplorationEnv needs at least one environment")
+        self.num_envs = len(self.envs)
+        self._pool = concurrent.futures.ThreadPoolExecutor(max_workers=threads or min(self.num_envs,
+                                                                                     os.cpu_count() or 1))
+
+    def reset(self, seed=None, options=None):
+        """Resets every environment; environment i gets seed + i when a seed is given."""
+        results = [env.reset(seed=None if seed is None else seed + i, options=options)
+                   for i, env in enumerate(self.envs)]
+        return [observation for observation, _ in results], [info for _, info in results]
+
+    def step(self, actions):
+        if len(actions) != self.num_envs:
+            raise ValueError("VectorExplorationEnv.step: %d actions for %d environments" % (len(actions),
+                                                                                            self.num_envs))
+        ends = list(self._pool.map(lambda pair: pair[0]._advance(pair[1]), zip(self.envs, actions)))
+        observations, rewards, terminated, truncated, infos = [], [], [], [], []
+        for env, end in zip(self.envs, ends):
+            observation, reward, done, cut, info = env._finish_step(end)
+            if done or cut:
+                info["final_observation"], info["final_info"] = observation, dict(info)
+                observation, _ = env.reset()
+            observations.append(observation)
+            rewards.append(reward)
+            terminated.append(done)
+            truncated.append(cut)
+            infos.append(info)
+        return observations, np.array(rewards), np.array(terminated), np.array(truncated), infos
+
+    def close(self):
+        self._pool.shutdown()
+        for env in self.envs:
+            env.close()

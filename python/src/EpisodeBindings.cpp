@@ -1,0 +1,134 @@
+// Whole episodes from Python, as nbv_explore runs them (nbv::ExplorationSession).
+
+#include <stdexcept>
+#include <string>
+
+#include <pybind11/stl.h>
+
+#include "Bindings.hpp"
+#include "nbv/report/EpisodeOutput.hpp"
+#include "nbv/session/ExplorationSession.hpp"
+
+namespace nbv_python
+{
+namespace
+{
+py::dict coverageLogOf(const nbv::EpisodeResult &result)
+{
+    const auto column = [&](double nbv::CoverageSample::*field)
+    {
+        py::array_t<double> values(static_cast<py::ssize_t>(result.coverage_log.size()));
+        double *out = values.mutable_data();
+        for (const nbv::CoverageSample &sample : result.coverage_log)
+            *out++ = sample.*field;
+        return values;
+    };
+    py::dict log;
+    log["time_s"] = column(&nbv::CoverageSample::time_s);
+    log["explored_m2"] = column(&nbv::CoverageSample::explored_m2);
+    log["coverage"] = column(&nbv::CoverageSample::coverage);
+    log["path_length_m"] = column(&nbv::CoverageSample::path_length_m);
+    log["computation_s"] = column(&nbv::CoverageSample::computation_s);
+    return log;
+}
+
+py::array_t<double> posesOf(const std::vector<nbv::Pose2> &poses)
+{
+    py::array_t<double> out({static_cast<py::ssize_t>(poses.size()), static_cast<py::ssize_t>(3)});
+    auto rows = out.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < poses.size(); ++i)
+    {
+        rows(i, 0) = poses[i].x_m;
+        rows(i, 1) = poses[i].y_m;
+        rows(i, 2) = poses[i].yaw_rad;
+    }
+    return out;
+}
+
+py::array_t<double> positionsOf(const std::vector<nbv::Position> &positions)
+{
+    py::array_t<double> out({static_cast<py::ssize_t>(positions.size()), static_cast<py::ssize_t>(2)});
+    auto rows = out.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < positions.size(); ++i)
+    {
+        rows(i, 0) = positions[i].x();
+        rows(i, 1) = positions[i].y();
+    }
+    return out;
+}
+
+nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, unsigned int seed,
+                          const std::optional<double> &time_limit, const std::map<std::string, std::string> &params,
+                          const py::object &start, bool exact, double replan_period, bool charge_planning_time,
+                          double planner_time_limit, const std::optional<double> &cell_size)
+{
+    nbv::EpisodeSpec spec;
+    spec.map_path = py::isinstance<nbv::WorldFile>(map) ? map.cast<const nbv::WorldFile &>().path
+                                                        : py::str(map).cast<std::string>();
+    spec.load.cell_size_m = cell_size;
+    spec.planner = planner;
+    spec.parameters = params;
+    spec.seed = seed;
+    spec.episode.start = optionalPoseFrom(start, "start");
+    spec.episode.time_limit_s = time_limit;
+    spec.episode.exact = exact;
+    spec.episode.replan_period_s = replan_period;
+    spec.charge_planning_time = charge_planning_time;
+    spec.planner_time_limit_s = planner_time_limit;
+    spec.start_name = "start";
+    return spec;
+}
+
+py::dict runEpisode(const py::object &map, const std::string &planner, unsigned int seed,
+                    const std::optional<double> &time_limit, unsigned int robots,
+                    const std::map<std::string, std::string> &params, const py::object &start, bool exact,
+                    double replan_period, bool charge_planning_time, double planner_time_limit,
+                    const std::optional<double> &cell_size, const std::optional<std::string> &out)
+{
+    if (robots != 1)
+        throw std::invalid_argument("run_episode: robots=" + std::to_string(robots) +
+                                    ": this version runs one robot per episode (teams are not built yet)");
+    const nbv::EpisodeSpec spec = specFrom(map, planner, seed, time_limit, params, start, exact, replan_period,
+                                           charge_planning_time, planner_time_limit, cell_size);
+    const WorldHandle world = py::isinstance<nbv::WorldFile>(map) ? map.cast<WorldHandle>() : nullptr;
+    std::unique_ptr<nbv::ExplorationSession> session;
+    nbv::EpisodeResult result;
+    {
+        py::gil_scoped_release release;
+        session = world ? std::make_unique<nbv::ExplorationSession>(spec, *world)
+                        : std::make_unique<nbv::ExplorationSession>(spec);
+        result = session->run();
+        if (out)
+            nbv::writeEpisodeOutputs(*out, session->info(), session->map(), result);
+    }
+    py::dict summary = py::module_::import("json").attr("loads")(nbv::summaryJson(session->info(), result));
+    summary["coverage_log"] = coverageLogOf(result);
+    summary["trajectory"] = posesOf(result.trajectory);
+    summary["goals"] = positionsOf(result.goals);
+    summary["final_map"] = occupancyGridOf(session->map());
+    summary["map_resolution"] = session->map().resolution();
+    const nbv::Position &origin = session->map().geometry().origin();
+    summary["map_origin"] = py::make_tuple(origin.x(), origin.y());
+    return summary;
+}
+
+}  // namespace
+
+void bindEpisodes(py::module_ &module)
+{
+    module.def("run_episode", &runEpisode, py::arg("map"), py::arg("planner") = "overshoot_rrt", py::arg("seed") = 1,
+               py::arg("time_limit") = py::none(), py::arg("robots") = 1,
+               py::arg("params") = std::map<std::string, std::string>{}, py::arg("start") = py::none(),
+               py::arg("exact") = false, py::arg("replan_period") = 0.0, py::arg("charge_planning_time") = false,
+               py::arg("planner_time_limit") = nbv::OmplPlannerConfig::kDefaultTimeLimit_s,
+               py::arg("cell_size") = py::none(), py::arg("out") = py::none(),
+               "Runs the episode nbv_explore runs: `map` is a map file (any format) or a World, with its sidecar's "
+               "start, time limit and thresholds unless start (x, y, yaw) or time_limit (simulated s) are given. "
+               "Returns the fields of summary.json as a dict, and coverage_log (numpy arrays by column), trajectory "
+               "((N, 3) poses, one per control period), goals ((K, 2)), final_map (the robot's final map, int8 in the "
+               "OccupancyGrid convention), map_resolution and map_origin. With out, also writes nbv_explore's output "
+               "files there. Runs without the GIL. Raises ValueError or RuntimeError naming the file, planner or "
+               "parameter it refuses.");
+}
+
+}  // namespace nbv_python

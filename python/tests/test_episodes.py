@@ -1,0 +1,92 @@
+import json
+import os
+import subprocess
+import time
+
+import numpy as np
+import pytest
+
+import nbv_explore
+
+WALL_TIME_KEYS = {"wall_time_s", "computation_s"}
+
+
+def comparable(summary):
+    """A summary without the wall-time figures, which differ from run to run."""
+    out = {key: value for key, value in summary.items()
+           if key not in WALL_TIME_KEYS and not isinstance(value, (np.ndarray, dict)) or key in ("parameters", "sensing")}
+    out["thresholds"] = [{k: v for k, v in t.items() if k != "computation_s"} for t in summary["thresholds"]]
+    return out
+
+
+def test_run_episode_returns_the_summary_and_its_logs(rooms_world):
+    summary = nbv_explore.run_episode(rooms_world, planner="nearest_frontier", seed=2)
+    assert summary["map"] == "two_rooms" and summary["planner"] == "nearest_frontier" and summary["seed"] == 2
+    assert summary["outcome"] in ("exploration_complete", "time_limit", "planner_gave_up")
+    assert summary["coverage"] > 0.9
+    log = summary["coverage_log"]
+    assert set(log) == {"time_s", "explored_m2", "coverage", "path_length_m", "computation_s"}
+    assert np.all(np.diff(log["time_s"]) > 0) and log["coverage"][-1] == pytest.approx(summary["coverage"], abs=0.02)
+    assert summary["trajectory"].shape[1] == 3 and summary["goals"].shape[1] == 2
+
+
+def test_run_episode_is_what_nbv_explore_writes(tmp_path, maze_world):
+    tool = os.environ.get("NBV_EXPLORE")
+    if not tool:
+        pytest.skip("NBV_EXPLORE (the nbv_explore executable) is not set; ctest sets it")
+    subprocess.run([tool, "--map", maze_world.path, "--planner", "rrt_frontier", "--seed", "3", "--time-limit", "60",
+                    "--out", str(tmp_path)], check=True, capture_output=True)
+    written = json.loads((tmp_path / "summary.json").read_text())
+    summary = nbv_explore.run_episode(maze_world.path, planner="rrt_frontier", seed=3, time_limit=60)
+    mine = {key: value for key, value in summary.items() if key in written}
+    assert comparable(mine) == comparable(written)
+
+
+def test_a_world_object_and_its_file_give_the_same_episode(maze_world):
+    from_file = nbv_explore.run_episode(maze_world.path, planner="overshoot_rrt", seed=4, time_limit=40)
+    from_object = nbv_explore.run_episode(maze_world, planner="overshoot_rrt", seed=4, time_limit=40)
+    assert comparable(from_file) == comparable(from_object)
+    assert np.array_equal(from_file["trajectory"], from_object["trajectory"])
+
+
+def test_run_episode_writes_the_tools_outputs(tmp_path, rooms_world):
+    nbv_explore.run_episode(rooms_world, planner="nearest_frontier", time_limit=30, out=str(tmp_path / "run"))
+    assert {"summary.json", "coverage.csv", "map.png", "map.bt"} <= set(os.listdir(tmp_path / "run"))
+
+
+def test_run_episode_final_map_is_an_occupancy_grid(rooms_world):
+    summary = nbv_explore.run_episode(rooms_world, planner="nearest_frontier", time_limit=30, exact=True)
+    grid = summary["final_map"]
+    assert grid.dtype == np.int8 and set(np.unique(grid)) <= {-1, 0, 100}
+    known = np.count_nonzero(grid != -1) * summary["map_resolution"] ** 2
+    assert known >= summary["explored_area_m2"] * 0.99
+
+
+@pytest.mark.parametrize("kwargs, error, message", [
+    (dict(planner="dijkstra"), ValueError, "dijkstra"),
+    (dict(params={"max_nodes": "-3"}), ValueError, "max_nodes|parameter"),
+    (dict(start=(0.0, 0.0, 0.0)), RuntimeError, "start"),
+    (dict(robots=2), ValueError, "robots"),
+    (dict(time_limit=-1.0), (ValueError, RuntimeError), "time"),
+])
+def test_run_episode_refuses_bad_settings_by_name(rooms_world, kwargs, error, message):
+    with pytest.raises(error, match=message):
+        nbv_explore.run_episode(rooms_world, **kwargs)
+
+
+def test_run_episode_releases_the_gil(rooms_world):
+    import threading
+    ticks = []
+    stop = threading.Event()
+
+    def tick():
+        while not stop.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.001)
+
+    thread = threading.Thread(target=tick)
+    thread.start()
+    nbv_explore.run_episode(rooms_world, planner="nearest_frontier", time_limit=60)
+    stop.set()
+    thread.join()
+    assert len(ticks) > 20
