@@ -17,6 +17,7 @@ set(NBV_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the interpreter 
 
 pybind11_add_module(nbv_python_core MODULE NO_EXTRAS
     src/Module.cpp
+    src/BenchmarkBindings.cpp
     src/EpisodeBindings.cpp
     src/PlannerBindings.cpp
     src/SimulationBindings.cpp

@@ -117,8 +117,7 @@ class ExplorationEnv(_EnvBase):
         truncated, info)."""
         return self._finish_step(self._advance(action))
 
-    # The two halves of a step: the simulation, which releases the GIL (VectorExplorationEnv runs it on threads),
-    # and what Python makes of it.
+    # The two halves of a step: the simulation, and what Python makes of it.
     def _advance(self, action):
         if self._info is None:
             raise RuntimeError("ExplorationEnv.step: call reset() first")
@@ -210,19 +209,22 @@ class VectorExplorationEnv:
         if len(actions) != self.num_envs:
             raise ValueError("VectorExplorationEnv.step: %d actions for %d environments" % (len(actions),
                                                                                             self.num_envs))
-        ends = list(self._pool.map(lambda pair: pair[0]._advance(pair[1]), zip(self.envs, actions)))
-        observations, rewards, terminated, truncated, infos = [], [], [], [], []
-        for env, end in zip(self.envs, ends):
-            observation, reward, done, cut, info = env._finish_step(end)
-            if done or cut:
-                info["final_observation"], info["final_info"] = observation, dict(info)
-                observation, _ = env.reset()
-            observations.append(observation)
-            rewards.append(reward)
-            terminated.append(done)
-            truncated.append(cut)
-            infos.append(info)
-        return observations, np.array(rewards), np.array(terminated), np.array(truncated), infos
+        results = list(self._pool.map(self._step_one, self.envs, actions))
+        observations = [observation for observation, *_ in results]
+        rewards = np.array([reward for _, reward, *_ in results])
+        terminated = np.array([done for _, _, done, _, _ in results])
+        truncated = np.array([cut for _, _, _, cut, _ in results])
+        return observations, rewards, terminated, truncated, [info for *_, info in results]
+
+    @staticmethod
+    def _step_one(env, action):
+        """One environment's step, and its reset when the episode ended: on a worker thread, where the simulation
+        and the map's passes run without the GIL."""
+        observation, reward, terminated, truncated, info = env.step(action)
+        if terminated or truncated:
+            info["final_observation"], info["final_info"] = observation, dict(info)
+            observation, _ = env.reset()
+        return observation, reward, terminated, truncated, info
 
     def close(self):
         self._pool.shutdown()

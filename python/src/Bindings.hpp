@@ -23,6 +23,7 @@ void bindWorlds(py::module_ &module);
 void bindPlanners(py::module_ &module);
 void bindEpisodes(py::module_ &module);
 void bindSimulation(py::module_ &module);
+void bindBenchmark(py::module_ &module);
 
 /// A map in the ROS OccupancyGrid convention: int8, -1 unknown, 0 free, 100 occupied, shape (rows, columns), row 0
 /// at the origin's y. A copy: the convention's values are not the map's own.

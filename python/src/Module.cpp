@@ -12,4 +12,5 @@ PYBIND11_MODULE(_core, module)
     nbv_python::bindPlanners(module);
     nbv_python::bindEpisodes(module);
     nbv_python::bindSimulation(module);
+    nbv_python::bindBenchmark(module);
 }

@@ -108,6 +108,7 @@ public:
     bool nothingReachableLeft()
     {
         EpisodeState &state = current();
+        py::gil_scoped_release release;  // a flood fill over the map: VectorExplorationEnv runs it on threads
         const nbv::Footprint footprint(state.config.robot.radius_m, state.config.map_resolution_m);
         const nbv::FootprintChecker checker(state.episode->map(), footprint.navigationRadius());
         return !nbv::isFrontierReachable(checker, state.episode->robotPose().position(), footprint.frontierReach(), 3);
@@ -175,7 +176,12 @@ public:
     /// The frontier cells as (row, column) pairs, (K, 2) int32.
     py::array_t<std::int32_t> frontierCells()
     {
-        const std::vector<nbv::Index> cells = current().episode->map().frontierCells();
+        const nbv::OccupancyMap &map = current().episode->map();
+        std::vector<nbv::Index> cells;
+        {
+            py::gil_scoped_release release;  // a pass over the whole map
+            cells = map.frontierCells();
+        }
         py::array_t<std::int32_t> out({static_cast<py::ssize_t>(cells.size()), static_cast<py::ssize_t>(2)});
         auto rows = out.mutable_unchecked<2>();
         for (std::size_t i = 0; i < cells.size(); ++i)

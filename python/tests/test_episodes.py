@@ -90,3 +90,29 @@ def test_run_episode_releases_the_gil(rooms_world):
     stop.set()
     thread.join()
     assert len(ticks) > 20
+
+
+def test_run_benchmark_writes_the_logs_and_returns_the_runs(tmp_path, rooms_world, maze_world):
+    result = nbv_explore.run_benchmark([maze_world.path], planners=["nearest_frontier"], trials=2, time_limit=30,
+                                       reference=False, out=str(tmp_path))
+    assert result["logs"] == [str(tmp_path / "maze_20x20.log")] and result["skipped"] == []
+    assert (tmp_path / "maze_20x20.log").read_text().startswith("nbv_explore version")
+    runs = result["runs"]
+    assert [(run["planner"], run["seed"]) for run in runs] == [("nearest_frontier", 1), ("nearest_frontier", 2)]
+    single = nbv_explore.run_episode(maze_world.path, planner="nearest_frontier", seed=2, time_limit=30)
+    assert runs[1]["explored area"] == pytest.approx(single["explored_area_m2"], rel=1e-9)
+    assert runs[1]["time"] == pytest.approx(30.0) and runs[1]["outcome"] == single["outcome"]
+
+
+@pytest.mark.parametrize("kwargs, error, message", [
+    (dict(maps=[]), ValueError, "map"),
+    (dict(planners=["dijkstra"]), ValueError, "dijkstra"),
+    (dict(trials=0), ValueError, "trials"),
+    (dict(maps=["no_such_map.yaml"]), RuntimeError, "no_such_map.yaml"),
+    (dict(shard=(3, 2)), ValueError, "shard"),
+])
+def test_run_benchmark_refuses_bad_settings_by_name(maze_world, kwargs, error, message):
+    arguments = dict(maps=[maze_world.path], trials=1, time_limit=10, reference=False)
+    arguments.update(kwargs)
+    with pytest.raises(error, match=message):
+        nbv_explore.run_benchmark(**arguments)

@@ -1,0 +1,169 @@
+// Sweeps from Python, as nbv_benchmark runs them (nbv::runSweep): the OMPL logs stay the record, and the runs come
+// back as rows of a table.
+
+#include <chrono>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include <pybind11/stl.h>
+
+#include "Bindings.hpp"
+#include "nbv/common/OutputLock.hpp"
+#include "nbv/session/SweepLog.hpp"
+#include "nbv/session/TrialSweep.hpp"
+
+namespace nbv_python
+{
+namespace
+{
+/// A log value as Python: by its column's SQL type; "nan" (missing) as None.
+py::object valueOf(const std::string &text, const std::string &type)
+{
+    if (text == "nan")
+        return py::none();
+    if (type == "REAL")
+        return py::float_(std::stod(text));
+    if (type == "INTEGER")
+        return py::int_(std::stoll(text));
+    if (type == "BOOLEAN")
+        return py::bool_(text == "1");
+    return py::str(text);
+}
+
+/// One dict per run of every planner on every map of the sweep, keyed by the log's column names.
+py::list rowsOf(const std::vector<nbv::LogExperiment> &experiments)
+{
+    py::list rows;
+    for (const nbv::LogExperiment &experiment : experiments)
+        for (const nbv::LogPlanner &planner : experiment.planners)
+            for (const std::vector<std::string> &run : planner.runs)
+            {
+                py::dict row;
+                row["map"] = experiment.name;
+                row["planner"] = planner.name;
+                for (std::size_t column = 0; column < run.size() && column < planner.run_columns.size(); ++column)
+                    row[py::str(planner.run_columns[column].name)] =
+                        valueOf(run[column], planner.run_columns[column].type);
+                rows.append(row);
+            }
+    return rows;
+}
+
+nbv::SweepOptions optionsFrom(const std::vector<std::string> &maps,
+                              const std::optional<std::vector<std::string>> &planners, unsigned int trials,
+                              unsigned int seed, unsigned int jobs, const std::optional<double> &time_limit, bool exact,
+                              bool reference, const std::map<std::string, std::map<std::string, std::string>> &params,
+                              const std::optional<std::pair<unsigned int, unsigned int>> &shard)
+{
+    nbv::SweepOptions options;
+    options.maps = maps;
+    if (planners)
+        options.planners = *planners;
+    options.trials = trials;
+    options.base_seed = seed;
+    options.jobs = jobs;
+    options.episode.time_limit_s = time_limit;
+    options.episode.exact = exact;
+    options.reference = reference;
+    options.parameters = params;
+    if (shard)
+    {
+        if (shard->first < 1 || shard->first > shard->second)
+            throw std::invalid_argument("run_benchmark: shard must be (K, N) with 1 <= K <= N");
+        options.shard_index = shard->first;
+        options.shard_count = shard->second;
+    }
+    if (maps.empty())
+        throw std::invalid_argument("run_benchmark: give at least one map");
+    if (trials < 1)
+        throw std::invalid_argument("run_benchmark: trials must be at least 1");
+    return options;
+}
+
+/// Waits for the sweep on the calling thread, and stops it when Python has a signal to raise (Ctrl-C).
+bool watchForInterrupt(nbv::SweepProgress &progress)
+{
+    bool interrupted = false;
+    while (!progress.done())
+    {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        py::gil_scoped_acquire acquire;
+        if (!interrupted && PyErr_CheckSignals() != 0)
+        {
+            interrupted = true;
+            progress.stop = true;
+        }
+    }
+    return interrupted;
+}
+
+py::dict runBenchmark(const std::vector<std::string> &maps, const std::optional<std::vector<std::string>> &planners,
+                      unsigned int trials, unsigned int seed, unsigned int jobs,
+                      const std::optional<double> &time_limit, bool exact, bool reference,
+                      const std::map<std::string, std::map<std::string, std::string>> &params,
+                      const std::optional<std::string> &out,
+                      const std::optional<std::pair<unsigned int, unsigned int>> &shard)
+{
+    const nbv::SweepOptions options =
+        optionsFrom(maps, planners, trials, seed, jobs, time_limit, exact, reference, params, shard);
+    std::unique_ptr<nbv::OutputLock> lock;
+    if (out)
+    {
+        std::error_code error;
+        std::filesystem::create_directories(*out, error);
+        if (error)
+            throw std::runtime_error("run_benchmark: cannot create out '" + *out + "': " + error.message());
+        lock = std::make_unique<nbv::OutputLock>(*out + "/.nbv_benchmark" + nbv::shardSuffix(options) + ".lock",
+                                                 "the benchmark logs in '" + *out + "'");
+    }
+    nbv::SweepProgress progress;
+    bool interrupted = false;
+    std::vector<nbv::LogExperiment> experiments;
+    py::list logs, skipped;
+    nbv::Sweep sweep;
+    {
+        py::gil_scoped_release release;
+        sweep = nbv::runSweep(options, "nbv_explore.run_benchmark (Python)", progress,
+                              [&] { interrupted = watchForInterrupt(progress); });
+        for (std::size_t map = 0; map < sweep.maps.maps.size(); ++map)
+        {
+            experiments.push_back(nbv::experimentFor(options, sweep.maps.maps, map, sweep.record));
+            if (out)
+            {
+                const std::string path = nbv::logPath(*out, options, experiments.back().name);
+                nbv::writeLog(experiments.back(), path);
+                py::gil_scoped_acquire acquire;
+                logs.append(path);
+            }
+        }
+    }
+    if (interrupted)
+        throw py::error_already_set();  // the KeyboardInterrupt Python has pending; the logs of what ran are out
+    for (const std::string &reason : sweep.maps.skipped)
+        skipped.append(reason);
+    return py::dict(py::arg("runs") = rowsOf(experiments), py::arg("logs") = logs, py::arg("skipped") = skipped,
+                    py::arg("wall_time_s") = sweep.record.total_s);
+}
+
+}  // namespace
+
+void bindBenchmark(py::module_ &module)
+{
+    module.def("run_benchmark", &runBenchmark, py::arg("maps"), py::arg("planners") = py::none(),
+               py::arg("trials") = 20, py::arg("seed") = 1, py::arg("jobs") = 0, py::arg("time_limit") = py::none(),
+               py::arg("exact") = false, py::arg("reference") = true,
+               py::arg("params") = std::map<std::string, std::map<std::string, std::string>>{},
+               py::arg("out") = py::none(), py::arg("shard") = py::none(),
+               "Runs the sweep nbv_benchmark runs: every planner (default: all four) on every map, trials seeded "
+               "seed, seed + 1, ..., on `jobs` threads (0: one per core), with the full-knowledge reference route "
+               "of each start unless reference=False; params maps a planner's name to its OMPL parameters. With "
+               "out, writes the OMPL benchmark logs there (one per map, as nbv_benchmark --out does; "
+               "ompl_benchmark_statistics makes the database of them). Returns a dict: runs (one dict per trial: "
+               "map, planner and the log's run columns, such as 'time to 90pct' or 'reference time to 90pct'), "
+               "logs (the files written), skipped, wall_time_s. Ctrl-C stops the sweep, writes the logs of the "
+               "trials that finished and raises KeyboardInterrupt.");
+}
+
+}  // namespace nbv_python
