@@ -118,14 +118,29 @@ def main():
     os.makedirs(args.out_dir, exist_ok=True)
     with open(os.path.join(args.out_dir, "python_speed.json"), "w") as out:
         json.dump(results, out, indent=2)
-    for planner in PLANNERS:
-        r = results[planner]
-        print("%-17s run_episode %.2f s vs nbv_explore %.2f s (%.3fx); env %.0fx real time vs episode %.0fx (%.2fx)"
-              % (planner, r["run_episode_wall_s"], r["executable_wall_s"], r["run_episode_over_executable"],
-                 r["env_rtf_planner_mode"], r["episode_rtf"], r["env_over_episode"]))
-    print("goal mode, random frontier policy: %.0fx real time" % results["env_goal_mode"]["rtf"])
-    print("vector, 2 worlds: %.1f steps/s on 1 thread, %.1f on 2 (%.2fx)" % (one, two, results["vector"]["speedup"]))
+    print(table(results))
+    with open(os.path.join(args.out_dir, "python_speed.md"), "w") as out:
+        out.write(table(results) + "\n")
 
+
+def table(results):
+    """The figures of a run as a markdown table, with the issue's targets."""
+    lines = ["| figure | nearest_frontier | rrt_frontier | target |", "|---|---|---|---|"]
+    cells = lambda key, form: " | ".join(form % results[planner][key] for planner in PLANNERS)
+    lines.append("| nbv_explore, wall time of the episode (s) | %s | |" % cells("executable_wall_s", "%.2f"))
+    lines.append("| run_episode(out=...), wall time (s) | %s | |" % cells("run_episode_wall_s", "%.2f"))
+    lines.append("| run_episode over nbv_explore | %s | at most 1.05 |" % cells("run_episode_over_executable", "%.3f"))
+    lines.append("| C++ episode, real-time factor | %s | |" % cells("episode_rtf", "%.0f"))
+    lines.append("| ExplorationEnv with the planner, real-time factor | %s | |" % cells("env_rtf_planner_mode", "%.0f"))
+    lines.append("| environment over episode | %s | at least 0.8 |" % cells("env_over_episode", "%.2f"))
+    lines.append("")
+    lines.append("ExplorationEnv with a random-frontier policy in Python (goal mode): %.0fx real time (episodes of %s "
+                 "steps). VectorExplorationEnv over 2 worlds: %.1f steps/s on 1 thread, %.1f on 2, **%.2fx** (target: "
+                 "at least 1.7x). Median of %d runs each, seed %d, nbv_explore %s."
+                 % (results["env_goal_mode"]["rtf"], ", ".join(map(str, results["env_goal_mode"]["steps"])),
+                    results["vector"]["steps_per_s_1_thread"], results["vector"]["steps_per_s_2_threads"],
+                    results["vector"]["speedup"], results["repeats"], results["seed"], results["version"]))
+    return "\n".join(lines)
 
 if __name__ == "__main__":
     sys.exit(main())
