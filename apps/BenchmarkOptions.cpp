@@ -77,6 +77,12 @@ std::unique_ptr<CLI::App> benchmarkCommandLine(BenchmarkOptions &options, const 
     app->add_flag("--keep-going", options.keep_going,
                   "skip a map that fails to load or whose start is refused, run the rest, and exit with " +
                       std::to_string(kExitMapsSkipped));
+    app->add_flag("--resume", options.resume,
+                  "go on with the unfinished sweep whose journal is in --out (sweep.journal, or "
+                  "sweep.shardK-of-N.journal): run only the trials it lacks, with the same options; without a "
+                  "journal, start the sweep");
+    app->add_flag("--overwrite", options.overwrite,
+                  "start the sweep again, dropping the journal of an unfinished one in --out");
     app->add_flag("--quiet", options.quiet, "no progress bar");
     app->add_flag_callback(
         "--no-reference", [&options] { options.reference = false; },
@@ -109,6 +115,8 @@ BenchmarkOptions parseBenchmarkOptions(int argc, const char *const *argv, const 
         return options;
     if (options.maps.empty())
         options.maps = {default_map};
+    if (options.resume && options.overwrite)
+        throw std::invalid_argument("--resume and --overwrite: give one (go on with the sweep, or start it again)");
     // Trial k runs seed N + k: the last one must still be a seed, not wrap around to 0.
     if (options.base_seed > std::numeric_limits<unsigned int>::max() - (options.trials - 1))
         throw std::invalid_argument("--seed " + std::to_string(options.base_seed) + " with --trials " +

@@ -13,6 +13,8 @@ namespace nbv_apps
 struct BenchmarkOptions : nbv::SweepOptions
 {
     std::string out_dir{"results/benchmark"};
+    /// Start again over the journal of an unfinished sweep in out_dir (SweepOptions::resume goes on with it).
+    bool overwrite{false};
     bool quiet{false};
     bool help{false};
 };

@@ -213,10 +213,14 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
     const nbv::OutputLock lock(options.out_dir + "/.nbv_benchmark" + shard + ".lock",
                                (shard.empty() ? std::string("the benchmark logs") : "the logs of " + shard.substr(1)) +
                                    " in '" + options.out_dir + "'");
+    nbv_apps::BenchmarkOptions sweep_options = options;
+    sweep_options.journal = options.out_dir + "/sweep" + shard + ".journal";
+    if (options.overwrite)
+        nbv::removeJournal(sweep_options);
     SweepProgress progress;
     const auto start = Clock::now();
     const nbv::Sweep run = nbv::runSweep(
-        options, command_line, progress, [&] { watchSweep(progress, start, options.quiet); },
+        sweep_options, command_line, progress, [&] { watchSweep(progress, start, options.quiet); },
         [](const std::string &reason) { std::fprintf(stderr, "nbv_benchmark: skipping map: %s\n", reason.c_str()); });
     const nbv::SweepMaps &sweep_maps = run.maps;
     const std::vector<SweepMap> &maps = sweep_maps.maps;
@@ -242,13 +246,17 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
     {
         std::printf(
             "stopped by %s after %zu of %zu trials, in %.1f s of wall time on %u thread%s: the logs hold those "
-            "(experiment property stopped_early)\n",
+            "(experiment property stopped_early); the same command with --resume runs the rest (journal %s)\n",
             strsignal(g_stop_signal), static_cast<std::size_t>(progress.trials_done), sweep.trials.size(),
-            sweep.total_s, threads, threads == 1 ? "" : "s");
+            sweep.total_s, threads, threads == 1 ? "" : "s", sweep_options.journal.c_str());
         return 128 + g_stop_signal;  // the shell's convention for a process ended by a signal
     }
-    std::printf("%zu trials in %.1f s of wall time on %u thread%s\n", sweep.trials.size(), sweep.total_s, threads,
+    nbv::removeJournal(sweep_options);  // the sweep is whole and its logs are written
+    std::printf("%zu trials in %.1f s of wall time on %u thread%s", sweep.trials.size(), sweep.total_s, threads,
                 threads == 1 ? "" : "s");
+    if (run.resumed > 0)
+        std::printf(", %zu of them from the journal of the interrupted sweep", run.resumed);
+    std::printf("\n");
     if (sweep_maps.skipped.empty())
         return 0;
     std::printf("%zu of %zu maps skipped:\n", sweep_maps.skipped.size(), options.maps.size());

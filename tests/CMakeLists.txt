@@ -198,6 +198,12 @@ nbv_add_run_test(nbv_explore.rejects_unknown_option 1 "unknown option '--no-such
 nbv_add_run_test(nbv_benchmark.stops_on_sigterm_with_its_logs 0 "exit=143 loaded"
                  sh ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/stops_on_sigterm.sh $<TARGET_FILE:nbv_benchmark>
                  ${NBV_TEST_OUT}/stopped)
+# Killed ten times at random moments (SIGKILL), stopped once by SIGTERM and resumed each time, a sweep ends with the
+# logs of an uninterrupted one but for the wall clock; a folder with an unfinished sweep's journal is refused.
+nbv_add_run_test(nbv_benchmark.resumes_after_kills 0 "logs identical but for the wall clock"
+                 ${NBV_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/resume_after_kills.py
+                 $<TARGET_FILE:nbv_benchmark> ${NBV_TEST_OUT}/resumed 10)
+set_tests_properties(nbv_benchmark.resumes_after_kills PROPERTIES TIMEOUT 300)
 nbv_add_run_test(nbv_benchmark.help 0 "-j N +parallel trials, 0: one per core" $<TARGET_FILE:nbv_benchmark> --help)
 nbv_add_run_test(nbv_benchmark.rejects_bad_jobs 1 "-j expects a whole number of at least 0, got 'x'"
                  $<TARGET_FILE:nbv_benchmark> -jx)

@@ -9,13 +9,15 @@ add_library(nbv_session SHARED
     ExplorationSession.cpp
     OmplGoalPlanner.cpp
     SweepLog.cpp
+    TrialJournal.cpp
     TrialReferences.cpp
     TrialSweep.cpp
 )
 target_include_directories(nbv_session PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(nbv_session PUBLIC nbv_ompl_plugins nbv_io nbv_sim nbv_report PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(nbv_session PUBLIC nbv_ompl_plugins nbv_io nbv_sim nbv_report
+                                  PRIVATE Threads::Threads nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_features(nbv_session PUBLIC cxx_std_17)
 target_compile_options(nbv_session PRIVATE ${NBV_WARNINGS})
 set_source_files_properties(BundledMaps.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -1,12 +1,17 @@
 #include "nbv/session/TrialSweep.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <thread>
 
 #include "nbv/session/OmplGoalPlanner.hpp"
+#include "nbv/session/TrialJournal.hpp"
 
 namespace nbv
 {
@@ -181,13 +186,23 @@ unsigned int workerCount(const SweepOptions &options)
 }
 
 double runTrials(const SweepOptions &options, const std::vector<SweepMap> &maps, unsigned int jobs,
-                 std::vector<Trial> &trials, SweepProgress &progress, const std::function<void()> &watch)
+                 std::vector<Trial> &trials, SweepProgress &progress, const std::function<void()> &watch,
+                 const std::function<void(const Trial &)> &on_result)
 {
-    const std::vector<std::size_t> order = longestFirst(maps, trials);
+    std::vector<std::size_t> order;
     progress.trial_count = trials.size();
     progress.work_total = 0;
-    for (const Trial &trial : trials)
-        progress.work_total += estimatedWork(maps[trial.map]);
+    for (std::size_t i : longestFirst(maps, trials))
+    {
+        progress.work_total += estimatedWork(maps[trials[i].map]);
+        if (trials[i].result)  // from the journal
+        {
+            progress.work_done += estimatedWork(maps[trials[i].map]);
+            ++progress.trials_done;
+        }
+        else
+            order.push_back(i);
+    }
     std::atomic<std::size_t> next{0};
     const auto work = [&]
     {
@@ -199,9 +214,14 @@ double runTrials(const SweepOptions &options, const std::vector<SweepMap> &maps,
             {
                 trial.result =
                     runTrial(maps[trial.map], planner, parametersOf(options, planner), trial.seed, &progress.stop);
+                if (trial.result && on_result)
+                    on_result(trial);
             }
             catch (const std::exception &error)
             {
+                if (trial.result)  // on_result failed: what is recorded is what the sweep's record holds
+                    progress.stop = true;
+                trial.result.reset();
                 trial.error = error.what();
             }
             if (!trial.result && trial.error.empty())
@@ -213,7 +233,7 @@ double runTrials(const SweepOptions &options, const std::vector<SweepMap> &maps,
     };
     const auto start = Clock::now();
     std::vector<std::thread> workers;
-    const auto worker_count = static_cast<unsigned int>(std::min<std::size_t>(jobs, trials.size()));
+    const auto worker_count = static_cast<unsigned int>(std::min<std::size_t>(jobs, order.size()));
     progress.workers_running = worker_count;
     for (unsigned int j = 0; j < worker_count; ++j)
         workers.emplace_back(work);
@@ -251,13 +271,34 @@ Sweep runSweep(const SweepOptions &options, const std::string &command_line, Swe
     sweep.record.command_line = command_line;
     sweep.record.parameter_values = checkPlanners(options, maps.front().config);
     sweep.record.trials = trialList(options, sweep.maps.positions);
+    std::unique_ptr<TrialJournal> journal;
+    if (!options.journal.empty())
+    {
+        journal = std::make_unique<TrialJournal>(options.journal, sweepFingerprint(options), options.resume);
+        for (Trial &trial : sweep.record.trials)
+            if (const EpisodeResult *done =
+                    journal->find(sweep.maps.positions[trial.map], options.planners[trial.planner], trial.seed))
+            {
+                trial.result = *done;
+                ++sweep.resumed;
+            }
+    }
     const unsigned int jobs = workerCount(options);
     if (options.reference)
         computeReferences(maps, sweep.record.trials, jobs, sweep.record.references);
-    sweep.record.total_s = runTrials(options, maps, jobs, sweep.record.trials, progress, watch);
+    const auto record = [&](const Trial &trial)
+    { journal->record(sweep.maps.positions[trial.map], options.planners[trial.planner], trial.seed, *trial.result); };
+    sweep.record.total_s = runTrials(options, maps, jobs, sweep.record.trials, progress, watch,
+                                     journal ? std::function<void(const Trial &)>(record) : nullptr);
     sweep.record.stopped = progress.stop && progress.trials_done < progress.trial_count;
     checkTrials(options, maps, sweep.record.trials);
     return sweep;
+}
+
+void removeJournal(const SweepOptions &options)
+{
+    if (!options.journal.empty() && std::remove(options.journal.c_str()) != 0 && errno != ENOENT)
+        throw std::runtime_error("cannot remove the sweep journal '" + options.journal + "': " + std::strerror(errno));
 }
 
 std::vector<const Trial *> trialsOf(const std::vector<Trial> &trials, std::size_t map, std::size_t planner)

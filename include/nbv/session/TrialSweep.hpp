@@ -40,6 +40,11 @@ struct SweepOptions
     bool keep_going{false};
     /// Compute the full-knowledge reference route of every trial's start (TrialReferences) and log it.
     bool reference{true};
+    /// The sweep's journal (TrialJournal): every finished trial is recorded there at once. Empty: no journal.
+    std::string journal;
+    /// Go on with the sweep the journal holds: its trials are not run again. A journal already there without
+    /// `resume` is refused; `resume` without one starts the sweep afresh.
+    bool resume{false};
 };
 
 /// One map of the sweep, loaded once for all its trials.
@@ -132,12 +137,15 @@ std::optional<EpisodeResult> runTrial(const SweepMap &map, const std::string &pl
 /// The number of threads a sweep uses: options.jobs, or one per core.
 unsigned int workerCount(const SweepOptions &options);
 
-/// Runs the trials on `jobs` threads, longest first (so that the sweep ends close to when its last long trial
-/// does), and stores every trial's result or error in it. A trial's result depends only on its seed, never on this
-/// order. `progress` is set up here and advanced as trials finish; `watch`, when given, runs on the calling thread
-/// meanwhile and should return once progress.done(). Returns the wall time of the whole sweep (s).
+/// Runs the trials that have no result yet on `jobs` threads, longest first (so that the sweep ends close to when
+/// its last long trial does), and stores every trial's result or error in it. A trial's result depends only on its
+/// seed, never on this order. `progress` is set up here (trials with a result count as done) and advanced as trials
+/// finish; `watch`, when given, runs on the calling thread meanwhile and should return once progress.done();
+/// `on_result`, when given, is called on the worker's thread with each trial that ran to its result (an exception
+/// from it fails that trial and stops the sweep). Returns the wall time of the whole sweep (s).
 double runTrials(const SweepOptions &options, const std::vector<SweepMap> &maps, unsigned int jobs,
-                 std::vector<Trial> &trials, SweepProgress &progress, const std::function<void()> &watch = {});
+                 std::vector<Trial> &trials, SweepProgress &progress, const std::function<void()> &watch = {},
+                 const std::function<void(const Trial &)> &on_result = {});
 
 /// Throws std::runtime_error naming the first trial that failed, if any did.
 void checkTrials(const SweepOptions &options, const std::vector<SweepMap> &maps, const std::vector<Trial> &trials);
@@ -149,17 +157,23 @@ void computeReferences(const std::vector<SweepMap> &maps, const std::vector<Tria
 /// A sweep that ran: its maps and its record, ready for experimentFor() (SweepLog.hpp).
 struct Sweep
 {
-    SweepMaps maps;      ///< the maps that loaded, and why the others did not
-    SweepRecord record;  ///< the planners' parameters, the trials with their results, the reference routes
+    SweepMaps maps;          ///< the maps that loaded, and why the others did not
+    SweepRecord record;      ///< the planners' parameters, the trials with their results, the reference routes
+    std::size_t resumed{0};  ///< trials whose results came from the journal (SweepOptions::resume)
 };
 
 /// Runs a whole sweep as nbv_benchmark does, in this order: loads the maps (loadSweepMaps, `on_skip` told of each map
-/// skipped), checks the planners, lists this shard's trials, computes their reference routes (when
-/// options.reference), runs them (runTrials, with `progress` and `watch`) and checks them. Throws what the first
-/// failing step throws, naming the map, planner or trial.
+/// skipped), checks the planners, lists this shard's trials, opens the journal (when options.journal: with
+/// options.resume, the trials it holds take their results from it), computes their reference routes (when
+/// options.reference), runs the others (runTrials, with `progress` and `watch`, each recorded in the journal as it
+/// finishes) and checks them. Throws what the first failing step throws, naming the map, planner or trial. The
+/// journal stays: remove it (removeJournal) once the logs are written.
 Sweep runSweep(const SweepOptions &options, const std::string &command_line, SweepProgress &progress,
                const std::function<void()> &watch = {},
                const std::function<void(const std::string &reason)> &on_skip = {});
+
+/// Removes the sweep's journal (options.journal), if there is one: for after its logs are written.
+void removeJournal(const SweepOptions &options);
 
 /// The trials of one planner on one map that ran (a stopped sweep leaves some without a result).
 std::vector<const Trial *> trialsOf(const std::vector<Trial> &trials, std::size_t map, std::size_t planner);
