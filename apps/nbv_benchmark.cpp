@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <thread>
@@ -214,9 +215,15 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
                                (shard.empty() ? std::string("the benchmark logs") : "the logs of " + shard.substr(1)) +
                                    " in '" + options.out_dir + "'");
     nbv_apps::BenchmarkOptions sweep_options = options;
-    sweep_options.journal = options.out_dir + "/sweep" + shard + ".journal";
-    if (options.overwrite)
-        nbv::removeJournal(sweep_options);
+    if (const std::optional<std::string> finished =
+            nbv::prepareSweepOutput(options.out_dir, sweep_options, options.overwrite))
+    {
+        std::printf(
+            "nothing to resume: '%s' holds the logs of a finished sweep (%s) and no journal; --overwrite "
+            "runs it again\n",
+            options.out_dir.c_str(), finished->c_str());
+        return 0;
+    }
     SweepProgress progress;
     const auto start = Clock::now();
     const nbv::Sweep run = nbv::runSweep(

@@ -21,7 +21,7 @@ mkdir -p "$out"
 /usr/bin/python3 "$root/scripts/generate_worlds.py" "$out/worlds" --count "$worlds" --seed 1 \
     --reference-tool "$reference_tool" --reference-seeds "$(seq -s, 1 "$trials")"
 maps=$(paste -sd, "$out/worlds/worlds.txt")
-"$benchmark" --maps "$maps" --trials "$trials" --out "$out/runs" --quiet "$@" | tee "$out/benchmark.txt"
+"$benchmark" --maps "$maps" --trials "$trials" --out "$out/runs" --overwrite --quiet "$@" | tee "$out/benchmark.txt"
 rm -f "$out/soak.db"
 ompl_benchmark_statistics "$out"/runs/*.log -d "$out/soak.db" > /dev/null
 /usr/bin/python3 "$root/scripts/soak_summary.py" "$out/soak.db" | tee "$out/summary.md"

@@ -1,11 +1,11 @@
 """nbv_explore from Python: the maps, the planners, the simulator and the environment.
 
     import nbv_explore
-    world = nbv_explore.load_world("maze_20x20.yaml")       # any format the tools read, with its sidecar
+    world = nbv_explore.load_world(nbv_explore.default_map_path())  # any map file the tools read, with its sidecar
     summary = nbv_explore.run_episode(world, planner="nearest_frontier", seed=1, time_limit=300)
     answer = nbv_explore.next_best_view(occupancy, resolution, origin, pose)   # a planner on your own map
     env = nbv_explore.ExplorationEnv(world)                  # the Gymnasium API
-    table = nbv_explore.run_benchmark(["maze_20x20.yaml"], trials=5, out="logs")["runs"]
+    table = nbv_explore.run_benchmark([world.path], trials=5, out="logs")["runs"]
 
 docs/python.md is the guide; help() on each name tells the rest.
 """

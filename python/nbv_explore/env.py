@@ -20,9 +20,13 @@ terminated: nothing reachable is left to explore (no frontier within the navigat
 on its map, the planners' own test), or, with a planner, the episode ended by its rules (its outcome is in the
 info). truncated: the episode's time limit (the map's sidecar's, or `time_limit`) was reached.
 
-Info: time_s, explored_m2, coverage (over the observable area), path_length_m, computation_s, decisions,
-failed_goals, pose, time_limit_s, outcome, message, and step: how the step ended ("reached", "failed", "time_up",
+Info: time_s, explored_m2 (the known cells of the observable area, walls seen included), coverage (over the
+observable area), path_length_m, computation_s, decisions, failed_goals, pose, time_limit_s, ended, outcome
+("running" until the episode ends), message, and step: how the step ended ("reached", "failed", "time_up",
 "episode_ended").
+
+The robot's map has a cell size of its own (0.05 m), laid over the world's bounds: on a world of another cell size,
+or whose origin is not on that grid, its shape differs from the world's (map_info() gives it).
 
 When gymnasium can be imported, ExplorationEnv is a gymnasium.Env and its spaces are gymnasium's; nothing requires it.
 """
@@ -55,11 +59,20 @@ class ExplorationEnv(_EnvBase):
     metadata = {"render_modes": ["rgb_array"]}
 
     def __init__(self, world=None, planner=None, params=None, time_limit=None, max_step_time=30.0, crop_size=64,
-                 exact=False, reward=None, planner_time_limit=1.0, cell_size=None, render_mode=None):
-        """world: a World, or a map file in any format (default: the bundled maze). planner: None (the actions are
-        the goals) or a planner's name (nbv_explore.planners()), with `params` its OMPL parameters by name.
-        time_limit: simulated seconds per episode (default: the map's). exact: exact sensing and motion instead of
-        the realistic default."""
+                 exact=False, reward=None, planner_time_limit=5.0, cell_size=None, render_mode=None):
+        """
+        world: a World, or a map file in any format (default: the bundled maze).
+        planner: None (the actions are the goals) or a planner's name (nbv_explore.planners()) that chooses each
+            step's goal instead; params: its OMPL parameters by name; planner_time_limit: the budget of one of its
+            decisions (wall seconds).
+        time_limit: simulated seconds per episode (default: the map's sidecar's, or 900).
+        max_step_time: simulated seconds a step may last at most.
+        crop_size: cells along each side of the observation's robot-centred crop.
+        exact: exact sensing and motion instead of the realistic default.
+        reward: None (the area newly seen, m^2) or a function reward(info_before, info_after) -> float.
+        cell_size: the cell size (m) of a MovingAI or HouseExpo map file.
+        render_mode: None or "rgb_array" (render() returns the picture).
+        """
         if crop_size < 1:
             raise ValueError("crop_size must be at least 1 cell, got %r" % (crop_size,))
         if render_mode not in (None, "rgb_array"):
@@ -83,7 +96,7 @@ class ExplorationEnv(_EnvBase):
         resolution = self._geometry["resolution"]
         self.action_space = spaces.box(np.array([x0, y0]), np.array([x0 + columns * resolution,
                                                                       y0 + rows * resolution]), (2,), np.float64)
-        cell = spaces.box(0, max(rows, columns), (2,), np.int32)
+        cell = spaces.box(np.array([0, 0]), np.array([rows - 1, columns - 1]), (2,), np.int32)
         self.observation_space = spaces.dict_space({
             "map": spaces.box(0, 2, (rows, columns), np.uint8),
             "crop": spaces.box(0, 2, (self._crop_size, self._crop_size), np.uint8),
@@ -106,6 +119,9 @@ class ExplorationEnv(_EnvBase):
             episode_seed = int(self._rng.integers(1, _SEED_RANGE))
         if episode_seed < 0:
             raise ValueError("seed must be at least 0, got %r" % (seed,))
+        unknown = set(options or {}) - {"start"}
+        if unknown:
+            raise ValueError("reset: unknown option %s (known: start)" % ", ".join(sorted(map(repr, unknown))))
         start = (options or {}).get("start")
         self._sim.reset(episode_seed, start)
         self._geometry = self._sim.map_geometry()
@@ -187,8 +203,9 @@ class VectorExplorationEnv:
     `envs` is a list of ExplorationEnv, or of functions that make one. step(actions) takes one action per
     environment and returns (observations, rewards, terminated, truncated, infos): observations and infos as lists
     (the worlds' maps differ in size), the rest as numpy arrays. An environment whose episode ended is reset at once
-    (seeded from its own generator); its last observation and info are in infos[i]["final_observation"] and
-    infos[i]["final_info"], as Gymnasium's vector environments did before 1.0.
+    (seeded from its own generator): infos[i] is then the new episode's, with the ended episode's last observation and
+    info in infos[i]["final_observation"] and infos[i]["final_info"], as Gymnasium's vector environments did before
+    1.0.
     """
 
     def __init__(self, envs, threads=None):
@@ -200,12 +217,16 @@ class VectorExplorationEnv:
                                                                                      os.cpu_count() or 1))
 
     def reset(self, seed=None, options=None):
-        """Resets every environment; environment i gets seed + i when a seed is given."""
+        """Resets every environment (environment i with seed + i when a seed is given); returns (observations,
+        infos), a list each."""
         results = [env.reset(seed=None if seed is None else seed + i, options=options)
                    for i, env in enumerate(self.envs)]
         return [observation for observation, _ in results], [info for _, info in results]
 
     def step(self, actions):
+        """One step of every environment, environment i with actions[i]; returns (observations, rewards,
+        terminated, truncated, infos). An environment whose episode ended is reset: its observation and info are
+        the new episode's, the ended episode's last ones in info["final_observation"] and info["final_info"]."""
         if len(actions) != self.num_envs:
             raise ValueError("VectorExplorationEnv.step: %d actions for %d environments" % (len(actions),
                                                                                             self.num_envs))
@@ -222,11 +243,13 @@ class VectorExplorationEnv:
         and the map's passes run without the GIL."""
         observation, reward, terminated, truncated, info = env.step(action)
         if terminated or truncated:
-            info["final_observation"], info["final_info"] = observation, dict(info)
-            observation, _ = env.reset()
+            final_observation, final_info = observation, info
+            observation, info = env.reset()
+            info["final_observation"], info["final_info"] = final_observation, final_info
         return observation, reward, terminated, truncated, info
 
     def close(self):
+        """Stops the worker threads and closes the environments."""
         self._pool.shutdown()
         for env in self.envs:
             env.close()

@@ -51,23 +51,39 @@ py::list rowsOf(const std::vector<nbv::LogExperiment> &experiments)
     return rows;
 }
 
-nbv::SweepOptions optionsFrom(const std::vector<std::string> &maps,
-                              const std::optional<std::vector<std::string>> &planners, unsigned int trials,
-                              unsigned int seed, unsigned int jobs, const std::optional<double> &time_limit, bool exact,
-                              bool reference, const std::map<std::string, std::map<std::string, std::string>> &params,
+nbv::SweepOptions optionsFrom(const py::handle &maps, const std::optional<std::vector<std::string>> &planners,
+                              unsigned int trials, long long seed, unsigned int jobs,
+                              const std::optional<double> &time_limit, bool exact, bool reference,
+                              const py::handle &params,
                               const std::optional<std::pair<unsigned int, unsigned int>> &shard)
 {
+    std::vector<std::string> map_paths;
+    for (const py::handle &map : maps)
+    {
+        map_paths.push_back(mapPathOf(map));
+        if (py::isinstance<nbv::WorldFile>(map) && !std::filesystem::is_regular_file(map_paths.back()))
+            throw std::invalid_argument("run_benchmark: the World '" + map_paths.back() +
+                                        "' was not read from a file; a sweep takes map files (their logs name them)");
+    }
+    if (planners && planners->empty())
+        throw std::invalid_argument("run_benchmark: planners is empty; give at least one (planners())");
+    if (time_limit && (!(*time_limit > 0.0) || !std::isfinite(*time_limit)))
+        throw std::invalid_argument("run_benchmark: time_limit must be a positive number of seconds");
+    std::map<std::string, std::map<std::string, std::string>> parameters;
+    if (!params.is_none())
+        for (const auto &[planner, values] : params.cast<py::dict>())
+            parameters[py::str(planner).cast<std::string>()] = parametersFrom(values);
     nbv::SweepOptions options;
-    options.maps = maps;
+    options.maps = map_paths;
     if (planners)
         options.planners = *planners;
     options.trials = trials;
-    options.base_seed = seed;
+    options.base_seed = seedFrom(seed);
     options.jobs = jobs;
     options.episode.time_limit_s = time_limit;
     options.episode.exact = exact;
     options.reference = reference;
-    options.parameters = params;
+    options.parameters = parameters;
     if (shard)
     {
         if (shard->first < 1 || shard->first > shard->second)
@@ -75,7 +91,7 @@ nbv::SweepOptions optionsFrom(const std::vector<std::string> &maps,
         options.shard_index = shard->first;
         options.shard_count = shard->second;
     }
-    if (maps.empty())
+    if (map_paths.empty())
         throw std::invalid_argument("run_benchmark: give at least one map");
     if (trials < 1)
         throw std::invalid_argument("run_benchmark: trials must be at least 1");
@@ -99,15 +115,18 @@ bool watchForInterrupt(nbv::SweepProgress &progress)
     return interrupted;
 }
 
-py::dict runBenchmark(const std::vector<std::string> &maps, const std::optional<std::vector<std::string>> &planners,
-                      unsigned int trials, unsigned int seed, unsigned int jobs,
-                      const std::optional<double> &time_limit, bool exact, bool reference,
-                      const std::map<std::string, std::map<std::string, std::string>> &params,
-                      const std::optional<std::string> &out,
-                      const std::optional<std::pair<unsigned int, unsigned int>> &shard)
+py::dict runBenchmark(const py::object &maps, const std::optional<std::vector<std::string>> &planners,
+                      unsigned int trials, long long seed, unsigned int jobs, const std::optional<double> &time_limit,
+                      bool exact, bool reference, const py::object &params, const std::optional<std::string> &out,
+                      const std::optional<std::pair<unsigned int, unsigned int>> &shard, bool resume, bool overwrite)
 {
-    const nbv::SweepOptions options =
+    nbv::SweepOptions options =
         optionsFrom(maps, planners, trials, seed, jobs, time_limit, exact, reference, params, shard);
+    if (resume && overwrite)
+        throw std::invalid_argument("run_benchmark: resume and overwrite: give one");
+    if ((resume || overwrite) && !out)
+        throw std::invalid_argument("run_benchmark: resume and overwrite are about the logs in out: give out");
+    options.resume = resume;
     std::unique_ptr<nbv::OutputLock> lock;
     if (out)
     {
@@ -117,6 +136,10 @@ py::dict runBenchmark(const std::vector<std::string> &maps, const std::optional<
             throw std::runtime_error("run_benchmark: cannot create out '" + *out + "': " + error.message());
         lock = std::make_unique<nbv::OutputLock>(*out + "/.nbv_benchmark" + nbv::shardSuffix(options) + ".lock",
                                                  "the benchmark logs in '" + *out + "'");
+        if (const std::optional<std::string> finished = nbv::prepareSweepOutput(*out, options, overwrite))
+            throw std::runtime_error("run_benchmark: nothing to resume: '" + *out +
+                                     "' holds the logs of a finished sweep (" + *finished +
+                                     ") and no journal; overwrite=True runs it again");
     }
     nbv::SweepProgress progress;
     bool interrupted = false;
@@ -138,13 +161,15 @@ py::dict runBenchmark(const std::vector<std::string> &maps, const std::optional<
                 logs.append(path);
             }
         }
+        if (!sweep.record.stopped)
+            nbv::removeJournal(options);  // whole, and its logs are written
     }
     if (interrupted)
         throw py::error_already_set();  // the KeyboardInterrupt Python has pending; the logs of what ran are out
     for (const std::string &reason : sweep.maps.skipped)
         skipped.append(reason);
     return py::dict(py::arg("runs") = rowsOf(experiments), py::arg("logs") = logs, py::arg("skipped") = skipped,
-                    py::arg("wall_time_s") = sweep.record.total_s);
+                    py::arg("wall_time_s") = sweep.record.total_s, py::arg("resumed") = sweep.resumed);
 }
 
 }  // namespace
@@ -153,17 +178,21 @@ void bindBenchmark(py::module_ &module)
 {
     module.def("run_benchmark", &runBenchmark, py::arg("maps"), py::arg("planners") = py::none(),
                py::arg("trials") = 20, py::arg("seed") = 1, py::arg("jobs") = 0, py::arg("time_limit") = py::none(),
-               py::arg("exact") = false, py::arg("reference") = true,
-               py::arg("params") = std::map<std::string, std::map<std::string, std::string>>{},
-               py::arg("out") = py::none(), py::arg("shard") = py::none(),
-               "Runs the sweep nbv_benchmark runs: every planner (default: all four) on every map, trials seeded "
+               py::arg("exact") = false, py::arg("reference") = true, py::arg("params") = py::none(),
+               py::arg("out") = py::none(), py::arg("shard") = py::none(), py::arg("resume") = false,
+               py::arg("overwrite") = false,
+               "Runs the sweep nbv_benchmark runs: every planner (default: all four) on every map (map files, or "
+               "Worlds read from files), trials seeded "
                "seed, seed + 1, ..., on `jobs` threads (0: one per core), with the full-knowledge reference route "
                "of each start unless reference=False; params maps a planner's name to its OMPL parameters. With "
                "out, writes the OMPL benchmark logs there (one per map, as nbv_benchmark --out does; "
                "ompl_benchmark_statistics makes the database of them). Returns a dict: runs (one dict per trial: "
                "map, planner and the log's run columns, such as 'time to 90pct' or 'reference time to 90pct'), "
-               "logs (the files written), skipped, wall_time_s. Ctrl-C stops the sweep, writes the logs of the "
-               "trials that finished and raises KeyboardInterrupt.");
+               "logs (the files written), skipped, wall_time_s, resumed (trials taken from the journal). With out, "
+               "every finished trial goes into the journal out/sweep.journal at once; Ctrl-C stops the sweep, "
+               "writes the logs of the trials that finished and raises KeyboardInterrupt, and resume=True then "
+               "runs only the rest. A folder holding the logs of a finished sweep is refused unless "
+               "overwrite=True.");
 }
 
 }  // namespace nbv_python

@@ -1,6 +1,7 @@
 #pragma once
 // The pieces of the Python module nbv_explore._core, one file each; Module.cpp puts them together.
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,6 +37,12 @@ nbv::GridGeometry gridOfArray(const py::array &occupancy, double resolution, con
 
 /// (x, y, yaw) from a Python sequence of three numbers; `name` is the argument's, for the error.
 nbv::Pose2 poseFrom(const py::handle &value, const char *name);
+/// The path of a map argument: a World's, or a path (str or os.PathLike); throws std::invalid_argument otherwise.
+std::string mapPathOf(const py::handle &map);
+/// OMPL parameters from a Python dict: any value as its text, a bool as 1 or 0 (None: none).
+std::map<std::string, std::string> parametersFrom(const py::handle &params);
+/// A seed from a Python int; throws std::invalid_argument for one below 0 or above the largest unsigned int.
+unsigned int seedFrom(long long seed);
 /// The same for an optional argument (None: nothing).
 std::optional<nbv::Pose2> optionalPoseFrom(const py::handle &value, const char *name);
 

@@ -57,18 +57,21 @@ py::array_t<double> positionsOf(const std::vector<nbv::Position> &positions)
     return out;
 }
 
-nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, unsigned int seed,
-                          const std::optional<double> &time_limit, const std::map<std::string, std::string> &params,
-                          const py::object &start, bool exact, double replan_period, bool charge_planning_time,
-                          double planner_time_limit, const std::optional<double> &cell_size)
+nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, long long seed,
+                          const std::optional<double> &time_limit, const py::object &params, const py::object &start,
+                          bool exact, double replan_period, bool charge_planning_time, double planner_time_limit,
+                          const std::optional<double> &cell_size)
 {
     nbv::EpisodeSpec spec;
-    spec.map_path = py::isinstance<nbv::WorldFile>(map) ? map.cast<const nbv::WorldFile &>().path
-                                                        : py::str(map).cast<std::string>();
+    spec.map_path = mapPathOf(map);
+    if (cell_size && py::isinstance<nbv::WorldFile>(map))
+        throw std::invalid_argument(
+            "run_episode: cell_size is for loading a map file (MovingAI, HouseExpo); a World "
+            "has its cells already");
     spec.load.cell_size_m = cell_size;
     spec.planner = planner;
-    spec.parameters = params;
-    spec.seed = seed;
+    spec.parameters = parametersFrom(params);
+    spec.seed = seedFrom(seed);
     spec.episode.start = optionalPoseFrom(start, "start");
     spec.episode.time_limit_s = time_limit;
     spec.episode.exact = exact;
@@ -79,11 +82,11 @@ nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, uns
     return spec;
 }
 
-py::dict runEpisode(const py::object &map, const std::string &planner, unsigned int seed,
-                    const std::optional<double> &time_limit, unsigned int robots,
-                    const std::map<std::string, std::string> &params, const py::object &start, bool exact,
-                    double replan_period, bool charge_planning_time, double planner_time_limit,
-                    const std::optional<double> &cell_size, const std::optional<std::string> &out)
+py::dict runEpisode(const py::object &map, const std::string &planner, long long seed,
+                    const std::optional<double> &time_limit, unsigned int robots, const py::object &params,
+                    const py::object &start, bool exact, double replan_period, bool charge_planning_time,
+                    double planner_time_limit, const std::optional<double> &cell_size,
+                    const std::optional<std::string> &out)
 {
     if (robots != 1)
         throw std::invalid_argument("run_episode: robots=" + std::to_string(robots) +
@@ -117,17 +120,25 @@ py::dict runEpisode(const py::object &map, const std::string &planner, unsigned 
 void bindEpisodes(py::module_ &module)
 {
     module.def("run_episode", &runEpisode, py::arg("map"), py::arg("planner") = "overshoot_rrt", py::arg("seed") = 1,
-               py::arg("time_limit") = py::none(), py::arg("robots") = 1,
-               py::arg("params") = std::map<std::string, std::string>{}, py::arg("start") = py::none(),
-               py::arg("exact") = false, py::arg("replan_period") = 0.0, py::arg("charge_planning_time") = false,
+               py::arg("time_limit") = py::none(), py::arg("robots") = 1, py::arg("params") = py::none(),
+               py::arg("start") = py::none(), py::arg("exact") = false, py::arg("replan_period") = 0.0,
+               py::arg("charge_planning_time") = false,
                py::arg("planner_time_limit") = nbv::OmplPlannerConfig::kDefaultTimeLimit_s,
                py::arg("cell_size") = py::none(), py::arg("out") = py::none(),
                "Runs the episode nbv_explore runs: `map` is a map file (any format) or a World, with its sidecar's "
                "start, time limit and thresholds unless start (x, y, yaw) or time_limit (simulated s) are given. "
-               "Returns the fields of summary.json as a dict, and coverage_log (numpy arrays by column), trajectory "
-               "((N, 3) poses, one per control period), goals ((K, 2)), final_map (the robot's final map, int8 in the "
-               "OccupancyGrid convention), map_resolution and map_origin. With out, also writes nbv_explore's output "
-               "files there. Runs without the GIL. Raises ValueError or RuntimeError naming the file, planner or "
+               "planner is a name from planners(), params its OMPL parameters by name; exact gives exact sensing "
+               "and motion instead of the realistic default; replan_period (s) asks the planner on the move; "
+               "charge_planning_time lets the planner's wall time pass on the simulated clock; planner_time_limit "
+               "is the budget of one decision (s); cell_size (m) is for MovingAI and HouseExpo files; robots is 1 "
+               "(this version runs one robot). Returns the fields of summary.json as a dict (map, planner, seed, "
+               "time_limit_s, outcome, message, complete, simulated_time_s, explored_area_m2, observable_area_m2, "
+               "coverage, path_length_m, computation_s, wall_time_s, decisions, failed_goals, retraces, parameters, "
+               "exact, replan_period_s, sensing, thresholds), and coverage_log (numpy arrays by column), trajectory "
+               "((N, 3) poses, one per control period), goals ((K, 2)), final_map (the robot's map, int8 in the "
+               "OccupancyGrid convention, at its own cell size map_resolution, 0.05 m, over the world's bounds), "
+               "map_resolution and map_origin. With out, also writes nbv_explore's output files there. Runs "
+               "without the GIL. Raises ValueError or RuntimeError naming the file, planner or "
                "parameter it refuses.");
 }
 

@@ -95,20 +95,28 @@ py::array_t<double> solutionPoses(const nbv::OmplGoalPlanner &planner)
     return poses;
 }
 
-py::dict nextBestView(const py::array &occupancy, double resolution, const std::pair<double, double> &origin,
-                      const py::object &pose, const std::string &planner_name, unsigned int seed, double time_limit,
-                      const std::map<std::string, std::string> &params, double robot_radius)
+py::dict nextBestView(const py::object &occupancy_in, double resolution, const std::pair<double, double> &origin,
+                      const py::object &pose, const std::string &planner_name, long long seed, double time_limit,
+                      const py::object &params, double robot_radius)
 {
     if (!(time_limit > 0.0) || !std::isfinite(time_limit))
         throw std::invalid_argument("next_best_view: time_limit must be a positive number of seconds");
+    if (!(robot_radius > 0.0) || !std::isfinite(robot_radius))
+        throw std::invalid_argument("next_best_view: robot_radius must be a positive number of metres");
+    const py::array occupancy = py::array::ensure(occupancy_in);
+    if (!occupancy)
+        throw std::invalid_argument("next_best_view: occupancy must be a numpy array (or convertible to one)");
     const nbv::Pose2 robot = poseFrom(pose, "pose");
     const nbv::OccupancyMap map = mapFromArray(occupancy, resolution, origin);
+    if (!map.geometry().contains(map.geometry().indexOf(robot.position())))
+        throw std::invalid_argument("next_best_view: pose (" + std::to_string(robot.x_m) + ", " +
+                                    std::to_string(robot.y_m) + ") lies outside the map");
     nbv::OmplPlannerConfig config;
     config.planner = planner_name;
-    config.parameters = params;
+    config.parameters = parametersFrom(params);
     config.robot_radius_m = robot_radius;
     config.time_limit_s = time_limit;
-    config.seed = seed;
+    config.seed = seedFrom(seed);
     nbv::OmplGoalPlanner planner(config);
     nbv::GoalDecision decision;
     {
@@ -133,13 +141,17 @@ void bindPlanners(py::module_ &module)
 {
     module.def("planners", &plannerList,
                "Every exploration planner: a list of dicts with name, description and parameters (each a dict of "
-               "name, default and OMPL's range suggestion, 'lo:step:hi' or '0,1').");
+               "name, default and OMPL's range suggestion, 'lo:step:hi' or '0,1'). A default is a new planner's; "
+               "an episode sets keep_between_queries=1 (what the planner learns is kept across its decisions) and, "
+               "for planners that model a sensor, the laser's sensor_range and sensor_fov_deg.");
     module.def("next_best_view", &nextBestView, py::arg("occupancy"), py::arg("resolution"), py::arg("origin"),
                py::arg("pose"), py::arg("planner") = "overshoot_rrt", py::arg("seed") = 1, py::arg("time_limit") = 1.0,
-               py::arg("params") = std::map<std::string, std::string>{}, py::arg("robot_radius") = 0.2,
-               "One decision of a planner on your own map: occupancy is an int8 array in the ROS OccupancyGrid "
-               "convention (-1 unknown, 0..100 occupancy in percent: 65 or more occupied, 25 or less free; row 0 at "
-               "origin's y), pose the robot's (x, y, yaw). Returns a dict: status ('goal', 'exploration_complete' "
+               py::arg("params") = py::none(), py::arg("robot_radius") = 0.2,
+               "One decision of a planner on your own map: occupancy is an integer array in the ROS OccupancyGrid "
+               "convention (-1 unknown, 0..100 occupancy in percent: 65 or more occupied, 25 or less free, values "
+               "in between unknown; row 0 at origin's y, origin the (x, y) of cell (0, 0)'s corner), pose the "
+               "robot's (x, y, yaw) on the map, params the planner's OMPL parameters by name (any value, as text). "
+               "Returns a dict: status ('goal', 'exploration_complete' "
                "when no frontier is within reach, 'no_goal' when the time ran out first, 'gave_up'), goal (x, y) or "
                "None, path (an (N, 3) array of x, y, yaw from the robot's start to the goal, every motion valid on "
                "the map), exact (the goal lies at a frontier: OMPL's EXACT_SOLUTION), message. The planner returns "

@@ -121,8 +121,9 @@ public:
         const nbv::AgentRecord &record = state.episode->robotRecord();
         const nbv::Pose2 pose = state.episode->robotPose();
         py::dict out;
-        // The clock steps by control periods summed in floating point: the last may pass the limit by a hair.
-        out["time_s"] = std::min(now.time_s, state.config.time_limit_s);
+        // The clock steps by control periods summed in floating point: shown to the nanosecond, and never past the
+        // limit, which the last sum may pass by a hair.
+        out["time_s"] = std::round(std::min(now.time_s, state.config.time_limit_s) * 1e9) / 1e9;
         out["explored_m2"] = now.explored_m2;
         out["coverage"] = now.coverage;
         out["path_length_m"] = now.path_length_m;

@@ -1,6 +1,8 @@
 // Worlds from Python: loaded from any map file the tools read, or made from an array.
 
 #include <cmath>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -45,7 +47,18 @@ WorldHandle worldFromArray(const py::array &occupancy, double resolution, const 
 {
     const nbv::GridGeometry grid = gridOfArray(occupancy, resolution, origin, "world_from_array");
     const int rows = grid.height(), columns = grid.width();
-    const bool boolean = occupancy.dtype().kind() == 'b';
+    const char kind = occupancy.dtype().kind();
+    if (kind != 'b' && kind != 'i' && kind != 'u')
+        throw std::invalid_argument(
+            "world_from_array: occupancy must be an integer array (OccupancyGrid values) or a "
+            "boolean one (True for a wall), got dtype " +
+            py::str(occupancy.dtype()).cast<std::string>());
+    if (free_threshold < 0 || free_threshold > 100)
+        throw std::invalid_argument("world_from_array: free_threshold must lie in 0..100, got " +
+                                    std::to_string(free_threshold));
+    if (time_limit && (!(*time_limit > 0.0) || !std::isfinite(*time_limit)))
+        throw std::invalid_argument("world_from_array: time_limit must be a positive number of seconds");
+    const bool boolean = kind == 'b';
     const auto values = py::array_t<int, py::array::c_style | py::array::forcecast>::ensure(occupancy);
     if (!values)
         throw std::invalid_argument("world_from_array: occupancy must hold numbers or booleans");
@@ -64,6 +77,12 @@ WorldHandle worldFromArray(const py::array &occupancy, double resolution, const 
         nbv::World(nbv::GridGeometry({origin.first, origin.second}, resolution, columns, rows), std::move(walls));
     world.defaults.start_pose = optionalPoseFrom(start_pose, "start_pose");
     world.defaults.time_limit_s = time_limit;
+    if (world.defaults.start_pose)  // refused now, naming it, rather than by the first episode
+    {
+        nbv::EpisodeOverrides overrides;
+        overrides.exact = true;
+        nbv::requireStartOnMap(world, nbv::episodeConfigFor(world, 1, overrides), "start_pose");
+    }
     return std::make_shared<WorldFile>(std::move(world));
 }
 
@@ -122,7 +141,16 @@ double observableAreaOf(const WorldFile &world, const py::object &start)
 
 nbv::Pose2 poseFrom(const py::handle &value, const char *name)
 {
-    const auto numbers = value.cast<std::vector<double>>();
+    std::vector<double> numbers;
+    try
+    {
+        numbers = value.cast<std::vector<double>>();
+    }
+    catch (const py::cast_error &)
+    {
+        throw std::invalid_argument(std::string(name) + " must be (x, y) or (x, y, yaw), a sequence of numbers, got " +
+                                    py::repr(value).cast<std::string>().substr(0, 80));
+    }
     if (numbers.size() != 3 && numbers.size() != 2)
         throw std::invalid_argument(std::string(name) + " must be (x, y) or (x, y, yaw), got " +
                                     std::to_string(numbers.size()) + " numbers");
@@ -156,6 +184,45 @@ nbv::GridGeometry gridOfArray(const py::array &occupancy, double resolution, con
                          caller + ": occupancy");
     return nbv::GridGeometry({origin.first, origin.second}, resolution, static_cast<int>(occupancy.shape(1)),
                              static_cast<int>(occupancy.shape(0)));
+}
+
+/// The path of a map argument: a World's, or a path (str or os.PathLike); anything else is refused by name.
+std::string mapPathOf(const py::handle &map)
+{
+    if (py::isinstance<nbv::WorldFile>(map))
+        return map.cast<const nbv::WorldFile &>().path;
+    if (py::isinstance<py::str>(map) || py::hasattr(map, "__fspath__"))
+        return py::module_::import("os").attr("fsdecode")(map).cast<std::string>();
+    throw std::invalid_argument("map must be a map file's path or a World, got " +
+                                py::str(map.get_type().attr("__name__")).cast<std::string>() +
+                                " (make a World of an array with world_from_array)");
+}
+
+std::map<std::string, std::string> parametersFrom(const py::handle &params)
+{
+    std::map<std::string, std::string> parameters;
+    if (params.is_none())
+        return parameters;
+    if (!py::isinstance<py::dict>(params))
+        throw std::invalid_argument("params must be a dict of OMPL parameter names to values, got " +
+                                    py::repr(params).cast<std::string>().substr(0, 80));
+    for (const auto &[name, value] : params.cast<py::dict>())
+    {
+        // OMPL takes every value as text; a Python bool is a flag, 1 or 0.
+        const std::string text =
+            py::isinstance<py::bool_>(value) ? (value.cast<bool>() ? "1" : "0") : py::str(value).cast<std::string>();
+        parameters[py::str(name).cast<std::string>()] = text;
+    }
+    return parameters;
+}
+
+unsigned int seedFrom(long long seed)
+{
+    if (seed < 0 || seed > static_cast<long long>(std::numeric_limits<unsigned int>::max()))
+        throw std::invalid_argument("seed must be a whole number from 0 to " +
+                                    std::to_string(std::numeric_limits<unsigned int>::max()) + ", got " +
+                                    std::to_string(seed));
+    return static_cast<unsigned int>(seed);
 }
 
 py::array_t<std::int8_t> occupancyGridOf(const nbv::OccupancyMap &map)

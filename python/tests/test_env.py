@@ -164,10 +164,12 @@ def test_the_vector_form_steps_each_world_and_resets_the_ended(rooms_world):
         goals = [(5.0, 1.7), (1.0, 2.5)] if step % 2 else [(1.0, 1.0), (5.0, 2.5)]
         observations, rewards, terminated, truncated, infos = envs.step(goals)
         assert rewards.shape == (2,) and terminated.dtype == bool
-        for done, cut, info in zip(terminated, truncated, infos):
+        for i, (done, cut, info) in enumerate(zip(terminated, truncated, infos)):
             if done or cut:
                 saw_reset = True
                 assert info["final_info"]["outcome"] in ("time_limit", "exploration_complete")
+                assert info["time_s"] == 0.0 and info["outcome"] == "running"  # the new episode's
+                assert np.allclose(info["pose"], observations[i]["pose"])
                 assert info["final_observation"]["map"].shape == observations[0]["map"].shape
         if saw_reset:
             break
@@ -180,3 +182,18 @@ def test_the_vector_form_steps_each_world_and_resets_the_ended(rooms_world):
                                                                         max_step_time=8.0)])
     envs.reset(seed=7)
     assert envs.step([(5.0, 1.7)])[1][0] == pytest.approx(reward)
+
+
+def test_the_frontier_space_is_bounded_by_the_map(rooms_world):
+    env = nbv_explore.ExplorationEnv(rooms_world)
+    rows, columns = env.observation_space["map"].shape
+    cells = env.observation_space["frontiers"].feature_space
+    assert list(cells.high) == [rows - 1, columns - 1] and list(cells.low) == [0, 0]
+
+
+def test_reset_refuses_an_unknown_option(rooms_world):
+    env = nbv_explore.ExplorationEnv(rooms_world)
+    with pytest.raises(ValueError, match="strt"):
+        env.reset(seed=1, options={"strt": (1.0, 1.0, 0.0)})
+    _, info = env.reset(seed=1, options={"start": (1.5, 1.2, 0.0)})
+    assert np.hypot(info["pose"][0] - 1.5, info["pose"][1] - 1.2) < 0.2

@@ -67,6 +67,8 @@ def test_run_episode_final_map_is_an_occupancy_grid(rooms_world):
     (dict(params={"max_nodes": "-3"}), ValueError, "max_nodes|parameter"),
     (dict(start=(0.0, 0.0, 0.0)), RuntimeError, "start"),
     (dict(robots=2), ValueError, "robots"),
+    (dict(seed=-1), ValueError, "seed"),
+    (dict(cell_size=0.1), ValueError, "cell_size"),
     (dict(time_limit=-1.0), (ValueError, RuntimeError), "time"),
 ])
 def test_run_episode_refuses_bad_settings_by_name(rooms_world, kwargs, error, message):
@@ -110,9 +112,30 @@ def test_run_benchmark_writes_the_logs_and_returns_the_runs(tmp_path, rooms_worl
     (dict(trials=0), ValueError, "trials"),
     (dict(maps=["no_such_map.yaml"]), RuntimeError, "no_such_map.yaml"),
     (dict(shard=(3, 2)), ValueError, "shard"),
+    (dict(planners=[]), ValueError, "planners"),
+    (dict(time_limit=-1.0), ValueError, "time_limit"),
+    (dict(maps=[nbv_explore.world_from_array(np.zeros((20, 20), dtype=bool), 0.1)]), ValueError, "file"),
 ])
 def test_run_benchmark_refuses_bad_settings_by_name(maze_world, kwargs, error, message):
     arguments = dict(maps=[maze_world.path], trials=1, time_limit=10, reference=False)
     arguments.update(kwargs)
     with pytest.raises(error, match=message):
         nbv_explore.run_benchmark(**arguments)
+
+
+def test_run_episode_names_what_a_map_must_be(rooms_world):
+    with pytest.raises(ValueError, match="world_from_array"):
+        nbv_explore.run_episode(rooms_world.occupancy)
+
+
+def test_run_benchmark_keeps_a_finished_sweeps_logs_unless_told(tmp_path, maze_world):
+    arguments = dict(maps=[maze_world.path], planners=["nearest_frontier"], trials=1, time_limit=10, reference=False,
+                     out=str(tmp_path))
+    first = nbv_explore.run_benchmark(**arguments)
+    assert not (tmp_path / "sweep.journal").exists()
+    with pytest.raises(RuntimeError, match="earlier sweep"):
+        nbv_explore.run_benchmark(**arguments)
+    with pytest.raises(RuntimeError, match="nothing to resume"):
+        nbv_explore.run_benchmark(resume=True, **arguments)
+    again = nbv_explore.run_benchmark(overwrite=True, **arguments)
+    assert again["runs"][0]["explored area"] == first["runs"][0]["explored area"]

@@ -88,3 +88,18 @@ def test_next_best_view_refuses_bad_maps(half_known):
         nbv_explore.next_best_view(np.full((10, 10), 101, dtype=np.int16), resolution, (0.0, 0.0), (0.2, 0.2, 0.0))
     with pytest.raises(ValueError, match="pose"):
         nbv_explore.next_best_view(grid, resolution, (0.0, 0.0), (1.0,))
+    with pytest.raises(ValueError, match="pose"):
+        nbv_explore.next_best_view(grid, resolution, (0.0, 0.0), None)
+    with pytest.raises(ValueError, match="outside the map"):
+        nbv_explore.next_best_view(grid, resolution, (0.0, 0.0), (50.0, 50.0, 0.0))
+    with pytest.raises(ValueError, match="robot_radius"):
+        nbv_explore.next_best_view(grid, resolution, (0.0, 0.0), (1.0, 1.0, 0.0), robot_radius=0.0)
+    with pytest.raises(ValueError, match="seed"):
+        nbv_explore.next_best_view(grid, resolution, (0.0, 0.0), (1.0, 1.0, 0.0), seed=-1)
+
+
+def test_parameter_values_may_be_any_python_value(half_known):
+    grid, resolution, _ = half_known
+    answer = nbv_explore.next_best_view(grid.tolist(), resolution, (0.0, 0.0), (1.0, 1.0, 0.0),
+                                        planner="overshoot_rrt", params={"lambda": 0.25, "lattice_fallback": True})
+    assert answer["status"] == "goal"

@@ -43,10 +43,14 @@ def test_world_from_array_reads_the_occupancy_grid_convention():
 
 
 @pytest.mark.parametrize("bad, message", [
-    (dict(occupancy=np.zeros(5), resolution=0.1), "2-D"),
-    (dict(occupancy=np.zeros((2, 2)), resolution=0.0), "resolution"),
-    (dict(occupancy=np.zeros((0, 3)), resolution=0.1), "empty"),
-    (dict(occupancy=np.zeros((2, 2)), resolution=0.1, start_pose=(1.0,)), "start_pose"),
+    (dict(occupancy=np.zeros(5, dtype=np.int8), resolution=0.1), "2-D"),
+    (dict(occupancy=np.full((4, 4), 25.9), resolution=0.1), "dtype"),
+    (dict(occupancy=np.zeros((4, 4), dtype=np.int8), resolution=0.1, free_threshold=200), "free_threshold"),
+    (dict(occupancy=np.zeros((4, 4), dtype=np.int8), resolution=0.1, time_limit=-1.0), "time_limit"),
+    (dict(occupancy=np.zeros((2, 2), dtype=np.int8), resolution=0.1, start_pose=None, origin=(np.nan, 0.0)), "origin"),
+    (dict(occupancy=np.zeros((2, 2), dtype=np.int8), resolution=0.0), "resolution"),
+    (dict(occupancy=np.zeros((0, 3), dtype=np.int8), resolution=0.1), "empty"),
+    (dict(occupancy=np.zeros((2, 2), dtype=np.int8), resolution=0.1, start_pose=(1.0,)), "start_pose"),
 ])
 def test_world_from_array_refuses_bad_input_by_name(bad, message):
     with pytest.raises(ValueError, match=message):
@@ -74,3 +78,9 @@ def test_generated_kind_checks_its_arguments():
     assert nbv_explore.worlds.generated_kind("maze", seed=3, resolution=0.1).free_area > 0.0
     with pytest.raises(ValueError, match="unknown world kind"):
         nbv_explore.worlds.generated_kind("castle")
+
+
+def test_a_start_pose_in_a_wall_is_refused_with_the_world(rooms_world):
+    walls = rooms_world.occupancy == 100
+    with pytest.raises(RuntimeError, match="start_pose"):
+        nbv_explore.world_from_array(walls, rooms_world.resolution, start_pose=(0.05, 0.05, 0.0))

@@ -224,6 +224,34 @@ std::string shardSuffix(const SweepOptions &options)
                : "";
 }
 
+std::vector<std::string> existingLogs(const std::string &out_dir, const SweepOptions &options)
+{
+    std::vector<std::string> logs;
+    for (const std::string &map : options.maps)
+    {
+        const std::string path = logPath(out_dir, options, std::filesystem::path(map).stem().string());
+        std::error_code error;
+        if (std::filesystem::exists(path, error) && std::find(logs.begin(), logs.end(), path) == logs.end())
+            logs.push_back(path);
+    }
+    return logs;
+}
+
+std::optional<std::string> prepareSweepOutput(const std::string &out_dir, SweepOptions &options, bool overwrite)
+{
+    options.journal = out_dir + "/sweep" + shardSuffix(options) + ".journal";
+    if (overwrite)
+        removeJournal(options);
+    const std::vector<std::string> earlier_logs = existingLogs(out_dir, options);
+    std::error_code error;
+    if (overwrite || earlier_logs.empty() || std::filesystem::exists(options.journal, error))
+        return std::nullopt;
+    if (options.resume)
+        return earlier_logs.front();
+    throw std::runtime_error("'" + out_dir + "' holds the logs of an earlier sweep (" + earlier_logs.front() +
+                             "): overwrite them (--overwrite), or write to another folder");
+}
+
 std::string logPath(const std::string &out_dir, const SweepOptions &options, const std::string &experiment_name)
 {
     return out_dir + "/" + experiment_name + shardSuffix(options) + ".log";

@@ -130,7 +130,8 @@ std::vector<std::map<std::string, std::string>> checkPlanners(const SweepOptions
 {
     for (const auto &[planner, parameters] : options.parameters)
         if (std::find(options.planners.begin(), options.planners.end(), planner) == options.planners.end())
-            throw std::invalid_argument("--param names planner '" + planner + "', which is not in --planners");
+            throw std::invalid_argument("parameters are given for planner '" + planner +
+                                        "' (--param), which is not among the sweep's planners (--planners)");
     std::vector<std::map<std::string, std::string>> parameter_values;
     for (const std::string &planner : options.planners)
         parameter_values.push_back(

@@ -3,6 +3,7 @@
 // A sweep's OMPL benchmark logs (what nbv_benchmark writes): one per map, with a block per planner and a run per
 // trial, which ompl_benchmark_statistics loads into its SQLite database.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,16 @@ std::string shardSuffix(const SweepOptions &options);
 /// OUT/<map>.log, or OUT/<map>.shardK-of-N.log for a shard, in `out_dir`.
 std::string logPath(const std::string &out_dir, const SweepOptions &options, const std::string &experiment_name);
 
+/// The logs a sweep with `options` writes into `out_dir` (logPath() of each map file's name) that are there
+/// already: what a new sweep into the folder would replace.
+std::vector<std::string> existingLogs(const std::string &out_dir, const SweepOptions &options);
+
+/// Sets up `options` to write into `out_dir` as nbv_benchmark does: the journal OUT/sweep[.shardK-of-N].journal
+/// (dropped first with `overwrite`). A folder holding logs this sweep would write but no journal holds a finished
+/// sweep: with options.resume there is nothing to do (the log found is returned), without resume and without
+/// `overwrite` it is refused (std::runtime_error naming the log: results are not replaced unasked). Returns empty
+/// when the sweep is to run.
+std::optional<std::string> prepareSweepOutput(const std::string &out_dir, SweepOptions &options, bool overwrite);
 /// Writes `experiment` to `path`; throws std::runtime_error naming the file when it cannot.
 void writeLog(const LogExperiment &experiment, const std::string &path);
 
