@@ -258,6 +258,17 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
             sweep.total_s, threads, threads == 1 ? "" : "s", sweep_options.journal.c_str());
         return 128 + g_stop_signal;  // the shell's convention for a process ended by a signal
     }
+    const std::vector<std::string> failures = nbv::failedTrials(options, maps, sweep.trials);
+    if (!failures.empty())
+    {
+        for (const std::string &failure : failures)
+            std::fprintf(stderr, "nbv_benchmark: %s\n", failure.c_str());
+        std::fprintf(stderr,
+                     "nbv_benchmark: %zu of %zu trials failed; the logs hold the others (experiment property "
+                     "failed_trials), and the same command with --resume runs the failed ones again\n",
+                     failures.size(), sweep.trials.size());
+        return 1;
+    }
     nbv::removeJournal(sweep_options);  // the sweep is whole and its logs are written
     std::printf("%zu trials in %.1f s of wall time on %u thread%s", sweep.trials.size(), sweep.total_s, threads,
                 threads == 1 ? "" : "s");

@@ -145,6 +145,7 @@ py::dict runBenchmark(const py::object &maps, const std::optional<std::vector<st
     bool interrupted = false;
     std::vector<nbv::LogExperiment> experiments;
     py::list logs, skipped;
+    std::vector<std::string> failures;
     nbv::Sweep sweep;
     {
         py::gil_scoped_release release;
@@ -161,7 +162,8 @@ py::dict runBenchmark(const py::object &maps, const std::optional<std::vector<st
                 logs.append(path);
             }
         }
-        if (!sweep.record.stopped)
+        failures = nbv::failedTrials(options, sweep.maps.maps, sweep.record.trials);
+        if (!sweep.record.stopped && failures.empty())
             nbv::removeJournal(options);  // whole, and its logs are written
     }
     if (interrupted)
@@ -169,30 +171,32 @@ py::dict runBenchmark(const py::object &maps, const std::optional<std::vector<st
     for (const std::string &reason : sweep.maps.skipped)
         skipped.append(reason);
     return py::dict(py::arg("runs") = rowsOf(experiments), py::arg("logs") = logs, py::arg("skipped") = skipped,
-                    py::arg("wall_time_s") = sweep.record.total_s, py::arg("resumed") = sweep.resumed);
+                    py::arg("wall_time_s") = sweep.record.total_s, py::arg("resumed") = sweep.resumed,
+                    py::arg("failed") = failures);
 }
 
 }  // namespace
 
 void bindBenchmark(py::module_ &module)
 {
-    module.def("run_benchmark", &runBenchmark, py::arg("maps"), py::arg("planners") = py::none(),
-               py::arg("trials") = 20, py::arg("seed") = 1, py::arg("jobs") = 0, py::arg("time_limit") = py::none(),
-               py::arg("exact") = false, py::arg("reference") = true, py::arg("params") = py::none(),
-               py::arg("out") = py::none(), py::arg("shard") = py::none(), py::arg("resume") = false,
-               py::arg("overwrite") = false,
-               "Runs the sweep nbv_benchmark runs: every planner (default: all four) on every map (map files, or "
-               "Worlds read from files), trials seeded "
-               "seed, seed + 1, ..., on `jobs` threads (0: one per core), with the full-knowledge reference route "
-               "of each start unless reference=False; params maps a planner's name to its OMPL parameters. With "
-               "out, writes the OMPL benchmark logs there (one per map, as nbv_benchmark --out does; "
-               "ompl_benchmark_statistics makes the database of them). Returns a dict: runs (one dict per trial: "
-               "map, planner and the log's run columns, such as 'time to 90pct' or 'reference time to 90pct'), "
-               "logs (the files written), skipped, wall_time_s, resumed (trials taken from the journal). With out, "
-               "every finished trial goes into the journal out/sweep.journal at once; Ctrl-C stops the sweep, "
-               "writes the logs of the trials that finished and raises KeyboardInterrupt, and resume=True then "
-               "runs only the rest. A folder holding the logs of a finished sweep is refused unless "
-               "overwrite=True.");
+    module.def(
+        "run_benchmark", &runBenchmark, py::arg("maps"), py::arg("planners") = py::none(), py::arg("trials") = 20,
+        py::arg("seed") = 1, py::arg("jobs") = 0, py::arg("time_limit") = py::none(), py::arg("exact") = false,
+        py::arg("reference") = true, py::arg("params") = py::none(), py::arg("out") = py::none(),
+        py::arg("shard") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
+        "Runs the sweep nbv_benchmark runs: every planner (default: all four) on every map (map files, or "
+        "Worlds read from files), trials seeded "
+        "seed, seed + 1, ..., on `jobs` threads (0: one per core), with the full-knowledge reference route "
+        "of each start unless reference=False; params maps a planner's name to its OMPL parameters. With "
+        "out, writes the OMPL benchmark logs there (one per map, as nbv_benchmark --out does; "
+        "ompl_benchmark_statistics makes the database of them). Returns a dict: runs (one dict per trial: "
+        "map, planner and the log's run columns, such as 'time to 90pct' or 'reference time to 90pct'), "
+        "logs (the files written), skipped, wall_time_s, resumed (trials taken from the journal), failed (a "
+        "message per trial that failed: the runs and logs hold the others, and resume=True runs it again). With out, "
+        "every finished trial goes into the journal out/sweep.journal at once; Ctrl-C stops the sweep, "
+        "writes the logs of the trials that finished and raises KeyboardInterrupt, and resume=True then "
+        "runs only the rest. A folder holding the logs of a finished sweep is refused unless "
+        "overwrite=True.");
 }
 
 }  // namespace nbv_python

@@ -184,14 +184,20 @@ LogExperiment experimentFor(const SweepOptions &options, const std::vector<Sweep
                                     std::to_string(maps.size()) + " and the parameter values of each of the " +
                                     std::to_string(options.planners.size()) +
                                     " planners (checkPlanners(), or runSweep(), gives them)");
+    std::size_t failed = 0;
     for (const Trial &trial : sweep.trials)
-        if (!trial.result && !sweep.stopped)
+    {
+        if (!trial.result && trial.error.empty() && !sweep.stopped)
             throw std::invalid_argument("experimentFor: a trial of the record has not run (runTrials() runs them)");
+        failed += trial.map == map && !trial.error.empty() ? 1 : 0;
+    }
     LogExperiment experiment;
     experiment.name = std::filesystem::path(maps[map].path).stem().string();
     experiment.properties = experimentProperties(options, maps[map]);
     // A stopped sweep's log holds the trials that finished: a reader must be able to tell it from a whole one.
     experiment.properties.push_back({{"stopped_early", "BOOLEAN"}, sweep.stopped ? "1" : "0"});
+    // So is one without the trials that failed (their reasons are in the sweep's messages).
+    experiment.properties.push_back({{"failed_trials", "INTEGER"}, std::to_string(failed)});
     experiment.hostname = hostName();
     experiment.date = now();
     experiment.setup = sweep.command_line;
@@ -199,7 +205,7 @@ LogExperiment experimentFor(const SweepOptions &options, const std::vector<Sweep
     experiment.seed = std::to_string(options.base_seed);
     experiment.time_limit_s = maps[map].config.time_limit_s;
     experiment.run_count = static_cast<int>(options.trials);
-    if (sweep.stopped)  // the header's runs per planner: those that ran, at most
+    if (sweep.stopped || failed > 0)  // the header's runs per planner: those that ran, at most
     {
         experiment.run_count = 0;
         for (std::size_t planner = 0; planner < options.planners.size(); ++planner)

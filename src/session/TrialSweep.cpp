@@ -245,12 +245,22 @@ double runTrials(const SweepOptions &options, const std::vector<SweepMap> &maps,
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-void checkTrials(const SweepOptions &options, const std::vector<SweepMap> &maps, const std::vector<Trial> &trials)
+std::vector<std::string> failedTrials(const SweepOptions &options, const std::vector<SweepMap> &maps,
+                                      const std::vector<Trial> &trials)
 {
+    std::vector<std::string> failures;
     for (const Trial &trial : trials)
         if (!trial.error.empty())
-            throw std::runtime_error("trial of " + options.planners[trial.planner] + " on " + maps[trial.map].path +
-                                     " with seed " + std::to_string(trial.seed) + " failed: " + trial.error);
+            failures.push_back("trial of " + options.planners[trial.planner] + " on " + maps[trial.map].path +
+                               " with seed " + std::to_string(trial.seed) + " failed: " + trial.error);
+    return failures;
+}
+
+void checkTrials(const SweepOptions &options, const std::vector<SweepMap> &maps, const std::vector<Trial> &trials)
+{
+    const std::vector<std::string> failures = failedTrials(options, maps, trials);
+    if (!failures.empty())
+        throw std::runtime_error(failures.front());
 }
 
 void computeReferences(const std::vector<SweepMap> &maps, const std::vector<Trial> &trials, unsigned int jobs,
@@ -292,7 +302,6 @@ Sweep runSweep(const SweepOptions &options, const std::string &command_line, Swe
     sweep.record.total_s = runTrials(options, maps, jobs, sweep.record.trials, progress, watch,
                                      journal ? std::function<void(const Trial &)>(record) : nullptr);
     sweep.record.stopped = progress.stop && progress.trials_done < progress.trial_count;
-    checkTrials(options, maps, sweep.record.trials);
     return sweep;
 }
 

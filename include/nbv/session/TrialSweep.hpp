@@ -147,6 +147,9 @@ double runTrials(const SweepOptions &options, const std::vector<SweepMap> &maps,
                  std::vector<Trial> &trials, SweepProgress &progress, const std::function<void()> &watch = {},
                  const std::function<void(const Trial &)> &on_result = {});
 
+/// A message per trial that failed, naming its planner, map and seed and saying why.
+std::vector<std::string> failedTrials(const SweepOptions &options, const std::vector<SweepMap> &maps,
+                                      const std::vector<Trial> &trials);
 /// Throws std::runtime_error naming the first trial that failed, if any did.
 void checkTrials(const SweepOptions &options, const std::vector<SweepMap> &maps, const std::vector<Trial> &trials);
 
@@ -165,9 +168,11 @@ struct Sweep
 /// Runs a whole sweep as nbv_benchmark does, in this order: loads the maps (loadSweepMaps, `on_skip` told of each map
 /// skipped), checks the planners, lists this shard's trials, opens the journal (when options.journal: with
 /// options.resume, the trials it holds take their results from it), computes their reference routes (when
-/// options.reference), runs the others (runTrials, with `progress` and `watch`, each recorded in the journal as it
-/// finishes) and checks them. Throws what the first failing step throws, naming the map, planner or trial. The
-/// journal stays: remove it (removeJournal) once the logs are written.
+/// options.reference) and runs the others (runTrials, with `progress` and `watch`, each recorded in the journal as
+/// it finishes). A trial that fails keeps its reason (Trial::error, failedTrials()) and the others their results:
+/// the logs hold those, and a resumed sweep runs the failed again. Throws what the first failing step before the
+/// trials throws, naming the map or planner. The journal stays: remove it (removeJournal) once the logs of a sweep
+/// without failures are written.
 Sweep runSweep(const SweepOptions &options, const std::string &command_line, SweepProgress &progress,
                const std::function<void()> &watch = {},
                const std::function<void(const std::string &reason)> &on_skip = {});
