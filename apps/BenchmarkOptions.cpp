@@ -94,7 +94,9 @@ std::unique_ptr<CLI::App> benchmarkCommandLine(BenchmarkOptions &options, const 
         "every map.\n"
         "Exit status: 0 when every trial ran, 1 on bad input, a map that cannot be used (named, with the "
         "reason) or a failed trial, " +
-        std::to_string(kExitMapsSkipped) + " when --keep-going skipped maps and the rest ran.");
+        std::to_string(kExitMapsSkipped) +
+        " when --keep-going skipped maps and the rest ran, 128 + the signal when SIGINT, SIGTERM or SIGHUP stopped "
+        "the sweep (its logs hold the trials that finished; --resume runs the rest).");
     return app;
 }
 

@@ -215,6 +215,14 @@ void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const Epis
     addOption(app, "--replan-period", "S", episode.replan_period_s, parseNonNegative,
               "decisions on the move: while the robot drives, the planner is asked again every S simulated seconds "
               "and at once when the goal's frontier has been seen; 0 asks only at the goal, the paper's loop");
+    app.add_option_function<std::string>(
+           "--localization",
+           [&episode](const std::string &text) { episode.localization = nbv::localizationModeNamed(text); },
+           "where the robot believes it is, and so builds its map and navigates from: exact (its true pose), "
+           "odometry (wheel odometry whose error grows with the distance driven) or scan-matching (the odometry "
+           "corrected by matching each scan to the map); collisions are with the true pose")
+        ->type_name("MODE")
+        ->default_str("exact");
 }
 
 }  // namespace nbv_apps

@@ -18,6 +18,8 @@ install(PROGRAMS scripts/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/nbv_expl
 install(FILES scripts/trial_stats.py DESTINATION ${CMAKE_INSTALL_DATADIR}/nbv_explore/scripts)
 install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md")
+# The benchmarks' manual (the log format, shards, resuming), which the README and the guides point to.
+install(FILES benchmarks/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/benchmarks)
 
 install(EXPORT nbv_exploreTargets NAMESPACE nbv_explore:: DESTINATION ${NBV_INSTALL_CMAKE_DIR})
 configure_package_config_file(cmake/nbv_exploreConfig.cmake.in ${CMAKE_BINARY_DIR}/nbv_exploreConfig.cmake

@@ -25,7 +25,7 @@ nbv_add_layer(common
 
 nbv_add_layer(map
     SOURCES map/ClearanceMap.cpp map/FootprintChecker.cpp map/FootprintVerdicts.cpp map/GridAlignment.cpp map/MapsFromMemory.cpp
-            map/OccupancyMap.cpp map/OctreeFile.cpp map/OctreeSlice.cpp map/SliceOctreeWriter.cpp
+            map/OccupancyMap.cpp map/OctreeFile.cpp map/OctreeSlice.cpp map/ScanMatcher.cpp map/SliceOctreeWriter.cpp
     PUBLIC_DEPS nbv_common octomap octomath fcl)
 target_include_directories(nbv_map SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 
@@ -40,7 +40,7 @@ nbv_add_layer(navigation
 nbv_add_layer(sim
     SOURCES sim/Agent.cpp sim/CoverageThresholds.cpp sim/Episode.cpp sim/ExplorationMetrics.cpp sim/LaserScanner.cpp
             sim/LatticePaths.cpp sim/ReferenceRoute.cpp sim/RouteDriver.cpp sim/TourOrder.cpp sim/TrailBack.cpp
-            sim/ViewpointCover.cpp
+            sim/Localization.cpp sim/ViewpointCover.cpp
             sim/Robot.cpp sim/StartPose.cpp sim/World.cpp
     PUBLIC_DEPS nbv_exploration nbv_navigation)
 

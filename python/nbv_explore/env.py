@@ -50,16 +50,19 @@ _SEED_RANGE = 2**31 - 1
 def _world(world, cell_size=None):
     if isinstance(world, _core.World):
         return world
-    return _core.load_world(os.fspath(world), cell_size=cell_size)
+    if not isinstance(world, (str, bytes, os.PathLike)):
+        raise ValueError("world must be a map file's path or a World, got %s (make a World of an array with "
+                         "world_from_array)" % type(world).__name__)
+    return _core.load_world(os.fsdecode(world), cell_size=cell_size)
 
 
 class ExplorationEnv(_EnvBase):
-    """A robot with a laser exploring one world, a goal per step. See the module's docstring."""
 
     metadata = {"render_modes": ["rgb_array"]}
 
     def __init__(self, world=None, planner=None, params=None, time_limit=None, max_step_time=30.0, crop_size=64,
-                 exact=False, reward=None, planner_time_limit=5.0, cell_size=None, render_mode=None):
+                 exact=False, reward=None, planner_time_limit=5.0, cell_size=None, render_mode=None,
+                 localization="exact"):
         """
         world: a World, or a map file in any format (default: the bundled maze).
         planner: None (the actions are the goals) or a planner's name (nbv_explore.planners()) that chooses each
@@ -72,6 +75,8 @@ class ExplorationEnv(_EnvBase):
         reward: None (the area newly seen, m^2) or a function reward(info_before, info_after) -> float.
         cell_size: the cell size (m) of a MovingAI or HouseExpo map file.
         render_mode: None or "rgb_array" (render() returns the picture).
+        localization: "exact", "odometry" or "scan-matching": where the robot believes it is, builds its map and
+            navigates from (the observation's pose is the believed one; collisions are with the true one).
         """
         if crop_size < 1:
             raise ValueError("crop_size must be at least 1 cell, got %r" % (crop_size,))
@@ -82,10 +87,11 @@ class ExplorationEnv(_EnvBase):
         self._planner = planner
         self._crop_size = int(crop_size)
         self._reward = reward
-        self._sim = _core.Simulation(self.world, planner or "", {k: str(v) for k, v in (params or {}).items()},
-                                     time_limit, exact, max_step_time, planner_time_limit)
+        self._sim = _core.Simulation(self.world, planner or "", params, time_limit, exact, max_step_time,
+                                     planner_time_limit, localization)
         self._rng = np.random.default_rng()
         self._info = None
+        self._terminated = False
         self._sim.reset(1)  # to learn the map's geometry for the spaces
         self._geometry = self._sim.map_geometry()
         self._make_spaces()
@@ -113,17 +119,18 @@ class ExplorationEnv(_EnvBase):
         """Starts a new episode. A given seed seeds it as nbv_explore --seed does (and the environment's generator
         for later resets without one); options may hold "start": (x, y, yaw)."""
         if seed is not None:
+            if not isinstance(seed, (int, np.integer)) or not 0 <= seed <= 2**32 - 1:
+                raise ValueError("reset: seed must be a whole number from 0 to 2**32 - 1, got %r" % (seed,))
             self._rng = np.random.default_rng(seed)
             episode_seed = int(seed)
         else:
             episode_seed = int(self._rng.integers(1, _SEED_RANGE))
-        if episode_seed < 0:
-            raise ValueError("seed must be at least 0, got %r" % (seed,))
         unknown = set(options or {}) - {"start"}
         if unknown:
             raise ValueError("reset: unknown option %s (known: start)" % ", ".join(sorted(map(repr, unknown))))
         start = (options or {}).get("start")
         self._sim.reset(episode_seed, start)
+        self._terminated = False
         self._geometry = self._sim.map_geometry()
         self._info = self._status("reset")
         return self._observation(), dict(self._info)
@@ -134,11 +141,14 @@ class ExplorationEnv(_EnvBase):
         return self._finish_step(self._advance(action))
 
     # The two halves of a step: the simulation, and what Python makes of it.
-    def _advance(self, action):
+    def _goal_of(self, action):
+        """The step's goal (None with a planner); raises what a step refuses, before anything moves."""
         if self._info is None:
             raise RuntimeError("ExplorationEnv.step: call reset() first")
+        if self._terminated:
+            raise RuntimeError("ExplorationEnv.step: the episode has ended (nothing reachable is left); call reset()")
         if self._planner:
-            return self._sim.step(None)
+            return None
         try:
             goal = np.asarray(action, dtype=np.float64).reshape(-1)
         except (TypeError, ValueError):
@@ -146,7 +156,10 @@ class ExplorationEnv(_EnvBase):
         if goal is None or goal.shape != (2,) or not np.all(np.isfinite(goal)):
             raise ValueError("ExplorationEnv.step: the action must be a goal (x, y) of two finite numbers, got %r"
                              % (action,))
-        return self._sim.step((float(goal[0]), float(goal[1])))
+        return (float(goal[0]), float(goal[1]))
+
+    def _advance(self, action):
+        return self._sim.step(self._goal_of(action))
 
     def _finish_step(self, step_end):
         previous, info = self._info, self._status(step_end)
@@ -156,7 +169,8 @@ class ExplorationEnv(_EnvBase):
         truncated = info["outcome"] == "time_limit"
         terminated = info["outcome"] in ("exploration_complete", "collision", "planner_gave_up")
         if not terminated and not truncated and not self._planner and self._sim.nothing_reachable_left():
-            terminated = True
+            terminated = self._terminated = True
+            info["ended"] = True
             info["outcome"] = "exploration_complete"
             info["message"] = "no frontier is within reach of the robot"
         return self._observation(), float(reward), terminated, truncated, dict(info)
@@ -179,8 +193,10 @@ class ExplorationEnv(_EnvBase):
         return self._sim.occupancy_grid()
 
     def render(self):
-        """An RGB picture of the robot's map (grey unknown, white free, black occupied, the robot red), row 0 at the
-        top as images are."""
+        """With render_mode "rgb_array", an RGB picture of the robot's map (grey unknown, white free, black occupied,
+        the robot red), row 0 at the top as images are; None without a render mode."""
+        if self.render_mode is None:
+            return None  # as Gymnasium's environments do without a render mode
         if self._info is None:
             raise RuntimeError("ExplorationEnv.render: call reset() first")
         palette = np.array([[128, 128, 128], [255, 255, 255], [0, 0, 0]], dtype=np.uint8)
@@ -230,6 +246,8 @@ class VectorExplorationEnv:
         if len(actions) != self.num_envs:
             raise ValueError("VectorExplorationEnv.step: %d actions for %d environments" % (len(actions),
                                                                                             self.num_envs))
+        for env, action in zip(self.envs, actions):  # refused before any environment moves
+            env._goal_of(action)
         results = list(self._pool.map(self._step_one, self.envs, actions))
         observations = [observation for observation, *_ in results]
         rewards = np.array([reward for _, reward, *_ in results])
@@ -253,3 +271,6 @@ class VectorExplorationEnv:
         self._pool.shutdown()
         for env in self.envs:
             env.close()
+
+
+ExplorationEnv.__doc__ = "A robot with a laser exploring one world, a goal per step.\n" + __doc__

@@ -33,11 +33,21 @@ class Box(_Space):
         self.high = np.broadcast_to(np.asarray(high, dtype=self.dtype), shape).copy()
 
     def sample(self):
+        """A random element: uniform where both bounds are finite, else normal (shifted past a finite bound), as
+        Gymnasium's Box samples."""
         if np.issubdtype(self.dtype, np.integer):
             return self.np_random.integers(self.low, self.high, endpoint=True, dtype=self.dtype)
-        return self.np_random.uniform(self.low, self.high).astype(self.dtype)
+        low, high = self.low.astype(np.float64), self.high.astype(np.float64)
+        bounded, below, above = np.isfinite(low) & np.isfinite(high), np.isfinite(low), np.isfinite(high)
+        sample = self.np_random.normal(size=self.shape)
+        sample = np.where(below & ~above, low + np.abs(sample), sample)
+        sample = np.where(above & ~below, high - np.abs(sample), sample)
+        sample = np.where(bounded, self.np_random.uniform(np.where(bounded, low, 0), np.where(bounded, high, 1)),
+                          sample)
+        return sample.astype(self.dtype)
 
     def contains(self, x):
+        """Whether `x` has the shape and lies within the bounds."""
         x = np.asarray(x)
         return x.shape == self.shape and bool(np.all(x >= self.low) and np.all(x <= self.high))
 
@@ -55,11 +65,13 @@ class Sequence(_Space):
         self.feature_space = space
 
     def sample(self):
+        """A random number (0 to 4) of elements, stacked."""
         count = int(self.np_random.integers(0, 5))
         return np.stack([self.feature_space.sample() for _ in range(count)]) if count else np.empty(
             (0,) + self.feature_space.shape, dtype=self.feature_space.dtype)
 
     def contains(self, x):
+        """Whether every element belongs to the feature space."""
         return all(self.feature_space.contains(row) for row in x)
 
     __contains__ = contains
@@ -79,9 +91,11 @@ class Dict(_Space):
         return self.spaces[key]
 
     def sample(self):
+        """A random element of each sub-space, by name."""
         return {key: space.sample() for key, space in self.spaces.items()}
 
     def contains(self, x):
+        """Whether `x` has the same names, each in its sub-space."""
         return isinstance(x, dict) and x.keys() == self.spaces.keys() and all(
             self.spaces[key].contains(value) for key, value in x.items())
 

@@ -52,36 +52,60 @@ py::list rowsOf(const std::vector<nbv::LogExperiment> &experiments)
 }
 
 nbv::SweepOptions optionsFrom(const py::handle &maps, const std::optional<std::vector<std::string>> &planners,
-                              unsigned int trials, long long seed, unsigned int jobs,
-                              const std::optional<double> &time_limit, bool exact, bool reference,
-                              const py::handle &params,
-                              const std::optional<std::pair<unsigned int, unsigned int>> &shard)
+                              long long trials, long long seed, long long jobs, const std::optional<double> &time_limit,
+                              bool exact, bool reference, const py::handle &params,
+                              const std::optional<std::pair<unsigned int, unsigned int>> &shard,
+                              const std::string &localization)
 {
+    // One map on its own is a sweep over it (a str is not taken for the list of its letters).
+    const bool one_map =
+        py::isinstance<py::str>(maps) || py::isinstance<nbv::WorldFile>(maps) || py::hasattr(maps, "__fspath__");
+    py::list map_list = one_map ? py::list() : py::list(py::reinterpret_borrow<py::object>(maps));
+    if (one_map)
+        map_list.append(maps);
     std::vector<std::string> map_paths;
-    for (const py::handle &map : maps)
+    for (const py::handle &map : map_list)
     {
         map_paths.push_back(mapPathOf(map));
         if (py::isinstance<nbv::WorldFile>(map) && !std::filesystem::is_regular_file(map_paths.back()))
             throw std::invalid_argument("run_benchmark: the World '" + map_paths.back() +
                                         "' was not read from a file; a sweep takes map files (their logs name them)");
     }
+    if (trials < 1 || trials > 1000000)
+        throw std::invalid_argument("run_benchmark: trials must be a whole number from 1 to 1000000, got " +
+                                    std::to_string(trials));
+    if (jobs < 0 || jobs > 4096)
+        throw std::invalid_argument("run_benchmark: jobs must be 0 (one per core) or a number of threads, got " +
+                                    std::to_string(jobs));
     if (planners && planners->empty())
         throw std::invalid_argument("run_benchmark: planners is empty; give at least one (planners())");
     if (time_limit && (!(*time_limit > 0.0) || !std::isfinite(*time_limit)))
         throw std::invalid_argument("run_benchmark: time_limit must be a positive number of seconds");
     std::map<std::string, std::map<std::string, std::string>> parameters;
     if (!params.is_none())
+    {
+        if (!py::isinstance<py::dict>(params))
+            throw std::invalid_argument("run_benchmark: params must map planner names to dicts of their parameters");
         for (const auto &[planner, values] : params.cast<py::dict>())
+        {
+            if (!py::isinstance<py::dict>(values))
+                throw std::invalid_argument(
+                    "run_benchmark: params must map planner names to dicts of their "
+                    "parameters, as {'nearest_frontier': {'min_frontier_size': 0.7}}; got " +
+                    py::repr(values).cast<std::string>() + " for '" + py::str(planner).cast<std::string>() + "'");
             parameters[py::str(planner).cast<std::string>()] = parametersFrom(values);
+        }
+    }
     nbv::SweepOptions options;
     options.maps = map_paths;
     if (planners)
         options.planners = *planners;
-    options.trials = trials;
+    options.trials = static_cast<unsigned int>(trials);
     options.base_seed = seedFrom(seed);
-    options.jobs = jobs;
+    options.jobs = static_cast<unsigned int>(jobs);
     options.episode.time_limit_s = time_limit;
     options.episode.exact = exact;
+    options.episode.localization = nbv::localizationModeNamed(localization);
     options.reference = reference;
     options.parameters = parameters;
     if (shard)
@@ -93,8 +117,6 @@ nbv::SweepOptions optionsFrom(const py::handle &maps, const std::optional<std::v
     }
     if (map_paths.empty())
         throw std::invalid_argument("run_benchmark: give at least one map");
-    if (trials < 1)
-        throw std::invalid_argument("run_benchmark: trials must be at least 1");
     return options;
 }
 
@@ -115,13 +137,14 @@ bool watchForInterrupt(nbv::SweepProgress &progress)
     return interrupted;
 }
 
-py::dict runBenchmark(const py::object &maps, const std::optional<std::vector<std::string>> &planners,
-                      unsigned int trials, long long seed, unsigned int jobs, const std::optional<double> &time_limit,
-                      bool exact, bool reference, const py::object &params, const std::optional<std::string> &out,
-                      const std::optional<std::pair<unsigned int, unsigned int>> &shard, bool resume, bool overwrite)
+py::dict runBenchmark(const py::object &maps, const std::optional<std::vector<std::string>> &planners, long long trials,
+                      long long seed, long long jobs, const std::optional<double> &time_limit, bool exact,
+                      bool reference, const py::object &params, const std::optional<std::string> &out,
+                      const std::optional<std::pair<unsigned int, unsigned int>> &shard, bool resume, bool overwrite,
+                      const std::string &localization)
 {
     nbv::SweepOptions options =
-        optionsFrom(maps, planners, trials, seed, jobs, time_limit, exact, reference, params, shard);
+        optionsFrom(maps, planners, trials, seed, jobs, time_limit, exact, reference, params, shard, localization);
     if (resume && overwrite)
         throw std::invalid_argument("run_benchmark: resume and overwrite: give one");
     if ((resume || overwrite) && !out)
@@ -184,13 +207,16 @@ void bindBenchmark(py::module_ &module)
         py::arg("seed") = 1, py::arg("jobs") = 0, py::arg("time_limit") = py::none(), py::arg("exact") = false,
         py::arg("reference") = true, py::arg("params") = py::none(), py::arg("out") = py::none(),
         py::arg("shard") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
+        py::arg("localization") = "exact",
         "Runs the sweep nbv_benchmark runs: every planner (default: all four) on every map (map files, or "
         "Worlds read from files), trials seeded "
         "seed, seed + 1, ..., on `jobs` threads (0: one per core), with the full-knowledge reference route "
         "of each start unless reference=False; params maps a planner's name to its OMPL parameters. With "
         "out, writes the OMPL benchmark logs there (one per map, as nbv_benchmark --out does; "
         "ompl_benchmark_statistics makes the database of them). Returns a dict: runs (one dict per trial: "
-        "map, planner and the log's run columns, such as 'time to 90pct' or 'reference time to 90pct'), "
+        "map, planner and the log's run columns, such as 'time to 120' on the maze, whose thresholds are in m^2, 'time "
+        "to 90pct' on a map with percent "
+        "thresholds, or 'reference time to 90pct'), "
         "logs (the files written), skipped, wall_time_s, resumed (trials taken from the journal), failed (a "
         "message per trial that failed: the runs and logs hold the others, and resume=True runs it again). With out, "
         "every finished trial goes into the journal out/sweep.journal at once; Ctrl-C stops the sweep, "

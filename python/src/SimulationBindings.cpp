@@ -30,6 +30,7 @@ struct SimulationOptions
     bool exact{false};
     double max_step_s{30.0};
     double planner_time_limit_s{nbv::OmplPlannerConfig::kDefaultTimeLimit_s};
+    nbv::LocalizationMode localization{nbv::LocalizationMode::Exact};
 };
 
 /// One episode of the simulation with what it runs on. Shared with the numpy views of its map, so that a view kept
@@ -59,6 +60,7 @@ public:
         overrides.start = optionalPoseFrom(start, "start");
         overrides.time_limit_s = options_.time_limit_s;
         overrides.exact = options_.exact;
+        overrides.localization = options_.localization;
         state->config = nbv::episodeConfigFor(*world_, seed, overrides);
         nbv::requireStartOnMap(*world_, state->config, overrides.start ? "start" : "the episode's start");
         // The actions are the policy's: a goal under the robot or one it cannot reach is a failed step, not a
@@ -233,17 +235,19 @@ void bindSimulation(py::module_ &module)
 {
     py::class_<Simulation>(module, "Simulation",
                            "The C++ side of ExplorationEnv: an episode stepped one goal at a time. Use ExplorationEnv.")
-        .def(
-            py::init(
-                [](WorldHandle world, const std::string &planner, const std::map<std::string, std::string> &params,
-                   const std::optional<double> &time_limit, bool exact, double max_step_time, double planner_time_limit)
-                {
-                    return Simulation(std::move(world), SimulationOptions{planner, params, time_limit, exact,
-                                                                          max_step_time, planner_time_limit});
-                }),
-            py::arg("world"), py::arg("planner") = "", py::arg("params") = std::map<std::string, std::string>{},
-            py::arg("time_limit") = py::none(), py::arg("exact") = false, py::arg("max_step_time") = 30.0,
-            py::arg("planner_time_limit") = nbv::OmplPlannerConfig::kDefaultTimeLimit_s)
+        .def(py::init(
+                 [](WorldHandle world, const std::string &planner, const py::object &params,
+                    const std::optional<double> &time_limit, bool exact, double max_step_time,
+                    double planner_time_limit, const std::string &localization)
+                 {
+                     return Simulation(std::move(world), SimulationOptions{planner, parametersFrom(params), time_limit,
+                                                                           exact, max_step_time, planner_time_limit,
+                                                                           nbv::localizationModeNamed(localization)});
+                 }),
+             py::arg("world"), py::arg("planner") = "", py::arg("params") = py::none(),
+             py::arg("time_limit") = py::none(), py::arg("exact") = false, py::arg("max_step_time") = 30.0,
+             py::arg("planner_time_limit") = nbv::OmplPlannerConfig::kDefaultTimeLimit_s,
+             py::arg("localization") = "exact")
         .def("reset", &Simulation::reset, py::arg("seed"), py::arg("start") = py::none())
         .def("step", &Simulation::step, py::arg("goal"))
         .def("nothing_reachable_left", &Simulation::nothingReachableLeft)

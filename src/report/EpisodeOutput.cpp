@@ -73,6 +73,16 @@ Json episodeSummary(const EpisodeInfo &info, const EpisodeResult &result)
                  {"exact", info.exact},
                  {"replan_period_s", summaryNumber(info.replan_period_s)},
                  {"sensing", Json::object()},
+                 {"localization", toString(info.localization)},
+                 {"pose_error",
+                  {{"rmse_m", summaryNumber(result.pose_error.rmse_m)},
+                   {"max_m", summaryNumber(result.pose_error.max_m)},
+                   {"final_m", summaryNumber(result.pose_error.final_m)}}},
+                 {"map_accuracy",
+                  {{"occupied_precision", summaryNumber(result.map_accuracy.occupied_precision)},
+                   {"occupied_recall", summaryNumber(result.map_accuracy.occupied_recall)},
+                   {"free_precision", summaryNumber(result.map_accuracy.free_precision)},
+                   {"free_recall", summaryNumber(result.map_accuracy.free_recall)}}},
                  {"thresholds", Json::array()}};
     for (const auto &[name, value] : info.sensing)
         summary["sensing"][name] = summaryNumber(value);

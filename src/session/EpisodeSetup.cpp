@@ -114,6 +114,7 @@ EpisodeConfig episodeConfigFor(const WorldFile &world, unsigned seed, const Epis
     config.seed = seed;
     config.exact = overrides.exact;
     config.replan_period_s = overrides.replan_period_s;
+    config.localization = overrides.localization;
     episodeMapBounds(world.world, config.map_resolution_m);  // refuse an oversized map before the start search
     config.start = startPoseFor(world, config, overrides.start, seed);
     if (!config.exact && (overrides.start || world.defaults.start_pose))
@@ -132,7 +133,7 @@ const char *toString(SettingSource source)
 
 EpisodeOverrides MapEpisodeSettings::asOverrides() const
 {
-    return EpisodeOverrides{start.value, time_limit_s.value, thresholds.value, exact, replan_period_s};
+    return EpisodeOverrides{start.value, time_limit_s.value, thresholds.value, exact, replan_period_s, localization};
 }
 
 MapEpisodeSettings resolveMapSettings(const MapDefaults &map, const EpisodeOverrides &command_line)
@@ -143,6 +144,7 @@ MapEpisodeSettings resolveMapSettings(const MapDefaults &map, const EpisodeOverr
         firstGivenOr(map.thresholds, command_line.thresholds, CoverageThresholds{}),
         command_line.exact,
         command_line.replan_period_s,
+        command_line.localization,
     };
 }
 

@@ -48,9 +48,9 @@ EpisodeResult ExplorationSession::run(const Episode::ProgressCallback &progress)
 
 EpisodeInfo ExplorationSession::info() const
 {
-    return EpisodeInfo{spec_.map_path,           spec_.planner,          spec_.seed,
-                       config_.time_limit_s,     parameterValues(),      config_.exact,
-                       sensingSettings(config_), config_.replan_period_s};
+    return EpisodeInfo{spec_.map_path,           spec_.planner,           spec_.seed,
+                       config_.time_limit_s,     parameterValues(),       config_.exact,
+                       sensingSettings(config_), config_.replan_period_s, config_.localization};
 }
 
 }  // namespace nbv

@@ -52,10 +52,28 @@ std::string now()
 std::vector<LogColumn> runColumns(const CoverageThresholds &thresholds)
 {
     std::vector<LogColumn> columns = {
-        {"seed", "INTEGER"},      {"start x", "REAL"},         {"start y", "REAL"},          {"start yaw", "REAL"},
-        {"time", "REAL"},         {"outcome", "VARCHAR(32)"},  {"complete", "BOOLEAN"},      {"explored area", "REAL"},
-        {"coverage", "REAL"},     {"path length", "REAL"},     {"computation time", "REAL"}, {"wall time", "REAL"},
-        {"decisions", "INTEGER"}, {"failed goals", "INTEGER"}, {"retraces", "INTEGER"}};
+        {"seed", "INTEGER"},
+        {"start x", "REAL"},
+        {"start y", "REAL"},
+        {"start yaw", "REAL"},
+        {"time", "REAL"},
+        {"outcome", "VARCHAR(32)"},
+        {"complete", "BOOLEAN"},
+        {"explored area", "REAL"},
+        {"coverage", "REAL"},
+        {"path length", "REAL"},
+        {"computation time", "REAL"},
+        {"wall time", "REAL"},
+        {"decisions", "INTEGER"},
+        {"failed goals", "INTEGER"},
+        {"retraces", "INTEGER"},
+        // The belief's cost (EpisodeConfig::localization): the pose error, and the map against the ground truth.
+        {"pose error rmse", "REAL"},
+        {"pose error max", "REAL"},
+        {"occupied precision", "REAL"},
+        {"occupied recall", "REAL"},
+        {"free precision", "REAL"},
+        {"free recall", "REAL"}};
     for (std::size_t i = 0; i < thresholds.values.size(); ++i)
     {
         const std::string label = thresholds.columnLabel(i);
@@ -84,7 +102,13 @@ std::vector<std::string> runRow(unsigned int seed, const Pose2 &start, const Epi
                                     logNumber(result.wall_time_s),
                                     std::to_string(result.decisions),
                                     std::to_string(result.failed_goals),
-                                    std::to_string(result.retraces)};
+                                    std::to_string(result.retraces),
+                                    logNumber(result.pose_error.rmse_m),
+                                    logNumber(result.pose_error.max_m),
+                                    logNumber(result.map_accuracy.occupied_precision),
+                                    logNumber(result.map_accuracy.occupied_recall),
+                                    logNumber(result.map_accuracy.free_precision),
+                                    logNumber(result.map_accuracy.free_recall)};
     for (const ThresholdResult &threshold : result.thresholds)
     {
         const double missing = std::nan("");
@@ -126,6 +150,7 @@ std::vector<std::pair<LogColumn, std::string>> experimentProperties(const SweepO
         properties.push_back({{"threshold_" + std::to_string(i + 1), "REAL"}, logNumber(thresholds.values[i])});
     properties.push_back({{"exact", "BOOLEAN"}, map.config.exact ? "1" : "0"});
     properties.push_back({{"replan_period_s", "REAL"}, logNumber(map.config.replan_period_s)});
+    properties.push_back({{"localization", "VARCHAR(16)"}, toString(map.config.localization)});
     for (const auto &[name, value] : sensingSettings(map.config))
         properties.push_back({{name, "REAL"}, logNumber(value)});
     properties.push_back({{"start_source", "VARCHAR(16)"}, toString(map.settings.start.source)});
@@ -255,7 +280,8 @@ std::optional<std::string> prepareSweepOutput(const std::string &out_dir, SweepO
     if (options.resume)
         return earlier_logs.front();
     throw std::runtime_error("'" + out_dir + "' holds the logs of an earlier sweep (" + earlier_logs.front() +
-                             "): overwrite them (--overwrite), or write to another folder");
+                             "): replace them (nbv_benchmark --overwrite, run_benchmark(overwrite=True)), or write to another "
+                             "folder");
 }
 
 std::string logPath(const std::string &out_dir, const SweepOptions &options, const std::string &experiment_name)

@@ -18,7 +18,7 @@ namespace nbv
 namespace
 {
 using Json = nlohmann::json;
-constexpr int kJournalVersion = 1;
+constexpr int kJournalVersion = 2;  // 2: the pose error and the map accuracy
 
 std::string systemError(const std::string &what, const std::string &path)
 {
@@ -67,6 +67,12 @@ Json resultJson(const EpisodeResult &result)
                 {"failed_goals", result.failed_goals},
                 {"retraces", result.retraces},
                 {"start", {start.x_m, start.y_m, start.yaw_rad}},
+                {"pose_error",
+                 {numberJson(result.pose_error.rmse_m), numberJson(result.pose_error.max_m),
+                  numberJson(result.pose_error.final_m)}},
+                {"map_accuracy",
+                 {numberJson(result.map_accuracy.occupied_precision), numberJson(result.map_accuracy.occupied_recall),
+                  numberJson(result.map_accuracy.free_precision), numberJson(result.map_accuracy.free_recall)}},
                 {"thresholds", thresholds},
                 {"coverage_log", log}};
 }
@@ -86,6 +92,10 @@ EpisodeResult resultOf(const Json &json)
     result.decisions = json.at("decisions").get<int>();
     result.failed_goals = json.at("failed_goals").get<int>();
     result.retraces = json.at("retraces").get<int>();
+    const Json &error = json.at("pose_error"), &accuracy = json.at("map_accuracy");
+    result.pose_error = PoseErrorSummary{numberOf(error.at(0)), numberOf(error.at(1)), numberOf(error.at(2))};
+    result.map_accuracy = MapAccuracy{numberOf(accuracy.at(0)), numberOf(accuracy.at(1)), numberOf(accuracy.at(2)),
+                                      numberOf(accuracy.at(3))};
     const Json &start = json.at("start");
     result.trajectory.push_back(Pose2{start.at(0).get<double>(), start.at(1).get<double>(), start.at(2).get<double>()});
     for (const Json &t : json.at("thresholds"))
@@ -128,6 +138,7 @@ std::string sweepFingerprint(const SweepOptions &options)
                            {"thresholds", thresholds},
                            {"exact", episode.exact},
                            {"replan_period_s", episode.replan_period_s},
+                           {"localization", toString(episode.localization)},
                            {"reference", options.reference}};
     return fingerprint.dump();
 }
@@ -144,8 +155,9 @@ TrialJournal::TrialJournal(std::string path, const std::string &fingerprint, boo
     const bool exists = ::access(path_.c_str(), F_OK) == 0;
     if (exists && !resume)
         throw std::runtime_error("sweep journal '" + path_ +
-                                 "' is there: the folder holds an unfinished sweep. Give --resume to run only the "
-                                 "trials it lacks, or --overwrite to start the sweep again");
+                                 "' is there: the folder holds an unfinished sweep. Resume it to run only the "
+                                 "trials it lacks (nbv_benchmark --resume, run_benchmark(resume=True)), or start "
+                                 "the sweep again (--overwrite, overwrite=True)");
     if (exists)
         readExisting(fingerprint);
     fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
@@ -185,7 +197,7 @@ void TrialJournal::readExisting(const std::string &fingerprint)
                 if (json != headerJson(fingerprint))
                     throw std::runtime_error(
                         "it is the journal of another sweep (other maps, planners, trials, seeds or settings); "
-                        "give the options it was started with, or --overwrite to start again");
+                        "give the options it was started with, or start again (--overwrite, overwrite=True)");
                 continue;
             }
             entries_.push_back(Entry{json.at("map").get<std::size_t>(), json.at("planner").get<std::string>(),
@@ -200,7 +212,7 @@ void TrialJournal::readExisting(const std::string &fingerprint)
     if (number == 0)
         throw std::runtime_error("sweep journal '" + path_ +
                                  "' is empty or cut before its first line: remove it, "
-                                 "or give --overwrite");
+                                 "or start again (--overwrite, overwrite=True)");
     if (complete < text.size() && ::truncate(path_.c_str(), static_cast<off_t>(complete)) != 0)
         throw std::runtime_error(systemError("cannot drop the cut last line", path_));
 }

@@ -131,7 +131,7 @@ std::vector<std::map<std::string, std::string>> checkPlanners(const SweepOptions
     for (const auto &[planner, parameters] : options.parameters)
         if (std::find(options.planners.begin(), options.planners.end(), planner) == options.planners.end())
             throw std::invalid_argument("parameters are given for planner '" + planner +
-                                        "' (--param), which is not among the sweep's planners (--planners)");
+                                        "', which is not among the sweep's planners");
     std::vector<std::map<std::string, std::string>> parameter_values;
     for (const std::string &planner : options.planners)
         parameter_values.push_back(

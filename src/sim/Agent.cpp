@@ -55,6 +55,7 @@ Agent::Agent(const EpisodeConfig &config, const Pose2 &start, GoalPlanner &plann
   , map_(map)
   , laser_(laserInEffect(config), seed)
   , robot_(config.robot, start)
+  , localization_(config.localization, config.odometry_noise, start, seed)
   , motion_noise_(motionNoiseInEffect(config))
   , slip_rng_(seed * 2654435761u + 40503u)  // a stream apart from the laser's
   , navigator_(map, config.robot, config.navigation)
@@ -66,7 +67,7 @@ void Agent::observe()
 {
     // Its wall time never passes on the simulated clock: on a robot it runs beside the controller.
     const auto start = Clock::now();
-    planner_.observe(map_, robot_.pose());
+    planner_.observe(map_, pose());
     record_.computation_s += secondsSince(start);
 }
 
@@ -107,7 +108,7 @@ std::optional<EpisodeEnd> Agent::giveUp(const std::string &message, std::optiona
     give_up_places_.push_back(pose().position());
     if (!way_back)
         way_back = wayBackToAFrontier();
-    if (way_back && navigator_.retrace(*way_back, robot_.pose(), time_s) == NavigationStatus::Driving)
+    if (way_back && navigator_.retrace(*way_back, pose(), time_s) == NavigationStatus::Driving)
     {
         ++record_.retraces;
         retracing_ = true;
@@ -123,6 +124,16 @@ void Agent::dropGoal()
     needs_goal_ = true;
     retracing_ = false;
     recovery_until_s_ = -1.0;
+}
+
+void Agent::recordPose()
+{
+    record_.trajectory.push_back(pose());
+    const double error_m = (pose().position() - truePose().position()).norm();
+    record_.pose_error_square_sum_m2 += error_m * error_m;
+    record_.pose_error_max_m = std::max(record_.pose_error_max_m, error_m);
+    record_.pose_error_last_m = error_m;
+    ++record_.pose_error_samples;
 }
 
 bool Agent::wantsDecision(double time_s) const
@@ -141,7 +152,7 @@ std::optional<EpisodeEnd> Agent::decide(double &time_s)
     const bool reason_lost =
         driving && !record_.goals.empty() && planner_.goalLostItsReason(map_, record_.goals.back());
     const auto start = Clock::now();
-    const GoalDecision decision = planner_.nextGoal(map_, robot_.pose());
+    const GoalDecision decision = planner_.nextGoal(map_, pose());
     const double planning_s = secondsSince(start);
     record_.computation_s += planning_s;
     ++record_.decisions;
@@ -185,7 +196,7 @@ std::optional<EpisodeEnd> Agent::actAtRest(const GoalDecision &decision, double 
     }
     record_.goals.push_back(decision.goal_m);
     retracing_ = false;
-    if ((decision.goal_m - robot_.pose().position()).norm() <= config_.navigation.goal_tolerance_m)
+    if ((decision.goal_m - pose().position()).norm() <= config_.navigation.goal_tolerance_m)
     {
         if (++goals_underfoot_in_a_row_ >= config_.max_goals_underfoot)
             return EpisodeEnd{EpisodeOutcome::PlannerGaveUp, "its last " + std::to_string(goals_underfoot_in_a_row_) +
@@ -195,7 +206,7 @@ std::optional<EpisodeEnd> Agent::actAtRest(const GoalDecision &decision, double 
         return std::nullopt;
     }
     goals_underfoot_in_a_row_ = 0;
-    if (navigator_.setGoal(decision.goal_m, robot_.pose(), time_s) == NavigationStatus::Unreachable)
+    if (navigator_.setGoal(decision.goal_m, pose(), time_s) == NavigationStatus::Unreachable)
         startRecovery(decision.goal_m, time_s);
     else
         needs_goal_ = false;
@@ -212,26 +223,26 @@ void Agent::actOnTheMove(const GoalDecision &decision, bool reason_lost, double 
     const Position current = record_.goals.back();
     const double tolerance_m = config_.navigation.goal_tolerance_m;
     if ((decision.goal_m - current).norm() <= tolerance_m ||
-        (decision.goal_m - robot_.pose().position()).norm() <= tolerance_m)
+        (decision.goal_m - pose().position()).norm() <= tolerance_m)
         return;  // the same goal, or one the robot stands at: driving on loses nothing
     // Asked by the period only, the planner's new goal must be clearly nearer, by A*'s path, than the one the robot
     // drives to: otherwise a planner whose best goal changes as the robot moves (a revenue that falls with
     // distance, a new random tree) swings it between two goals and it reaches neither.
-    const Position robot = robot_.pose().position();
+    const Position robot = pose().position();
     if (!reason_lost)
     {
         const std::optional<double> new_path_m = navigator_.pathLengthTo(decision.goal_m, robot);
         if (!new_path_m || *new_path_m + kSwitchMargin_m > navigator_.pathLengthLeft(robot))
             return;
     }
-    if (navigator_.setGoal(decision.goal_m, robot_.pose(), time_s) == NavigationStatus::Driving)
+    if (navigator_.setGoal(decision.goal_m, pose(), time_s) == NavigationStatus::Driving)
     {
         record_.goals.push_back(decision.goal_m);
         return;
     }
     ++record_.failed_goals;
     planner_.onGoalFailed(decision.goal_m);
-    if (navigator_.setGoal(current, robot_.pose(), time_s) == NavigationStatus::Unreachable)
+    if (navigator_.setGoal(current, pose(), time_s) == NavigationStatus::Unreachable)
         startRecovery(current, time_s);
 }
 
@@ -241,7 +252,7 @@ Twist Agent::command(double time_s)
         return {0.0, config_.robot.max_angular_speed_radps};
     if (needs_goal_)
         return {};
-    const Twist twist = navigator_.computeCommand(robot_.pose(), robot_.twist(), time_s, config_.control_period_s);
+    const Twist twist = navigator_.computeCommand(pose(), robot_.twist(), time_s, config_.control_period_s);
     const NavigationStatus status = navigator_.status();
     if (status == NavigationStatus::Reached)
         needs_goal_ = true;
@@ -272,7 +283,9 @@ std::optional<EpisodeEnd> Agent::drive(const Twist &twist, const World &world, d
     const Slip slip = drawSlip();
     for (int i = 0; i < substeps; ++i)
     {
+        const Pose2 before = robot_.pose();
         record_.path_length_m += robot_.step(twist, dt, slip);
+        localization_.onMotion(before, robot_.pose());
         if (world.diskCollides(robot_.pose().position(), config_.robot.radius_m))
         {
             std::ostringstream message;

@@ -137,7 +137,9 @@ struct Episode::Loop
     {
         for (Agent &scanning : agents)
         {
-            const std::vector<Index> &changed = map.insertScan(scanning.pose(), scanning.scan(world));
+            const LaserScan scan = scanning.scan(world);
+            scanning.localize(map, scan);
+            const std::vector<Index> &changed = map.insertScan(scanning.pose(), scan);
             for (Agent &agent : agents)
                 agent.onMapUpdate(changed);
             explored.update(map, changed);
@@ -179,6 +181,35 @@ struct Episode::Loop
         return std::nullopt;
     }
 
+    /// The map's cells against the ground truth at their centres (MapAccuracy).
+    MapAccuracy mapAccuracy() const
+    {
+        std::size_t occupied = 0, occupied_on_wall = 0, free = 0, free_on_ground = 0;
+        std::size_t walls_seen = 0, walls_known = 0, ground_seen = 0, ground_known = 0;
+        const GridGeometry &grid = map.geometry();
+        for (std::size_t linear = 0; linear < grid.cellCount(); ++linear)
+        {
+            const Index cell = grid.indexOfLinear(linear);
+            const bool wall = world.isWallAt(grid.centerOf(cell));
+            const CellState state = map.stateOfLinear(linear);
+            occupied += state == CellState::Occupied;
+            occupied_on_wall += state == CellState::Occupied && wall;
+            free += state == CellState::Free;
+            free_on_ground += state == CellState::Free && !wall;
+            if (!observable.isObservable(cell))
+                continue;
+            (wall ? walls_seen : ground_seen) += 1;
+            if (wall)
+                walls_known += state == CellState::Occupied;
+            else
+                ground_known += state == CellState::Free;
+        }
+        const auto share = [](std::size_t part, std::size_t whole)
+        { return whole == 0 ? 0.0 : static_cast<double>(part) / static_cast<double>(whole); };
+        return MapAccuracy{share(occupied_on_wall, occupied), share(walls_known, walls_seen),
+                           share(free_on_ground, free), share(ground_known, ground_seen)};
+    }
+
     /// The team's totals and the robot's record, at the end.
     void finish()
     {
@@ -193,7 +224,12 @@ struct Episode::Loop
         result.coverage = result.explored_area_m2 / result.observable_area_m2;
         result.path_length_m = pathLength();
         result.computation_s = computation();
+        result.map_accuracy = mapAccuracy();
         AgentRecord robot = agents.front().takeRecord();
+        if (robot.pose_error_samples > 0)
+            result.pose_error = PoseErrorSummary{
+                std::sqrt(robot.pose_error_square_sum_m2 / static_cast<double>(robot.pose_error_samples)),
+                robot.pose_error_max_m, robot.pose_error_last_m};
         result.decisions = robot.decisions;
         result.failed_goals = robot.failed_goals;
         result.retraces = robot.retraces;
@@ -316,7 +352,8 @@ bool Episode::advance(double until_s, const std::function<bool()> &stop_before_d
     begin(progress);
     Loop &loop = *loop_;
     const auto wall_start = Clock::now();
-    while (!ended() && loop.time_s < until_s)
+    // The clock sums control periods in floating point: a period that would end within a hair of `until_s` ends it.
+    while (!ended() && loop.time_s < until_s - 1e-9)
     {
         if (stop_before_decision && loop.agents.front().wantsDecision(loop.time_s) && stop_before_decision())
             break;

@@ -63,6 +63,9 @@ TEST(EpisodeOutput, TheSummaryKeepsItsKeysInOrderAndNullsWhatWasNotReached)
                                               "exact",
                                               "replan_period_s",
                                               "sensing",
+                                              "localization",
+                                              "pose_error",
+                                              "map_accuracy",
                                               "thresholds"}));
     EXPECT_EQ(summary["message"], "said \"done\"\n");
     EXPECT_TRUE(summary["complete"].get<bool>());

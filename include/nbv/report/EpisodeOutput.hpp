@@ -24,6 +24,8 @@ struct EpisodeInfo
     std::vector<std::pair<std::string, double>> sensing;
     /// Decisions on the move at this period (EpisodeConfig::replan_period_s); 0: at the goal only.
     double replan_period_s{0.0};
+    /// The robot's localization (EpisodeConfig::localization).
+    LocalizationMode localization{LocalizationMode::Exact};
 };
 
 /// `coverage.csv`: one row per recorded sample (simulated time, explored m^2, coverage, path length, computation).

@@ -24,6 +24,8 @@ struct EpisodeOverrides
     bool exact{false};
     /// Decisions on the move at this period (EpisodeConfig::replan_period_s); 0 asks at the goal only.
     double replan_period_s{0.0};
+    /// Where the robot believes it is (EpisodeConfig::localization).
+    LocalizationMode localization{LocalizationMode::Exact};
 };
 
 /// The start pose: the override, else the map's `start_pose`, else one drawn from the seed
@@ -72,6 +74,7 @@ struct MapEpisodeSettings
     MapSetting<CoverageThresholds> thresholds;  ///< the coverage levels whose metrics are recorded
     bool exact{false};                          ///< exact sensing and motion (the command line's)
     double replan_period_s{0.0};                ///< decisions on the move (the command line's); 0: at the goal
+    LocalizationMode localization{LocalizationMode::Exact};  ///< the robot's localization (the command line's)
 
     /// The settings in the form episodeConfigFor takes.
     EpisodeOverrides asOverrides() const;

@@ -10,6 +10,7 @@
 #include "nbv/navigation/Navigator.hpp"
 #include "nbv/sim/EpisodeConfig.hpp"
 #include "nbv/sim/LaserScanner.hpp"
+#include "nbv/sim/Localization.hpp"
 #include "nbv/sim/Robot.hpp"
 #include "nbv/sim/World.hpp"
 
@@ -25,8 +26,16 @@ struct AgentRecord
     int failed_goals{0};  ///< goals navigation gave up on
     /// Times the robot drove back along its own trail to where its planner could reach a frontier again.
     int retraces{0};
-    std::vector<Pose2> trajectory;  ///< the pose every control period, the start first
-    std::vector<Position> goals;    ///< every goal its planner chose, in order
+    /// The pose every control period, the start first: the believed pose (EpisodeConfig::localization), in which
+    /// the map is built.
+    std::vector<Pose2> trajectory;
+    std::vector<Position> goals;  ///< every goal its planner chose, in order
+    /// The distance between the believed and the true position, every control period: its sum of squares, its
+    /// largest, its last, and how many there were.
+    double pose_error_square_sum_m2{0.0};
+    double pose_error_max_m{0.0};       ///< (see pose_error_square_sum_m2)
+    double pose_error_last_m{0.0};      ///< (see pose_error_square_sum_m2)
+    std::size_t pose_error_samples{0};  ///< (see pose_error_square_sum_m2)
 };
 
 /// How and why an episode ends, when one of its agents ends it.
@@ -52,8 +61,10 @@ public:
     Agent(const EpisodeConfig &config, const Pose2 &start, GoalPlanner &planner, const OccupancyMap &map,
           unsigned seed);
 
-    /// The robot's pose now.
-    const Pose2 &pose() const { return robot_.pose(); }
+    /// Where the robot believes it is (EpisodeConfig::localization): where it maps, plans and navigates from.
+    const Pose2 &pose() const { return localization_.pose(); }
+    /// Where it is: where it scans and touches walls.
+    const Pose2 &truePose() const { return robot_.pose(); }
     /// What the robot did so far.
     const AgentRecord &record() const { return record_; }
     /// Hands the record over at the end of the episode.
@@ -76,11 +87,13 @@ public:
     std::optional<EpisodeEnd> drive(const Twist &twist, const World &world, double time_s);
     /// Forgets the goal (and a turn on the spot): the robot stops and asks its planner at the next period.
     void dropGoal();
-    /// Appends the pose to the trajectory (once per control period).
-    void recordPose() { record_.trajectory.push_back(robot_.pose()); }
+    /// Appends the believed pose to the trajectory and its error to the record (once per control period).
+    void recordPose();
 
-    /// A scan of `world` from the robot's pose.
+    /// A scan of `world` from the robot's true pose.
     LaserScan scan(const World &world) { return laser_.scan(world, robot_.pose()); }
+    /// Lets the localization correct the believed pose with `scan`, before it is integrated into `map`.
+    void localize(const OccupancyMap &map, const LaserScan &scan) { localization_.onScan(map, scan); }
     /// Tells navigation which cells of the map changed (by any robot's scan, or an initial map before the first).
     void onMapUpdate(const std::vector<Index> &changed_cells) { navigator_.onMapUpdate(changed_cells, pose()); }
 
@@ -112,6 +125,7 @@ private:
     const OccupancyMap &map_;
     LaserScanner laser_;
     DiffDriveRobot robot_;
+    Localization localization_;
     MotionNoise motion_noise_;
     std::mt19937 slip_rng_;
     Navigator navigator_;

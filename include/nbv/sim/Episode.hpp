@@ -37,6 +37,26 @@ struct CoverageSample
     double computation_s{0.0};  ///< planner wall time so far (s)
 };
 
+/// How far the believed pose was from the true one over an episode (EpisodeConfig::localization): the absolute
+/// trajectory error, every control period, in the map's frame (both start at the start: no alignment).
+struct PoseErrorSummary
+{
+    double rmse_m{0.0};   ///< root mean square of the position error (m)
+    double max_m{0.0};    ///< its largest (m)
+    double final_m{0.0};  ///< at the end (m)
+};
+
+/// How well the robot's map matches the ground truth, cell by cell of the map: of its occupied cells the share that
+/// lie on a wall (precision) and of the walls it could see the share it holds as occupied (recall), and the same for
+/// free cells. "Could see": the episode's observable cells (ObservableArea).
+struct MapAccuracy
+{
+    double occupied_precision{0.0};  ///< known occupied cells on a wall, over known occupied cells
+    double occupied_recall{0.0};     ///< observable wall cells known occupied, over observable wall cells
+    double free_precision{0.0};      ///< known free cells on free ground, over known free cells
+    double free_recall{0.0};         ///< observable free cells known free, over observable free cells
+};
+
 /// Everything an episode measured.
 struct EpisodeResult
 {
@@ -56,8 +76,11 @@ struct EpisodeResult
     int retraces{0};                           ///< drives back along the trail (Agent)
     std::vector<ThresholdResult> thresholds;   ///< the metrics at each coverage threshold
     std::vector<CoverageSample> coverage_log;  ///< one sample per record period
-    std::vector<Pose2> trajectory;             ///< the robot's pose every control period, the start first
-    std::vector<Position> goals;               ///< every goal the planner chose, in order
+    /// The robot's believed pose every control period, the start first (the true one with exact localization).
+    std::vector<Pose2> trajectory;
+    std::vector<Position> goals;  ///< every goal the planner chose, in order
+    PoseErrorSummary pose_error;  ///< the believed pose against the true one (all 0 with exact localization)
+    MapAccuracy map_accuracy;     ///< the final map against the ground truth
 };
 
 /// The footprint of the episode's robot on its map, which gives every clearance: navigation's, the radius with

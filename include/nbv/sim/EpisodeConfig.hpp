@@ -9,6 +9,7 @@
 #include "nbv/navigation/Navigator.hpp"
 #include "nbv/sim/CoverageThresholds.hpp"
 #include "nbv/sim/LaserScanner.hpp"
+#include "nbv/sim/Localization.hpp"
 #include "nbv/sim/Robot.hpp"
 
 namespace nbv
@@ -70,6 +71,12 @@ struct EpisodeConfig
     /// Standard deviation of the start heading's offset from a given one (rad; 0.05 is about 3 degrees).
     double start_jitter_yaw_rad{0.05};
     NavigatorConfig navigation;  ///< A*, DWA and how they are tied together
+    /// Where the robot believes it is, and so where its map is built and from where it plans and navigates: the true
+    /// pose (the default), its wheel odometry, or the odometry corrected by scan matching. The world checks
+    /// collisions at the true pose; EpisodeResult::pose_error and map_accuracy say what the belief cost.
+    LocalizationMode localization{LocalizationMode::Exact};
+    /// The odometry's errors, for LocalizationMode::Odometry and ScanMatching.
+    OdometryNoise odometry_noise;
 };
 
 /// The laser an episode with `config` simulates: config.laser, without its errors when config.exact.
