@@ -279,9 +279,10 @@ std::optional<std::string> prepareSweepOutput(const std::string &out_dir, SweepO
         return std::nullopt;
     if (options.resume)
         return earlier_logs.front();
-    throw std::runtime_error("'" + out_dir + "' holds the logs of an earlier sweep (" + earlier_logs.front() +
-                             "): replace them (nbv_benchmark --overwrite, run_benchmark(overwrite=True)), or write to another "
-                             "folder");
+    throw std::runtime_error(
+        "'" + out_dir + "' holds the logs of an earlier sweep (" + earlier_logs.front() +
+        "): replace them (nbv_benchmark --overwrite, run_benchmark(overwrite=True)), or write to another "
+        "folder");
 }
 
 std::string logPath(const std::string &out_dir, const SweepOptions &options, const std::string &experiment_name)
