@@ -217,7 +217,17 @@ void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const Epis
               "and at once when the goal's frontier has been seen; 0 asks only at the goal, the paper's loop");
     app.add_option_function<std::string>(
            "--localization",
-           [&episode](const std::string &text) { episode.localization = nbv::localizationModeNamed(text); },
+           [&episode](const std::string &text)
+           {
+               try
+               {
+                   episode.localization = nbv::localizationModeNamed(text);
+               }
+               catch (const std::invalid_argument &error)
+               {
+                   throw std::invalid_argument(std::string("--localization: ") + error.what());
+               }
+           },
            "where the robot believes it is, and so builds its map and navigates from: exact (its true pose), "
            "odometry (wheel odometry whose error grows with the distance driven) or scan-matching (the odometry "
            "corrected by matching each scan to the map); collisions are with the true pose")

@@ -194,6 +194,9 @@ nbv_add_run_test(nbv_explore.equals_form 0 "seed 3, start .* after 5 s simulated
                  $<TARGET_FILE:nbv_explore> --seed=3 --time-limit=5 --quiet --out=${NBV_TEST_OUT}/equals_form)
 nbv_add_run_test(nbv_explore.rejects_unknown_option 1 "unknown option '--no-such-option' \\(see --help\\)"
                  $<TARGET_FILE:nbv_explore> --no-such-option=1)
+nbv_add_run_test(nbv_explore.rejects_unknown_localization 1
+                 "--localization: localization must be one of exact, odometry, scan-matching. got 'gps'"
+                 $<TARGET_FILE:nbv_explore> --localization gps)
 # SIGTERM stops a sweep: it writes the logs of the trials that finished, marked stopped_early, and exits 143.
 nbv_add_run_test(nbv_benchmark.stops_on_sigterm_with_its_logs 0 "exit=143 loaded"
                  sh ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/stops_on_sigterm.sh $<TARGET_FILE:nbv_benchmark>

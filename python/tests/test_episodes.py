@@ -139,3 +139,17 @@ def test_run_benchmark_keeps_a_finished_sweeps_logs_unless_told(tmp_path, maze_w
         nbv_explore.run_benchmark(resume=True, **arguments)
     again = nbv_explore.run_benchmark(overwrite=True, **arguments)
     assert again["runs"][0]["explored area"] == first["runs"][0]["explored area"]
+
+
+def test_localization_error_costs_map_accuracy(maze_world):
+    exact = nbv_explore.run_episode(maze_world, planner="nearest_frontier", seed=1, time_limit=120)
+    drifting = nbv_explore.run_episode(maze_world, planner="nearest_frontier", seed=1, time_limit=120,
+                                       localization="odometry")
+    assert exact["localization"] == "exact" and drifting["localization"] == "odometry"
+    assert exact["pose_error"] == {"rmse_m": 0.0, "max_m": 0.0, "final_m": 0.0}
+    assert drifting["pose_error"]["max_m"] >= drifting["pose_error"]["rmse_m"] > 0.0
+    accuracy = exact["map_accuracy"]
+    assert set(accuracy) == {"occupied_precision", "occupied_recall", "free_precision", "free_recall"}
+    assert 0.0 < accuracy["occupied_precision"] <= 1.0 and accuracy["free_precision"] > 0.95
+    with pytest.raises(ValueError, match="localization"):
+        nbv_explore.run_episode(maze_world, localization="gps")
