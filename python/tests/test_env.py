@@ -133,6 +133,8 @@ def test_bad_actions_and_calls_are_refused(rooms_world):
         nbv_explore.ExplorationEnv(rooms_world, max_step_time=0.0)
     with pytest.raises(ValueError, match="dijkstra"):
         nbv_explore.ExplorationEnv(rooms_world, planner="dijkstra")
+    with pytest.raises(ValueError, match="world_from_array"):
+        nbv_explore.ExplorationEnv(rooms_world.occupancy)
 
 
 def test_a_planner_can_choose_the_goals(rooms_world):
@@ -197,3 +199,33 @@ def test_reset_refuses_an_unknown_option(rooms_world):
         env.reset(seed=1, options={"strt": (1.0, 1.0, 0.0)})
     _, info = env.reset(seed=1, options={"start": (1.5, 1.2, 0.0)})
     assert np.hypot(info["pose"][0] - 1.5, info["pose"][1] - 1.2) < 0.2
+
+
+def test_the_spaces_sample_what_they_contain(rooms_world):
+    env = nbv_explore.ExplorationEnv(rooms_world)
+    env.observation_space.seed(3)
+    sample = env.observation_space.sample()
+    assert np.all(np.isfinite(sample["pose"])) and sample["map"].shape == env.observation_space["map"].shape
+    assert env.observation_space.contains(sample)
+    assert env.action_space.contains(env.action_space.sample())
+
+
+def test_a_bad_action_in_the_vector_form_moves_no_environment(rooms_world):
+    envs = nbv_explore.VectorExplorationEnv([nbv_explore.ExplorationEnv(rooms_world) for _ in range(2)], threads=2)
+    envs.reset(seed=1)
+    with pytest.raises(ValueError, match="action"):
+        envs.step([(5.0, 1.7), (np.nan, 1.0)])
+    assert [env._sim.status()["time_s"] for env in envs.envs] == [0.0, 0.0]
+    envs.close()
+
+
+def test_without_a_render_mode_render_gives_none_and_an_ended_episode_takes_no_step(rooms_world):
+    env = nbv_explore.ExplorationEnv(rooms_world)
+    env.reset(seed=4)
+    assert env.render() is None
+    _, _, terminated, _, _ = run(env, 4, 200)
+    assert terminated
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step((1.0, 1.0))
+    with pytest.raises(ValueError, match="seed"):
+        env.reset(seed=-1)
