@@ -14,7 +14,9 @@ Writes to OUT_DIR:
                    run's ratio to the reference from its own start). The reference is an upper bound on the
                    optimum, not the optimum. nbv_benchmark logs it per run; for a log from before it did, give
                    --reference-tool (build/bin/nbv_reference_route) and it is computed for each run's start (maps
-                   that no longer lie where the log says are looked for by name in --maps-dir, default maps/)
+                   that no longer lie where the log says are looked for by name in --maps-dir, default maps/); and,
+                   for logs that carry them, per map and method the pose error of the robot's localization and the
+                   final map's precision and recall against the ground truth
   fig4_<map>.png   time, distance and computation to 70 % coverage per method (mean, std error bars)
   coverage_<map>.png  explored area over simulated time per method (mean, with a +- std band)
   montage_<map>.png   each method's final map for one seed, side by side (with --explore: runs nbv_explore)
@@ -57,7 +59,7 @@ def fmt(stats, unit):
     if stats is None:
         return "NaN"
     interval = "" if stats[2] is None else f" [{stats[2][0]:.2f}, {stats[2][1]:.2f}]"
-    return f"{stats[0]:.2f} +- {stats[1]:.2f} {unit}{interval}"
+    return f"{stats[0]:.2f} +- {stats[1]:.2f}{' ' + unit if unit else ''}{interval}"
 
 
 def experiments(cursor):
@@ -363,6 +365,39 @@ def outcomes(cursor, all_experiments, references, coverage=0.9):
     return "\n".join(lines) + "\n"
 
 
+LOCALIZATION_COLUMNS = [("pose_error_rmse", "pose error RMSE", "m"), ("pose_error_max", "largest pose error", "m"),
+                        ("occupied_precision", "occupied precision", ""), ("occupied_recall", "occupied recall", ""),
+                        ("free_precision", "free precision", ""), ("free_recall", "free recall", "")]
+
+
+def localization(cursor, all_experiments):
+    """One row per map and planner: where the robot believed it was against where it was (the pose error) and its
+    final map against the ground truth, from logs that carry them (nbv_benchmark 0.5 and later); "" without."""
+    run_columns = {row[1] for row in cursor.execute("PRAGMA table_info(runs)")}
+    if not all(column in run_columns for column, _, _ in LOCALIZATION_COLUMNS):
+        return ""
+    experiment_columns = {row[1] for row in cursor.execute("PRAGMA table_info(experiments)")}
+    mode_column = "localization" if "localization" in experiment_columns else "'exact'"
+    lines = ["## Localization and the map", "",
+             "The pose error is the distance between where the robot believed it was and where it was, every control "
+             "period (`--localization`; 0 with exact localization). A map's precision is the share of its occupied "
+             "(free) cells that lie on a wall (on free ground), its recall the share of the observable walls (free "
+             "ground) it holds as such.", "",
+             "| map | localization | method | " + " | ".join(title for _, title, _ in LOCALIZATION_COLUMNS) + " |",
+             "|---|---|---|" + "---|" * len(LOCALIZATION_COLUMNS)]
+    for experiment in all_experiments:
+        mode = cursor.execute(f"SELECT {mode_column} FROM experiments WHERE id = ?", (experiment["id"],)).fetchone()[0]
+        for planner in planners(cursor, experiment["id"]):
+            rows = cursor.execute(
+                "SELECT " + ", ".join(column for column, _, _ in LOCALIZATION_COLUMNS) + " FROM runs JOIN "
+                "plannerConfigs ON runs.plannerid = plannerConfigs.id WHERE experimentid = ? AND "
+                "plannerConfigs.name = ?", (experiment["id"], planner)).fetchall()
+            cells = [fmt(mean_std([row[i] for row in rows if row[i] is not None]), unit)
+                     for i, (_, _, unit) in enumerate(LOCALIZATION_COLUMNS)]
+            lines.append(f"| {experiment['name']} | {mode} | {planner} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("database")
@@ -390,6 +425,8 @@ def main():
     with open(os.path.join(arguments.out, "table2.md"), "w") as out:
         out.write("## Table II, reproduced, one section per map\n\n" + NOTATION + "\n".join(tables))
         out.write("\n" + summary(cursor, all_experiments, references))
+        section = localization(cursor, all_experiments)
+        out.write("\n" + section if section else "")
     with open(os.path.join(arguments.out, "outcomes.md"), "w") as out:
         out.write(outcomes(cursor, all_experiments, references))
     print(f"report written to {arguments.out}")

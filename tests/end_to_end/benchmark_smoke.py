@@ -62,6 +62,8 @@ whole = runs(c)
 subprocess.run(["/usr/bin/python3", report, out + "/j2.db", out + "/report"], check=True, stdout=subprocess.DEVNULL)
 report_text = open(out + "/report/table2.md").read()
 table, summary = report_text.split("## Across maps")
+summary, localization = summary.split("## Localization and the map")
+assert "occupied precision" in localization and localization.count("| maze_20x20 | exact |") == 2, localization
 assert table.count("| overshoot_rrt |") == 3 and table.count("| nearest_frontier |") == 3, table
 assert summary.count("| maze_20x20 |") == 2, summary
 assert "time / reference" in summary and "Reference route" in table, report_text
