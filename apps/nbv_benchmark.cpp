@@ -211,7 +211,7 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
     nbv_apps::requireWritableDirectory("--out", options.out_dir);
     // One lock per shard: the shards of one sweep write their own logs into one folder, side by side.
     const std::string shard = nbv::shardSuffix(options);
-    const nbv::OutputLock lock(options.out_dir + "/.nbv_benchmark" + shard + ".lock",
+    const nbv::OutputLock lock(nbv::sweepLockPath(options.out_dir, options),
                                (shard.empty() ? std::string("the benchmark logs") : "the logs of " + shard.substr(1)) +
                                    " in '" + options.out_dir + "'");
     nbv_apps::BenchmarkOptions sweep_options = options;

@@ -157,7 +157,7 @@ py::dict runBenchmark(const py::object &maps, const std::optional<std::vector<st
         std::filesystem::create_directories(*out, error);
         if (error)
             throw std::runtime_error("run_benchmark: cannot create out '" + *out + "': " + error.message());
-        lock = std::make_unique<nbv::OutputLock>(*out + "/.nbv_benchmark" + nbv::shardSuffix(options) + ".lock",
+        lock = std::make_unique<nbv::OutputLock>(nbv::sweepLockPath(*out, options),
                                                  "the benchmark logs in '" + *out + "'");
         if (const std::optional<std::string> finished = nbv::prepareSweepOutput(*out, options, overwrite))
             throw std::runtime_error("run_benchmark: nothing to resume: '" + *out +

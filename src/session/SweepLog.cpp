@@ -217,7 +217,7 @@ LogExperiment experimentFor(const SweepOptions &options, const std::vector<Sweep
         failed += trial.map == map && !trial.error.empty() ? 1 : 0;
     }
     LogExperiment experiment;
-    experiment.name = std::filesystem::path(maps[map].path).stem().string();
+    experiment.name = experimentNameOf(maps[map].path);
     experiment.properties = experimentProperties(options, maps[map]);
     // A stopped sweep's log holds the trials that finished: a reader must be able to tell it from a whole one.
     experiment.properties.push_back({{"stopped_early", "BOOLEAN"}, sweep.stopped ? "1" : "0"});
@@ -260,7 +260,7 @@ std::vector<std::string> existingLogs(const std::string &out_dir, const SweepOpt
     std::vector<std::string> logs;
     for (const std::string &map : options.maps)
     {
-        const std::string path = logPath(out_dir, options, std::filesystem::path(map).stem().string());
+        const std::string path = logPath(out_dir, options, experimentNameOf(map));
         std::error_code error;
         if (std::filesystem::exists(path, error) && std::find(logs.begin(), logs.end(), path) == logs.end())
             logs.push_back(path);
@@ -283,6 +283,16 @@ std::optional<std::string> prepareSweepOutput(const std::string &out_dir, SweepO
         "'" + out_dir + "' holds the logs of an earlier sweep (" + earlier_logs.front() +
         "): replace them (nbv_benchmark --overwrite, run_benchmark(overwrite=True)), or write to another "
         "folder");
+}
+
+std::string experimentNameOf(const std::string &map_path)
+{
+    return std::filesystem::path(map_path).stem().string();
+}
+
+std::string sweepLockPath(const std::string &out_dir, const SweepOptions &options)
+{
+    return out_dir + "/.nbv_benchmark" + shardSuffix(options) + ".lock";
 }
 
 std::string logPath(const std::string &out_dir, const SweepOptions &options, const std::string &experiment_name)

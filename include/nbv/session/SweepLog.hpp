@@ -23,6 +23,12 @@ LogExperiment experimentFor(const SweepOptions &options, const std::vector<Sweep
 
 /// ".shardK-of-N" for a shard of a sweep, "" for a whole sweep: what a shard's output names carry.
 std::string shardSuffix(const SweepOptions &options);
+/// A map's experiment name in the logs: its file's name without folder and extension (`maps/maze_20x20.yaml` ->
+/// `maze_20x20`).
+std::string experimentNameOf(const std::string &map_path);
+/// OUT/.nbv_benchmark.lock, or OUT/.nbv_benchmark.shardK-of-N.lock for a shard: the lock a sweep holds on its
+/// output folder (the shards of one sweep write side by side).
+std::string sweepLockPath(const std::string &out_dir, const SweepOptions &options);
 /// OUT/<map>.log, or OUT/<map>.shardK-of-N.log for a shard, in `out_dir`.
 std::string logPath(const std::string &out_dir, const SweepOptions &options, const std::string &experiment_name);
 
