@@ -17,6 +17,7 @@ add_library(nbv_ompl_plugins SHARED
     src/planners/ParameterRange.cpp
     src/planners/RhNbv.cpp
     src/planners/RrtFrontier.cpp
+    src/planners/TourNbv.cpp
     src/PlannerRegistry.cpp
     src/Plugin.cpp
 )

@@ -24,13 +24,14 @@ nbv_add_layer(common
     PUBLIC_DEPS Eigen3::Eigen)
 
 nbv_add_layer(map
-    SOURCES map/ClearanceMap.cpp map/FootprintChecker.cpp map/FootprintVerdicts.cpp map/GridAlignment.cpp map/MapsFromMemory.cpp
+    SOURCES map/ClearanceMap.cpp map/FootprintChecker.cpp map/MapChangeTracker.cpp map/FootprintVerdicts.cpp map/GridAlignment.cpp map/MapsFromMemory.cpp
             map/OccupancyMap.cpp map/OctreeFile.cpp map/OctreeSlice.cpp map/ScanMatcher.cpp map/SliceOctreeWriter.cpp
     PUBLIC_DEPS nbv_common octomap octomath fcl)
 target_include_directories(nbv_map SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 
 nbv_add_layer(exploration
-    SOURCES exploration/FrontierReachability.cpp exploration/FrontierSearch.cpp exploration/VisibilityGain.cpp
+    SOURCES exploration/FrontierClusters.cpp exploration/FrontierReachability.cpp exploration/FrontierSearch.cpp
+            exploration/TourOrder.cpp exploration/TravelLattice.cpp exploration/VisibilityGain.cpp
     PUBLIC_DEPS nbv_map)
 
 nbv_add_layer(navigation
@@ -39,7 +40,7 @@ nbv_add_layer(navigation
 
 nbv_add_layer(sim
     SOURCES sim/Agent.cpp sim/CoverageThresholds.cpp sim/Episode.cpp sim/ExplorationMetrics.cpp sim/LaserScanner.cpp
-            sim/LatticePaths.cpp sim/ReferenceRoute.cpp sim/RouteDriver.cpp sim/TourOrder.cpp sim/TrailBack.cpp
+            sim/LatticePaths.cpp sim/ReferenceRoute.cpp sim/RouteDriver.cpp sim/TrailBack.cpp
             sim/Localization.cpp sim/ViewpointCover.cpp
             sim/Robot.cpp sim/StartPose.cpp sim/World.cpp
     PUBLIC_DEPS nbv_exploration nbv_navigation)

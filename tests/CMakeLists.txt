@@ -72,7 +72,7 @@ nbv_add_run_test(nbv_reference_route.rejects_missing_map 1 "cannot load map '/no
 # Short episodes of every planner end normally (exit 0; 2 would be a collision).
 nbv_add_run_test(nbv_explore.short_episode 0 "overshoot_rrt on .* after 60 s simulated"
                  $<TARGET_FILE:nbv_explore> --time-limit 60 --quiet --out ${NBV_TEST_OUT}/short_episode)
-foreach(planner rh_nbv rrt_frontier nearest_frontier)
+foreach(planner rh_nbv rrt_frontier nearest_frontier tour_nbv)
     nbv_add_run_test(nbv_explore.short_episode.${planner} 0 "${planner} on .* simulated"
                      $<TARGET_FILE:nbv_explore> --planner ${planner} --time-limit 60 --quiet
                      --out ${NBV_TEST_OUT}/short_episode_${planner})

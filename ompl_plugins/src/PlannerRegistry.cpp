@@ -10,6 +10,7 @@
 #include "nbv_ompl/planners/OvershootRRT.hpp"
 #include "nbv_ompl/planners/RhNbv.hpp"
 #include "nbv_ompl/planners/RrtFrontier.hpp"
+#include "nbv_ompl/planners/TourNbv.hpp"
 
 namespace ob = ompl::base;
 
@@ -88,6 +89,9 @@ const std::vector<PlannerEntry> &plannerRegistry()
                            "detectors, mean-shift filter, revenue assigner"),
         entry<NearestFrontier>("nearest_frontier",
                                "classic frontier exploration (Yamauchi 1997, explore_lite): the cheapest frontier"),
+        entry<TourNbv>("tour_nbv",
+                       "a global tour over incrementally kept frontier clusters (after FUEL and TARE): the first "
+                       "cluster of the shortest tour"),
     };
     return registry;
 }

@@ -22,12 +22,12 @@ def half_known():
 
 def test_planners_lists_every_planner_with_its_parameters():
     planners = {planner["name"]: planner for planner in nbv_explore.planners()}
-    assert set(planners) == {"overshoot_rrt", "rh_nbv", "rrt_frontier", "nearest_frontier"}
+    assert set(planners) == {"overshoot_rrt", "rh_nbv", "rrt_frontier", "nearest_frontier", "tour_nbv"}
     parameters = {p["name"]: p for p in planners["overshoot_rrt"]["parameters"]}
     assert "range" in parameters and parameters["lattice_fallback"]["range"] == "0,1"
 
 
-@pytest.mark.parametrize("planner", ["overshoot_rrt", "rh_nbv", "rrt_frontier", "nearest_frontier"])
+@pytest.mark.parametrize("planner", ["overshoot_rrt", "rh_nbv", "rrt_frontier", "nearest_frontier", "tour_nbv"])
 def test_next_best_view_keeps_the_contract(half_known, planner):
     grid, resolution, walls = half_known
     answer = nbv_explore.next_best_view(grid, resolution, (0.0, 0.0), (1.0, 1.0, 0.0), planner=planner, seed=3,

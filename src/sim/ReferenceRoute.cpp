@@ -9,8 +9,8 @@
 
 #include "LatticePaths.hpp"
 #include "RouteDriver.hpp"
-#include "TourOrder.hpp"
 #include "ViewpointCover.hpp"
+#include "nbv/exploration/TourOrder.hpp"
 
 namespace nbv
 {

@@ -3,7 +3,8 @@ correct solution, the planners' own properties are columns of `runs`, and their 
 import sqlite3
 import sys
 
-OURS = ["geometric_overshoot_rrt", "geometric_rh_nbv", "geometric_rrt_frontier", "geometric_nearest_frontier"]
+OURS = ["geometric_overshoot_rrt", "geometric_rh_nbv", "geometric_rrt_frontier", "geometric_nearest_frontier",
+        "geometric_tour_nbv"]
 OMPL = ["geometric_RRT", "geometric_RRTConnect", "geometric_RRTstar"]
 
 db = sqlite3.connect(sys.argv[1])

@@ -327,7 +327,7 @@ TEST_P(PlannerConformance, AClearedPlannerAnswersAsAFreshOne)
 
 INSTANTIATE_TEST_SUITE_P(AllPlannersAndSpaces, PlannerConformance,
                          ::testing::Combine(::testing::Values("overshoot_rrt", "rh_nbv", "rrt_frontier",
-                                                              "nearest_frontier"),
+                                                              "nearest_frontier", "tour_nbv"),
                                             ::testing::Values(Host::RealVector2, Host::SE2, Host::Dubins,
                                                               Host::ReedsShepp, Host::SE2OwnChecker)),
                          [](const auto &info)

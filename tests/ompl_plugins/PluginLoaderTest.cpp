@@ -24,10 +24,11 @@ TEST(PluginLoader, ListsThePlannersThroughTheCEntryPoint)
     const nbv_ompl::PluginLoader loader(NBV_PLUGIN_PATH);
     const nbv_plugin &plugin = loader.plugin();
     EXPECT_EQ(plugin.abi_version, NBV_PLUGIN_ABI_VERSION);
-    ASSERT_EQ(plugin.planner_count, 4u);
+    ASSERT_EQ(plugin.planner_count, 5u);
     EXPECT_STREQ(plugin.planner_name(0), "overshoot_rrt");
     EXPECT_NE(std::string(plugin.planner_description(0)).find("overshoot"), std::string::npos);
-    EXPECT_EQ(plugin.planner_name(4), nullptr);
+    EXPECT_STREQ(plugin.planner_name(4), "tour_nbv");
+    EXPECT_EQ(plugin.planner_name(5), nullptr);
     const auto parameters = loader.factory().parameters("overshoot_rrt");
     const auto range = std::find_if(parameters.begin(), parameters.end(),
                                     [](const nbv_ompl::PlannerParameter &p) { return p.name == "range"; });

@@ -114,7 +114,7 @@ INSTANTIATE_TEST_SUITE_P(
     EveryPlannerOnEverySpace, StateSpaces,
     testing::Combine(testing::Values(ExplorationSpaceType::RealVector2, ExplorationSpaceType::SE2,
                                      ExplorationSpaceType::Dubins, ExplorationSpaceType::ReedsShepp),
-                     testing::Values("overshoot_rrt", "rh_nbv", "rrt_frontier", "nearest_frontier")),
+                     testing::Values("overshoot_rrt", "rh_nbv", "rrt_frontier", "nearest_frontier", "tour_nbv")),
     [](const testing::TestParamInfo<Case> &info)
     { return std::string(spaceName(std::get<0>(info.param))) + "_" + std::get<1>(info.param); });
 

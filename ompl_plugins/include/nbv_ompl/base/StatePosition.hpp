@@ -23,6 +23,8 @@ public:
     void set(ompl::base::State *state, const nbv::Position &position_m, double yaw_rad = 0.0) const;
     /// The heading of a state (rad); 0 in spaces without one.
     double yaw(const ompl::base::State *state) const;
+    /// True when the space's states have a heading.
+    bool hasYaw() const { return kind_ == Kind::SE2; }
 
 private:
     enum class Kind
