@@ -63,6 +63,21 @@ bool isOneOfTheChoices(const std::string &suggestion, const std::string &value)
     return suggestion == "0,1" && (value == "true" || value == "false");
 }
 
+/// Whether a numeric range suggestion is one of whole numbers: ParameterRange writes doubles with a decimal point
+/// ("0.:0.05:10.") and integers without one ("1:1:1000").
+bool isWholeNumberRange(const std::string &suggestion)
+{
+    return rangeOf(suggestion) && suggestion.find_first_of(".eE") == std::string::npos;
+}
+
+/// Whether `text` is a whole number as written ("12", not "1e2" or "2.5", which OMPL's conversion would cut to 1
+/// and 2 without a word).
+bool isWholeNumberText(const std::string &text)
+{
+    std::size_t digits = text.size() > 0 && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+    return digits < text.size() && text.find_first_not_of("0123456789", digits) == std::string::npos;
+}
+
 /// "[low, high]" for a message, or OMPL's suggestion as it is ("one of 0,1").
 std::string rangeText(const std::string &suggestion)
 {
@@ -90,8 +105,8 @@ const std::vector<PlannerEntry> &plannerRegistry()
         entry<NearestFrontier>("nearest_frontier",
                                "classic frontier exploration (Yamauchi 1997, explore_lite): the cheapest frontier"),
         entry<TourNbv>("tour_nbv",
-                       "a global tour over incrementally kept frontier clusters (after FUEL and TARE): the first "
-                       "cluster of the shortest tour"),
+                       "a tour over incrementally kept frontier clusters (after FUEL and TARE): the first cluster "
+                       "of the order that sees the most unknown area soonest"),
     };
     return registry;
 }
@@ -137,7 +152,8 @@ void applyParameters(ob::Planner &planner, const std::map<std::string, std::stri
         const std::optional<double> number = numberIn(value);
         // Refused here, OMPL would print a warning of its own before the error.
         bool accepted = !(range && number && (*number < range->first || *number > range->second)) &&
-                        isOneOfTheChoices(suggestion, value);
+                        isOneOfTheChoices(suggestion, value) &&
+                        (!isWholeNumberRange(suggestion) || isWholeNumberText(value));
         try
         {
             accepted = accepted && params.setParam(name, value);
@@ -147,8 +163,9 @@ void applyParameters(ob::Planner &planner, const std::map<std::string, std::stri
             accepted = false;  // OMPL's own conversions throw for text that is not a number
         }
         if (!accepted)
-            throw std::invalid_argument("invalid value '" + value + "' for parameter '" + name + "' of planner " +
-                                        planner.getName() + ": it must be " + rangeText(suggestion));
+            throw std::invalid_argument(
+                "invalid value '" + value + "' for parameter '" + name + "' of planner " + planner.getName() +
+                ": it must be " + (isWholeNumberRange(suggestion) ? "a whole number " : "") + rangeText(suggestion));
     }
 }
 

@@ -46,6 +46,11 @@ TEST(PlannerRegistry, NamesWhatIsWrong)
     }
     EXPECT_THROW(nbv_ompl::applyParameters(*planner, {{"range", "far"}}), std::invalid_argument);
     EXPECT_THROW(nbv_ompl::applyParameters(*planner, {{"cell_weighting", "entropy"}}), std::invalid_argument);
+    // A whole-number parameter takes whole numbers only: OMPL would read "1e3" as 1 and "2.5" as 2 without a word.
+    for (const char *cut : {"1e3", "2.5", "", "+"})
+        EXPECT_THROW(nbv_ompl::applyParameters(*planner, {{"max_iterations", cut}}), std::invalid_argument) << cut;
+    nbv_ompl::applyParameters(*planner, {{"max_iterations", "1000"}});
+    EXPECT_EQ(nbv_ompl::parameterValues(*planner).at("max_iterations"), "1000");
     nbv_ompl::applyParameters(*planner, {{"range", "2.5"}, {"cell_weighting", "unknown_peak"}});
     const auto values = nbv_ompl::parameterValues(*planner);
     EXPECT_EQ(std::stod(values.at("range")), 2.5);

@@ -25,7 +25,7 @@ namespace
 constexpr ParameterRange<double> kClusterSizeParam{"cluster_size", 0.2, 0.1, 20.0};
 constexpr ParameterRange<double> kMinClusterSizeParam{"min_cluster_size", 0.0, 0.05, 10.0};
 constexpr ParameterRange<double> kMinUnknownAreaParam{"min_unknown_area", 0.0, 0.1, 100.0};
-constexpr ParameterRange<double> kLatticeCellParam{"lattice_cell", 0.01, 0.05, 2.0};
+constexpr ParameterRange<double> kLatticeCellParam{"lattice_cell", 0.05, 0.05, 2.0};
 constexpr ParameterRange<double> kTurnCostParam{"turn_cost", 0.0, 0.05, 10.0};
 constexpr ParameterRange<unsigned int> kRestartsParam{"restarts", 0, 1, 1000};
 constexpr ParameterRange<double> kBlacklistRadiusParam{"blacklist_radius", 0.0, 0.1, 10.0};
