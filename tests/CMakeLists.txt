@@ -89,6 +89,10 @@ endforeach()
 nbv_add_run_test(nbv_explore.initial_map 0 "explored 2[0-9][0-9]\\.[0-9] of 40"
                  $<TARGET_FILE:nbv_explore> --initial-map ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.bt
                  --start 10.5,12.45,0 --time-limit 5 --quiet --out ${NBV_TEST_OUT}/initial_map)
+# An initial map of another cell size is refused with its file's name.
+nbv_add_run_test(nbv_explore.initial_map_of_another_cell_size 1 "initial map .*geb079.bt: initial_map has cells of 0.08"
+                 $<TARGET_FILE:nbv_explore> --initial-map ${PROJECT_SOURCE_DIR}/maps/geb079.bt --time-limit 5 --quiet
+                 --out ${NBV_TEST_OUT}/initial_map_other_size)
 # Relative thresholds are reached, not just printed.
 nbv_add_run_test(nbv_explore.relative_thresholds 0 "2 % \\([0-9.]+ m\\^2\\) reached at"
                  $<TARGET_FILE:nbv_explore> --time-limit 30 --thresholds 1%,2% --quiet --out ${NBV_TEST_OUT}/relative)

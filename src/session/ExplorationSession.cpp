@@ -33,7 +33,17 @@ ExplorationSession::ExplorationSession(const EpisodeSpec &spec, WorldFile world)
         config_.initial_map = std::make_shared<OccupancyMap>(OccupancyMap::load(spec.initial_map));
     planner_ = std::make_unique<OmplGoalPlanner>(OmplPlannerConfig{
         spec.planner, spec.parameters, config_.robot.radius_m, spec.planner_time_limit_s, spec.seed, config_.laser});
-    episode_ = std::make_unique<Episode>(world_.world, *planner_, config_);
+    try
+    {
+        episode_ = std::make_unique<Episode>(world_.world, *planner_, config_);
+    }
+    catch (const std::invalid_argument &error)
+    {
+        // The episode checks the initial map against its own cell size; only the session knows which file it was.
+        if (spec.initial_map.empty() || std::string(error.what()).rfind("initial_map", 0) != 0)
+            throw;
+        throw std::invalid_argument("initial map " + spec.initial_map + ": " + error.what());
+    }
 }
 
 ExplorationSession::~ExplorationSession() = default;
