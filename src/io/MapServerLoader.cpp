@@ -1,6 +1,9 @@
 #include "nbv/io/MapServerLoader.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <iostream>
 #include <stdexcept>
 
 #include "GreyImage.hpp"
@@ -12,6 +15,22 @@ namespace nbv
 namespace
 {
 using loader::fail;
+
+/// The keys ROS map_server and Nav2's map_io read from a map's YAML.
+constexpr std::array<const char *, 7> kMapServerKeys{"image",           "resolution",  "origin", "negate",
+                                                     "occupied_thresh", "free_thresh", "mode"};
+
+/// A key that neither map_server nor nbv_explore reads is ignored by both, as map_server and Nav2 ignore it, but not
+/// silently: a misspelt `ocupied_thresh` would otherwise leave the default threshold in force unnoticed.
+void warnOfUnknownKeys(const loader::YamlFile &file)
+{
+    for (const std::string &key : file.keys())
+        if (std::find(kMapServerKeys.begin(), kMapServerKeys.end(), key) == kMapServerKeys.end() &&
+            !loader::isMapDefaultsKey(key))
+            std::cerr << "warning: " << file.path() << ": key '" << key
+                      << "' is neither a map_server key nor an exploration default; it is ignored (as map_server and "
+                         "Nav2 ignore it)\n";
+}
 
 enum class Mode
 {
@@ -128,6 +147,7 @@ World rotatedWorld(const std::string &yaml_path, const loader::GreyImage &image,
 WorldFile loadMapServerWorld(const std::string &yaml_path)
 {
     const loader::YamlFile file(yaml_path);
+    warnOfUnknownKeys(file);
     const MapServerSettings settings = readSettings(file);
     loader::GreyImage image;
     try

@@ -47,6 +47,20 @@ TEST(MapServerYaml, ReadsBlockAndMultiLineFlowLists)
     EXPECT_DOUBLE_EQ(flow.world.geometry().origin().x(), -1.5);
 }
 
+TEST(MapServerYaml, WarnsOfAKeyNeitherMapServerNorTheSidecarKnowsAndLoadsTheMap)
+{
+    testing::internal::CaptureStderr();
+    const nbv::WorldFile file = load("misspelt.yaml",
+                                     "image: two.pgm\nresolution: 0.5\norigin: [0, 0, 0]\nocupied_thresh: 0.9\n"
+                                     "start_pose: [0.25, 0.25, 0]\n");
+    const std::string warnings = testing::internal::GetCapturedStderr();
+    EXPECT_NE(warnings.find("misspelt.yaml: key 'ocupied_thresh' is neither a map_server key"), std::string::npos)
+        << warnings;
+    EXPECT_EQ(warnings.find("start_pose"), std::string::npos) << "an exploration default is a known key";
+    EXPECT_EQ(warnings.find("resolution"), std::string::npos);
+    EXPECT_FALSE(file.world.isWall(Index(0, 0)));
+}
+
 TEST(MapServerYaml, ReadsNegateAsABoolean)
 {
     const std::string head = "image: two.pgm\nresolution: 0.5\norigin: [0, 0, 0]\n";
