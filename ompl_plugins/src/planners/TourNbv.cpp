@@ -8,7 +8,6 @@
 #include <limits>
 #include <unordered_set>
 
-#include "nbv/common/Footprint.hpp"
 #include "nbv/exploration/TourOrder.hpp"
 #include "nbv_ompl/base/FrontierGoal.hpp"
 #include "nbv_ompl/base/MapValidityChecker.hpp"
