@@ -163,9 +163,10 @@ void applyParameters(ob::Planner &planner, const std::map<std::string, std::stri
             accepted = false;  // OMPL's own conversions throw for text that is not a number
         }
         if (!accepted)
-            throw std::invalid_argument(
-                "invalid value '" + value + "' for parameter '" + name + "' of planner " + planner.getName() +
-                ": it must be " + (isWholeNumberRange(suggestion) ? "a whole number " : "") + rangeText(suggestion));
+            throw std::invalid_argument("invalid value '" + value + "' for parameter '" + name + "' of planner " +
+                                        planner.getName() + ": it must be " +
+                                        (isWholeNumberRange(suggestion) ? "a whole number written in digits, " : "") +
+                                        rangeText(suggestion));
     }
 }
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
 #include "GreyImage.hpp"
@@ -62,6 +63,17 @@ Mode parseMode(const loader::YamlFile &file)
     fail(file.path(), "map mode '" + mode + "' is not one of trinary, scale, raw");
 }
 
+/// The threshold `key`, or `fallback` with a warning: ROS map_server and Nav2 refuse a map without it, and a
+/// misspelt key (warned of on its own) leaves it missing.
+double thresholdOrDefault(const loader::YamlFile &file, const char *key, double fallback)
+{
+    if (const std::optional<double> value = file.optionalNumber(key))
+        return *value;
+    std::cerr << "warning: " << file.path() << ": no '" << key
+              << "' (ROS map_server and Nav2 refuse a map without it); " << fallback << " is used\n";
+    return fallback;
+}
+
 MapServerSettings readSettings(const loader::YamlFile &file)
 {
     MapServerSettings settings;
@@ -74,8 +86,8 @@ MapServerSettings readSettings(const loader::YamlFile &file)
     settings.origin = Pose2{origin[0], origin[1], origin[2]};
     settings.mode = parseMode(file);
     settings.negate = file.has("negate") && file.flag("negate");
-    settings.free_threshold = file.optionalNumber("free_thresh").value_or(settings.free_threshold);
-    settings.occupied_threshold = file.optionalNumber("occupied_thresh").value_or(settings.occupied_threshold);
+    settings.free_threshold = thresholdOrDefault(file, "free_thresh", settings.free_threshold);
+    settings.occupied_threshold = thresholdOrDefault(file, "occupied_thresh", settings.occupied_threshold);
     if (!(0.0 <= settings.free_threshold && settings.free_threshold <= settings.occupied_threshold &&
           settings.occupied_threshold <= 1.0))
         fail(file.path(), "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");

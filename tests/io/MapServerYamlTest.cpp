@@ -52,9 +52,13 @@ TEST(MapServerYaml, WarnsOfAKeyNeitherMapServerNorTheSidecarKnowsAndLoadsTheMap)
     testing::internal::CaptureStderr();
     const nbv::WorldFile file = load("misspelt.yaml",
                                      "image: two.pgm\nresolution: 0.5\norigin: [0, 0, 0]\nocupied_thresh: 0.9\n"
-                                     "start_pose: [0.25, 0.25, 0]\n");
+                                     "free_thresh: 0.2\nstart_pose: [0.25, 0.25, 0]\n");
     const std::string warnings = testing::internal::GetCapturedStderr();
     EXPECT_NE(warnings.find("misspelt.yaml: key 'ocupied_thresh' is neither a map_server key"), std::string::npos)
+        << warnings;
+    // The misspelling leaves the real key missing, which map_server and Nav2 refuse: said too.
+    EXPECT_NE(warnings.find("misspelt.yaml: no 'occupied_thresh' (ROS map_server and Nav2 refuse a map without it)"),
+              std::string::npos)
         << warnings;
     EXPECT_EQ(warnings.find("start_pose"), std::string::npos) << "an exploration default is a known key";
     EXPECT_EQ(warnings.find("resolution"), std::string::npos);
