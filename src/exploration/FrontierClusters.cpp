@@ -14,8 +14,8 @@ namespace
 {
 /// Every cell of `boxes`, grown by one cell and clipped to `grid`, once each (the boxes may overlap once grown).
 template <typename Visitor>
-void forEachCellAround(const GridGeometry &grid, const std::vector<CellBox> &boxes, std::vector<std::uint8_t> &seen,
-                       Visitor &&visit)
+void forEachCellAround(const GridGeometry &grid, const std::vector<CellBox> &boxes, std::vector<std::uint32_t> &seen,
+                       std::uint32_t stamp, Visitor &&visit)
 {
     for (const CellBox &box : boxes)
     {
@@ -25,9 +25,9 @@ void forEachCellAround(const GridGeometry &grid, const std::vector<CellBox> &box
             for (int x = low.x(); x <= high.x(); ++x)
             {
                 const std::size_t cell = grid.linear(Index(x, y));
-                if (seen[cell])
+                if (seen[cell] == stamp)
                     continue;
-                seen[cell] = 1;
+                seen[cell] = stamp;
                 visit(Index(x, y), cell);
             }
     }
@@ -76,6 +76,16 @@ FrontierClusters::FrontierClusters(double max_extent_m) : max_extent_m_(max_exte
                                     std::to_string(max_extent_m));
 }
 
+std::uint32_t FrontierClusters::nextStamp()
+{
+    if (++last_stamp_ == 0)  // wrapped: stamps of 2^32 passes ago would read as current
+    {
+        std::fill(stamps_.begin(), stamps_.end(), 0);
+        last_stamp_ = 1;
+    }
+    return last_stamp_;
+}
+
 void FrontierClusters::clear()
 {
     clusters_.clear();
@@ -93,6 +103,8 @@ bool FrontierClusters::update(const OccupancyMap &map)
     {
         clusters_.clear();
         owner_.assign(map.geometry().cellCount(), 0);
+        stamps_.assign(map.geometry().cellCount(), 0);
+        last_stamp_ = 0;
         pool = map.frontierCells();
     }
     else
@@ -105,9 +117,9 @@ void FrontierClusters::dissolveAround(const OccupancyMap &map, const std::vector
                                       std::vector<Index> &pool)
 {
     const GridGeometry &grid = map.geometry();
-    std::vector<std::uint8_t> in_pool(grid.cellCount(), 0);
+    const std::uint32_t in_pool = nextStamp();
     std::unordered_set<std::uint32_t> dissolved;
-    forEachCellAround(grid, boxes, in_pool,
+    forEachCellAround(grid, boxes, stamps_, in_pool,
                       [&](const Index &index, std::size_t cell)
                       {
                           if (owner_[cell] != 0)
@@ -125,9 +137,9 @@ void FrontierClusters::dissolveAround(const OccupancyMap &map, const std::vector
         {
             const std::size_t cell = grid.linear(index);
             owner_[cell] = 0;
-            if (!in_pool[cell])
+            if (stamps_[cell] != in_pool)
             {
-                in_pool[cell] = 1;
+                stamps_[cell] = in_pool;
                 pool.push_back(index);
             }
         }
@@ -141,22 +153,22 @@ void FrontierClusters::clusterPool(const OccupancyMap &map, const std::vector<In
 {
     const GridGeometry &grid = map.geometry();
     // The pool's 8-connected groups, each cut into pieces; a cell belongs to the pool while it is marked 1.
-    std::vector<std::uint8_t> mark(grid.cellCount(), 0);
+    const std::uint32_t pooled = nextStamp(), grouped = nextStamp();
     for (const Index &cell : pool)
-        mark[grid.linear(cell)] = 1;
+        stamps_[grid.linear(cell)] = pooled;
     for (const Index &seed : pool)
     {
-        if (mark[grid.linear(seed)] != 1)
+        if (stamps_[grid.linear(seed)] != pooled)
             continue;
         std::vector<Index> group{seed};
-        mark[grid.linear(seed)] = 2;
+        stamps_[grid.linear(seed)] = grouped;
         for (std::size_t next = 0; next < group.size(); ++next)
             for (const Index &step : kEightNeighbours)
             {
                 const Index neighbour = group[next] + step;
-                if (grid.contains(neighbour) && mark[grid.linear(neighbour)] == 1)
+                if (grid.contains(neighbour) && stamps_[grid.linear(neighbour)] == pooled)
                 {
-                    mark[grid.linear(neighbour)] = 2;
+                    stamps_[grid.linear(neighbour)] = grouped;
                     group.push_back(neighbour);
                 }
             }

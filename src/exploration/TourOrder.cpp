@@ -22,22 +22,30 @@ struct OpenTour
     double link(std::size_t node, std::size_t b) const { return b >= tour.size() ? 0.0 : cost[node][tour[b]]; }
 };
 
-std::vector<std::size_t> nearestNeighbourTour(const std::vector<std::vector<double>> &cost)
+/// The order that starts at node 0 and goes on, from the node it stands at, to the unvisited node that beats the
+/// others by `better(from, a, b)` (the first of equals).
+template <typename Better>
+std::vector<std::size_t> greedyTour(std::size_t n, const Better &better)
 {
-    const std::size_t n = cost.size();
     std::vector<std::size_t> tour{0};
     std::vector<bool> visited(n, false);
     visited[0] = true;
     while (tour.size() < n)
     {
         std::size_t best = n;
-        for (std::size_t node = 0; node < n; ++node)
-            if (!visited[node] && (best == n || cost[tour.back()][node] < cost[tour.back()][best]))
+        for (std::size_t node = 1; node < n; ++node)
+            if (!visited[node] && (best == n || better(tour.back(), node, best)))
                 best = node;
         visited[best] = true;
         tour.push_back(best);
     }
     return tour;
+}
+
+std::vector<std::size_t> nearestNeighbourTour(const std::vector<std::vector<double>> &cost)
+{
+    return greedyTour(cost.size(),
+                      [&](std::size_t from, std::size_t a, std::size_t b) { return cost[from][a] < cost[from][b]; });
 }
 
 /// Reverses tour[i..j] where that shortens the tour; true if some reversal did.
@@ -181,29 +189,9 @@ namespace
 /// The order that starts at node 0 and goes on to the node of the best weight per cost from where it stands.
 std::vector<std::size_t> bestRateTour(const std::vector<std::vector<double>> &cost, const std::vector<double> &weight)
 {
-    const std::size_t n = cost.size();
-    std::vector<std::size_t> tour{0};
-    std::vector<bool> visited(n, false);
-    visited[0] = true;
-    while (tour.size() < n)
-    {
-        std::size_t best = n;
-        double best_rate = -1.0;
-        for (std::size_t node = 1; node < n; ++node)
-        {
-            if (visited[node])
-                continue;
-            const double rate = weight[node] / std::max(cost[tour.back()][node], 1e-9);
-            if (rate > best_rate)
-            {
-                best_rate = rate;
-                best = node;
-            }
-        }
-        visited[best] = true;
-        tour.push_back(best);
-    }
-    return tour;
+    const auto rate = [&](std::size_t from, std::size_t to) { return weight[to] / std::max(cost[from][to], 1e-9); };
+    return greedyTour(cost.size(),
+                      [&](std::size_t from, std::size_t a, std::size_t b) { return rate(from, a) > rate(from, b); });
 }
 
 /// Moves of one node elsewhere and reversals of a stretch, the first that lowers the weighted latency taken, until

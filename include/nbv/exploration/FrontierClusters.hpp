@@ -52,11 +52,16 @@ private:
     void dissolveAround(const OccupancyMap &map, const std::vector<CellBox> &boxes, std::vector<Index> &pool);
     void clusterPool(const OccupancyMap &map, const std::vector<Index> &pool);
     void addPieces(const GridGeometry &grid, std::vector<Index> cells);
+    std::uint32_t nextStamp();
 
     double max_extent_m_;
     MapChangeTracker changes_;
     std::vector<FrontierCluster> clusters_;
     std::vector<std::uint32_t> owner_;  // per map cell: the id of its cluster, 0 for none
+    // Per map cell, the pass that last marked it (a cell met, pooled or grouped): scratch of update() that needs no
+    // clearing of the whole map, so that an update costs what changed.
+    std::vector<std::uint32_t> stamps_;
+    std::uint32_t last_stamp_{0};
     std::uint32_t next_id_{1};
 };
 
