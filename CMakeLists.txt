@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(nbv_explore VERSION 0.5.1 LANGUAGES C CXX)
+project(nbv_explore VERSION 0.5.2 LANGUAGES C CXX)
 
 # Release unless the user asks otherwise: the simulator and benchmarks are meaningless in Debug.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -53,12 +53,12 @@ find_package(Threads REQUIRED)
 
 set(NBV_WARNINGS -Wall -Wextra -Wpedantic)
 
-add_subdirectory(src)           # the core layers, no OMPL
-add_subdirectory(ompl_plugins)  # the planners and what they share
-add_subdirectory(src/session)   # episodes and sweeps as the tools run them, the OMPL adapter
-add_subdirectory(apps)          # the tools: argument parsing and main
+add_subdirectory(src) # the core layers, no OMPL
+add_subdirectory(ompl_plugins) # the planners and what they share
+add_subdirectory(src/session) # episodes and sweeps as the tools run them, the OMPL adapter
+add_subdirectory(apps) # the tools: argument parsing and main
 if(NBV_BUILD_PYTHON)
-    add_subdirectory(python)    # the Python module, binding the session layer
+    add_subdirectory(python) # the Python module, binding the session layer
 endif()
 
 include(cmake/Install.cmake)

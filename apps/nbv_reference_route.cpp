@@ -23,6 +23,7 @@ struct ReferenceOptions
     nbv::WorldLoadOptions load;
     std::string out_dir;
     bool json{false};
+    bool exact{false};
 };
 
 int run(const ReferenceOptions &options)
@@ -30,6 +31,7 @@ int run(const ReferenceOptions &options)
     const nbv::WorldFile world = nbv::loadWorld(options.map_path, options.load);
     nbv::EpisodeOverrides overrides;
     overrides.start = options.start;
+    overrides.exact = options.exact;
     const nbv::EpisodeConfig config = nbv::episodeConfigFor(world, options.seed, overrides);
     nbv::requireStartOnMap(world, config, options.start ? "--start" : "the map's start");
     const auto begin = std::chrono::steady_clock::now();
@@ -87,6 +89,9 @@ int main(int argc, char **argv)
         app->add_option("--out", options.out_dir, "write reference.json and route_90.png, route_99.png here")
             ->type_name("DIR");
         app->add_flag("--json", options.json, "print the result as one JSON object");
+        app->add_flag("--exact", options.exact,
+                      "the exact laser, and the start as given instead of moved a little for the seed (as "
+                      "nbv_explore --exact)");
         if (!nbv_apps::parseOrPrintHelp(*app, argc, argv))
             return 0;
         return run(options);

@@ -6,8 +6,7 @@ set(NBV_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/nbv_explore)
 set(NBV_INSTALL_MAPS_DIR ${CMAKE_INSTALL_DATADIR}/nbv_explore/maps)
 
 install(TARGETS ${NBV_CORE_LAYERS} nbv_ompl_plugins nbv_session EXPORT nbv_exploreTargets
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS nbv_explore nbv_benchmark nbv_reference_route RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/nbv ompl_plugins/include/nbv_ompl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -20,13 +19,15 @@ install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md")
 # The benchmarks' manual (the log format, shards, resuming), which the README and the guides point to.
 install(FILES benchmarks/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/benchmarks)
+# The results' READMEs and tables (0.5 MB of Markdown; not their logs and databases), which the manual and the figures
+# of the docs name.
+install(DIRECTORY benchmarks/results/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/benchmarks/results FILES_MATCHING
+        PATTERN "*.md")
 
 install(EXPORT nbv_exploreTargets NAMESPACE nbv_explore:: DESTINATION ${NBV_INSTALL_CMAKE_DIR})
 configure_package_config_file(cmake/nbv_exploreConfig.cmake.in ${CMAKE_BINARY_DIR}/nbv_exploreConfig.cmake
-                              INSTALL_DESTINATION ${NBV_INSTALL_CMAKE_DIR}
-                              PATH_VARS NBV_INSTALL_MAPS_DIR)
-write_basic_package_version_file(${CMAKE_BINARY_DIR}/nbv_exploreConfigVersion.cmake
-                                 COMPATIBILITY SameMinorVersion)
+                              INSTALL_DESTINATION ${NBV_INSTALL_CMAKE_DIR} PATH_VARS NBV_INSTALL_MAPS_DIR)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/nbv_exploreConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/nbv_exploreConfig.cmake ${CMAKE_BINARY_DIR}/nbv_exploreConfigVersion.cmake
         DESTINATION ${NBV_INSTALL_CMAKE_DIR})
 

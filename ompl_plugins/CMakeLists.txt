@@ -1,6 +1,7 @@
 # Everything that includes OMPL: base/ (objective, validity, motion validator, spaces, goal), planners/, and the
 # registry with the plugin entry. It links the map and exploration layers only: no simulator, loader or image code.
-add_library(nbv_ompl_plugins SHARED
+add_library(
+    nbv_ompl_plugins SHARED
     src/base/ExplorationGainObjective.cpp
     src/base/ExplorationSpace.cpp
     src/base/FrontierGoal.cpp
@@ -19,11 +20,9 @@ add_library(nbv_ompl_plugins SHARED
     src/planners/RrtFrontier.cpp
     src/planners/TourNbv.cpp
     src/PlannerRegistry.cpp
-    src/Plugin.cpp
-)
-target_include_directories(nbv_ompl_plugins PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    src/Plugin.cpp)
+target_include_directories(nbv_ompl_plugins PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(nbv_ompl_plugins SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 # CMAKE_DL_LIBS for the hosts of nbv_ompl/PluginLoader.hpp.
 target_link_libraries(nbv_ompl_plugins PUBLIC nbv_map nbv_exploration ${OMPL_LIBRARIES} ${CMAKE_DL_LIBS})

@@ -10,28 +10,22 @@ endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.6 CONFIG REQUIRED)
 
-set(NBV_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+set(NBV_PYTHON_INSTALL_DIR
+    "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where the nbv_explore Python package is installed, relative to the prefix")
 set(NBV_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "the package in the build tree, for the tests")
 set(NBV_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the interpreter the module is built for")
 
-pybind11_add_module(nbv_python_core MODULE NO_EXTRAS
-    src/Module.cpp
-    src/BenchmarkBindings.cpp
-    src/EpisodeBindings.cpp
-    src/PlannerBindings.cpp
-    src/SimulationBindings.cpp
-    src/WorldBindings.cpp
-)
+pybind11_add_module(nbv_python_core MODULE NO_EXTRAS src/Module.cpp src/BenchmarkBindings.cpp src/EpisodeBindings.cpp
+                    src/PlannerBindings.cpp src/SimulationBindings.cpp src/WorldBindings.cpp)
 target_link_libraries(nbv_python_core PRIVATE nbv_session)
 target_compile_options(nbv_python_core PRIVATE ${NBV_WARNINGS})
 target_compile_definitions(nbv_python_core PRIVATE NBV_VERSION="${PROJECT_VERSION}")
 file(RELATIVE_PATH NBV_LIBDIR_FROM_PYTHON ${CMAKE_INSTALL_PREFIX}/${NBV_PYTHON_INSTALL_DIR}/nbv_explore
      ${CMAKE_INSTALL_FULL_LIBDIR})
-set_target_properties(nbv_python_core PROPERTIES
-    OUTPUT_NAME _core
-    LIBRARY_OUTPUT_DIRECTORY ${NBV_PYTHON_BUILD_DIR}/nbv_explore
-    INSTALL_RPATH "$ORIGIN/${NBV_LIBDIR_FROM_PYTHON}")
+set_target_properties(
+    nbv_python_core PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${NBV_PYTHON_BUILD_DIR}/nbv_explore
+                               INSTALL_RPATH "$ORIGIN/${NBV_LIBDIR_FROM_PYTHON}")
 
 set(NBV_PYTHON_SOURCES __init__.py env.py spaces.py world_family.py worlds.py)
 foreach(source IN LISTS NBV_PYTHON_SOURCES)

@@ -40,7 +40,6 @@ SECONDS_PER_M2 = 2.5
 TIME_LIMIT_RANGE_S = (300, 1800)
 
 
-
 def write_world(grid, out_dir, name, description):
     """Writes the map_server pair and a sidecar whose time limit follows the free floor area."""
     with open(os.path.join(out_dir, name + ".pgm"), "wb") as pgm:
@@ -48,41 +47,53 @@ def write_world(grid, out_dir, name, description):
         for row in reversed(grid.wall):  # PGM row 0 is the top
             pgm.write(bytes(0 if cell else 254 for cell in row))
     with open(os.path.join(out_dir, name + ".yaml"), "w") as yaml:
-        yaml.write("# %s\nimage: %s.pgm\nmode: trinary\nresolution: %g\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
-                   "occupied_thresh: 0.65\nfree_thresh: 0.196\n" % (description, name, grid.resolution))
+        yaml.write(
+            "# %s\nimage: %s.pgm\nmode: trinary\nresolution: %g\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
+            "occupied_thresh: 0.65\nfree_thresh: 0.196\n" % (description, name, grid.resolution)
+        )
     time_limit = min(max(SECONDS_PER_M2 * grid.free_area_m2(), TIME_LIMIT_RANGE_S[0]), TIME_LIMIT_RANGE_S[1])
-    write_sidecar(out_dir, name, description, round(time_limit),
-                  "%g s per m^2 of free floor" % SECONDS_PER_M2)
+    write_sidecar(out_dir, name, description, round(time_limit), "%g s per m^2 of free floor" % SECONDS_PER_M2)
 
 
 def write_sidecar(out_dir, name, description, time_limit_s, rule):
     with open(os.path.join(out_dir, name + ".exploration.yaml"), "w") as sidecar:
-        sidecar.write("# %s\n# time limit: %s\ncoverage_thresholds_percent: [50, 70, 90]\ntime_limit_s: %d\n" %
-                      (description, rule, time_limit_s))
+        sidecar.write(
+            "# %s\n# time limit: %s\ncoverage_thresholds_percent: [50, 70, 90]\ntime_limit_s: %d\n"
+            % (description, rule, time_limit_s)
+        )
 
 
 def reference_time_to_90(tool, yaml_path, seed):
     """The reference route's time (s) to 90 % of the observable area from the start drawn from `seed`."""
     run = subprocess.run([tool, "--map", yaml_path, "--seed", str(seed), "--json"], capture_output=True, text=True)
     if run.returncode != 0:
-        raise SystemExit("generate_worlds: %s --map %s --seed %d failed: %s" %
-                         (tool, yaml_path, seed, run.stderr.strip()))
+        raise SystemExit(
+            "generate_worlds: %s --map %s --seed %d failed: %s" % (tool, yaml_path, seed, run.stderr.strip())
+        )
     route = next(r for r in json.loads(run.stdout)["routes"] if abs(r["share"] - 0.9) < 1e-9)
     if not route["reached"]:
-        raise SystemExit("generate_worlds: the reference route of %s from seed %d's start never sees 90 %% of its "
-                         "observable area" % (yaml_path, seed))
+        raise SystemExit(
+            "generate_worlds: the reference route of %s from seed %d's start never sees 90 %% of its "
+            "observable area" % (yaml_path, seed)
+        )
     return route["time_to_share_s"]
 
 
 def set_reference_time_limits(worlds, tool, seeds, factor, jobs):
     """Rewrites each world's sidecar: factor x the slowest of its seeds' reference times to 90 %."""
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        times = {(yaml_path, seed): pool.submit(reference_time_to_90, tool, yaml_path, seed)
-                 for yaml_path, _, _ in worlds for seed in seeds}
+        times = {
+            (yaml_path, seed): pool.submit(reference_time_to_90, tool, yaml_path, seed)
+            for yaml_path, _, _ in worlds
+            for seed in seeds
+        }
     for yaml_path, name, description in worlds:
         slowest, seed = max((times[(yaml_path, s)].result(), s) for s in seeds)
         rule = "%g x %.1f s, the reference route's time to 90 %% from seed %d's start (nbv_reference_route)" % (
-            factor, slowest, seed)
+            factor,
+            slowest,
+            seed,
+        )
         write_sidecar(os.path.dirname(yaml_path), name, description, math.ceil(factor * slowest), rule)
 
 

@@ -32,8 +32,11 @@ def carve(columns, rows, rng):
     stack = [START_ROOM]
     while stack:
         c, r = stack[-1]
-        neighbours = [(c + dc, r + dr) for dc, dr in ((1, 0), (-1, 0), (0, 1), (0, -1))
-                      if 0 <= c + dc < columns and 0 <= r + dr < rows and (c + dc, r + dr) not in visited]
+        neighbours = [
+            (c + dc, r + dr)
+            for dc, dr in ((1, 0), (-1, 0), (0, 1), (0, -1))
+            if 0 <= c + dc < columns and 0 <= r + dr < rows and (c + dc, r + dr) not in visited
+        ]
         if not neighbours:
             stack.pop()
             continue
@@ -41,8 +44,13 @@ def carve(columns, rows, rng):
         open_walls.add(frozenset(((c, r), nxt)))
         visited.add(nxt)
         stack.append(nxt)
-    closed = [frozenset(((c, r), (c + dc, r + dr))) for c in range(columns) for r in range(rows)
-              for dc, dr in ((1, 0), (0, 1)) if c + dc < columns and r + dr < rows]
+    closed = [
+        frozenset(((c, r), (c + dc, r + dr)))
+        for c in range(columns)
+        for r in range(rows)
+        for dc, dr in ((1, 0), (0, 1))
+        if c + dc < columns and r + dr < rows
+    ]
     closed = [w for w in closed if w not in open_walls]
     for wall in rng.sample(closed, EXTRA_OPENINGS):
         open_walls.add(wall)
@@ -75,11 +83,21 @@ def main():
             # wall to the east of room (c, r)
             if c + 1 < columns and frozenset(((c, r), (c + 1, r))) not in open_walls:
                 x = o + xs[c + 1]
-                fill(x - INNER_HALF_WALL, x + INNER_HALF_WALL, o + ys[r] - INNER_HALF_WALL, o + ys[r + 1] + INNER_HALF_WALL)
+                fill(
+                    x - INNER_HALF_WALL,
+                    x + INNER_HALF_WALL,
+                    o + ys[r] - INNER_HALF_WALL,
+                    o + ys[r + 1] + INNER_HALF_WALL,
+                )
             # wall to the north of room (c, r)
             if r + 1 < rows and frozenset(((c, r), (c, r + 1))) not in open_walls:
                 y = o + ys[r + 1]
-                fill(o + xs[c] - INNER_HALF_WALL, o + xs[c + 1] + INNER_HALF_WALL, y - INNER_HALF_WALL, y + INNER_HALF_WALL)
+                fill(
+                    o + xs[c] - INNER_HALF_WALL,
+                    o + xs[c + 1] + INNER_HALF_WALL,
+                    y - INNER_HALF_WALL,
+                    y + INNER_HALF_WALL,
+                )
 
     here = os.path.dirname(os.path.abspath(__file__))
     maps = os.path.join(here, "..", "maps")
@@ -90,7 +108,9 @@ def main():
     start_x = (xs[0] + xs[1]) / 2 * RESOLUTION
     start_y = (ys[0] + ys[1]) / 2 * RESOLUTION
     with open(os.path.join(maps, "maze_20x20.yaml"), "w") as yaml:
-        yaml.write("# 20 x 20 m maze after the paper's Gazebo maze; see maps/README.md. Written by scripts/make_maze.py.\n")
+        yaml.write(
+            "# 20 x 20 m maze after the paper's Gazebo maze; see maps/README.md. Written by scripts/make_maze.py.\n"
+        )
         yaml.write("image: maze_20x20.pgm\n")
         yaml.write("mode: trinary\n")
         yaml.write("resolution: %.2f\n" % RESOLUTION)

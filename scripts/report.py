@@ -40,22 +40,23 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-NOTATION = ("A cell reads mean +- standard deviation [95 % confidence interval of the mean, a seeded percentile "
-            "bootstrap] over the trials that got there; with few trials the interval is little more than their range. "
-            "A p value is the Mann-Whitney U test's normal approximation, marked \"approx.\" below 8 trials a side, "
-            "where it is rough.\n\n")
+NOTATION = (
+    "A cell reads mean +- standard deviation [95 % confidence interval of the mean, a seeded percentile "
+    "bootstrap] over the trials that got there; with few trials the interval is little more than their range. "
+    'A p value is the Mann-Whitney U test\'s normal approximation, marked "approx." below 8 trials a side, '
+    "where it is rough.\n\n"
+)
 
 
 def mean_std(values):
     """(mean, standard deviation, 95 % confidence interval of the mean or None), or None for no values."""
     if not values:
         return None
-    return (statistics.mean(values), statistics.stdev(values) if len(values) > 1 else 0.0,
-            trial_stats.mean_ci(values))
+    return (statistics.mean(values), statistics.stdev(values) if len(values) > 1 else 0.0, trial_stats.mean_ci(values))
 
 
 def fmt(stats, unit):
-    """"12.30 +- 1.20 s [11.70, 12.90]": mean +- standard deviation [95 % confidence interval of the mean]."""
+    """ "12.30 +- 1.20 s [11.70, 12.90]": mean +- standard deviation [95 % confidence interval of the mean]."""
     if stats is None:
         return "NaN"
     interval = "" if stats[2] is None else f" [{stats[2][0]:.2f}, {stats[2][1]:.2f}]"
@@ -64,22 +65,39 @@ def fmt(stats, unit):
 
 def experiments(cursor):
     columns = [row[1] for row in cursor.execute("PRAGMA table_info(experiments)")]
-    threshold_columns = sorted((c for c in columns if c.startswith("threshold_") and c[10:].isdigit()),
-                               key=lambda c: int(c[10:]))
+    threshold_columns = sorted(
+        (c for c in columns if c.startswith("threshold_") and c[10:].isdigit()), key=lambda c: int(c[10:])
+    )
     unit_column = "threshold_unit" if "threshold_unit" in columns else "'m2'"
     result = []
-    for row in cursor.execute(f"SELECT id, name, timelimit, runcount, {unit_column}, " +
-                              ", ".join(threshold_columns or ["NULL"]) + " FROM experiments").fetchall():
+    for row in cursor.execute(
+        f"SELECT id, name, timelimit, runcount, {unit_column}, "
+        + ", ".join(threshold_columns or ["NULL"])
+        + " FROM experiments"
+    ).fetchall():
         thresholds = [t for t in row[5:] if t is not None]
-        result.append({"id": row[0], "name": row[1], "timelimit": row[2], "runcount": row[3],
-                       "percent": row[4] == "percent", "thresholds": thresholds})
+        result.append(
+            {
+                "id": row[0],
+                "name": row[1],
+                "timelimit": row[2],
+                "runcount": row[3],
+                "percent": row[4] == "percent",
+                "thresholds": thresholds,
+            }
+        )
     return result
 
 
 def planners(cursor, experiment_id):
-    return [row[0] for row in cursor.execute(
-        "SELECT DISTINCT plannerConfigs.name FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
-        "WHERE runs.experimentid = ? ORDER BY plannerConfigs.id", (experiment_id,))]
+    return [
+        row[0]
+        for row in cursor.execute(
+            "SELECT DISTINCT plannerConfigs.name FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+            "WHERE runs.experimentid = ? ORDER BY plannerConfigs.id",
+            (experiment_id,),
+        )
+    ]
 
 
 def column_label(experiment, value):
@@ -91,14 +109,21 @@ def threshold_text(experiment, value):
 
 
 def run_count(cursor, experiment_id, planner):
-    return cursor.execute("SELECT COUNT(*) FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
-                          "WHERE experimentid = ? AND plannerConfigs.name = ?", (experiment_id, planner)).fetchone()[0]
+    return cursor.execute(
+        "SELECT COUNT(*) FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+        "WHERE experimentid = ? AND plannerConfigs.name = ?",
+        (experiment_id, planner),
+    ).fetchone()[0]
 
 
 def table(cursor, experiment):
-    lines = [f"### {experiment['name']} ({experiment['timelimit']:g} s per trial)", "",
-             "| method | covered area | successful iterations | path length | execution time | computation time | "
-             "average speed |", "|---|---|---|---|---|---|---|"]
+    lines = [
+        f"### {experiment['name']} ({experiment['timelimit']:g} s per trial)",
+        "",
+        "| method | covered area | successful iterations | path length | execution time | computation time | "
+        "average speed |",
+        "|---|---|---|---|---|---|---|",
+    ]
     for planner in planners(cursor, experiment["id"]):
         runs = run_count(cursor, experiment["id"], planner)
         for value in experiment["thresholds"]:
@@ -107,11 +132,14 @@ def table(cursor, experiment):
                 f"SELECT path_length_to_{t}, time_to_{t}, computation_time_to_{t}, average_speed_to_{t} FROM runs "
                 "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
                 f"WHERE experimentid = ? AND plannerConfigs.name = ? AND reached_{t} = 1",
-                (experiment["id"], planner)).fetchall()
+                (experiment["id"], planner),
+            ).fetchall()
             speed = mean_std([r[3] for r in rows])
-            lines.append(f"| {planner} | {threshold_text(experiment, value)} | {len(rows)} / {runs} | {fmt(mean_std([r[0] for r in rows]), 'm')} "
-                         f"| {fmt(mean_std([r[1] for r in rows]), 's')} | {fmt(mean_std([r[2] for r in rows]), 's')} "
-                         f"| {'NaN' if speed is None else f'{speed[0]:.2f} m/s'} |")
+            lines.append(
+                f"| {planner} | {threshold_text(experiment, value)} | {len(rows)} / {runs} | {fmt(mean_std([r[0] for r in rows]), 'm')} "
+                f"| {fmt(mean_std([r[1] for r in rows]), 's')} | {fmt(mean_std([r[2] for r in rows]), 's')} "
+                f"| {'NaN' if speed is None else f'{speed[0]:.2f} m/s'} |"
+            )
     return "\n".join(lines) + "\n"
 
 
@@ -122,17 +150,22 @@ def progress_by_run(cursor, experiment_id, planner):
 def progress_by_runid(cursor, experiment_id, planner):
     runs = {}
     for runid, time, explored, coverage, path, computation in cursor.execute(
-            "SELECT progress.runid, progress.time, progress.explored_area, progress.coverage, progress.path_length, "
-            "progress.computation_time FROM progress JOIN runs ON progress.runid = runs.id "
-            "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
-            "WHERE runs.experimentid = ? AND plannerConfigs.name = ? ORDER BY progress.runid, progress.time",
-            (experiment_id, planner)):
+        "SELECT progress.runid, progress.time, progress.explored_area, progress.coverage, progress.path_length, "
+        "progress.computation_time FROM progress JOIN runs ON progress.runid = runs.id "
+        "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+        "WHERE runs.experimentid = ? AND plannerConfigs.name = ? ORDER BY progress.runid, progress.time",
+        (experiment_id, planner),
+    ):
         runs.setdefault(runid, []).append((time, explored, coverage, path, computation))
     return runs
 
 
-REFERENCE_COLUMNS = ("reference_path_length_to_90pct", "reference_time_to_90pct", "reference_path_length_to_99pct",
-                     "reference_time_to_99pct")
+REFERENCE_COLUMNS = (
+    "reference_path_length_to_90pct",
+    "reference_time_to_90pct",
+    "reference_path_length_to_99pct",
+    "reference_time_to_99pct",
+)
 
 
 class References:
@@ -146,25 +179,40 @@ class References:
     def of_experiment(self, experiment):
         """{runid: (path90, time90, path99, time99)}, or {} when the log has none and no tool is given."""
         if self.logged:
-            return {row[0]: tuple(row[1:]) for row in self.cursor.execute(
-                f"SELECT id, {', '.join(REFERENCE_COLUMNS)} FROM runs WHERE experimentid = ?", (experiment["id"],))
-                if None not in row[1:]}
+            return {
+                row[0]: tuple(row[1:])
+                for row in self.cursor.execute(
+                    f"SELECT id, {', '.join(REFERENCE_COLUMNS)} FROM runs WHERE experimentid = ?", (experiment["id"],)
+                )
+                if None not in row[1:]
+            }
         if not self.tool:
             return {}
         map_path = self.cursor.execute("SELECT map FROM experiments WHERE id = ?", (experiment["id"],)).fetchone()[0]
         if not os.path.exists(map_path):
             map_path = os.path.join(self.maps_dir, os.path.basename(map_path))
-        return {runid: self.compute(map_path, (x, y, yaw)) for runid, x, y, yaw in self.cursor.execute(
-            "SELECT id, start_x, start_y, start_yaw FROM runs WHERE experimentid = ?", (experiment["id"],)).fetchall()}
+        return {
+            runid: self.compute(map_path, (x, y, yaw))
+            for runid, x, y, yaw in self.cursor.execute(
+                "SELECT id, start_x, start_y, start_yaw FROM runs WHERE experimentid = ?", (experiment["id"],)
+            ).fetchall()
+        }
 
     def compute(self, map_path, start):
         key = (map_path, start)
         if key not in self.computed:
-            output = subprocess.run([self.tool, "--map", map_path, "--start", ",".join(repr(v) for v in start),
-                                     "--json"], check=True, capture_output=True, text=True).stdout
+            output = subprocess.run(
+                [self.tool, "--map", map_path, "--start", ",".join(repr(v) for v in start), "--json"],
+                check=True,
+                capture_output=True,
+                text=True,
+            ).stdout
             routes = {round(r["share"] * 100): r for r in json.loads(output)["routes"]}
-            self.computed[key] = tuple(value for share in (90, 99) for value in (
-                routes[share]["path_length_to_share_m"], routes[share]["time_to_share_s"]))
+            self.computed[key] = tuple(
+                value
+                for share in (90, 99)
+                for value in (routes[share]["path_length_to_share_m"], routes[share]["time_to_share_s"])
+            )
         return self.computed[key]
 
 
@@ -177,8 +225,10 @@ def reference_line(references):
     for share, index in ((90, 0), (99, 2)):
         lengths, times = [s[index] for s in starts], [s[index + 1] for s in starts]
         parts.append(f"{share} %: {statistics.mean(lengths):.1f} m, {statistics.mean(times):.1f} s")
-    return (f"Reference route (a robot with the ground-truth map, see benchmarks/README.md; an upper bound on the "
-            f"optimum, not the optimum), mean of {len(starts)} start(s): " + "; ".join(parts) + ".\n")
+    return (
+        f"Reference route (a robot with the ground-truth map, see benchmarks/README.md; an upper bound on the "
+        f"optimum, not the optimum), mean of {len(starts)} start(s): " + "; ".join(parts) + ".\n"
+    )
 
 
 def first_reaching(series, coverage):
@@ -197,8 +247,13 @@ def figure4(cursor, experiment, out):
             values[key].append((mean_std([h[index] for h in hits]) or (0.0, 0.0, None))[:2])
     figure, axes = plt.subplots(1, 3, figsize=(13, 4))
     for axis, (key, series) in zip(axes, values.items()):
-        axis.bar(range(len(names)), [m for m, _ in series], yerr=[s for _, s in series], capsize=4,
-                 color=["#d62728", "#1f77b4", "#2ca02c", "#9467bd"][:len(names)])
+        axis.bar(
+            range(len(names)),
+            [m for m, _ in series],
+            yerr=[s for _, s in series],
+            capsize=4,
+            color=["#d62728", "#1f77b4", "#2ca02c", "#9467bd"][: len(names)],
+        )
         axis.set_xticks(range(len(names)))
         axis.set_xticklabels(names, fontsize=8)
         axis.set_title(key + " to 70 % coverage")
@@ -225,8 +280,9 @@ def coverage_plot(cursor, experiment, out):
         means = [statistics.mean(column) for column in zip(*grid)]
         stds = [statistics.stdev(column) if len(column) > 1 else 0.0 for column in zip(*grid)]
         axis.plot(range(limit + 1), means, label=f"{planner} ({len(runs)} runs)")
-        axis.fill_between(range(limit + 1), [m - s for m, s in zip(means, stds)],
-                          [m + s for m, s in zip(means, stds)], alpha=0.2)
+        axis.fill_between(
+            range(limit + 1), [m - s for m, s in zip(means, stds)], [m + s for m, s in zip(means, stds)], alpha=0.2
+        )
     if not experiment["percent"]:
         for area in experiment["thresholds"]:
             axis.axhline(area, color="grey", linestyle="--", linewidth=0.8)
@@ -245,9 +301,24 @@ def montage(cursor, experiment, out, explore, seed):
     figure, axes = plt.subplots(1, len(names), figsize=(5 * len(names), 4.6))
     for axis, planner in zip(axes if len(names) > 1 else [axes], names):
         directory = os.path.join(out, "maps", experiment["name"], planner)
-        subprocess.run([explore, "--map", map_path, "--planner", planner, "--seed", str(seed), "--time-limit",
-                        str(experiment["timelimit"]), "--quiet", "--out", directory], check=True,
-                       stdout=subprocess.DEVNULL)
+        subprocess.run(
+            [
+                explore,
+                "--map",
+                map_path,
+                "--planner",
+                planner,
+                "--seed",
+                str(seed),
+                "--time-limit",
+                str(experiment["timelimit"]),
+                "--quiet",
+                "--out",
+                directory,
+            ],
+            check=True,
+            stdout=subprocess.DEVNULL,
+        )
         axis.imshow(plt.imread(os.path.join(directory, "map.png")))
         axis.set_title(planner)
         axis.axis("off")
@@ -267,9 +338,14 @@ def ratio_text(stats):
 def times_to_threshold(cursor, experiment, planner, value):
     """Per run of `planner`, its time to the threshold `value`; math.inf for a run that never got there."""
     t = column_label(experiment, value)
-    return [time if reached == 1 and time is not None else math.inf for reached, time in cursor.execute(
-        f"SELECT reached_{t}, time_to_{t} FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
-        "WHERE experimentid = ? AND plannerConfigs.name = ? ORDER BY runs.seed", (experiment["id"], planner))]
+    return [
+        time if reached == 1 and time is not None else math.inf
+        for reached, time in cursor.execute(
+            f"SELECT reached_{t}, time_to_{t} FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+            "WHERE experimentid = ? AND plannerConfigs.name = ? ORDER BY runs.seed",
+            (experiment["id"], planner),
+        )
+    ]
 
 
 def comparisons(cursor, experiment, alpha=0.05):
@@ -277,18 +353,25 @@ def comparisons(cursor, experiment, alpha=0.05):
     two-sided Mann-Whitney U test over their runs (a run that never reached it ranks last), and the trials per planner
     that the observed difference would need to be significant at `alpha` with 80 % power."""
     names = planners(cursor, experiment["id"])
-    reached = [value for value in experiment["thresholds"]
-               if any(math.isfinite(t) for name in names for t in times_to_threshold(cursor, experiment, name, value))]
+    reached = [
+        value
+        for value in experiment["thresholds"]
+        if any(math.isfinite(t) for name in names for t in times_to_threshold(cursor, experiment, name, value))
+    ]
     if not reached:
         return ""
     level = threshold_text(experiment, reached[-1])
-    lines = [f"Which is faster to {level} (Mann-Whitney U over the runs, two-sided; a run that never got there counts "
-             f"as slowest; \"needs\" is the trials per planner the observed difference of means would need for "
-             f"p < {alpha} with 80 % power, where every run of both got there):", "",
-             "| faster | slower | median times | p | verdict | needs |", "|---|---|---|---|---|---|"]
+    lines = [
+        f"Which is faster to {level} (Mann-Whitney U over the runs, two-sided; a run that never got there counts "
+        f'as slowest; "needs" is the trials per planner the observed difference of means would need for '
+        f"p < {alpha} with 80 % power, where every run of both got there):",
+        "",
+        "| faster | slower | median times | p | verdict | needs |",
+        "|---|---|---|---|---|---|",
+    ]
     times = {name: times_to_threshold(cursor, experiment, name, reached[-1]) for name in names}
     for i, first in enumerate(names):
-        for second in names[i + 1:]:
+        for second in names[i + 1 :]:
             a, b = times[first], times[second]
             _, p = trial_stats.mann_whitney(a, b)
             if p is None:
@@ -297,13 +380,16 @@ def comparisons(cursor, experiment, alpha=0.05):
             # From the means of the times: only where every run got there (a failure has no time to average).
             complete = all(math.isfinite(t) for t in times[faster] + times[slower])
             needed = trial_stats.trials_needed(times[faster], times[slower]) if complete else None
-            medians = " vs ".join("never" if math.isinf(statistics.median(times[n])) else
-                                  f"{statistics.median(times[n]):.0f} s" for n in (faster, slower))
+            medians = " vs ".join(
+                "never" if math.isinf(statistics.median(times[n])) else f"{statistics.median(times[n]):.0f} s"
+                for n in (faster, slower)
+            )
             verdict = "faster" if p < alpha else "not significant"
             if min(len(a), len(b)) < 8:
                 verdict += " (approx.)"
-            lines.append(f"| {faster} | {slower} | {medians} | {p:.3g} | {verdict} | "
-                         f"{'-' if needed is None else needed} |")
+            lines.append(
+                f"| {faster} | {slower} | {medians} | {p:.3g} | {verdict} | " f"{'-' if needed is None else needed} |"
+            )
     return "\n".join(lines) + "\n"
 
 
@@ -311,13 +397,17 @@ def summary(cursor, all_experiments, references, coverage=0.9):
     """One row per map and planner: how many runs reached the coverage, how fast, and how that compares with the
     reference route from the same start (time and path over the reference's, per run)."""
     share = round(coverage * 100)
-    lines = [f"## Across maps: time to {coverage:.0%} of the observable area", "",
-             f"The reference is the full-knowledge route from each run's start (an upper bound on the optimum, not the "
-             f"optimum); a ratio is a run's time or path to {share} % over its reference's, mean +- std over the runs "
-             f"that got there.", "",
-             f"| map | time limit | method | reached | time to {share} % | path length to {share} % | final coverage | "
-             f"reference time | reference path | time / reference | path / reference |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = [
+        f"## Across maps: time to {coverage:.0%} of the observable area",
+        "",
+        f"The reference is the full-knowledge route from each run's start (an upper bound on the optimum, not the "
+        f"optimum); a ratio is a run's time or path to {share} % over its reference's, mean +- std over the runs "
+        f"that got there.",
+        "",
+        f"| map | time limit | method | reached | time to {share} % | path length to {share} % | final coverage | "
+        f"reference time | reference path | time / reference | path / reference |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
     for experiment in all_experiments:
         by_run = references.of_experiment(experiment)
         for planner in planners(cursor, experiment["id"]):
@@ -327,12 +417,14 @@ def summary(cursor, all_experiments, references, coverage=0.9):
             own = [by_run[r] for r in series if r in by_run]
             time_ratios = [h[0] / by_run[r][1] for r, h in hits.items() if r in by_run and by_run[r][1] > 0]
             path_ratios = [h[1] / by_run[r][0] for r, h in hits.items() if r in by_run and by_run[r][0] > 0]
-            lines.append(f"| {experiment['name']} | {experiment['timelimit']:g} s | {planner} | {len(hits)} / "
-                         f"{len(series)} | {fmt(mean_std([h[0] for h in hits.values()]), 's')} | "
-                         f"{fmt(mean_std([h[1] for h in hits.values()]), 'm')} | "
-                         f"{'NaN' if final is None else f'{final[0]:.1f} +- {final[1]:.1f} %'} | "
-                         f"{fmt(mean_std([o[1] for o in own]), 's')} | {fmt(mean_std([o[0] for o in own]), 'm')} | "
-                         f"{ratio_text(mean_std(time_ratios))} | {ratio_text(mean_std(path_ratios))} |")
+            lines.append(
+                f"| {experiment['name']} | {experiment['timelimit']:g} s | {planner} | {len(hits)} / "
+                f"{len(series)} | {fmt(mean_std([h[0] for h in hits.values()]), 's')} | "
+                f"{fmt(mean_std([h[1] for h in hits.values()]), 'm')} | "
+                f"{'NaN' if final is None else f'{final[0]:.1f} +- {final[1]:.1f} %'} | "
+                f"{fmt(mean_std([o[1] for o in own]), 's')} | {fmt(mean_std([o[0] for o in own]), 'm')} | "
+                f"{ratio_text(mean_std(time_ratios))} | {ratio_text(mean_std(path_ratios))} |"
+            )
     return "\n".join(lines) + "\n"
 
 
@@ -340,34 +432,47 @@ def outcomes(cursor, all_experiments, references, coverage=0.9):
     """One row per run: how it ended, against the ground truth (its final coverage of the observable area), and its
     time and path to the coverage against the reference route from its own start."""
     share = round(coverage * 100)
-    lines = ["## Every run: its outcome and its time to the reference's", "",
-             "`exploration_complete` is honest when the coverage is (about) 100 %: nothing observable is left. A "
-             f"`-` is a run that did not reach {share} %, or a log without the reference route.", "",
-             f"| map | method | seed | outcome | ended at | coverage | time to {share} % | reference time to {share} % | "
-             "time / reference | path / reference |", "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = [
+        "## Every run: its outcome and its time to the reference's",
+        "",
+        "`exploration_complete` is honest when the coverage is (about) 100 %: nothing observable is left. A "
+        f"`-` is a run that did not reach {share} %, or a log without the reference route.",
+        "",
+        f"| map | method | seed | outcome | ended at | coverage | time to {share} % | reference time to {share} % | "
+        "time / reference | path / reference |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
     for experiment in all_experiments:
         by_run = references.of_experiment(experiment)
         for planner in planners(cursor, experiment["id"]):
             series = progress_by_runid(cursor, experiment["id"], planner)
             for runid, seed, outcome, ended_s, final in cursor.execute(
-                    "SELECT runs.id, runs.seed, runs.outcome, runs.time, runs.coverage FROM runs "
-                    "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
-                    "WHERE runs.experimentid = ? AND plannerConfigs.name = ? ORDER BY runs.seed",
-                    (experiment["id"], planner)).fetchall():
+                "SELECT runs.id, runs.seed, runs.outcome, runs.time, runs.coverage FROM runs "
+                "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+                "WHERE runs.experimentid = ? AND plannerConfigs.name = ? ORDER BY runs.seed",
+                (experiment["id"], planner),
+            ).fetchall():
                 hit = first_reaching(series.get(runid, []), coverage)
                 reference = by_run.get(runid)
                 ratios = ("-", "-")
                 if hit and reference and reference[0] > 0 and reference[1] > 0:
                     ratios = (f"{hit[0] / reference[1]:.2f}", f"{hit[1] / reference[0]:.2f}")
-                lines.append(f"| {experiment['name']} | {planner} | {seed} | {outcome} | {ended_s:.1f} s | "
-                             f"{100 * final:.2f} % | {f'{hit[0]:.1f} s' if hit else '-'} | "
-                             f"{f'{reference[1]:.1f} s' if reference else '-'} | {ratios[0]} | {ratios[1]} |")
+                lines.append(
+                    f"| {experiment['name']} | {planner} | {seed} | {outcome} | {ended_s:.1f} s | "
+                    f"{100 * final:.2f} % | {f'{hit[0]:.1f} s' if hit else '-'} | "
+                    f"{f'{reference[1]:.1f} s' if reference else '-'} | {ratios[0]} | {ratios[1]} |"
+                )
     return "\n".join(lines) + "\n"
 
 
-LOCALIZATION_COLUMNS = [("pose_error_rmse", "pose error RMSE", "m"), ("pose_error_max", "largest pose error", "m"),
-                        ("occupied_precision", "occupied precision", ""), ("occupied_recall", "occupied recall", ""),
-                        ("free_precision", "free precision", ""), ("free_recall", "free recall", "")]
+LOCALIZATION_COLUMNS = [
+    ("pose_error_rmse", "pose error RMSE", "m"),
+    ("pose_error_max", "largest pose error", "m"),
+    ("occupied_precision", "occupied precision", ""),
+    ("occupied_recall", "occupied recall", ""),
+    ("free_precision", "free precision", ""),
+    ("free_recall", "free recall", ""),
+]
 
 
 def localization(cursor, all_experiments):
@@ -378,22 +483,30 @@ def localization(cursor, all_experiments):
         return ""
     experiment_columns = {row[1] for row in cursor.execute("PRAGMA table_info(experiments)")}
     mode_column = "localization" if "localization" in experiment_columns else "'exact'"
-    lines = ["## Localization and the map", "",
-             "The pose error is the distance between where the robot believed it was and where it was, every control "
-             "period (`--localization`; 0 with exact localization). A map's precision is the share of its occupied "
-             "(free) cells that lie on a wall (on free ground), its recall the share of the observable walls (free "
-             "ground) it holds as such.", "",
-             "| map | localization | method | " + " | ".join(title for _, title, _ in LOCALIZATION_COLUMNS) + " |",
-             "|---|---|---|" + "---|" * len(LOCALIZATION_COLUMNS)]
+    lines = [
+        "## Localization and the map",
+        "",
+        "The pose error is the distance between where the robot believed it was and where it was, every control "
+        "period (`--localization`; 0 with exact localization). A map's precision is the share of its occupied "
+        "(free) cells that lie on a wall (on free ground), its recall the share of the observable walls (free "
+        "ground) it holds as such.",
+        "",
+        "| map | localization | method | " + " | ".join(title for _, title, _ in LOCALIZATION_COLUMNS) + " |",
+        "|---|---|---|" + "---|" * len(LOCALIZATION_COLUMNS),
+    ]
     for experiment in all_experiments:
         mode = cursor.execute(f"SELECT {mode_column} FROM experiments WHERE id = ?", (experiment["id"],)).fetchone()[0]
         for planner in planners(cursor, experiment["id"]):
             rows = cursor.execute(
                 "SELECT " + ", ".join(column for column, _, _ in LOCALIZATION_COLUMNS) + " FROM runs JOIN "
                 "plannerConfigs ON runs.plannerid = plannerConfigs.id WHERE experimentid = ? AND "
-                "plannerConfigs.name = ?", (experiment["id"], planner)).fetchall()
-            cells = [fmt(mean_std([row[i] for row in rows if row[i] is not None]), unit)
-                     for i, (_, _, unit) in enumerate(LOCALIZATION_COLUMNS)]
+                "plannerConfigs.name = ?",
+                (experiment["id"], planner),
+            ).fetchall()
+            cells = [
+                fmt(mean_std([row[i] for row in rows if row[i] is not None]), unit)
+                for i, (_, _, unit) in enumerate(LOCALIZATION_COLUMNS)
+            ]
             lines.append(f"| {experiment['name']} | {mode} | {planner} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
@@ -416,8 +529,9 @@ def main():
     references = References(cursor, arguments.reference_tool, arguments.maps_dir)
     for experiment in all_experiments:
         line = reference_line(references.of_experiment(experiment))
-        tables.append(table(cursor, experiment) + ("\n" + line if line else "") + "\n" +
-                      comparisons(cursor, experiment))
+        tables.append(
+            table(cursor, experiment) + ("\n" + line if line else "") + "\n" + comparisons(cursor, experiment)
+        )
         figure4(cursor, experiment, arguments.out)
         coverage_plot(cursor, experiment, arguments.out)
         if arguments.explore:

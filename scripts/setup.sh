@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-    build-essential cmake pkg-config git clang-format
+    build-essential cmake pkg-config git clang-format black cmake-format
     libompl-dev ompl-demos
     liboctomap-dev libfcl-dev libeigen3-dev
     libboost-serialization-dev libboost-filesystem-dev libboost-system-dev

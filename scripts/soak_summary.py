@@ -21,7 +21,8 @@ def runs(cursor):
         "SELECT experiments.map, plannerConfigs.name, runs.seed, runs.outcome, runs.coverage, runs.failed_goals "
         "FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
         "JOIN experiments ON runs.experimentid = experiments.id ORDER BY experiments.map, plannerConfigs.name, "
-        "runs.seed").fetchall()
+        "runs.seed"
+    ).fetchall()
 
 
 def world_family(map_path):
@@ -36,8 +37,10 @@ def percent(part, whole):
 
 def main():
     cursor = sqlite3.connect(sys.argv[1]).cursor()
-    rows = [(path, planner.removeprefix("geometric_"), seed, outcome, coverage, failed)
-            for path, planner, seed, outcome, coverage, failed in runs(cursor)]
+    rows = [
+        (path, planner.removeprefix("geometric_"), seed, outcome, coverage, failed)
+        for path, planner, seed, outcome, coverage, failed in runs(cursor)
+    ]
     worlds = {row[0] for row in rows}
     print(f"# Soak: {len(rows)} runs over {len(worlds)} worlds\n")
     print("| planner | runs | collisions | outcomes | complete below 90 % | reached 90 % | failed goals (mean) |")
@@ -48,9 +51,11 @@ def main():
         premature = sum(1 for row in mine if row[3] == "exploration_complete" and row[4] < TARGET)
         reached = sum(1 for row in mine if row[4] >= TARGET)
         failed = sum(row[5] for row in mine) / len(mine)
-        print(f"| {planner} | {len(mine)} | {outcomes.get('collision', 0)} | "
-              f"{', '.join(f'{k} {v}' for k, v in sorted(outcomes.items()))} | {premature} | "
-              f"{reached} ({percent(reached, len(mine))}) | {failed:.1f} |")
+        print(
+            f"| {planner} | {len(mine)} | {outcomes.get('collision', 0)} | "
+            f"{', '.join(f'{k} {v}' for k, v in sorted(outcomes.items()))} | {premature} | "
+            f"{reached} ({percent(reached, len(mine))}) | {failed:.1f} |"
+        )
 
     print("\n| world kind | resolution | runs | reached 90 % |")
     print("|---|---|---|---|")
@@ -65,8 +70,10 @@ def main():
     if flagged:
         print("\nRuns that collided or ended complete below 90 %:\n")
         for path, planner, seed, outcome, coverage, failed in flagged:
-            print(f"- {os.path.basename(path)} {planner} seed {seed}: {outcome}, coverage {coverage:.3f}, "
-                  f"{failed} failed goals")
+            print(
+                f"- {os.path.basename(path)} {planner} seed {seed}: {outcome}, coverage {coverage:.3f}, "
+                f"{failed} failed goals"
+            )
 
 
 if __name__ == "__main__":

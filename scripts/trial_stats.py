@@ -58,7 +58,7 @@ def mann_whitney(a, b):
     counts = {}
     for value in list(a) + list(b):
         counts[value] = counts.get(value, 0) + 1
-    ties = sum(t ** 3 - t for t in counts.values())
+    ties = sum(t**3 - t for t in counts.values())
     variance = n1 * n2 / 12.0 * ((n + 1) - ties / (n * (n - 1))) if n > 1 else 0.0
     if variance <= 0.0:
         return u1, 1.0
@@ -79,8 +79,9 @@ def trials_needed(a, b, power=0.8, alpha=0.05):
     if len(a) < 2 or len(b) < 2:
         return None
     difference = abs(statistics.mean(a) - statistics.mean(b))
-    pooled = math.sqrt(((len(a) - 1) * statistics.variance(a) + (len(b) - 1) * statistics.variance(b)) /
-                       (len(a) + len(b) - 2))
+    pooled = math.sqrt(
+        ((len(a) - 1) * statistics.variance(a) + (len(b) - 1) * statistics.variance(b)) / (len(a) + len(b) - 2)
+    )
     if difference == 0.0:
         return None
     if pooled == 0.0:

@@ -20,16 +20,25 @@ import statistics
 def runs_of(db_path):
     """(map, planner, time to 90, time to 99, ratio 90, ratio 99, outcome) per run."""
     db = sqlite3.connect(db_path)
-    query = ("SELECT runs.id, experiments.name, plannerConfigs.name, runs.reference_time_to_90pct, "
-             "runs.reference_time_to_99pct, runs.outcome FROM runs JOIN experiments ON runs.experimentid = "
-             "experiments.id JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id")
+    query = (
+        "SELECT runs.id, experiments.name, plannerConfigs.name, runs.reference_time_to_90pct, "
+        "runs.reference_time_to_99pct, runs.outcome FROM runs JOIN experiments ON runs.experimentid = "
+        "experiments.id JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id"
+    )
     for run_id, map_name, planner, reference_90, reference_99, outcome in db.execute(query):
         progress = db.execute("SELECT time, coverage FROM progress WHERE runid = ? ORDER BY time", (run_id,)).fetchall()
         time_90 = next((t for t, coverage in progress if coverage >= 0.9), None)
         time_99 = next((t for t, coverage in progress if coverage >= 0.99), None)
         ratio = lambda time, reference: (time / reference if time is not None else math.inf) if reference else None
-        yield (map_name, planner.replace("geometric_", ""), time_90, time_99, ratio(time_90, reference_90),
-               ratio(time_99, reference_99), outcome)
+        yield (
+            map_name,
+            planner.replace("geometric_", ""),
+            time_90,
+            time_99,
+            ratio(time_90, reference_90),
+            ratio(time_99, reference_99),
+            outcome,
+        )
 
 
 def median_text(values, digits=0):
@@ -55,17 +64,21 @@ def main():
         for map_name, planner, *run in runs_of(path):
             rows[(arguments.family or map_name, planner, mode)].append(run)
             per_map[(mode, map_name, planner)].append(run)
-    print("| map | planner | mode | runs | median time to 90 % (s) | to 99 % (s) | over the reference, 90 % | 99 % "
-          "| reached 90 % | reached 99 % | outcomes |")
+    print(
+        "| map | planner | mode | runs | median time to 90 % (s) | to 99 % (s) | over the reference, 90 % | 99 % "
+        "| reached 90 % | reached 99 % | outcomes |"
+    )
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for map_name, planner, mode in sorted(rows, key=lambda key: (key[0], key[1], modes.index(key[2]))):
         runs = rows[(map_name, planner, mode)]
         outcomes = collections.Counter(run[4] for run in runs)
         outcome_text = ", ".join(f"{count} {outcome}" for outcome, count in sorted(outcomes.items()))
-        print(f"| {map_name} | {planner} | {mode} | {len(runs)} | {median_text([r[0] for r in runs])} | "
-              f"{median_text([r[1] for r in runs])} | {median_text([r[2] for r in runs], 2)} | "
-              f"{median_text([r[3] for r in runs], 2)} | {sum(r[0] is not None for r in runs)} | "
-              f"{sum(r[1] is not None for r in runs)} | {outcome_text} |")
+        print(
+            f"| {map_name} | {planner} | {mode} | {len(runs)} | {median_text([r[0] for r in runs])} | "
+            f"{median_text([r[1] for r in runs])} | {median_text([r[2] for r in runs], 2)} | "
+            f"{median_text([r[3] for r in runs], 2)} | {sum(r[0] is not None for r in runs)} | "
+            f"{sum(r[1] is not None for r in runs)} | {outcome_text} |"
+        )
     if arguments.wins:
         print_wins(per_map, modes)
 
@@ -79,8 +92,11 @@ def print_wins(per_map, modes):
         for index, share in ((2, "90 %"), (3, "99 %")):
             wins = collections.Counter()
             for map_name in maps:
-                medians = {planner: statistics.median([run[index] for run in runs])
-                           for (m, name, planner), runs in per_map.items() if m == mode and name == map_name}
+                medians = {
+                    planner: statistics.median([run[index] for run in runs])
+                    for (m, name, planner), runs in per_map.items()
+                    if m == mode and name == map_name
+                }
                 best = min(medians.values())
                 wins.update(planner for planner, median in medians.items() if median == best)
             text = ", ".join(f"{planner} {count}" for planner, count in wins.most_common())

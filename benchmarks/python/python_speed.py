@@ -35,8 +35,11 @@ def median_of(repeats, measure):
 def executable_wall_s(tool, map_path, planner, seed):
     with tempfile.TemporaryDirectory() as out:
         start = time.perf_counter()
-        subprocess.run([tool, "--map", map_path, "--planner", planner, "--seed", str(seed), "--out", out],
-                       check=True, capture_output=True)
+        subprocess.run(
+            [tool, "--map", map_path, "--planner", planner, "--seed", str(seed), "--out", out],
+            check=True,
+            capture_output=True,
+        )
         return time.perf_counter() - start
 
 
@@ -58,8 +61,10 @@ def random_frontier(env, observation, rng):
         return observation["pose"][:2]
     row, column = frontiers[rng.integers(len(frontiers))]
     info = env.map_info()
-    return (info["origin"][0] + (column + 0.5) * info["resolution"],
-            info["origin"][1] + (row + 0.5) * info["resolution"])
+    return (
+        info["origin"][0] + (column + 0.5) * info["resolution"],
+        info["origin"][1] + (row + 0.5) * info["resolution"],
+    )
 
 
 def env_rtf(map_path, seed, planner=None):
@@ -79,8 +84,9 @@ def env_rtf(map_path, seed, planner=None):
 
 
 def vector_steps_per_s(map_path, threads, steps):
-    envs = nbv_explore.VectorExplorationEnv([nbv_explore.ExplorationEnv(map_path, max_step_time=10.0)
-                                             for _ in range(2)], threads=threads)
+    envs = nbv_explore.VectorExplorationEnv(
+        [nbv_explore.ExplorationEnv(map_path, max_step_time=10.0) for _ in range(2)], threads=threads
+    )
     rng = np.random.default_rng(1)
     observations, _ = envs.reset(seed=1)
     start = time.perf_counter()
@@ -106,12 +112,19 @@ def main():
         module = median_of(args.repeats, lambda: run_episode_wall_s(map_path, planner, args.seed))
         cxx_rtf = median_of(args.repeats, lambda: episode_rtf(map_path, planner, args.seed))
         planner_env = median_of(args.repeats, lambda: env_rtf(map_path, args.seed, planner)[0])
-        results[planner] = {"executable_wall_s": tool, "run_episode_wall_s": module,
-                            "run_episode_over_executable": module / tool, "episode_rtf": cxx_rtf,
-                            "env_rtf_planner_mode": planner_env, "env_over_episode": planner_env / cxx_rtf}
+        results[planner] = {
+            "executable_wall_s": tool,
+            "run_episode_wall_s": module,
+            "run_episode_over_executable": module / tool,
+            "episode_rtf": cxx_rtf,
+            "env_rtf_planner_mode": planner_env,
+            "env_over_episode": planner_env / cxx_rtf,
+        }
     goal_mode = [env_rtf(map_path, args.seed + k) for k in range(args.repeats)]
-    results["env_goal_mode"] = {"rtf": statistics.median(r for r, _ in goal_mode),
-                                "steps": [steps for _, steps in goal_mode]}
+    results["env_goal_mode"] = {
+        "rtf": statistics.median(r for r, _ in goal_mode),
+        "steps": [steps for _, steps in goal_mode],
+    }
     one = median_of(args.repeats, lambda: vector_steps_per_s(map_path, 1, 60))
     two = median_of(args.repeats, lambda: vector_steps_per_s(map_path, 2, 60))
     results["vector"] = {"steps_per_s_1_thread": one, "steps_per_s_2_threads": two, "speedup": two / one}
@@ -134,13 +147,23 @@ def table(results):
     lines.append("| ExplorationEnv with the planner, real-time factor | %s | |" % cells("env_rtf_planner_mode", "%.0f"))
     lines.append("| environment over episode | %s | at least 0.8 |" % cells("env_over_episode", "%.2f"))
     lines.append("")
-    lines.append("ExplorationEnv with a random-frontier policy in Python (goal mode): %.0fx real time (episodes of %s "
-                 "steps). VectorExplorationEnv over 2 worlds: %.1f steps/s on 1 thread, %.1f on 2, **%.2fx** (target: "
-                 "at least 1.7x). Median of %d runs each, seed %d, nbv_explore %s."
-                 % (results["env_goal_mode"]["rtf"], ", ".join(map(str, results["env_goal_mode"]["steps"])),
-                    results["vector"]["steps_per_s_1_thread"], results["vector"]["steps_per_s_2_threads"],
-                    results["vector"]["speedup"], results["repeats"], results["seed"], results["version"]))
+    lines.append(
+        "ExplorationEnv with a random-frontier policy in Python (goal mode): %.0fx real time (episodes of %s "
+        "steps). VectorExplorationEnv over 2 worlds: %.1f steps/s on 1 thread, %.1f on 2, **%.2fx** (target: "
+        "at least 1.7x). Median of %d runs each, seed %d, nbv_explore %s."
+        % (
+            results["env_goal_mode"]["rtf"],
+            ", ".join(map(str, results["env_goal_mode"]["steps"])),
+            results["vector"]["steps_per_s_1_thread"],
+            results["vector"]["steps_per_s_2_threads"],
+            results["vector"]["speedup"],
+            results["repeats"],
+            results["seed"],
+            results["version"],
+        )
+    )
     return "\n".join(lines)
+
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -74,7 +74,7 @@ bool isWholeNumberRange(const std::string &suggestion)
 /// and 2 without a word).
 bool isWholeNumberText(const std::string &text)
 {
-    std::size_t digits = text.size() > 0 && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+    std::size_t digits = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
     return digits < text.size() && text.find_first_not_of("0123456789", digits) == std::string::npos;
 }
 

@@ -9,10 +9,31 @@
 
 docs/python.md is the guide; help() on each name tells the rest.
 """
-from ._core import (World, __version__, default_map_path, load_world, next_best_view,  # noqa: F401
-                    planners, run_benchmark, run_episode, world_from_array)
+from ._core import (
+    World,
+    __version__,
+    default_map_path,
+    load_world,
+    next_best_view,  # noqa: F401
+    planners,
+    run_benchmark,
+    run_episode,
+    world_from_array,
+)
 from . import worlds  # noqa: F401
 from .env import ExplorationEnv, VectorExplorationEnv  # noqa: F401
 
-__all__ = ["World", "__version__", "default_map_path", "load_world", "world_from_array", "planners", "next_best_view",
-           "run_episode", "run_benchmark", "ExplorationEnv", "VectorExplorationEnv", "worlds"]
+__all__ = [
+    "World",
+    "__version__",
+    "default_map_path",
+    "load_world",
+    "world_from_array",
+    "planners",
+    "next_best_view",
+    "run_episode",
+    "run_benchmark",
+    "ExplorationEnv",
+    "VectorExplorationEnv",
+    "worlds",
+]

@@ -51,18 +51,31 @@ def _world(world, cell_size=None):
     if isinstance(world, _core.World):
         return world
     if not isinstance(world, (str, bytes, os.PathLike)):
-        raise ValueError("world must be a map file's path or a World, got %s (make a World of an array with "
-                         "world_from_array)" % type(world).__name__)
+        raise ValueError(
+            "world must be a map file's path or a World, got %s (make a World of an array with "
+            "world_from_array)" % type(world).__name__
+        )
     return _core.load_world(os.fsdecode(world), cell_size=cell_size)
 
 
 class ExplorationEnv(_EnvBase):
-
     metadata = {"render_modes": ["rgb_array"]}
 
-    def __init__(self, world=None, planner=None, params=None, time_limit=None, max_step_time=30.0, crop_size=64,
-                 exact=False, reward=None, planner_time_limit=5.0, cell_size=None, render_mode=None,
-                 localization="exact"):
+    def __init__(
+        self,
+        world=None,
+        planner=None,
+        params=None,
+        time_limit=None,
+        max_step_time=30.0,
+        crop_size=64,
+        exact=False,
+        reward=None,
+        planner_time_limit=5.0,
+        cell_size=None,
+        render_mode=None,
+        localization="exact",
+    ):
         """
         world: a World, or a map file in any format (default: the bundled maze).
         planner: None (the actions are the goals) or a planner's name (nbv_explore.planners()) that chooses each
@@ -87,8 +100,9 @@ class ExplorationEnv(_EnvBase):
         self._planner = planner
         self._crop_size = int(crop_size)
         self._reward = reward
-        self._sim = _core.Simulation(self.world, planner or "", params, time_limit, exact, max_step_time,
-                                     planner_time_limit, localization)
+        self._sim = _core.Simulation(
+            self.world, planner or "", params, time_limit, exact, max_step_time, planner_time_limit, localization
+        )
         self._rng = np.random.default_rng()
         self._info = None
         self._terminated = False
@@ -100,15 +114,18 @@ class ExplorationEnv(_EnvBase):
         rows, columns = self._geometry["shape"]
         x0, y0 = self._geometry["origin"]
         resolution = self._geometry["resolution"]
-        self.action_space = spaces.box(np.array([x0, y0]), np.array([x0 + columns * resolution,
-                                                                      y0 + rows * resolution]), (2,), np.float64)
+        self.action_space = spaces.box(
+            np.array([x0, y0]), np.array([x0 + columns * resolution, y0 + rows * resolution]), (2,), np.float64
+        )
         cell = spaces.box(np.array([0, 0]), np.array([rows - 1, columns - 1]), (2,), np.int32)
-        self.observation_space = spaces.dict_space({
-            "map": spaces.box(0, 2, (rows, columns), np.uint8),
-            "crop": spaces.box(0, 2, (self._crop_size, self._crop_size), np.uint8),
-            "pose": spaces.box(-np.inf, np.inf, (3,), np.float64),
-            "frontiers": spaces.sequence(cell),
-        })
+        self.observation_space = spaces.dict_space(
+            {
+                "map": spaces.box(0, 2, (rows, columns), np.uint8),
+                "crop": spaces.box(0, 2, (self._crop_size, self._crop_size), np.uint8),
+                "pose": spaces.box(-np.inf, np.inf, (3,), np.float64),
+                "frontiers": spaces.sequence(cell),
+            }
+        )
 
     def map_info(self):
         """The robot map's resolution (m), origin (x, y) of cell (0, 0)'s corner, shape (rows, columns), and the
@@ -154,8 +171,9 @@ class ExplorationEnv(_EnvBase):
         except (TypeError, ValueError):
             goal = None
         if goal is None or goal.shape != (2,) or not np.all(np.isfinite(goal)):
-            raise ValueError("ExplorationEnv.step: the action must be a goal (x, y) of two finite numbers, got %r"
-                             % (action,))
+            raise ValueError(
+                "ExplorationEnv.step: the action must be a goal (x, y) of two finite numbers, got %r" % (action,)
+            )
         return (float(goal[0]), float(goal[1]))
 
     def _advance(self, action):
@@ -164,8 +182,9 @@ class ExplorationEnv(_EnvBase):
     def _finish_step(self, step_end):
         previous, info = self._info, self._status(step_end)
         self._info = info
-        reward = (self._reward(previous, info) if self._reward is not None
-                  else info["explored_m2"] - previous["explored_m2"])
+        reward = (
+            self._reward(previous, info) if self._reward is not None else info["explored_m2"] - previous["explored_m2"]
+        )
         truncated = info["outcome"] == "time_limit"
         terminated = info["outcome"] in ("exploration_complete", "collision", "planner_gave_up")
         if not terminated and not truncated and not self._planner and self._sim.nothing_reachable_left():
@@ -206,7 +225,7 @@ class ExplorationEnv(_EnvBase):
         resolution = self._geometry["resolution"]
         row, column = int((y - y0) / resolution), int((x - x0) / resolution)
         radius = max(1, int(round(0.2 / resolution)))
-        picture[max(0, row - radius):row + radius + 1, max(0, column - radius):column + radius + 1] = [220, 0, 0]
+        picture[max(0, row - radius) : row + radius + 1, max(0, column - radius) : column + radius + 1] = [220, 0, 0]
         return picture[::-1].copy()
 
     def close(self):
@@ -229,14 +248,16 @@ class VectorExplorationEnv:
         if not self.envs:
             raise ValueError("VectorExplorationEnv needs at least one environment")
         self.num_envs = len(self.envs)
-        self._pool = concurrent.futures.ThreadPoolExecutor(max_workers=threads or min(self.num_envs,
-                                                                                     os.cpu_count() or 1))
+        self._pool = concurrent.futures.ThreadPoolExecutor(
+            max_workers=threads or min(self.num_envs, os.cpu_count() or 1)
+        )
 
     def reset(self, seed=None, options=None):
         """Resets every environment (environment i with seed + i when a seed is given); returns (observations,
         infos), a list each."""
-        results = [env.reset(seed=None if seed is None else seed + i, options=options)
-                   for i, env in enumerate(self.envs)]
+        results = [
+            env.reset(seed=None if seed is None else seed + i, options=options) for i, env in enumerate(self.envs)
+        ]
         return [observation for observation, _ in results], [info for _, info in results]
 
     def step(self, actions):
@@ -244,8 +265,9 @@ class VectorExplorationEnv:
         terminated, truncated, infos). An environment whose episode ended is reset: its observation and info are
         the new episode's, the ended episode's last ones in info["final_observation"] and info["final_info"]."""
         if len(actions) != self.num_envs:
-            raise ValueError("VectorExplorationEnv.step: %d actions for %d environments" % (len(actions),
-                                                                                            self.num_envs))
+            raise ValueError(
+                "VectorExplorationEnv.step: %d actions for %d environments" % (len(actions), self.num_envs)
+            )
         for env, action in zip(self.envs, actions):  # refused before any environment moves
             env._goal_of(action)
         results = list(self._pool.map(self._step_one, self.envs, actions))

@@ -42,8 +42,9 @@ class Box(_Space):
         sample = self.np_random.normal(size=self.shape)
         sample = np.where(below & ~above, low + np.abs(sample), sample)
         sample = np.where(above & ~below, high - np.abs(sample), sample)
-        sample = np.where(bounded, self.np_random.uniform(np.where(bounded, low, 0), np.where(bounded, high, 1)),
-                          sample)
+        sample = np.where(
+            bounded, self.np_random.uniform(np.where(bounded, low, 0), np.where(bounded, high, 1)), sample
+        )
         return sample.astype(self.dtype)
 
     def contains(self, x):
@@ -67,8 +68,11 @@ class Sequence(_Space):
     def sample(self):
         """A random number (0 to 4) of elements, stacked."""
         count = int(self.np_random.integers(0, 5))
-        return np.stack([self.feature_space.sample() for _ in range(count)]) if count else np.empty(
-            (0,) + self.feature_space.shape, dtype=self.feature_space.dtype)
+        return (
+            np.stack([self.feature_space.sample() for _ in range(count)])
+            if count
+            else np.empty((0,) + self.feature_space.shape, dtype=self.feature_space.dtype)
+        )
 
     def contains(self, x):
         """Whether every element belongs to the feature space."""
@@ -96,8 +100,11 @@ class Dict(_Space):
 
     def contains(self, x):
         """Whether `x` has the same names, each in its sub-space."""
-        return isinstance(x, dict) and x.keys() == self.spaces.keys() and all(
-            self.spaces[key].contains(value) for key, value in x.items())
+        return (
+            isinstance(x, dict)
+            and x.keys() == self.spaces.keys()
+            and all(self.spaces[key].contains(value) for key, value in x.items())
+        )
 
     __contains__ = contains
 

@@ -56,7 +56,7 @@ class Grid:
 
     def free_area_m2(self):
         free = sum(row.count(0) for row in self.wall)
-        return free * self.resolution ** 2
+        return free * self.resolution**2
 
 
 def office(rng, resolution):
@@ -69,8 +69,10 @@ def office(rng, resolution):
     # The corridor's two walls, then the rooms along each, wall by wall, with a door to the corridor each.
     grid.fill_cells(outer, bottom - wall, grid.width - outer, bottom)
     grid.fill_cells(outer, top, grid.width - outer, top + wall)
-    for low, high, door_rows in ((outer, bottom - wall, (bottom - wall, bottom)), (top + wall, grid.height - outer,
-                                                                                  (top, top + wall))):
+    for low, high, door_rows in (
+        (outer, bottom - wall, (bottom - wall, bottom)),
+        (top + wall, grid.height - outer, (top, top + wall)),
+    ):
         column = outer
         while column < grid.width - outer:
             room = grid.cells(rng.uniform(2.8, 5.0))
@@ -130,8 +132,11 @@ def carve(columns, rows, rng):
     links, visited, stack = set(), {(0, 0)}, [(0, 0)]
     while stack:
         c, r = stack[-1]
-        options = [(c + dc, r + dr) for dc, dr in ((1, 0), (-1, 0), (0, 1), (0, -1))
-                   if 0 <= c + dc < columns and 0 <= r + dr < rows and (c + dc, r + dr) not in visited]
+        options = [
+            (c + dc, r + dr)
+            for dc, dr in ((1, 0), (-1, 0), (0, 1), (0, -1))
+            if 0 <= c + dc < columns and 0 <= r + dr < rows and (c + dc, r + dr) not in visited
+        ]
         if not options:
             stack.pop()
             continue
@@ -139,8 +144,13 @@ def carve(columns, rows, rng):
         links.add(tuple(sorted(((c, r), nxt))))
         visited.add(nxt)
         stack.append(nxt)
-    closed = [((c, r), (c + dc, r + dr)) for c in range(columns) for r in range(rows) for dc, dr in ((1, 0), (0, 1))
-              if c + dc < columns and r + dr < rows and ((c, r), (c + dc, r + dr)) not in links]
+    closed = [
+        ((c, r), (c + dc, r + dr))
+        for c in range(columns)
+        for r in range(rows)
+        for dc, dr in ((1, 0), (0, 1))
+        if c + dc < columns and r + dr < rows and ((c, r), (c + dc, r + dr)) not in links
+    ]
     links.update(rng.sample(closed, min(len(closed), columns * rows // 8)))
     return links
 

@@ -13,18 +13,19 @@ def two_rooms(resolution=0.05):
     walls[:thick, :] = walls[-thick:, :] = True
     walls[:, :thick] = walls[:, -thick:] = True
     middle = cells[0] // 2
-    walls[:, middle - thick // 2:middle + thick // 2] = True
+    walls[:, middle - thick // 2 : middle + thick // 2] = True
     door = int(round(0.8 / resolution))
     centre = cells[1] // 2
-    walls[centre - door // 2:centre + door // 2, middle - thick // 2:middle + thick // 2] = False
+    walls[centre - door // 2 : centre + door // 2, middle - thick // 2 : middle + thick // 2] = False
     return walls, resolution
 
 
 @pytest.fixture(scope="session")
 def rooms_world():
     walls, resolution = two_rooms()
-    return nbv_explore.world_from_array(walls, resolution, start_pose=(1.0, 1.0, 0.0), time_limit=120.0,
-                                        name="two_rooms")
+    return nbv_explore.world_from_array(
+        walls, resolution, start_pose=(1.0, 1.0, 0.0), time_limit=120.0, name="two_rooms"
+    )
 
 
 @pytest.fixture(scope="session")

@@ -9,8 +9,10 @@ def frontier_goal(env, observation, rng):
     frontiers = observation["frontiers"]
     row, column = frontiers[rng.integers(len(frontiers))]
     info = env.map_info()
-    return (info["origin"][0] + (column + 0.5) * info["resolution"],
-            info["origin"][1] + (row + 0.5) * info["resolution"])
+    return (
+        info["origin"][0] + (column + 0.5) * info["resolution"],
+        info["origin"][1] + (row + 0.5) * info["resolution"],
+    )
 
 
 def run(env, seed, steps):
@@ -158,7 +160,8 @@ def test_render_draws_the_map(rooms_world):
 def test_the_vector_form_steps_each_world_and_resets_the_ended(rooms_world):
     envs = nbv_explore.VectorExplorationEnv(
         [lambda: nbv_explore.ExplorationEnv(rooms_world, time_limit=20.0, max_step_time=8.0) for _ in range(2)],
-        threads=2)
+        threads=2,
+    )
     observations, infos = envs.reset(seed=7)
     assert len(observations) == 2 and infos[0]["pose"] != infos[1]["pose"]
     saw_reset = False
@@ -180,8 +183,9 @@ def test_the_vector_form_steps_each_world_and_resets_the_ended(rooms_world):
     single = nbv_explore.ExplorationEnv(rooms_world, time_limit=20.0, max_step_time=8.0)
     single.reset(seed=7)
     _, reward, _, _, _ = single.step((5.0, 1.7))
-    envs = nbv_explore.VectorExplorationEnv([nbv_explore.ExplorationEnv(rooms_world, time_limit=20.0,
-                                                                        max_step_time=8.0)])
+    envs = nbv_explore.VectorExplorationEnv(
+        [nbv_explore.ExplorationEnv(rooms_world, time_limit=20.0, max_step_time=8.0)]
+    )
     envs.reset(seed=7)
     assert envs.step([(5.0, 1.7)])[1][0] == pytest.approx(reward)
 

@@ -13,8 +13,11 @@ WALL_TIME_KEYS = {"wall_time_s", "computation_s"}
 
 def comparable(summary):
     """A summary without the wall-time figures, which differ from run to run."""
-    out = {key: value for key, value in summary.items()
-           if key not in WALL_TIME_KEYS and not isinstance(value, (np.ndarray, dict)) or key in ("parameters", "sensing")}
+    out = {
+        key: value
+        for key, value in summary.items()
+        if key not in WALL_TIME_KEYS and not isinstance(value, (np.ndarray, dict)) or key in ("parameters", "sensing")
+    }
     out["thresholds"] = [{k: v for k, v in t.items() if k != "computation_s"} for t in summary["thresholds"]]
     return out
 
@@ -34,8 +37,23 @@ def test_run_episode_is_what_nbv_explore_writes(tmp_path, maze_world):
     tool = os.environ.get("NBV_EXPLORE")
     if not tool:
         pytest.skip("NBV_EXPLORE (the nbv_explore executable) is not set; ctest sets it")
-    subprocess.run([tool, "--map", maze_world.path, "--planner", "rrt_frontier", "--seed", "3", "--time-limit", "60",
-                    "--out", str(tmp_path)], check=True, capture_output=True)
+    subprocess.run(
+        [
+            tool,
+            "--map",
+            maze_world.path,
+            "--planner",
+            "rrt_frontier",
+            "--seed",
+            "3",
+            "--time-limit",
+            "60",
+            "--out",
+            str(tmp_path),
+        ],
+        check=True,
+        capture_output=True,
+    )
     written = json.loads((tmp_path / "summary.json").read_text())
     summary = nbv_explore.run_episode(maze_world.path, planner="rrt_frontier", seed=3, time_limit=60)
     mine = {key: value for key, value in summary.items() if key in written}
@@ -62,15 +80,18 @@ def test_run_episode_final_map_is_an_occupancy_grid(rooms_world):
     assert known >= summary["explored_area_m2"] * 0.99
 
 
-@pytest.mark.parametrize("kwargs, error, message", [
-    (dict(planner="dijkstra"), ValueError, "dijkstra"),
-    (dict(params={"max_nodes": "-3"}), ValueError, "max_nodes|parameter"),
-    (dict(start=(0.0, 0.0, 0.0)), RuntimeError, "start"),
-    (dict(robots=2), ValueError, "robots"),
-    (dict(seed=-1), ValueError, "seed"),
-    (dict(cell_size=0.1), ValueError, "cell_size"),
-    (dict(time_limit=-1.0), (ValueError, RuntimeError), "time"),
-])
+@pytest.mark.parametrize(
+    "kwargs, error, message",
+    [
+        (dict(planner="dijkstra"), ValueError, "dijkstra"),
+        (dict(params={"max_nodes": "-3"}), ValueError, "max_nodes|parameter"),
+        (dict(start=(0.0, 0.0, 0.0)), RuntimeError, "start"),
+        (dict(robots=2), ValueError, "robots"),
+        (dict(seed=-1), ValueError, "seed"),
+        (dict(cell_size=0.1), ValueError, "cell_size"),
+        (dict(time_limit=-1.0), (ValueError, RuntimeError), "time"),
+    ],
+)
 def test_run_episode_refuses_bad_settings_by_name(rooms_world, kwargs, error, message):
     with pytest.raises(error, match=message):
         nbv_explore.run_episode(rooms_world, **kwargs)
@@ -78,6 +99,7 @@ def test_run_episode_refuses_bad_settings_by_name(rooms_world, kwargs, error, me
 
 def test_run_episode_releases_the_gil(rooms_world):
     import threading
+
     ticks = []
     stop = threading.Event()
 
@@ -95,8 +117,9 @@ def test_run_episode_releases_the_gil(rooms_world):
 
 
 def test_run_benchmark_writes_the_logs_and_returns_the_runs(tmp_path, rooms_world, maze_world):
-    result = nbv_explore.run_benchmark([maze_world.path], planners=["nearest_frontier"], trials=2, time_limit=30,
-                                       reference=False, out=str(tmp_path))
+    result = nbv_explore.run_benchmark(
+        [maze_world.path], planners=["nearest_frontier"], trials=2, time_limit=30, reference=False, out=str(tmp_path)
+    )
     assert result["logs"] == [str(tmp_path / "maze_20x20.log")] and result["skipped"] == []
     assert (tmp_path / "maze_20x20.log").read_text().startswith("nbv_explore version")
     runs = result["runs"]
@@ -106,16 +129,19 @@ def test_run_benchmark_writes_the_logs_and_returns_the_runs(tmp_path, rooms_worl
     assert runs[1]["time"] == pytest.approx(30.0) and runs[1]["outcome"] == single["outcome"]
 
 
-@pytest.mark.parametrize("kwargs, error, message", [
-    (dict(maps=[]), ValueError, "map"),
-    (dict(planners=["dijkstra"]), ValueError, "dijkstra"),
-    (dict(trials=0), ValueError, "trials"),
-    (dict(maps=["no_such_map.yaml"]), RuntimeError, "no_such_map.yaml"),
-    (dict(shard=(3, 2)), ValueError, "shard"),
-    (dict(planners=[]), ValueError, "planners"),
-    (dict(time_limit=-1.0), ValueError, "time_limit"),
-    (dict(maps=[nbv_explore.world_from_array(np.zeros((20, 20), dtype=bool), 0.1)]), ValueError, "file"),
-])
+@pytest.mark.parametrize(
+    "kwargs, error, message",
+    [
+        (dict(maps=[]), ValueError, "map"),
+        (dict(planners=["dijkstra"]), ValueError, "dijkstra"),
+        (dict(trials=0), ValueError, "trials"),
+        (dict(maps=["no_such_map.yaml"]), RuntimeError, "no_such_map.yaml"),
+        (dict(shard=(3, 2)), ValueError, "shard"),
+        (dict(planners=[]), ValueError, "planners"),
+        (dict(time_limit=-1.0), ValueError, "time_limit"),
+        (dict(maps=[nbv_explore.world_from_array(np.zeros((20, 20), dtype=bool), 0.1)]), ValueError, "file"),
+    ],
+)
 def test_run_benchmark_refuses_bad_settings_by_name(maze_world, kwargs, error, message):
     arguments = dict(maps=[maze_world.path], trials=1, time_limit=10, reference=False)
     arguments.update(kwargs)
@@ -129,8 +155,14 @@ def test_run_episode_names_what_a_map_must_be(rooms_world):
 
 
 def test_run_benchmark_keeps_a_finished_sweeps_logs_unless_told(tmp_path, maze_world):
-    arguments = dict(maps=[maze_world.path], planners=["nearest_frontier"], trials=1, time_limit=10, reference=False,
-                     out=str(tmp_path))
+    arguments = dict(
+        maps=[maze_world.path],
+        planners=["nearest_frontier"],
+        trials=1,
+        time_limit=10,
+        reference=False,
+        out=str(tmp_path),
+    )
     first = nbv_explore.run_benchmark(**arguments)
     assert not (tmp_path / "sweep.journal").exists()
     with pytest.raises(RuntimeError, match="earlier sweep"):
@@ -143,8 +175,9 @@ def test_run_benchmark_keeps_a_finished_sweeps_logs_unless_told(tmp_path, maze_w
 
 def test_localization_error_costs_map_accuracy(maze_world):
     exact = nbv_explore.run_episode(maze_world, planner="nearest_frontier", seed=1, time_limit=120)
-    drifting = nbv_explore.run_episode(maze_world, planner="nearest_frontier", seed=1, time_limit=120,
-                                       localization="odometry")
+    drifting = nbv_explore.run_episode(
+        maze_world, planner="nearest_frontier", seed=1, time_limit=120, localization="odometry"
+    )
     assert exact["localization"] == "exact" and drifting["localization"] == "odometry"
     assert exact["pose_error"] == {"rmse_m": 0.0, "max_m": 0.0, "final_m": 0.0}
     assert drifting["pose_error"]["max_m"] >= drifting["pose_error"]["rmse_m"] > 0.0

@@ -5,11 +5,14 @@ import subprocess
 import sys
 import textwrap
 
-STAND_IN = textwrap.dedent('''
+STAND_IN = textwrap.dedent(
+    """
     class Env:
         pass
-''')
-STAND_IN_SPACES = textwrap.dedent('''
+"""
+)
+STAND_IN_SPACES = textwrap.dedent(
+    """
     made = []
     class Box:
         def __init__(self, low, high, shape=None, dtype=None):
@@ -24,8 +27,10 @@ STAND_IN_SPACES = textwrap.dedent('''
             self.spaces = spaces
         def __getitem__(self, key):
             return self.spaces[key]
-''')
-CHECK = textwrap.dedent('''
+"""
+)
+CHECK = textwrap.dedent(
+    """
     import gymnasium, gymnasium.spaces, nbv_explore
     env = nbv_explore.ExplorationEnv(nbv_explore.default_map_path(), crop_size=16)
     assert isinstance(env, gymnasium.Env)
@@ -35,7 +40,8 @@ CHECK = textwrap.dedent('''
     assert ("Dict", ("map", "crop", "pose", "frontiers")) in gymnasium.spaces.made
     observation, info = env.reset(seed=1)
     print("gymnasium path:", type(env).__mro__[1].__module__, observation["crop"].shape)
-''')
+"""
+)
 
 
 def test_the_environment_is_a_gymnasium_env_when_gymnasium_is_there(tmp_path):
@@ -44,7 +50,12 @@ def test_the_environment_is_a_gymnasium_env_when_gymnasium_is_there(tmp_path):
     (package / "__init__.py").write_text(STAND_IN)
     (package / "spaces.py").write_text(STAND_IN_SPACES)
     path = os.pathsep.join([str(tmp_path)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])
-    run = subprocess.run([sys.executable, "-c", CHECK], env=dict(os.environ, PYTHONPATH=path), capture_output=True,
-                         text=True, timeout=120)
+    run = subprocess.run(
+        [sys.executable, "-c", CHECK],
+        env=dict(os.environ, PYTHONPATH=path),
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert run.returncode == 0, run.stderr
     assert "gymnasium path: gymnasium (16, 16)" in run.stdout

@@ -18,7 +18,7 @@ def test_load_world_reads_the_map_and_its_sidecar(maze_world):
     assert maze_world.defaults["start_pose"] == pytest.approx((1.25, 1.0, 0.0))
     assert maze_world.defaults["thresholds"] == {"unit": "m2", "values": [120.0, 240.0, 360.0]}
     rows, columns = maze_world.shape
-    assert 0.5 * maze_world.free_area < maze_world.observable_area() <= rows * columns * maze_world.resolution ** 2
+    assert 0.5 * maze_world.free_area < maze_world.observable_area() <= rows * columns * maze_world.resolution**2
 
 
 def test_occupancy_row_zero_lies_at_the_origin(rooms_world):
@@ -42,16 +42,22 @@ def test_world_from_array_reads_the_occupancy_grid_convention():
     assert world.origin == (2.0, -1.0)
 
 
-@pytest.mark.parametrize("bad, message", [
-    (dict(occupancy=np.zeros(5, dtype=np.int8), resolution=0.1), "2-D"),
-    (dict(occupancy=np.full((4, 4), 25.9), resolution=0.1), "dtype"),
-    (dict(occupancy=np.zeros((4, 4), dtype=np.int8), resolution=0.1, free_threshold=200), "free_threshold"),
-    (dict(occupancy=np.zeros((4, 4), dtype=np.int8), resolution=0.1, time_limit=-1.0), "time_limit"),
-    (dict(occupancy=np.zeros((2, 2), dtype=np.int8), resolution=0.1, start_pose=None, origin=(np.nan, 0.0)), "origin"),
-    (dict(occupancy=np.zeros((2, 2), dtype=np.int8), resolution=0.0), "resolution"),
-    (dict(occupancy=np.zeros((0, 3), dtype=np.int8), resolution=0.1), "empty"),
-    (dict(occupancy=np.zeros((2, 2), dtype=np.int8), resolution=0.1, start_pose=(1.0,)), "start_pose"),
-])
+@pytest.mark.parametrize(
+    "bad, message",
+    [
+        (dict(occupancy=np.zeros(5, dtype=np.int8), resolution=0.1), "2-D"),
+        (dict(occupancy=np.full((4, 4), 25.9), resolution=0.1), "dtype"),
+        (dict(occupancy=np.zeros((4, 4), dtype=np.int8), resolution=0.1, free_threshold=200), "free_threshold"),
+        (dict(occupancy=np.zeros((4, 4), dtype=np.int8), resolution=0.1, time_limit=-1.0), "time_limit"),
+        (
+            dict(occupancy=np.zeros((2, 2), dtype=np.int8), resolution=0.1, start_pose=None, origin=(np.nan, 0.0)),
+            "origin",
+        ),
+        (dict(occupancy=np.zeros((2, 2), dtype=np.int8), resolution=0.0), "resolution"),
+        (dict(occupancy=np.zeros((0, 3), dtype=np.int8), resolution=0.1), "empty"),
+        (dict(occupancy=np.zeros((2, 2), dtype=np.int8), resolution=0.1, start_pose=(1.0,)), "start_pose"),
+    ],
+)
 def test_world_from_array_refuses_bad_input_by_name(bad, message):
     with pytest.raises(ValueError, match=message):
         nbv_explore.world_from_array(**bad)
@@ -66,8 +72,21 @@ def test_observable_area_needs_a_start_on_the_map(rooms_world):
 
 
 def test_the_generated_family_is_the_one_generate_worlds_writes(tmp_path):
-    subprocess.run([sys.executable, os.path.join(REPO, "scripts", "generate_worlds.py"), str(tmp_path),
-                    "--count", "3", "--seed", "5", "--resolutions", "0.1"], check=True, capture_output=True)
+    subprocess.run(
+        [
+            sys.executable,
+            os.path.join(REPO, "scripts", "generate_worlds.py"),
+            str(tmp_path),
+            "--count",
+            "3",
+            "--seed",
+            "5",
+            "--resolutions",
+            "0.1",
+        ],
+        check=True,
+        capture_output=True,
+    )
     for index, name in enumerate(["office_000_100mm", "maze_001_100mm", "open_002_100mm"]):
         written = nbv_explore.load_world(str(tmp_path / (name + ".yaml")))
         made = nbv_explore.worlds.generated(index, seed=5, resolutions=(0.1,))

@@ -113,7 +113,8 @@ FootprintVerdicts::Verdict FootprintVerdicts::workOut(const Index &cell, std::ui
     bool mixed = false;
     for (int dy = -reach_rows_; dy <= reach_rows_; ++dy)
     {
-        const RowRuns &runs = rows_[static_cast<std::size_t>(dy + reach_rows_)];
+        const int run_row = dy + reach_rows_;
+        const RowRuns &runs = rows_[static_cast<std::size_t>(run_row)];
         const int row = cell.y() + dy;
         if (row < 0 || row >= grid.height())
         {

@@ -60,13 +60,15 @@ Twist DwaController::computeCommand(const Pose2 &pose, const Twist &current, con
     // A turn rate's headings are the same at every forward speed: their sines and cosines, computed once here,
     // were most of the trigonometry of a control step.
     const int steps = predictionSteps();
-    std::vector<HeadingStep> headings(static_cast<std::size_t>(config_.angular_samples * steps));
+    const auto steps_per_rate = static_cast<std::size_t>(steps);
+    std::vector<HeadingStep> headings(static_cast<std::size_t>(config_.angular_samples) * steps_per_rate);
+    std::size_t next = 0;
     for (int j = 0; j < config_.angular_samples; ++j)
     {
         double yaw = pose.yaw_rad;
         for (int step = 0; step < steps; ++step)
         {
-            HeadingStep &heading = headings[static_cast<std::size_t>(j * steps + step)];
+            HeadingStep &heading = headings[next++];
             heading = headingStep(yaw, sampleAt(w_low, w_high, j, config_.angular_samples), config_.predict_step_s);
             yaw = heading.end_yaw_rad;
         }
@@ -78,7 +80,8 @@ Twist DwaController::computeCommand(const Pose2 &pose, const Twist &current, con
         {
             const Twist candidate{sampleAt(v_low, v_high, i, config_.linear_samples),
                                   sampleAt(w_low, w_high, j, config_.angular_samples)};
-            const double cost = score(pose, candidate, &headings[static_cast<std::size_t>(j * steps)], target_m);
+            const double cost =
+                score(pose, candidate, &headings[static_cast<std::size_t>(j) * steps_per_rate], target_m);
             if (cost < best_cost)
             {
                 best_cost = cost;

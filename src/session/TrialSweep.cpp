@@ -117,7 +117,7 @@ SweepMaps loadSweepMaps(const SweepOptions &options, const std::function<void(co
                 throw;
             if (on_skip)
                 on_skip(error.what());
-            sweep_maps.skipped.push_back(error.what());
+            sweep_maps.skipped.emplace_back(error.what());
         }
     }
     if (sweep_maps.maps.empty())

@@ -53,7 +53,7 @@ void copyKnownCells(const OccupancyMap &source, OccupancyMap &target)
 
 GridGeometry episodeMapBounds(const World &world, double map_resolution_m)
 {
-    const GridGeometry bounds =
+    GridGeometry bounds =  // not const: returned by move
         GridGeometry::covering(world.geometry().minCorner(), world.geometry().maxCorner(), map_resolution_m);
     // The map is laid over the world at its own cell size: a fine one multiplies the world's cells.
     checkWorldCells(bounds.width(), bounds.height(),

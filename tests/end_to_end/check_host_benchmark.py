@@ -3,8 +3,13 @@ correct solution, the planners' own properties are columns of `runs`, and their 
 import sqlite3
 import sys
 
-OURS = ["geometric_overshoot_rrt", "geometric_rh_nbv", "geometric_rrt_frontier", "geometric_nearest_frontier",
-        "geometric_tour_nbv"]
+OURS = [
+    "geometric_overshoot_rrt",
+    "geometric_rh_nbv",
+    "geometric_rrt_frontier",
+    "geometric_nearest_frontier",
+    "geometric_tour_nbv",
+]
 OMPL = ["geometric_RRT", "geometric_RRTConnect", "geometric_RRTstar"]
 
 db = sqlite3.connect(sys.argv[1])
@@ -12,10 +17,14 @@ columns = {row[1] for row in db.execute("PRAGMA table_info(runs)")}
 for column in ("best_gain", "iterations", "nodes", "frontier_cells", "exploration_complete"):
     assert column in columns, f"runs has no column {column}: {sorted(columns)}"
 
+
 def runs_of(planner):
     return db.execute(
         "SELECT runs.id, runs.status, runs.correct_solution, runs.exploration_complete, runs.best_gain FROM runs "
-        "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id WHERE plannerConfigs.name = ?", (planner,)).fetchall()
+        "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id WHERE plannerConfigs.name = ?",
+        (planner,),
+    ).fetchall()
+
 
 for planner in OURS + OMPL:
     assert runs_of(planner), f"no runs of {planner}"
@@ -32,4 +41,12 @@ for planner in OURS:
 # few milliseconds, so a single run may end before it (more often on a loaded machine); across all runs there are
 # rows.
 assert progress_rows > 0, "no progress rows for any run of our planners"
-print("host benchmark: ours", "with", progress_rows, "progress rows,", {p: len(runs_of(p)) for p in OURS}, "and OMPL's", {p: len(runs_of(p)) for p in OMPL})
+print(
+    "host benchmark: ours",
+    "with",
+    progress_rows,
+    "progress rows,",
+    {p: len(runs_of(p)) for p in OURS},
+    "and OMPL's",
+    {p: len(runs_of(p)) for p in OMPL},
+)

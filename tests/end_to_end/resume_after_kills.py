@@ -32,19 +32,23 @@ def comparable(path):
             i += 3  # the setup block: the command line
         elif line.endswith("properties for each run"):
             count = int(line.split()[0])
-            columns = [name.rsplit(" ", 1)[0] for name in lines[i + 1:i + 1 + count]]
-            kept += lines[i:i + 1 + count]
+            columns = [name.rsplit(" ", 1)[0] for name in lines[i + 1 : i + 1 + count]]
+            kept += lines[i : i + 1 + count]
             i += 1 + count
         elif line.endswith(" runs") and columns:
             count = int(line.split()[0])
             kept.append(line)
-            for row in lines[i + 1:i + 1 + count]:
+            for row in lines[i + 1 : i + 1 + count]:
                 separator = "; " if "; " in row else ";"  # run rows, or a run's progress samples
                 if separator == "; ":
                     kept.append("; ".join(v for v, c in zip(row.split("; "), columns) if not c.startswith(WALL_CLOCK)))
                 else:
-                    kept.append(";".join(",".join(v for v, c in zip(sample.split(","), columns)
-                                                  if not c.startswith(WALL_CLOCK)) for sample in row.split(";")))
+                    kept.append(
+                        ";".join(
+                            ",".join(v for v, c in zip(sample.split(","), columns) if not c.startswith(WALL_CLOCK))
+                            for sample in row.split(";")
+                        )
+                    )
             columns = []
             i += 1 + count
         else:
@@ -65,8 +69,9 @@ rng = random.Random(7)
 resumed = out + "/resumed"
 journal = resumed + "/sweep.journal"
 for k in range(kills):
-    process = subprocess.Popen([benchmark] + sweep + ["--out", resumed, "--resume"], stdout=subprocess.DEVNULL,
-                               stderr=subprocess.DEVNULL)
+    process = subprocess.Popen(
+        [benchmark] + sweep + ["--out", resumed, "--resume"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
+    )
     time.sleep(rng.uniform(0.5, 7.0))
     process.send_signal(signal.SIGKILL)
     process.wait()
@@ -75,8 +80,9 @@ for k in range(kills):
         assert refused.returncode == 1 and "--resume" in refused.stderr, refused.stderr
 recorded = sum(1 for _ in open(journal)) - 1 if os.path.exists(journal) else 6
 # Once by SIGTERM: the logs of what finished, marked, and the journal kept.
-process = subprocess.Popen([benchmark] + sweep + ["--out", resumed, "--resume"], stdout=subprocess.PIPE,
-                           stderr=subprocess.DEVNULL, text=True)
+process = subprocess.Popen(
+    [benchmark] + sweep + ["--out", resumed, "--resume"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True
+)
 time.sleep(4.0)
 process.send_signal(signal.SIGTERM)
 stdout, _ = process.communicate()
@@ -86,5 +92,7 @@ assert final.returncode == 0, final.stderr
 assert not os.path.exists(journal), "a finished sweep leaves no journal"
 got = comparable(resumed + "/maze_20x20.log")
 assert got == expected, "\n".join(a + "\n   != " + b for a, b in zip(got, expected) if a != b)
-print("resumed after %d kills (%d trials journaled before the last), logs identical but for the wall clock"
-      % (kills, recorded))
+print(
+    "resumed after %d kills (%d trials journaled before the last), logs identical but for the wall clock"
+    % (kills, recorded)
+)

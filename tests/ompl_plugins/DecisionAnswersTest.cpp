@@ -69,35 +69,37 @@ std::string decide(const std::string &planner_name, int coverage, unsigned int s
 TEST(DecisionAnswers, OvershootRrtIsPinnedOnEachSnapshot)
 {
     EXPECT_EQ(decide("overshoot_rrt", 10, 7),
-              "Exact solution, 25 vertices: 0x1.9161e4f765fd9p+1 0x1.70811b1d92b8p+2 0x1.962046c764aep+0 "
-              "0x1.5760ced25badap+1 0x1.cc04c7cb0c0f5p+2 0x1.e0b0bd9a9307ep+0 0x1.aed036b84b874p+1 "
-              "0x1.b1ac98c7c49d4p+2 -0x1.15acb38e43518p-1 0x1.012b7fa92aee8p+2 0x1.ac8882cc0913cp+2 "
-              "-0x1.f5af331472debp-4 0x1.09261d78d8b78p+2 0x1.c3a9cdae1c111p+2 0x1.3d1607c89b6c2p+0 "
-              "0x1.167a5e5c21f0dp+2 0x1.d116dbf8c1b36p+2 0x1.93fa56477411p-1 0x1.6756f7e597613p+2 "
-              "0x1.d6d9a109261f4p+2 0x1.22a51048707aap-2");
+              "Exact solution, 17 vertices: 0x1.9195aaf78feefp+1 0x1.73de939eadd59p+2 0x1.7bfa6defc7a3ap+0 "
+              "0x1.5b70067303c76p+1 0x1.cff907d6487b9p+2 0x1.db50188af7113p+0 0x1.fe206c7497122p+0 "
+              "0x1.cb0b6a4539d95p+2 0x1.4e952353f3409p+1");
     EXPECT_EQ(decide("overshoot_rrt", 50, 7),
-              "Exact solution, 17 vertices: 0x1.51851eb851eb8p+3 0x1.8ea3d70a3d70ap+3 0x1.64efd9414f55bp-5 "
-              "0x1.817f06d6ecabdp+3 0x1.9026c3fc44a48p+3 0x1.01fe36d247118p-5 0x1.732901727a163p+3 "
-              "0x1.6c931d4257746p+3 -0x1.7364968fa6a82p+0");
+              "Exact solution, 16 vertices: 0x1.4773eab367a1p+3 0x1.89020c49ba5e3p+3 -0x1.a919bf43cd345p-9 "
+              "0x1.77045f2f28d75p+3 0x1.8f75fb7f7ab56p+3 0x1.142895037cd97p-3 0x1.7f50b8c6ca671p+3 "
+              "0x1.a6336b2a94192p+3 0x1.c3da70027574dp-1");
     EXPECT_EQ(decide("overshoot_rrt", 80, 7),
-              "Exact solution, 316 vertices: 0x1.16240b780346ep+4 0x1.b922d0e560419p+2 -0x1.796ad560f004ep-4 "
-              "0x1.2ae1405e4b5d7p+4 0x1.baf779e33cc83p+2 0x1.69820810d0602p-6 0x1.2e1fecc606ea5p+4 "
-              "0x1.f65340bfc7904p+2 0x1.5b03b728ba796p+0 0x1.2b64ba51a1275p+4 0x1.091ef05ea08f9p+3 "
-              "0x1.f19e14d810271p+0 0x1.3126498190b92p+4 0x1.37b84a71bdf21p+3 0x1.541f03c064238p+0 "
-              "0x1.2f5a01c9e6532p+4 0x1.3917e83712fe4p+3 0x1.636c0cf002112p+1 0x1.247de37fec0cfp+4 "
-              "0x1.52b41ce0c48c8p+3 0x1.23184cdb460efp+1 0x1.1f0bc7a43e1bep+4 0x1.444bbf4c0f921p+3 "
-              "0x1.8aaf9531e5e39p+1");
+              "Exact solution, 214 vertices: 0x1.1fed916872b02p+4 0x1.a8d4aa10e0221p+2 -0x1.d99999999999ap-1 "
+              "0x1.126c27765e599p+4 0x1.f8302f87b8f2fp+2 0x1.1590c9dd5096p+1 0x1.f58406698f7b8p+3 "
+              "0x1.e831fb9c37055p+2 -0x1.7cb3331b8b646p+1 0x1.d4fd6cb64b605p+3 0x1.1765bb3f13532p+3 "
+              "0x1.285c5b225fe44p+1 0x1.c9bd9c65745b2p+3 0x1.460f82775896bp+3 0x1.ceaee7c9c668ep+0 "
+              "0x1.9f55a0203f466p+3 0x1.5c8c76ccf0e45p+3 0x1.53b63570a1c22p+1 0x1.89d369d3761bfp+3 "
+              "0x1.8775c0c244dcep+3 0x1.04890507bafb6p+1 0x1.9e8d911f95b4p+3 0x1.b2c10f2d3e0e8p+3 0x1.1fd18d63572bp+0 "
+              "0x1.831985f7becacp+3 0x1.da20d18e872e7p+3 0x1.16ff6a979494ap+1 0x1.9d6cfd3786c86p+3 "
+              "0x1.0121e20c59f5bp+4 0x1.fb057345080a1p-1 0x1.c8cc2e31645f6p+3 0x1.0b6a176d9e57bp+4 "
+              "0x1.c55e5a0cb207fp-2 0x1.cbf94412152d2p+3 0x1.118dfe04aa6edp+4 0x1.51557d8f56688p+0 "
+              "0x1.cd0e92c2989a5p+3 0x1.298c6d7318b7bp+4 0x1.8c589c1c7d41ep+0 0x1.f75af564188b1p+3 "
+              "0x1.34e4c746d2577p+4 0x1.f82f25b588da5p-2 0x1.0c5732ec48e2dp+4 0x1.34cc93a855b5p+4 "
+              "-0x1.73d0d0ba67d39p-8 0x1.072b2e095db57p+4 0x1.29b6bf72891dep+4 -0x1.00f065d6ffb4ap+1");
 }
 
 TEST(DecisionAnswers, RhNbvIsPinnedOnEachSnapshot)
 {
     EXPECT_EQ(decide("rh_nbv", 10, 7),
-              "Approximate solution, 16 vertices: 0x1.9161e4f765fd9p+1 0x1.70811b1d92b8p+2 0x1.962046c764aep+0 "
-              "0x1.a105b148c02c2p+1 0x1.83753dc1da4f9p+2 0x1.5ff65fa796352p+1");
+              "Approximate solution, 16 vertices: 0x1.9195aaf78feefp+1 0x1.73de939eadd59p+2 0x1.7bfa6defc7a3ap+0 "
+              "0x1.a868527103d27p+1 0x1.84e4eb5957897p+2 0x1.5ff65fa796352p+1");
     EXPECT_EQ(decide("rh_nbv", 50, 7),
-              "Approximate solution, 16 vertices: 0x1.51851eb851eb8p+3 0x1.8ea3d70a3d70ap+3 "
-              "0x1.64efd9414f55bp-5 0x1.76ff0c498753ap+3 0x1.70a5da47f15fep+3 -0x1.b692e81c1a24dp+0");
+              "Approximate solution, 16 vertices: 0x1.4773eab367a1p+3 0x1.89020c49ba5e3p+3 -0x1.a919bf43cd345p-9 "
+              "0x1.7773c48b4123ap+3 0x1.893e922d668e1p+3 -0x1.bedaf637059ap-4");
     EXPECT_EQ(decide("rh_nbv", 80, 7),
-              "Approximate solution, 16 vertices: 0x1.16240b780346ep+4 0x1.b922d0e560419p+2 "
-              "-0x1.796ad560f004ep-4 0x1.2d8c783312433p+4 0x1.a3f1918cee1fcp+2 -0x1.b692e81c1a24dp+0");
+              "Approximate solution, 16 vertices: 0x1.1fed916872b02p+4 0x1.a8d4aa10e0221p+2 -0x1.d99999999999ap-1 "
+              "0x1.2ae1405e4b5d7p+4 0x1.baf779e33cc83p+2 0x1.38195250cfa6p+0");
 }

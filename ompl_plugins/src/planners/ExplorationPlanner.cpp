@@ -280,7 +280,7 @@ ob::PlannerStatus ExplorationPlanner::answerByLatticeFallback(const std::string 
     OMPL_INFORM("%s: %s; the view of the nearest frontier by a lattice route instead", getName().c_str(),
                 reason.c_str());
     used_lattice_fallback_ = true;
-    return publish(std::move(*route), 0.0);
+    return publish(*route, 0.0);
 }
 
 bool ExplorationPlanner::someViewReachable(const std::unordered_set<std::size_t> &region,
@@ -316,7 +316,7 @@ og::PathGeometric ExplorationPlanner::checkedPrefix(const og::PathGeometric &pat
     return prefix;
 }
 
-ob::PlannerStatus ExplorationPlanner::publish(og::PathGeometric path, double score)
+ob::PlannerStatus ExplorationPlanner::publish(const og::PathGeometric &path, double score)
 {
     auto checked = std::make_shared<og::PathGeometric>(checkedPrefix(path));
     const ob::State *last = checked->getState(checked->getStateCount() - 1);

@@ -110,7 +110,7 @@ ob::PlannerStatus NearestFrontier::solve(const ob::PlannerTerminationCondition &
         candidates_.choose(
             candidates_.add(statePosition_.position(view), robot, static_cast<int>(frontier.cells.size())));
         reportProgress(-cost, 0, ranked.size());
-        return publish(std::move(*route), -cost);
+        return publish(*route, -cost);
     }
     return answerWithoutView("no view of a frontier can be reached on the lattice of cell centres");
 }

@@ -407,7 +407,7 @@ ob::PlannerStatus RrtFrontier::solve(const ob::PlannerTerminationCondition &ptc)
         const ob::State *view = route->getState(route->getStateCount() - 1);
         candidates_.choose(candidates_.add(statePosition_.position(view), robot, static_cast<int>(cluster)));
         reportProgress(revenue, 0, frontier_points_.size());
-        return publish(std::move(*route), revenue);
+        return publish(*route, revenue);
     }
     return answerWithoutPoint("no view of a frontier point can be reached on the lattice of cell centres",
                               notBlacklisted, ptc);

@@ -397,7 +397,7 @@ std::optional<ob::PlannerStatus> TourNbv::answerByTour(const std::vector<TourSto
         candidates_.choose(candidates_.add(statePosition_.position(view), start_m, 0));
         const double frontier_m = static_cast<double>(cluster.cells.size()) * map_->resolution();
         reportProgress(frontier_m, static_cast<unsigned int>(clusters_->clusters().size()), stops.size());
-        return publish(std::move(*route), frontier_m);
+        return publish(*route, frontier_m);
     }
     return std::nullopt;
 }

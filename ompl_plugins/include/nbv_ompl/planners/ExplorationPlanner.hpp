@@ -117,7 +117,7 @@ protected:
     const FrontierGoal &frontierGoal() const { return *goal_; }
     /// Publishes `path` as the query's solution after checking it (see the class description) and returns the
     /// status it earns; `score` becomes the `best gain` property.
-    ompl::base::PlannerStatus publish(ompl::geometric::PathGeometric path, double score);
+    ompl::base::PlannerStatus publish(const ompl::geometric::PathGeometric &path, double score);
     /// The route through the space's valid states (LatticeRoute) from the start to a view of a frontier: a cell
     /// centre where a state satisfies the goal and `allowed` accepts the position, within the goal's radius of
     /// `aim_m` if one can be reached, else of one of `frontier_cells`. A roomy view (LatticeRoute::isRoomy), which a
