@@ -20,6 +20,7 @@ Writes to OUT_DIR:
   fig4_<map>.png   time, distance and computation to 70 % coverage per method (mean, std error bars)
   coverage_<map>.png  explored area over simulated time per method (mean, with a +- std band)
   montage_<map>.png   each method's final map for one seed, side by side (with --explore: runs nbv_explore)
+  maps/<map>/<method>/  with --explore: those nbv_explore runs' outputs (map.png, summary.json, ...)
   outcomes.md      every run: its outcome, when it ended, its final coverage of the observable area (the ground
                    truth the outcome is checked against), its time to 90 % and the reference's from its start
 """
@@ -232,16 +233,41 @@ def reference_line(references):
 
 
 def first_reaching(series, coverage):
-    for time, _, reached, path, computation in series:
+    """(time, path, computation) when the run's progress first reached `coverage`, interpolated linearly between the
+    sample before and the first at or above it (the samples are a simulated second apart): None if it never did."""
+    before = None
+    for sample in series:
+        time, _, reached, path, computation = sample
         if reached >= coverage:
-            return time, path, computation
+            if before is None or reached <= before[2]:
+                return time, path, computation
+            share = (coverage - before[2]) / (reached - before[2])
+            return tuple(
+                b + share * (a - b) for a, b in zip((time, path, computation), (before[0], before[3], before[4]))
+            )
+        before = sample
     return None
+
+
+def reaching(cursor, experiment, runid, series, coverage):
+    """As first_reaching, but the exact time, path and computation the log holds when `coverage` is one of the
+    experiment's thresholds (in percent), so that every table of a report gives a run the same time."""
+    value = coverage * 100
+    if experiment["percent"] and any(abs(t - value) < 1e-9 for t in experiment["thresholds"]):
+        t = column_label(experiment, value)
+        row = cursor.execute(
+            f"SELECT reached_{t}, time_to_{t}, path_length_to_{t}, computation_time_to_{t} FROM runs WHERE id = ?",
+            (runid,),
+        ).fetchone()
+        return (row[1], row[2], row[3]) if row and row[0] == 1 else None
+    return first_reaching(series, coverage)
 
 
 def figure4(cursor, experiment, out):
     names, values = [], {"time (s)": [], "distance (m)": [], "computation (s)": []}
     for planner in planners(cursor, experiment["id"]):
-        hits = [h for h in (first_reaching(s, 0.7) for s in progress_by_run(cursor, experiment["id"], planner)) if h]
+        series = progress_by_runid(cursor, experiment["id"], planner)
+        hits = [h for h in (reaching(cursor, experiment, r, s, 0.7) for r, s in series.items()) if h]
         names.append(f"{planner}\n({len(hits)} reached)")
         for key, index in (("time (s)", 0), ("distance (m)", 1), ("computation (s)", 2)):
             values[key].append((mean_std([h[index] for h in hits]) or (0.0, 0.0, None))[:2])
@@ -320,9 +346,11 @@ def montage(cursor, experiment, out, explore, seed):
             stdout=subprocess.DEVNULL,
         )
         axis.imshow(plt.imread(os.path.join(directory, "map.png")))
-        axis.set_title(planner)
+        with open(os.path.join(directory, "summary.json"), encoding="utf-8") as stream:
+            episode = json.load(stream)
+        axis.set_title(f"{planner}: {episode['outcome']} at {episode['simulated_time_s']:.0f} s")
         axis.axis("off")
-    figure.suptitle(f"{experiment['name']}, seed {seed}, after {experiment['timelimit']:g} s")
+    figure.suptitle(f"{experiment['name']}, seed {seed}, time limit {experiment['timelimit']:g} s")
     figure.tight_layout()
     figure.savefig(os.path.join(out, f"montage_{experiment['name']}.png"), dpi=110)
     plt.close(figure)
@@ -412,7 +440,11 @@ def summary(cursor, all_experiments, references, coverage=0.9):
         by_run = references.of_experiment(experiment)
         for planner in planners(cursor, experiment["id"]):
             series = progress_by_runid(cursor, experiment["id"], planner)
-            hits = {runid: h for runid, h in ((r, first_reaching(s, coverage)) for r, s in series.items()) if h}
+            hits = {
+                runid: h
+                for runid, h in ((r, reaching(cursor, experiment, r, s, coverage)) for r, s in series.items())
+                if h
+            }
             final = mean_std([s[-1][2] * 100 for s in series.values() if s])
             own = [by_run[r] for r in series if r in by_run]
             time_ratios = [h[0] / by_run[r][1] for r, h in hits.items() if r in by_run and by_run[r][1] > 0]
@@ -452,7 +484,7 @@ def outcomes(cursor, all_experiments, references, coverage=0.9):
                 "WHERE runs.experimentid = ? AND plannerConfigs.name = ? ORDER BY runs.seed",
                 (experiment["id"], planner),
             ).fetchall():
-                hit = first_reaching(series.get(runid, []), coverage)
+                hit = reaching(cursor, experiment, runid, series.get(runid, []), coverage)
                 reference = by_run.get(runid)
                 ratios = ("-", "-")
                 if hit and reference and reference[0] > 0 and reference[1] > 0:

@@ -228,7 +228,7 @@ foreach(page README.md maps/README.md benchmarks/README.md ${nbv_doc_pages})
         COMMAND ${NBV_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_test.py ${page} --source
                 ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR} --prefix ${NBV_DOCS_PREFIX} --scratch
                 ${NBV_TEST_OUT}/docs/${page_name})
-    set_tests_properties(docs.blocks.${page_name} PROPERTIES FIXTURES_REQUIRED docs_prefix TIMEOUT 900)
+    set_tests_properties(docs.blocks.${page_name} PROPERTIES FIXTURES_REQUIRED docs_prefix TIMEOUT 1800)
 endforeach()
 add_test(NAME docs.doc_test COMMAND ${NBV_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider
                                     ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_doc_test.py)

@@ -10,6 +10,7 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 
+#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -27,13 +28,19 @@ int main(int argc, char **argv)
     const unsigned int runs = argc > 2 ? static_cast<unsigned int>(std::stoul(argv[2])) : 5;
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 
-    // The robot's map when half the maze was explored, and its pose then (maps/maze_coverage_50.pose).
+    // The robot's map when half the maze was explored, and its pose then: "x y yaw" in maze_coverage_50.pose.
     const auto map =
         std::make_shared<const nbv::OccupancyMap>(nbv::OccupancyMap::load(NBV_MAPS_DIR "/maze_coverage_50.bt"));
+    double x = 0.0, y = 0.0, yaw = 0.0;
+    if (!(std::ifstream(NBV_MAPS_DIR "/maze_coverage_50.pose") >> x >> y >> yaw))
+    {
+        std::cerr << "decision_benchmark: cannot read the pose in " NBV_MAPS_DIR "/maze_coverage_50.pose\n";
+        return 1;
+    }
     og::SimpleSetup setup(nbv_ompl::makeExplorationSpaceInformation(map, 0.2));
     ob::ScopedState<ob::SE2StateSpace> start(setup.getSpaceInformation());
-    start->setXY(10.5475, 12.4575);
-    start->setYaw(0.0435714);
+    start->setXY(x, y);
+    start->setYaw(yaw);
     setup.setStartState(start);
     setup.setGoal(std::make_shared<nbv_ompl::FrontierGoal>(setup.getSpaceInformation(), map));
     setup.setOptimizationObjective(
@@ -49,6 +56,7 @@ int main(int argc, char **argv)
         std::cerr << "decision_benchmark: cannot write '" << log << "'\n";
         return 1;
     }
-    std::cout << "wrote " << log << ": " << runs << " runs of 5 planners\n";
+    std::cout << "wrote " << log << ": " << runs << " runs of " << nbv_ompl::plannerRegistry().size()
+              << " planners of ours and OMPL's RRT\n";
     return 0;
 }

@@ -8,6 +8,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Time.h>
 
+#include <exception>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -22,19 +23,29 @@
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-int main(int argc, char **argv)
+namespace
+{
+/// The example itself; main() only reports what it throws.
+int run(int argc, char **argv)
 {
     const std::string path = argc > 1 ? argv[1] : NBV_MAPS_DIR "/geb079.bt";
     const double start_x = argc > 3 ? std::stod(argv[2]) : 21.5, start_y = argc > 3 ? std::stod(argv[3]) : 0.3;
 
-    // The 3D map, as your system holds it, cut at the robot's height into the planners' 2D map.
+    // The 3D map, as your system holds it, cut at the robot's height into the planners' 2D map. A map that
+    // nbv_explore wrote (its map.bt, the maze_coverage_*.bt snapshots) is one layer of cells at z 0 already, below
+    // that band: nbv::OccupancyMap::load reads it as it is.
     octomap::OcTree tree(0.1);
     if (!tree.readBinary(path))
     {
         std::cerr << "next_best_view: cannot read OctoMap '" << path << "'\n";
         return 1;
     }
-    const auto map = std::make_shared<const nbv::OccupancyMap>(nbv::occupancyMapFromOctree(tree, {0.2, 0.5}));
+    double min_x = 0.0, min_y = 0.0, min_z = 0.0, max_x = 0.0, max_y = 0.0, max_z = 0.0;
+    tree.getMetricMin(min_x, min_y, min_z);
+    tree.getMetricMax(max_x, max_y, max_z);
+    const bool one_layer = max_z - min_z < 1.5 * tree.getResolution();
+    const auto map = std::make_shared<const nbv::OccupancyMap>(
+        one_layer ? nbv::OccupancyMap::load(path) : nbv::occupancyMapFromOctree(tree, {0.2, 0.5}));
 
     // Your own state space and SimpleSetup; the library checks states and motions against the map.
     auto space = std::make_shared<ob::SE2StateSpace>();
@@ -78,4 +89,19 @@ int main(int argc, char **argv)
               << " y " << view->getY() << " yaw " << view->getYaw() << ", gain " << objective->stateGain(view)
               << ", path cost " << setup.getSolutionPath().cost(objective).value() << "\n";
     return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    try
+    {
+        return run(argc, argv);
+    }
+    catch (const std::exception &error)  // a start off the map, a map the band misses, ...: say so, do not abort
+    {
+        std::cerr << "next_best_view: " << error.what() << "\n";
+        return 1;
+    }
 }

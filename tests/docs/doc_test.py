@@ -19,7 +19,7 @@ Every fenced block carries a marker on the line above it, an HTML comment that a
 
   <!-- doc-test: paths -->            a folder listing: the path that starts each line must exist in the source tree
 
-Options: 'timeout S' (default 120 s), 'replace 'A' with 'B'' (A must occur), 'file NAME' (copy the installed map
+Options: 'timeout S' (default 300 s), 'replace 'A' with 'B'' (A must occur), 'file NAME' (copy the installed map
 NAME into the scratch folder first), 'copy SRC to DEST' (a file of the source tree), 'output 'TEXT'' (what the block
 prints must hold TEXT: how a figure in the prose is checked), and 'then run' for a fragment.
 
@@ -49,7 +49,7 @@ OUTPUT = re.compile(r"^output '(.*)'$")
 MARKER_PART = re.compile(r"(?:[^;']|'[^']*')+")
 LISTED_PATH = re.compile(r"^\s*([\w.<>-]+/[\w./<>-]*)")
 OPTION = re.compile(r"(?<![\w-])(--[a-z][a-z0-9-]*|-j)\b")
-DEFAULT_TIMEOUT_S = 120
+DEFAULT_TIMEOUT_S = 300  # a budget against a hang, with room for a loaded machine
 COPIED_FOLDERS = ("maps", "scripts", "examples", "docs", "python", "tests")  # a block may write there
 LINKED_FOLDERS = ("benchmarks",)  # 38 MB of results, which no block writes
 

@@ -19,6 +19,14 @@ done
 
 (cd / && "$work/next_best_view/next_best_view") | tee "$work/next_best_view.out"  # from any folder
 grep -q "^Exact solution: next-best view from" "$work/next_best_view.out"
+# A map of ours (one layer of cells, below the band a 3D map is cut at) is read as it is; a start off the map is an
+# error that says so, not an abort.
+read -r x y _ < "$prefix/share/nbv_explore/maps/maze_coverage_50.pose"
+"$work/next_best_view/next_best_view" "$prefix/share/nbv_explore/maps/maze_coverage_50.bt" "$x" "$y" |
+    grep -q "next-best view from"
+if "$work/next_best_view/next_best_view" "$prefix/share/nbv_explore/maps/geb079.bt" 500 500 2> "$work/nbv_off_map.err"
+then exit 1; fi
+grep -q "^next_best_view: " "$work/nbv_off_map.err"
 
 # The session layer finds the installed maze from the installed library, whatever folder the host runs in, and a
 # bad map is refused with its name.

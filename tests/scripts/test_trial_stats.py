@@ -1,4 +1,4 @@
-"""Checks scripts/trial_stats.py on cases worked by hand (run by ctest as scripts.trial_stats)."""
+"""Checks scripts/trial_stats.py on cases worked by hand (run by ctest as scripts.pytest)."""
 import math
 import os
 import sys
