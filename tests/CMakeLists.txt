@@ -307,4 +307,18 @@ nbv_add_benchmark_maps_test(
     "^nbv_benchmark: skipping map: --start \\(0\\.00, 0\\.00\\) puts the robot inside or against a wall of map '[^']*/plain_maze\\.yaml'$"
     "--maps ${PROJECT_SOURCE_DIR}/maps/maze_20x20.yaml,${plain_maze} --start 0,0,0 --keep-going"
     "grep -q 'start_source VARCHAR(16) = sidecar' OUT/maze_20x20.log")
+# What the log must carry is checked before any trial runs (no journal is left): a map whose name is two words, and
+# two maps that would write one log.
+file(WRITE "${NBV_BENCHMARK_MAPS}/two words.yaml"
+     "image: ${PROJECT_SOURCE_DIR}/maps/maze_20x20.pgm\nmode: trinary\nresolution: 0.05\norigin: [-0.15, -0.15, 0.0]\n"
+     "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n")
+file(WRITE ${NBV_BENCHMARK_MAPS}/again/plain_maze.yaml
+     "image: ${PROJECT_SOURCE_DIR}/maps/maze_20x20.pgm\nmode: trinary\nresolution: 0.05\norigin: [-0.15, -0.15, 0.0]\n"
+     "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n")
+nbv_add_benchmark_maps_test(
+    refuses_a_map_name_the_log_cannot_hold 1 "'two words' must be one word for the OMPL benchmark log"
+    "--maps '${NBV_BENCHMARK_MAPS}/two words.yaml'" "test ! -e OUT/sweep.journal")
+nbv_add_benchmark_maps_test(
+    refuses_two_maps_that_would_write_one_log 1 "it would be logged as 'plain_maze', as map '[^']*' is"
+    "--maps ${plain_maze},${NBV_BENCHMARK_MAPS}/again/plain_maze.yaml" "test ! -e OUT/sweep.journal")
 add_subdirectory(regressions)

@@ -8,26 +8,13 @@ namespace nbv
 {
 namespace
 {
-void requireNoSpace(const std::string &what, const std::string &text)
-{
-    if (text.empty() || text.find_first_of(" \t\n") != std::string::npos)
-        throw std::invalid_argument(what + " '" + text + "' must be one word for the OMPL benchmark log");
-}
-
-void requireValue(const std::string &value)
-{
-    if (value.find(';') != std::string::npos || value.find(',') != std::string::npos ||
-        value.find('\n') != std::string::npos)
-        throw std::invalid_argument("benchmark value '" + value + "' must not contain ';', ',' or a line break");
-}
-
 void requireRow(const std::vector<std::string> &row, std::size_t columns, const std::string &what)
 {
     if (row.size() != columns)
         throw std::invalid_argument(what + " has " + std::to_string(row.size()) + " values for " +
                                     std::to_string(columns) + " columns");
     for (const std::string &value : row)
-        requireValue(value);
+        requireLogValue(value);
 }
 
 void writeColumns(std::ostream &out, const std::vector<LogColumn> &columns)
@@ -76,16 +63,29 @@ void writePlanner(std::ostream &out, const LogPlanner &planner)
 
 }  // namespace
 
+void requireLogWord(const std::string &what, const std::string &text)
+{
+    if (text.empty() || text.find_first_of(" \t\n") != std::string::npos)
+        throw std::invalid_argument(what + " '" + text + "' must be one word for the OMPL benchmark log");
+}
+
+void requireLogValue(const std::string &value)
+{
+    if (value.find(';') != std::string::npos || value.find(',') != std::string::npos ||
+        value.find('\n') != std::string::npos)
+        throw std::invalid_argument("benchmark value '" + value + "' must not contain ';', ',' or a line break");
+}
+
 void writeOmplBenchmarkLog(std::ostream &out, const LogExperiment &experiment)
 {
-    requireNoSpace("experiment name", experiment.name);
-    requireNoSpace("host name", experiment.hostname);
+    requireLogWord("experiment name", experiment.name);
+    requireLogWord("host name", experiment.hostname);
     out << "nbv_explore version " << kVersion << "\n";
     out << "Experiment " << experiment.name << '\n';
     out << experiment.properties.size() << " experiment properties\n";
     for (const auto &[column, value] : experiment.properties)
     {
-        requireValue(value);
+        requireLogValue(value);
         out << column.name << ' ' << column.type << " = " << value << '\n';
     }
     out << "Running on " << experiment.hostname << '\n';

@@ -10,7 +10,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "nbv/report/OmplBenchmarkLog.hpp"
 #include "nbv/session/OmplGoalPlanner.hpp"
+#include "nbv/session/SweepLog.hpp"
 #include "nbv/session/TrialJournal.hpp"
 
 namespace nbv
@@ -70,6 +72,16 @@ std::vector<std::size_t> longestFirst(const std::vector<SweepMap> &maps, const s
     return order;
 }
 
+/// Two maps of one sweep with the same name would write one log, the second over the first: refused, naming both.
+void requireOwnLogName(const SweepMap &map, const std::vector<SweepMap> &before)
+{
+    const std::string name = experimentNameOf(map.path);
+    for (const SweepMap &other : before)
+        if (experimentNameOf(other.path) == name)
+            throw std::runtime_error(namingMap(map.path, "it would be logged as '" + name + "', as map '" + other.path +
+                                                             "' is: give one of them another file name"));
+}
+
 }  // namespace
 
 double SweepProgress::share() const
@@ -91,6 +103,9 @@ SweepMap prepareSweepMap(const std::string &path, const SweepOptions &options)
         MapEpisodeSettings settings = resolveMapSettings(world.defaults, options.episode);
         EpisodeConfig config = episodeConfigFor(world, options.base_seed, settings.asOverrides());
         SweepMap map{path, std::move(world), std::move(settings), std::move(config)};
+        // What the log must carry is checked before any trial runs, not when the logs are written at the end.
+        requireLogWord("the map's name in the log (its file name without the extension)", experimentNameOf(path));
+        requireLogValue(path);
         // A start that is given, not drawn, is the same for every trial: refuse it once, naming the map.
         requireStartOnMap(map.world, map.config, startOrigin(map.settings.start, options.base_seed));
         return map;
@@ -108,7 +123,9 @@ SweepMaps loadSweepMaps(const SweepOptions &options, const std::function<void(co
     {
         try
         {
-            sweep_maps.maps.push_back(prepareSweepMap(options.maps[position], options));
+            SweepMap map = prepareSweepMap(options.maps[position], options);
+            requireOwnLogName(map, sweep_maps.maps);
+            sweep_maps.maps.push_back(std::move(map));
             sweep_maps.positions.push_back(position);
         }
         catch (const std::exception &error)

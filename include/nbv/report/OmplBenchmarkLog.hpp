@@ -51,4 +51,10 @@ struct LogExperiment
 /// row whose length does not match its columns, a value holding the separators "; " or ",").
 void writeOmplBenchmarkLog(std::ostream &out, const LogExperiment &experiment);
 
+/// Throws std::invalid_argument naming `what` when `text` is empty or holds white space: the log's experiment and
+/// host names are one word.
+void requireLogWord(const std::string &what, const std::string &text);
+/// Throws std::invalid_argument when `value` holds ';', ',' or a line break, which the log's format cannot carry.
+void requireLogValue(const std::string &value);
+
 }  // namespace nbv
