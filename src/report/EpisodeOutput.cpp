@@ -123,13 +123,19 @@ void writeEpisodeOutputs(const std::string &directory, const EpisodeInfo &info, 
     std::filesystem::create_directories(directory, error);
     if (error)
         throw std::runtime_error("cannot create output directory '" + directory + "': " + error.message());
+    // summary.json seals the set: an older one goes first and the new one comes last, so that a summary beside the
+    // other files says they are all of its run, whenever the writing stopped.
+    const std::string summary = directory + "/summary.json";
+    std::filesystem::remove(summary, error);
+    if (error)
+        throw std::runtime_error("cannot replace '" + summary + "': " + error.message());
     const std::string title =
         info.planner + " on " + std::filesystem::path(info.map).stem().string() + ", seed " + std::to_string(info.seed);
     renderEpisodeMap(map, result, title).writePng(directory + "/map.png");
     renderCoveragePlot(result, title).writePng(directory + "/coverage.png");
     writeCoverageCsv(directory + "/coverage.csv", result);
     map.save(directory + "/map.bt");
-    writeSummaryJson(directory + "/summary.json", info, result);
+    writeSummaryJson(summary, info, result);
 }
 
 }  // namespace nbv

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -77,4 +78,26 @@ TEST(EpisodeOutput, TheSummaryKeepsItsKeysInOrderAndNullsWhatWasNotReached)
     EXPECT_FALSE(summary["thresholds"][1]["reached"].get<bool>());
     EXPECT_TRUE(summary["thresholds"][1]["time_s"].is_null());
     EXPECT_TRUE(summary["thresholds"][1]["avg_speed_mps"].is_null());
+}
+
+// summary.json seals the output set: when a later file cannot be written, no summary (old or new) is left beside files
+// of two runs.
+TEST(EpisodeOutput, AnOutputSetCutShortLeavesNoSummary)
+{
+    const std::string directory = testing::TempDir() + "/cut_short_outputs";
+    std::filesystem::remove_all(directory);
+    std::filesystem::create_directories(directory + "/map.bt");  // a folder where the map goes: its write fails
+    std::ofstream(directory + "/summary.json") << "{\"from\": \"an earlier run\"}\n";
+    const nbv::OccupancyMap map(nbv::GridGeometry(nbv::Position(0.0, 0.0), 0.1, 10, 10));
+    nbv::EpisodeInfo info;
+    info.map = "maps/room.yaml";
+    info.planner = "nearest_frontier";
+    EXPECT_THROW(nbv::writeEpisodeOutputs(directory, info, map, twoThresholdResult()), std::runtime_error);
+    EXPECT_FALSE(std::filesystem::exists(directory + "/summary.json"));
+    EXPECT_TRUE(std::filesystem::exists(directory + "/coverage.csv"));  // written before the map
+
+    std::filesystem::remove_all(directory + "/map.bt");
+    nbv::writeEpisodeOutputs(directory, info, map, twoThresholdResult());
+    EXPECT_TRUE(std::filesystem::exists(directory + "/summary.json"));
+    EXPECT_TRUE(std::filesystem::exists(directory + "/map.bt"));
 }

@@ -35,8 +35,10 @@ std::string summaryJson(const EpisodeInfo &info, const EpisodeResult &result);
 /// `summary.json`: the episode's totals and, per threshold, the metrics at the moment it was first reached
 /// (null where it was not reached).
 void writeSummaryJson(const std::string &path, const EpisodeInfo &info, const EpisodeResult &result);
-/// Writes map.png, coverage.png, coverage.csv, map.bt and summary.json into `directory`, creating it if needed.
-/// Throws std::runtime_error naming the file that cannot be written.
+/// Writes map.png, coverage.png, coverage.csv, map.bt and summary.json into `directory`, creating it if needed. Each
+/// file is written whole or not at all; summary.json seals the set: an older one is removed before the others are
+/// written and the new one written last, so a summary.json lies beside files of its own run only. Throws
+/// std::runtime_error naming the file that cannot be written.
 void writeEpisodeOutputs(const std::string &directory, const EpisodeInfo &info, const OccupancyMap &map,
                          const EpisodeResult &result);
 
