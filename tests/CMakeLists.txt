@@ -321,4 +321,16 @@ nbv_add_benchmark_maps_test(
 nbv_add_benchmark_maps_test(
     refuses_two_maps_that_would_write_one_log 1 "it would be logged as 'plain_maze', as map '[^']*' is"
     "--maps ${plain_maze},${NBV_BENCHMARK_MAPS}/again/plain_maze.yaml" "test ! -e OUT/sweep.journal")
+# --resume on a finished sweep's folder does nothing only when the logs are of the same sweep; with other options it is
+# refused, since the logs would pass for its results.
+nbv_add_run_test(
+    nbv_benchmark.resume_refuses_the_logs_of_another_sweep
+    1
+    "holds the logs of another sweep"
+    sh
+    -c
+    "rm -rf ${NBV_TEST_OUT}/resume_other && ${short_sweep} --maps ${plain_maze} --no-reference \
+--out ${NBV_TEST_OUT}/resume_other > /dev/null && ${short_sweep} --maps ${plain_maze} --no-reference \
+--out ${NBV_TEST_OUT}/resume_other --resume | grep -q 'nothing to resume' && exec ${short_sweep} --maps ${plain_maze} \
+--no-reference --out ${NBV_TEST_OUT}/resume_other --resume --seed 2")
 add_subdirectory(regressions)

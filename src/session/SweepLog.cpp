@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
@@ -14,11 +16,41 @@
 #include <thread>
 
 #include "nbv/common/AtomicFile.hpp"
+#include "nbv/session/TrialJournal.hpp"
 
 namespace nbv
 {
 namespace
 {
+/// The experiment property that names the sweep a log is of: its options' fingerprint (sweepFingerprint()), hashed
+/// (FNV-1a, 64 bits) to one word the log can carry, so that --resume can tell a finished sweep from another one.
+constexpr const char *kSweepProperty = "sweep";
+
+std::string sweepId(const SweepOptions &options)
+{
+    std::uint64_t hash = 14695981039346656037ull;
+    for (const unsigned char c : sweepFingerprint(options))
+        hash = (hash ^ c) * 1099511628211ull;
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+    return text;
+}
+
+/// The sweep id a log records, or "" for a log without one (written before 0.5.2, or not by a sweep).
+std::string sweepIdOfLog(const std::string &path)
+{
+    std::ifstream log(path);
+    const std::string prefix = std::string(kSweepProperty) + " VARCHAR(32) = ";
+    for (std::string line; std::getline(log, line);)
+    {
+        if (line.rfind(prefix, 0) == 0)
+            return line.substr(prefix.size());
+        if (line == "<<<|")
+            break;  // past the experiment's properties
+    }
+    return "";
+}
+
 std::string hostName()
 {
     char name[256] = {0};
@@ -223,6 +255,7 @@ LogExperiment experimentFor(const SweepOptions &options, const std::vector<Sweep
     experiment.properties.push_back({{"stopped_early", "BOOLEAN"}, sweep.stopped ? "1" : "0"});
     // So is one without the trials that failed (their reasons are in the sweep's messages).
     experiment.properties.push_back({{"failed_trials", "INTEGER"}, std::to_string(failed)});
+    experiment.properties.push_back({{kSweepProperty, "VARCHAR(32)"}, sweepId(options)});
     experiment.hostname = hostName();
     experiment.date = now();
     experiment.setup = sweep.command_line;
@@ -278,7 +311,16 @@ std::optional<std::string> prepareSweepOutput(const std::string &out_dir, SweepO
     if (overwrite || earlier_logs.empty() || std::filesystem::exists(options.journal, error))
         return std::nullopt;
     if (options.resume)
+    {
+        // Nothing to resume only when the logs are this sweep's: others, with other maps, planners or settings,
+        // would pass for its results.
+        for (const std::string &log : earlier_logs)
+            if (sweepIdOfLog(log) != sweepId(options))
+                throw std::runtime_error("'" + out_dir + "' holds the logs of another sweep (" + log +
+                                         " was written with other options, or by an older version): --overwrite "
+                                         "replaces them, or write to another folder");
         return earlier_logs.front();
+    }
     throw std::runtime_error(
         "'" + out_dir + "' holds the logs of an earlier sweep (" + earlier_logs.front() +
         "): replace them (nbv_benchmark --overwrite, run_benchmark(overwrite=True)), or write to another "

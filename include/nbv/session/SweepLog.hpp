@@ -38,9 +38,10 @@ std::vector<std::string> existingLogs(const std::string &out_dir, const SweepOpt
 
 /// Sets up `options` to write into `out_dir` as nbv_benchmark does: the journal OUT/sweep[.shardK-of-N].journal
 /// (dropped first with `overwrite`). A folder holding logs this sweep would write but no journal holds a finished
-/// sweep: with options.resume there is nothing to do (the log found is returned), without resume and without
-/// `overwrite` it is refused (std::runtime_error naming the log: results are not replaced unasked). Returns empty
-/// when the sweep is to run.
+/// sweep: with options.resume there is nothing to do (the log found is returned) when every such log is of this sweep
+/// (its experiment property `sweep`, a hash of sweepFingerprint(), matches), and it is refused when one is not;
+/// without resume and without `overwrite` it is refused (std::runtime_error naming the log: results are not replaced
+/// unasked). Returns empty when the sweep is to run.
 std::optional<std::string> prepareSweepOutput(const std::string &out_dir, SweepOptions &options, bool overwrite);
 /// Writes `experiment` to `path`; throws std::runtime_error naming the file when it cannot.
 void writeLog(const LogExperiment &experiment, const std::string &path);
