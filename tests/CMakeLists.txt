@@ -221,7 +221,19 @@ add_test(NAME docs.install COMMAND sh -c "rm -rf ${NBV_DOCS_PREFIX} && \
 ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${NBV_DOCS_PREFIX} > /dev/null")
 set_tests_properties(docs.install PROPERTIES FIXTURES_SETUP docs_prefix)
 file(GLOB_RECURSE nbv_doc_pages RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
-foreach(page README.md maps/README.md benchmarks/README.md ${nbv_doc_pages})
+# The results' READMEs record the commands of their measurements (hours of sweeps): their blocks must be marked, and
+# are not run.
+file(GLOB_RECURSE nbv_result_pages RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
+                                                                  ${PROJECT_SOURCE_DIR}/benchmarks/results/*.md)
+string(REPLACE ";" " " nbv_result_pages "${nbv_result_pages}")
+add_test(
+    NAME docs.blocks.results_are_marked
+    COMMAND sh -c
+            "for page in ${nbv_result_pages}; do ${NBV_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_test.py \\
+$page --source ${PROJECT_SOURCE_DIR} --build . --prefix . --scratch . --only-markers || exit 1; done")
+set_tests_properties(docs.blocks.results_are_marked PROPERTIES LABELS unit)
+foreach(page README.md CHANGELOG.md maps/README.md maps/SOURCES.md benchmarks/README.md
+             tests/data/regressions/README.md ${nbv_doc_pages})
     string(REGEX REPLACE "[/.]" "_" page_name ${page})
     add_test(
         NAME docs.blocks.${page_name}
