@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -42,15 +43,30 @@ void printProgress(const SweepProgress &progress, double elapsed_s)
                  progress.trial_count, elapsed_s, remaining_s);
 }
 
-/// Redraws the progress bar until every trial is done. On a terminal the bar redraws in place; in a log file it
-/// gets a line per tenth of the trials.
 /// The signal that asked the sweep to stop (SIGINT, SIGTERM or SIGHUP), or 0.
 volatile std::sig_atomic_t g_stop_signal = 0;
+/// The running sweep's stop flag, set by the handler itself, so that a signal stops the sweep in every phase (while
+/// its reference routes are computed, before any trial, too), not only while watchSweep() looks. Storing to a
+/// lock-free atomic is safe in a signal handler.
+std::atomic<bool> *g_sweep_stop = nullptr;
+static_assert(std::atomic<bool>::is_always_lock_free);
 
 extern "C" void onStopSignal(int signal)
 {
     g_stop_signal = signal;
+    if (std::atomic<bool> *stop = g_sweep_stop)
+        stop->store(true);
 }
+
+/// Points the handler at a sweep's stop flag while the sweep runs.
+class StopFlagForSignals
+{
+public:
+    explicit StopFlagForSignals(std::atomic<bool> &stop) { g_sweep_stop = &stop; }
+    ~StopFlagForSignals() { g_sweep_stop = nullptr; }
+    StopFlagForSignals(const StopFlagForSignals &) = delete;
+    StopFlagForSignals &operator=(const StopFlagForSignals &) = delete;
+};
 
 /// INT, TERM and HUP stop the sweep and let it write the logs of the trials that finished; a second one, with the
 /// handler gone (SA_RESETHAND), ends the process at once.
@@ -70,10 +86,12 @@ void watchSweep(SweepProgress &progress, Clock::time_point start, bool quiet)
     const bool terminal = isatty(STDERR_FILENO) != 0;
     const std::size_t total = progress.trial_count;
     std::size_t reported = 0;
+    bool announced = false;
     while (!progress.done())
     {
-        if (g_stop_signal != 0 && !progress.stop)
+        if (g_stop_signal != 0 && !announced)
         {
+            announced = true;
             progress.stop = true;
             std::fprintf(stderr,
                          "\nnbv_benchmark: %s: stopping; the logs will hold the %zu trials that finished "
@@ -162,8 +180,8 @@ void printReferenceSummary(const nbv_apps::BenchmarkOptions &options, const std:
                            const nbv::TrialReferences &references)
 {
     const std::vector<const nbv::ReferenceRoutes *> routes = references.ofMap(map);
-    if (routes.empty())
-        return;
+    if (routes.empty() || !references.computed())
+        return;  // none asked for, or a signal stopped their computation
     std::printf(
         "  reference route (full knowledge; an upper bound on the optimum, not the optimum), mean of %zu "
         "start(s):",
@@ -225,6 +243,7 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
         return 0;
     }
     SweepProgress progress;
+    const StopFlagForSignals stop_on_signals(progress.stop);
     const auto start = Clock::now();
     const nbv::Sweep run = nbv::runSweep(
         sweep_options, command_line, progress, [&] { watchSweep(progress, start, options.quiet); },

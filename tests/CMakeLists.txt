@@ -265,6 +265,11 @@ nbv_add_run_test(
 nbv_add_run_test(
     nbv_benchmark.stops_on_sigterm_with_its_logs 0 "exit=143 loaded" sh
     ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/stops_on_sigterm.sh $<TARGET_FILE:nbv_benchmark> ${NBV_TEST_OUT}/stopped)
+# SIGTERM while the reference routes are computed stops the sweep there, before its trials.
+nbv_add_run_test(
+    nbv_benchmark.stops_while_computing_references 0 "exit=143 before any trial" sh
+    ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/stops_during_references.sh $<TARGET_FILE:nbv_benchmark>
+    ${PROJECT_SOURCE_DIR}/maps ${NBV_TEST_OUT}/stopped_in_references)
 # Killed ten times at random moments (SIGKILL), stopped once by SIGTERM and resumed each time, a sweep ends with the
 # logs of an uninterrupted one but for the wall clock; a folder with an unfinished sweep's journal is refused.
 nbv_add_run_test(

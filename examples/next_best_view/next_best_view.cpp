@@ -1,16 +1,19 @@
 // The smallest complete use of the library from another project: your own SimpleSetup with an SE2 space, your
 // own OctoMap (here read from geb079.bt), and our overshoot RRT asked for by name. Prints the next-best view.
 //
-//   next_best_view [MAP.bt [X Y]]
+//   next_best_view [MAP.bt X Y]   (without arguments: the installed geb079.bt from (21.5, 0.3))
 
 #include <octomap/OcTree.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Time.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "nbv/map/MapsFromMemory.hpp"
@@ -25,11 +28,27 @@ namespace og = ompl::geometric;
 
 namespace
 {
+/// A start coordinate from the command line, or an error naming it.
+double coordinate(const char *text, const char *name)
+{
+    char *end = nullptr;
+    const double value = std::strtod(text, &end);
+    if (end == text || *end != '\0' || !std::isfinite(value))
+        throw std::invalid_argument(std::string(name) + " must be a number (m), got '" + text + "'");
+    return value;
+}
+
 /// The example itself; main() only reports what it throws.
 int run(int argc, char **argv)
 {
+    if (argc != 1 && argc != 4)
+    {
+        std::cerr << "usage: next_best_view [MAP.bt X Y]  (a map of your own needs the robot's start)\n";
+        return 1;
+    }
     const std::string path = argc > 1 ? argv[1] : NBV_MAPS_DIR "/geb079.bt";
-    const double start_x = argc > 3 ? std::stod(argv[2]) : 21.5, start_y = argc > 3 ? std::stod(argv[3]) : 0.3;
+    const double start_x = argc > 1 ? coordinate(argv[2], "X") : 21.5;
+    const double start_y = argc > 1 ? coordinate(argv[3], "Y") : 0.3;
 
     // The 3D map, as your system holds it, cut at the robot's height into the planners' 2D map. A map that
     // nbv_explore wrote (its map.bt, the maze_coverage_*.bt snapshots) is one layer of cells at z 0 already, below

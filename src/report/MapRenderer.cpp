@@ -98,12 +98,14 @@ void drawLegend(Canvas &canvas, int left, int top, const std::vector<LegendEntry
     }
 }
 
-void drawScaleBar(Canvas &canvas, const MapView &view, int left, int bottom)
+/// A bar of a round length, at most 0.3 of the map's width and `max_px` (the room beside the map) long.
+void drawScaleBar(Canvas &canvas, const MapView &view, int left, int bottom, int max_px)
 {
     const double metres_per_pixel = view.grid.resolution() / view.pixels_per_cell;
-    double bar_m = 1.0;
-    for (double candidate : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0})
-        if (candidate / metres_per_pixel <= 0.3 * view.grid.width() * view.pixels_per_cell)
+    const double longest_px = std::min(0.3 * view.grid.width() * view.pixels_per_cell, static_cast<double>(max_px));
+    double bar_m = 0.1;
+    for (double candidate : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0})
+        if (candidate / metres_per_pixel <= longest_px)
             bar_m = candidate;
     const double bar_px = std::round(bar_m / metres_per_pixel);
     canvas.fillRect(left, bottom - 6, bar_px, 6, kInk);
@@ -197,7 +199,7 @@ struct MapPicture
     {
         const int legend_left = map_width + 2 * kMargin;
         drawLegend(canvas, legend_left, kMargin + kTitleHeight, entries);
-        drawScaleBar(canvas, view, legend_left, kMargin + kTitleHeight + map_height);
+        drawScaleBar(canvas, view, legend_left, kMargin + kTitleHeight + map_height, kLegendWidth);
     }
 
     static constexpr int kLegendWidth = 260;

@@ -323,8 +323,8 @@ std::optional<std::string> prepareSweepOutput(const std::string &out_dir, SweepO
     }
     throw std::runtime_error(
         "'" + out_dir + "' holds the logs of an earlier sweep (" + earlier_logs.front() +
-        "): replace them (nbv_benchmark --overwrite, run_benchmark(overwrite=True)), or write to another "
-        "folder");
+        "): if they are of this sweep there is nothing to do (--resume, run_benchmark(resume=True), says so); replace "
+        "them (nbv_benchmark --overwrite, run_benchmark(overwrite=True)), or write to another folder");
 }
 
 std::string experimentNameOf(const std::string &map_path)

@@ -1,5 +1,6 @@
 #include "nbv/session/TrialReferences.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <sstream>
@@ -28,7 +29,7 @@ void TrialReferences::add(std::size_t map, const World &world, const EpisodeConf
                   Job{&world, config, ReferenceRoutes{}});
 }
 
-void TrialReferences::compute(unsigned int jobs)
+void TrialReferences::compute(unsigned int jobs, const std::atomic<bool> *stop)
 {
     std::vector<Job *> pending;
     for (auto &entry : jobs_)
@@ -37,7 +38,7 @@ void TrialReferences::compute(unsigned int jobs)
     std::vector<std::string> errors(pending.size());
     const auto work = [&]
     {
-        for (std::size_t j = next++; j < pending.size(); j = next++)
+        for (std::size_t j = next++; j < pending.size() && !(stop != nullptr && *stop); j = next++)
         {
             try
             {
@@ -58,7 +59,7 @@ void TrialReferences::compute(unsigned int jobs)
     for (const std::string &error : errors)
         if (!error.empty())
             throw std::runtime_error("reference route: " + error);
-    computed_ = true;
+    computed_ = !(stop != nullptr && *stop);
 }
 
 const ReferenceRoutes &TrialReferences::of(std::size_t map, const Pose2 &start) const
@@ -96,13 +97,32 @@ std::vector<std::string> referenceValues(const ReferenceRoutes &routes)
 
 bool firstReaching(const EpisodeResult &result, double coverage, double &time_s, double &path_length_m)
 {
+    // A threshold at that share was timed exactly when it was crossed: the same figures the log's threshold columns
+    // give, and scripts/report.py with them.
+    const double area_m2 = coverage * result.observable_area_m2;
+    for (const ThresholdResult &threshold : result.thresholds)
+        if (std::abs(threshold.area_m2 - area_m2) <= 1e-6 * std::max(1.0, area_m2))
+        {
+            time_s = threshold.time_s;
+            path_length_m = threshold.path_length_m;
+            return threshold.reached;
+        }
+    // Else between the samples (a simulated second apart) before and at the crossing, as report.py interpolates.
+    const CoverageSample *before = nullptr;
     for (const CoverageSample &sample : result.coverage_log)
+    {
         if (sample.coverage >= coverage)
         {
-            time_s = sample.time_s;
-            path_length_m = sample.path_length_m;
+            const double share = before == nullptr || sample.coverage <= before->coverage
+                                     ? 1.0
+                                     : (coverage - before->coverage) / (sample.coverage - before->coverage);
+            const CoverageSample &from = before == nullptr ? sample : *before;
+            time_s = from.time_s + share * (sample.time_s - from.time_s);
+            path_length_m = from.path_length_m + share * (sample.path_length_m - from.path_length_m);
             return true;
         }
+        before = &sample;
+    }
     return false;
 }
 

@@ -281,14 +281,14 @@ void checkTrials(const SweepOptions &options, const std::vector<SweepMap> &maps,
 }
 
 void computeReferences(const std::vector<SweepMap> &maps, const std::vector<Trial> &trials, unsigned int jobs,
-                       TrialReferences &references)
+                       TrialReferences &references, const std::atomic<bool> *stop)
 {
     for (const Trial &trial : trials)
     {
         const SweepMap &map = maps[trial.map];
         references.add(trial.map, map.world.world, episodeConfigFor(map.world, trial.seed, map.settings.asOverrides()));
     }
-    references.compute(jobs);
+    references.compute(jobs, stop);
 }
 
 Sweep runSweep(const SweepOptions &options, const std::string &command_line, SweepProgress &progress,
@@ -313,7 +313,7 @@ Sweep runSweep(const SweepOptions &options, const std::string &command_line, Swe
     }
     const unsigned int jobs = workerCount(options);
     if (options.reference)
-        computeReferences(maps, sweep.record.trials, jobs, sweep.record.references);
+        computeReferences(maps, sweep.record.trials, jobs, sweep.record.references, &progress.stop);
     const auto record = [&](const Trial &trial)
     { journal->record(sweep.maps.positions[trial.map], options.planners[trial.planner], trial.seed, *trial.result); };
     sweep.record.total_s = runTrials(options, maps, jobs, sweep.record.trials, progress, watch,

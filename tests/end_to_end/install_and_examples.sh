@@ -27,6 +27,9 @@ read -r x y _ < "$prefix/share/nbv_explore/maps/maze_coverage_50.pose"
 if "$work/next_best_view/next_best_view" "$prefix/share/nbv_explore/maps/geb079.bt" 500 500 2> "$work/nbv_off_map.err"
 then exit 1; fi
 grep -q "^next_best_view: " "$work/nbv_off_map.err"
+if "$work/next_best_view/next_best_view" "$prefix/share/nbv_explore/maps/geb079.bt" abc 1 2> "$work/nbv_bad_x.err"
+then exit 1; fi
+grep -q "X must be a number (m), got 'abc'" "$work/nbv_bad_x.err"
 
 # The session layer finds the installed maze from the installed library, whatever folder the host runs in, and a
 # bad map is refused with its name.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <map>
 #include <string>
 #include <tuple>
@@ -19,9 +20,10 @@ class TrialReferences
 public:
     /// Asks for the routes of an episode with `config` on map number `map`, over `world` (which must outlive this).
     void add(std::size_t map, const World &world, const EpisodeConfig &config);
-    /// Computes every route asked for, on `jobs` threads. Throws the first error of any.
-    void compute(unsigned int jobs);
-    /// True once compute() ran.
+    /// Computes every route asked for, on `jobs` threads. Throws the first error of any. When `stop` is given and set
+    /// (by a signal, say) no further route is started, and the routes stay not computed.
+    void compute(unsigned int jobs, const std::atomic<bool> *stop = nullptr);
+    /// True once compute() ran to its end.
     bool computed() const { return computed_; }
     /// The routes of map number `map` from `start` (added and computed before).
     const ReferenceRoutes &of(std::size_t map, const Pose2 &start) const;
@@ -45,8 +47,9 @@ std::vector<LogColumn> referenceColumns();
 /// Their values for `routes` ("nan" for a share the routes do not reach).
 std::vector<std::string> referenceValues(const ReferenceRoutes &routes);
 
-/// When an episode first reached `coverage` of the observable area (time and path length), from its coverage log;
-/// false when it never did.
+/// When an episode first reached `coverage` of the observable area (time and path length): the threshold's exact
+/// figures when one of the episode's thresholds is that share, else interpolated between the coverage log's samples
+/// (as scripts/report.py does); false when it never did.
 bool firstReaching(const EpisodeResult &result, double coverage, double &time_s, double &path_length_m);
 
 }  // namespace nbv

@@ -153,9 +153,11 @@ std::vector<std::string> failedTrials(const SweepOptions &options, const std::ve
 /// Throws std::runtime_error naming the first trial that failed, if any did.
 void checkTrials(const SweepOptions &options, const std::vector<SweepMap> &maps, const std::vector<Trial> &trials);
 
-/// Asks for the reference route of every trial's start and computes them on `jobs` threads.
+/// Asks for the reference route of every trial's start and computes them on `jobs` threads; a `stop` that is set
+/// ends the computation early (TrialReferences::compute). runSweep() passes SweepProgress::stop, so that a signal's
+/// handler that sets it stops a sweep while its references are computed too.
 void computeReferences(const std::vector<SweepMap> &maps, const std::vector<Trial> &trials, unsigned int jobs,
-                       TrialReferences &references);
+                       TrialReferences &references, const std::atomic<bool> *stop = nullptr);
 
 /// A sweep that ran: its maps and its record, ready for experimentFor() (SweepLog.hpp).
 struct Sweep
