@@ -15,9 +15,8 @@ Every fenced block carries a marker on the line above it, an HTML comment that a
                                       the block's own #include lines at the top of the file
   <!-- doc-test: cmake -->            lines of a consumer's CMakeLists.txt: configured and built against the package
   <!-- doc-test: usage PROGRAM -->    a synopsis: its options must be exactly those PROGRAM --help lists
-  <!-- doc-test: illustration: WHY --> not run; WHY says why (and what test covers it, if any)
-
   <!-- doc-test: paths -->            a folder listing: the path that starts each line must exist in the source tree
+  <!-- doc-test: illustration: WHY --> not run; WHY says why (and what test covers it, if any)
 
 Options: 'timeout S' (default 300 s), 'replace 'A' with 'B'' (A must occur), 'file NAME' (copy the installed map
 NAME into the scratch folder first), 'copy SRC to DEST' (a file of the source tree), 'output 'TEXT'' (what the block
@@ -39,7 +38,7 @@ import re
 import shutil
 import subprocess
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 FENCE = re.compile(r"^```(\w*)\s*$")
 MARKER = re.compile(r"^<!-- doc-test: (.*) -->\s*$")
@@ -84,7 +83,6 @@ class Block:
     language: str
     text: str
     marker: str = ""
-    options: dict = field(default_factory=dict)
 
 
 class DocTestError(Exception):
