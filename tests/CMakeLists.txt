@@ -288,9 +288,9 @@ nbv_add_run_test(nbv_benchmark.rejects_seeds_that_wrap 1 "--seed 4294967295 with
 # bundled map that a start good on the maze misses. Without --keep-going the first unusable map stops the run,
 # named, before any trial; with it the map is skipped, named, the rest run and the exit status is 3.
 set(NBV_BENCHMARK_MAPS ${CMAKE_CURRENT_BINARY_DIR}/benchmark_maps)
-file(WRITE ${NBV_BENCHMARK_MAPS}/plain_maze.yaml
-     "image: ${PROJECT_SOURCE_DIR}/maps/maze_20x20.pgm\nmode: trinary\n"
-     "resolution: 0.05\norigin: [-0.15, -0.15, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n")
+set(plain_maze_yaml "image: ${PROJECT_SOURCE_DIR}/maps/maze_20x20.pgm\nmode: trinary\nresolution: 0.05\n"
+                    "origin: [-0.15, -0.15, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n")
+file(WRITE ${NBV_BENCHMARK_MAPS}/plain_maze.yaml ${plain_maze_yaml})
 file(WRITE ${NBV_BENCHMARK_MAPS}/broken.yaml "image: [unclosed\n")
 set(plain_maze ${NBV_BENCHMARK_MAPS}/plain_maze.yaml)
 set(broken_map ${NBV_BENCHMARK_MAPS}/broken.yaml)
@@ -326,12 +326,8 @@ nbv_add_benchmark_maps_test(
     "grep -q 'start_source VARCHAR(16) = sidecar' OUT/maze_20x20.log")
 # What the log must carry is checked before any trial runs (no journal is left): a map whose name is two words, and
 # two maps that would write one log.
-file(WRITE "${NBV_BENCHMARK_MAPS}/two words.yaml"
-     "image: ${PROJECT_SOURCE_DIR}/maps/maze_20x20.pgm\nmode: trinary\nresolution: 0.05\norigin: [-0.15, -0.15, 0.0]\n"
-     "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n")
-file(WRITE ${NBV_BENCHMARK_MAPS}/again/plain_maze.yaml
-     "image: ${PROJECT_SOURCE_DIR}/maps/maze_20x20.pgm\nmode: trinary\nresolution: 0.05\norigin: [-0.15, -0.15, 0.0]\n"
-     "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n")
+file(WRITE "${NBV_BENCHMARK_MAPS}/two words.yaml" ${plain_maze_yaml})
+file(WRITE ${NBV_BENCHMARK_MAPS}/again/plain_maze.yaml ${plain_maze_yaml})
 nbv_add_benchmark_maps_test(
     refuses_a_map_name_the_log_cannot_hold 1 "'two words' must be one word for the OMPL benchmark log"
     "--maps '${NBV_BENCHMARK_MAPS}/two words.yaml'" "test ! -e OUT/sweep.journal")

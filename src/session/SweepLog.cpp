@@ -314,8 +314,9 @@ std::optional<std::string> prepareSweepOutput(const std::string &out_dir, SweepO
     {
         // Nothing to resume only when the logs are this sweep's: others, with other maps, planners or settings,
         // would pass for its results.
+        const std::string this_sweep = sweepId(options);
         for (const std::string &log : earlier_logs)
-            if (sweepIdOfLog(log) != sweepId(options))
+            if (sweepIdOfLog(log) != this_sweep)
                 throw std::runtime_error("'" + out_dir + "' holds the logs of another sweep (" + log +
                                          " was written with other options, or by an older version): --overwrite "
                                          "replaces them, or write to another folder");

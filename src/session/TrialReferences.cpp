@@ -36,9 +36,10 @@ void TrialReferences::compute(unsigned int jobs, const std::atomic<bool> *stop)
         pending.push_back(&entry.second);
     std::atomic<std::size_t> next{0};
     std::vector<std::string> errors(pending.size());
+    const auto stopped = [stop] { return stop != nullptr && *stop; };
     const auto work = [&]
     {
-        for (std::size_t j = next++; j < pending.size() && !(stop != nullptr && *stop); j = next++)
+        for (std::size_t j = next++; j < pending.size() && !stopped(); j = next++)
         {
             try
             {
@@ -59,7 +60,7 @@ void TrialReferences::compute(unsigned int jobs, const std::atomic<bool> *stop)
     for (const std::string &error : errors)
         if (!error.empty())
             throw std::runtime_error("reference route: " + error);
-    computed_ = !(stop != nullptr && *stop);
+    computed_ = !stopped();
 }
 
 const ReferenceRoutes &TrialReferences::of(std::size_t map, const Pose2 &start) const
