@@ -18,6 +18,7 @@ wait "$pid"
 status=$?
 waited=$(($(date +%s) - signalled))
 [ "$waited" -le 15 ] || { echo "took $waited s to stop"; exit 1; }
+[ "$status" -eq 143 ] || { echo "exit status $status, not 143"; cat "$out.stdout"; exit 1; }
 grep -q "after 0 of 8 trials" "$out.stdout" || { cat "$out.stdout"; exit 1; }
 test -f "$out/sweep.journal" || exit 1
 echo "exit=$status before any trial"

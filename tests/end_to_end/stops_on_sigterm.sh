@@ -12,6 +12,7 @@ sleep 3
 kill -TERM "$pid"
 wait "$pid"
 status=$?
+[ "$status" -eq 143 ] || { echo "exit status $status, not 143"; exit 1; }
 ompl_benchmark_statistics "$out/maze_20x20.log" -d "$out.db" > /dev/null || exit 1
 grep -q 'stopped_early BOOLEAN' "$out/maze_20x20.log" || exit 1
 echo "exit=$status loaded"
