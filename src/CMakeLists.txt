@@ -52,7 +52,9 @@ nbv_add_layer(
     sim/Localization.cpp
     sim/ViewpointCover.cpp
     sim/Robot.cpp
+    sim/SeenCells.cpp
     sim/StartPose.cpp
+    sim/TeamTraffic.cpp
     sim/World.cpp
     PUBLIC_DEPS
     nbv_exploration

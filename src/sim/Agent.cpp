@@ -112,6 +112,8 @@ std::optional<EpisodeEnd> Agent::giveUp(const std::string &message, std::optiona
     {
         ++record_.retraces;
         retracing_ = true;
+        making_way_ = false;
+        waiting_aside_ = false;
         needs_goal_ = false;
         return std::nullopt;
     }
@@ -123,6 +125,9 @@ void Agent::dropGoal()
 {
     needs_goal_ = true;
     retracing_ = false;
+    making_way_ = false;
+    waiting_aside_ = false;
+    goal_left_.reset();
     recovery_until_s_ = -1.0;
 }
 
@@ -196,6 +201,8 @@ std::optional<EpisodeEnd> Agent::actAtRest(const GoalDecision &decision, double 
     }
     record_.goals.push_back(decision.goal_m);
     retracing_ = false;
+    making_way_ = false;
+    waiting_aside_ = false;
     if ((decision.goal_m - pose().position()).norm() <= config_.navigation.goal_tolerance_m)
     {
         if (++goals_underfoot_in_a_row_ >= config_.max_goals_underfoot)
@@ -250,16 +257,29 @@ Twist Agent::command(double time_s)
 {
     if (time_s < recovery_until_s_)
         return {0.0, config_.robot.max_angular_speed_radps};
-    if (needs_goal_)
+    if (needs_goal_ || waiting_aside_)
         return {};
     const Twist twist = navigator_.computeCommand(pose(), robot_.twist(), time_s, config_.control_period_s);
     const NavigationStatus status = navigator_.status();
-    if (status == NavigationStatus::Reached)
-        needs_goal_ = true;
-    else if ((status == NavigationStatus::Unreachable || status == NavigationStatus::Stalled) && retracing_)
+    if (status == NavigationStatus::Reached && making_way_)
     {
-        needs_goal_ = true;  // the way back is no goal of the planner's: nothing to report to it
-        turnOnTheSpot(time_s);
+        making_way_ = false;  // aside: the robot waits there for its teammate to pass (watchTeammate)
+        waiting_aside_ = true;
+        waiting_since_s_ = time_s;
+    }
+    else if (status == NavigationStatus::Reached)
+        needs_goal_ = true;
+    else if ((status == NavigationStatus::Unreachable || status == NavigationStatus::Stalled) &&
+             (retracing_ || making_way_))
+    {
+        // The way back or aside is no goal of the planner's: nothing to report to it.
+        if (making_way_)
+            driveOn(time_s);
+        else
+        {
+            needs_goal_ = true;
+            turnOnTheSpot(time_s);
+        }
     }
     else if (status == NavigationStatus::Unreachable || status == NavigationStatus::Stalled)
         startRecovery(record_.goals.back(), time_s);
@@ -276,7 +296,90 @@ Slip Agent::drawSlip()
     return Slip{linear, draw(motion_noise_.angular_slip_std)};
 }
 
-std::optional<EpisodeEnd> Agent::drive(const Twist &twist, const World &world, double time_s)
+LaserScan Agent::scan(const World &world, const std::vector<Teammate> &teammates)
+{
+    LaserScan scan = laser_.scan(world, robot_.pose());
+    hideTeammates(scan, robot_.pose(), teammates, config_.robot.radius_m);
+    return scan;
+}
+
+Twist Agent::giveWay(const Twist &command, const std::vector<Teammate> &teammates, double time_s)
+{
+    const std::optional<std::size_t> in_the_way = teammateInTheWay(pose(), command, robot_.twist().linear_mps,
+                                                                   teammates, config_.robot.radius_m, config_.traffic);
+    if (in_the_way != stopped_by_)
+        stopped_since_s_ = time_s;
+    stopped_by_ = in_the_way;
+    return in_the_way ? Twist{0.0, command.angular_radps} : command;
+}
+
+std::optional<std::size_t> Agent::stoppedBy(double time_s) const
+{
+    if (stopped_by_ && time_s - stopped_since_s_ >= config_.traffic.patience_s)
+        return stopped_by_;
+    return std::nullopt;
+}
+
+void Agent::makeWayFor(const Teammate &other, double time_s)
+{
+    if (making_way_)
+        return;
+    const FootprintChecker footprint(map_, Footprint(config_.robot.radius_m, map_.resolution()).navigationRadius());
+    // Navigation stops within its goal tolerance of the place aside: the place is that much further aside.
+    TrafficRules rules = config_.traffic;
+    rules.aside_margin_m += config_.navigation.goal_tolerance_m;
+    const std::optional<std::vector<Position>> way =
+        wayAside(footprint, pose().position(), other, config_.robot.radius_m, rules);
+    const bool driving_to_a_goal = !needs_goal_ && !retracing_ && !waiting_aside_ && !record_.goals.empty();
+    if (!way || navigator_.retrace(*way, pose(), time_s) != NavigationStatus::Driving)
+        return;
+    ++record_.yields;
+    if (!waiting_aside_)  // else a place further aside: the goal left is the one left the first time
+        goal_left_ = driving_to_a_goal ? std::optional<Position>(record_.goals.back()) : std::nullopt;
+    waiting_aside_ = false;
+    making_way_for_ = other.robot;
+    teammate_distance_m_ = (other.position_m - pose().position()).norm();
+    making_way_ = true;
+    retracing_ = false;
+    needs_goal_ = false;
+    recovery_until_s_ = -1.0;
+}
+
+void Agent::watchTeammate(const Position &teammate_m, double time_s)
+{
+    const double distance_m = (teammate_m - pose().position()).norm();
+    const bool drew_away = distance_m > teammate_distance_m_ &&
+                           distance_m >= 2.0 * config_.robot.radius_m + config_.traffic.aside_margin_m;
+    teammate_distance_m_ = distance_m;
+    if (waiting_aside_ && (drew_away || time_s - waiting_since_s_ >= config_.traffic.max_wait_s))
+        driveOn(time_s);
+}
+
+void Agent::driveOn(double time_s)
+{
+    waiting_aside_ = false;
+    making_way_ = false;
+    needs_goal_ = true;
+    if (goal_left_ && navigator_.setGoal(*goal_left_, pose(), time_s) == NavigationStatus::Driving)
+        needs_goal_ = false;
+    goal_left_.reset();
+}
+
+std::vector<Position> Agent::routeAhead() const
+{
+    if (needs_goal_)
+        return {};
+    const std::vector<Position> &path = navigator_.path();
+    const Position robot = pose().position();
+    std::size_t nearest = 0;
+    for (std::size_t i = 1; i < path.size(); ++i)
+        if ((path[i] - robot).squaredNorm() < (path[nearest] - robot).squaredNorm())
+            nearest = i;
+    return {path.begin() + static_cast<std::ptrdiff_t>(std::min(nearest, path.size())), path.end()};
+}
+
+std::optional<EpisodeEnd> Agent::drive(const Twist &twist, const World &world, double time_s,
+                                       const std::vector<Teammate> &teammates)
 {
     const int substeps = std::max(1, static_cast<int>(std::lround(config_.control_period_s / config_.physics_step_s)));
     const double dt = config_.control_period_s / substeps;
@@ -291,6 +394,14 @@ std::optional<EpisodeEnd> Agent::drive(const Twist &twist, const World &world, d
             std::ostringstream message;
             message << "robot collided with a wall at (" << robot_.pose().x_m << ", " << robot_.pose().y_m
                     << ") at t = " << time_s << " s";
+            return EpisodeEnd{EpisodeOutcome::Collision, message.str()};
+        }
+        if (const std::optional<std::size_t> touched =
+                touchedTeammate(robot_.pose().position(), teammates, config_.robot.radius_m))
+        {
+            std::ostringstream message;
+            message << "robot collided with robot " << *touched << " at (" << robot_.pose().x_m << ", "
+                    << robot_.pose().y_m << ") at t = " << time_s << " s";
             return EpisodeEnd{EpisodeOutcome::Collision, message.str()};
         }
     }

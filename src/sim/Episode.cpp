@@ -8,6 +8,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "nbv/sim/SeenCells.hpp"
+
 namespace nbv
 {
 namespace
@@ -49,6 +51,36 @@ void copyKnownCells(const OccupancyMap &source, OccupancyMap &target)
     }
 }
 
+/// The seed of robot `robot` of a team seeded with `seed`: the first robot's is the episode's, so that a team of one
+/// is the one-robot episode.
+unsigned teamSeed(unsigned seed, std::size_t robot)
+{
+    return seed + static_cast<unsigned>(robot) * 7919u;
+}
+
+/// The pose errors of one or more robots, summed (AgentRecord), and their summary.
+struct PoseErrorSums
+{
+    double square_sum_m2{0.0};
+    double max_m{0.0};
+    double last_m{0.0};
+    std::size_t samples{0};
+
+    void add(const AgentRecord &record)
+    {
+        square_sum_m2 += record.pose_error_square_sum_m2;
+        max_m = std::max(max_m, record.pose_error_max_m);
+        last_m = std::max(last_m, record.pose_error_last_m);
+        samples += record.pose_error_samples;
+    }
+    PoseErrorSummary summary() const
+    {
+        if (samples == 0)
+            return {};
+        return PoseErrorSummary{std::sqrt(square_sum_m2 / static_cast<double>(samples)), max_m, last_m};
+    }
+};
+
 }  // namespace
 
 GridGeometry episodeMapBounds(const World &world, double map_resolution_m)
@@ -77,13 +109,25 @@ const char *toString(EpisodeOutcome outcome)
     return "unknown";
 }
 
-/// The state of one running episode: its agents on one clock, the map they build, and what it measures.
+/// The state of one running episode: its agents on one clock, the map they share, and what it measures.
+///
+/// In a team, an agent whose planner ends its part (exploration complete, or a give-up) rests where it stands, and is
+/// woken every kWakePeriod_s to ask again while the map changes (its teammates may have opened new ground); the
+/// episode ends when every agent rests at once: complete when every one of them said so, else as the first give-up.
+/// A collision, with a wall or a teammate, ends it at once. With one agent the first end is the episode's.
 struct Episode::Loop
 {
+    /// How often a resting agent of a team asks its planner again while the map changes (simulated s).
+    static constexpr double kWakePeriod_s = 5.0;
+
     const World &world;
     const EpisodeConfig &config;
     OccupancyMap &map;
     std::vector<Agent> agents;
+    std::vector<std::optional<EpisodeEnd>> resting;  // per agent: why it rests, if it does
+    std::vector<std::uint64_t> rested_at_revision;   // per agent: the map's revision when it last came to rest
+    std::vector<double> wake_at_s;                   // per agent: when it may be woken
+    std::vector<SeenCells> seen;                     // per agent of a team: what its own laser saw
     ObservableArea observable;
     ExploredAreaCounter explored;
     EpisodeResult result;
@@ -92,17 +136,27 @@ struct Episode::Loop
     double next_scan_s{0.0};
     double next_record_s{0.0};
     double wall_time_s{0.0};        // spent in begin() and advance()
-    std::optional<EpisodeEnd> end;  // set when an agent's planner or a collision ended the episode
+    std::optional<EpisodeEnd> end;  // set when the agents' planners or a collision ended the episode
     bool finished{false};           // finish() has filled the result
 
-    Loop(const World &world_in, GoalPlanner &planner, const EpisodeConfig &config_in, OccupancyMap &map_in)
+    Loop(const World &world_in, const std::vector<GoalPlanner *> &planners, const EpisodeConfig &config_in,
+         OccupancyMap &map_in)
       : world(world_in)
       , config(config_in)
       , map(map_in)
       , observable(world_in, map_in.geometry(), config_in.start.position(), observabilityModelFor(config_in))
       , explored(observable, map_in.geometry())
     {
-        agents.emplace_back(config, config.start, planner, map, config.seed);
+        agents.reserve(planners.size());
+        for (std::size_t robot = 0; robot < planners.size(); ++robot)
+            agents.emplace_back(config, robot == 0 ? config.start : config.teammate_starts[robot - 1], *planners[robot],
+                                map, teamSeed(config.seed, robot));
+        resting.resize(agents.size());
+        rested_at_revision.resize(agents.size(), 0);
+        wake_at_s.resize(agents.size(), 0.0);
+        if (isTeam())
+            for (std::size_t robot = 0; robot < agents.size(); ++robot)
+                seen.emplace_back(map.geometry());
         result.observable_area_m2 = observable.area();
         const std::vector<Index> known = knownCells(map);
         if (!known.empty())
@@ -115,6 +169,8 @@ struct Episode::Loop
         for (std::size_t i = 0; i < areas.size(); ++i)
             result.thresholds.push_back(ThresholdResult{config.thresholds.label(i), areas[i]});
     }
+
+    bool isTeam() const { return agents.size() > 1; }
 
     /// The team's distance driven and planner time so far.
     double pathLength() const
@@ -132,17 +188,36 @@ struct Episode::Loop
         return sum_s;
     }
 
+    /// The other agents as agent `robot` sees them: at their believed poses (what a team tells each other, for the
+    /// traffic rules) or at their true ones (for what its laser and its body meet).
+    std::vector<Teammate> teammatesOf(std::size_t robot, bool true_poses) const
+    {
+        std::vector<Teammate> teammates;
+        for (std::size_t other = 0; other < agents.size(); ++other)
+            if (other != robot)
+            {
+                const Agent &agent = agents[other];
+                teammates.push_back(Teammate{other, true_poses ? agent.truePose().position() : agent.pose().position(),
+                                             true_poses ? std::vector<Position>{} : agent.routeAhead(),
+                                             resting[other].has_value() && !agent.makingWay()});
+            }
+        return teammates;
+    }
+
     /// Every agent scans; every navigator hears of every change, since the robots share the map.
     void scanAndIntegrate()
     {
-        for (Agent &scanning : agents)
+        for (std::size_t robot = 0; robot < agents.size(); ++robot)
         {
-            const LaserScan scan = scanning.scan(world);
+            Agent &scanning = agents[robot];
+            const LaserScan scan = scanning.scan(world, isTeam() ? teammatesOf(robot, true) : std::vector<Teammate>{});
             scanning.localize(map, scan);
             const std::vector<Index> &changed = map.insertScan(scanning.pose(), scan);
             for (Agent &agent : agents)
                 agent.onMapUpdate(changed);
             explored.update(map, changed);
+            if (isTeam())
+                seen[robot].add(scanning.pose(), scan);
         }
         result.explored_area_m2 = explored.exploredArea();
         for (ThresholdResult &threshold : result.thresholds)
@@ -165,22 +240,91 @@ struct Episode::Loop
             progress(sample);
     }
 
-    /// One control period of every agent: the planner's work, a decision where one is due, the drive. Returns the
-    /// end of the episode when an agent's planner or a collision ends it.
-    std::optional<EpisodeEnd> step()
+    /// Agent `robot` comes to rest for `why`; returns the episode's end when every agent now rests.
+    std::optional<EpisodeEnd> rest(std::size_t robot, EpisodeEnd why)
     {
-        for (Agent &agent : agents)
+        resting[robot] = std::move(why);
+        rested_at_revision[robot] = map.revision();
+        wake_at_s[robot] = time_s + kWakePeriod_s;
+        std::optional<EpisodeEnd> gave_up;
+        for (const std::optional<EpisodeEnd> &reason : resting)
+        {
+            if (!reason)
+                return std::nullopt;
+            if (reason->outcome != EpisodeOutcome::ExplorationComplete && !gave_up)
+                gave_up = reason;
+        }
+        return gave_up ? gave_up : resting[robot];
+    }
+
+    /// Wakes a resting agent of a team when its wait is over and the map changed since it came to rest.
+    void wakeIfDue(std::size_t robot)
+    {
+        if (!resting[robot] || time_s < wake_at_s[robot])
+            return;
+        if (map.revision() == rested_at_revision[robot])
+        {
+            wake_at_s[robot] = time_s + kWakePeriod_s;
+            return;
+        }
+        resting[robot].reset();
+        agents[robot].dropGoal();
+    }
+
+    /// One control period of agent `robot`: the planner's work, a decision where one is due, the drive. Returns the
+    /// end of the episode when the agents' planners or a collision end it.
+    std::optional<EpisodeEnd> stepAgent(std::size_t robot)
+    {
+        Agent &agent = agents[robot];
+        wakeIfDue(robot);
+        if (!resting[robot])
         {
             agent.observe();
             if (agent.wantsDecision(time_s))
-                if (std::optional<EpisodeEnd> end = agent.decide(time_s))
-                    return end;
-            if (std::optional<EpisodeEnd> end = agent.drive(agent.command(time_s), world, time_s))
-                return end;
+                if (std::optional<EpisodeEnd> why = agent.decide(time_s))
+                    if (std::optional<EpisodeEnd> end = rest(robot, std::move(*why)))
+                        return end;
         }
-        return std::nullopt;
+        Twist twist = resting[robot] && !agent.makingWay() ? Twist{} : agent.command(time_s);
+        if (!isTeam())
+            return agent.drive(twist, world, time_s);
+        twist = agent.giveWay(twist, teammatesOf(robot, false), time_s);
+        return agent.drive(twist, world, time_s, teammatesOf(robot, true));
     }
 
+    /// A robot that keeps a teammate with the right of way stopped drives aside, and drives on when it has passed:
+    /// the lower index has the right of way, and a resting robot gives way to everyone.
+    void makeWay()
+    {
+        for (Agent &agent : agents)
+            if (const std::optional<std::size_t> other = agent.makingWayFor())
+                agent.watchTeammate(agents[*other].pose().position(), time_s);
+        for (std::size_t robot = 0; robot < agents.size(); ++robot)
+        {
+            const std::optional<std::size_t> blocker = agents[robot].stoppedBy(time_s);
+            if (!blocker)
+                continue;
+            if (*blocker > robot || resting[*blocker])
+            {
+                const std::vector<Teammate> others = teammatesOf(*blocker, false);
+                for (const Teammate &other : others)
+                    if (other.robot == robot)
+                        agents[*blocker].makeWayFor(other, time_s);
+            }
+        }
+    }
+
+    /// One control period of every agent. Returns the end of the episode when the agents' planners or a collision
+    /// end it.
+    std::optional<EpisodeEnd> step()
+    {
+        for (std::size_t robot = 0; robot < agents.size(); ++robot)
+            if (std::optional<EpisodeEnd> end = stepAgent(robot))
+                return end;
+        if (isTeam())
+            makeWay();
+        return std::nullopt;
+    }
     /// The map's cells against the ground truth at their centres (MapAccuracy).
     MapAccuracy mapAccuracy() const
     {
@@ -225,16 +369,51 @@ struct Episode::Loop
         result.path_length_m = pathLength();
         result.computation_s = computation();
         result.map_accuracy = mapAccuracy();
-        AgentRecord robot = agents.front().takeRecord();
-        if (robot.pose_error_samples > 0)
-            result.pose_error = PoseErrorSummary{
-                std::sqrt(robot.pose_error_square_sum_m2 / static_cast<double>(robot.pose_error_samples)),
-                robot.pose_error_max_m, robot.pose_error_last_m};
-        result.decisions = robot.decisions;
-        result.failed_goals = robot.failed_goals;
-        result.retraces = robot.retraces;
-        result.trajectory = std::move(robot.trajectory);
-        result.goals = std::move(robot.goals);
+        PoseErrorSums pooled;
+        for (std::size_t robot = 0; robot < agents.size(); ++robot)
+            result.robots.push_back(robotResult(robot, pooled));
+        result.pose_error = pooled.summary();
+        double coverage_sum = 0.0;
+        for (const RobotResult &robot : result.robots)
+        {
+            result.decisions += robot.record.decisions;
+            result.failed_goals += robot.record.failed_goals;
+            result.retraces += robot.record.retraces;
+            coverage_sum += robot.coverage;
+        }
+        const double mean_coverage = coverage_sum / static_cast<double>(result.robots.size());
+        double square_sum = 0.0;
+        for (const RobotResult &robot : result.robots)
+            square_sum += (robot.coverage - mean_coverage) * (robot.coverage - mean_coverage);
+        result.overlap_rate = coverage_sum - result.coverage;
+        result.coverage_spread = std::sqrt(square_sum / static_cast<double>(result.robots.size()));
+        result.trajectory = result.robots.front().record.trajectory;
+        result.goals = result.robots.front().record.goals;
+    }
+
+    /// What agent `robot` did, handed over at the end; its pose errors are added to `pooled`.
+    RobotResult robotResult(std::size_t robot, PoseErrorSums &pooled)
+    {
+        RobotResult out;
+        out.record = agents[robot].takeRecord();
+        PoseErrorSums own;
+        own.add(out.record);
+        pooled.add(out.record);
+        out.pose_error = own.summary();
+        out.coverage = isTeam() ? seenShare(robot) : result.coverage;
+        out.state = resting[robot] ? toString(resting[robot]->outcome) : "active";
+        return out;
+    }
+
+    /// The share of the observable area agent `robot`'s own laser saw.
+    double seenShare(std::size_t robot) const
+    {
+        const GridGeometry &grid = map.geometry();
+        std::size_t cells = 0;
+        for (std::size_t linear = 0; linear < grid.cellCount(); ++linear)
+            cells += seen[robot].seen(linear) && observable.isObservable(grid.indexOfLinear(linear));
+        return observable.cellCount() == 0 ? 0.0
+                                           : static_cast<double>(cells) / static_cast<double>(observable.cellCount());
     }
 };
 
@@ -298,12 +477,61 @@ std::optional<World> worldUnderTheMap(const World &world, const EpisodeConfig &c
     return std::nullopt;
 }
 
+void requireTeam(const std::vector<GoalPlanner *> &planners, const EpisodeConfig &config)
+{
+    if (planners.size() != config.teammate_starts.size() + 1)
+        throw std::invalid_argument("a team of " + std::to_string(planners.size()) + " planners for " +
+                                    std::to_string(config.teammate_starts.size() + 1) +
+                                    " robots (the start and teammate_starts): one planner per robot");
+    for (std::size_t robot = 0; robot < planners.size(); ++robot)
+    {
+        if (planners[robot] == nullptr)
+            throw std::invalid_argument("robot " + std::to_string(robot) + " has no planner");
+        for (std::size_t other = 0; other < robot; ++other)
+            if (planners[other] == planners[robot])
+                throw std::invalid_argument("robots " + std::to_string(other) + " and " + std::to_string(robot) +
+                                            " share one planner: each robot needs its own (it keeps per-robot state)");
+    }
+}
+
+std::string describe(const Pose2 &pose)
+{
+    return "(" + std::to_string(pose.x_m) + ", " + std::to_string(pose.y_m) + ")";
+}
+
+/// Every start leaves its robot clear of the walls, and of the robots before it by the traffic rules' margin.
+void requireStarts(const World &world, const EpisodeConfig &config)
+{
+    std::vector<Pose2> starts{config.start};
+    starts.insert(starts.end(), config.teammate_starts.begin(), config.teammate_starts.end());
+    const double radius_m = config.robot.radius_m;
+    for (std::size_t robot = 0; robot < starts.size(); ++robot)
+    {
+        const std::string name = robot == 0 ? "start pose " : "start pose of robot " + std::to_string(robot) + " ";
+        if (!std::isfinite(starts[robot].x_m) || !std::isfinite(starts[robot].y_m) ||
+            !std::isfinite(starts[robot].yaw_rad))
+            throw std::invalid_argument(name + "is not a finite pose");
+        if (world.diskCollides(starts[robot].position(), radius_m))
+            throw std::invalid_argument(name + describe(starts[robot]) + " puts the robot inside or against a wall");
+        for (std::size_t other = 0; other < robot; ++other)
+            if ((starts[robot].position() - starts[other].position()).norm() <
+                2.0 * radius_m + config.traffic.stop_margin_m)
+                throw std::invalid_argument(name + describe(starts[robot]) + " leaves robot " + std::to_string(robot) +
+                                            " touching robot " + std::to_string(other));
+    }
+}
+
 }  // namespace
 
 Episode::Episode(const World &world, GoalPlanner &planner, const EpisodeConfig &config)
+  : Episode(world, std::vector<GoalPlanner *>{&planner}, config)
+{
+}
+
+Episode::Episode(const World &world, std::vector<GoalPlanner *> team, const EpisodeConfig &config)
   : translated_world_(worldUnderTheMap(world, config))
   , world_(translated_world_ ? *translated_world_ : world)
-  , planner_(planner)
+  , planners_(std::move(team))
   , config_(config)
 {
     if (translated_world_)
@@ -318,9 +546,8 @@ Episode::Episode(const World &world, GoalPlanner &planner, const EpisodeConfig &
             "episode setting replan_period_s must be 0 (decisions at the goal) or a positive "
             "number, got " +
             std::to_string(config.replan_period_s));
-    if (world_.diskCollides(config.start.position(), config.robot.radius_m))
-        throw std::invalid_argument("start pose (" + std::to_string(config.start.x_m) + ", " +
-                                    std::to_string(config.start.y_m) + ") puts the robot inside or against a wall");
+    requireTeam(planners_, config);
+    requireStarts(world_, config);
     map_ = std::make_unique<OccupancyMap>(episodeMapBounds(world_, config.map_resolution_m));
     if (config.initial_map)
         copyKnownCells(*config.initial_map, *map_);
@@ -333,7 +560,7 @@ void Episode::begin(const ProgressCallback &progress)
     if (loop_)
         return;
     const auto wall_start = Clock::now();
-    loop_ = std::make_unique<Loop>(world_, planner_, config_, *map_);
+    loop_ = std::make_unique<Loop>(world_, planners_, config_, *map_);
     loop_->scanAndIntegrate();
     loop_->next_scan_s = scanPeriod();
     loop_->record(progress);

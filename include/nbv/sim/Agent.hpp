@@ -12,6 +12,7 @@
 #include "nbv/sim/LaserScanner.hpp"
 #include "nbv/sim/Localization.hpp"
 #include "nbv/sim/Robot.hpp"
+#include "nbv/sim/TeamTraffic.hpp"
 #include "nbv/sim/World.hpp"
 
 namespace nbv
@@ -26,6 +27,8 @@ struct AgentRecord
     int failed_goals{0};  ///< goals navigation gave up on
     /// Times the robot drove back along its own trail to where its planner could reach a frontier again.
     int retraces{0};
+    /// Times the robot drove aside to let a teammate pass (TrafficRules).
+    int yields{0};
     /// The pose every control period, the start first: the believed pose (EpisodeConfig::localization), in which
     /// the map is built.
     std::vector<Pose2> trajectory;
@@ -83,15 +86,40 @@ public:
     /// The command of the next control period at `time_s`: a recovery turn, a stop while waiting for a goal, or
     /// navigation's.
     Twist command(double time_s);
-    /// Moves the robot for one control period at the physics step; returns the collision when it touched a wall.
-    std::optional<EpisodeEnd> drive(const Twist &twist, const World &world, double time_s);
+    /// Moves the robot for one control period at the physics step; returns the collision when it touched a wall or a
+    /// teammate (at their true positions).
+    std::optional<EpisodeEnd> drive(const Twist &twist, const World &world, double time_s,
+                                    const std::vector<Teammate> &teammates = {});
+    /// `command` unless it would bring the robot too close to a teammate (teammateInTheWay, at the positions the team
+    /// tells each other: the believed ones): then the robot stops, turning as commanded, and remembers who stopped it.
+    Twist giveWay(const Twist &command, const std::vector<Teammate> &teammates, double time_s);
+    /// The teammate that has kept the robot stopped for EpisodeConfig::traffic's patience or longer at `time_s`, if
+    /// any.
+    std::optional<std::size_t> stoppedBy(double time_s) const;
+    /// Drives aside to let `other` pass (wayAside) and waits there until it has passed (watchTeammate()), then drives
+    /// on to its goal; a robot waiting aside that still stops `other` looks for a place further aside. Nothing happens
+    /// when there is no place aside or the robot is already driving aside.
+    void makeWayFor(const Teammate &other, double time_s);
+    /// Whether the robot is driving aside for a teammate, or waiting there.
+    bool makingWay() const { return making_way_ || waiting_aside_; }
+    /// The teammate the robot makes way for, while it does.
+    std::optional<std::size_t> makingWayFor() const
+    {
+        return makingWay() ? std::optional<std::size_t>(making_way_for_) : std::nullopt;
+    }
+    /// Told where the teammate it makes way for is (believed): a robot waiting aside drives on once that teammate
+    /// has passed (it draws away, beyond the place-aside distance), or after TrafficRules::max_wait_s.
+    void watchTeammate(const Position &teammate_m, double time_s);
+    /// The way the robot still means to drive, nearest point first (its navigation path; empty when it has none).
+    std::vector<Position> routeAhead() const;
     /// Forgets the goal (and a turn on the spot): the robot stops and asks its planner at the next period.
     void dropGoal();
     /// Appends the believed pose to the trajectory and its error to the record (once per control period).
     void recordPose();
 
-    /// A scan of `world` from the robot's true pose.
-    LaserScan scan(const World &world) { return laser_.scan(world, robot_.pose()); }
+    /// A scan of `world` from the robot's true pose, without the beams that end on a teammate's body or behind one
+    /// (hideTeammates; `teammates` at their true positions).
+    LaserScan scan(const World &world, const std::vector<Teammate> &teammates = {});
     /// Lets the localization correct the believed pose with `scan`, before it is integrated into `map`.
     void localize(const OccupancyMap &map, const LaserScan &scan) { localization_.onScan(map, scan); }
     /// Tells navigation which cells of the map changed (by any robot's scan, or an initial map before the first).
@@ -101,7 +129,9 @@ private:
     /// The robot turns on the spot for a while, scanning, before the next decision.
     void turnOnTheSpot(double time_s) { recovery_until_s_ = time_s + config_.recovery_turn_s; }
     /// Whether the planner is asked while the robot drives to a goal of the planner's (not back along its trail).
-    bool onTheMove() const { return config_.replan_period_s > 0.0 && !retracing_; }
+    bool onTheMove() const { return config_.replan_period_s > 0.0 && !retracing_ && !makingWay(); }
+    /// Ends a wait aside: on to the goal it left, or to its planner when it had none.
+    void driveOn(double time_s);
     void startRecovery(const Position &failed_goal, double time_s);
     /// What the ground makes of the next control period's speeds.
     Slip drawSlip();
@@ -135,8 +165,16 @@ private:
     unsigned int give_ups_in_a_row_{0};
     unsigned int goals_underfoot_in_a_row_{0};
     double recovery_until_s_{-1.0};
-    bool retracing_{false};        // navigation drives the way back, not to a goal of the planner
-    double next_decision_s_{0.0};  // with decisions on the move: when the planner is asked again
+    bool retracing_{false};                  // navigation drives the way back, not to a goal of the planner
+    bool making_way_{false};                 // navigation drives aside for a teammate, not to a goal of the planner
+    std::optional<std::size_t> stopped_by_;  // the teammate that stops the robot, since stopped_since_s_
+    double stopped_since_s_{0.0};
+    bool waiting_aside_{false};  // aside, the robot waits for making_way_for_ to pass
+    std::size_t making_way_for_{0};
+    std::optional<Position> goal_left_;  // the planner's goal it drove to when it made way
+    double waiting_since_s_{0.0};
+    double teammate_distance_m_{0.0};  // to making_way_for_, at the last watchTeammate()
+    double next_decision_s_{0.0};      // with decisions on the move: when the planner is asked again
     // Where the planner gave up since its last goal: the way back never leads to a place connected to them.
     std::vector<Position> give_up_places_;
 };

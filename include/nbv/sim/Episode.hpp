@@ -57,7 +57,19 @@ struct MapAccuracy
     double free_recall{0.0};         ///< observable free cells known free, over observable free cells
 };
 
-/// Everything an episode measured.
+/// What one robot of an episode did.
+struct RobotResult
+{
+    AgentRecord record;           ///< its path, computation, decisions, goals and trajectory
+    PoseErrorSummary pose_error;  ///< its believed pose against its true one
+    /// The share of the observable area its own laser saw (in a team of one, the team's coverage).
+    double coverage{0.0};
+    /// "active", or how it came to rest when the episode ended ("exploration_complete", "planner_gave_up").
+    std::string state;
+};
+
+/// Everything an episode measured. In a team the totals (path, computation, decisions, failed goals, retraces) are
+/// the team's sums; `trajectory` and `goals` are the first robot's, `robots` has each one's.
 struct EpisodeResult
 {
     EpisodeOutcome outcome{EpisodeOutcome::TimeLimit};  ///< how it ended
@@ -79,8 +91,15 @@ struct EpisodeResult
     /// The robot's believed pose every control period, the start first (the true one with exact localization).
     std::vector<Pose2> trajectory;
     std::vector<Position> goals;  ///< every goal the planner chose, in order
-    PoseErrorSummary pose_error;  ///< the believed pose against the true one (all 0 with exact localization)
-    MapAccuracy map_accuracy;     ///< the final map against the ground truth
+    /// The believed pose against the true one (all 0 with exact localization); in a team over every robot's
+    /// samples, the largest of their final errors.
+    PoseErrorSummary pose_error;
+    MapAccuracy map_accuracy;         ///< the final map against the ground truth
+    std::vector<RobotResult> robots;  ///< each robot, in team order (one for a one-robot episode)
+    /// Explore-Bench's overlap rate: the sum of the robots' own coverages less the team's (0 for one robot).
+    double overlap_rate{0.0};
+    /// The standard deviation of the robots' own coverages (0 for one robot).
+    double coverage_spread{0.0};
 };
 
 /// The footprint of the episode's robot on its map, which gives every clearance: navigation's, the radius with
@@ -93,7 +112,9 @@ Footprint footprintOf(const EpisodeConfig &config);
 ObservabilityModel observabilityModelFor(const EpisodeConfig &config);
 
 /// The closed loop of the paper's system: scan, map, ask the planner for the next view when the last one is done,
-/// drive there with A* and DWA, until the time limit or until the planner says nothing is left to explore.
+/// drive there with A* and DWA, until the time limit or until the planner says nothing is left to explore. A team
+/// runs the loop for each robot on one clock and one shared map; the robots are bodies to each other's lasers and
+/// keep out of each other's way (TrafficRules).
 class Episode
 {
 public:
@@ -103,6 +124,10 @@ public:
     /// `world` and `planner` must outlive the episode. Throws std::invalid_argument naming the setting when the
     /// configuration cannot work (a start inside a wall, a non-positive period, ...).
     Episode(const World &world, GoalPlanner &planner, const EpisodeConfig &config);
+    /// A team: robot k is driven by `team[k]` from config.start (k = 0) or config.teammate_starts[k - 1]; the robots
+    /// share one map. Each planner must be its own and outlive the episode. Throws std::invalid_argument as above,
+    /// and when the planners do not match the starts, or two starts leave robots touching.
+    Episode(const World &world, std::vector<GoalPlanner *> team, const EpisodeConfig &config);
     ~Episode();
 
     /// Runs to the end; `progress` (optional) is called at every recorded sample.
@@ -145,7 +170,7 @@ private:
     double scanPeriod() const;
     std::optional<World> translated_world_;  // the world at its offset, unless exact
     const World &world_;
-    GoalPlanner &planner_;
+    std::vector<GoalPlanner *> planners_;
     EpisodeConfig config_;
     Position world_offset_m_{0.0, 0.0};
     std::unique_ptr<OccupancyMap> map_;

@@ -11,13 +11,19 @@
 #include "nbv/sim/LaserScanner.hpp"
 #include "nbv/sim/Localization.hpp"
 #include "nbv/sim/Robot.hpp"
+#include "nbv/sim/TeamTraffic.hpp"
 
 namespace nbv
 {
 /// Everything that defines one exploration episode besides the world and the planner.
 struct EpisodeConfig
 {
-    Pose2 start;                 ///< the robot's start pose in the world
+    Pose2 start;  ///< the robot's start pose in the world (the first robot's, in a team)
+    /// The start poses of the other robots of a team, which has 1 + teammate_starts.size() robots; empty (the
+    /// default): one robot. Each start must leave its robot clear of the walls and of the others.
+    std::vector<Pose2> teammate_starts;
+    /// How the robots of a team keep out of each other's way.
+    TrafficRules traffic;
     double time_limit_s{900.0};  ///< simulated seconds
     /// Coverage levels whose metrics are recorded; the paper's maze uses 120, 240 and 360 m^2.
     CoverageThresholds thresholds;
