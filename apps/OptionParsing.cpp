@@ -205,7 +205,21 @@ CLI::Option *addRepeatableOption(CLI::App &app, const std::string &name, const s
 
 void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const EpisodeOptionHelp &help)
 {
-    addOption(app, "--start", "X,Y,YAW", episode.start, parsePose, "start pose (m, m, rad)" + help.start);
+    addRepeatableOption(
+        app, "--start", "X,Y,YAW",
+        [&episode](const std::string &text)
+        {
+            const nbv::Pose2 start = parsePose("--start", text);
+            if (episode.start)
+                episode.teammate_starts.push_back(start);
+            else
+                episode.start = start;
+        },
+        "start pose (m, m, rad)" + help.start + "; with --robots, once per robot (the first robot's first), those not "
+                                                "given drawn 1 m apart near the first");
+    addOption(app, "--robots", "N", episode.robots, countAtLeast(1),
+              "robots in the team, sharing one map; robots 1, 2, ... start at the map's start_poses when the first "
+              "starts at the map's start");
     addOption(app, "--time-limit", "S", episode.time_limit_s, parsePositive, "simulated seconds" + help.time_limit);
     addOption(app, "--thresholds", "A,B,...|A%,B%,...", episode.thresholds, parseThresholds,
               "coverage thresholds in m^2, or in % of the observable area" + help.thresholds);

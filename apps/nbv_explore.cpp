@@ -84,6 +84,20 @@ int run(const nbv_apps::ExploreOptions &options)
         else
             std::printf("  %s not reached\n", describe(threshold).c_str());
     }
+    if (result.robots.size() > 1)
+    {
+        std::printf("  team of %zu: overlap rate %.3f, coverage spread %.3f\n", result.robots.size(),
+                    result.overlap_rate, result.coverage_spread);
+        for (std::size_t robot = 0; robot < result.robots.size(); ++robot)
+        {
+            const nbv::RobotResult &own = result.robots[robot];
+            const nbv::Pose2 &start = own.record.trajectory.front();
+            std::printf("  robot %zu from (%.2f, %.2f): saw %.1f %%, path %.1f m, %d decisions, %d failed goals, %d "
+                        "yields, %s\n",
+                        robot, start.x_m, start.y_m, 100.0 * own.coverage, own.record.path_length_m,
+                        own.record.decisions, own.record.failed_goals, own.record.yields, own.state.c_str());
+        }
+    }
     std::printf("  outputs in %s/\n", options.out_dir.c_str());
     if (result.outcome == nbv::EpisodeOutcome::Collision)
     {

@@ -15,6 +15,8 @@ void MapDefaults::update(const MapDefaults &other)
             mine = theirs;
     };
     take(start_pose, other.start_pose);
+    if (!other.start_poses.empty())
+        start_poses = other.start_poses;
     take(thresholds, other.thresholds);
     take(time_limit_s, other.time_limit_s);
     take(cell_size_m, other.cell_size_m);

@@ -8,9 +8,26 @@ namespace nbv::loader
 {
 namespace
 {
-const char *const kKeys[] = {
-    "start_pose",    "coverage_thresholds_m2", "coverage_thresholds_percent", "time_limit_s", "cell_size_m",
-    "slice_min_z_m", "slice_max_z_m"};
+const char *const kKeys[] = {"start_pose",   "start_poses", "coverage_thresholds_m2", "coverage_thresholds_percent",
+                             "time_limit_s", "cell_size_m", "slice_min_z_m",          "slice_max_z_m"};
+
+/// [x, y, yaw] from `values`, read for `what`; the yaw wrapped into [-pi, pi) (OMPL only asserts on other headings).
+Pose2 poseFrom(const YamlFile &file, const std::vector<double> &values, const std::string &what)
+{
+    if (values.size() != 3)
+        fail(file.path(), what + " must be [x, y, yaw]");
+    return Pose2{values[0], values[1], wrapYaw(values[2])};
+}
+
+std::vector<Pose2> startPoses(const YamlFile &file)
+{
+    if (!file.has("start_poses"))
+        return {};
+    std::vector<Pose2> poses;
+    for (const std::vector<double> &values : file.numberLists("start_poses"))
+        poses.push_back(poseFrom(file, values, "item " + std::to_string(poses.size()) + " of 'start_poses'"));
+    return poses;
+}
 
 std::optional<double> positiveNumber(const YamlFile &file, const std::string &key)
 {
@@ -55,13 +72,8 @@ MapDefaults parseMapDefaults(const YamlFile &file)
 {
     MapDefaults defaults;
     if (file.has("start_pose"))
-    {
-        const std::vector<double> pose = file.numbers("start_pose");
-        if (pose.size() != 3)
-            fail(file.path(), "'start_pose' must be [x, y, yaw]");
-        // A yaw of 4 rad is a heading like any other; OMPL only asserts on it, so wrap it into [-pi, pi).
-        defaults.start_pose = Pose2{pose[0], pose[1], wrapYaw(pose[2])};
-    }
+        defaults.start_pose = poseFrom(file, file.numbers("start_pose"), "'start_pose'");
+    defaults.start_poses = startPoses(file);
     defaults.thresholds = thresholds(file);
     defaults.time_limit_s = positiveNumber(file, "time_limit_s");
     defaults.cell_size_m = positiveNumber(file, "cell_size_m");

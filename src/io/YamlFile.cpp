@@ -121,6 +121,23 @@ std::vector<double> YamlFile::numbers(const std::string &key) const
     return result;
 }
 
+std::vector<std::vector<double>> YamlFile::numberLists(const std::string &key) const
+{
+    const YAML::Node list = value(key);
+    if (!list.IsSequence() || list.size() == 0)
+        fail(path_, "'" + key + "' must be a non-empty list of lists like [[a, b], [c, d]], got " + describe(list));
+    std::vector<std::vector<double>> result(list.size());
+    for (std::size_t i = 0; i < list.size(); ++i)
+    {
+        const std::string item = "item " + std::to_string(i) + " of '" + key + "'";
+        if (!list[i].IsSequence())
+            fail(path_, item + " must be a list like [a, b], got " + describe(list[i]));
+        for (std::size_t k = 0; k < list[i].size(); ++k)
+            result[i].push_back(numberOf(list[i][k], item));
+    }
+    return result;
+}
+
 std::string YamlFile::text(const std::string &key) const
 {
     const YAML::Node node = value(key);

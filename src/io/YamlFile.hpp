@@ -36,6 +36,8 @@ public:
     /// The value of `key` as a flag: YAML's `true`/`false` (Nav2) or a number, non-zero meaning true (map_server's
     /// 0/1).
     bool flag(const std::string &key) const;
+    /// The value of `key` as a non-empty list of lists of numbers, like [[a, b], [c, d]].
+    std::vector<std::vector<double>> numberLists(const std::string &key) const;
 
 private:
     /// The value of `key`; fails "missing key" when absent.

@@ -277,7 +277,7 @@ const std::vector<Index> &OccupancyMap::insertScan(const Pose2 &T_world_sensor, 
                              if (scan.isDropout(beam))
                                  return;
                              const bool hit = scan.isReturn(beam);
-                             const double range = hit ? scan.ranges_m[beam] + surface_depth_m : scan.range_max_m;
+                             const double range = hit ? scan.ranges_m[beam] + surface_depth_m : scan.freeRange(beam);
                              markBeam(origin, origin + range * direction, hit);
                          });
     for (std::size_t cell : touched_cells_)

@@ -55,8 +55,8 @@ std::vector<Eigen::Vector2d> endPoints(const LaserScan &scan, int stride)
     for (std::size_t beam = 0; beam < scan.ranges_m.size(); beam += static_cast<std::size_t>(stride))
     {
         const double range = scan.ranges_m[beam];
-        if (!std::isfinite(range) || range >= scan.range_max_m)
-            continue;  // a dropout, or no return
+        if (!scan.isReturn(beam) || range >= scan.range_max_m)
+            continue;  // a dropout, no return, or a teammate
         const double angle = scan.beamAngle(beam);
         points.emplace_back(range * std::cos(angle), range * std::sin(angle));
     }

@@ -49,6 +49,9 @@ MapSetting<T> commandLineFirstOr(const std::optional<T> &map_value, const std::o
     return firstGivenOr(map_value, std::optional<T>{}, fallback);
 }
 
+/// How far apart the robots of a team are set down when their starts are drawn (m).
+constexpr double kTeammateSpacing_m = 1.0;
+
 }  // namespace
 
 Pose2 startPoseFor(const WorldFile &world, const EpisodeConfig &config, const std::optional<Pose2> &start,
@@ -85,6 +88,13 @@ void requireStartOnMap(const WorldFile &world, const EpisodeConfig &config, cons
                                  metres(high.x()) + " m, y " + metres(low.y()) + " .. " + metres(high.y()) + " m)");
     if (world.world.diskCollides(position, config.robot.radius_m))
         throw std::runtime_error(where + " puts the robot inside or against a wall of map '" + world.path + "'");
+    for (std::size_t robot = 1; robot <= config.teammate_starts.size(); ++robot)
+    {
+        EpisodeConfig teammate = config;
+        teammate.start = config.teammate_starts[robot - 1];
+        teammate.teammate_starts.clear();
+        requireStartOnMap(world, teammate, "the start of robot " + std::to_string(robot));
+    }
 }
 
 Pose2 jitteredStart(const World &world, const Pose2 &nominal, const EpisodeConfig &config, unsigned seed)
@@ -119,9 +129,41 @@ EpisodeConfig episodeConfigFor(const WorldFile &world, unsigned seed, const Epis
     config.start = startPoseFor(world, config, overrides.start, seed);
     if (!config.exact && (overrides.start || world.defaults.start_pose))
         config.start = jitteredStart(world.world, config.start, config, seed);
+    config.teammate_starts = teammateStartsFor(world, config, overrides, seed);
     config.time_limit_s = timeLimitFor(world, overrides.time_limit_s);
     config.thresholds = overrides.thresholds.value_or(world.defaults.thresholds.value_or(CoverageThresholds{}));
     return config;
+}
+
+std::vector<Pose2> teammateStartsFor(const WorldFile &world, const EpisodeConfig &config,
+                                     const EpisodeOverrides &overrides, unsigned seed)
+{
+    const std::size_t teammates = overrides.robots > 0 ? overrides.robots - 1 : 0;
+    const std::vector<Pose2> &given = overrides.start ? overrides.teammate_starts : world.defaults.start_poses;
+    if (overrides.start && given.size() > teammates)
+        throw std::invalid_argument("--start is given " + std::to_string(given.size() + 1) + " times for a team of " +
+                                    std::to_string(teammates + 1) + " robots (--robots)");
+    std::vector<Pose2> starts;
+    for (std::size_t robot = 1; robot <= std::min(teammates, given.size()); ++robot)
+        starts.push_back(config.exact ? given[robot - 1]
+                                      : jitteredStart(world.world, given[robot - 1], config, teamSeed(seed, robot)));
+    if (starts.size() == teammates)
+        return starts;
+    std::vector<Position> taken;
+    for (const Pose2 &start : starts)
+        taken.push_back(start.position());
+    try
+    {
+        for (const Pose2 &drawn : teammateStartPoses(world.world, config.start, teammates - starts.size(),
+                                                     footprintOf(config).startClearance(), kTeammateSpacing_m, taken))
+            starts.push_back(drawn);
+    }
+    catch (const std::invalid_argument &error)
+    {
+        throw std::runtime_error("cannot start a team of " + std::to_string(teammates + 1) + " on map '" + world.path +
+                                 "': " + error.what());
+    }
+    return starts;
 }
 
 const char *toString(SettingSource source)
@@ -133,7 +175,14 @@ const char *toString(SettingSource source)
 
 EpisodeOverrides MapEpisodeSettings::asOverrides() const
 {
-    return EpisodeOverrides{start.value, time_limit_s.value, thresholds.value, exact, replan_period_s, localization};
+    return EpisodeOverrides{start.value,
+                            time_limit_s.value,
+                            thresholds.value,
+                            exact,
+                            replan_period_s,
+                            localization,
+                            robots,
+                            start.source == SettingSource::CommandLine ? teammate_starts : std::vector<Pose2>{}};
 }
 
 MapEpisodeSettings resolveMapSettings(const MapDefaults &map, const EpisodeOverrides &command_line)
@@ -145,6 +194,8 @@ MapEpisodeSettings resolveMapSettings(const MapDefaults &map, const EpisodeOverr
         command_line.exact,
         command_line.replan_period_s,
         command_line.localization,
+        command_line.robots,
+        command_line.teammate_starts,
     };
 }
 

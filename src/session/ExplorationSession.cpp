@@ -31,11 +31,13 @@ ExplorationSession::ExplorationSession(const EpisodeSpec &spec, WorldFile world)
     config_.charge_planning_time = spec.charge_planning_time;
     if (!spec.initial_map.empty())
         config_.initial_map = std::make_shared<OccupancyMap>(OccupancyMap::load(spec.initial_map));
-    planner_ = std::make_unique<OmplGoalPlanner>(OmplPlannerConfig{
-        spec.planner, spec.parameters, config_.robot.radius_m, spec.planner_time_limit_s, spec.seed, config_.laser});
+    planners_ = std::make_unique<TeamPlanners>(
+        OmplPlannerConfig{spec.planner, spec.parameters, config_.robot.radius_m, spec.planner_time_limit_s, spec.seed,
+                          config_.laser},
+        config_.teammate_starts.size() + 1);
     try
     {
-        episode_ = std::make_unique<Episode>(world_.world, *planner_, config_);
+        episode_ = std::make_unique<Episode>(world_.world, planners_->forEpisode(), config_);
     }
     catch (const std::invalid_argument &error)
     {

@@ -12,6 +12,7 @@
 
 #include "nbv/report/OmplBenchmarkLog.hpp"
 #include "nbv/session/OmplGoalPlanner.hpp"
+#include "nbv/session/TeamPlanners.hpp"
 #include "nbv/session/SweepLog.hpp"
 #include "nbv/session/TrialJournal.hpp"
 
@@ -177,8 +178,9 @@ std::optional<EpisodeResult> runTrial(const SweepMap &map, const std::string &pl
                                       const std::atomic<bool> *stop)
 {
     const EpisodeConfig config = episodeConfigFor(map.world, seed, map.settings.asOverrides());
-    OmplGoalPlanner planner(plannerConfigFor(planner_name, parameters, config, seed));
-    Episode episode(map.world.world, planner, config);
+    const TeamPlanners planners(plannerConfigFor(planner_name, parameters, config, seed),
+                                config.teammate_starts.size() + 1);
+    Episode episode(map.world.world, planners.forEpisode(), config);
     // The episode has no way out but its end: a stop leaves it from its progress callback.
     struct Stopped
     {

@@ -51,13 +51,6 @@ void copyKnownCells(const OccupancyMap &source, OccupancyMap &target)
     }
 }
 
-/// The seed of robot `robot` of a team seeded with `seed`: the first robot's is the episode's, so that a team of one
-/// is the one-robot episode.
-unsigned teamSeed(unsigned seed, std::size_t robot)
-{
-    return seed + static_cast<unsigned>(robot) * 7919u;
-}
-
 /// The pose errors of one or more robots, summed (AgentRecord), and their summary.
 struct PoseErrorSums
 {
@@ -82,6 +75,11 @@ struct PoseErrorSums
 };
 
 }  // namespace
+
+unsigned teamSeed(unsigned seed, std::size_t robot)
+{
+    return seed + static_cast<unsigned>(robot) * 7919u;
+}
 
 GridGeometry episodeMapBounds(const World &world, double map_resolution_m)
 {

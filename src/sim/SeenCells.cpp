@@ -14,8 +14,7 @@ void SeenCells::add(const Pose2 &sensor, const LaserScan &scan)
                          {
                              if (scan.isDropout(beam))
                                  return;
-                             const double range_m = scan.isReturn(beam) ? scan.ranges_m[beam] : scan.range_max_m;
-                             traverseRayInGrid(grid_, origin, origin + range_m * direction,
+                             traverseRayInGrid(grid_, origin, origin + scan.freeRange(beam) * direction,
                                                [&](std::size_t cell)
                                                {
                                                    mask_[cell] = 1;

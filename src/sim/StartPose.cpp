@@ -63,4 +63,42 @@ Pose2 chooseStartPose(const World &world, double clearance_m, unsigned seed)
     return Pose2{position.x(), position.y(), wrapYaw(yaw)};  // the draw lies in [-pi, pi) already: kept exactly
 }
 
+std::vector<Pose2> teammateStartPoses(const World &world, const Pose2 &first, std::size_t count, double clearance_m,
+                                      double spacing_m, const std::vector<Position> &taken_before)
+{
+    const GridGeometry &grid = world.geometry();
+    const Index seed = grid.indexOf(first.position());
+    std::vector<Pose2> starts;
+    if (count == 0)
+        return starts;
+    std::vector<Position> taken = taken_before;
+    taken.push_back(first.position());
+    std::vector<std::uint8_t> marks(grid.cellCount(), kUnvisited);
+    const auto has_room = [&](const Index &cell) { return !world.diskCollides(grid.centerOf(cell), clearance_m); };
+    if (grid.contains(seed))
+        floodFill(
+            grid, seed, kFourNeighbours, marks, has_room,
+            [&](const Index &cell)
+            {
+                const Position centre = grid.centerOf(cell);
+                const bool apart = std::all_of(taken.begin(), taken.end(), [&](const Position &other)
+                                               { return (other - centre).norm() >= spacing_m; });
+                if (apart && has_room(cell))
+                {
+                    taken.push_back(centre);
+                    starts.push_back(Pose2{centre.x(), centre.y(), first.yaw_rad});
+                }
+                return starts.size() < count;
+            },
+            FillOrder::BreadthFirst);
+    if (starts.size() < count)
+    {
+        std::ostringstream message;
+        message << "no room for " << count << " more robots " << spacing_m << " m apart in the free region of the start ("
+                << first.x_m << ", " << first.y_m << "): " << starts.size() << " found";
+        throw std::invalid_argument(message.str());
+    }
+    return starts;
+}
+
 }  // namespace nbv

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <unordered_map>
 
 #include "nbv/common/GridNeighbours.hpp"
@@ -78,14 +77,18 @@ void hideTeammates(LaserScan &scan, const Pose2 &sensor, const std::vector<Teamm
     if (teammates.empty())
         return;
     const Position origin = sensor.position();
+    scan.clears_only.assign(scan.ranges_m.size(), 0);
     forEachBeamDirection(scan.ranges_m.size(), sensor.yaw_rad, scan.angle_min_rad, scan.angle_increment_rad,
                          [&](std::size_t beam, const Position &direction)
                          {
                              if (scan.isDropout(beam))
                                  return;
-                             const double limit_m = scan.isReturn(beam) ? scan.ranges_m[beam] : scan.range_max_m;
-                             if (beamMeetsTeammate(origin, direction, teammates, radius_m, limit_m))
-                                 scan.ranges_m[beam] = std::numeric_limits<double>::quiet_NaN();
+                             if (const std::optional<double> meet_m = beamMeetsTeammate(
+                                     origin, direction, teammates, radius_m, scan.freeRange(beam)))
+                             {
+                                 scan.ranges_m[beam] = *meet_m;
+                                 scan.clears_only[beam] = 1;
+                             }
                          });
 }
 

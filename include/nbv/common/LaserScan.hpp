@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "nbv/common/Types.hpp"
@@ -19,18 +20,31 @@ struct LaserModel
 /// One planar laser scan in the sensor frame (the sensor sits at the robot's centre, looking along its heading).
 /// Beam k points at angle_min_rad + k * angle_increment_rad. As in ROS (REP 117): NaN is no measurement (a dropout:
 /// the beam tells nothing and is skipped); any other range that is not finite or exceeds range_max_m means "no
-/// return": the beam saw free space up to range_max_m and no obstacle.
+/// return": the beam saw free space up to range_max_m and no obstacle. A beam marked in `clears_only` met something
+/// the map must not hold (a teammate's body): it saw free space up to its range, and no obstacle of the map.
 struct LaserScan
 {
     double angle_min_rad{0.0};                     ///< angle of beam 0 from the sensor's heading
     double angle_increment_rad{0.0};               ///< angle between neighbouring beams
     double range_max_m{LaserModel{}.range_max_m};  ///< the sensor's range
     std::vector<double> ranges_m;                  ///< one range per beam
+    /// Non-zero for a beam that clears the cells up to its range and marks none; empty: no such beam.
+    std::vector<std::uint8_t> clears_only;
 
     /// The angle of a beam from the sensor's heading.
     double beamAngle(std::size_t beam) const { return angle_min_rad + static_cast<double>(beam) * angle_increment_rad; }
-    /// True when the beam hit something within range.
-    bool isReturn(std::size_t beam) const { return std::isfinite(ranges_m[beam]) && ranges_m[beam] <= range_max_m; }
+    /// True when the beam hit an obstacle of the map within range.
+    bool isReturn(std::size_t beam) const
+    {
+        return std::isfinite(ranges_m[beam]) && ranges_m[beam] <= range_max_m && !clearsOnly(beam);
+    }
+    /// True when the beam met something the map must not hold at its range (see clears_only).
+    bool clearsOnly(std::size_t beam) const { return !clears_only.empty() && clears_only[beam] != 0; }
+    /// How far the beam saw free space: its range for a return or a beam that clears only, else range_max_m.
+    double freeRange(std::size_t beam) const
+    {
+        return isReturn(beam) || clearsOnly(beam) ? ranges_m[beam] : range_max_m;
+    }
     /// True when the beam measured nothing (NaN): it neither clears nor marks a cell.
     bool isDropout(std::size_t beam) const { return std::isnan(ranges_m[beam]); }
 };

@@ -13,6 +13,9 @@ namespace nbv
 struct MapDefaults
 {
     std::optional<Pose2> start_pose;               ///< where episodes start
+    /// Where the other robots of a team start (robot 1, 2, ...; the first starts at start_pose): a team of N takes
+    /// the first N - 1, and draws the rest near the first. Empty: not given.
+    std::vector<Pose2> start_poses;
     std::optional<CoverageThresholds> thresholds;  ///< where metrics are recorded
     std::optional<double> time_limit_s;            ///< simulated seconds of an episode
     /// Cell size of formats without a scale of their own (MovingAI, HouseExpo).
@@ -29,7 +32,8 @@ struct MapDefaults
 /// (`maps/geb079.bt` -> `maps/geb079.exploration.yaml`).
 std::string sidecarPathFor(const std::string &map_path);
 
-/// Reads a sidecar: a YAML mapping with the top-level keys `start_pose: [x, y, yaw]`, `coverage_thresholds_m2: [..]`
+/// Reads a sidecar: a YAML mapping with the top-level keys `start_pose: [x, y, yaw]`,
+/// `start_poses: [[x, y, yaw], ...]`, `coverage_thresholds_m2: [..]`
 /// or `coverage_thresholds_percent: [..]`, `time_limit_s`, `cell_size_m`, `slice_min_z_m`, `slice_max_z_m` (lists
 /// in flow or block style). Throws std::runtime_error naming the file and the key for an unknown key or a bad value.
 MapDefaults loadMapDefaults(const std::string &sidecar_path);

@@ -26,6 +26,11 @@ struct EpisodeOverrides
     double replan_period_s{0.0};
     /// Where the robot believes it is (EpisodeConfig::localization).
     LocalizationMode localization{LocalizationMode::Exact};
+    /// The robots of the team (1: one robot).
+    std::size_t robots{1};
+    /// The starts of robots 1, 2, ... when given with `start` (the command line's --start given more than once); the
+    /// others' are the map's `start_poses` when the first start is the map's, else drawn (teammateStartsFor).
+    std::vector<Pose2> teammate_starts;
 };
 
 /// The start pose: the override, else the map's `start_pose`, else one drawn from the seed
@@ -34,8 +39,9 @@ Pose2 startPoseFor(const WorldFile &world, const EpisodeConfig &config, const st
                    unsigned seed);
 double timeLimitFor(const WorldFile &world, const std::optional<double> &time_limit_s);
 
-/// Throws std::runtime_error naming the map when `config.start` lies outside `world` or puts the robot inside or
-/// against a wall; `origin` says where the start came from ("--start", "start_pose"), for the message.
+/// Throws std::runtime_error naming the map when `config.start`, or a teammate's start, lies outside `world` or puts
+/// the robot inside or against a wall; `origin` says where the start came from ("--start", "start_pose"), for the
+/// message.
 void requireStartOnMap(const WorldFile &world, const EpisodeConfig &config, const std::string &origin);
 
 /// A start near `nominal` for `seed`: offsets drawn from Gaussians of config.start_jitter_m and
@@ -47,6 +53,12 @@ Pose2 jitteredStart(const World &world, const Pose2 &nominal, const EpisodeConfi
 /// is given (by the overrides or the map) is jittered for the seed (jitteredStart), as a trial would start a little
 /// elsewhere each time; a start drawn from the seed is random already.
 EpisodeConfig episodeConfigFor(const WorldFile &world, unsigned seed, const EpisodeOverrides &overrides);
+/// The starts of robots 1 .. overrides.robots - 1 of a team whose first robot starts at `config.start`: the given ones
+/// (`overrides.teammate_starts` with a start of the overrides, else the map's `start_poses`), jittered like the first
+/// unless exact, then as many as are missing drawn near the first (teammateStartPoses, 1 m apart). Throws
+/// std::invalid_argument when more are given than the team has robots, or the region has no room.
+std::vector<Pose2> teammateStartsFor(const WorldFile &world, const EpisodeConfig &config,
+                                     const EpisodeOverrides &overrides, unsigned seed);
 
 /// Where one map's episode setting came from.
 enum class SettingSource
@@ -75,6 +87,9 @@ struct MapEpisodeSettings
     bool exact{false};                          ///< exact sensing and motion (the command line's)
     double replan_period_s{0.0};                ///< decisions on the move (the command line's); 0: at the goal
     LocalizationMode localization{LocalizationMode::Exact};  ///< the robot's localization (the command line's)
+    std::size_t robots{1};                                   ///< the robots of the team (the command line's)
+    /// The command line's starts of the robots after the first (used when `start` is the command line's).
+    std::vector<Pose2> teammate_starts;
 
     /// The settings in the form episodeConfigFor takes.
     EpisodeOverrides asOverrides() const;

@@ -8,6 +8,7 @@
 #include "nbv/report/EpisodeOutput.hpp"
 #include "nbv/session/EpisodeSetup.hpp"
 #include "nbv/session/OmplGoalPlanner.hpp"
+#include "nbv/session/TeamPlanners.hpp"
 #include "nbv/sim/Episode.hpp"
 
 namespace nbv
@@ -64,7 +65,7 @@ public:
     /// The robot's map, as the episode left it.
     const OccupancyMap &map() const { return episode_->map(); }
     /// The planner's parameters with their values (defaults and the spec's).
-    const std::map<std::string, std::string> &parameterValues() const { return planner_->parameterValues(); }
+    const std::map<std::string, std::string> &parameterValues() const { return planners_->front().parameterValues(); }
     /// What the episode's outputs name (writeEpisodeOutputs).
     EpisodeInfo info() const;
 
@@ -72,7 +73,7 @@ private:
     EpisodeSpec spec_;
     WorldFile world_;
     EpisodeConfig config_;
-    std::unique_ptr<OmplGoalPlanner> planner_;
+    std::unique_ptr<TeamPlanners> planners_;
     std::unique_ptr<Episode> episode_;
     bool ran_{false};
 };

@@ -24,6 +24,10 @@ namespace nbv
 /// it would exceed the world-cell cap (checkWorldCells): cheap, so callers can check before costlier set-up.
 GridGeometry episodeMapBounds(const World &world, double map_resolution_m);
 
+/// The seed of robot `robot` of a team whose episode has `seed`: the first robot's is the episode's, so that a team of
+/// one is the one-robot episode; its laser, slip, start jitter and planner are seeded with it.
+unsigned teamSeed(unsigned seed, std::size_t robot);
+
 /// "time_limit", "exploration_complete", "collision" or "planner_gave_up".
 const char *toString(EpisodeOutcome outcome);
 

@@ -44,9 +44,9 @@ struct TrafficRules
 std::optional<double> beamMeetsTeammate(const Position &sensor_m, const Position &direction,
                                         const std::vector<Teammate> &teammates, double radius_m, double limit_m);
 
-/// Hides from `scan`, taken at `sensor`, the beams that end on a teammate's body, and the returns and misses behind
-/// one: those become dropouts (NaN), so a robot's map never holds a teammate as a wall, nor the space a teammate
-/// hides as seen. What a robot does on a real team too: it knows where its teammates are and filters them out.
+/// Cuts the beams of `scan`, taken at `sensor`, that meet a teammate's body there and marks them clears_only: they
+/// clear the free space before the teammate, but the map never holds a teammate as a wall, nor the space it hides as
+/// seen. What a robot on a real team does too: it knows where its teammates are and filters them out of its scans.
 void hideTeammates(LaserScan &scan, const Pose2 &sensor, const std::vector<Teammate> &teammates, double radius_m);
 
 /// The teammate a robot of `radius_m` at `position_m` touches (the two bodies overlap), if any.
