@@ -215,11 +215,29 @@ void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const Epis
             else
                 episode.start = start;
         },
-        "start pose (m, m, rad)" + help.start + "; with --robots, once per robot (the first robot's first), those not "
-                                                "given drawn 1 m apart near the first");
+        "start pose (m, m, rad)" + help.start +
+            "; with --robots, once per robot (the first robot's first), those not "
+            "given drawn 1 m apart near the first");
     addOption(app, "--robots", "N", episode.robots, countAtLeast(1),
               "robots in the team, sharing one map; robots 1, 2, ... start at the map's start_poses when the first "
               "starts at the map's start");
+    app.add_option_function<std::string>(
+           "--coordination",
+           [&episode](const std::string &text)
+           {
+               try
+               {
+                   episode.coordination = nbv::teamCoordinationNamed(text);
+               }
+               catch (const std::invalid_argument &error)
+               {
+                   throw std::invalid_argument(std::string("--coordination: ") + error.what());
+               }
+           },
+           "how a team shares the work: reduce_utility (each planner values views near a teammate's goal less, "
+           "Burgard et al. 2005) or none (each robot on its own, explore_lite's way)")
+        ->type_name("MODE")
+        ->default_str("reduce_utility");
     addOption(app, "--time-limit", "S", episode.time_limit_s, parsePositive, "simulated seconds" + help.time_limit);
     addOption(app, "--thresholds", "A,B,...|A%,B%,...", episode.thresholds, parseThresholds,
               "coverage thresholds in m^2, or in % of the observable area" + help.thresholds);

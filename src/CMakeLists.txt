@@ -31,7 +31,7 @@ target_include_directories(nbv_map SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 
 nbv_add_layer(
     exploration SOURCES exploration/FrontierClusters.cpp exploration/FrontierReachability.cpp
-    exploration/FrontierSearch.cpp exploration/TourOrder.cpp exploration/TravelLattice.cpp
+    exploration/FrontierSearch.cpp exploration/TeammateGoals.cpp exploration/TourOrder.cpp exploration/TravelLattice.cpp
     exploration/VisibilityGain.cpp PUBLIC_DEPS nbv_map)
 
 nbv_add_layer(navigation SOURCES navigation/AStarPlanner.cpp navigation/DwaController.cpp navigation/Navigator.cpp

@@ -50,6 +50,41 @@ Json thresholdSummary(const ThresholdResult &t)
                 {"avg_speed_mps", reachedNumber(t.reached, t.averageSpeed())}};
 }
 
+Json poseErrorSummary(const PoseErrorSummary &error)
+{
+    return Json{{"rmse_m", summaryNumber(error.rmse_m)},
+                {"max_m", summaryNumber(error.max_m)},
+                {"final_m", summaryNumber(error.final_m)}};
+}
+
+Json robotSummary(const RobotResult &robot)
+{
+    const Pose2 start = robot.record.trajectory.empty() ? Pose2{} : robot.record.trajectory.front();
+    return Json{{"start", {summaryNumber(start.x_m), summaryNumber(start.y_m), summaryNumber(start.yaw_rad)}},
+                {"state", robot.state},
+                {"coverage", summaryNumber(robot.coverage)},
+                {"path_length_m", summaryNumber(robot.record.path_length_m)},
+                {"computation_s", summaryNumber(robot.record.computation_s)},
+                {"decisions", robot.record.decisions},
+                {"failed_goals", robot.record.failed_goals},
+                {"retraces", robot.record.retraces},
+                {"yields", robot.record.yields},
+                {"pose_error", poseErrorSummary(robot.pose_error)}};
+}
+
+/// What a team did, robot by robot, with Explore-Bench's overlap rate and coverage spread.
+Json teamSummary(const EpisodeInfo &info, const EpisodeResult &result)
+{
+    Json team{{"robots", result.robots.size()},
+              {"coordination", toString(info.coordination)},
+              {"overlap_rate", summaryNumber(result.overlap_rate)},
+              {"coverage_spread", summaryNumber(result.coverage_spread)},
+              {"per_robot", Json::array()}};
+    for (const RobotResult &robot : result.robots)
+        team["per_robot"].push_back(robotSummary(robot));
+    return team;
+}
+
 Json episodeSummary(const EpisodeInfo &info, const EpisodeResult &result)
 {
     Json summary{{"map", info.map},
@@ -74,10 +109,7 @@ Json episodeSummary(const EpisodeInfo &info, const EpisodeResult &result)
                  {"replan_period_s", summaryNumber(info.replan_period_s)},
                  {"sensing", Json::object()},
                  {"localization", toString(info.localization)},
-                 {"pose_error",
-                  {{"rmse_m", summaryNumber(result.pose_error.rmse_m)},
-                   {"max_m", summaryNumber(result.pose_error.max_m)},
-                   {"final_m", summaryNumber(result.pose_error.final_m)}}},
+                 {"pose_error", poseErrorSummary(result.pose_error)},
                  {"map_accuracy",
                   {{"occupied_precision", summaryNumber(result.map_accuracy.occupied_precision)},
                    {"occupied_recall", summaryNumber(result.map_accuracy.occupied_recall)},
@@ -90,6 +122,8 @@ Json episodeSummary(const EpisodeInfo &info, const EpisodeResult &result)
         summary["parameters"][name] = value;
     for (const ThresholdResult &t : result.thresholds)
         summary["thresholds"].push_back(thresholdSummary(t));
+    if (result.robots.size() > 1)
+        summary["team"] = teamSummary(info, result);
     return summary;
 }
 

@@ -14,6 +14,9 @@ constexpr Rgb kUnknown{205, 205, 205};
 constexpr Rgb kFree{255, 255, 255};
 constexpr Rgb kOccupied{0, 0, 0};
 constexpr Rgb kPath{30, 80, 230};
+/// The paths of a team's robots, robot 0's the one robot's blue (after Okabe and Ito's colour-blind-safe palette).
+constexpr Rgb kTeamPaths[] = {kPath,          {230, 159, 0}, {204, 121, 167}, {0, 158, 115},
+                              {86, 180, 233}, {213, 94, 0},  {120, 90, 50},   {90, 90, 90}};
 constexpr Rgb kGoal{220, 30, 30};
 constexpr Rgb kStart{30, 170, 60};
 constexpr Rgb kEnd{245, 200, 0};
@@ -71,7 +74,7 @@ void drawMarker(Canvas &canvas, PixelPoint centre, Rgb colour)
 /// One line of a legend.
 struct LegendEntry
 {
-    const char *label;
+    std::string label;
     Rgb colour;
     int kind;  // 0 swatch, 1 line, 2 dot, 3 marker
 };
@@ -179,14 +182,14 @@ struct MapPicture
     {
         canvas.text(kMargin, kMargin + 14, title, kInk, kTitlePx, TextAlign::Left, true);
     }
-    /// The path blue, the goals as red dots, a start marker at its first point and an end marker at its last.
-    void drawPath(const std::vector<Position> &path_m, const std::vector<Position> &goals_m)
+    /// The path in `colour`, the goals as red dots, a start marker at its first point and an end marker at its last.
+    void drawPath(const std::vector<Position> &path_m, const std::vector<Position> &goals_m, const Rgb &colour = kPath)
     {
         std::vector<PixelPoint> path;
         path.reserve(path_m.size());
         for (const Position &point : path_m)
             path.push_back(view.at(point.x(), point.y()));
-        canvas.polyline(path, kPath, 2.0);
+        canvas.polyline(path, colour, 2.0);
         for (const Position &goal : goals_m)
             canvas.disk(view.at(goal.x(), goal.y()), 3.5, kGoal);
         if (!path.empty())
@@ -218,18 +221,30 @@ Image renderEpisodeMap(const OccupancyMap &map, const EpisodeResult &result, con
     MapPicture picture(map.geometry());
     picture.drawTitle(title);
     drawMapCells(picture.canvas, map, picture.view);
-    std::vector<Position> path;
-    path.reserve(result.trajectory.size());
-    for (const auto &pose : result.trajectory)
-        path.push_back(pose.position());
-    picture.drawPath(path, result.goals);
-    picture.drawLegendAndScale({{"free", kFree, 0},
-                                {"occupied", kOccupied, 0},
-                                {"unknown", kUnknown, 0},
-                                {"path", kPath, 1},
-                                {"NBV goal", kGoal, 2},
-                                {"start", kStart, 3},
-                                {"end (final pose)", kEnd, 3}});
+    const auto positions = [](const std::vector<Pose2> &trajectory)
+    {
+        std::vector<Position> path;
+        path.reserve(trajectory.size());
+        for (const Pose2 &pose : trajectory)
+            path.push_back(pose.position());
+        return path;
+    };
+    std::vector<LegendEntry> legend{{"free", kFree, 0}, {"occupied", kOccupied, 0}, {"unknown", kUnknown, 0}};
+    if (result.robots.size() <= 1)
+    {
+        picture.drawPath(positions(result.trajectory), result.goals);
+        legend.push_back({"path", kPath, 1});
+    }
+    else
+        for (std::size_t robot = 0; robot < result.robots.size(); ++robot)
+        {
+            const Rgb &colour = kTeamPaths[robot % std::size(kTeamPaths)];
+            const AgentRecord &record = result.robots[robot].record;
+            picture.drawPath(positions(record.trajectory), record.goals, colour);
+            legend.push_back({"robot " + std::to_string(robot) + " path", colour, 1});
+        }
+    legend.insert(legend.end(), {{"NBV goal", kGoal, 2}, {"start", kStart, 3}, {"end (final pose)", kEnd, 3}});
+    picture.drawLegendAndScale(legend);
     return picture.canvas.toImage();
 }
 

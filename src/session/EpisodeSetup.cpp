@@ -125,6 +125,7 @@ EpisodeConfig episodeConfigFor(const WorldFile &world, unsigned seed, const Epis
     config.exact = overrides.exact;
     config.replan_period_s = overrides.replan_period_s;
     config.localization = overrides.localization;
+    config.coordination = overrides.coordination;
     episodeMapBounds(world.world, config.map_resolution_m);  // refuse an oversized map before the start search
     config.start = startPoseFor(world, config, overrides.start, seed);
     if (!config.exact && (overrides.start || world.defaults.start_pose))
@@ -182,6 +183,7 @@ EpisodeOverrides MapEpisodeSettings::asOverrides() const
                             replan_period_s,
                             localization,
                             robots,
+                            coordination,
                             start.source == SettingSource::CommandLine ? teammate_starts : std::vector<Pose2>{}};
 }
 
@@ -195,6 +197,7 @@ MapEpisodeSettings resolveMapSettings(const MapDefaults &map, const EpisodeOverr
         command_line.replan_period_s,
         command_line.localization,
         command_line.robots,
+        command_line.coordination,
         command_line.teammate_starts,
     };
 }

@@ -31,10 +31,9 @@ ExplorationSession::ExplorationSession(const EpisodeSpec &spec, WorldFile world)
     config_.charge_planning_time = spec.charge_planning_time;
     if (!spec.initial_map.empty())
         config_.initial_map = std::make_shared<OccupancyMap>(OccupancyMap::load(spec.initial_map));
-    planners_ = std::make_unique<TeamPlanners>(
-        OmplPlannerConfig{spec.planner, spec.parameters, config_.robot.radius_m, spec.planner_time_limit_s, spec.seed,
-                          config_.laser},
-        config_.teammate_starts.size() + 1);
+    planners_ = std::make_unique<TeamPlanners>(OmplPlannerConfig{spec.planner, spec.parameters, config_.robot.radius_m,
+                                                                 spec.planner_time_limit_s, spec.seed, config_.laser},
+                                               config_.teammate_starts.size() + 1);
     try
     {
         episode_ = std::make_unique<Episode>(world_.world, planners_->forEpisode(), config_);
@@ -62,7 +61,8 @@ EpisodeInfo ExplorationSession::info() const
 {
     return EpisodeInfo{spec_.map_path,           spec_.planner,           spec_.seed,
                        config_.time_limit_s,     parameterValues(),       config_.exact,
-                       sensingSettings(config_), config_.replan_period_s, config_.localization};
+                       sensingSettings(config_), config_.replan_period_s, config_.localization,
+                       config_.coordination};
 }
 
 }  // namespace nbv

@@ -116,6 +116,12 @@ bool OmplGoalPlanner::touchesObstacle(const Position &position_m) const
     return static_cast<const MapValidityChecker &>(*si_->getStateValidityChecker()).touchesKnownObstacle(state.get());
 }
 
+void OmplGoalPlanner::setTeammateGoals(const std::vector<Position> &goals_m, double radius_m)
+{
+    teammate_goals_m_ = goals_m;
+    teammate_radius_m_ = radius_m;
+}
+
 GoalDecision OmplGoalPlanner::nextGoal(const OccupancyMap &map, const Pose2 &robot)
 {
     setUpFor(map);
@@ -132,7 +138,10 @@ GoalDecision OmplGoalPlanner::nextGoal(const OccupancyMap &map, const Pose2 &rob
     planner_->clear();
     planner_->setProblemDefinition(pdef);
     if (auto *exploration = dynamic_cast<ExplorationPlanner *>(planner_.get()))
+    {
         exploration->setSeed(config_.seed * 1000003u + decisions_);
+        exploration->setTeammateGoals(teammate_goals_m_, teammate_radius_m_);
+    }
     ++decisions_;
     const ob::PlannerStatus status = planner_->solve(ob::timedPlannerTerminationCondition(config_.time_limit_s));
 

@@ -81,6 +81,38 @@ std::string now()
     return text;
 }
 
+/// A team's columns (none for one robot): its robots' yields, Explore-Bench's overlap rate and coverage spread, and
+/// each robot's own coverage and path.
+std::vector<LogColumn> teamColumns(std::size_t robots)
+{
+    if (robots <= 1)
+        return {};
+    std::vector<LogColumn> columns = {{"yields", "INTEGER"}, {"overlap rate", "REAL"}, {"coverage spread", "REAL"}};
+    for (std::size_t robot = 0; robot < robots; ++robot)
+    {
+        columns.push_back({"robot " + std::to_string(robot) + " coverage", "REAL"});
+        columns.push_back({"robot " + std::to_string(robot) + " path length", "REAL"});
+    }
+    return columns;
+}
+
+std::vector<std::string> teamValues(const EpisodeResult &result)
+{
+    if (result.robots.size() <= 1)
+        return {};
+    int yields = 0;
+    for (const RobotResult &robot : result.robots)
+        yields += robot.record.yields;
+    std::vector<std::string> values = {std::to_string(yields), logNumber(result.overlap_rate),
+                                       logNumber(result.coverage_spread)};
+    for (const RobotResult &robot : result.robots)
+    {
+        values.push_back(logNumber(robot.coverage));
+        values.push_back(logNumber(robot.record.path_length_m));
+    }
+    return values;
+}
+
 std::vector<LogColumn> runColumns(const CoverageThresholds &thresholds)
 {
     std::vector<LogColumn> columns = {
@@ -183,6 +215,11 @@ std::vector<std::pair<LogColumn, std::string>> experimentProperties(const SweepO
     properties.push_back({{"exact", "BOOLEAN"}, map.config.exact ? "1" : "0"});
     properties.push_back({{"replan_period_s", "REAL"}, logNumber(map.config.replan_period_s)});
     properties.push_back({{"localization", "VARCHAR(16)"}, toString(map.config.localization)});
+    if (!map.config.teammate_starts.empty())  // a team: one robot's logs stay as they were
+    {
+        properties.push_back({{"robots", "INTEGER"}, std::to_string(map.config.teammate_starts.size() + 1)});
+        properties.push_back({{"coordination", "VARCHAR(16)"}, toString(map.config.coordination)});
+    }
     for (const auto &[name, value] : sensingSettings(map.config))
         properties.push_back({{name, "REAL"}, logNumber(value)});
     properties.push_back({{"start_source", "VARCHAR(16)"}, toString(map.settings.start.source)});
@@ -193,14 +230,16 @@ std::vector<std::pair<LogColumn, std::string>> experimentProperties(const SweepO
 
 /// The block of one planner on one map: its parameter values and a run with its progress per trial.
 LogPlanner plannerBlock(const std::string &name, const std::map<std::string, std::string> &parameter_values,
-                        const CoverageThresholds &thresholds, const std::vector<const Trial *> &trials,
-                        const TrialReferences &references)
+                        const CoverageThresholds &thresholds, std::size_t robots,
+                        const std::vector<const Trial *> &trials, const TrialReferences &references)
 {
     LogPlanner block;
     block.name = name;
     for (const auto &[parameter, value] : parameter_values)
         block.settings.push_back(parameter + " = " + value);
     block.run_columns = runColumns(thresholds);
+    for (const LogColumn &column : teamColumns(robots))
+        block.run_columns.push_back(column);
     if (references.computed())
         for (const LogColumn &column : referenceColumns())
             block.run_columns.push_back(column);
@@ -213,6 +252,8 @@ LogPlanner plannerBlock(const std::string &name, const std::map<std::string, std
     {
         const Pose2 &start = trial->result->trajectory.front();
         block.runs.push_back(runRow(trial->seed, start, *trial->result));
+        for (const std::string &value : teamValues(*trial->result))
+            block.runs.back().push_back(value);
         if (references.computed())
             for (const std::string &value : referenceValues(references.of(trial->map, start)))
                 block.runs.back().push_back(value);
@@ -275,8 +316,9 @@ LogExperiment experimentFor(const SweepOptions &options, const std::vector<Sweep
     {
         const std::vector<const Trial *> trials = trialsOf(sweep.trials, map, planner);
         if (!trials.empty())
-            experiment.planners.push_back(plannerBlock(options.planners[planner], sweep.parameter_values[planner],
-                                                       maps[map].config.thresholds, trials, sweep.references));
+            experiment.planners.push_back(
+                plannerBlock(options.planners[planner], sweep.parameter_values[planner], maps[map].config.thresholds,
+                             maps[map].config.teammate_starts.size() + 1, trials, sweep.references));
     }
     return experiment;
 }

@@ -54,27 +54,35 @@ Json resultJson(const EpisodeResult &result)
         log.push_back({numberJson(s.time_s), numberJson(s.explored_m2), numberJson(s.coverage),
                        numberJson(s.path_length_m), numberJson(s.computation_s)});
     const Pose2 start = result.trajectory.empty() ? Pose2{} : result.trajectory.front();
-    return Json{{"outcome", toString(result.outcome)},
-                {"message", result.message},
-                {"simulated_time_s", numberJson(result.simulated_time_s)},
-                {"explored_area_m2", numberJson(result.explored_area_m2)},
-                {"observable_area_m2", numberJson(result.observable_area_m2)},
-                {"coverage", numberJson(result.coverage)},
-                {"path_length_m", numberJson(result.path_length_m)},
-                {"computation_s", numberJson(result.computation_s)},
-                {"wall_time_s", numberJson(result.wall_time_s)},
-                {"decisions", result.decisions},
-                {"failed_goals", result.failed_goals},
-                {"retraces", result.retraces},
-                {"start", {start.x_m, start.y_m, start.yaw_rad}},
-                {"pose_error",
-                 {numberJson(result.pose_error.rmse_m), numberJson(result.pose_error.max_m),
-                  numberJson(result.pose_error.final_m)}},
-                {"map_accuracy",
-                 {numberJson(result.map_accuracy.occupied_precision), numberJson(result.map_accuracy.occupied_recall),
-                  numberJson(result.map_accuracy.free_precision), numberJson(result.map_accuracy.free_recall)}},
-                {"thresholds", thresholds},
-                {"coverage_log", log}};
+    Json line{{"outcome", toString(result.outcome)},
+              {"message", result.message},
+              {"simulated_time_s", numberJson(result.simulated_time_s)},
+              {"explored_area_m2", numberJson(result.explored_area_m2)},
+              {"observable_area_m2", numberJson(result.observable_area_m2)},
+              {"coverage", numberJson(result.coverage)},
+              {"path_length_m", numberJson(result.path_length_m)},
+              {"computation_s", numberJson(result.computation_s)},
+              {"wall_time_s", numberJson(result.wall_time_s)},
+              {"decisions", result.decisions},
+              {"failed_goals", result.failed_goals},
+              {"retraces", result.retraces},
+              {"start", {start.x_m, start.y_m, start.yaw_rad}},
+              {"pose_error",
+               {numberJson(result.pose_error.rmse_m), numberJson(result.pose_error.max_m),
+                numberJson(result.pose_error.final_m)}},
+              {"map_accuracy",
+               {numberJson(result.map_accuracy.occupied_precision), numberJson(result.map_accuracy.occupied_recall),
+                numberJson(result.map_accuracy.free_precision), numberJson(result.map_accuracy.free_recall)}},
+              {"thresholds", thresholds},
+              {"coverage_log", log}};
+    if (result.robots.size() > 1)  // what a team's log holds besides (SweepLog's team columns)
+    {
+        Json robots = Json::array();
+        for (const RobotResult &robot : result.robots)
+            robots.push_back({numberJson(robot.coverage), numberJson(robot.record.path_length_m), robot.record.yields});
+        line["team"] = {numberJson(result.overlap_rate), numberJson(result.coverage_spread), robots};
+    }
+    return line;
 }
 
 EpisodeResult resultOf(const Json &json)
@@ -104,6 +112,20 @@ EpisodeResult resultOf(const Json &json)
     for (const Json &s : json.at("coverage_log"))
         result.coverage_log.push_back(CoverageSample{numberOf(s.at(0)), numberOf(s.at(1)), numberOf(s.at(2)),
                                                      numberOf(s.at(3)), numberOf(s.at(4))});
+    if (json.contains("team"))
+    {
+        const Json &team = json.at("team");
+        result.overlap_rate = numberOf(team.at(0));
+        result.coverage_spread = numberOf(team.at(1));
+        for (const Json &robot : team.at(2))
+        {
+            RobotResult own;
+            own.coverage = numberOf(robot.at(0));
+            own.record.path_length_m = numberOf(robot.at(1));
+            own.record.yields = robot.at(2).get<int>();
+            result.robots.push_back(own);
+        }
+    }
     return result;
 }
 
@@ -123,23 +145,30 @@ std::string sweepFingerprint(const SweepOptions &options)
     if (episode.thresholds)
         thresholds = {episode.thresholds->unit == CoverageThresholds::Unit::SquareMetres ? "m2" : "percent",
                       episode.thresholds->values};
-    const Json fingerprint{{"maps", options.maps},
-                           {"planners", options.planners},
-                           {"parameters", options.parameters},
-                           {"cell_size_m", options.load.cell_size_m ? Json(*options.load.cell_size_m) : Json(nullptr)},
-                           {"height_band", options.load.height_band ? Json{options.load.height_band->min_z_m,
-                                                                           options.load.height_band->max_z_m}
-                                                                    : Json(nullptr)},
-                           {"trials", options.trials},
-                           {"base_seed", options.base_seed},
-                           {"shard", {options.shard_index, options.shard_count}},
-                           {"start", start},
-                           {"time_limit_s", episode.time_limit_s ? Json(*episode.time_limit_s) : Json(nullptr)},
-                           {"thresholds", thresholds},
-                           {"exact", episode.exact},
-                           {"replan_period_s", episode.replan_period_s},
-                           {"localization", toString(episode.localization)},
-                           {"reference", options.reference}};
+    Json fingerprint{{"maps", options.maps},
+                     {"planners", options.planners},
+                     {"parameters", options.parameters},
+                     {"cell_size_m", options.load.cell_size_m ? Json(*options.load.cell_size_m) : Json(nullptr)},
+                     {"height_band", options.load.height_band
+                                         ? Json{options.load.height_band->min_z_m, options.load.height_band->max_z_m}
+                                         : Json(nullptr)},
+                     {"trials", options.trials},
+                     {"base_seed", options.base_seed},
+                     {"shard", {options.shard_index, options.shard_count}},
+                     {"start", start},
+                     {"time_limit_s", episode.time_limit_s ? Json(*episode.time_limit_s) : Json(nullptr)},
+                     {"thresholds", thresholds},
+                     {"exact", episode.exact},
+                     {"replan_period_s", episode.replan_period_s},
+                     {"localization", toString(episode.localization)},
+                     {"reference", options.reference}};
+    if (episode.robots > 1)  // so that a one-robot sweep keeps the id it had before teams
+    {
+        Json starts = Json::array();
+        for (const Pose2 &pose : episode.teammate_starts)
+            starts.push_back({pose.x_m, pose.y_m, pose.yaw_rad});
+        fingerprint["team"] = {episode.robots, toString(episode.coordination), starts};
+    }
     return fingerprint.dump();
 }
 

@@ -365,6 +365,15 @@ void Agent::driveOn(double time_s)
     goal_left_.reset();
 }
 
+std::optional<Position> Agent::headedFor() const
+{
+    if (makingWay())
+        return goal_left_;
+    if (needs_goal_ || retracing_ || record_.goals.empty())
+        return std::nullopt;
+    return record_.goals.back();
+}
+
 std::vector<Position> Agent::routeAhead() const
 {
     if (needs_goal_)

@@ -202,6 +202,22 @@ struct Episode::Loop
         return teammates;
     }
 
+    /// Where the agents other than `robot` are headed.
+    std::vector<Position> teammateGoals(std::size_t robot) const
+    {
+        std::vector<Position> goals;
+        for (std::size_t other = 0; other < agents.size(); ++other)
+            if (other != robot)
+                if (const std::optional<Position> goal = agents[other].headedFor())
+                    goals.push_back(*goal);
+        return goals;
+    }
+
+    double coordinationRadius() const
+    {
+        return config.coordination_radius_m > 0.0 ? config.coordination_radius_m : config.laser.range_max_m;
+    }
+
     /// Every agent scans; every navigator hears of every change, since the robots share the map.
     void scanAndIntegrate()
     {
@@ -278,6 +294,8 @@ struct Episode::Loop
         if (!resting[robot])
         {
             agent.observe();
+            if (agent.wantsDecision(time_s) && isTeam() && config.coordination == TeamCoordination::ReduceUtility)
+                agent.hearTeammateGoals(teammateGoals(robot), coordinationRadius());
             if (agent.wantsDecision(time_s))
                 if (std::optional<EpisodeEnd> why = agent.decide(time_s))
                     if (std::optional<EpisodeEnd> end = rest(robot, std::move(*why)))
@@ -415,6 +433,19 @@ struct Episode::Loop
     }
 };
 
+const char *toString(TeamCoordination coordination)
+{
+    return coordination == TeamCoordination::None ? "none" : "reduce_utility";
+}
+
+TeamCoordination teamCoordinationNamed(const std::string &name)
+{
+    for (TeamCoordination coordination : {TeamCoordination::None, TeamCoordination::ReduceUtility})
+        if (name == toString(coordination))
+            return coordination;
+    throw std::invalid_argument("unknown team coordination '" + name + "' (none, reduce_utility)");
+}
+
 LaserConfig laserInEffect(const EpisodeConfig &config)
 {
     return config.exact ? config.laser.exact() : config.laser;
@@ -544,6 +575,11 @@ Episode::Episode(const World &world, std::vector<GoalPlanner *> team, const Epis
             "episode setting replan_period_s must be 0 (decisions at the goal) or a positive "
             "number, got " +
             std::to_string(config.replan_period_s));
+    if (!(config.coordination_radius_m >= 0.0) || !std::isfinite(config.coordination_radius_m))
+        throw std::invalid_argument(
+            "episode setting coordination_radius_m must be 0 (the laser's range) or a positive "
+            "number, got " +
+            std::to_string(config.coordination_radius_m));
     requireTeam(planners_, config);
     requireStarts(world_, config);
     map_ = std::make_unique<OccupancyMap>(episodeMapBounds(world_, config.map_resolution_m));

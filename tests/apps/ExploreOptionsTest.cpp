@@ -54,6 +54,21 @@ TEST(ExploreOptions, ParsesPoseThresholdsAndHeightBand)
     EXPECT_EQ(options.load.height_band->max_z_m, 0.4);
 }
 
+TEST(ExploreOptions, ATeamTakesAStartPerRobot)
+{
+    const nbv_apps::ExploreOptions options =
+        Explore::parse({"--robots", "3", "--start", "1,2,0", "--start=3,4,0.5", "--coordination", "none"});
+    EXPECT_EQ(options.episode.robots, 3u);
+    ASSERT_TRUE(options.episode.start);
+    EXPECT_EQ(options.episode.start->x_m, 1.0);
+    ASSERT_EQ(options.episode.teammate_starts.size(), 1u);
+    EXPECT_EQ(options.episode.teammate_starts[0].yaw_rad, 0.5);
+    EXPECT_EQ(options.episode.coordination, nbv::TeamCoordination::None);
+    EXPECT_EQ(Explore::parse({}).episode.coordination, nbv::TeamCoordination::ReduceUtility);
+    Explore::expectRefused({"--robots", "0"}, "--robots expects a whole number of at least 1");
+    Explore::expectRefused({"--coordination", "hungarian"}, "--coordination: unknown team coordination 'hungarian'");
+}
+
 TEST(ExploreOptions, RefusesBadNumbersNamingTheOption)
 {
     Explore::expectRefused({"--seed", "abc"}, "--seed expects a whole number of at least 0, got 'abc'");

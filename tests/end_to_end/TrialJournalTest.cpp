@@ -85,6 +85,37 @@ TEST(TrialJournal, GivesBackEveryFigureExactly)
     std::filesystem::remove(path);
 }
 
+TEST(TrialJournal, GivesBackWhatATeamsLogHolds)
+{
+    const std::string path = freshPath("team");
+    nbv::SweepOptions options = someSweep();
+    const std::string one_robot = nbv::sweepFingerprint(options);
+    options.episode.robots = 2;
+    const std::string sweep = nbv::sweepFingerprint(options);
+    EXPECT_NE(sweep, one_robot);  // a resumed team sweep never takes a one-robot sweep's trials
+    nbv::EpisodeResult written = someResult(1.0);
+    written.overlap_rate = 0.1 + 0.2;
+    written.coverage_spread = 1.0 / 7.0;
+    written.robots.resize(2);
+    written.robots[1].coverage = 2.0 / 3.0;
+    written.robots[1].record.path_length_m = 12.5;
+    written.robots[1].record.yields = 3;
+    {
+        nbv::TrialJournal journal(path, sweep, false);
+        journal.record(0, "nearest_frontier", 1, written);
+    }
+    const nbv::TrialJournal journal(path, sweep, true);
+    const nbv::EpisodeResult *read = journal.find(0, "nearest_frontier", 1);
+    ASSERT_NE(read, nullptr);
+    EXPECT_EQ(read->overlap_rate, written.overlap_rate);
+    EXPECT_EQ(read->coverage_spread, written.coverage_spread);
+    ASSERT_EQ(read->robots.size(), 2u);
+    EXPECT_EQ(read->robots[1].coverage, written.robots[1].coverage);
+    EXPECT_EQ(read->robots[1].record.path_length_m, 12.5);
+    EXPECT_EQ(read->robots[1].record.yields, 3);
+    std::filesystem::remove(path);
+}
+
 TEST(TrialJournal, DropsALineAKillCutShortAndGoesOnAfterTheLastWholeOne)
 {
     const std::string path = freshPath("cut");

@@ -109,3 +109,16 @@ TEST(MapDefaults, RefusesWrongTypesNamingTheKey)
     expectError("inf_slice.yaml", "slice_max_z_m: .inf\n", "'slice_max_z_m' must be a finite number");
     expectError("nested_unknown.yaml", "time_limit_s: 10\nextras:\n  time_limit_s: 20\n", "unknown key 'extras'");
 }
+
+TEST(MapDefaults, ReadsTheStartsOfATeam)
+{
+    const nbv::MapDefaults defaults = nbv::loadMapDefaults(nbv_test::writeTempFile(
+        "team.exploration.yaml", "start_pose: [1, 1, 0]\nstart_poses:\n  - [2, 1, 0]\n  - [3, 1, 7]\n"));
+    ASSERT_EQ(defaults.start_poses.size(), 2u);
+    EXPECT_DOUBLE_EQ(defaults.start_poses[1].x_m, 3.0);
+    EXPECT_LT(defaults.start_poses[1].yaw_rad, 3.2);  // wrapped
+    expectError("flat.exploration.yaml", "start_poses: [1, 2, 3]\n", "item 0 of 'start_poses' must be a list");
+    expectError("short.exploration.yaml", "start_poses: [[1, 2]]\n", "item 0 of 'start_poses' must be [x, y, yaw]");
+    expectError("empty.exploration.yaml", "start_poses: []\n", "'start_poses' must be a non-empty list");
+    expectError("word.exploration.yaml", "start_poses: [[1, a, 0]]\n", "item 0 of 'start_poses' must be a number");
+}

@@ -88,3 +88,17 @@ TEST(NearestFrontier, SkipsSmallFrontiersAndBlacklistedGoals)
     EXPECT_NEAR(corridor.solve().second, 0.45, 1e-9);
     EXPECT_EQ(corridor.planner->giveUpReason(), "");  // the reason belongs to the query that gave up
 }
+
+TEST(NearestFrontier, LeavesTheFrontierATeammateHeadsForToIt)
+{
+    Corridor corridor;
+    EXPECT_NEAR(corridor.solve().second, 0.5, 0.5);  // alone: the near frontier on the left
+    // A teammate heads for the left end: its frontier counts 8 m further away, so the right one is nearer.
+    corridor.planner->setTeammateGoals({Position(0.5, 1.5)}, 8.0);
+    EXPECT_NEAR(corridor.planner->teammateOverlap(Position(0.5, 1.5)), 1.0, 1e-9);
+    EXPECT_EQ(corridor.planner->teammateOverlap(Position(9.5, 1.5)), 0.0);  // 9 m of path away
+    EXPECT_GT(corridor.solve().second, 9.0);
+    // Without teammate goals the planner is alone again.
+    corridor.planner->setTeammateGoals({}, 8.0);
+    EXPECT_LT(corridor.solve().second, 1.0);
+}

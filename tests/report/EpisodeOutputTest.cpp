@@ -80,6 +80,33 @@ TEST(EpisodeOutput, TheSummaryKeepsItsKeysInOrderAndNullsWhatWasNotReached)
     EXPECT_TRUE(summary["thresholds"][1]["avg_speed_mps"].is_null());
 }
 
+TEST(EpisodeOutput, ATeamsSummarySaysWhatEachRobotDid)
+{
+    nbv::EpisodeResult result = twoThresholdResult();
+    EXPECT_EQ(nlohmann::json::parse(nbv::summaryJson({}, result)).count("team"), 0u);  // one robot: as before teams
+    result.robots.resize(2);
+    result.robots[0].record.trajectory = {nbv::Pose2{1.0, 2.0, 0.5}};
+    result.robots[0].state = "exploration_complete";
+    result.robots[1].record.yields = 2;
+    result.robots[1].record.path_length_m = 7.5;
+    result.robots[1].coverage = 0.25;
+    result.overlap_rate = 0.125;
+    result.coverage_spread = 0.05;
+    nbv::EpisodeInfo info;
+    info.coordination = nbv::TeamCoordination::None;
+    const nlohmann::json team = nlohmann::json::parse(nbv::summaryJson(info, result))["team"];
+    EXPECT_EQ(team["robots"], 2);
+    EXPECT_EQ(team["coordination"], "none");
+    EXPECT_EQ(team["overlap_rate"], 0.125);
+    EXPECT_EQ(team["coverage_spread"], 0.05);
+    ASSERT_EQ(team["per_robot"].size(), 2u);
+    EXPECT_EQ(team["per_robot"][0]["start"], (std::vector<double>{1.0, 2.0, 0.5}));
+    EXPECT_EQ(team["per_robot"][0]["state"], "exploration_complete");
+    EXPECT_EQ(team["per_robot"][1]["yields"], 2);
+    EXPECT_EQ(team["per_robot"][1]["path_length_m"], 7.5);
+    EXPECT_EQ(team["per_robot"][1]["coverage"], 0.25);
+}
+
 // summary.json seals the output set: when a later file cannot be written, no summary (old or new) is left beside files
 // of two runs.
 TEST(EpisodeOutput, AnOutputSetCutShortLeavesNoSummary)

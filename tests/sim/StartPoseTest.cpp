@@ -79,3 +79,28 @@ TEST(StartPose, FindsRoomInACorridorTwoCellsWideOnACoarseGrid)
     // The roomiest cells, at the passage between the two halves, lie 0.71 m from the nearest corner of a wall.
     EXPECT_THROW(nbv::chooseStartPose(maze, 0.75, 1), std::invalid_argument);
 }
+
+TEST(StartPose, SetsATeamDownTogetherInTheFirstRobotsRegion)
+{
+    const nbv::World world = roomAndCloset();
+    const nbv::Pose2 first{0.5, 0.5, 0.3};
+    const std::vector<nbv::Pose2> teammates = nbv::teammateStartPoses(world, first, 2, 0.25, 0.5);
+    ASSERT_EQ(teammates.size(), 2u);
+    std::vector<nbv::Position> all{first.position()};
+    for (const nbv::Pose2 &start : teammates)
+    {
+        EXPECT_LT(start.x_m, 2.1) << "in the room, not the closet";
+        EXPECT_FALSE(world.diskCollides(start.position(), 0.25));
+        EXPECT_EQ(start.yaw_rad, first.yaw_rad);
+        for (const nbv::Position &other : all)
+            EXPECT_GE((other - start.position()).norm(), 0.5);
+        all.push_back(start.position());
+    }
+    // The same call gives the same starts, and places already taken are kept apart from too.
+    const std::vector<nbv::Pose2> again = nbv::teammateStartPoses(world, first, 2, 0.25, 0.5);
+    EXPECT_EQ(again.front().x_m, teammates.front().x_m);
+    const std::vector<nbv::Pose2> around =
+        nbv::teammateStartPoses(world, first, 1, 0.25, 0.5, {teammates.front().position()});
+    EXPECT_GE((around.front().position() - teammates.front().position()).norm(), 0.5);
+    EXPECT_THROW(nbv::teammateStartPoses(world, first, 40, 0.25, 0.5), std::invalid_argument);
+}

@@ -54,6 +54,11 @@ public:
     /// nbv::Agent) and the episode does not call exploration complete. The default, for planners without such a
     /// test, lets every answer stand.
     virtual bool frontierReachableFrom(const OccupancyMap & /*map*/, const Position & /*position_m*/) { return false; }
+    /// Told, before each decision of a robot in a coordinated team, where its teammates are headed: a goal within
+    /// `radius_m` of one of `goals_m` is worth less, by the share of its view the teammate would see too (the utility
+    /// reduction of Burgard et al., T-RO 2005, with a visibility that falls linearly from 1 at the teammate's goal to
+    /// 0 at `radius_m`). The default ignores it: an uncoordinated robot.
+    virtual void setTeammateGoals(const std::vector<Position> & /*goals_m*/, double /*radius_m*/) {}
 };
 
 }  // namespace nbv

@@ -26,6 +26,8 @@ struct EpisodeInfo
     double replan_period_s{0.0};
     /// The robot's localization (EpisodeConfig::localization).
     LocalizationMode localization{LocalizationMode::Exact};
+    /// How a team shared the work (EpisodeConfig::coordination; said only for a team).
+    TeamCoordination coordination{TeamCoordination::ReduceUtility};
 };
 
 /// `coverage.csv`: one row per recorded sample (simulated time, explored m^2, coverage, path length, computation).

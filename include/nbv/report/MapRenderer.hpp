@@ -12,8 +12,8 @@
 namespace nbv
 {
 /// The final map of an episode in the style of the paper's Fig. 3: unknown grey, free white, occupied black, the
-/// driven path blue, the next-best-view goals red, the start green and the final position yellow, with a legend
-/// and a scale bar.
+/// driven path blue (a team's robots each in its own colour), the next-best-view goals red, the start green and the
+/// final position yellow, with a legend and a scale bar.
 Image renderEpisodeMap(const OccupancyMap &map, const EpisodeResult &result, const std::string &title);
 
 /// A reference route over the ground truth in the same style: free white, walls black, the route blue, its viewpoints

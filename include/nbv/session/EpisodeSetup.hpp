@@ -28,6 +28,8 @@ struct EpisodeOverrides
     LocalizationMode localization{LocalizationMode::Exact};
     /// The robots of the team (1: one robot).
     std::size_t robots{1};
+    /// How the robots of a team share the work (EpisodeConfig::coordination).
+    TeamCoordination coordination{TeamCoordination::ReduceUtility};
     /// The starts of robots 1, 2, ... when given with `start` (the command line's --start given more than once); the
     /// others' are the map's `start_poses` when the first start is the map's, else drawn (teammateStartsFor).
     std::vector<Pose2> teammate_starts;
@@ -86,8 +88,9 @@ struct MapEpisodeSettings
     MapSetting<CoverageThresholds> thresholds;  ///< the coverage levels whose metrics are recorded
     bool exact{false};                          ///< exact sensing and motion (the command line's)
     double replan_period_s{0.0};                ///< decisions on the move (the command line's); 0: at the goal
-    LocalizationMode localization{LocalizationMode::Exact};  ///< the robot's localization (the command line's)
-    std::size_t robots{1};                                   ///< the robots of the team (the command line's)
+    LocalizationMode localization{LocalizationMode::Exact};          ///< the robot's localization (the command line's)
+    std::size_t robots{1};                                           ///< the robots of the team (the command line's)
+    TeamCoordination coordination{TeamCoordination::ReduceUtility};  ///< how they share the work (the command line's)
     /// The command line's starts of the robots after the first (used when `start` is the command line's).
     std::vector<Pose2> teammate_starts;
 

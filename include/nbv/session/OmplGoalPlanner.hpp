@@ -64,6 +64,8 @@ public:
     /// By the planner's own completion test (nbv_ompl::ExplorationPlanner::frontierReachableFrom), from the nearest
     /// place to `position_m` where the planner would start; false before the first decision on `map`.
     bool frontierReachableFrom(const OccupancyMap &map, const Position &position_m) override;
+    /// Passed on to the planner's next queries (nbv_ompl::ExplorationPlanner::setTeammateGoals).
+    void setTeammateGoals(const std::vector<Position> &goals_m, double radius_m) override;
     /// The planner's parameters with their values (defaults and the configured ones).
     const std::map<std::string, std::string> &parameterValues() const { return parameter_values_; }
     /// The planner of the last decision (for its tree, through getPlannerData).
@@ -84,6 +86,8 @@ private:
     bool goal_at_frontier_{false};                       // its answer's view satisfied it
     ompl::base::PlannerPtr planner_;
     unsigned int decisions_{0};
+    std::vector<Position> teammate_goals_m_;
+    double teammate_radius_m_{0.0};
 };
 
 }  // namespace nbv

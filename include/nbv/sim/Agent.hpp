@@ -110,6 +110,13 @@ public:
     /// Told where the teammate it makes way for is (believed): a robot waiting aside drives on once that teammate
     /// has passed (it draws away, beyond the place-aside distance), or after TrafficRules::max_wait_s.
     void watchTeammate(const Position &teammate_m, double time_s);
+    /// The goal of its planner's the robot drives to (or will drive on to, when it makes way), if any.
+    std::optional<Position> headedFor() const;
+    /// Tells its planner where its teammates are headed (GoalPlanner::setTeammateGoals).
+    void hearTeammateGoals(const std::vector<Position> &goals_m, double radius_m)
+    {
+        planner_.setTeammateGoals(goals_m, radius_m);
+    }
     /// The way the robot still means to drive, nearest point first (its navigation path; empty when it has none).
     std::vector<Position> routeAhead() const;
     /// Forgets the goal (and a turn on the spot): the robot stops and asks its planner at the next period.

@@ -15,6 +15,21 @@
 
 namespace nbv
 {
+/// How the robots of a team share the work.
+enum class TeamCoordination
+{
+    /// Each robot's planner chooses alone, on the shared map: explore_lite's multi-robot use, the baseline.
+    None,
+    /// Each robot's planner is told where its teammates are headed, and values views near their goals less
+    /// (GoalPlanner::setTeammateGoals: the utility reduction of Burgard et al., T-RO 2005).
+    ReduceUtility
+};
+
+/// "none" or "reduce_utility".
+const char *toString(TeamCoordination coordination);
+/// The coordination called `name` ("none", "reduce_utility"); throws std::invalid_argument listing the names.
+TeamCoordination teamCoordinationNamed(const std::string &name);
+
 /// Everything that defines one exploration episode besides the world and the planner.
 struct EpisodeConfig
 {
@@ -24,6 +39,11 @@ struct EpisodeConfig
     std::vector<Pose2> teammate_starts;
     /// How the robots of a team keep out of each other's way.
     TrafficRules traffic;
+    /// How the robots of a team share the work.
+    TeamCoordination coordination{TeamCoordination::ReduceUtility};
+    /// With TeamCoordination::ReduceUtility, the distance from a teammate's goal at which a view loses nothing
+    /// (GoalPlanner::setTeammateGoals); 0: the laser's range, as Burgard et al. take it.
+    double coordination_radius_m{0.0};
     double time_limit_s{900.0};  ///< simulated seconds
     /// Coverage levels whose metrics are recorded; the paper's maze uses 120, 240 and 360 m^2.
     CoverageThresholds thresholds;

@@ -7,6 +7,7 @@
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <unordered_set>
@@ -41,6 +42,25 @@ ExplorationPlanner::ExplorationPlanner(const ob::SpaceInformationPtr &si, std::s
 }
 
 ExplorationPlanner::~ExplorationPlanner() = default;
+
+void ExplorationPlanner::setTeammateGoals(std::vector<nbv::Position> goals_m, double radius_m)
+{
+    teammate_goals_m_ = std::move(goals_m);
+    teammate_radius_m_ = radius_m > 0.0 && std::isfinite(radius_m) ? radius_m : 0.0;
+    teammate_paths_revision_.reset();
+}
+
+double ExplorationPlanner::teammateOverlap(const nbv::Position &position_m) const
+{
+    if (teammate_goals_m_.empty() || teammate_radius_m_ <= 0.0)
+        return 0.0;
+    if (teammate_paths_revision_ != map_->revision())
+    {
+        teammate_paths_.measure(*map_, teammate_goals_m_, teammate_radius_m_);
+        teammate_paths_revision_ = map_->revision();
+    }
+    return teammate_paths_.overlap(position_m);
+}
 
 void ExplorationPlanner::clear()
 {

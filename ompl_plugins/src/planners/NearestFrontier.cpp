@@ -88,7 +88,9 @@ ob::PlannerStatus NearestFrontier::solve(const ob::PlannerTerminationCondition &
     {
         if (frontier.size_m() < min_frontier_size_m_ || blacklist_.contains(frontier.middle_m))
             continue;
-        const double cost = potential_scale_ * frontier.min_distance_m - gain_scale_ * frontier.size_m();
+        // A frontier a teammate heads for counts as further away.
+        const double cost = potential_scale_ * (frontier.min_distance_m + teammateDetour(frontier.middle_m)) -
+                            gain_scale_ * frontier.size_m();
         ranked.emplace_back(cost, std::move(frontier));
     }
     std::stable_sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) { return a.first < b.first; });

@@ -186,7 +186,10 @@ OvershootRRT::Motion *OvershootRRT::addMotion(Motion *parent, const ob::State *s
     motion->parent = parent;
     motion->frontier_leaf = frontier_leaf;
     // Eq. 4: g_new = g_near + G(x_new) exp(-lambda |x_new - x_near|).
-    motion->gain = parent == nullptr ? 0.0 : parent->gain + gain_->nodeGain(parent->state, state);
+    // In a coordinated team a node's gain loses the share a teammate at its goal would see too.
+    motion->gain = parent == nullptr ? 0.0
+                                     : parent->gain + gain_->nodeGain(parent->state, state) *
+                                                          (1.0 - teammateOverlap(statePosition_.position(state)));
     Motion *raw = motion.get();
     motions_.push_back(std::move(motion));
     if (!frontier_leaf)

@@ -138,7 +138,9 @@ RhNbv::Motion *RhNbv::addMotion(Motion *parent, const ob::State *state, bool rei
         motion->path_length =
             parent->path_length + (statePosition_.position(state) - statePosition_.position(parent->state)).norm();
         const nbv::Position position = statePosition_.position(state);
-        motion->gain = gain_->gain(nbv::Pose2{position.x(), position.y(), statePosition_.yaw(state)});
+        // In a coordinated team the view loses the share a teammate at its goal would see too.
+        motion->gain = gain_->gain(nbv::Pose2{position.x(), position.y(), statePosition_.yaw(state)}) *
+                       (1.0 - teammateOverlap(position));
         // Bircher et al.: g = g_parent + gain exp(-lambda c), c the path length from the root.
         motion->branch_gain = parent->branch_gain + motion->gain * std::exp(-lambda_ * motion->path_length);
     }

@@ -425,7 +425,8 @@ ob::PlannerStatus RrtFrontier::answerWithoutPoint(const std::string &reason,
 
 std::vector<std::pair<double, std::size_t>> RrtFrontier::rankClusters(const nbv::Position &robot_m) const
 {
-    // The reference's assigner: revenue = info_multiplier x gain x hysteresis - distance, best first.
+    // The reference's assigner: revenue = info_multiplier x gain x hysteresis - distance, best first; in a
+    // coordinated team the gain less the share a teammate at its goal would see too.
     std::vector<std::pair<double, std::size_t>> ranked;
     for (std::size_t i = 0; i < clusters_.size(); ++i)
     {
@@ -433,7 +434,8 @@ std::vector<std::pair<double, std::size_t>> RrtFrontier::rankClusters(const nbv:
         if (distance < min_goal_distance_m_)
             continue;  // the robot stands there already: going there shows nothing new
         const double hysteresis = distance <= hysteresis_radius_m_ ? hysteresis_gain_ : 1.0;
-        ranked.emplace_back(info_multiplier_ * informationGain(clusters_[i].center_m) * hysteresis - distance, i);
+        const double gain = informationGain(clusters_[i].center_m) * (1.0 - teammateOverlap(clusters_[i].center_m));
+        ranked.emplace_back(info_multiplier_ * gain * hysteresis - distance, i);
     }
     std::stable_sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
     return ranked;

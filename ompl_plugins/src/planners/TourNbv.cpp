@@ -240,7 +240,8 @@ std::vector<std::vector<double>> TourNbv::tourCosts(const std::vector<TourStop> 
     const std::size_t n = stops.size() + 1;
     std::vector<std::vector<double>> cost(n, std::vector<double>(n, 0.0));
     for (std::size_t k = 0; k < stops.size(); ++k)
-        cost[0][k + 1] = stops[k].distance_m + turnCost(stops[k], start_m);
+        // A cluster a teammate heads for counts as further away: the tour leaves it to the teammate, or for later.
+        cost[0][k + 1] = stops[k].distance_m + turnCost(stops[k], start_m) + teammateDetour(stops[k].cluster->middle_m);
     // A search from a stop measures its distances to every other: the stops missing the most go first, so that a
     // new cluster costs one search, not one from each of the others.
     std::vector<std::pair<std::size_t, const TourStop *>> missing;

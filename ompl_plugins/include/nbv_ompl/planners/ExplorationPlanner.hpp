@@ -13,6 +13,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "nbv/exploration/TeammateGoals.hpp"
 #include "nbv/map/OccupancyMap.hpp"
 #include "nbv_ompl/base/StatePosition.hpp"
 #include "nbv_ompl/planners/ParameterRange.hpp"
@@ -84,6 +85,20 @@ public:
     void setSeed(std::uint_fast32_t seed) { rng_.setLocalSeed(seed); }
     /// The map being explored.
     const nbv::OccupancyMap &map() const { return *map_; }
+
+    /// Where the robot's teammates are headed, for the queries from now on: each planner values a view within
+    /// `radius_m` of path of one of `goals_m` less, by teammateOverlap() (the utility reduction of Burgard et al.,
+    /// T-RO 2005; nbv::TeammateGoals). None (the default): a robot alone, or an uncoordinated one. Kept across
+    /// clear(): it is the host's setting.
+    void setTeammateGoals(std::vector<nbv::Position> goals_m, double radius_m);
+    /// The share of a view from `position_m` that a teammate at its goal would see too, on the map as it is: 1 at a
+    /// teammate's goal, falling linearly with the path to 0 at the radius (0 with no teammate goal).
+    double teammateOverlap(const nbv::Position &position_m) const;
+    /// teammateOverlap() as a detour (m): the radius at a teammate's goal, for planners that rank views by distance.
+    double teammateDetour(const nbv::Position &position_m) const
+    {
+        return teammate_radius_m_ * teammateOverlap(position_m);
+    }
 
     /// True when the last solve() found no frontier within reach of its start.
     bool explorationComplete() const { return exploration_complete_; }
@@ -173,6 +188,11 @@ private:
     ompl::geometric::PathGeometric checkedPrefix(const ompl::geometric::PathGeometric &path) const;
 
     std::unique_ptr<LatticeRoute> route_;
+    std::vector<nbv::Position> teammate_goals_m_;
+    double teammate_radius_m_{0.0};
+    // The paths from the teammates' goals, measured on the map of `teammate_paths_revision_`.
+    mutable nbv::TeammateGoals teammate_paths_;
+    mutable std::optional<std::uint64_t> teammate_paths_revision_;
     const ompl::base::State *start_{nullptr};
     const FrontierGoal *goal_{nullptr};
     bool keep_between_queries_{false};
