@@ -70,21 +70,27 @@ def experiments(cursor):
         (c for c in columns if c.startswith("threshold_") and c[10:].isdigit()), key=lambda c: int(c[10:])
     )
     unit_column = "threshold_unit" if "threshold_unit" in columns else "'m2'"
+    # A team's log says its size and coordination (nbv_benchmark 0.6, --robots); one robot's says nothing.
+    team_columns = "robots, coordination" if "robots" in columns else "NULL, NULL"
     result = []
     for row in cursor.execute(
-        f"SELECT id, name, timelimit, runcount, {unit_column}, "
+        f"SELECT id, name, timelimit, runcount, {unit_column}, {team_columns}, "
         + ", ".join(threshold_columns or ["NULL"])
         + " FROM experiments"
     ).fetchall():
-        thresholds = [t for t in row[5:] if t is not None]
+        thresholds = [t for t in row[7:] if t is not None]
+        robots = row[5] or 1
         result.append(
             {
                 "id": row[0],
-                "name": row[1],
+                # The name of a team's experiment says so, and keeps its figures apart from one robot's.
+                "name": row[1] if robots == 1 else f"{row[1]}_team{robots}",
                 "timelimit": row[2],
                 "runcount": row[3],
                 "percent": row[4] == "percent",
                 "thresholds": thresholds,
+                "robots": robots,
+                "coordination": row[6],
             }
         )
     return result
@@ -338,6 +344,9 @@ def montage(cursor, experiment, out, explore, seed):
                 str(seed),
                 "--time-limit",
                 str(experiment["timelimit"]),
+                "--robots",
+                str(experiment["robots"]),
+                *(["--coordination", experiment["coordination"]] if experiment["coordination"] else []),
                 "--quiet",
                 "--out",
                 directory,
@@ -543,6 +552,49 @@ def localization(cursor, all_experiments):
     return "\n".join(lines) + "\n"
 
 
+TEAM_COLUMNS = [
+    ("overlap_rate", "overlap rate", ""),
+    ("coverage_spread", "coverage spread", ""),
+    ("yields", "yields", ""),
+]
+
+
+def team(cursor, all_experiments):
+    """One row per team experiment and planner: Explore-Bench's overlap rate (the sum of the robots' own coverages
+    less the team's) and coverage spread (their standard deviation), and the times a robot drove aside for another;
+    "" when no experiment is a team's."""
+    teams = [experiment for experiment in all_experiments if experiment["robots"] > 1]
+    if not teams:
+        return ""
+    lines = [
+        "## Teams",
+        "",
+        "Each robot's coverage is the share of the observable area its own laser saw; the overlap rate is their sum "
+        "less the team's coverage (0: no cell seen twice), the spread their standard deviation.",
+        "",
+        "| map | robots | coordination | method | " + " | ".join(title for _, title, _ in TEAM_COLUMNS) + " |",
+        "|---|---|---|---|" + "---|" * len(TEAM_COLUMNS),
+    ]
+    for experiment in teams:
+        for planner in planners(cursor, experiment["id"]):
+            rows = cursor.execute(
+                "SELECT " + ", ".join(column for column, _, _ in TEAM_COLUMNS) + " FROM runs JOIN "
+                "plannerConfigs ON runs.plannerid = plannerConfigs.id WHERE experimentid = ? AND "
+                "plannerConfigs.name = ?",
+                (experiment["id"], planner),
+            ).fetchall()
+            cells = [
+                fmt(mean_std([row[i] for row in rows if row[i] is not None]), unit)
+                for i, (_, _, unit) in enumerate(TEAM_COLUMNS)
+            ]
+            lines.append(
+                f"| {experiment['name']} | {experiment['robots']} | {experiment['coordination']} | {planner} | "
+                + " | ".join(cells)
+                + " |"
+            )
+    return "\n".join(lines) + "\n"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("database")
@@ -571,8 +623,8 @@ def main():
     with open(os.path.join(arguments.out, "table2.md"), "w") as out:
         out.write("## Table II, reproduced, one section per map\n\n" + NOTATION + "\n".join(tables))
         out.write("\n" + summary(cursor, all_experiments, references))
-        section = localization(cursor, all_experiments)
-        out.write("\n" + section if section else "")
+        for section in (localization(cursor, all_experiments), team(cursor, all_experiments)):
+            out.write("\n" + section if section else "")
     with open(os.path.join(arguments.out, "outcomes.md"), "w") as out:
         out.write(outcomes(cursor, all_experiments, references))
     print(f"report written to {arguments.out}")

@@ -117,6 +117,9 @@ struct Episode::Loop
 {
     /// How often a resting agent of a team asks its planner again while the map changes (simulated s).
     static constexpr double kWakePeriod_s = 5.0;
+    /// Each robot's own coverage counts every this many scans of it (and the first): it walks every beam again, as
+    /// much as the map's update, and a robot moves a few centimetres between scans, under a tenth of its sight.
+    static constexpr unsigned kSeenEveryScans = 5;
 
     const World &world;
     const EpisodeConfig &config;
@@ -134,6 +137,7 @@ struct Episode::Loop
     double next_scan_s{0.0};
     double next_record_s{0.0};
     double wall_time_s{0.0};        // spent in begin() and advance()
+    unsigned scans_integrated{0};   // rounds of scans of every agent so far
     std::optional<EpisodeEnd> end;  // set when the agents' planners or a collision ended the episode
     bool finished{false};           // finish() has filled the result
 
@@ -230,9 +234,10 @@ struct Episode::Loop
             for (Agent &agent : agents)
                 agent.onMapUpdate(changed);
             explored.update(map, changed);
-            if (isTeam())
+            if (isTeam() && scans_integrated % kSeenEveryScans == 0)
                 seen[robot].add(scanning.pose(), scan);
         }
+        ++scans_integrated;
         result.explored_area_m2 = explored.exploredArea();
         for (ThresholdResult &threshold : result.thresholds)
             if (!threshold.reached && result.explored_area_m2 >= threshold.area_m2)

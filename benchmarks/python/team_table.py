@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""What a team gains: per map, planner, team size and coordination, the median time to each coverage threshold and
+its ratio to one robot's, the overlap rate, the collisions and the real-time factor, from the databases of sweeps
+that differ only in --robots and --coordination.
+
+    team_table.py 1=one.db 2/none=two_none.db 2/reduce_utility=two.db ... > table.md
+
+Each DB is what ompl_benchmark_statistics makes of one sweep's logs; the label before '=' names its team (the
+database says it too, and the script checks that they agree). A threshold a trial did not reach counts as never:
+the median of a team that mostly missed it is "never". The ratio is the team's median over one robot's, on the same
+map and planner and the same seeds.
+"""
+import math
+import sqlite3
+import statistics
+import sys
+
+
+def median(values):
+    return statistics.median(values) if values else math.nan
+
+
+def threshold_columns(cursor):
+    columns = [row[1] for row in cursor.execute("PRAGMA table_info(runs)")]
+    return [column[len("time_to_") :] for column in columns if column.startswith("time_to_")]
+
+
+def rows_of(path):
+    """(map, planner, robots, coordination) -> {threshold: [times, inf when not reached]}, wall and collisions."""
+    cursor = sqlite3.connect(path).cursor()
+    experiment_columns = {row[1] for row in cursor.execute("PRAGMA table_info(experiments)")}
+    team = "robots, coordination" if "robots" in experiment_columns else "1, '-'"
+    thresholds = threshold_columns(cursor)
+    result = {}
+    for experiment, name, robots, coordination in cursor.execute(
+        f"SELECT id, name, {team} FROM experiments"
+    ).fetchall():
+        for (planner,) in cursor.execute(
+            "SELECT DISTINCT plannerConfigs.name FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+            "WHERE experimentid = ?",
+            (experiment,),
+        ).fetchall():
+            selected = ", ".join(f"reached_{t}, time_to_{t}" for t in thresholds)
+            runs = cursor.execute(
+                f"SELECT time, wall_time, outcome, {selected} FROM runs JOIN plannerConfigs ON runs.plannerid = "
+                "plannerConfigs.id WHERE experimentid = ? AND plannerConfigs.name = ?",
+                (experiment, planner),
+            ).fetchall()
+            times = {
+                t: [run[4 + 2 * i] if run[3 + 2 * i] else math.inf for run in runs] for i, t in enumerate(thresholds)
+            }
+            result[(name, planner, robots, coordination)] = {
+                "times": times,
+                "trials": len(runs),
+                "collisions": sum(run[2] == "collision" for run in runs),
+                "speed": sum(run[0] for run in runs) / max(1e-9, sum(run[1] for run in runs)),
+            }
+    return result
+
+
+def text(value, form="%.1f"):
+    return "never" if math.isinf(value) else ("-" if math.isnan(value) else form % value)
+
+
+def main():
+    rows = {}
+    for argument in sys.argv[1:]:
+        label, _, path = argument.partition("=")
+        for key, row in rows_of(path).items():
+            expected = label.split("/")
+            if str(key[2]) != expected[0] or (len(expected) > 1 and key[3] != expected[1]):
+                sys.exit(f"team_table.py: {path} holds a team of {key[2]} ({key[3]}), not '{label}'")
+            rows[key] = row
+    thresholds = sorted({t for row in rows.values() for t in row["times"]})
+    header = " | ".join(f"median time to {t} (s) | ratio to 1 robot" for t in thresholds)
+    print(f"| map | planner | robots | coordination | trials | {header} | collisions | real-time factor |")
+    print("|---" * (7 + 2 * len(thresholds)) + "|")
+    for key in sorted(rows, key=lambda k: (k[0], k[1], k[2], k[3])):
+        name, planner, robots, coordination = key
+        row = rows[key]
+        alone = next((rows[k] for k in rows if k[0] == name and k[1] == planner and k[2] == 1), None)
+        cells = []
+        for t in thresholds:
+            team_median = median(row["times"].get(t, []))
+            one_median = median(alone["times"].get(t, [])) if alone else math.nan
+            ratio = team_median / one_median if alone and not math.isinf(one_median) else math.nan
+            cells += [text(team_median), text(ratio, "%.2f")]
+        print(
+            f"| {name} | {planner} | {robots} | {coordination} | {row['trials']} | "
+            + " | ".join(cells)
+            + f" | {row['collisions']} | {row['speed']:.0f}x |"
+        )
+
+
+if __name__ == "__main__":
+    main()
