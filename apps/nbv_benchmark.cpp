@@ -147,7 +147,7 @@ std::string fromSource(nbv::SettingSource source)
 }
 
 /// "start (1.25, 1.00, 0.00) from the sidecar, time limit 900 s by default, thresholds 50 %, 70 %, 90 % from the
-/// command line": what a map's trials ran with.
+/// command line": what a map's trials ran with (and ", a team of 4 (reduce_utility)" for a team).
 std::string describeSettings(const nbv::MapEpisodeSettings &settings)
 {
     char start[96] = "start drawn from each trial's seed";
@@ -162,7 +162,11 @@ std::string describeSettings(const nbv::MapEpisodeSettings &settings)
     description += ", thresholds ";
     for (std::size_t i = 0; i < thresholds.values.size(); ++i)
         description += (i ? ", " : "") + thresholds.label(i);
-    return description + fromSource(settings.thresholds.source);
+    description += fromSource(settings.thresholds.source);
+    if (settings.robots > 1)
+        description +=
+            ", a team of " + std::to_string(settings.robots) + " (" + nbv::toString(settings.coordination) + ")";
+    return description;
 }
 
 /// Mean and count of `values`.

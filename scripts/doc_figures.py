@@ -221,6 +221,15 @@ def tour_development(root, variant, what):
     return f"{sum(ratios[m] == 'inf' for m in maps)} of the {len(maps)}"
 
 
+def team_ratio(root, planner, robots, coordination, threshold="360"):
+    """A team's median time to a threshold over one robot's, on the maze (benchmarks/python/team_table.py)."""
+    rows = markdown_table(os.path.join(root, RESULTS, "2026-12-25-teams", "table.md"))
+    for row in rows:
+        if (row["planner"], row["robots"], row["coordination"]) == (planner, str(robots), coordination):
+            return row[f"{threshold} over 1 robot"]
+    raise FigureError(f"2026-12-25-teams/table.md: no row for {planner}, {robots} robots, {coordination}")
+
+
 def tour_cost(root, planner, mode):
     rows = markdown_table(os.path.join(root, RESULTS, "2026-12-24-tour", "README.md"), "## Cost")
     return next(row[mode] for row in rows if row["planner"] == planner)
@@ -269,6 +278,14 @@ FIGURES = {
     "maze-0.5.overshoot_rrt.wall-time": partial(
         wall_time, log="2026-12-24-tour/maze-at-goal/maze_20x20.log", planner="overshoot_rrt"
     ),
+    **{
+        f"teams.maze.360.{planner}.{robots}.{coordination}": partial(
+            team_ratio, planner=planner, robots=robots, coordination=coordination
+        )
+        for planner in ("nearest_frontier", "tour_nbv", "overshoot_rrt")
+        for robots in (2, 4)
+        for coordination in ("none", "reduce_utility")
+    },
     "localization.odometry.rmse": partial(
         localization, mode="odometry", column="pose_error_rmse", planners=OLDER_PLANNERS, places=1, unit=" m"
     ),

@@ -72,7 +72,7 @@ def main():
                 sys.exit(f"team_table.py: {path} holds a team of {key[2]} ({key[3]}), not '{label}'")
             rows[key] = row
     thresholds = sorted({t for row in rows.values() for t in row["times"]})
-    header = " | ".join(f"median time to {t} (s) | ratio to 1 robot" for t in thresholds)
+    header = " | ".join(f"median time to {t} (s) | {t} over 1 robot" for t in thresholds)
     print(f"| map | planner | robots | coordination | trials | {header} | collisions | real-time factor |")
     print("|---" * (7 + 2 * len(thresholds)) + "|")
     for key in sorted(rows, key=lambda k: (k[0], k[1], k[2], k[3])):

@@ -55,7 +55,7 @@ nbv::SweepOptions optionsFrom(const py::handle &maps, const std::optional<std::v
                               long long trials, long long seed, long long jobs, const std::optional<double> &time_limit,
                               bool exact, bool reference, const py::handle &params,
                               const std::optional<std::pair<unsigned int, unsigned int>> &shard,
-                              const std::string &localization)
+                              const std::string &localization, long long robots, const std::string &coordination)
 {
     // One map on its own is a sweep over it (a str is not taken for the list of its letters).
     const bool one_map =
@@ -106,6 +106,18 @@ nbv::SweepOptions optionsFrom(const py::handle &maps, const std::optional<std::v
     options.episode.time_limit_s = time_limit;
     options.episode.exact = exact;
     options.episode.localization = nbv::localizationModeNamed(localization);
+    if (robots < 1 || robots > 64)
+        throw std::invalid_argument("run_benchmark: robots must be a whole number from 1 to 64, got " +
+                                    std::to_string(robots));
+    options.episode.robots = static_cast<std::size_t>(robots);
+    try
+    {
+        options.episode.coordination = nbv::teamCoordinationNamed(coordination);
+    }
+    catch (const std::invalid_argument &error)
+    {
+        throw std::invalid_argument(std::string("run_benchmark: coordination: ") + error.what());
+    }
     options.reference = reference;
     options.parameters = parameters;
     if (shard)
@@ -141,10 +153,10 @@ py::dict runBenchmark(const py::object &maps, const std::optional<std::vector<st
                       long long seed, long long jobs, const std::optional<double> &time_limit, bool exact,
                       bool reference, const py::object &params, const std::optional<std::string> &out,
                       const std::optional<std::pair<unsigned int, unsigned int>> &shard, bool resume, bool overwrite,
-                      const std::string &localization)
+                      const std::string &localization, long long robots, const std::string &coordination)
 {
-    nbv::SweepOptions options =
-        optionsFrom(maps, planners, trials, seed, jobs, time_limit, exact, reference, params, shard, localization);
+    nbv::SweepOptions options = optionsFrom(maps, planners, trials, seed, jobs, time_limit, exact, reference, params,
+                                            shard, localization, robots, coordination);
     if (resume && overwrite)
         throw std::invalid_argument("run_benchmark: resume and overwrite: give one");
     if ((resume || overwrite) && !out)
@@ -207,11 +219,12 @@ void bindBenchmark(py::module_ &module)
         py::arg("seed") = 1, py::arg("jobs") = 0, py::arg("time_limit") = py::none(), py::arg("exact") = false,
         py::arg("reference") = true, py::arg("params") = py::none(), py::arg("out") = py::none(),
         py::arg("shard") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
-        py::arg("localization") = "exact",
+        py::arg("localization") = "exact", py::arg("robots") = 1, py::arg("coordination") = "reduce_utility",
         "Runs the sweep nbv_benchmark runs: every planner (default: all four) on every map (map files, or "
         "Worlds read from files), trials seeded "
         "seed, seed + 1, ..., on `jobs` threads (0: one per core), with the full-knowledge reference route "
-        "of each start unless reference=False; params maps a planner's name to its OMPL parameters. With "
+        "of each start unless reference=False; robots > 1 runs teams (coordination 'reduce_utility' or 'none', "
+        "docs/teams.md), and the runs gain the team columns; params maps a planner's name to its OMPL parameters. With "
         "out, writes the OMPL benchmark logs there (one per map, as nbv_benchmark --out does; "
         "ompl_benchmark_statistics makes the database of them). Returns a dict: runs (one dict per trial: "
         "map, planner and the log's run columns, such as 'time to 120' on the maze, whose thresholds are in m^2, 'time "

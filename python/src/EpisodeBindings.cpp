@@ -60,7 +60,8 @@ py::array_t<double> positionsOf(const std::vector<nbv::Position> &positions)
 nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, long long seed,
                           const std::optional<double> &time_limit, const py::object &params, const py::object &start,
                           bool exact, double replan_period, bool charge_planning_time, double planner_time_limit,
-                          const std::optional<double> &cell_size, const std::string &localization)
+                          const std::optional<double> &cell_size, const std::string &localization, unsigned int robots,
+                          const std::string &coordination)
 {
     nbv::EpisodeSpec spec;
     spec.map_path = mapPathOf(map);
@@ -77,6 +78,17 @@ nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, lon
     spec.episode.exact = exact;
     spec.episode.replan_period_s = replan_period;
     spec.episode.localization = nbv::localizationModeNamed(localization);
+    if (robots == 0)
+        throw std::invalid_argument("run_episode: robots must be at least 1, got 0");
+    spec.episode.robots = robots;
+    try
+    {
+        spec.episode.coordination = nbv::teamCoordinationNamed(coordination);
+    }
+    catch (const std::invalid_argument &error)
+    {
+        throw std::invalid_argument(std::string("run_episode: coordination: ") + error.what());
+    }
     spec.charge_planning_time = charge_planning_time;
     spec.planner_time_limit_s = planner_time_limit;
     spec.start_name = "start";
@@ -87,13 +99,12 @@ py::dict runEpisode(const py::object &map, const std::string &planner, long long
                     const std::optional<double> &time_limit, unsigned int robots, const py::object &params,
                     const py::object &start, bool exact, double replan_period, bool charge_planning_time,
                     double planner_time_limit, const std::optional<double> &cell_size,
-                    const std::optional<std::string> &out, const std::string &localization)
+                    const std::optional<std::string> &out, const std::string &localization,
+                    const std::string &coordination)
 {
-    if (robots != 1)
-        throw std::invalid_argument("run_episode: robots=" + std::to_string(robots) +
-                                    ": this version runs one robot per episode (teams are not built yet)");
-    const nbv::EpisodeSpec spec = specFrom(map, planner, seed, time_limit, params, start, exact, replan_period,
-                                           charge_planning_time, planner_time_limit, cell_size, localization);
+    const nbv::EpisodeSpec spec =
+        specFrom(map, planner, seed, time_limit, params, start, exact, replan_period, charge_planning_time,
+                 planner_time_limit, cell_size, localization, robots, coordination);
     const WorldHandle world = py::isinstance<nbv::WorldFile>(map) ? map.cast<WorldHandle>() : nullptr;
     std::unique_ptr<nbv::ExplorationSession> session;
     nbv::EpisodeResult result;
@@ -109,6 +120,10 @@ py::dict runEpisode(const py::object &map, const std::string &planner, long long
     summary["coverage_log"] = coverageLogOf(result);
     summary["trajectory"] = posesOf(result.trajectory);
     summary["goals"] = positionsOf(result.goals);
+    py::list trajectories;
+    for (const nbv::RobotResult &robot : result.robots)
+        trajectories.append(posesOf(robot.record.trajectory));
+    summary["trajectories"] = trajectories;
     summary["final_map"] = occupancyGridOf(session->map());
     summary["map_resolution"] = session->map().resolution();
     const nbv::Position &origin = session->map().geometry().origin();
@@ -126,6 +141,7 @@ void bindEpisodes(py::module_ &module)
                py::arg("charge_planning_time") = false,
                py::arg("planner_time_limit") = nbv::OmplPlannerConfig::kDefaultTimeLimit_s,
                py::arg("cell_size") = py::none(), py::arg("out") = py::none(), py::arg("localization") = "exact",
+               py::arg("coordination") = "reduce_utility",
                "Runs the episode nbv_explore runs: `map` is a map file (any format) or a World, with its sidecar's "
                "start, time limit and thresholds unless start (x, y, yaw) or time_limit (simulated s) are given. "
                "planner is a name from planners(), params its OMPL parameters by name; exact gives exact sensing "
@@ -133,13 +149,17 @@ void bindEpisodes(py::module_ &module)
                "charge_planning_time lets the planner's wall time pass on the simulated clock; planner_time_limit "
                "is the budget of one decision (s); cell_size (m) is for MovingAI and HouseExpo files; localization "
                "is 'exact', 'odometry' or 'scan-matching' (where the robot believes it is, builds its map and "
-               "navigates from; the summary's pose_error and map_accuracy say what it cost); robots is 1 "
-               "(this version runs one robot). Returns the fields of summary.json as a dict (map, planner, seed, "
+               "navigates from; the summary's pose_error and map_accuracy say what it cost); robots > 1 runs a team "
+               "on one shared map (docs/teams.md), coordinated by coordination ('reduce_utility' or 'none'), with "
+               "the robots after the first set down near it. Returns the fields of summary.json as a dict (map, "
+               "planner, seed, "
                "time_limit_s, outcome, message, complete, simulated_time_s, explored_area_m2, observable_area_m2, "
                "coverage, path_length_m, computation_s, wall_time_s, decisions, failed_goals, retraces, parameters, "
-               "exact, replan_period_s, sensing, localization, pose_error, map_accuracy, thresholds), and coverage_log "
+               "exact, replan_period_s, sensing, localization, pose_error, map_accuracy, thresholds, and for a team "
+               "team), and coverage_log "
                "(numpy arrays by column), trajectory "
-               "((N, 3) poses, one per control period), goals ((K, 2)), final_map (the robot's map, int8 in the "
+               "((N, 3) poses of the first robot, one per control period), trajectories (one such array per robot), "
+               "goals ((K, 2)), final_map (the robot's map, int8 in the "
                "OccupancyGrid convention, at its own cell size map_resolution, 0.05 m, over the world's bounds), "
                "map_resolution and map_origin. With out, also writes nbv_explore's output files there. Runs "
                "without the GIL. Raises ValueError or RuntimeError naming the file, planner or "

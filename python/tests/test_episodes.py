@@ -16,7 +16,9 @@ def comparable(summary):
     out = {
         key: value
         for key, value in summary.items()
-        if key not in WALL_TIME_KEYS and not isinstance(value, (np.ndarray, dict)) or key in ("parameters", "sensing")
+        if key not in WALL_TIME_KEYS
+        and not isinstance(value, (np.ndarray, dict, list))
+        or key in ("parameters", "sensing")
     }
     out["thresholds"] = [{k: v for k, v in t.items() if k != "computation_s"} for t in summary["thresholds"]]
     return out
@@ -86,7 +88,8 @@ def test_run_episode_final_map_is_an_occupancy_grid(rooms_world):
         (dict(planner="dijkstra"), ValueError, "dijkstra"),
         (dict(params={"max_nodes": "-3"}), ValueError, "max_nodes|parameter"),
         (dict(start=(0.0, 0.0, 0.0)), RuntimeError, "start"),
-        (dict(robots=2), ValueError, "robots"),
+        (dict(robots=0), ValueError, "robots"),
+        (dict(robots=2, coordination="auction"), ValueError, "coordination"),
         (dict(seed=-1), ValueError, "seed"),
         (dict(cell_size=0.1), ValueError, "cell_size"),
         (dict(time_limit=-1.0), (ValueError, RuntimeError), "time"),
@@ -95,6 +98,18 @@ def test_run_episode_final_map_is_an_occupancy_grid(rooms_world):
 def test_run_episode_refuses_bad_settings_by_name(rooms_world, kwargs, error, message):
     with pytest.raises(error, match=message):
         nbv_explore.run_episode(rooms_world, **kwargs)
+
+
+def test_run_episode_runs_a_team_on_one_map(rooms_world):
+    summary = nbv_explore.run_episode(rooms_world, planner="nearest_frontier", time_limit=20, robots=2, exact=True)
+    team = summary["team"]
+    assert team["robots"] == 2 and team["coordination"] == "reduce_utility"
+    assert len(team["per_robot"]) == 2 and len(summary["trajectories"]) == 2
+    assert summary["outcome"] != "collision"
+    first, second = summary["trajectories"]
+    assert first.shape == second.shape and first.shape[1] == 3
+    assert np.all(np.hypot(first[:, 0] - second[:, 0], first[:, 1] - second[:, 1]) >= 0.4)  # never touching
+    assert sum(robot["coverage"] for robot in team["per_robot"]) >= summary["coverage"] - 1e-9
 
 
 def test_run_episode_releases_the_gil(rooms_world):
@@ -129,6 +144,14 @@ def test_run_benchmark_writes_the_logs_and_returns_the_runs(tmp_path, rooms_worl
     assert runs[1]["time"] == pytest.approx(30.0) and runs[1]["outcome"] == single["outcome"]
 
 
+def test_run_benchmark_runs_teams(maze_world):
+    result = nbv_explore.run_benchmark(
+        [maze_world.path], planners=["nearest_frontier"], trials=1, time_limit=20, reference=False, robots=2
+    )
+    run = result["runs"][0]
+    assert run["robot 1 coverage"] > 0 and run["overlap rate"] >= 0 and run["outcome"] != "collision"
+
+
 @pytest.mark.parametrize(
     "kwargs, error, message",
     [
@@ -139,6 +162,8 @@ def test_run_benchmark_writes_the_logs_and_returns_the_runs(tmp_path, rooms_worl
         (dict(shard=(3, 2)), ValueError, "shard"),
         (dict(planners=[]), ValueError, "planners"),
         (dict(time_limit=-1.0), ValueError, "time_limit"),
+        (dict(robots=0), ValueError, "robots"),
+        (dict(robots=2, coordination="auction"), ValueError, "coordination"),
         (dict(maps=[nbv_explore.world_from_array(np.zeros((20, 20), dtype=bool), 0.1)]), ValueError, "file"),
     ],
 )
