@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """What a team gains: per map, planner, team size and coordination, the median time to each coverage threshold and
-its ratio to one robot's, the overlap rate, the collisions and the real-time factor, from the databases of sweeps
+its ratio to one robot's and the collisions, from the databases of sweeps
 that differ only in --robots and --coordination.
 
     team_table.py 1=one.db 2/none=two_none.db 2/reduce_utility=two.db ... > table.md
@@ -26,7 +26,7 @@ def threshold_columns(cursor):
 
 
 def rows_of(path):
-    """(map, planner, robots, coordination) -> {threshold: [times, inf when not reached]}, wall and collisions."""
+    """(map, planner, robots, coordination) -> {threshold: [times, inf when not reached]}, trials and collisions."""
     cursor = sqlite3.connect(path).cursor()
     experiment_columns = {row[1] for row in cursor.execute("PRAGMA table_info(experiments)")}
     team = "robots, coordination" if "robots" in experiment_columns else "1, '-'"
@@ -42,18 +42,17 @@ def rows_of(path):
         ).fetchall():
             selected = ", ".join(f"reached_{t}, time_to_{t}" for t in thresholds)
             runs = cursor.execute(
-                f"SELECT time, wall_time, outcome, {selected} FROM runs JOIN plannerConfigs ON runs.plannerid = "
+                f"SELECT time, outcome, {selected} FROM runs JOIN plannerConfigs ON runs.plannerid = "
                 "plannerConfigs.id WHERE experimentid = ? AND plannerConfigs.name = ?",
                 (experiment, planner),
             ).fetchall()
             times = {
-                t: [run[4 + 2 * i] if run[3 + 2 * i] else math.inf for run in runs] for i, t in enumerate(thresholds)
+                t: [run[3 + 2 * i] if run[2 + 2 * i] else math.inf for run in runs] for i, t in enumerate(thresholds)
             }
             result[(name, planner, robots, coordination)] = {
                 "times": times,
                 "trials": len(runs),
-                "collisions": sum(run[2] == "collision" for run in runs),
-                "speed": sum(run[0] for run in runs) / max(1e-9, sum(run[1] for run in runs)),
+                "collisions": sum(run[1] == "collision" for run in runs),
             }
     return result
 
@@ -73,8 +72,8 @@ def main():
             rows[key] = row
     thresholds = sorted({t for row in rows.values() for t in row["times"]})
     header = " | ".join(f"median time to {t} (s) | {t} over 1 robot" for t in thresholds)
-    print(f"| map | planner | robots | coordination | trials | {header} | collisions | real-time factor |")
-    print("|---" * (7 + 2 * len(thresholds)) + "|")
+    print(f"| map | planner | robots | coordination | trials | {header} | collisions |")
+    print("|---" * (6 + 2 * len(thresholds)) + "|")
     for key in sorted(rows, key=lambda k: (k[0], k[1], k[2], k[3])):
         name, planner, robots, coordination = key
         row = rows[key]
@@ -88,7 +87,7 @@ def main():
         print(
             f"| {name} | {planner} | {robots} | {coordination} | {row['trials']} | "
             + " | ".join(cells)
-            + f" | {row['collisions']} | {row['speed']:.0f}x |"
+            + f" | {row['collisions']} |"
         )
 
 

@@ -320,7 +320,7 @@ std::optional<std::size_t> Agent::stoppedBy(double time_s) const
     return std::nullopt;
 }
 
-void Agent::makeWayFor(const Teammate &other, double time_s)
+void Agent::makeWayFor(const Teammate &other, const std::vector<Teammate> &bystanders, double time_s)
 {
     if (making_way_)
         return;
@@ -329,7 +329,7 @@ void Agent::makeWayFor(const Teammate &other, double time_s)
     TrafficRules rules = config_.traffic;
     rules.aside_margin_m += config_.navigation.goal_tolerance_m;
     const std::optional<std::vector<Position>> way =
-        wayAside(footprint, pose().position(), other, config_.robot.radius_m, rules);
+        wayAside(footprint, pose().position(), other, bystanders, config_.robot.radius_m, rules);
     const bool driving_to_a_goal = !needs_goal_ && !retracing_ && !waiting_aside_ && !record_.goals.empty();
     if (!way || navigator_.retrace(*way, pose(), time_s) != NavigationStatus::Driving)
         return;
@@ -339,6 +339,8 @@ void Agent::makeWayFor(const Teammate &other, double time_s)
     waiting_aside_ = false;
     making_way_for_ = other.robot;
     teammate_distance_m_ = (other.position_m - pose().position()).norm();
+    teammate_seen_m_ = other.position_m;
+    teammate_moved_s_ = time_s;
     making_way_ = true;
     retracing_ = false;
     needs_goal_ = false;
@@ -351,7 +353,13 @@ void Agent::watchTeammate(const Position &teammate_m, double time_s)
     const bool drew_away = distance_m > teammate_distance_m_ &&
                            distance_m >= 2.0 * config_.robot.radius_m + config_.traffic.aside_margin_m;
     teammate_distance_m_ = distance_m;
-    if (waiting_aside_ && (drew_away || time_s - waiting_since_s_ >= config_.traffic.max_wait_s))
+    if ((teammate_m - teammate_seen_m_).norm() > 0.01)
+    {
+        teammate_seen_m_ = teammate_m;
+        teammate_moved_s_ = time_s;
+    }
+    const bool still = time_s - std::max(teammate_moved_s_, waiting_since_s_) >= config_.traffic.still_s;
+    if (waiting_aside_ && (drew_away || still || time_s - waiting_since_s_ >= config_.traffic.max_wait_s))
         driveOn(time_s);
 }
 

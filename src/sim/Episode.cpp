@@ -327,10 +327,12 @@ struct Episode::Loop
                 continue;
             if (*blocker > robot || resting[*blocker])
             {
-                const std::vector<Teammate> others = teammatesOf(*blocker, false);
-                for (const Teammate &other : others)
-                    if (other.robot == robot)
-                        agents[*blocker].makeWayFor(other, time_s);
+                std::vector<Teammate> bystanders = teammatesOf(*blocker, false);
+                const auto other = std::find_if(bystanders.begin(), bystanders.end(),
+                                                [&](const Teammate &teammate) { return teammate.robot == robot; });
+                const Teammate stopped = *other;
+                bystanders.erase(other);
+                agents[*blocker].makeWayFor(stopped, bystanders, time_s);
             }
         }
     }

@@ -81,8 +81,9 @@ std::vector<Pose2> teammateStartPoses(const World &world, const Pose2 &first, st
             [&](const Index &cell)
             {
                 const Position centre = grid.centerOf(cell);
-                const bool apart = std::all_of(taken.begin(), taken.end(), [&](const Position &other)
-                                               { return (other - centre).norm() >= spacing_m; });
+                const bool apart =
+                    std::all_of(taken.begin(), taken.end(),
+                                [&](const Position &other) { return (other - centre).norm() >= spacing_m; });
                 if (apart && has_room(cell))
                 {
                     taken.push_back(centre);
@@ -94,8 +95,9 @@ std::vector<Pose2> teammateStartPoses(const World &world, const Pose2 &first, st
     if (starts.size() < count)
     {
         std::ostringstream message;
-        message << "no room for " << count << " more robots " << spacing_m << " m apart in the free region of the start ("
-                << first.x_m << ", " << first.y_m << "): " << starts.size() << " found";
+        message << "no room for " << count << " more robots " << spacing_m
+                << " m apart in the free region of the start (" << first.x_m << ", " << first.y_m
+                << "): " << starts.size() << " found";
         throw std::invalid_argument(message.str());
     }
     return starts;

@@ -83,8 +83,8 @@ void hideTeammates(LaserScan &scan, const Pose2 &sensor, const std::vector<Teamm
                          {
                              if (scan.isDropout(beam))
                                  return;
-                             if (const std::optional<double> meet_m = beamMeetsTeammate(
-                                     origin, direction, teammates, radius_m, scan.freeRange(beam)))
+                             if (const std::optional<double> meet_m =
+                                     beamMeetsTeammate(origin, direction, teammates, radius_m, scan.freeRange(beam)))
                              {
                                  scan.ranges_m[beam] = *meet_m;
                                  scan.clears_only[beam] = 1;
@@ -126,7 +126,8 @@ std::optional<std::size_t> teammateInTheWay(const Pose2 &pose, const Twist &comm
 }
 
 std::optional<std::vector<Position>> wayAside(const FootprintChecker &footprint, const Position &from_m,
-                                              const Teammate &other, double radius_m, const TrafficRules &rules)
+                                              const Teammate &other, const std::vector<Teammate> &bystanders,
+                                              double radius_m, const TrafficRules &rules)
 {
     const GridGeometry &grid = footprint.map().geometry();
     const Index start_cell = grid.indexOf(from_m);
@@ -152,7 +153,10 @@ std::optional<std::vector<Position>> wayAside(const FootprintChecker &footprint,
             if (!grid.contains(next) || parent.count(grid.linear(next)) != 0)
                 continue;
             const Position next_centre = grid.centerOf(next);
-            if ((next_centre - other.position_m).norm() < pass_m || !footprint.isFree(next_centre))
+            const auto in_the_way = [&](const Teammate &teammate)
+            { return (next_centre - teammate.position_m).norm() < pass_m; };
+            if (in_the_way(other) || std::any_of(bystanders.begin(), bystanders.end(), in_the_way) ||
+                !footprint.isFree(next_centre))
                 continue;
             parent.emplace(grid.linear(next), cell);
             queue.push_back(grid.linear(next));

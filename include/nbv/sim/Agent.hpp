@@ -99,7 +99,7 @@ public:
     /// Drives aside to let `other` pass (wayAside) and waits there until it has passed (watchTeammate()), then drives
     /// on to its goal; a robot waiting aside that still stops `other` looks for a place further aside. Nothing happens
     /// when there is no place aside or the robot is already driving aside.
-    void makeWayFor(const Teammate &other, double time_s);
+    void makeWayFor(const Teammate &other, const std::vector<Teammate> &bystanders, double time_s);
     /// Whether the robot is driving aside for a teammate, or waiting there.
     bool makingWay() const { return making_way_ || waiting_aside_; }
     /// The teammate the robot makes way for, while it does.
@@ -108,7 +108,8 @@ public:
         return makingWay() ? std::optional<std::size_t>(making_way_for_) : std::nullopt;
     }
     /// Told where the teammate it makes way for is (believed): a robot waiting aside drives on once that teammate
-    /// has passed (it draws away, beyond the place-aside distance), or after TrafficRules::max_wait_s.
+    /// has passed (it draws away, beyond the place-aside distance), has not moved for TrafficRules::still_s, or
+    /// after TrafficRules::max_wait_s.
     void watchTeammate(const Position &teammate_m, double time_s);
     /// The goal of its planner's the robot drives to (or will drive on to, when it makes way), if any.
     std::optional<Position> headedFor() const;
@@ -180,8 +181,10 @@ private:
     std::size_t making_way_for_{0};
     std::optional<Position> goal_left_;  // the planner's goal it drove to when it made way
     double waiting_since_s_{0.0};
-    double teammate_distance_m_{0.0};  // to making_way_for_, at the last watchTeammate()
-    double next_decision_s_{0.0};      // with decisions on the move: when the planner is asked again
+    double teammate_distance_m_{0.0};     // to making_way_for_, at the last watchTeammate()
+    Position teammate_seen_m_{0.0, 0.0};  // where making_way_for_ was when it last moved
+    double teammate_moved_s_{0.0};        // when that was
+    double next_decision_s_{0.0};         // with decisions on the move: when the planner is asked again
     // Where the planner gave up since its last goal: the way back never leads to a place connected to them.
     std::vector<Position> give_up_places_;
 };

@@ -35,8 +35,10 @@ struct TrafficRules
     /// A robot that makes way drives to where its centre is this far, beyond the two radii, from the whole way the
     /// other means to drive (m).
     double aside_margin_m{0.3};
-    /// A robot waiting aside drives on after this long (s) even when the other has not passed.
+    /// A robot waiting aside drives on after this long (s) even when the other has not passed ...
     double max_wait_s{30.0};
+    /// ... or when the other has not moved for this long (s): it is held up itself, and waiting frees nothing.
+    double still_s{5.0};
 };
 
 /// How far along the beam from `sensor_m` in (unit) `direction` it meets a teammate's body first, within `limit_m`;
@@ -59,10 +61,12 @@ std::optional<std::size_t> teammateInTheWay(const Pose2 &pose, const Twist &comm
                                             const std::vector<Teammate> &teammates, double radius_m,
                                             const TrafficRules &rules);
 
-/// The way, from `from_m` through the cells where `footprint` fits, to the nearest place (in steps) whose distance to
+/// The way, from `from_m` through the cells where `footprint` fits and no teammate stands (`other` nor any of
+/// `bystanders`, by the two radii and `rules.stop_margin_m`), to the nearest place (in steps) whose distance to
 /// `other`'s centre and to every point of its route is at least the two radii and `rules.aside_margin_m`; nothing
-/// when there is none within the map. The robot drives there to let `other` pass.
+/// when there is none near. The robot drives there to let `other` pass.
 std::optional<std::vector<Position>> wayAside(const FootprintChecker &footprint, const Position &from_m,
-                                              const Teammate &other, double radius_m, const TrafficRules &rules);
+                                              const Teammate &other, const std::vector<Teammate> &bystanders,
+                                              double radius_m, const TrafficRules &rules);
 
 }  // namespace nbv
