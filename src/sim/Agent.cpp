@@ -322,8 +322,10 @@ std::optional<std::size_t> Agent::stoppedBy(double time_s) const
 
 void Agent::makeWayFor(const Teammate &other, const std::vector<Teammate> &bystanders, double time_s)
 {
-    if (making_way_)
+    // The search for a place aside walks many cells: once a patience, not every period a teammate stays stopped.
+    if (making_way_ || time_s < next_way_search_s_)
         return;
+    next_way_search_s_ = time_s + config_.traffic.patience_s;
     const FootprintChecker footprint(map_, Footprint(config_.robot.radius_m, map_.resolution()).navigationRadius());
     // Navigation stops within its goal tolerance of the place aside: the place is that much further aside.
     TrafficRules rules = config_.traffic;

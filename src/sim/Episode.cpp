@@ -200,8 +200,7 @@ struct Episode::Loop
             {
                 const Agent &agent = agents[other];
                 teammates.push_back(Teammate{other, true_poses ? agent.truePose().position() : agent.pose().position(),
-                                             true_poses ? std::vector<Position>{} : agent.routeAhead(),
-                                             resting[other].has_value() && !agent.makingWay()});
+                                             true_poses ? std::vector<Position>{} : agent.routeAhead()});
             }
         return teammates;
     }
@@ -314,7 +313,7 @@ struct Episode::Loop
     }
 
     /// A robot that keeps a teammate with the right of way stopped drives aside, and drives on when it has passed:
-    /// the lower index has the right of way, and a resting robot gives way to everyone.
+    /// the lower index has the right of way, and a resting robot, or one making way, gives way to everyone.
     void makeWay()
     {
         for (Agent &agent : agents)
@@ -322,8 +321,10 @@ struct Episode::Loop
                 agent.watchTeammate(agents[*other].pose().position(), time_s);
         for (std::size_t robot = 0; robot < agents.size(); ++robot)
         {
+            // A robot that only moves to clear the way (resting, or driving aside) asks no one to make way for it:
+            // two robots making way for each other would swing back and forth for ever.
             const std::optional<std::size_t> blocker = agents[robot].stoppedBy(time_s);
-            if (!blocker)
+            if (!blocker || resting[robot] || agents[robot].makingWay())
                 continue;
             if (*blocker > robot || resting[*blocker])
             {

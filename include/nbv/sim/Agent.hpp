@@ -182,6 +182,7 @@ private:
     std::optional<Position> goal_left_;  // the planner's goal it drove to when it made way
     double waiting_since_s_{0.0};
     double teammate_distance_m_{0.0};     // to making_way_for_, at the last watchTeammate()
+    double next_way_search_s_{0.0};       // makeWayFor() looks for a place aside again from then
     Position teammate_seen_m_{0.0, 0.0};  // where making_way_for_ was when it last moved
     double teammate_moved_s_{0.0};        // when that was
     double next_decision_s_{0.0};         // with decisions on the move: when the planner is asked again

@@ -18,7 +18,6 @@ struct Teammate
     std::size_t robot{0};         ///< its index in the team (0: the first, which has the right of way over all)
     Position position_m{0, 0};    ///< its centre
     std::vector<Position> route;  ///< the way it still means to drive (its navigation path), nearest point first
-    bool resting{false};          ///< it has nothing left to do, so it gives way to everyone
 };
 
 /// How robots of a team keep out of each other's way.
