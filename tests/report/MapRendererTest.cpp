@@ -120,6 +120,22 @@ TEST(MapRenderer, DrawsTheLegendAndTheTitle)
     EXPECT_EQ(darkPixels(image, kLegendLeft, kMapTop + 190, kLegendLeft + 200, kMapTop + 300), 0);
 }
 
+TEST(MapRenderer, DrawsEachRobotOfATeamInItsOwnColour)
+{
+    nbv::EpisodeResult result = drive();
+    result.robots.resize(2);
+    result.robots[0].record.trajectory = result.trajectory;
+    for (int i = 0; i <= 30; ++i)  // the second robot up x = 3 m
+        result.robots[1].record.trajectory.push_back(nbv::Pose2{3.0, 1.0 + 0.1 * i, 0.0});
+    const nbv::Image image = nbv::renderEpisodeMap(testMap(), result, "team");
+    const nbv::Rgb kSecondOrange{230, 159, 0};
+    EXPECT_TRUE(colourAt(image, kMapLeft + 4 * kPixelsPerCell, cellCentre(4, 10).second, kPathBlue));
+    EXPECT_TRUE(colourAt(image, kMapLeft + 12 * kPixelsPerCell, cellCentre(12, 10).second, kSecondOrange));
+    // The legend names each robot's path: the first robot's line, then the second's.
+    EXPECT_TRUE(colourAt(image, kLegendLeft + 10, kMapTop + 78 + 7, kPathBlue));
+    EXPECT_TRUE(colourAt(image, kLegendLeft + 10, kMapTop + 104 + 7, kSecondOrange));
+}
+
 TEST(MapRenderer, DrawsAReferenceRouteOverTheGroundTruth)
 {
     // The test map's cells as a world (unknown is free there), a route up x = 1 m with a viewpoint half way.
