@@ -92,10 +92,11 @@ int run(const nbv_apps::ExploreOptions &options)
         {
             const nbv::RobotResult &own = result.robots[robot];
             const nbv::Pose2 &start = own.record.trajectory.front();
-            std::printf("  robot %zu from (%.2f, %.2f): saw %.1f %%, path %.1f m, %d decisions, %d failed goals, %d "
-                        "yields, %s\n",
-                        robot, start.x_m, start.y_m, 100.0 * own.coverage, own.record.path_length_m,
-                        own.record.decisions, own.record.failed_goals, own.record.yields, own.state.c_str());
+            std::printf(
+                "  robot %zu from (%.2f, %.2f): saw %.1f %%, path %.1f m, %d decisions, %d failed goals, %d "
+                "yields, %s\n",
+                robot, start.x_m, start.y_m, 100.0 * own.coverage, own.record.path_length_m, own.record.decisions,
+                own.record.failed_goals, own.record.yields, own.state.c_str());
         }
     }
     std::printf("  outputs in %s/\n", options.out_dir.c_str());

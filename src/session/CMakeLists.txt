@@ -3,8 +3,8 @@
 # settings, and the trial sweep of nbv_benchmark with its logs. It sits above the core and ompl_plugins.
 file(RELATIVE_PATH NBV_MAPS_FROM_LIBDIR ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_DATADIR}/nbv_explore/maps)
 
-add_library(nbv_session SHARED BundledMaps.cpp EpisodeSetup.cpp ExplorationSession.cpp OmplGoalPlanner.cpp SweepLog.cpp TeamPlanners.cpp
-                               TrialJournal.cpp TrialReferences.cpp TrialSweep.cpp)
+add_library(nbv_session SHARED BundledMaps.cpp EpisodeSetup.cpp ExplorationSession.cpp OmplGoalPlanner.cpp SweepLog.cpp
+                               TeamPlanners.cpp TrialJournal.cpp TrialReferences.cpp TrialSweep.cpp)
 target_include_directories(nbv_session PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(nbv_session PUBLIC nbv_ompl_plugins nbv_io nbv_sim nbv_report

@@ -151,6 +151,7 @@ std::vector<Pose2> teammateStartsFor(const WorldFile &world, const EpisodeConfig
     if (starts.size() == teammates)
         return starts;
     std::vector<Position> taken;
+    taken.reserve(starts.size());
     for (const Pose2 &start : starts)
         taken.push_back(start.position());
     try

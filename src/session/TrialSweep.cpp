@@ -12,8 +12,8 @@
 
 #include "nbv/report/OmplBenchmarkLog.hpp"
 #include "nbv/session/OmplGoalPlanner.hpp"
-#include "nbv/session/TeamPlanners.hpp"
 #include "nbv/session/SweepLog.hpp"
+#include "nbv/session/TeamPlanners.hpp"
 #include "nbv/session/TrialJournal.hpp"
 
 namespace nbv

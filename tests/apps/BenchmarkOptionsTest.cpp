@@ -121,7 +121,11 @@ namespace
 {
 nbv::EpisodeOverrides commandLineSettings()
 {
-    return nbv::EpisodeOverrides{nbv::Pose2{1.0, 2.0, 0.5}, 20.0, nbv::CoverageThresholds::squareMetres({10.0})};
+    nbv::EpisodeOverrides settings;
+    settings.start = nbv::Pose2{1.0, 2.0, 0.5};
+    settings.time_limit_s = 20.0;
+    settings.thresholds = nbv::CoverageThresholds::squareMetres({10.0});
+    return settings;
 }
 
 nbv::MapDefaults sidecarWithEverything()

@@ -12,7 +12,7 @@ namespace nbv
 /// What a map's sidecar says about exploring it. Every field is optional; the tools fall back to their defaults.
 struct MapDefaults
 {
-    std::optional<Pose2> start_pose;               ///< where episodes start
+    std::optional<Pose2> start_pose;  ///< where episodes start
     /// Where the other robots of a team start (robot 1, 2, ...; the first starts at start_pose): a team of N takes
     /// the first N - 1, and draws the rest near the first. Empty: not given.
     std::vector<Pose2> start_poses;
