@@ -86,15 +86,15 @@ int run(const nbv_apps::ExploreOptions &options)
     }
     if (result.robots.size() > 1)
     {
-        std::printf("  team of %zu: overlap rate %.3f, coverage spread %.3f\n", result.robots.size(),
-                    result.overlap_rate, result.coverage_spread);
+        std::printf("  team of %zu (%s): overlap rate %.3f, coverage spread %.3f\n", result.robots.size(),
+                    nbv::toString(config.coordination), result.overlap_rate, result.coverage_spread);
         for (std::size_t robot = 0; robot < result.robots.size(); ++robot)
         {
             const nbv::RobotResult &own = result.robots[robot];
             const nbv::Pose2 &start = own.record.trajectory.front();
             std::printf(
-                "  robot %zu from (%.2f, %.2f): saw %.1f %%, path %.1f m, %d decisions, %d failed goals, %d "
-                "yields, %s\n",
+                "  robot %zu from (%.2f, %.2f): saw %.1f %%, path %.1f m, %d decisions, %d failed goals, gave way "
+                "%d times, %s\n",
                 robot, start.x_m, start.y_m, 100.0 * own.coverage, own.record.path_length_m, own.record.decisions,
                 own.record.failed_goals, own.record.yields, own.state.c_str());
         }

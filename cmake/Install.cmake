@@ -15,14 +15,17 @@ install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 install(DIRECTORY maps/ DESTINATION ${NBV_INSTALL_MAPS_DIR})
 install(PROGRAMS scripts/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/nbv_explore/scripts)
 install(FILES scripts/trial_stats.py DESTINATION ${CMAKE_INSTALL_DATADIR}/nbv_explore/scripts)
+# The team tables and the soak check, for a user's own team sweeps (docs/teams.md).
+install(PROGRAMS benchmarks/python/team_table.py benchmarks/python/soak_check.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/nbv_explore/scripts)
 install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md")
 # The benchmarks' manual (the log format, shards, resuming), which the README and the guides point to.
 install(FILES benchmarks/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/benchmarks)
-# The results' READMEs and tables (0.5 MB of Markdown; not their logs and databases), which the manual and the figures
-# of the docs name.
+# The results' READMEs and tables (0.5 MB of Markdown; not their logs and databases), their text records and the
+# scripts that made them, which the manual and the figures of the docs name.
 install(DIRECTORY benchmarks/results/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/benchmarks/results FILES_MATCHING
-        PATTERN "*.md")
+        PATTERN "*.md" PATTERN "*.txt" PATTERN "*.sh")
 
 install(EXPORT nbv_exploreTargets NAMESPACE nbv_explore:: DESTINATION ${NBV_INSTALL_CMAKE_DIR})
 configure_package_config_file(cmake/nbv_exploreConfig.cmake.in ${CMAKE_BINARY_DIR}/nbv_exploreConfig.cmake

@@ -140,15 +140,19 @@ std::vector<Pose2> teammateStartsFor(const WorldFile &world, const EpisodeConfig
                                      const EpisodeOverrides &overrides, unsigned seed)
 {
     const std::size_t teammates = overrides.robots > 0 ? overrides.robots - 1 : 0;
-    const std::vector<Pose2> &given = overrides.start ? overrides.teammate_starts : world.defaults.start_poses;
+    // The map's start_poses go with its start_pose: for a start given or drawn, the teammates are given or drawn.
+    static const std::vector<Pose2> kNone;
+    const std::vector<Pose2> &given =
+        overrides.start ? overrides.teammate_starts : (world.defaults.start_pose ? world.defaults.start_poses : kNone);
     if (overrides.start && given.size() > teammates)
         throw std::invalid_argument("--start is given " + std::to_string(given.size() + 1) + " times for a team of " +
-                                    std::to_string(teammates + 1) + " robots (--robots)");
+                                    std::to_string(teammates + 1) + " (--robots)");
     std::vector<Pose2> starts;
     for (std::size_t robot = 1; robot <= std::min(teammates, given.size()); ++robot)
         starts.push_back(config.exact ? given[robot - 1]
                                       : jitteredStart(world.world, given[robot - 1], config, teamSeed(seed, robot)));
-    if (starts.size() == teammates)
+    // A first start without room is for requireStartOnMap() to refuse as given, not for a search around it.
+    if (starts.size() == teammates || world.world.diskCollides(config.start.position(), config.robot.radius_m))
         return starts;
     std::vector<Position> taken;
     taken.reserve(starts.size());

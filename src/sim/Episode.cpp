@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <random>
@@ -533,7 +534,9 @@ void requireTeam(const std::vector<GoalPlanner *> &planners, const EpisodeConfig
 
 std::string describe(const Pose2 &pose)
 {
-    return "(" + std::to_string(pose.x_m) + ", " + std::to_string(pose.y_m) + ")";
+    char text[64];
+    std::snprintf(text, sizeof text, "(%.2f, %.2f)", pose.x_m, pose.y_m);
+    return text;
 }
 
 /// Every start leaves its robot clear of the walls, and of the robots before it by the traffic rules' margin.
@@ -550,11 +553,18 @@ void requireStarts(const World &world, const EpisodeConfig &config)
             throw std::invalid_argument(name + "is not a finite pose");
         if (world.diskCollides(starts[robot].position(), radius_m))
             throw std::invalid_argument(name + describe(starts[robot]) + " puts the robot inside or against a wall");
+        const double needed_m = 2.0 * radius_m + config.traffic.stop_margin_m;
         for (std::size_t other = 0; other < robot; ++other)
-            if ((starts[robot].position() - starts[other].position()).norm() <
-                2.0 * radius_m + config.traffic.stop_margin_m)
+        {
+            const double apart_m = (starts[robot].position() - starts[other].position()).norm();
+            if (apart_m < needed_m)
+            {
+                char distances[96];
+                std::snprintf(distances, sizeof distances, " (centres %.2f m apart, %.2f m needed)", apart_m, needed_m);
                 throw std::invalid_argument(name + describe(starts[robot]) + " leaves robot " + std::to_string(robot) +
-                                            " touching robot " + std::to_string(other));
+                                            " touching robot " + std::to_string(other) + distances);
+            }
+        }
     }
 }
 

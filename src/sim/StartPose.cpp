@@ -95,7 +95,7 @@ std::vector<Pose2> teammateStartPoses(const World &world, const Pose2 &first, st
     if (starts.size() < count)
     {
         std::ostringstream message;
-        message << "no room for " << count << " more robots " << spacing_m
+        message << "no room for " << count << " more robot" << (count == 1 ? " " : "s ") << spacing_m
                 << " m apart in the free region of the start (" << first.x_m << ", " << first.y_m
                 << "): " << starts.size() << " found";
         throw std::invalid_argument(message.str());

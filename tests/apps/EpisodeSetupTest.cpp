@@ -102,3 +102,43 @@ TEST(EpisodeConfigFor, JittersAGivenStartUnlessExact)
     EXPECT_EQ(exact.start.x_m, 0.5);
     EXPECT_EQ(exact.start.yaw_rad, 0.0);
 }
+
+TEST(TeamStarts, TheMapsStartPosesGoWithItsStartPose)
+{
+    nbv::WorldFile world = roomWithPillar();
+    world.defaults.start_poses = {nbv::Pose2{0.5, 1.5, 1.0}};
+    nbv::EpisodeOverrides overrides;
+    overrides.exact = true;
+    overrides.robots = 2;
+    // The first start drawn from the seed: the map's start_poses do not go with it, the teammate is set down near it.
+    const nbv::EpisodeConfig drawn = nbv::episodeConfigFor(world, 3, overrides);
+    ASSERT_EQ(drawn.teammate_starts.size(), 1u);
+    EXPECT_NEAR((drawn.teammate_starts[0].position() - drawn.start.position()).norm(), 1.0, 0.1);
+    // With the map's start_pose, robot 1 starts at the map's start_poses[0].
+    world.defaults.start_pose = nbv::Pose2{0.5, 0.5, 0.0};
+    const nbv::EpisodeConfig mapped = nbv::episodeConfigFor(world, 3, overrides);
+    EXPECT_EQ(mapped.teammate_starts[0].y_m, 1.5);
+    EXPECT_EQ(mapped.teammate_starts[0].yaw_rad, 1.0);
+}
+
+TEST(TeamStarts, AFirstStartInAWallIsRefusedAsSuch)
+{
+    nbv::EpisodeOverrides overrides;
+    overrides.robots = 2;
+    overrides.start = nbv::Pose2{1.6, 1.0, 0.0};  // in the pillar
+    const nbv::WorldFile world = roomWithPillar();
+    const nbv::EpisodeConfig config = nbv::episodeConfigFor(world, 1, overrides);
+    try
+    {
+        nbv::requireStartOnMap(world, config, "--start");
+        FAIL() << "a start in the pillar was taken";
+    }
+    catch (const std::runtime_error &error)
+    {
+        EXPECT_NE(std::string(error.what()).find("puts the robot inside or against a wall"), std::string::npos)
+            << error.what();
+    }
+    overrides.start = nbv::Pose2{0.5, 0.5, 0.0};
+    overrides.teammate_starts = {nbv::Pose2{0.5, 1.0, 0.0}, nbv::Pose2{0.5, 1.5, 0.0}};
+    EXPECT_THROW(nbv::episodeConfigFor(world, 1, overrides), std::invalid_argument);  // 3 starts for a team of 2
+}
