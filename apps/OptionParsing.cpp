@@ -203,6 +203,34 @@ CLI::Option *addRepeatableOption(CLI::App &app, const std::string &name, const s
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
+namespace
+{
+/// Adds the option `name`, shown as `name MODE`, whose text `named(text)` turns into `target`'s value; a name it does
+/// not know is refused with the option's name in front of its message.
+template <typename Target, typename Named>
+CLI::Option *addNamedOption(CLI::App &app, const std::string &name, Target &target, Named named,
+                            const std::string &description)
+{
+    return app
+        .add_option_function<std::string>(
+            name,
+            [&target, named, name](const std::string &text)
+            {
+                try
+                {
+                    target = named(text);
+                }
+                catch (const std::invalid_argument &error)
+                {
+                    throw std::invalid_argument(name + ": " + error.what());
+                }
+            },
+            description)
+        ->type_name("MODE");
+}
+
+}  // namespace
+
 void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const EpisodeOptionHelp &help)
 {
     addRepeatableOption(
@@ -221,22 +249,9 @@ void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const Epis
     addOption(app, "--robots", "N", episode.robots, countAtLeast(1),
               "robots in the team, sharing one map; robots 1, 2, ... start at the map's start_poses when the first "
               "starts at the map's start");
-    app.add_option_function<std::string>(
-           "--coordination",
-           [&episode](const std::string &text)
-           {
-               try
-               {
-                   episode.coordination = nbv::teamCoordinationNamed(text);
-               }
-               catch (const std::invalid_argument &error)
-               {
-                   throw std::invalid_argument(std::string("--coordination: ") + error.what());
-               }
-           },
-           "how a team shares the work: reduce_utility (each planner values views near a teammate's goal less, "
-           "Burgard et al. 2005) or none (each robot on its own, explore_lite's way)")
-        ->type_name("MODE")
+    addNamedOption(app, "--coordination", episode.coordination, nbv::teamCoordinationNamed,
+                   "how a team shares the work: reduce_utility (each planner values views near a teammate's goal less, "
+                   "Burgard et al. 2005) or none (each robot on its own, explore_lite's way)")
         ->default_str("reduce_utility");
     addOption(app, "--time-limit", "S", episode.time_limit_s, parsePositive, "simulated seconds" + help.time_limit);
     addOption(app, "--thresholds", "A,B,...|A%,B%,...", episode.thresholds, parseThresholds,
@@ -247,23 +262,11 @@ void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const Epis
     addOption(app, "--replan-period", "S", episode.replan_period_s, parseNonNegative,
               "decisions on the move: while the robot drives, the planner is asked again every S simulated seconds "
               "and at once when the goal's frontier has been seen; 0 asks only at the goal, the paper's loop");
-    app.add_option_function<std::string>(
-           "--localization",
-           [&episode](const std::string &text)
-           {
-               try
-               {
-                   episode.localization = nbv::localizationModeNamed(text);
-               }
-               catch (const std::invalid_argument &error)
-               {
-                   throw std::invalid_argument(std::string("--localization: ") + error.what());
-               }
-           },
-           "where the robot believes it is, and so builds its map and navigates from: exact (its true pose), "
-           "odometry (wheel odometry whose error grows with the distance driven) or scan-matching (the odometry "
-           "corrected by matching each scan to the map); collisions are with the true pose")
-        ->type_name("MODE")
+    addNamedOption(
+        app, "--localization", episode.localization, nbv::localizationModeNamed,
+        "where the robot believes it is, and so builds its map and navigates from: exact (its true pose), "
+        "odometry (wheel odometry whose error grows with the distance driven) or scan-matching (the odometry "
+        "corrected by matching each scan to the map); collisions are with the true pose")
         ->default_str("exact");
 }
 

@@ -506,6 +506,18 @@ def outcomes(cursor, all_experiments, references, coverage=0.9):
     return "\n".join(lines) + "\n"
 
 
+def column_means(cursor, experiment, planner, columns):
+    """fmt() of the mean of each of `columns` ((column, title, unit)) over the planner's runs in the experiment."""
+    rows = cursor.execute(
+        "SELECT " + ", ".join(column for column, _, _ in columns) + " FROM runs JOIN plannerConfigs ON "
+        "runs.plannerid = plannerConfigs.id WHERE experimentid = ? AND plannerConfigs.name = ?",
+        (experiment["id"], planner),
+    ).fetchall()
+    return [
+        fmt(mean_std([row[i] for row in rows if row[i] is not None]), unit) for i, (_, _, unit) in enumerate(columns)
+    ]
+
+
 LOCALIZATION_COLUMNS = [
     ("pose_error_rmse", "pose error RMSE", "m"),
     ("pose_error_max", "largest pose error", "m"),
@@ -538,16 +550,7 @@ def localization(cursor, all_experiments):
     for experiment in all_experiments:
         mode = cursor.execute(f"SELECT {mode_column} FROM experiments WHERE id = ?", (experiment["id"],)).fetchone()[0]
         for planner in planners(cursor, experiment["id"]):
-            rows = cursor.execute(
-                "SELECT " + ", ".join(column for column, _, _ in LOCALIZATION_COLUMNS) + " FROM runs JOIN "
-                "plannerConfigs ON runs.plannerid = plannerConfigs.id WHERE experimentid = ? AND "
-                "plannerConfigs.name = ?",
-                (experiment["id"], planner),
-            ).fetchall()
-            cells = [
-                fmt(mean_std([row[i] for row in rows if row[i] is not None]), unit)
-                for i, (_, _, unit) in enumerate(LOCALIZATION_COLUMNS)
-            ]
+            cells = column_means(cursor, experiment, planner, LOCALIZATION_COLUMNS)
             lines.append(f"| {experiment['name']} | {mode} | {planner} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
@@ -577,16 +580,7 @@ def team(cursor, all_experiments):
     ]
     for experiment in teams:
         for planner in planners(cursor, experiment["id"]):
-            rows = cursor.execute(
-                "SELECT " + ", ".join(column for column, _, _ in TEAM_COLUMNS) + " FROM runs JOIN "
-                "plannerConfigs ON runs.plannerid = plannerConfigs.id WHERE experimentid = ? AND "
-                "plannerConfigs.name = ?",
-                (experiment["id"], planner),
-            ).fetchall()
-            cells = [
-                fmt(mean_std([row[i] for row in rows if row[i] is not None]), unit)
-                for i, (_, _, unit) in enumerate(TEAM_COLUMNS)
-            ]
+            cells = column_means(cursor, experiment, planner, TEAM_COLUMNS)
             lines.append(
                 f"| {experiment['name']} | {experiment['robots']} | {experiment['coordination']} | {planner} | "
                 + " | ".join(cells)

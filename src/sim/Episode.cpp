@@ -299,12 +299,14 @@ struct Episode::Loop
         if (!resting[robot])
         {
             agent.observe();
-            if (agent.wantsDecision(time_s) && isTeam() && config.coordination == TeamCoordination::ReduceUtility)
-                agent.hearTeammateGoals(teammateGoals(robot), coordinationRadius());
             if (agent.wantsDecision(time_s))
+            {
+                if (isTeam() && config.coordination == TeamCoordination::ReduceUtility)
+                    agent.hearTeammateGoals(teammateGoals(robot), coordinationRadius());
                 if (std::optional<EpisodeEnd> why = agent.decide(time_s))
                     if (std::optional<EpisodeEnd> end = rest(robot, std::move(*why)))
                         return end;
+            }
         }
         Twist twist = resting[robot] && !agent.makingWay() ? Twist{} : agent.command(time_s);
         if (!isTeam())
