@@ -247,12 +247,17 @@ void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const Epis
             "; with --robots, once per robot (the first robot's first), those not "
             "given drawn 1 m apart near the first");
     addOption(app, "--robots", "N", episode.robots, countAtLeast(1),
-              "robots in the team, sharing one map; robots 1, 2, ... start at the map's start_poses when the first "
+              "robots in the team (sharing one map unless --comm-range); robots 1, 2, ... start at the map's "
+              "start_poses when the first "
               "starts at the map's start");
     addNamedOption(app, "--coordination", episode.coordination, nbv::teamCoordinationNamed,
                    "how a team shares the work: reduce_utility (each planner values views near a teammate's goal less, "
                    "Burgard et al. 2005) or none (each robot on its own, explore_lite's way)")
         ->default_str("reduce_utility");
+    addOption(app, "--comm-range", "M", episode.comm_range_m, parseNonNegative,
+              "how far the robots of a team talk: each builds its own map and plans on it, and two within M metres "
+              "of each other (through walls) merge their maps and hear each other's goals; 0 (the default) shares "
+              "one map");
     addOption(app, "--time-limit", "S", episode.time_limit_s, parsePositive, "simulated seconds" + help.time_limit);
     addOption(app, "--thresholds", "A,B,...|A%,B%,...", episode.thresholds, parseThresholds,
               "coverage thresholds in m^2, or in % of the observable area" + help.thresholds);

@@ -165,7 +165,10 @@ std::string describeSettings(const nbv::MapEpisodeSettings &settings)
     description += fromSource(settings.thresholds.source);
     if (settings.robots > 1)
         description +=
-            ", a team of " + std::to_string(settings.robots) + " (" + nbv::toString(settings.coordination) + ")";
+            ", a team of " + std::to_string(settings.robots) + " (" + nbv::toString(settings.coordination) +
+            (settings.comm_range_m > 0.0 ? ", maps merged within " + nbv::logNumber(settings.comm_range_m) + " m"
+                                         : ", one shared map") +
+            ")";
     return description;
 }
 

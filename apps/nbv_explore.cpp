@@ -86,17 +86,20 @@ int run(const nbv_apps::ExploreOptions &options)
     }
     if (result.robots.size() > 1)
     {
-        std::printf("  team of %zu (%s): overlap rate %.3f, coverage spread %.3f\n", result.robots.size(),
-                    nbv::toString(config.coordination), result.overlap_rate, result.coverage_spread);
+        char sharing[64] = "one shared map";
+        if (config.comm_range_m > 0.0)
+            std::snprintf(sharing, sizeof sharing, "own maps merged within %g m", config.comm_range_m);
+        std::printf("  team of %zu (%s, %s): overlap rate %.3f, coverage spread %.3f\n", result.robots.size(),
+                    nbv::toString(config.coordination), sharing, result.overlap_rate, result.coverage_spread);
         for (std::size_t robot = 0; robot < result.robots.size(); ++robot)
         {
             const nbv::RobotResult &own = result.robots[robot];
             const nbv::Pose2 &start = own.record.trajectory.front();
             std::printf(
-                "  robot %zu from (%.2f, %.2f): saw %.1f %%, path %.1f m, %d decisions, %d failed goals, gave way "
-                "%d times, %s\n",
-                robot, start.x_m, start.y_m, 100.0 * own.coverage, own.record.path_length_m, own.record.decisions,
-                own.record.failed_goals, own.record.yields, own.state.c_str());
+                "  robot %zu from (%.2f, %.2f): saw %.1f %%, knew %.1f %%, path %.1f m, %d decisions, %d failed "
+                "goals, gave way %d times, %s\n",
+                robot, start.x_m, start.y_m, 100.0 * own.coverage, 100.0 * own.map_coverage, own.record.path_length_m,
+                own.record.decisions, own.record.failed_goals, own.record.yields, own.state.c_str());
         }
     }
     std::printf("  outputs in %s/\n", options.out_dir.c_str());

@@ -54,6 +54,7 @@ nbv_add_layer(
     sim/Robot.cpp
     sim/SeenCells.cpp
     sim/StartPose.cpp
+    sim/TeamMaps.cpp
     sim/TeamTraffic.cpp
     sim/World.cpp
     PUBLIC_DEPS

@@ -2,6 +2,7 @@
 // back as rows of a table.
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -55,7 +56,8 @@ nbv::SweepOptions optionsFrom(const py::handle &maps, const std::optional<std::v
                               long long trials, long long seed, long long jobs, const std::optional<double> &time_limit,
                               bool exact, bool reference, const py::handle &params,
                               const std::optional<std::pair<unsigned int, unsigned int>> &shard,
-                              const std::string &localization, long long robots, const std::string &coordination)
+                              const std::string &localization, long long robots, const std::string &coordination,
+                              double comm_range)
 {
     // One map on its own is a sweep over it (a str is not taken for the list of its letters).
     const bool one_map =
@@ -118,6 +120,12 @@ nbv::SweepOptions optionsFrom(const py::handle &maps, const std::optional<std::v
     {
         throw std::invalid_argument(std::string("run_benchmark: coordination: ") + error.what());
     }
+    if (!(comm_range >= 0.0) || !std::isfinite(comm_range))
+        throw std::invalid_argument(
+            "run_benchmark: comm_range must be 0 (one shared map) or a positive number of "
+            "metres, got " +
+            std::to_string(comm_range));
+    options.episode.comm_range_m = comm_range;
     options.reference = reference;
     options.parameters = parameters;
     if (shard)
@@ -153,10 +161,11 @@ py::dict runBenchmark(const py::object &maps, const std::optional<std::vector<st
                       long long seed, long long jobs, const std::optional<double> &time_limit, bool exact,
                       bool reference, const py::object &params, const std::optional<std::string> &out,
                       const std::optional<std::pair<unsigned int, unsigned int>> &shard, bool resume, bool overwrite,
-                      const std::string &localization, long long robots, const std::string &coordination)
+                      const std::string &localization, long long robots, const std::string &coordination,
+                      double comm_range)
 {
     nbv::SweepOptions options = optionsFrom(maps, planners, trials, seed, jobs, time_limit, exact, reference, params,
-                                            shard, localization, robots, coordination);
+                                            shard, localization, robots, coordination, comm_range);
     if (resume && overwrite)
         throw std::invalid_argument("run_benchmark: resume and overwrite: give one");
     if ((resume || overwrite) && !out)
@@ -220,11 +229,13 @@ void bindBenchmark(py::module_ &module)
         py::arg("reference") = true, py::arg("params") = py::none(), py::arg("out") = py::none(),
         py::arg("shard") = py::none(), py::arg("resume") = false, py::arg("overwrite") = false,
         py::arg("localization") = "exact", py::arg("robots") = 1, py::arg("coordination") = "reduce_utility",
+        py::arg("comm_range") = 0.0,
         "Runs the sweep nbv_benchmark runs: every planner (default: all four) on every map (map files, or "
         "Worlds read from files), trials seeded "
         "seed, seed + 1, ..., on `jobs` threads (0: one per core), with the full-knowledge reference route "
         "of each start unless reference=False; robots > 1 runs teams (coordination 'reduce_utility' or 'none', "
-        "docs/teams.md), and the runs gain the team columns; params maps a planner's name to its OMPL parameters. With "
+        "comm_range in m for maps of their own merged within it, docs/teams.md), and the runs gain the team columns; "
+        "params maps a planner's name to its OMPL parameters. With "
         "out, writes the OMPL benchmark logs there (one per map, as nbv_benchmark --out does; "
         "ompl_benchmark_statistics makes the database of them). Returns a dict: runs (one dict per trial: "
         "map, planner and the log's run columns, such as 'time to 120' on the maze, whose thresholds are in m^2, 'time "

@@ -61,7 +61,7 @@ nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, lon
                           const std::optional<double> &time_limit, const py::object &params, const py::object &start,
                           bool exact, double replan_period, bool charge_planning_time, double planner_time_limit,
                           const std::optional<double> &cell_size, const std::string &localization, unsigned int robots,
-                          const std::string &coordination)
+                          const std::string &coordination, double comm_range)
 {
     nbv::EpisodeSpec spec;
     spec.map_path = mapPathOf(map);
@@ -89,6 +89,7 @@ nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, lon
     {
         throw std::invalid_argument(std::string("run_episode: coordination: ") + error.what());
     }
+    spec.episode.comm_range_m = comm_range;
     spec.charge_planning_time = charge_planning_time;
     spec.planner_time_limit_s = planner_time_limit;
     spec.start_name = "start";
@@ -100,11 +101,11 @@ py::dict runEpisode(const py::object &map, const std::string &planner, long long
                     const py::object &start, bool exact, double replan_period, bool charge_planning_time,
                     double planner_time_limit, const std::optional<double> &cell_size,
                     const std::optional<std::string> &out, const std::string &localization,
-                    const std::string &coordination)
+                    const std::string &coordination, double comm_range)
 {
     const nbv::EpisodeSpec spec =
         specFrom(map, planner, seed, time_limit, params, start, exact, replan_period, charge_planning_time,
-                 planner_time_limit, cell_size, localization, robots, coordination);
+                 planner_time_limit, cell_size, localization, robots, coordination, comm_range);
     const WorldHandle world = py::isinstance<nbv::WorldFile>(map) ? map.cast<WorldHandle>() : nullptr;
     std::unique_ptr<nbv::ExplorationSession> session;
     nbv::EpisodeResult result;
@@ -141,7 +142,7 @@ void bindEpisodes(py::module_ &module)
                py::arg("charge_planning_time") = false,
                py::arg("planner_time_limit") = nbv::OmplPlannerConfig::kDefaultTimeLimit_s,
                py::arg("cell_size") = py::none(), py::arg("out") = py::none(), py::arg("localization") = "exact",
-               py::arg("coordination") = "reduce_utility",
+               py::arg("coordination") = "reduce_utility", py::arg("comm_range") = 0.0,
                "Runs the episode nbv_explore runs: `map` is a map file (any format) or a World, with its sidecar's "
                "start, time limit and thresholds unless start (x, y, yaw) or time_limit (simulated s) are given. "
                "planner is a name from planners(), params its OMPL parameters by name; exact gives exact sensing "
@@ -150,7 +151,8 @@ void bindEpisodes(py::module_ &module)
                "is the budget of one decision (s); cell_size (m) is for MovingAI and HouseExpo files; localization "
                "is 'exact', 'odometry' or 'scan-matching' (where the robot believes it is, builds its map and "
                "navigates from; the summary's pose_error and map_accuracy say what it cost); robots > 1 runs a team "
-               "on one shared map (docs/teams.md), coordinated by coordination ('reduce_utility' or 'none'), with "
+               "(docs/teams.md) on one shared map, or with comm_range (m) > 0 on maps of their own merged within "
+               "that range, coordinated by coordination ('reduce_utility' or 'none'), with "
                "the robots after the first set down near it. Returns the fields of summary.json as a dict (map, "
                "planner, seed, "
                "time_limit_s, outcome, message, complete, simulated_time_s, explored_area_m2, observable_area_m2, "

@@ -90,6 +90,7 @@ def test_run_episode_final_map_is_an_occupancy_grid(rooms_world):
         (dict(start=(0.0, 0.0, 0.0)), RuntimeError, "start"),
         (dict(robots=0), ValueError, "robots"),
         (dict(robots=2, coordination="auction"), ValueError, "coordination"),
+        (dict(robots=2, comm_range=-1.0), ValueError, "comm_range"),
         (dict(seed=-1), ValueError, "seed"),
         (dict(cell_size=0.1), ValueError, "cell_size"),
         (dict(time_limit=-1.0), (ValueError, RuntimeError), "time"),
@@ -110,6 +111,16 @@ def test_run_episode_runs_a_team_on_one_map(rooms_world):
     assert first.shape == second.shape and first.shape[1] == 3
     assert np.all(np.hypot(first[:, 0] - second[:, 0], first[:, 1] - second[:, 1]) >= 0.4)  # never touching
     assert sum(robot["coverage"] for robot in team["per_robot"]) >= summary["coverage"] - 1e-9
+
+
+def test_run_episode_runs_a_team_on_maps_of_their_own(rooms_world):
+    summary = nbv_explore.run_episode(
+        rooms_world, planner="nearest_frontier", time_limit=20, robots=2, exact=True, comm_range=0.5
+    )
+    team = summary["team"]
+    assert team["map_sharing"] == "comm_range" and team["comm_range_m"] == 0.5
+    for robot in team["per_robot"]:  # 1 m apart, out of range: each knows what it saw, not more than the team
+        assert robot["coverage"] - 1e-9 <= robot["map_coverage"] <= summary["coverage"] + 1e-9
 
 
 def test_run_episode_releases_the_gil(rooms_world):
@@ -164,6 +175,7 @@ def test_run_benchmark_runs_teams(maze_world):
         (dict(time_limit=-1.0), ValueError, "time_limit"),
         (dict(robots=0), ValueError, "robots"),
         (dict(robots=2, coordination="auction"), ValueError, "coordination"),
+        (dict(robots=2, comm_range=float("nan")), ValueError, "comm_range"),
         (dict(maps=[nbv_explore.world_from_array(np.zeros((20, 20), dtype=bool), 0.1)]), ValueError, "file"),
     ],
 )

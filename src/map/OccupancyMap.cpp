@@ -193,6 +193,41 @@ void OccupancyMap::setCellState(const Index &cell, CellState state)
     writer_->flush();
 }
 
+const std::vector<Index> &OccupancyMap::mergeCells(const OccupancyMap &other, const std::vector<std::uint32_t> &cells)
+{
+    const bool same_grid = other.geometry_.width() == geometry_.width() &&
+                           other.geometry_.height() == geometry_.height() &&
+                           other.geometry_.origin() == geometry_.origin() && other.resolution() == resolution();
+    if (!same_grid)
+        throw std::invalid_argument("mergeCells: the maps must lie over the same grid");
+    changed_cells_.clear();
+    bool merged = false;
+    for (const std::uint32_t cell : cells)
+    {
+        if (other.stateOfLinear(cell) == CellState::Unknown)
+            continue;
+        const float theirs = other.log_odds_[cell];
+        const bool known = stateOfLinear(cell) != CellState::Unknown;
+        if (known && std::abs(theirs) <= std::abs(log_odds_[cell]))
+            continue;
+        merged = true;
+        const CellState old_state = stateOfLinear(cell);
+        log_odds_[cell] = theirs;
+        state_[cell] = other.state_[cell];
+        known_cells_ += known ? 0 : 1;
+        const Index index = geometry_.indexOfLinear(cell);
+        if (stateOfLinear(cell) != old_state)
+            changed_cells_.push_back(index);
+        writer_->write(index, theirs);
+    }
+    if (merged)
+    {
+        ++revision_;
+        writer_->flush();
+    }
+    return changed_cells_;
+}
+
 double OccupancyMap::probability(const Index &cell) const
 {
     if (state(cell) == CellState::Unknown)

@@ -69,6 +69,7 @@ Json robotSummary(const RobotResult &robot)
                 {"failed_goals", robot.record.failed_goals},
                 {"retraces", robot.record.retraces},
                 {"yields", robot.record.yields},
+                {"map_coverage", summaryNumber(robot.map_coverage)},
                 {"pose_error", poseErrorSummary(robot.pose_error)}};
 }
 
@@ -77,6 +78,8 @@ Json teamSummary(const EpisodeInfo &info, const EpisodeResult &result)
 {
     Json team{{"robots", result.robots.size()},
               {"coordination", toString(info.coordination)},
+              {"map_sharing", info.comm_range_m > 0.0 ? "comm_range" : "shared"},
+              {"comm_range_m", info.comm_range_m > 0.0 ? Json(summaryNumber(info.comm_range_m)) : Json(nullptr)},
               {"overlap_rate", summaryNumber(result.overlap_rate)},
               {"coverage_spread", summaryNumber(result.coverage_spread)},
               {"per_robot", Json::array()}};

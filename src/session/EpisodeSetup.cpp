@@ -126,6 +126,7 @@ EpisodeConfig episodeConfigFor(const WorldFile &world, unsigned seed, const Epis
     config.replan_period_s = overrides.replan_period_s;
     config.localization = overrides.localization;
     config.coordination = overrides.coordination;
+    config.comm_range_m = overrides.comm_range_m;
     episodeMapBounds(world.world, config.map_resolution_m);  // refuse an oversized map before the start search
     config.start = startPoseFor(world, config, overrides.start, seed);
     if (!config.exact && (overrides.start || world.defaults.start_pose))
@@ -181,15 +182,12 @@ const char *toString(SettingSource source)
 
 EpisodeOverrides MapEpisodeSettings::asOverrides() const
 {
-    return EpisodeOverrides{start.value,
-                            time_limit_s.value,
-                            thresholds.value,
-                            exact,
-                            replan_period_s,
-                            localization,
-                            robots,
-                            coordination,
-                            start.source == SettingSource::CommandLine ? teammate_starts : std::vector<Pose2>{}};
+    return EpisodeOverrides{
+        start.value,      time_limit_s.value,
+        thresholds.value, exact,
+        replan_period_s,  localization,
+        robots,           coordination,
+        comm_range_m,     start.source == SettingSource::CommandLine ? teammate_starts : std::vector<Pose2>{}};
 }
 
 MapEpisodeSettings resolveMapSettings(const MapDefaults &map, const EpisodeOverrides &command_line)
@@ -203,6 +201,7 @@ MapEpisodeSettings resolveMapSettings(const MapDefaults &map, const EpisodeOverr
         command_line.localization,
         command_line.robots,
         command_line.coordination,
+        command_line.comm_range_m,
         command_line.teammate_starts,
     };
 }

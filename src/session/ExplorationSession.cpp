@@ -62,7 +62,7 @@ EpisodeInfo ExplorationSession::info() const
     return EpisodeInfo{spec_.map_path,           spec_.planner,           spec_.seed,
                        config_.time_limit_s,     parameterValues(),       config_.exact,
                        sensingSettings(config_), config_.replan_period_s, config_.localization,
-                       config_.coordination};
+                       config_.coordination,     config_.comm_range_m};
 }
 
 }  // namespace nbv

@@ -82,7 +82,7 @@ std::string now()
 }
 
 /// A team's columns (none for one robot): its robots' yields, Explore-Bench's overlap rate and coverage spread, and
-/// each robot's own coverage and path.
+/// each robot's own coverage, path and share of the area known in its own map.
 std::vector<LogColumn> teamColumns(std::size_t robots)
 {
     if (robots <= 1)
@@ -92,6 +92,7 @@ std::vector<LogColumn> teamColumns(std::size_t robots)
     {
         columns.push_back({"robot " + std::to_string(robot) + " coverage", "REAL"});
         columns.push_back({"robot " + std::to_string(robot) + " path length", "REAL"});
+        columns.push_back({"robot " + std::to_string(robot) + " map coverage", "REAL"});
     }
     return columns;
 }
@@ -109,6 +110,7 @@ std::vector<std::string> teamValues(const EpisodeResult &result)
     {
         values.push_back(logNumber(robot.coverage));
         values.push_back(logNumber(robot.record.path_length_m));
+        values.push_back(logNumber(robot.map_coverage));
     }
     return values;
 }
@@ -219,6 +221,7 @@ std::vector<std::pair<LogColumn, std::string>> experimentProperties(const SweepO
     {
         properties.push_back({{"robots", "INTEGER"}, std::to_string(map.config.teammate_starts.size() + 1)});
         properties.push_back({{"coordination", "VARCHAR(16)"}, toString(map.config.coordination)});
+        properties.push_back({{"comm_range_m", "REAL"}, logNumber(map.config.comm_range_m)});
     }
     for (const auto &[name, value] : sensingSettings(map.config))
         properties.push_back({{name, "REAL"}, logNumber(value)});

@@ -79,7 +79,8 @@ Json resultJson(const EpisodeResult &result)
     {
         Json robots = Json::array();
         for (const RobotResult &robot : result.robots)
-            robots.push_back({numberJson(robot.coverage), numberJson(robot.record.path_length_m), robot.record.yields});
+            robots.push_back({numberJson(robot.coverage), numberJson(robot.record.path_length_m), robot.record.yields,
+                              numberJson(robot.map_coverage)});
         line["team"] = {numberJson(result.overlap_rate), numberJson(result.coverage_spread), robots};
     }
     return line;
@@ -123,6 +124,7 @@ EpisodeResult resultOf(const Json &json)
             own.coverage = numberOf(robot.at(0));
             own.record.path_length_m = numberOf(robot.at(1));
             own.record.yields = robot.at(2).get<int>();
+            own.map_coverage = robot.size() > 3 ? numberOf(robot.at(3)) : result.coverage;  // 0.6.0 kept no map's
             result.robots.push_back(own);
         }
     }
@@ -168,6 +170,8 @@ std::string sweepFingerprint(const SweepOptions &options)
         for (const Pose2 &pose : episode.teammate_starts)
             starts.push_back({pose.x_m, pose.y_m, pose.yaw_rad});
         fingerprint["team"] = {episode.robots, toString(episode.coordination), starts};
+        if (episode.comm_range_m > 0.0)  // so that a sweep on a shared map keeps the id it had before
+            fingerprint["team"].push_back(episode.comm_range_m);
     }
     return fingerprint.dump();
 }

@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "TeamMaps.hpp"
 #include "nbv/sim/SeenCells.hpp"
 
 namespace nbv
@@ -124,10 +125,11 @@ struct Episode::Loop
 
     const World &world;
     const EpisodeConfig &config;
-    OccupancyMap &map;
+    OccupancyMap &map;  // the team's pooled map: the one map of all with a shared map, else every robot's scans
+    std::unique_ptr<TeamMaps> own_maps;  // with a communication range: each robot's own map
     std::vector<Agent> agents;
     std::vector<std::optional<EpisodeEnd>> resting;  // per agent: why it rests, if it does
-    std::vector<std::uint64_t> rested_at_revision;   // per agent: the map's revision when it last came to rest
+    std::vector<std::uint64_t> rested_at_revision;   // per agent: its map's revision when it last came to rest
     std::vector<double> wake_at_s;                   // per agent: when it may be woken
     std::vector<SeenCells> seen;                     // per agent of a team: what its own laser saw
     ObservableArea observable;
@@ -150,10 +152,16 @@ struct Episode::Loop
       , observable(world_in, map_in.geometry(), config_in.start.position(), observabilityModelFor(config_in))
       , explored(observable, map_in.geometry())
     {
+        if (planners.size() > 1 && config.comm_range_m > 0.0)
+        {
+            own_maps = std::make_unique<TeamMaps>(map.geometry(), planners.size(), config.comm_range_m);
+            for (std::size_t robot = 0; robot < planners.size(); ++robot)
+                copyKnownCells(map, own_maps->of(robot));
+        }
         agents.reserve(planners.size());
         for (std::size_t robot = 0; robot < planners.size(); ++robot)
             agents.emplace_back(config, robot == 0 ? config.start : config.teammate_starts[robot - 1], *planners[robot],
-                                map, teamSeed(config.seed, robot));
+                                mapOf(robot), teamSeed(config.seed, robot));
         resting.resize(agents.size());
         rested_at_revision.resize(agents.size(), 0);
         wake_at_s.resize(agents.size(), 0.0);
@@ -174,6 +182,16 @@ struct Episode::Loop
     }
 
     bool isTeam() const { return agents.size() > 1; }
+
+    /// The map agent `robot` builds and plans on.
+    OccupancyMap &mapOf(std::size_t robot) { return own_maps ? own_maps->of(robot) : map; }
+    const OccupancyMap &mapOf(std::size_t robot) const { return own_maps ? own_maps->of(robot) : map; }
+
+    /// Whether agents `robot` and `other` can tell each other their maps and goals.
+    bool talk(std::size_t robot, std::size_t other) const
+    {
+        return !own_maps || own_maps->talk(agents[robot].truePose().position(), agents[other].truePose().position());
+    }
 
     /// The team's distance driven and planner time so far.
     double pathLength() const
@@ -206,12 +224,12 @@ struct Episode::Loop
         return teammates;
     }
 
-    /// Where the agents other than `robot` are headed.
+    /// Where the agents other than `robot` that it talks to are headed.
     std::vector<Position> teammateGoals(std::size_t robot) const
     {
         std::vector<Position> goals;
         for (std::size_t other = 0; other < agents.size(); ++other)
-            if (other != robot)
+            if (other != robot && talk(robot, other))
                 if (const std::optional<Position> goal = agents[other].headedFor())
                     goals.push_back(*goal);
         return goals;
@@ -222,27 +240,52 @@ struct Episode::Loop
         return config.coordination_radius_m > 0.0 ? config.coordination_radius_m : config.laser.range_max_m;
     }
 
-    /// Every agent scans; every navigator hears of every change, since the robots share the map.
+    /// Every agent scans. With a shared map every agent hears of every change; with their own maps each hears of its
+    /// own, the pooled map takes every scan, and the agents within range exchange their news.
     void scanAndIntegrate()
     {
         for (std::size_t robot = 0; robot < agents.size(); ++robot)
         {
             Agent &scanning = agents[robot];
             const LaserScan scan = scanning.scan(world, isTeam() ? teammatesOf(robot, true) : std::vector<Teammate>{});
-            scanning.localize(map, scan);
-            const std::vector<Index> &changed = map.insertScan(scanning.pose(), scan);
-            for (Agent &agent : agents)
-                agent.onMapUpdate(changed);
-            explored.update(map, changed);
+            OccupancyMap &own = mapOf(robot);
+            scanning.localize(own, scan);
+            const std::vector<Index> &changed = own.insertScan(scanning.pose(), scan);
+            if (own_maps)
+            {
+                scanning.onMapUpdate(changed);
+                own_maps->noteChanges(robot, changed);
+                explored.update(map, map.insertScan(scanning.pose(), scan));
+            }
+            else
+            {
+                for (Agent &agent : agents)
+                    agent.onMapUpdate(changed);
+                explored.update(map, changed);
+            }
             if (isTeam() && scans_integrated % kSeenEveryScans == 0)
                 seen[robot].add(scanning.pose(), scan);
         }
+        if (own_maps)
+            exchangeMaps();
         ++scans_integrated;
         result.explored_area_m2 = explored.exploredArea();
         for (ThresholdResult &threshold : result.thresholds)
             if (!threshold.reached && result.explored_area_m2 >= threshold.area_m2)
                 threshold =
                     ThresholdResult{threshold.label, threshold.area_m2, true, time_s, pathLength(), computation()};
+    }
+
+    /// The agents within range of each other merge their maps.
+    void exchangeMaps()
+    {
+        std::vector<Position> positions;
+        for (const Agent &agent : agents)
+            positions.push_back(agent.truePose().position());
+        const std::vector<std::vector<Index>> changed = own_maps->exchange(positions);
+        for (std::size_t robot = 0; robot < agents.size(); ++robot)
+            if (!changed[robot].empty())
+                agents[robot].onMapUpdate(changed[robot]);
     }
 
     CoverageSample sample() const
@@ -263,7 +306,7 @@ struct Episode::Loop
     std::optional<EpisodeEnd> rest(std::size_t robot, EpisodeEnd why)
     {
         resting[robot] = std::move(why);
-        rested_at_revision[robot] = map.revision();
+        rested_at_revision[robot] = mapOf(robot).revision();
         wake_at_s[robot] = time_s + kWakePeriod_s;
         std::optional<EpisodeEnd> gave_up;
         for (const std::optional<EpisodeEnd> &reason : resting)
@@ -281,7 +324,7 @@ struct Episode::Loop
     {
         if (!resting[robot] || time_s < wake_at_s[robot])
             return;
-        if (map.revision() == rested_at_revision[robot])
+        if (mapOf(robot).revision() == rested_at_revision[robot])
         {
             wake_at_s[robot] = time_s + kWakePeriod_s;
             return;
@@ -428,6 +471,7 @@ struct Episode::Loop
         pooled.add(out.record);
         out.pose_error = own.summary();
         out.coverage = isTeam() ? seenShare(robot) : result.coverage;
+        out.map_coverage = own_maps ? knownShare(robot) : result.coverage;
         out.state = resting[robot] ? toString(resting[robot]->outcome) : "active";
         return out;
     }
@@ -435,10 +479,24 @@ struct Episode::Loop
     /// The share of the observable area agent `robot`'s own laser saw.
     double seenShare(std::size_t robot) const
     {
+        return observableShare([&](std::size_t linear) { return seen[robot].seen(linear); });
+    }
+
+    /// The share of the observable area known in agent `robot`'s own map.
+    double knownShare(std::size_t robot) const
+    {
+        const OccupancyMap &own = mapOf(robot);
+        return observableShare([&](std::size_t linear) { return own.stateOfLinear(linear) != CellState::Unknown; });
+    }
+
+    /// The share of the observable cells for which `counts(linear index)` holds.
+    template <typename Predicate>
+    double observableShare(Predicate &&counts) const
+    {
         const GridGeometry &grid = map.geometry();
         std::size_t cells = 0;
         for (std::size_t linear = 0; linear < grid.cellCount(); ++linear)
-            cells += seen[robot].seen(linear) && observable.isObservable(grid.indexOfLinear(linear));
+            cells += counts(linear) && observable.isObservable(grid.indexOfLinear(linear));
         return observable.cellCount() == 0 ? 0.0
                                            : static_cast<double>(cells) / static_cast<double>(observable.cellCount());
     }
@@ -595,6 +653,10 @@ Episode::Episode(const World &world, std::vector<GoalPlanner *> team, const Epis
             "episode setting replan_period_s must be 0 (decisions at the goal) or a positive "
             "number, got " +
             std::to_string(config.replan_period_s));
+    if (!(config.comm_range_m >= 0.0) || !std::isfinite(config.comm_range_m))
+        throw std::invalid_argument(
+            "episode setting comm_range_m must be 0 (one shared map) or a positive number, got " +
+            std::to_string(config.comm_range_m));
     if (!(config.coordination_radius_m >= 0.0) || !std::isfinite(config.coordination_radius_m))
         throw std::invalid_argument(
             "episode setting coordination_radius_m must be 0 (the laser's range) or a positive "

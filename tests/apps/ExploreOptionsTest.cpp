@@ -67,6 +67,9 @@ TEST(ExploreOptions, ATeamTakesAStartPerRobot)
     EXPECT_EQ(Explore::parse({}).episode.coordination, nbv::TeamCoordination::ReduceUtility);
     Explore::expectRefused({"--robots", "0"}, "--robots expects a whole number of at least 1");
     Explore::expectRefused({"--coordination", "hungarian"}, "--coordination: unknown team coordination 'hungarian'");
+    EXPECT_EQ(Explore::parse({}).episode.comm_range_m, 0.0);
+    EXPECT_EQ(Explore::parse({"--robots", "2", "--comm-range", "10"}).episode.comm_range_m, 10.0);
+    Explore::expectRefused({"--comm-range", "-1"}, "--comm-range");
 }
 
 TEST(ExploreOptions, RefusesBadNumbersNamingTheOption)

@@ -93,6 +93,8 @@ TEST(TrialJournal, GivesBackWhatATeamsLogHolds)
     options.episode.robots = 2;
     const std::string sweep = nbv::sweepFingerprint(options);
     EXPECT_NE(sweep, one_robot);  // a resumed team sweep never takes a one-robot sweep's trials
+    options.episode.comm_range_m = 10.0;
+    EXPECT_NE(nbv::sweepFingerprint(options), sweep);  // nor one on a shared map a sweep's with own maps
     nbv::EpisodeResult written = someResult(1.0);
     written.overlap_rate = 0.1 + 0.2;
     written.coverage_spread = 1.0 / 7.0;
@@ -100,6 +102,7 @@ TEST(TrialJournal, GivesBackWhatATeamsLogHolds)
     written.robots[1].coverage = 2.0 / 3.0;
     written.robots[1].record.path_length_m = 12.5;
     written.robots[1].record.yields = 3;
+    written.robots[1].map_coverage = 0.875;
     {
         nbv::TrialJournal journal(path, sweep, false);
         journal.record(0, "nearest_frontier", 1, written);
@@ -113,6 +116,7 @@ TEST(TrialJournal, GivesBackWhatATeamsLogHolds)
     EXPECT_EQ(read->robots[1].coverage, written.robots[1].coverage);
     EXPECT_EQ(read->robots[1].record.path_length_m, 12.5);
     EXPECT_EQ(read->robots[1].record.yields, 3);
+    EXPECT_EQ(read->robots[1].map_coverage, 0.875);
     std::filesystem::remove(path);
 }
 

@@ -287,3 +287,40 @@ TEST(OccupancyMap, ForgetsCellsOfAPrunedOctree)
     EXPECT_EQ(map.knownCellCount(), 0u);
     EXPECT_EQ(map.octree()->getNumLeafNodes(), 0u);
 }
+
+TEST(OccupancyMap, MergeTakesTheCellsTheOtherKnowsMoreSurely)
+{
+    OccupancyMap mine(smallGrid());
+    OccupancyMap theirs(smallGrid());
+    const Index both(3, 4), only_theirs(5, 6), only_mine(7, 8);
+    mine.setCellState(both, CellState::Free);  // log-odds -2.0: less sure than an occupied clamp, 3.5
+    theirs.setCellState(both, CellState::Occupied);
+    theirs.setCellState(only_theirs, CellState::Free);
+    mine.setCellState(only_mine, CellState::Occupied);
+    const GridGeometry &grid = mine.geometry();
+    std::vector<std::uint32_t> cells;
+    for (const Index &cell : {both, only_theirs, only_mine})
+        cells.push_back(static_cast<std::uint32_t>(grid.linear(cell)));
+
+    const std::uint64_t revision = mine.revision();
+    EXPECT_EQ(mine.mergeCells(theirs, cells).size(), 2u);
+    EXPECT_EQ(mine.state(both), CellState::Occupied);
+    EXPECT_EQ(mine.state(only_theirs), CellState::Free);
+    EXPECT_EQ(mine.state(only_mine), CellState::Occupied);
+    EXPECT_EQ(mine.knownCellCount(), 3u);
+    EXPECT_GT(mine.revision(), revision);
+    EXPECT_EQ(mine.octree()->search(0.05 * 3.5, 0.05 * 4.5, 0.025)->getLogOdds(), mine.logOdds(both));
+
+    const std::uint64_t merged = mine.revision();
+    EXPECT_TRUE(mine.mergeCells(theirs, cells).empty());  // again: nothing more
+    EXPECT_EQ(mine.revision(), merged);
+    EXPECT_EQ(theirs.mergeCells(mine, cells).size(), 1u);  // the other way: only the cell it did not know
+    EXPECT_EQ(theirs.state(only_mine), CellState::Occupied);
+}
+
+TEST(OccupancyMap, MergeRefusesAMapOverAnotherGrid)
+{
+    OccupancyMap mine(smallGrid());
+    const OccupancyMap shifted(GridGeometry(Position(0.05, 0.0), 0.05, 40, 40));
+    EXPECT_THROW(mine.mergeCells(shifted, {0u}), std::invalid_argument);
+}

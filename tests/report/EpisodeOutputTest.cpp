@@ -90,6 +90,7 @@ TEST(EpisodeOutput, ATeamsSummarySaysWhatEachRobotDid)
     result.robots[1].record.yields = 2;
     result.robots[1].record.path_length_m = 7.5;
     result.robots[1].coverage = 0.25;
+    result.robots[1].map_coverage = 0.5;
     result.overlap_rate = 0.125;
     result.coverage_spread = 0.05;
     nbv::EpisodeInfo info;
@@ -97,6 +98,8 @@ TEST(EpisodeOutput, ATeamsSummarySaysWhatEachRobotDid)
     const nlohmann::json team = nlohmann::json::parse(nbv::summaryJson(info, result))["team"];
     EXPECT_EQ(team["robots"], 2);
     EXPECT_EQ(team["coordination"], "none");
+    EXPECT_EQ(team["map_sharing"], "shared");
+    EXPECT_TRUE(team["comm_range_m"].is_null());
     EXPECT_EQ(team["overlap_rate"], 0.125);
     EXPECT_EQ(team["coverage_spread"], 0.05);
     ASSERT_EQ(team["per_robot"].size(), 2u);
@@ -105,6 +108,11 @@ TEST(EpisodeOutput, ATeamsSummarySaysWhatEachRobotDid)
     EXPECT_EQ(team["per_robot"][1]["yields"], 2);
     EXPECT_EQ(team["per_robot"][1]["path_length_m"], 7.5);
     EXPECT_EQ(team["per_robot"][1]["coverage"], 0.25);
+    EXPECT_EQ(team["per_robot"][1]["map_coverage"], 0.5);
+    info.comm_range_m = 10.0;
+    const nlohmann::json own_maps = nlohmann::json::parse(nbv::summaryJson(info, result))["team"];
+    EXPECT_EQ(own_maps["map_sharing"], "comm_range");
+    EXPECT_EQ(own_maps["comm_range_m"], 10.0);
 }
 
 // summary.json seals the output set: when a later file cannot be written, no summary (old or new) is left beside files

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <memory>
 
 #include "TestMaps.hpp"
@@ -170,5 +172,48 @@ TEST(Team, RefusesPlannersThatDoNotMatchTheStarts)
     catch (const std::invalid_argument &error)
     {
         EXPECT_NE(std::string(error.what()).find("robot 1 touching robot 0"), std::string::npos) << error.what();
+    }
+}
+
+TEST(Team, WithACommunicationRangeEachRobotKnowsOnlyWhatItSawUntilTheyMeet)
+{
+    const nbv::World world = twoRoomsAndACorridor(14);
+    GoalsInOrder left({Position(1.2, 2.0), Position(0.6, 0.6)});
+    GoalsInOrder right({Position(6.8, 2.0), Position(7.4, 0.6)});
+    EpisodeConfig config = exactTeam(nbv::Pose2{1.2, 1.25, 0.0}, nbv::Pose2{6.8, 1.25, 3.14159});
+    config.comm_range_m = 3.0;  // the rooms' robots stay more than 4 m apart
+    Episode episode(world, {&left, &right}, config);
+    const nbv::EpisodeResult result = episode.run();
+    EXPECT_EQ(result.outcome, nbv::EpisodeOutcome::ExplorationComplete) << result.message;
+    for (const nbv::RobotResult &robot : result.robots)
+    {
+        EXPECT_GE(robot.map_coverage, robot.coverage - 1e-9);  // its map holds at least what its laser saw
+        EXPECT_LT(robot.map_coverage, result.coverage - 0.1);  // and not the other room
+    }
+}
+
+TEST(Team, RobotsThatAlwaysTalkEndWithTheTeamsWholeMap)
+{
+    const nbv::World world = twoRoomsAndACorridor(14);
+    GoalsInOrder left({Position(1.2, 2.0), Position(0.6, 0.6)});
+    GoalsInOrder right({Position(6.8, 2.0), Position(7.4, 0.6)});
+    EpisodeConfig config = exactTeam(nbv::Pose2{1.2, 1.25, 0.0}, nbv::Pose2{6.8, 1.25, 3.14159});
+    config.comm_range_m = 20.0;
+    Episode episode(world, {&left, &right}, config);
+    const nbv::EpisodeResult result = episode.run();
+    for (const nbv::RobotResult &robot : result.robots)
+        EXPECT_NEAR(robot.map_coverage, result.coverage, 1e-12);
+}
+
+TEST(Team, RefusesACommunicationRangeThatIsNoDistance)
+{
+    const nbv::World world = twoRoomsAndACorridor(14);
+    GoalsInOrder one({});
+    GoalsInOrder two({});
+    EpisodeConfig config = exactTeam(nbv::Pose2{1.0, 1.25, 0.0}, nbv::Pose2{2.0, 1.25, 0.0});
+    for (const double range_m : {-1.0, std::nan(""), std::numeric_limits<double>::infinity()})
+    {
+        config.comm_range_m = range_m;
+        EXPECT_THROW(Episode(world, {&one, &two}, config), std::invalid_argument) << range_m;
     }
 }

@@ -65,6 +65,12 @@ public:
     /// through insertScan(). Throws std::out_of_range for a cell outside the map.
     void setCellState(const Index &cell, CellState state);
 
+    /// Takes from `other`, a map over the same grid, each of `cells` (linear indices) that `other` knows with more
+    /// certainty than this map does (a larger |log-odds|): how two robots' maps merge when they meet. Merging again,
+    /// or in the other order, changes nothing more. Returns the cells whose state changed. Throws
+    /// std::invalid_argument when the grids differ.
+    const std::vector<Index> &mergeCells(const OccupancyMap &other, const std::vector<std::uint32_t> &cells);
+
     /// The slice's grid.
     const GridGeometry &geometry() const { return geometry_; }
     /// Its cell size, also the octree's (m).

@@ -28,6 +28,8 @@ struct EpisodeInfo
     LocalizationMode localization{LocalizationMode::Exact};
     /// How a team shared the work (EpisodeConfig::coordination; said only for a team).
     TeamCoordination coordination{TeamCoordination::ReduceUtility};
+    /// How far a team's robots talked (EpisodeConfig::comm_range_m); 0: one shared map.
+    double comm_range_m{0.0};
 };
 
 /// `coverage.csv`: one row per recorded sample (simulated time, explored m^2, coverage, path length, computation).

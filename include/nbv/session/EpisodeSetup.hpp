@@ -30,6 +30,8 @@ struct EpisodeOverrides
     std::size_t robots{1};
     /// How the robots of a team share the work (EpisodeConfig::coordination).
     TeamCoordination coordination{TeamCoordination::ReduceUtility};
+    /// How far the robots of a team talk (EpisodeConfig::comm_range_m); 0: one shared map.
+    double comm_range_m{0.0};
     /// The starts of robots 1, 2, ... when given with `start` (the command line's --start given more than once); the
     /// others' are the map's `start_poses` when the first start is the map's, else drawn (teammateStartsFor).
     std::vector<Pose2> teammate_starts;
@@ -91,6 +93,7 @@ struct MapEpisodeSettings
     LocalizationMode localization{LocalizationMode::Exact};          ///< the robot's localization (the command line's)
     std::size_t robots{1};                                           ///< the robots of the team (the command line's)
     TeamCoordination coordination{TeamCoordination::ReduceUtility};  ///< how they share the work (the command line's)
+    double comm_range_m{0.0};  ///< how far they talk (the command line's); 0: one shared map
     /// The command line's starts of the robots after the first (used when `start` is the command line's).
     std::vector<Pose2> teammate_starts;
 

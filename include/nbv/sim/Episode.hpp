@@ -68,6 +68,9 @@ struct RobotResult
     PoseErrorSummary pose_error;  ///< its believed pose against its true one
     /// The share of the observable area its own laser saw (in a team of one, the team's coverage).
     double coverage{0.0};
+    /// The share of the observable area known in its own map (EpisodeConfig::comm_range_m): what it saw and what it
+    /// heard from the others. With a shared map, the team's coverage.
+    double map_coverage{0.0};
     /// "active", or how it came to rest when the episode ended ("exploration_complete", "planner_gave_up").
     std::string state;
 };
@@ -162,7 +165,8 @@ public:
     const AgentRecord &robotRecord() const;
     /// What the episode measured up to now; the episode is over after it (advance() does nothing more).
     EpisodeResult finish();
-    /// The robot's map, as the episode left it.
+    /// The robot's map, as the episode left it; a team's shared map, or with a communication range every robot's
+    /// scans pooled (what the team would know if it met).
     const OccupancyMap &map() const { return *map_; }
     /// Where the world lies under the robot's map: (0, 0) when exact, else the offset drawn from the seed (at most
     /// a map cell along each axis); the robot's poses and map are in the map's frame.

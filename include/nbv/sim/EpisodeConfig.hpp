@@ -44,6 +44,12 @@ struct EpisodeConfig
     /// With TeamCoordination::ReduceUtility, the distance from a teammate's goal at which a view loses nothing
     /// (GoalPlanner::setTeammateGoals); 0: the laser's range, as Burgard et al. take it.
     double coordination_radius_m{0.0};
+    /// How far the robots of a team talk (m). 0 (the default): they share one map, as if they talked without limit.
+    /// A positive range: each robot builds its own map from its own scans and plans on it; two robots within this
+    /// distance of each other (through walls: a radio's range, not a line of sight) merge what they know, news
+    /// passing on from meeting to meeting, and hear each other's goals (coordination). Where the others are, for the
+    /// traffic rules, every robot always knows.
+    double comm_range_m{0.0};
     double time_limit_s{900.0};  ///< simulated seconds
     /// Coverage levels whose metrics are recorded; the paper's maze uses 120, 240 and 360 m^2.
     CoverageThresholds thresholds;
