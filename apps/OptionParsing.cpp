@@ -252,7 +252,9 @@ void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const Epis
               "starts at the map's start");
     addNamedOption(app, "--coordination", episode.coordination, nbv::teamCoordinationNamed,
                    "how a team shares the work: reduce_utility (each planner values views near a teammate's goal less, "
-                   "Burgard et al. 2005) or none (each robot on its own, explore_lite's way)")
+                   "Burgard et al. 2005), assignment (the robots are assigned to frontier clusters with the least sum "
+                   "of path lengths, and each planner values views near its teammates' clusters less) or none (each "
+                   "robot on its own, explore_lite's way)")
         ->default_str("reduce_utility");
     addOption(app, "--comm-range", "M", episode.comm_range_m, parseNonNegative,
               "how far the robots of a team talk: each builds its own map and plans on it, and two within M metres "

@@ -21,7 +21,8 @@ endfunction()
 
 nbv_add_layer(
     common SOURCES common/AtomicFile.cpp common/DistanceTransform.cpp common/Footprint.cpp common/OutputLock.cpp
-    common/GridGeometry.cpp common/GridSearch.cpp common/LoadError.cpp common/RobotModel.cpp PUBLIC_DEPS Eigen3::Eigen)
+    common/GridGeometry.cpp common/GridSearch.cpp common/LoadError.cpp common/MinimumCostAssignment.cpp
+    common/RobotModel.cpp PUBLIC_DEPS Eigen3::Eigen)
 
 nbv_add_layer(
     map SOURCES map/ClearanceMap.cpp map/FootprintChecker.cpp map/MapChangeTracker.cpp map/FootprintVerdicts.cpp
@@ -31,7 +32,8 @@ target_include_directories(nbv_map SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 
 nbv_add_layer(
     exploration SOURCES exploration/FrontierClusters.cpp exploration/FrontierReachability.cpp
-    exploration/FrontierSearch.cpp exploration/TeammateGoals.cpp exploration/TourOrder.cpp
+    exploration/FrontierSearch.cpp exploration/ClusterAssignment.cpp exploration/KnownFreePaths.cpp
+    exploration/TeammateGoals.cpp exploration/TourOrder.cpp
     exploration/TravelLattice.cpp exploration/VisibilityGain.cpp PUBLIC_DEPS nbv_map)
 
 nbv_add_layer(navigation SOURCES navigation/AStarPlanner.cpp navigation/DwaController.cpp navigation/Navigator.cpp

@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
-"""What a team gains: per map, planner, team size and coordination, the median time to each coverage threshold and
-its ratio to one robot's and the collisions, from the databases of sweeps
-that differ only in --robots and --coordination.
+"""What a team gains: per map, planner, team size, coordination and map sharing, the median time to each coverage
+threshold and its ratio to one robot's and the collisions, from the databases of sweeps that differ only in
+--robots, --coordination and --comm-range.
 
-    team_table.py 1=one.db 2/none=two_none.db 2/reduce_utility=two.db ... > table.md
+    team_table.py 1=one.db 2/none=two_none.db 2/reduce_utility=two.db 2/reduce_utility/10=two_10m.db ... > table.md
 
-Each DB is what ompl_benchmark_statistics makes of one sweep's logs; the label before '=' names its team (the
-database says it too, and the script checks that they agree). A threshold a trial did not reach counts as never:
+Each DB is what ompl_benchmark_statistics makes of one sweep's logs; the label before '=' names its team: robots,
+coordination and, for maps of their own, the communication range in metres (the database says it too, and the
+script checks that they agree). A threshold a trial did not reach counts as never:
 the median of a team that mostly missed it is "never". The ratio is the team's median over one robot's, on the same
 map and planner and the same seeds.
 """
@@ -26,13 +27,15 @@ def threshold_columns(cursor):
 
 
 def rows_of(path):
-    """(map, planner, robots, coordination) -> {threshold: [times, inf when not reached]}, trials and collisions."""
+    """(map, planner, robots, coordination, communication range in m or 0 for a shared map) -> {threshold: [times,
+    inf when not reached]}, trials and collisions."""
     cursor = sqlite3.connect(path).cursor()
     experiment_columns = {row[1] for row in cursor.execute("PRAGMA table_info(experiments)")}
     team = "robots, coordination" if "robots" in experiment_columns else "1, '-'"
+    team += ", comm_range_m" if "comm_range_m" in experiment_columns else ", 0"  # 0.6.0's teams shared their map
     thresholds = threshold_columns(cursor)
     result = {}
-    for experiment, name, robots, coordination in cursor.execute(
+    for experiment, name, robots, coordination, comm_range_m in cursor.execute(
         f"SELECT id, name, {team} FROM experiments"
     ).fetchall():
         for (planner,) in cursor.execute(
@@ -49,12 +52,16 @@ def rows_of(path):
             times = {
                 t: [run[3 + 2 * i] if run[2 + 2 * i] else math.inf for run in runs] for i, t in enumerate(thresholds)
             }
-            result[(name, planner, robots, coordination)] = {
+            result[(name, planner, robots, coordination, comm_range_m or 0)] = {
                 "times": times,
                 "trials": len(runs),
                 "collisions": sum(run[1] == "collision" for run in runs),
             }
     return result
+
+
+def sharing(comm_range_m):
+    return f"own, {comm_range_m:g} m" if comm_range_m else "shared"
 
 
 def text(value, form="%.1f"):
@@ -67,15 +74,19 @@ def main():
         label, _, path = argument.partition("=")
         for key, row in rows_of(path).items():
             expected = label.split("/")
-            if str(key[2]) != expected[0] or (len(expected) > 1 and key[3] != expected[1]):
-                sys.exit(f"team_table.py: {path} holds a team of {key[2]} ({key[3]}), not '{label}'")
+            if (
+                str(key[2]) != expected[0]
+                or (len(expected) > 1 and key[3] != expected[1])
+                or float(expected[2] if len(expected) > 2 else 0) != key[4]
+            ):
+                sys.exit(f"team_table.py: {path} holds a team of {key[2]} ({key[3]}, {sharing(key[4])}), not '{label}'")
             rows[key] = row
     thresholds = sorted({t for row in rows.values() for t in row["times"]})
     header = " | ".join(f"median time to {t} (s) | {t} over 1 robot" for t in thresholds)
-    print(f"| map | planner | robots | coordination | trials | {header} | collisions |")
-    print("|---" * (6 + 2 * len(thresholds)) + "|")
-    for key in sorted(rows, key=lambda k: (k[0], k[1], k[2], k[3])):
-        name, planner, robots, coordination = key
+    print(f"| map | planner | robots | coordination | maps | trials | {header} | collisions |")
+    print("|---" * (7 + 2 * len(thresholds)) + "|")
+    for key in sorted(rows):
+        name, planner, robots, coordination, comm_range_m = key
         row = rows[key]
         alone = next((rows[k] for k in rows if k[0] == name and k[1] == planner and k[2] == 1), None)
         cells = []
@@ -85,7 +96,7 @@ def main():
             ratio = team_median / one_median if alone and not math.isinf(one_median) else math.nan
             cells += [text(team_median), text(ratio, "%.2f")]
         print(
-            f"| {name} | {planner} | {robots} | {coordination} | {row['trials']} | "
+            f"| {name} | {planner} | {robots} | {coordination} | {sharing(comm_range_m) if robots > 1 else '-'} | {row['trials']} | "
             + " | ".join(cells)
             + f" | {row['collisions']} |"
         )

@@ -152,7 +152,7 @@ void bindEpisodes(py::module_ &module)
                "is 'exact', 'odometry' or 'scan-matching' (where the robot believes it is, builds its map and "
                "navigates from; the summary's pose_error and map_accuracy say what it cost); robots > 1 runs a team "
                "(docs/teams.md) on one shared map, or with comm_range (m) > 0 on maps of their own merged within "
-               "that range, coordinated by coordination ('reduce_utility' or 'none'), with "
+               "that range, coordinated by coordination ('reduce_utility', 'assignment' or 'none'), with "
                "the robots after the first set down near it. Returns the fields of summary.json as a dict (map, "
                "planner, seed, "
                "time_limit_s, outcome, message, complete, simulated_time_s, explored_area_m2, observable_area_m2, "

@@ -71,6 +71,13 @@ void Agent::observe()
     record_.computation_s += secondsSince(start);
 }
 
+void Agent::hearTeammateGoals(const std::function<std::vector<Position>()> &teammate_goals, double radius_m)
+{
+    const auto start = Clock::now();
+    planner_.setTeammateGoals(teammate_goals(), radius_m);
+    record_.computation_s += secondsSince(start);
+}
+
 void Agent::startRecovery(const Position &failed_goal, double time_s)
 {
     ++record_.failed_goals;

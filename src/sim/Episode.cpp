@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "TeamMaps.hpp"
+#include "nbv/exploration/ClusterAssignment.hpp"
 #include "nbv/sim/SeenCells.hpp"
 
 namespace nbv
@@ -132,6 +133,7 @@ struct Episode::Loop
     std::vector<std::uint64_t> rested_at_revision;   // per agent: its map's revision when it last came to rest
     std::vector<double> wake_at_s;                   // per agent: when it may be woken
     std::vector<SeenCells> seen;                     // per agent of a team: what its own laser saw
+    std::vector<ClusterAssignment> assigners;        // per agent of a team coordinated by assignment, on its map
     ObservableArea observable;
     ExploredAreaCounter explored;
     EpisodeResult result;
@@ -168,6 +170,8 @@ struct Episode::Loop
         if (isTeam())
             for (std::size_t robot = 0; robot < agents.size(); ++robot)
                 seen.emplace_back(map.geometry());
+        if (isTeam() && config.coordination == TeamCoordination::Assignment)
+            assigners.resize(agents.size());
         result.observable_area_m2 = observable.area();
         const std::vector<Index> known = knownCells(map);
         if (!known.empty())
@@ -233,6 +237,22 @@ struct Episode::Loop
                 if (const std::optional<Position> goal = agents[other].headedFor())
                     goals.push_back(*goal);
         return goals;
+    }
+
+    /// The middles of the frontier clusters that the optimal assignment of agent `robot` and the teammates it talks
+    /// to, on its map, gives its teammates.
+    std::vector<Position> assignedToTeammates(std::size_t robot)
+    {
+        std::vector<Position> positions = {agents[robot].pose().position()};
+        for (std::size_t other = 0; other < agents.size(); ++other)
+            if (other != robot && talk(robot, other))
+                positions.push_back(agents[other].pose().position());
+        const std::vector<std::optional<Position>> targets = assigners[robot].assign(mapOf(robot), positions);
+        std::vector<Position> theirs;
+        for (std::size_t k = 1; k < targets.size(); ++k)
+            if (targets[k])
+                theirs.push_back(*targets[k]);
+        return theirs;
     }
 
     double coordinationRadius() const
@@ -345,7 +365,9 @@ struct Episode::Loop
             if (agent.wantsDecision(time_s))
             {
                 if (isTeam() && config.coordination == TeamCoordination::ReduceUtility)
-                    agent.hearTeammateGoals(teammateGoals(robot), coordinationRadius());
+                    agent.hearTeammateGoals([&] { return teammateGoals(robot); }, coordinationRadius());
+                else if (isTeam() && config.coordination == TeamCoordination::Assignment)
+                    agent.hearTeammateGoals([&] { return assignedToTeammates(robot); }, coordinationRadius());
                 if (std::optional<EpisodeEnd> why = agent.decide(time_s))
                     if (std::optional<EpisodeEnd> end = rest(robot, std::move(*why)))
                         return end;
@@ -504,15 +526,25 @@ struct Episode::Loop
 
 const char *toString(TeamCoordination coordination)
 {
-    return coordination == TeamCoordination::None ? "none" : "reduce_utility";
+    switch (coordination)
+    {
+        case TeamCoordination::None:
+            return "none";
+        case TeamCoordination::ReduceUtility:
+            return "reduce_utility";
+        case TeamCoordination::Assignment:
+            return "assignment";
+    }
+    return "unknown";
 }
 
 TeamCoordination teamCoordinationNamed(const std::string &name)
 {
-    for (TeamCoordination coordination : {TeamCoordination::None, TeamCoordination::ReduceUtility})
+    for (TeamCoordination coordination :
+         {TeamCoordination::None, TeamCoordination::ReduceUtility, TeamCoordination::Assignment})
         if (name == toString(coordination))
             return coordination;
-    throw std::invalid_argument("unknown team coordination '" + name + "' (none, reduce_utility)");
+    throw std::invalid_argument("unknown team coordination '" + name + "' (none, reduce_utility, assignment)");
 }
 
 LaserConfig laserInEffect(const EpisodeConfig &config)

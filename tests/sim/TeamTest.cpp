@@ -217,3 +217,43 @@ TEST(Team, RefusesACommunicationRangeThatIsNoDistance)
         EXPECT_THROW(Episode(world, {&one, &two}, config), std::invalid_argument) << range_m;
     }
 }
+
+namespace
+{
+/// Says exploration is complete at once, and keeps what it heard of its teammates.
+class ListensToTeammates : public GoalsInOrder
+{
+public:
+    ListensToTeammates() : GoalsInOrder({}) {}
+    void setTeammateGoals(const std::vector<Position> &goals_m, double radius_m) override
+    {
+        heard.push_back(goals_m);
+        radius = radius_m;
+    }
+    std::vector<std::vector<Position>> heard;
+    double radius{0.0};
+};
+}  // namespace
+
+TEST(Team, AssignmentTellsEachPlannerTheClustersGivenToItsTeammates)
+{
+    const nbv::World world = twoRoomsAndACorridor(14);
+    ListensToTeammates left, right;
+    EpisodeConfig config = exactTeam(nbv::Pose2{1.2, 2.0, 3.14159}, nbv::Pose2{6.8, 2.0, 0.0});
+    config.coordination = nbv::TeamCoordination::Assignment;
+    Episode episode(world, {&left, &right}, config);
+    episode.run();
+    ASSERT_EQ(left.heard.size(), 1u);
+    ASSERT_EQ(right.heard.size(), 1u);
+    ASSERT_EQ(left.heard[0].size(), 1u);  // one teammate, one cluster for it
+    ASSERT_EQ(right.heard[0].size(), 1u);
+    EXPECT_GT(left.heard[0][0].x(), 4.0);  // each teammate's cluster is on its own side
+    EXPECT_LT(right.heard[0][0].x(), 4.0);
+    EXPECT_EQ(left.radius, config.laser.range_max_m);
+
+    ListensToTeammates alone, on_its_own;
+    config.coordination = nbv::TeamCoordination::None;
+    Episode uncoordinated(world, {&alone, &on_its_own}, config);
+    uncoordinated.run();
+    EXPECT_TRUE(alone.heard.empty());
+}

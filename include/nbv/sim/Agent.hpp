@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <random>
 #include <string>
@@ -113,11 +114,9 @@ public:
     void watchTeammate(const Position &teammate_m, double time_s);
     /// The goal of its planner's the robot drives to (or will drive on to, when it makes way), if any.
     std::optional<Position> headedFor() const;
-    /// Tells its planner where its teammates are headed (GoalPlanner::setTeammateGoals).
-    void hearTeammateGoals(const std::vector<Position> &goals_m, double radius_m)
-    {
-        planner_.setTeammateGoals(goals_m, radius_m);
-    }
+    /// Tells its planner where its teammates are headed, or what the team gave them (GoalPlanner::setTeammateGoals):
+    /// `teammate_goals` works the places out. Both count as the robot's computation, as coordination on a robot would.
+    void hearTeammateGoals(const std::function<std::vector<Position>()> &teammate_goals, double radius_m);
     /// The way the robot still means to drive, nearest point first (its navigation path; empty when it has none).
     std::vector<Position> routeAhead() const;
     /// Forgets the goal (and a turn on the spot): the robot stops and asks its planner at the next period.

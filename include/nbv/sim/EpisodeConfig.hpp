@@ -22,12 +22,18 @@ enum class TeamCoordination
     None,
     /// Each robot's planner is told where its teammates are headed, and values views near their goals less
     /// (GoalPlanner::setTeammateGoals: the utility reduction of Burgard et al., T-RO 2005).
-    ReduceUtility
+    ReduceUtility,
+    /// Before each decision the robot and the teammates it talks to are assigned to the frontier clusters of its map,
+    /// each to its own, with the least sum of path lengths through known free cells (nbv::ClusterAssignment, the
+    /// Hungarian method); its planner values views near the clusters given to its teammates less, as with
+    /// ReduceUtility.
+    Assignment
 };
 
-/// "none" or "reduce_utility".
+/// "none", "reduce_utility" or "assignment".
 const char *toString(TeamCoordination coordination);
-/// The coordination called `name` ("none", "reduce_utility"); throws std::invalid_argument listing the names.
+/// The coordination called `name` ("none", "reduce_utility", "assignment"); throws std::invalid_argument listing the
+/// names.
 TeamCoordination teamCoordinationNamed(const std::string &name);
 
 /// Everything that defines one exploration episode besides the world and the planner.
@@ -41,7 +47,8 @@ struct EpisodeConfig
     TrafficRules traffic;
     /// How the robots of a team share the work.
     TeamCoordination coordination{TeamCoordination::ReduceUtility};
-    /// With TeamCoordination::ReduceUtility, the distance from a teammate's goal at which a view loses nothing
+    /// With TeamCoordination::ReduceUtility (or Assignment), the distance from a teammate's goal (or cluster) at which
+    /// a view loses nothing
     /// (GoalPlanner::setTeammateGoals); 0: the laser's range, as Burgard et al. take it.
     double coordination_radius_m{0.0};
     /// How far the robots of a team talk (m). 0 (the default): they share one map, as if they talked without limit.
