@@ -246,10 +246,19 @@ void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const Epis
         "start pose (m, m, rad)" + help.start +
             "; with --robots, once per robot (the first robot's first), those not "
             "given drawn 1 m apart near the first");
-    addOption(app, "--robots", "N", episode.robots, countAtLeast(1),
-              "robots in the team (sharing one map unless --comm-range); robots 1, 2, ... start at the map's "
-              "start_poses when the first "
-              "starts at the map's start");
+    addOption(
+        app, "--robots", "N", episode.robots,
+        [](const std::string &option, const std::string &text)
+        {
+            const unsigned int robots = parseCount(option, text, 1);
+            if (robots > nbv::kMaxTeamSize)
+                throw std::invalid_argument(option + " expects at most " + std::to_string(nbv::kMaxTeamSize) +
+                                            " robots, got " + text);
+            return robots;
+        },
+        "robots in the team (sharing one map unless --comm-range); robots 1, 2, ... start at the map's "
+        "start_poses when the first "
+        "starts at the map's start");
     addNamedOption(app, "--coordination", episode.coordination, nbv::teamCoordinationNamed,
                    "how a team shares the work: reduce_utility (each planner values views near a teammate's goal less, "
                    "Burgard et al. 2005), assignment (the robots are assigned to frontier clusters with the least sum "

@@ -3,13 +3,15 @@
 threshold and its ratio to one robot's and the collisions, from the databases of sweeps that differ only in
 --robots, --coordination and --comm-range.
 
-    team_table.py 1=one.db 2/none=two_none.db 2/reduce_utility=two.db 2/reduce_utility/10=two_10m.db ... > table.md
+    team_table.py [--plot coverage.png] 1=one.db 2/none=two_none.db 2/reduce_utility=two.db \
+        2/reduce_utility/10=two_10m.db ... > table.md
 
 Each DB is what ompl_benchmark_statistics makes of one sweep's logs; the label before '=' names its team: robots,
 coordination and, for maps of their own, the communication range in metres (the database says it too, and the
 script checks that they agree). A threshold a trial did not reach counts as never:
 the median of a team that mostly missed it is "never". The ratio is the team's median over one robot's, on the same
-map and planner and the same seeds.
+map and planner and the same seeds. With --plot, also draws the team's mean coverage over simulated time, one panel
+per map and planner and a curve per team (a run that ended early keeps its last coverage).
 """
 import math
 import sqlite3
@@ -44,6 +46,14 @@ def rows_of(path):
             (experiment,),
         ).fetchall():
             selected = ", ".join(f"reached_{t}, time_to_{t}" for t in thresholds)
+            progress = {}
+            for runid, time, coverage in cursor.execute(
+                "SELECT progress.runid, progress.time, progress.coverage FROM progress JOIN runs ON progress.runid = "
+                "runs.id JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id WHERE runs.experimentid = ? AND "
+                "plannerConfigs.name = ? ORDER BY progress.runid, progress.time",
+                (experiment, planner),
+            ):
+                progress.setdefault(runid, []).append((time, coverage))
             runs = cursor.execute(
                 f"SELECT time, outcome, {selected} FROM runs JOIN plannerConfigs ON runs.plannerid = "
                 "plannerConfigs.id WHERE experimentid = ? AND plannerConfigs.name = ?",
@@ -56,6 +66,7 @@ def rows_of(path):
                 "times": times,
                 "trials": len(runs),
                 "collisions": sum(run[1] == "collision" for run in runs),
+                "progress": list(progress.values()),
             }
     return result
 
@@ -64,13 +75,57 @@ def sharing(comm_range_m):
     return f"own, {comm_range_m:g} m" if comm_range_m else "shared"
 
 
+def mean_curve(series_list):
+    """The mean coverage (%) per simulated second over runs of (time, coverage) samples, to the longest run's end."""
+    end = int(max(series[-1][0] for series in series_list))
+    grid = []
+    for series in series_list:
+        by_second = {int(round(time)): coverage for time, coverage in series}
+        last, row = 0.0, []
+        for second in range(end + 1):
+            last = by_second.get(second, last)
+            row.append(100.0 * last)
+        grid.append(row)
+    return list(range(end + 1)), [statistics.mean(column) for column in zip(*grid)]
+
+
+def plot(rows, path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    panels = sorted({(key[0], key[1]) for key in rows})
+    figure, axes = plt.subplots(len(panels), 1, figsize=(8, 3.2 * len(panels)), squeeze=False)
+    for axis, (name, planner) in zip(axes[:, 0], panels):
+        for key in sorted(k for k in rows if (k[0], k[1]) == (name, planner)):
+            row = rows[key]
+            if not any(row["progress"]):
+                continue
+            seconds, means = mean_curve([series for series in row["progress"] if series])
+            label = "1 robot" if key[2] == 1 else f"{key[2]} robots, {key[3]}, {sharing(key[4])} map"
+            axis.plot(seconds, means, label=f"{label} ({row['trials']} runs)")
+        axis.set_title(f"{name}: {planner}")
+        axis.set_xlabel("simulated time (s)")
+        axis.set_ylabel("coverage (%)")
+        axis.set_ylim(0, 101)
+        axis.legend(fontsize="small")
+    figure.tight_layout()
+    figure.savefig(path, dpi=100)
+    plt.close(figure)
+
+
 def text(value, form="%.1f"):
     return "never" if math.isinf(value) else ("-" if math.isnan(value) else form % value)
 
 
 def main():
+    arguments = sys.argv[1:]
+    plot_path = None
+    if arguments[:1] == ["--plot"]:
+        plot_path, arguments = arguments[1], arguments[2:]
     rows = {}
-    for argument in sys.argv[1:]:
+    for argument in arguments:
         label, _, path = argument.partition("=")
         for key, row in rows_of(path).items():
             expected = label.split("/")
@@ -100,6 +155,8 @@ def main():
             + " | ".join(cells)
             + f" | {row['collisions']} |"
         )
+    if plot_path:
+        plot(rows, plot_path)
 
 
 if __name__ == "__main__":

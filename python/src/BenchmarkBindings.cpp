@@ -108,9 +108,9 @@ nbv::SweepOptions optionsFrom(const py::handle &maps, const std::optional<std::v
     options.episode.time_limit_s = time_limit;
     options.episode.exact = exact;
     options.episode.localization = nbv::localizationModeNamed(localization);
-    if (robots < 1 || robots > 64)
-        throw std::invalid_argument("run_benchmark: robots must be a whole number from 1 to 64, got " +
-                                    std::to_string(robots));
+    if (robots < 1 || robots > static_cast<long long>(nbv::kMaxTeamSize))
+        throw std::invalid_argument("run_benchmark: robots must be a whole number from 1 to " +
+                                    std::to_string(nbv::kMaxTeamSize) + ", got " + std::to_string(robots));
     options.episode.robots = static_cast<std::size_t>(robots);
     try
     {

@@ -78,8 +78,9 @@ nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, lon
     spec.episode.exact = exact;
     spec.episode.replan_period_s = replan_period;
     spec.episode.localization = nbv::localizationModeNamed(localization);
-    if (robots == 0)
-        throw std::invalid_argument("run_episode: robots must be at least 1, got 0");
+    if (robots == 0 || robots > nbv::kMaxTeamSize)
+        throw std::invalid_argument("run_episode: robots must be a whole number from 1 to " +
+                                    std::to_string(nbv::kMaxTeamSize) + ", got " + std::to_string(robots));
     spec.episode.robots = robots;
     try
     {

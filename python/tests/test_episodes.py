@@ -89,6 +89,7 @@ def test_run_episode_final_map_is_an_occupancy_grid(rooms_world):
         (dict(params={"max_nodes": "-3"}), ValueError, "max_nodes|parameter"),
         (dict(start=(0.0, 0.0, 0.0)), RuntimeError, "start"),
         (dict(robots=0), ValueError, "robots"),
+        (dict(robots=65), ValueError, "robots must be a whole number from 1 to 64"),
         (dict(robots=2, coordination="auction"), ValueError, "coordination"),
         (dict(robots=2, comm_range=-1.0), ValueError, "comm_range"),
         (dict(seed=-1), ValueError, "seed"),

@@ -613,6 +613,9 @@ void requireTeam(const std::vector<GoalPlanner *> &planners, const EpisodeConfig
         throw std::invalid_argument("a team of " + std::to_string(planners.size()) + " planners for " +
                                     std::to_string(config.teammate_starts.size() + 1) +
                                     " robots (the start and teammate_starts): one planner per robot");
+    if (planners.size() > kMaxTeamSize)
+        throw std::invalid_argument("a team of " + std::to_string(planners.size()) + " robots: at most " +
+                                    std::to_string(kMaxTeamSize));
     for (std::size_t robot = 0; robot < planners.size(); ++robot)
     {
         if (planners[robot] == nullptr)

@@ -66,6 +66,7 @@ TEST(ExploreOptions, ATeamTakesAStartPerRobot)
     EXPECT_EQ(options.episode.coordination, nbv::TeamCoordination::None);
     EXPECT_EQ(Explore::parse({}).episode.coordination, nbv::TeamCoordination::ReduceUtility);
     Explore::expectRefused({"--robots", "0"}, "--robots expects a whole number of at least 1");
+    Explore::expectRefused({"--robots", "65"}, "--robots expects at most 64 robots, got 65");
     Explore::expectRefused({"--coordination", "hungarian"}, "--coordination: unknown team coordination 'hungarian'");
     EXPECT_EQ(Explore::parse({}).episode.comm_range_m, 0.0);
     EXPECT_EQ(Explore::parse({"--robots", "2", "--comm-range", "10"}).episode.comm_range_m, 10.0);

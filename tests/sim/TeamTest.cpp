@@ -257,3 +257,18 @@ TEST(Team, AssignmentTellsEachPlannerTheClustersGivenToItsTeammates)
     uncoordinated.run();
     EXPECT_TRUE(alone.heard.empty());
 }
+
+TEST(Team, RefusesMoreRobotsThanItTakes)
+{
+    const nbv::World world = twoRoomsAndACorridor(14);
+    std::vector<std::unique_ptr<GoalsInOrder>> planners;
+    std::vector<nbv::GoalPlanner *> team;
+    for (std::size_t robot = 0; robot <= nbv::kMaxTeamSize; ++robot)
+    {
+        planners.push_back(std::make_unique<GoalsInOrder>(std::vector<Position>{}));
+        team.push_back(planners.back().get());
+    }
+    EpisodeConfig config = exactTeam(nbv::Pose2{1.0, 1.25, 0.0}, nbv::Pose2{2.0, 1.25, 0.0});
+    config.teammate_starts.resize(nbv::kMaxTeamSize);
+    EXPECT_THROW(Episode(world, team, config), std::invalid_argument);
+}

@@ -36,6 +36,10 @@ const char *toString(TeamCoordination coordination);
 /// names.
 TeamCoordination teamCoordinationNamed(const std::string &name);
 
+/// The most robots an episode takes: each has its laser, navigation, planner and, with a communication range, map,
+/// and the traffic rules and the assignment compare every pair.
+constexpr std::size_t kMaxTeamSize = 64;
+
 /// Everything that defines one exploration episode besides the world and the planner.
 struct EpisodeConfig
 {
