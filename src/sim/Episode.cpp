@@ -240,13 +240,14 @@ struct Episode::Loop
     }
 
     /// The middles of the frontier clusters that the optimal assignment of agent `robot` and the teammates it talks
-    /// to, on its map, gives its teammates.
+    /// to, on its map, gives its teammates. A teammate on its way to a goal counts from there: it will be there when
+    /// it next chooses, and what lies around its goal is its part already.
     std::vector<Position> assignedToTeammates(std::size_t robot)
     {
         std::vector<Position> positions = {agents[robot].pose().position()};
         for (std::size_t other = 0; other < agents.size(); ++other)
             if (other != robot && talk(robot, other))
-                positions.push_back(agents[other].pose().position());
+                positions.push_back(agents[other].headedFor().value_or(agents[other].pose().position()));
         const std::vector<std::optional<Position>> targets = assigners[robot].assign(mapOf(robot), positions);
         std::vector<Position> theirs;
         for (std::size_t k = 1; k < targets.size(); ++k)

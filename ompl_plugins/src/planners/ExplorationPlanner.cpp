@@ -62,6 +62,12 @@ double ExplorationPlanner::teammateOverlap(const nbv::Position &position_m) cons
     return teammate_paths_.overlap(position_m);
 }
 
+double ExplorationPlanner::teammatePathLength(const nbv::Position &position_m) const
+{
+    const double overlap = teammateOverlap(position_m);
+    return overlap > 0.0 ? teammate_radius_m_ * (1.0 - overlap) : std::numeric_limits<double>::infinity();
+}
+
 void ExplorationPlanner::clear()
 {
     Planner::clear();

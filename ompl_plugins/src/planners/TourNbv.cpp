@@ -200,6 +200,7 @@ std::vector<TourNbv::TourStop> TourNbv::reachableStops(const nbv::Position &star
     stops.erase(std::remove_if(stops.begin(), stops.end(),
                                [](const TourStop &stop) { return !std::isfinite(stop.distance_m); }),
                 stops.end());
+    leaveTeammatesTheirPart(stops);
     // The tour's search grows with the cube of its length: the worthwhile clusters nearest first, then the nearest of
     // the others, which the tour takes where they lie on its way.
     std::stable_sort(stops.begin(), stops.end(),
@@ -208,6 +209,18 @@ std::vector<TourNbv::TourStop> TourNbv::reachableStops(const nbv::Position &star
     if (stops.size() > kMaxTourStops)
         stops.resize(kMaxTourStops);
     return stops;
+}
+
+void TourNbv::leaveTeammatesTheirPart(std::vector<TourStop> &stops) const
+{
+    // A team splits the tour: a cluster nearer by path to a teammate's goal than to this robot is the teammate's
+    // part, left out of this robot's tour while a worthwhile cluster of its own is left.
+    std::vector<TourStop> own;
+    for (const TourStop &stop : stops)
+        if (!(teammatePathLength(stop.cluster->middle_m) < stop.distance_m))
+            own.push_back(stop);
+    if (std::any_of(own.begin(), own.end(), [](const TourStop &stop) { return stop.worthwhile; }))
+        stops = std::move(own);
 }
 
 double TourNbv::turnCost(const TourStop &stop, const nbv::Position &start_m) const

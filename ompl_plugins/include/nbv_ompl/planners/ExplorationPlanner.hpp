@@ -95,6 +95,8 @@ public:
     /// teammate's goal, falling linearly with the path to 0 at the radius (0 with no teammate goal).
     double teammateOverlap(const nbv::Position &position_m) const;
     /// teammateOverlap() as a detour (m): the radius at a teammate's goal, for planners that rank views by distance.
+    /// The path (m) from the nearest teammate's goal to `position_m`: +infinity beyond the radius or with no goal.
+    double teammatePathLength(const nbv::Position &position_m) const;
     double teammateDetour(const nbv::Position &position_m) const
     {
         return teammate_radius_m_ * teammateOverlap(position_m);

@@ -114,6 +114,8 @@ private:
     };
     void updateStructures();
     std::vector<TourStop> reachableStops(const nbv::Position &start_m);
+    /// Leaves out the clusters nearer to a teammate's goal than to the robot (a team's split of the tour).
+    void leaveTeammatesTheirPart(std::vector<TourStop> &stops) const;
     std::vector<std::size_t> followedOrder(const std::vector<TourStop> &stops) const;
     std::vector<std::size_t> chooseOrder(const std::vector<std::vector<double>> &cost,
                                          const std::vector<double> &weight, const std::vector<TourStop> &stops);
