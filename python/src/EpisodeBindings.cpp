@@ -57,6 +57,29 @@ py::array_t<double> positionsOf(const std::vector<nbv::Position> &positions)
     return out;
 }
 
+/// `start` as one pose (the first robot's) or, for a team, a list of poses (robot 0's first), into `episode`.
+void startsFrom(const py::object &start, nbv::EpisodeOverrides &episode)
+{
+    const bool list_of_poses = !start.is_none() && py::isinstance<py::sequence>(start) &&
+                               !py::isinstance<py::str>(start) && py::len(start) > 0 &&
+                               py::isinstance<py::sequence>(start[py::int_(0)]);
+    if (!list_of_poses)
+    {
+        episode.start = optionalPoseFrom(start, "start");
+        return;
+    }
+    const py::sequence poses = start.cast<py::sequence>();
+    for (std::size_t robot = 0; robot < py::len(poses); ++robot)
+    {
+        const std::string name = "start[" + std::to_string(robot) + "]";
+        const nbv::Pose2 pose = poseFrom(poses[robot], name.c_str());
+        if (robot == 0)
+            episode.start = pose;
+        else
+            episode.teammate_starts.push_back(pose);
+    }
+}
+
 nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, long long seed,
                           const std::optional<double> &time_limit, const py::object &params, const py::object &start,
                           bool exact, double replan_period, bool charge_planning_time, double planner_time_limit,
@@ -73,7 +96,7 @@ nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, lon
     spec.planner = planner;
     spec.parameters = parametersFrom(params);
     spec.seed = seedFrom(seed);
-    spec.episode.start = optionalPoseFrom(start, "start");
+    startsFrom(start, spec.episode);
     spec.episode.time_limit_s = time_limit;
     spec.episode.exact = exact;
     spec.episode.replan_period_s = replan_period;
@@ -154,7 +177,8 @@ void bindEpisodes(py::module_ &module)
                "navigates from; the summary's pose_error and map_accuracy say what it cost); robots > 1 runs a team "
                "(docs/teams.md) on one shared map, or with comm_range (m) > 0 on maps of their own merged within "
                "that range, coordinated by coordination ('reduce_utility', 'assignment' or 'none'), with "
-               "the robots after the first set down near it. Returns the fields of summary.json as a dict (map, "
+               "the robots after the first at the starts given (start as a list of poses, robot 0's first), else set "
+               "down near it. Returns the fields of summary.json as a dict (map, "
                "planner, seed, "
                "time_limit_s, outcome, message, complete, simulated_time_s, explored_area_m2, observable_area_m2, "
                "coverage, path_length_m, computation_s, wall_time_s, decisions, failed_goals, retraces, parameters, "

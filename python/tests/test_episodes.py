@@ -124,6 +124,19 @@ def test_run_episode_runs_a_team_on_maps_of_their_own(rooms_world):
         assert robot["coverage"] - 1e-9 <= robot["map_coverage"] <= summary["coverage"] + 1e-9
 
 
+def test_run_episode_starts_each_robot_of_a_team_where_it_is_told(rooms_world):
+    starts = [(1.0, 1.0, 0.0), (1.0, 2.0, 1.5)]
+    summary = nbv_explore.run_episode(
+        rooms_world, planner="nearest_frontier", time_limit=5, robots=2, exact=True, start=starts
+    )
+    for trajectory, (x, y, yaw) in zip(summary["trajectories"], starts):
+        assert tuple(trajectory[0]) == pytest.approx((x, y, yaw))
+    with pytest.raises(ValueError, match="3 starts are given for a team of 2"):
+        nbv_explore.run_episode(rooms_world, robots=2, start=starts + [(2.0, 1.0, 0.0)])
+    with pytest.raises(ValueError, match=r"start\[1\]"):
+        nbv_explore.run_episode(rooms_world, robots=2, start=[(1.0, 1.0, 0.0), (1.0,)])
+
+
 def test_run_episode_releases_the_gil(rooms_world):
     import threading
 

@@ -146,8 +146,8 @@ std::vector<Pose2> teammateStartsFor(const WorldFile &world, const EpisodeConfig
     const std::vector<Pose2> &given =
         overrides.start ? overrides.teammate_starts : (world.defaults.start_pose ? world.defaults.start_poses : kNone);
     if (overrides.start && given.size() > teammates)
-        throw std::invalid_argument("--start is given " + std::to_string(given.size() + 1) + " times for a team of " +
-                                    std::to_string(teammates + 1) + " (--robots)");
+        throw std::invalid_argument(std::to_string(given.size() + 1) + " starts are given for a team of " +
+                                    std::to_string(teammates + 1) + " robots (--start once per robot at most)");
     std::vector<Pose2> starts;
     for (std::size_t robot = 1; robot <= std::min(teammates, given.size()); ++robot)
         starts.push_back(config.exact ? given[robot - 1]
