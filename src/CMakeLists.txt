@@ -45,6 +45,8 @@ nbv_add_layer(
     sim/Agent.cpp
     sim/CoverageThresholds.cpp
     sim/Episode.cpp
+    sim/EpisodeChecks.cpp
+    sim/EpisodeConfig.cpp
     sim/ExplorationMetrics.cpp
     sim/LaserScanner.cpp
     sim/LatticePaths.cpp

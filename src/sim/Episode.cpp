@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <optional>
-#include <random>
 #include <stdexcept>
 
+#include "EpisodeChecks.hpp"
 #include "TeamMaps.hpp"
 #include "nbv/exploration/ClusterAssignment.hpp"
 #include "nbv/sim/SeenCells.hpp"
@@ -92,22 +91,6 @@ GridGeometry episodeMapBounds(const World &world, double map_resolution_m)
     checkWorldCells(bounds.width(), bounds.height(),
                     "the episode's map at map_resolution_m " + std::to_string(map_resolution_m) + " m");
     return bounds;
-}
-
-const char *toString(EpisodeOutcome outcome)
-{
-    switch (outcome)
-    {
-        case EpisodeOutcome::TimeLimit:
-            return "time_limit";
-        case EpisodeOutcome::ExplorationComplete:
-            return "exploration_complete";
-        case EpisodeOutcome::Collision:
-            return "collision";
-        case EpisodeOutcome::PlannerGaveUp:
-            return "planner_gave_up";
-    }
-    return "unknown";
 }
 
 /// The state of one running episode: its agents on one clock, the map they share, and what it measures.
@@ -418,34 +401,6 @@ struct Episode::Loop
             makeWay();
         return std::nullopt;
     }
-    /// The map's cells against the ground truth at their centres (MapAccuracy).
-    MapAccuracy mapAccuracy() const
-    {
-        std::size_t occupied = 0, occupied_on_wall = 0, free = 0, free_on_ground = 0;
-        std::size_t walls_seen = 0, walls_known = 0, ground_seen = 0, ground_known = 0;
-        const GridGeometry &grid = map.geometry();
-        for (std::size_t linear = 0; linear < grid.cellCount(); ++linear)
-        {
-            const Index cell = grid.indexOfLinear(linear);
-            const bool wall = world.isWallAt(grid.centerOf(cell));
-            const CellState state = map.stateOfLinear(linear);
-            occupied += state == CellState::Occupied;
-            occupied_on_wall += state == CellState::Occupied && wall;
-            free += state == CellState::Free;
-            free_on_ground += state == CellState::Free && !wall;
-            if (!observable.isObservable(cell))
-                continue;
-            (wall ? walls_seen : ground_seen) += 1;
-            if (wall)
-                walls_known += state == CellState::Occupied;
-            else
-                ground_known += state == CellState::Free;
-        }
-        const auto share = [](std::size_t part, std::size_t whole)
-        { return whole == 0 ? 0.0 : static_cast<double>(part) / static_cast<double>(whole); };
-        return MapAccuracy{share(occupied_on_wall, occupied), share(walls_known, walls_seen),
-                           share(free_on_ground, free), share(ground_known, ground_seen)};
-    }
 
     /// The team's totals and the robot's record, at the end.
     void finish()
@@ -461,7 +416,7 @@ struct Episode::Loop
         result.coverage = result.explored_area_m2 / result.observable_area_m2;
         result.path_length_m = pathLength();
         result.computation_s = computation();
-        result.map_accuracy = mapAccuracy();
+        result.map_accuracy = mapAccuracyOf(map, world, observable);
         PoseErrorSums pooled;
         for (std::size_t robot = 0; robot < agents.size(); ++robot)
             result.robots.push_back(robotResult(robot, pooled));
@@ -525,56 +480,6 @@ struct Episode::Loop
     }
 };
 
-const char *toString(TeamCoordination coordination)
-{
-    switch (coordination)
-    {
-        case TeamCoordination::None:
-            return "none";
-        case TeamCoordination::ReduceUtility:
-            return "reduce_utility";
-        case TeamCoordination::Assignment:
-            return "assignment";
-    }
-    return "unknown";
-}
-
-TeamCoordination teamCoordinationNamed(const std::string &name)
-{
-    for (TeamCoordination coordination :
-         {TeamCoordination::None, TeamCoordination::ReduceUtility, TeamCoordination::Assignment})
-        if (name == toString(coordination))
-            return coordination;
-    throw std::invalid_argument("unknown team coordination '" + name + "' (none, reduce_utility, assignment)");
-}
-
-LaserConfig laserInEffect(const EpisodeConfig &config)
-{
-    return config.exact ? config.laser.exact() : config.laser;
-}
-
-MotionNoise motionNoiseInEffect(const EpisodeConfig &config)
-{
-    return config.exact ? MotionNoise{} : config.motion_noise;
-}
-
-std::vector<std::pair<std::string, double>> sensingSettings(const EpisodeConfig &config)
-{
-    const LaserConfig laser = laserInEffect(config);
-    const MotionNoise motion = motionNoiseInEffect(config);
-    const double jitter_m = config.exact ? 0.0 : config.start_jitter_m;
-    const double jitter_rad = config.exact ? 0.0 : config.start_jitter_yaw_rad;
-    return {{"range_noise_std_m", laser.range_noise_std_m},
-            {"range_min_m", laser.range_min_m},
-            {"dropout_probability", laser.dropout_probability},
-            {"grazing_incidence_rad", laser.grazing_incidence_rad},
-            {"grazing_dropout_probability", laser.grazing_dropout_probability},
-            {"linear_slip_std", motion.linear_slip_std},
-            {"angular_slip_std", motion.angular_slip_std},
-            {"start_jitter_m", jitter_m},
-            {"start_jitter_yaw_rad", jitter_rad}};
-}
-
 Footprint footprintOf(const EpisodeConfig &config)
 {
     return Footprint(config.robot.radius_m, config.map_resolution_m);
@@ -587,84 +492,6 @@ ObservabilityModel observabilityModelFor(const EpisodeConfig &config)
     model.sensor_range_m = config.laser.range_max_m;
     return model;
 }
-
-namespace
-{
-/// The world at an offset of less than a map cell along each axis, drawn from the seed: the first of 8 draws that
-/// leaves the start clear of the walls (none: the world as it is).
-std::optional<World> worldUnderTheMap(const World &world, const EpisodeConfig &config)
-{
-    if (config.exact || !(config.map_resolution_m > 0.0) || !std::isfinite(config.map_resolution_m))
-        return std::nullopt;  // a bad cell size is refused with its name by the constructor
-    std::mt19937 rng(config.seed * 3266489917u + 668265263u);  // a stream apart from the laser's, slip's and start's
-    std::uniform_real_distribution<double> fraction(0.0, 1.0);
-    for (int draw = 0; draw < 8; ++draw)
-    {
-        const double dx = fraction(rng), dy = fraction(rng);
-        World moved = world.translated(config.map_resolution_m * Position(dx, dy));
-        if (!moved.diskCollides(config.start.position(), config.robot.radius_m))
-            return moved;
-    }
-    return std::nullopt;
-}
-
-void requireTeam(const std::vector<GoalPlanner *> &planners, const EpisodeConfig &config)
-{
-    if (planners.size() != config.teammate_starts.size() + 1)
-        throw std::invalid_argument("a team of " + std::to_string(planners.size()) + " planners for " +
-                                    std::to_string(config.teammate_starts.size() + 1) +
-                                    " robots (the start and teammate_starts): one planner per robot");
-    if (planners.size() > kMaxTeamSize)
-        throw std::invalid_argument("a team of " + std::to_string(planners.size()) + " robots: at most " +
-                                    std::to_string(kMaxTeamSize));
-    for (std::size_t robot = 0; robot < planners.size(); ++robot)
-    {
-        if (planners[robot] == nullptr)
-            throw std::invalid_argument("robot " + std::to_string(robot) + " has no planner");
-        for (std::size_t other = 0; other < robot; ++other)
-            if (planners[other] == planners[robot])
-                throw std::invalid_argument("robots " + std::to_string(other) + " and " + std::to_string(robot) +
-                                            " share one planner: each robot needs its own (it keeps per-robot state)");
-    }
-}
-
-std::string describe(const Pose2 &pose)
-{
-    char text[64];
-    std::snprintf(text, sizeof text, "(%.2f, %.2f)", pose.x_m, pose.y_m);
-    return text;
-}
-
-/// Every start leaves its robot clear of the walls, and of the robots before it by the traffic rules' margin.
-void requireStarts(const World &world, const EpisodeConfig &config)
-{
-    std::vector<Pose2> starts{config.start};
-    starts.insert(starts.end(), config.teammate_starts.begin(), config.teammate_starts.end());
-    const double radius_m = config.robot.radius_m;
-    for (std::size_t robot = 0; robot < starts.size(); ++robot)
-    {
-        const std::string name = robot == 0 ? "start pose " : "start pose of robot " + std::to_string(robot) + " ";
-        if (!std::isfinite(starts[robot].x_m) || !std::isfinite(starts[robot].y_m) ||
-            !std::isfinite(starts[robot].yaw_rad))
-            throw std::invalid_argument(name + "is not a finite pose");
-        if (world.diskCollides(starts[robot].position(), radius_m))
-            throw std::invalid_argument(name + describe(starts[robot]) + " puts the robot inside or against a wall");
-        const double needed_m = 2.0 * radius_m + config.traffic.stop_margin_m;
-        for (std::size_t other = 0; other < robot; ++other)
-        {
-            const double apart_m = (starts[robot].position() - starts[other].position()).norm();
-            if (apart_m < needed_m)
-            {
-                char distances[96];
-                std::snprintf(distances, sizeof distances, " (centres %.2f m apart, %.2f m needed)", apart_m, needed_m);
-                throw std::invalid_argument(name + describe(starts[robot]) + " leaves robot " + std::to_string(robot) +
-                                            " touching robot " + std::to_string(other) + distances);
-            }
-        }
-    }
-}
-
-}  // namespace
 
 Episode::Episode(const World &world, GoalPlanner &planner, const EpisodeConfig &config)
   : Episode(world, std::vector<GoalPlanner *>{&planner}, config)

@@ -115,4 +115,32 @@ void ExploredAreaCounter::update(const OccupancyMap &map, const std::vector<Inde
     }
 }
 
+MapAccuracy mapAccuracyOf(const OccupancyMap &map, const World &world, const ObservableArea &observable)
+{
+    std::size_t occupied = 0, occupied_on_wall = 0, free = 0, free_on_ground = 0;
+    std::size_t walls_seen = 0, walls_known = 0, ground_seen = 0, ground_known = 0;
+    const GridGeometry &grid = map.geometry();
+    for (std::size_t linear = 0; linear < grid.cellCount(); ++linear)
+    {
+        const Index cell = grid.indexOfLinear(linear);
+        const bool wall = world.isWallAt(grid.centerOf(cell));
+        const CellState state = map.stateOfLinear(linear);
+        occupied += state == CellState::Occupied;
+        occupied_on_wall += state == CellState::Occupied && wall;
+        free += state == CellState::Free;
+        free_on_ground += state == CellState::Free && !wall;
+        if (!observable.isObservable(cell))
+            continue;
+        (wall ? walls_seen : ground_seen) += 1;
+        if (wall)
+            walls_known += state == CellState::Occupied;
+        else
+            ground_known += state == CellState::Free;
+    }
+    const auto share = [](std::size_t part, std::size_t whole)
+    { return whole == 0 ? 0.0 : static_cast<double>(part) / static_cast<double>(whole); };
+    return MapAccuracy{share(occupied_on_wall, occupied), share(walls_known, walls_seen), share(free_on_ground, free),
+                       share(ground_known, ground_seen)};
+}
+
 }  // namespace nbv

@@ -50,17 +50,6 @@ struct PoseErrorSummary
     double final_m{0.0};  ///< at the end (m)
 };
 
-/// How well the robot's map matches the ground truth, cell by cell of the map: of its occupied cells the share that
-/// lie on a wall (precision) and of the walls it could see the share it holds as occupied (recall), and the same for
-/// free cells. "Could see": the episode's observable cells (ObservableArea).
-struct MapAccuracy
-{
-    double occupied_precision{0.0};  ///< known occupied cells on a wall, over known occupied cells
-    double occupied_recall{0.0};     ///< observable wall cells known occupied, over observable wall cells
-    double free_precision{0.0};      ///< known free cells on free ground, over known free cells
-    double free_recall{0.0};         ///< observable free cells known free, over observable free cells
-};
-
 /// What one robot of an episode did.
 struct RobotResult
 {

@@ -94,9 +94,9 @@ public:
     /// The share of a view from `position_m` that a teammate at its goal would see too, on the map as it is: 1 at a
     /// teammate's goal, falling linearly with the path to 0 at the radius (0 with no teammate goal).
     double teammateOverlap(const nbv::Position &position_m) const;
-    /// teammateOverlap() as a detour (m): the radius at a teammate's goal, for planners that rank views by distance.
     /// The path (m) from the nearest teammate's goal to `position_m`: +infinity beyond the radius or with no goal.
     double teammatePathLength(const nbv::Position &position_m) const;
+    /// teammateOverlap() as a detour (m): the radius at a teammate's goal, for planners that rank views by distance.
     double teammateDetour(const nbv::Position &position_m) const
     {
         return teammate_radius_m_ * teammateOverlap(position_m);
