@@ -31,10 +31,19 @@ nbv_add_layer(
 target_include_directories(nbv_map SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 
 nbv_add_layer(
-    exploration SOURCES exploration/FrontierClusters.cpp exploration/FrontierReachability.cpp
-    exploration/FrontierSearch.cpp exploration/ClusterAssignment.cpp exploration/KnownFreePaths.cpp
-    exploration/TeammateGoals.cpp exploration/TourOrder.cpp
-    exploration/TravelLattice.cpp exploration/VisibilityGain.cpp PUBLIC_DEPS nbv_map)
+    exploration
+    SOURCES
+    exploration/FrontierClusters.cpp
+    exploration/FrontierReachability.cpp
+    exploration/FrontierSearch.cpp
+    exploration/ClusterAssignment.cpp
+    exploration/KnownFreePaths.cpp
+    exploration/TeammateGoals.cpp
+    exploration/TourOrder.cpp
+    exploration/TravelLattice.cpp
+    exploration/VisibilityGain.cpp
+    PUBLIC_DEPS
+    nbv_map)
 
 nbv_add_layer(navigation SOURCES navigation/AStarPlanner.cpp navigation/DwaController.cpp navigation/Navigator.cpp
               PUBLIC_DEPS nbv_map)
