@@ -93,10 +93,11 @@ GridGeometry episodeMapBounds(const World &world, double map_resolution_m)
     return bounds;
 }
 
-/// The state of one running episode: its agents on one clock, the map they share, and what it measures.
+/// The state of one running episode: its agents on one clock, the map they share (or each its own, merged when they
+/// meet), and what it measures.
 ///
 /// In a team, an agent whose planner ends its part (exploration complete, or a give-up) rests where it stands, and is
-/// woken every kWakePeriod_s to ask again while the map changes (its teammates may have opened new ground); the
+/// woken every kWakePeriod_s to ask again while its map changes (its teammates may have opened new ground); the
 /// episode ends when every agent rests at once: complete when every one of them said so, else as the first give-up.
 /// A collision, with a wall or a teammate, ends it at once. With one agent the first end is the episode's.
 struct Episode::Loop
