@@ -230,6 +230,20 @@ def team_ratio(root, planner, robots, coordination, threshold="360"):
     raise FigureError(f"2026-12-25-teams/table.md: no row for {planner}, {robots} robots, {coordination}")
 
 
+def team_map_ratio(root, map_name, planner, robots, coordination, maps, threshold):
+    """A team's median time to a threshold over one robot's, on a bundled map (2026-12-25-team-maps/MAP.md)."""
+    table = os.path.join(RESULTS, "2026-12-25-team-maps", f"{map_name}.md")
+    for row in markdown_table(os.path.join(root, table)):
+        if (row["planner"], row["robots"], row["coordination"], row["maps"]) == (
+            planner,
+            str(robots),
+            coordination,
+            maps,
+        ):
+            return row[f"{threshold} over 1 robot"]
+    raise FigureError(f"{table}: no row for {planner}, {robots} robots, {coordination}, {maps} maps")
+
+
 def tour_cost(root, planner, mode):
     rows = markdown_table(os.path.join(root, RESULTS, "2026-12-24-tour", "README.md"), "## Cost")
     return next(row[mode] for row in rows if row["planner"] == planner)
@@ -285,6 +299,29 @@ FIGURES = {
         for planner in ("nearest_frontier", "tour_nbv", "overshoot_rrt")
         for robots in (2, 4)
         for coordination in ("none", "reduce_utility")
+    },
+    **{
+        f"teams.{map_name}.{planner}.{robots}.{coordination}.{label}": partial(
+            team_map_ratio,
+            map_name=map_name,
+            planner=planner,
+            robots=robots,
+            coordination=coordination,
+            maps=maps,
+            threshold=threshold,
+        )
+        for map_name, threshold, planners in (
+            ("maze_20x20", "360", ("nearest_frontier", "tour_nbv", "overshoot_rrt")),
+            ("nav2_depot", "90pct", ("nearest_frontier", "tour_nbv", "overshoot_rrt")),
+            ("willow-full", "90pct", ("nearest_frontier", "tour_nbv")),
+        )
+        for planner in planners
+        for robots in (2, 4)
+        for coordination, maps, label in (
+            ("reduce_utility", "shared", "shared"),
+            ("reduce_utility", "own, 10 m", "10m"),
+            ("assignment", "shared", "shared"),
+        )
     },
     "localization.odometry.rmse": partial(
         localization, mode="odometry", column="pose_error_rmse", planners=OLDER_PLANNERS, places=1, unit=" m"

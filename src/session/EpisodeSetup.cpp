@@ -1,5 +1,6 @@
 #include "nbv/session/EpisodeSetup.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -52,6 +53,29 @@ MapSetting<T> commandLineFirstOr(const std::optional<T> &map_value, const std::o
 /// How far apart the robots of a team are set down when their starts are drawn (m).
 constexpr double kTeammateSpacing_m = 1.0;
 
+/// Throws std::runtime_error naming the map when a given start of a robot after the first leaves it touching a robot
+/// before it: checked on the starts as given, so that whether they are refused does not depend on the seed's jitter.
+void requireApart(const WorldFile &world, const Pose2 &first, const std::vector<Pose2> &teammates,
+                  const EpisodeConfig &config)
+{
+    std::vector<Position> placed = {first.position()};
+    for (std::size_t robot = 1; robot <= teammates.size(); ++robot)
+    {
+        const Position at = teammates[robot - 1].position();
+        for (std::size_t other = 0; other < placed.size(); ++other)
+        {
+            const double apart_m = (at - placed[other]).norm();
+            if (apart_m < startSpacing(config))
+                throw std::runtime_error("the start of robot " + std::to_string(robot) + " (" + metres(at.x()) + ", " +
+                                         metres(at.y()) + ") leaves robot " + std::to_string(robot) +
+                                         " touching robot " + std::to_string(other) + " on map '" + world.path +
+                                         "' (centres " + metres(apart_m) + " m apart, " + metres(startSpacing(config)) +
+                                         " m needed)");
+        }
+        placed.push_back(at);
+    }
+}
+
 }  // namespace
 
 Pose2 startPoseFor(const WorldFile &world, const EpisodeConfig &config, const std::optional<Pose2> &start,
@@ -95,13 +119,21 @@ void requireStartOnMap(const WorldFile &world, const EpisodeConfig &config, cons
         teammate.teammate_starts.clear();
         requireStartOnMap(world, teammate, "the start of robot " + std::to_string(robot));
     }
+    requireApart(world, config.start, config.teammate_starts, config);
 }
 
-Pose2 jitteredStart(const World &world, const Pose2 &nominal, const EpisodeConfig &config, unsigned seed)
+Pose2 jitteredStart(const World &world, const Pose2 &nominal, const EpisodeConfig &config, unsigned seed,
+                    const std::vector<Position> &keep_clear_of)
 {
     const GridGeometry &grid = world.geometry();
     const auto has_room = [&](const Pose2 &start)
     { return grid.containsPoint(start.position()) && !world.diskCollides(start.position(), config.robot.radius_m); };
+    const auto keeps_clear = [&](const Pose2 &start)
+    {
+        return std::all_of(keep_clear_of.begin(), keep_clear_of.end(),
+                           [&](const Position &other)
+                           { return (start.position() - other).norm() >= startSpacing(config); });
+    };
     // A start without room stays as it is, for requireStartOnMap() to refuse with the coordinates it was given.
     if (!has_room(nominal) || (!(config.start_jitter_m > 0.0) && !(config.start_jitter_yaw_rad > 0.0)))
         return nominal;
@@ -112,7 +144,7 @@ Pose2 jitteredStart(const World &world, const Pose2 &nominal, const EpisodeConfi
         const double dx = offset(config.start_jitter_m), dy = offset(config.start_jitter_m);
         const Pose2 start{nominal.x_m + dx, nominal.y_m + dy,
                           wrapAngle(nominal.yaw_rad + offset(config.start_jitter_yaw_rad))};
-        if (has_room(start))
+        if (has_room(start) && keeps_clear(start))
             return start;
     }
     return nominal;
@@ -149,9 +181,16 @@ std::vector<Pose2> teammateStartsFor(const WorldFile &world, const EpisodeConfig
         throw std::invalid_argument(std::to_string(given.size() + 1) + " starts are given for a team of " +
                                     std::to_string(teammates + 1) + " robots (--start once per robot at most)");
     std::vector<Pose2> starts;
+    if (!given.empty())
+        requireApart(world, overrides.start ? *overrides.start : *world.defaults.start_pose, given, config);
+    std::vector<Position> placed = {config.start.position()};  // a jittered start keeps clear of those before it
     for (std::size_t robot = 1; robot <= std::min(teammates, given.size()); ++robot)
-        starts.push_back(config.exact ? given[robot - 1]
-                                      : jitteredStart(world.world, given[robot - 1], config, teamSeed(seed, robot)));
+    {
+        starts.push_back(config.exact
+                             ? given[robot - 1]
+                             : jitteredStart(world.world, given[robot - 1], config, teamSeed(seed, robot), placed));
+        placed.push_back(starts.back().position());
+    }
     // A first start without room is for requireStartOnMap() to refuse as given, not for a search around it.
     if (starts.size() == teammates || world.world.diskCollides(config.start.position(), config.robot.radius_m))
         return starts;

@@ -1,5 +1,6 @@
 #include "EpisodeChecks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -28,7 +29,9 @@ std::optional<World> worldUnderTheMap(const World &world, const EpisodeConfig &c
     {
         const double dx = fraction(rng), dy = fraction(rng);
         World moved = world.translated(config.map_resolution_m * Position(dx, dy));
-        if (!moved.diskCollides(config.start.position(), config.robot.radius_m))
+        const auto clear = [&](const Pose2 &start)
+        { return !moved.diskCollides(start.position(), config.robot.radius_m); };
+        if (clear(config.start) && std::all_of(config.teammate_starts.begin(), config.teammate_starts.end(), clear))
             return moved;
     }
     return std::nullopt;
@@ -67,7 +70,7 @@ void requireStarts(const World &world, const EpisodeConfig &config)
             throw std::invalid_argument(name + "is not a finite pose");
         if (world.diskCollides(starts[robot].position(), radius_m))
             throw std::invalid_argument(name + describe(starts[robot]) + " puts the robot inside or against a wall");
-        const double needed_m = 2.0 * radius_m + config.traffic.stop_margin_m;
+        const double needed_m = startSpacing(config);
         for (std::size_t other = 0; other < robot; ++other)
         {
             const double apart_m = (starts[robot].position() - starts[other].position()).norm();

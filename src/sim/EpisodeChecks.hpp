@@ -10,7 +10,7 @@
 namespace nbv
 {
 /// The world at an offset of less than a map cell along each axis, drawn from the seed: the first of 8 draws that
-/// leaves the start clear of the walls (none: the world as it is, and always with exact sensing).
+/// leaves every robot's start clear of the walls (none: the world as it is, and always with exact sensing).
 std::optional<World> worldUnderTheMap(const World &world, const EpisodeConfig &config);
 
 /// Throws std::invalid_argument unless there is one planner of its own per robot, and at most kMaxTeamSize robots.

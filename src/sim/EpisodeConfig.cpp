@@ -45,6 +45,11 @@ TeamCoordination teamCoordinationNamed(const std::string &name)
     throw std::invalid_argument("unknown team coordination '" + name + "' (none, reduce_utility, assignment)");
 }
 
+double startSpacing(const EpisodeConfig &config)
+{
+    return 2.0 * config.robot.radius_m + config.traffic.stop_margin_m;
+}
+
 LaserConfig laserInEffect(const EpisodeConfig &config)
 {
     return config.exact ? config.laser.exact() : config.laser;

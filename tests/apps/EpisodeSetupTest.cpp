@@ -142,3 +142,21 @@ TEST(TeamStarts, AFirstStartInAWallIsRefusedAsSuch)
     overrides.teammate_starts = {nbv::Pose2{0.5, 1.0, 0.0}, nbv::Pose2{0.5, 1.5, 0.0}};
     EXPECT_THROW(nbv::episodeConfigFor(world, 1, overrides), std::invalid_argument);  // 3 starts for a team of 2
 }
+
+TEST(TeamStarts, WhetherStartsTouchIsDecidedAsGivenNotAsJittered)
+{
+    const nbv::WorldFile world = roomWithPillar();
+    nbv::EpisodeOverrides overrides;
+    overrides.robots = 2;
+    overrides.start = nbv::Pose2{0.5, 0.5, 0.0};
+    for (unsigned seed = 1; seed <= 20; ++seed)
+    {
+        overrides.teammate_starts = {nbv::Pose2{0.5, 1.0, 0.0}};  // just the spacing apart: taken for every seed
+        const nbv::EpisodeConfig config = nbv::episodeConfigFor(world, seed, overrides);
+        EXPECT_NO_THROW(nbv::requireStartOnMap(world, config, "--start")) << "seed " << seed;
+        EXPECT_GE((config.teammate_starts[0].position() - config.start.position()).norm(), nbv::startSpacing(config))
+            << "seed " << seed;
+        overrides.teammate_starts = {nbv::Pose2{0.5, 0.99, 0.0}};  // 1 cm short: refused for every seed
+        EXPECT_THROW(nbv::episodeConfigFor(world, seed, overrides), std::runtime_error) << "seed " << seed;
+    }
+}

@@ -43,15 +43,17 @@ Pose2 startPoseFor(const WorldFile &world, const EpisodeConfig &config, const st
                    unsigned seed);
 double timeLimitFor(const WorldFile &world, const std::optional<double> &time_limit_s);
 
-/// Throws std::runtime_error naming the map when `config.start`, or a teammate's start, lies outside `world` or puts
-/// the robot inside or against a wall; `origin` says where the start came from ("--start", "start_pose"), for the
-/// message.
+/// Throws std::runtime_error naming the map when `config.start`, or a teammate's start, lies outside `world`, puts
+/// the robot inside or against a wall, or leaves it touching a robot before it (startSpacing); `origin` says where the
+/// first start came from ("--start", "start_pose"), for the message.
 void requireStartOnMap(const WorldFile &world, const EpisodeConfig &config, const std::string &origin);
 
 /// A start near `nominal` for `seed`: offsets drawn from Gaussians of config.start_jitter_m and
-/// config.start_jitter_yaw_rad, the first of 32 draws with room for the robot (`nominal` if none has, or if `nominal`
-/// itself has none: requireStartOnMap() then refuses it as given).
-Pose2 jitteredStart(const World &world, const Pose2 &nominal, const EpisodeConfig &config, unsigned seed);
+/// config.start_jitter_yaw_rad, the first of 32 draws with room for the robot, at least startSpacing() from each of
+/// `keep_clear_of` (`nominal` if none has, or if `nominal` itself has none: requireStartOnMap() then refuses it as
+/// given).
+Pose2 jitteredStart(const World &world, const Pose2 &nominal, const EpisodeConfig &config, unsigned seed,
+                    const std::vector<Position> &keep_clear_of = {});
 
 /// An episode's configuration on `world` with `seed`, the overrides applied. Unless `overrides.exact`, a start that
 /// is given (by the overrides or the map) is jittered for the seed (jitteredStart), as a trial would start a little

@@ -122,6 +122,9 @@ struct EpisodeConfig
     OdometryNoise odometry_noise;
 };
 
+/// The least distance between the centres of two robots' starts: their radii and the traffic rules' stop margin.
+double startSpacing(const EpisodeConfig &config);
+
 /// The laser an episode with `config` simulates: config.laser, without its errors when config.exact.
 LaserConfig laserInEffect(const EpisodeConfig &config);
 /// The wheel slip an episode with `config` simulates: none when config.exact.
