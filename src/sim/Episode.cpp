@@ -434,7 +434,7 @@ struct Episode::Loop
         double square_sum = 0.0;
         for (const RobotResult &robot : result.robots)
             square_sum += (robot.coverage - mean_coverage) * (robot.coverage - mean_coverage);
-        result.overlap_rate = coverage_sum - result.coverage;
+        result.overlap_rate = isTeam() ? coverage_sum - seenByAnyShare() : 0.0;
         result.coverage_spread = std::sqrt(square_sum / static_cast<double>(result.robots.size()));
         result.trajectory = result.robots.front().record.trajectory;
         result.goals = result.robots.front().record.goals;
@@ -459,6 +459,17 @@ struct Episode::Loop
     double seenShare(std::size_t robot) const
     {
         return observableShare([&](std::size_t linear) { return seen[robot].seen(linear); });
+    }
+
+    /// The share of the observable area some agent's own laser saw: the team's coverage counted as the robots' own
+    /// are (every kSeenEveryScans scans), so that the overlap rate never goes below 0.
+    double seenByAnyShare() const
+    {
+        return observableShare(
+            [&](std::size_t linear) {
+                return std::any_of(seen.begin(), seen.end(),
+                                   [linear](const SeenCells &cells) { return cells.seen(linear); });
+            });
     }
 
     /// The share of the observable area known in agent `robot`'s own map.

@@ -110,7 +110,9 @@ TEST(Team, TwoRobotsShareOneMapAndEachCountsWhatItSaw)
         EXPECT_GT(robot.coverage, 0.2);
         EXPECT_LT(robot.coverage, result.coverage);  // each saw its room and the corridor, not the other room
     }
-    EXPECT_NEAR(result.overlap_rate, result.robots[0].coverage + result.robots[1].coverage - result.coverage, 1e-12);
+    // The team's share as the robots' own are counted (every fifth scan) lies a little under its coverage.
+    EXPECT_GE(result.overlap_rate, result.robots[0].coverage + result.robots[1].coverage - result.coverage - 1e-12);
+    EXPECT_LT(result.overlap_rate, result.robots[0].coverage + result.robots[1].coverage - result.coverage + 0.05);
     EXPECT_GT(result.overlap_rate, 0.0);  // both saw the corridor
     EXPECT_EQ(result.decisions, result.robots[0].record.decisions + result.robots[1].record.decisions);
     EXPECT_DOUBLE_EQ(result.path_length_m,

@@ -92,7 +92,8 @@ struct EpisodeResult
     PoseErrorSummary pose_error;
     MapAccuracy map_accuracy;         ///< the final map against the ground truth
     std::vector<RobotResult> robots;  ///< each robot, in team order (one for a one-robot episode)
-    /// Explore-Bench's overlap rate: the sum of the robots' own coverages less the team's (0 for one robot).
+    /// Explore-Bench's overlap rate: the sum of the robots' own coverages less the share any of them saw, counted as
+    /// theirs are (every fifth scan), so never below 0 (0 for one robot).
     double overlap_rate{0.0};
     /// The standard deviation of the robots' own coverages (0 for one robot).
     double coverage_spread{0.0};
