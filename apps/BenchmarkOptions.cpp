@@ -117,6 +117,7 @@ BenchmarkOptions parseBenchmarkOptions(int argc, const char *const *argv, const 
         return options;
     if (options.maps.empty())
         options.maps = {default_map};
+    requireTeamOptionsFit(options.episode);
     if (options.resume && options.overwrite)
         throw std::invalid_argument("--resume and --overwrite: give one (go on with the sweep, or start it again)");
     // Trial k runs seed N + k: the last one must still be a seed, not wrap around to 0.

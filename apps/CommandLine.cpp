@@ -69,6 +69,8 @@ ExploreOptions parseExploreOptions(int argc, const char *const *argv, const std:
     ExploreOptions options;
     options.map_path = default_map;
     options.help = parseCommandLine(*exploreCommandLine(options), argc, argv) == CommandLineRequest::Help;
+    if (!options.help)
+        requireTeamOptionsFit(options.episode);
     return options;
 }
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -231,6 +232,17 @@ CLI::Option *addNamedOption(CLI::App &app, const std::string &name, Target &targ
 
 }  // namespace
 
+void requireTeamOptionsFit(const nbv::EpisodeOverrides &episode)
+{
+    const std::size_t starts = episode.start ? episode.teammate_starts.size() + 1 : 0;
+    if (starts > episode.robots)
+        throw std::invalid_argument("--start is given " + std::to_string(starts) + " times for a team of " +
+                                    std::to_string(episode.robots) + (episode.robots == 1 ? " robot" : " robots") +
+                                    " (--robots): once per robot at most");
+    if (episode.comm_range_m > 0.0 && episode.robots == 1)
+        throw std::invalid_argument("--comm-range is for a team: give --robots 2 or more (one robot has its own map)");
+}
+
 void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const EpisodeOptionHelp &help)
 {
     addRepeatableOption(
@@ -250,15 +262,17 @@ void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const Epis
         app, "--robots", "N", episode.robots,
         [](const std::string &option, const std::string &text)
         {
-            const unsigned int robots = parseCount(option, text, 1);
+            // A whole number too large for a count is too many robots, not too few.
+            const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+            const unsigned int robots =
+                digits && text.size() > 9 ? std::numeric_limits<unsigned int>::max() : parseCount(option, text, 1);
             if (robots > nbv::kMaxTeamSize)
                 throw std::invalid_argument(option + " expects at most " + std::to_string(nbv::kMaxTeamSize) +
                                             " robots, got " + text);
             return robots;
         },
-        "robots in the team (sharing one map unless --comm-range); robots 1, 2, ... start at the map's "
-        "start_poses when the first "
-        "starts at the map's start");
+        "robots in the team, at most 64 (sharing one map unless --comm-range); robots 1, 2, ... start at the "
+        "map's start_poses when the first starts at the map's start");
     addNamedOption(app, "--coordination", episode.coordination, nbv::teamCoordinationNamed,
                    "how a team shares the work: reduce_utility (each planner values views near a teammate's goal less, "
                    "Burgard et al. 2005), assignment (the robots are assigned to frontier clusters with the least sum "
@@ -267,8 +281,8 @@ void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const Epis
         ->default_str("reduce_utility");
     addOption(app, "--comm-range", "M", episode.comm_range_m, parseNonNegative,
               "how far the robots of a team talk: each builds its own map and plans on it, and two within M metres "
-              "of each other (through walls) merge their maps and hear each other's goals; 0 (the default) shares "
-              "one map");
+              "of each other (through walls) merge their maps and hear each other's goals (under 0.5 m, the "
+              "closest two robots come, it never joins them); 0 shares one map");
     addOption(app, "--time-limit", "S", episode.time_limit_s, parsePositive, "simulated seconds" + help.time_limit);
     addOption(app, "--thresholds", "A,B,...|A%,B%,...", episode.thresholds, parseThresholds,
               "coverage thresholds in m^2, or in % of the observable area" + help.thresholds);

@@ -117,5 +117,8 @@ struct EpisodeOptionHelp
 
 /// Adds --start, --time-limit, --thresholds and --exact, the episode settings both tools take, parsed into `episode`.
 void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const EpisodeOptionHelp &help);
+/// Throws std::invalid_argument when the team options do not fit together: --start given more often than there are
+/// robots, or --comm-range without a team.
+void requireTeamOptionsFit(const nbv::EpisodeOverrides &episode);
 
 }  // namespace nbv_apps

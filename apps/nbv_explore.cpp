@@ -97,7 +97,7 @@ int run(const nbv_apps::ExploreOptions &options)
             const nbv::Pose2 &start = own.record.trajectory.front();
             std::printf(
                 "  robot %zu from (%.2f, %.2f): saw %.1f %%, knew %.1f %%, path %.1f m, %d decisions, %d failed "
-                "goals, gave way %d times, %s\n",
+                "goals, gave way %d time(s), %s\n",
                 robot, start.x_m, start.y_m, 100.0 * own.coverage, 100.0 * own.map_coverage, own.record.path_length_m,
                 own.record.decisions, own.record.failed_goals, own.record.yields, own.state.c_str());
         }

@@ -122,9 +122,8 @@ nbv::SweepOptions optionsFrom(const py::handle &maps, const std::optional<std::v
     }
     if (!(comm_range >= 0.0) || !std::isfinite(comm_range))
         throw std::invalid_argument(
-            "run_benchmark: comm_range must be 0 (one shared map) or a positive number of "
-            "metres, got " +
-            std::to_string(comm_range));
+            "run_benchmark: comm_range must be 0 (one shared map) or a finite positive number of metres, got " +
+            py::repr(py::float_(comm_range)).cast<std::string>());
     options.episode.comm_range_m = comm_range;
     options.reference = reference;
     options.parameters = parameters;

@@ -1,5 +1,6 @@
 // Whole episodes from Python, as nbv_explore runs them (nbv::ExplorationSession).
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -113,6 +114,11 @@ nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, lon
     {
         throw std::invalid_argument(std::string("run_episode: coordination: ") + error.what());
     }
+    if (!(comm_range >= 0.0) || !std::isfinite(comm_range))
+        throw std::invalid_argument(
+            "run_episode: comm_range must be 0 (one shared map) or a finite positive number of "
+            "metres, got " +
+            py::repr(py::float_(comm_range)).cast<std::string>());
     spec.episode.comm_range_m = comm_range;
     spec.charge_planning_time = charge_planning_time;
     spec.planner_time_limit_s = planner_time_limit;

@@ -79,7 +79,7 @@ Json teamSummary(const EpisodeInfo &info, const EpisodeResult &result)
     Json team{{"robots", result.robots.size()},
               {"coordination", toString(info.coordination)},
               {"map_sharing", info.comm_range_m > 0.0 ? "comm_range" : "shared"},
-              {"comm_range_m", info.comm_range_m > 0.0 ? Json(summaryNumber(info.comm_range_m)) : Json(nullptr)},
+              {"comm_range_m", summaryNumber(info.comm_range_m)},  // 0 with a shared map, as in the logs
               {"overlap_rate", summaryNumber(result.overlap_rate)},
               {"coverage_spread", summaryNumber(result.coverage_spread)},
               {"per_robot", Json::array()}};

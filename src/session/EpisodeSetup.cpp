@@ -179,7 +179,8 @@ std::vector<Pose2> teammateStartsFor(const WorldFile &world, const EpisodeConfig
         overrides.start ? overrides.teammate_starts : (world.defaults.start_pose ? world.defaults.start_poses : kNone);
     if (overrides.start && given.size() > teammates)
         throw std::invalid_argument(std::to_string(given.size() + 1) + " starts are given for a team of " +
-                                    std::to_string(teammates + 1) + " robots (--start once per robot at most)");
+                                    std::to_string(teammates + 1) + (teammates == 0 ? " robot" : " robots") +
+                                    " (one start per robot at most)");
     std::vector<Pose2> starts;
     if (!given.empty())
         requireApart(world, overrides.start ? *overrides.start : *world.defaults.start_pose, given, config);

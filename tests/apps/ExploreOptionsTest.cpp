@@ -71,6 +71,9 @@ TEST(ExploreOptions, ATeamTakesAStartPerRobot)
     EXPECT_EQ(Explore::parse({}).episode.comm_range_m, 0.0);
     EXPECT_EQ(Explore::parse({"--robots", "2", "--comm-range", "10"}).episode.comm_range_m, 10.0);
     Explore::expectRefused({"--comm-range", "-1"}, "--comm-range");
+    Explore::expectRefused({"--comm-range", "10"}, "--comm-range is for a team: give --robots 2 or more");
+    Explore::expectRefused({"--robots", "2", "--start", "1,1,0", "--start", "1,2,0", "--start", "2,1,0"},
+                           "--start is given 3 times for a team of 2 robots (--robots): once per robot at most");
 }
 
 TEST(ExploreOptions, RefusesBadNumbersNamingTheOption)

@@ -99,7 +99,7 @@ TEST(EpisodeOutput, ATeamsSummarySaysWhatEachRobotDid)
     EXPECT_EQ(team["robots"], 2);
     EXPECT_EQ(team["coordination"], "none");
     EXPECT_EQ(team["map_sharing"], "shared");
-    EXPECT_TRUE(team["comm_range_m"].is_null());
+    EXPECT_EQ(team["comm_range_m"], 0.0);
     EXPECT_EQ(team["overlap_rate"], 0.125);
     EXPECT_EQ(team["coverage_spread"], 0.05);
     ASSERT_EQ(team["per_robot"].size(), 2u);
