@@ -64,33 +64,50 @@ def fmt(stats, unit):
     return f"{stats[0]:.2f} +- {stats[1]:.2f}{' ' + unit if unit else ''}{interval}"
 
 
+def team_name(map_name, robots, coordination, comm_range_m):
+    """MAP, MAP_teamN, MAP_teamN_COORDINATION and / or _RANGEm: apart for every team a sweep can run."""
+    if robots == 1:
+        return map_name
+    name = f"{map_name}_team{robots}"
+    if coordination and coordination != "reduce_utility":
+        name += f"_{coordination}"
+    if comm_range_m:
+        name += f"_{comm_range_m:g}m"
+    return name
+
+
 def experiments(cursor):
     columns = [row[1] for row in cursor.execute("PRAGMA table_info(experiments)")]
     threshold_columns = sorted(
         (c for c in columns if c.startswith("threshold_") and c[10:].isdigit()), key=lambda c: int(c[10:])
     )
     unit_column = "threshold_unit" if "threshold_unit" in columns else "'m2'"
-    # A team's log says its size and coordination (nbv_benchmark 0.6, --robots); one robot's says nothing.
+    # A team's log says its size and coordination (nbv_benchmark 0.6, --robots) and its communication range (0.7);
+    # one robot's says nothing.
     team_columns = "robots, coordination" if "robots" in columns else "NULL, NULL"
+    team_columns += ", comm_range_m" if "comm_range_m" in columns else ", 0"
     result = []
     for row in cursor.execute(
         f"SELECT id, name, timelimit, runcount, {unit_column}, {team_columns}, "
         + ", ".join(threshold_columns or ["NULL"])
         + " FROM experiments"
     ).fetchall():
-        thresholds = [t for t in row[7:] if t is not None]
+        thresholds = [t for t in row[8:] if t is not None]
         robots = row[5] or 1
+        comm_range_m = row[7] or 0
         result.append(
             {
                 "id": row[0],
-                # The name of a team's experiment says so, and keeps its figures apart from one robot's.
-                "name": row[1] if robots == 1 else f"{row[1]}_team{robots}",
+                # The name of a team's experiment says so, and keeps its figures apart from one robot's and from
+                # other teams' (the default coordination on a shared map adds nothing more).
+                "name": team_name(row[1], robots, row[6], comm_range_m),
                 "timelimit": row[2],
                 "runcount": row[3],
                 "percent": row[4] == "percent",
                 "thresholds": thresholds,
                 "robots": robots,
                 "coordination": row[6],
+                "comm_range_m": comm_range_m,
             }
         )
     return result
@@ -347,6 +364,7 @@ def montage(cursor, experiment, out, explore, seed):
                 "--robots",
                 str(experiment["robots"]),
                 *(["--coordination", experiment["coordination"]] if experiment["coordination"] else []),
+                *(["--comm-range", f"{experiment['comm_range_m']:g}"] if experiment["comm_range_m"] else []),
                 "--quiet",
                 "--out",
                 directory,
@@ -562,9 +580,13 @@ TEAM_COLUMNS = [
 ]
 
 
+def sharing(comm_range_m):
+    return f"own, {comm_range_m:g} m" if comm_range_m else "shared"
+
+
 def team(cursor, all_experiments):
     """One row per team experiment and planner: Explore-Bench's overlap rate (the sum of the robots' own coverages
-    less the team's) and coverage spread (their standard deviation), and the times a robot drove aside for another;
+    less the share any of them saw) and coverage spread (their standard deviation), and the times a robot drove aside for another;
     "" when no experiment is a team's."""
     teams = [experiment for experiment in all_experiments if experiment["robots"] > 1]
     if not teams:
@@ -573,18 +595,18 @@ def team(cursor, all_experiments):
         "## Teams",
         "",
         "Each robot's coverage is the share of the observable area its own laser saw; the overlap rate is their sum "
-        "less the team's coverage (0: no cell seen twice), the spread their standard deviation.",
+        "less the share any of them saw (0: no cell seen twice), the spread their standard deviation. Maps: one "
+        "shared map, or each robot's own merged within the range.",
         "",
-        "| map | robots | coordination | method | " + " | ".join(title for _, title, _ in TEAM_COLUMNS) + " |",
-        "|---|---|---|---|" + "---|" * len(TEAM_COLUMNS),
+        "| map | robots | coordination | maps | method | " + " | ".join(title for _, title, _ in TEAM_COLUMNS) + " |",
+        "|---|---|---|---|---|" + "---|" * len(TEAM_COLUMNS),
     ]
     for experiment in teams:
         for planner in planners(cursor, experiment["id"]):
             cells = column_means(cursor, experiment, planner, TEAM_COLUMNS)
             lines.append(
-                f"| {experiment['name']} | {experiment['robots']} | {experiment['coordination']} | {planner} | "
-                + " | ".join(cells)
-                + " |"
+                f"| {experiment['name']} | {experiment['robots']} | {experiment['coordination']} | "
+                f"{sharing(experiment['comm_range_m'])} | {planner} | " + " | ".join(cells) + " |"
             )
     return "\n".join(lines) + "\n"
 

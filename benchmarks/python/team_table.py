@@ -13,7 +13,9 @@ the median of a team that mostly missed it is "never". The ratio is the team's m
 map and planner and the same seeds. With --plot, also draws the team's mean coverage over simulated time, one panel
 per map and planner and a curve per team (a run that ended early keeps its last coverage).
 """
+import argparse
 import math
+import os
 import sqlite3
 import statistics
 import sys
@@ -31,7 +33,11 @@ def threshold_columns(cursor):
 def rows_of(path):
     """(map, planner, robots, coordination, communication range in m or 0 for a shared map) -> {threshold: [times,
     inf when not reached]}, trials and collisions."""
-    cursor = sqlite3.connect(path).cursor()
+    if not os.path.isfile(path):
+        raise SystemExit(f"team_table.py: {path}: no such database (ompl_benchmark_statistics LOG -d DB makes one)")
+    cursor = sqlite3.connect(f"file:{path}?mode=ro", uri=True).cursor()
+    if not cursor.execute("SELECT name FROM sqlite_master WHERE name = 'experiments'").fetchall():
+        raise SystemExit(f"team_table.py: {path} is not a benchmark database (it has no experiments table)")
     experiment_columns = {row[1] for row in cursor.execute("PRAGMA table_info(experiments)")}
     team = "robots, coordination" if "robots" in experiment_columns else "1, '-'"
     team += ", comm_range_m" if "comm_range_m" in experiment_columns else ", 0"  # 0.6.0's teams shared their map
@@ -55,7 +61,7 @@ def rows_of(path):
             ):
                 progress.setdefault(runid, []).append((time, coverage))
             runs = cursor.execute(
-                f"SELECT time, outcome, {selected} FROM runs JOIN plannerConfigs ON runs.plannerid = "
+                f"SELECT seed, outcome, {selected} FROM runs JOIN plannerConfigs ON runs.plannerid = "
                 "plannerConfigs.id WHERE experimentid = ? AND plannerConfigs.name = ?",
                 (experiment, planner),
             ).fetchall()
@@ -66,6 +72,7 @@ def rows_of(path):
                 "times": times,
                 "trials": len(runs),
                 "collisions": sum(run[1] == "collision" for run in runs),
+                "seeds": sorted(run[0] for run in runs),
                 "progress": list(progress.values()),
             }
     return result
@@ -119,13 +126,24 @@ def text(value, form="%.1f"):
     return "never" if math.isinf(value) else ("-" if math.isnan(value) else form % value)
 
 
-def main():
-    arguments = sys.argv[1:]
-    plot_path = None
-    if arguments[:1] == ["--plot"]:
-        plot_path, arguments = arguments[1], arguments[2:]
+def parse_arguments(argv):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--plot", metavar="FILE.png", help="also draw each team's mean coverage over time")
+    parser.add_argument(
+        "teams", nargs="+", metavar="ROBOTS[/COORDINATION[/RANGE]]=DB", help="a sweep's database and its team"
+    )
+    arguments = parser.parse_args(argv)
+    for team in arguments.teams:
+        label, _, path = team.partition("=")
+        if not path or not label.split("/")[0].isdigit() or len(label.split("/")) > 3:
+            parser.error(f"'{team}' is not ROBOTS[/COORDINATION[/RANGE]]=DB, as 2/reduce_utility/10=two_10m.db")
+    return arguments
+
+
+def main(argv=None):
+    arguments = parse_arguments(argv)
     rows = {}
-    for argument in arguments:
+    for argument in arguments.teams:
         label, _, path = argument.partition("=")
         for key, row in rows_of(path).items():
             expected = label.split("/")
@@ -135,7 +153,13 @@ def main():
                 or float(expected[2] if len(expected) > 2 else 0) != key[4]
             ):
                 sys.exit(f"team_table.py: {path} holds a team of {key[2]} ({key[3]}, {sharing(key[4])}), not '{label}'")
+            if key in rows:
+                sys.exit(f"team_table.py: {path} holds the same team as a database before it ({label})")
             rows[key] = row
+    for key, row in rows.items():
+        alone = next((rows[k] for k in rows if k[:2] == key[:2] and k[2] == 1), None)
+        if alone and alone["seeds"] != row["seeds"]:
+            sys.exit(f"team_table.py: {key[0]}, {key[1]}: the team of {key[2]} ran other seeds than one robot")
     thresholds = sorted({t for row in rows.values() for t in row["times"]})
     header = " | ".join(f"median time to {t} (s) | {t} over 1 robot" for t in thresholds)
     print(f"| map | planner | robots | coordination | maps | trials | {header} | collisions |")
@@ -155,8 +179,8 @@ def main():
             + " | ".join(cells)
             + f" | {row['collisions']} |"
         )
-    if plot_path:
-        plot(rows, plot_path)
+    if arguments.plot:
+        plot(rows, arguments.plot)
 
 
 if __name__ == "__main__":

@@ -34,3 +34,16 @@ def test_a_logged_threshold_gives_the_logs_exact_time():
     assert report.reaching(db.cursor(), experiment, 8, SERIES, 0.9) is None
     in_square_metres = {"percent": False, "thresholds": [120.0, 240.0]}
     assert report.reaching(db.cursor(), in_square_metres, 7, SERIES, 0.9) == (61.0, 12.0, 1.0)
+
+
+def test_every_team_a_sweep_can_run_has_a_name_of_its_own():
+    names = {
+        report.team_name("maze", robots, coordination, comm_range_m)
+        for robots in (2, 4)
+        for coordination in ("none", "reduce_utility", "assignment")
+        for comm_range_m in (0, 10, 2.5)
+    }
+    assert len(names) == 2 * 3 * 3
+    assert report.team_name("maze", 1, None, 0) == "maze"
+    assert report.team_name("maze", 2, "reduce_utility", 0) == "maze_team2"  # as 0.6 named it
+    assert report.team_name("maze", 4, "assignment", 2.5) == "maze_team4_assignment_2.5m"
