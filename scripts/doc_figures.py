@@ -244,6 +244,22 @@ def team_map_ratio(root, map_name, planner, robots, coordination, maps, threshol
     raise FigureError(f"{table}: no row for {planner}, {robots} robots, {coordination}, {maps} maps")
 
 
+def team_speed(root, planner, robots):
+    """The real-time factor of one episode of a team (2026-12-25-teams/speed.txt: 1, 2 and 4 robots per planner)."""
+    path = os.path.join(root, RESULTS, "2026-12-25-teams", "speed.txt")
+    runs = [
+        (float(simulated), float(wall))
+        for name, simulated, wall in re.findall(
+            r"^(\S+) on .* after ([\d.]+) s simulated \(([\d.]+) s wall\)", read_text(path), re.M
+        )
+        if name == planner
+    ]
+    if len(runs) != 3:
+        raise FigureError(f"{shown(path)}: {len(runs)} episodes of {planner}, not 3 (1, 2 and 4 robots)")
+    simulated, wall = runs[(1, 2, 4).index(robots)]
+    return f"{simulated / wall:.0f}x"
+
+
 def tour_cost(root, planner, mode):
     rows = markdown_table(os.path.join(root, RESULTS, "2026-12-24-tour", "README.md"), "## Cost")
     return next(row[mode] for row in rows if row["planner"] == planner)
@@ -322,6 +338,11 @@ FIGURES = {
             ("reduce_utility", "own, 10 m", "10m"),
             ("assignment", "shared", "shared"),
         )
+    },
+    **{
+        f"teams.speed.{planner}.{robots}": partial(team_speed, planner=planner, robots=robots)
+        for planner in ("nearest_frontier", "tour_nbv")
+        for robots in (1, 2, 4)
     },
     "localization.odometry.rmse": partial(
         localization, mode="odometry", column="pose_error_rmse", planners=OLDER_PLANNERS, places=1, unit=" m"
