@@ -110,7 +110,8 @@ def plot(rows, path):
             if not any(row["progress"]):
                 continue
             seconds, means = mean_curve([series for series in row["progress"] if series])
-            label = "1 robot" if key[2] == 1 else f"{key[2]} robots, {key[3]}, {sharing(key[4])} map"
+            maps = f"own maps, {key[4]:g} m" if key[4] else "shared map"
+            label = "1 robot" if key[2] == 1 else f"{key[2]} robots, {key[3]}, {maps}"
             axis.plot(seconds, means, label=f"{label} ({row['trials']} runs)")
         axis.set_title(f"{name}: {planner}")
         axis.set_xlabel("simulated time (s)")
