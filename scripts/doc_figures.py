@@ -273,6 +273,13 @@ WAYBACK_WILLOW_LOG = "2026-12-24-wayback/willow/willow-full.log.gz"
 TREE_PLANNERS = ("overshoot_rrt", "rh_nbv")
 OLDER_PLANNERS = ("overshoot_rrt", "rh_nbv", "rrt_frontier", "nearest_frontier")
 
+# The teams of benchmarks/results/2026-12-25-team-maps: (coordination, maps as its tables say, the figure's label).
+TEAMS_WITH_ASSIGNMENT = (
+    ("reduce_utility", "shared", "shared"),
+    ("reduce_utility", "own, 10 m", "10m"),
+    ("assignment", "shared", "shared"),
+)
+
 FIGURES = {
     **{
         f"maze-realistic.overshoot_rrt.{area}": partial(
@@ -326,18 +333,14 @@ FIGURES = {
             maps=maps,
             threshold=threshold,
         )
-        for map_name, threshold, planners in (
-            ("maze_20x20", "360", ("nearest_frontier", "tour_nbv", "overshoot_rrt")),
-            ("nav2_depot", "90pct", ("nearest_frontier", "tour_nbv", "overshoot_rrt")),
-            ("willow-full", "90pct", ("nearest_frontier", "tour_nbv")),
+        for map_name, threshold, planners, teams in (
+            ("maze_20x20", "360", ("nearest_frontier", "tour_nbv", "overshoot_rrt"), TEAMS_WITH_ASSIGNMENT),
+            ("nav2_depot", "90pct", ("nearest_frontier", "tour_nbv", "overshoot_rrt"), TEAMS_WITH_ASSIGNMENT),
+            ("willow-full", "90pct", ("nearest_frontier", "tour_nbv"), TEAMS_WITH_ASSIGNMENT[:2]),
         )
         for planner in planners
         for robots in (2, 4)
-        for coordination, maps, label in (
-            ("reduce_utility", "shared", "shared"),
-            ("reduce_utility", "own, 10 m", "10m"),
-            ("assignment", "shared", "shared"),
-        )
+        for coordination, maps, label in teams
     },
     **{
         f"teams.speed.{planner}.{robots}": partial(team_speed, planner=planner, robots=robots)

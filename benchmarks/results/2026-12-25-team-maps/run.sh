@@ -1,8 +1,9 @@
 #!/bin/sh
 # Teams on the maze, nav2_depot and Willow: 1 robot, and 2 and 4 robots coordinated by utility reduction on one
 # shared map and on maps of their own merged within 10 m, and by assignment on one shared map; the same seeds for
-# every team.
-# Usage: run.sh BIN (the installed tools' folder), from this folder.
+# every team. Willow, whose episodes are long, has three of them: one robot and 2 robots on a shared map with the
+# map's 7200 s, the other teams with 3600 s (one robot reached 90 % by 3306 s at the latest), and no assignment.
+# Usage: run.sh BIN (the installed tools' folder), from this folder; tables.sh then makes the tables.
 set -e
 B=$1
 M=../../../maps
@@ -11,19 +12,21 @@ sweep() {  # sweep MAP TRIALS PLANNERS OUT [OPTIONS...]
     shift 4
     $B/nbv_benchmark --maps $M/$map.yaml --planners $planners --trials $trials -j 2 --quiet --no-reference \
         --out $map/$out "$@"
-    ompl_benchmark_statistics $map/$out/$map.log -d $map/$out.db > /dev/null
+    gzip -f $map/$out/$map.log
 }
-team_sweeps() {  # team_sweeps MAP TRIALS PLANNERS
-    sweep $1 $2 $3 robots1
+for map in maze_20x20 nav2_depot; do
+    P=nearest_frontier,tour_nbv,overshoot_rrt
+    sweep $map 5 $P robots1
     for robots in 2 4; do
-        sweep $1 $2 $3 robots${robots} --robots $robots
-        sweep $1 $2 $3 robots${robots}_10m --robots $robots --comm-range 10
-        sweep $1 $2 $3 robots${robots}_assignment --robots $robots --coordination assignment
+        sweep $map 5 $P robots${robots} --robots $robots
+        sweep $map 5 $P robots${robots}_10m --robots $robots --comm-range 10
+        sweep $map 5 $P robots${robots}_assignment --robots $robots --coordination assignment
     done
-    (cd $1 && /usr/bin/python3 ../../../python/team_table.py --plot ../$1.png 1=robots1.db 2/reduce_utility=robots2.db \
-        2/reduce_utility/10=robots2_10m.db 2/assignment=robots2_assignment.db 4/reduce_utility=robots4.db \
-        4/reduce_utility/10=robots4_10m.db 4/assignment=robots4_assignment.db) > $1.md
-}
-team_sweeps maze_20x20 5 nearest_frontier,tour_nbv,overshoot_rrt
-team_sweeps nav2_depot 5 nearest_frontier,tour_nbv,overshoot_rrt
-team_sweeps willow-full 3 nearest_frontier,tour_nbv
+done
+P=nearest_frontier,tour_nbv
+sweep willow-full 3 $P robots1
+sweep willow-full 3 $P robots2 --robots 2
+sweep willow-full 3 $P robots4 --robots 4 --time-limit 3600
+sweep willow-full 3 $P robots2_10m --robots 2 --comm-range 10 --time-limit 3600
+sweep willow-full 3 $P robots4_10m --robots 4 --comm-range 10 --time-limit 3600
+./tables.sh
