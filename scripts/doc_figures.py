@@ -336,7 +336,7 @@ FIGURES = {
         for map_name, threshold, planners, teams in (
             ("maze_20x20", "360", ("nearest_frontier", "tour_nbv", "overshoot_rrt"), TEAMS_WITH_ASSIGNMENT),
             ("nav2_depot", "90pct", ("nearest_frontier", "tour_nbv", "overshoot_rrt"), TEAMS_WITH_ASSIGNMENT),
-            ("willow-full", "90pct", ("nearest_frontier", "tour_nbv"), TEAMS_WITH_ASSIGNMENT[:2]),
+            ("willow-full", "90pct", ("nearest_frontier", "tour_nbv"), TEAMS_WITH_ASSIGNMENT[:1]),
         )
         for planner in planners
         for robots in (2, 4)

@@ -1,8 +1,8 @@
 #!/bin/sh
 # Teams on the maze, nav2_depot and Willow: 1 robot, and 2 and 4 robots coordinated by utility reduction on one
 # shared map and on maps of their own merged within 10 m, and by assignment on one shared map; the same seeds for
-# every team. Willow, whose episodes are long, has three of them: one robot and 2 robots on a shared map with the
-# map's 7200 s, the other teams with 3600 s (one robot reached 90 % by 3306 s at the latest), and no assignment.
+# every team. Willow, whose episodes are long, has three teams in this session's time: one robot and 2 robots with
+# the map's 7200 s, 4 robots with 3600 s (one robot reached 90 % by 3306 s at the latest), all on a shared map.
 # Usage: run.sh BIN (the installed tools' folder), from this folder; tables.sh then makes the tables.
 set -e
 B=$1
@@ -27,6 +27,4 @@ P=nearest_frontier,tour_nbv
 sweep willow-full 3 $P robots1
 sweep willow-full 3 $P robots2 --robots 2
 sweep willow-full 3 $P robots4 --robots 4 --time-limit 3600
-sweep willow-full 3 $P robots2_10m --robots 2 --comm-range 10 --time-limit 3600
-sweep willow-full 3 $P robots4_10m --robots 4 --comm-range 10 --time-limit 3600
 ./tables.sh

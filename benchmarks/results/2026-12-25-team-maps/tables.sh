@@ -21,5 +21,4 @@ for map in maze_20x20 nav2_depot; do
         2/assignment=robots2_assignment.db 4/reduce_utility=robots4.db 4/reduce_utility/10=robots4_10m.db \
         4/assignment=robots4_assignment.db
 done
-table willow-full 1=robots1.db 2/reduce_utility=robots2.db 4/reduce_utility=robots4.db \
-    2/reduce_utility/10=robots2_10m.db 4/reduce_utility/10=robots4_10m.db
+table willow-full 1=robots1.db 2/reduce_utility=robots2.db 4/reduce_utility=robots4.db
