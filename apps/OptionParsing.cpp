@@ -11,19 +11,28 @@
 
 namespace nbv_apps
 {
+void requireValueNotOption(const std::string &option, const std::string &text)
+{
+    if (text.rfind("--", 0) == 0)
+        throw std::invalid_argument(option + " needs a value, got the option '" + text + "'");
+}
+
 double parseNumber(const std::string &option, const std::string &text)
 {
+    // Decimal notation only: std::stod also reads hexadecimal ("0x10" is 16), "inf" and leading blanks.
+    const bool decimal = !text.empty() && text.find_first_not_of("+-.0123456789eE") == std::string::npos &&
+                         text.find_first_of("0123456789") != std::string::npos;
     std::size_t used = 0;
     double value = 0.0;
     try
     {
-        value = std::stod(text, &used);
+        value = decimal ? std::stod(text, &used) : 0.0;
     }
     catch (const std::exception &)
     {
         used = 0;
     }
-    if (text.empty() || used != text.size() || !std::isfinite(value))
+    if (!decimal || used != text.size() || !std::isfinite(value))
         throw std::invalid_argument(option + " expects a number, got '" + text + "'");
     return value;
 }
@@ -192,10 +201,13 @@ CLI::Option *addRepeatableOption(CLI::App &app, const std::string &name, const s
     return app
         .add_option_function<std::vector<std::string>>(
             name,
-            [take = std::move(take)](const std::vector<std::string> &texts)
+            [take = std::move(take), name](const std::vector<std::string> &texts)
             {
                 for (const std::string &text : texts)
+                {
+                    requireValueNotOption(name, text);
                     take(text);
+                }
             },
             description)
         ->type_name(value_name)
@@ -217,6 +229,7 @@ CLI::Option *addNamedOption(CLI::App &app, const std::string &name, Target &targ
             name,
             [&target, named, name](const std::string &text)
             {
+                requireValueNotOption(name, text);
                 try
                 {
                     target = named(text);

@@ -89,6 +89,10 @@ std::string defaultText(const std::optional<T> &)
 }
 std::string defaultText(const std::vector<std::string> &items);
 
+/// Throws when the text given as `option`'s value is the next option (`--coordination --robots 2`): the value was
+/// left out.
+void requireValueNotOption(const std::string &option, const std::string &text);
+
 /// Adds the option `name`, shown as `name VALUE`: `parse(name, text)` turns its text into `target`'s value (and
 /// throws naming the option when it cannot), and the default shown is `target`'s value before parsing.
 template <typename Target, typename Parse>
@@ -97,7 +101,13 @@ CLI::Option *addOption(CLI::App &app, const std::string &name, const std::string
 {
     return app
         .add_option_function<std::string>(
-            name, [&target, parse, name](const std::string &text) { target = parse(name, text); }, description)
+            name,
+            [&target, parse, name](const std::string &text)
+            {
+                requireValueNotOption(name, text);
+                target = parse(name, text);
+            },
+            description)
         ->type_name(value_name)
         ->default_str(defaultText(target));
 }

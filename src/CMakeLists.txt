@@ -68,11 +68,14 @@ nbv_add_layer(
     sim/SeenCells.cpp
     sim/StartPose.cpp
     sim/TeamMaps.cpp
+    sim/TeamScanRound.cpp
     sim/TeamTraffic.cpp
     sim/World.cpp
     PUBLIC_DEPS
     nbv_exploration
-    nbv_navigation)
+    nbv_navigation
+    PRIVATE_DEPS
+    Threads::Threads)
 
 nbv_add_layer(
     io

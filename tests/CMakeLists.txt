@@ -145,32 +145,36 @@ nbv_add_run_test(
     "NBV_BENCHMARK=$<TARGET_FILE:nbv_benchmark> ${PROJECT_SOURCE_DIR}/scripts/soak.sh \
 ${NBV_TEST_OUT}/soak 3 1 --time-limit 20 --planners overshoot_rrt,nearest_frontier -j 2")
 
-# --make-snapshots never replaces the committed snapshots the decision tests pin, nor writes where it cannot; made in
-# a folder of its own, they are the committed ones byte for byte.
-file(STRINGS ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.pose snapshot_pose)
-separate_arguments(snapshot_pose)
-string(REPLACE ";" " " snapshot_pose_text "${snapshot_pose}")
-nbv_add_run_test(
-    nbv_decision_benchmark.reproduces_committed_snapshots 0 "the committed snapshots, byte for byte" sh
-    ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/reproduces_snapshots.sh $<TARGET_FILE:nbv_decision_benchmark>
-    ${PROJECT_SOURCE_DIR}/maps ${NBV_TEST_OUT}/snapshots)
-nbv_add_run_test(nbv_decision_benchmark.keeps_committed_snapshots 1 "maze_coverage_10.bt' exists: give another folder"
-                 $<TARGET_FILE:nbv_decision_benchmark> --make-snapshots ${PROJECT_SOURCE_DIR}/maps)
-nbv_add_run_test(
-    nbv_decision_benchmark.names_an_unwritable_log 1 "cannot write '/proc/decision.log'"
-    $<TARGET_FILE:nbv_decision_benchmark> ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.bt ${snapshot_pose} --runs 1
-    --time 0.2 --out /proc/decision.log)
-# The decision benchmark: every planner solves one decision on a shipped partial map; the log loads into SQLite.
-nbv_add_run_test(
-    nbv_decision_benchmark.smoke
-    0
-    "Parsing data for geometric_nearest_frontier"
-    sh
-    -c
-    "$<TARGET_FILE:nbv_decision_benchmark> ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.bt \
+# The decision benchmark's tests, when it is built (NBV_BUILD_BENCHMARKS).
+if(NBV_BUILD_BENCHMARKS)
+    # --make-snapshots never replaces the committed snapshots the decision tests pin, nor writes where it cannot;
+    # made in a folder of its own, they are the committed ones byte for byte.
+    file(STRINGS ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.pose snapshot_pose)
+    separate_arguments(snapshot_pose)
+    string(REPLACE ";" " " snapshot_pose_text "${snapshot_pose}")
+    nbv_add_run_test(
+        nbv_decision_benchmark.reproduces_committed_snapshots 0 "the committed snapshots, byte for byte" sh
+        ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/reproduces_snapshots.sh $<TARGET_FILE:nbv_decision_benchmark>
+        ${PROJECT_SOURCE_DIR}/maps ${NBV_TEST_OUT}/snapshots)
+    nbv_add_run_test(
+        nbv_decision_benchmark.keeps_committed_snapshots 1 "maze_coverage_10.bt' exists: give another folder"
+        $<TARGET_FILE:nbv_decision_benchmark> --make-snapshots ${PROJECT_SOURCE_DIR}/maps)
+    nbv_add_run_test(
+        nbv_decision_benchmark.names_an_unwritable_log 1 "cannot write '/proc/decision.log'"
+        $<TARGET_FILE:nbv_decision_benchmark> ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.bt ${snapshot_pose} --runs 1
+        --time 0.2 --out /proc/decision.log)
+    # The decision benchmark: every planner solves one decision on a shipped partial map; the log loads into SQLite.
+    nbv_add_run_test(
+        nbv_decision_benchmark.smoke
+        0
+        "Parsing data for geometric_nearest_frontier"
+        sh
+        -c
+        "$<TARGET_FILE:nbv_decision_benchmark> ${PROJECT_SOURCE_DIR}/maps/maze_coverage_50.bt \
 ${snapshot_pose_text} --runs 2 --time 1 --out ${NBV_TEST_OUT}/decision.log && \
 rm -f ${NBV_TEST_OUT}/decision.db && \
 ompl_benchmark_statistics ${NBV_TEST_OUT}/decision.log -d ${NBV_TEST_OUT}/decision.db")
+endif()
 
 # A host's own ompl::tools::Benchmark with our planners beside OMPL's: no crash, every answer of ours correct, their
 # properties and progress in the database ompl_benchmark_statistics builds.

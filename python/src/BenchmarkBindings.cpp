@@ -56,8 +56,8 @@ nbv::SweepOptions optionsFrom(const py::handle &maps, const std::optional<std::v
                               long long trials, long long seed, long long jobs, const std::optional<double> &time_limit,
                               bool exact, bool reference, const py::handle &params,
                               const std::optional<std::pair<unsigned int, unsigned int>> &shard,
-                              const std::string &localization, long long robots, const std::string &coordination,
-                              double comm_range)
+                              const std::string &localization, const py::object &robots,
+                              const std::string &coordination, double comm_range)
 {
     // One map on its own is a sweep over it (a str is not taken for the list of its letters).
     const bool one_map =
@@ -108,10 +108,7 @@ nbv::SweepOptions optionsFrom(const py::handle &maps, const std::optional<std::v
     options.episode.time_limit_s = time_limit;
     options.episode.exact = exact;
     options.episode.localization = nbv::localizationModeNamed(localization);
-    if (robots < 1 || robots > static_cast<long long>(nbv::kMaxTeamSize))
-        throw std::invalid_argument("run_benchmark: robots must be a whole number from 1 to " +
-                                    std::to_string(nbv::kMaxTeamSize) + ", got " + std::to_string(robots));
-    options.episode.robots = static_cast<std::size_t>(robots);
+    options.episode.robots = teamSizeFrom(robots, "run_benchmark");
     try
     {
         options.episode.coordination = nbv::teamCoordinationNamed(coordination);
@@ -160,7 +157,7 @@ py::dict runBenchmark(const py::object &maps, const std::optional<std::vector<st
                       long long seed, long long jobs, const std::optional<double> &time_limit, bool exact,
                       bool reference, const py::object &params, const std::optional<std::string> &out,
                       const std::optional<std::pair<unsigned int, unsigned int>> &shard, bool resume, bool overwrite,
-                      const std::string &localization, long long robots, const std::string &coordination,
+                      const std::string &localization, const py::object &robots, const std::string &coordination,
                       double comm_range)
 {
     nbv::SweepOptions options = optionsFrom(maps, planners, trials, seed, jobs, time_limit, exact, reference, params,

@@ -35,7 +35,8 @@ py::array_t<std::int8_t> occupancyGridOf(const nbv::OccupancyMap &map);
 nbv::GridGeometry gridOfArray(const py::array &occupancy, double resolution, const std::pair<double, double> &origin,
                               const std::string &caller);
 
-/// (x, y, yaw) from a Python sequence of three numbers; `name` is the argument's, for the error.
+/// (x, y, yaw) from a Python sequence of three numbers, or (x, y) facing yaw 0; `name` is the argument's, for the
+/// error.
 nbv::Pose2 poseFrom(const py::handle &value, const char *name);
 /// The path of a map argument: a World's, or a path (str or os.PathLike); throws std::invalid_argument otherwise.
 std::string mapPathOf(const py::handle &map);
@@ -43,6 +44,9 @@ std::string mapPathOf(const py::handle &map);
 std::map<std::string, std::string> parametersFrom(const py::handle &params);
 /// A seed from a Python int; throws std::invalid_argument for one below 0 or above the largest unsigned int.
 unsigned int seedFrom(long long seed);
+/// The robots of a team from a Python int (not a bool) from 1 to nbv::kMaxTeamSize; throws std::invalid_argument
+/// naming `caller` otherwise.
+std::size_t teamSizeFrom(const py::handle &robots, const char *caller);
 /// The same for an optional argument (None: nothing).
 std::optional<nbv::Pose2> optionalPoseFrom(const py::handle &value, const char *name);
 

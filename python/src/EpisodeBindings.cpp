@@ -84,8 +84,8 @@ void startsFrom(const py::object &start, nbv::EpisodeOverrides &episode)
 nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, long long seed,
                           const std::optional<double> &time_limit, const py::object &params, const py::object &start,
                           bool exact, double replan_period, bool charge_planning_time, double planner_time_limit,
-                          const std::optional<double> &cell_size, const std::string &localization, unsigned int robots,
-                          const std::string &coordination, double comm_range)
+                          const std::optional<double> &cell_size, const std::string &localization,
+                          const py::object &robots, const std::string &coordination, double comm_range)
 {
     nbv::EpisodeSpec spec;
     spec.map_path = mapPathOf(map);
@@ -102,10 +102,7 @@ nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, lon
     spec.episode.exact = exact;
     spec.episode.replan_period_s = replan_period;
     spec.episode.localization = nbv::localizationModeNamed(localization);
-    if (robots == 0 || robots > nbv::kMaxTeamSize)
-        throw std::invalid_argument("run_episode: robots must be a whole number from 1 to " +
-                                    std::to_string(nbv::kMaxTeamSize) + ", got " + std::to_string(robots));
-    spec.episode.robots = robots;
+    spec.episode.robots = teamSizeFrom(robots, "run_episode");
     try
     {
         spec.episode.coordination = nbv::teamCoordinationNamed(coordination);
@@ -127,7 +124,7 @@ nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, lon
 }
 
 py::dict runEpisode(const py::object &map, const std::string &planner, long long seed,
-                    const std::optional<double> &time_limit, unsigned int robots, const py::object &params,
+                    const std::optional<double> &time_limit, const py::object &robots, const py::object &params,
                     const py::object &start, bool exact, double replan_period, bool charge_planning_time,
                     double planner_time_limit, const std::optional<double> &cell_size,
                     const std::optional<std::string> &out, const std::string &localization,

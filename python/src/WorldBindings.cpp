@@ -225,6 +225,27 @@ unsigned int seedFrom(long long seed)
     return static_cast<unsigned int>(seed);
 }
 
+std::size_t teamSizeFrom(const py::handle &robots, const char *caller)
+{
+    const std::string expected =
+        std::string(caller) + ": robots must be a whole number from 1 to " + std::to_string(nbv::kMaxTeamSize);
+    // A bool is an int to Python: robots=True would be a team of one.
+    if (py::isinstance<py::bool_>(robots) || !py::isinstance<py::int_>(robots))
+        throw std::invalid_argument(expected + ", got " + py::repr(robots).cast<std::string>().substr(0, 80));
+    long long count = 0;
+    try
+    {
+        count = robots.cast<long long>();
+    }
+    catch (const py::cast_error &)
+    {
+        throw std::invalid_argument(expected + ", got " + py::repr(robots).cast<std::string>().substr(0, 80));
+    }
+    if (count < 1 || count > static_cast<long long>(nbv::kMaxTeamSize))
+        throw std::invalid_argument(expected + ", got " + std::to_string(count));
+    return static_cast<std::size_t>(count);
+}
+
 py::array_t<std::int8_t> occupancyGridOf(const nbv::OccupancyMap &map)
 {
     const nbv::GridGeometry &grid = map.geometry();

@@ -91,18 +91,19 @@ Position OmplGoalPlanner::plannerStart(const Position &robot_m) const
     // The planner checks states with the navigation radius, which is larger than the body, so a robot that brushed
     // past a wall may stand where the planner would refuse the start. Start from the nearest valid cell centre within
     // the difference instead: the episode uses only the view the path leads to, and navigation plans from the robot.
+    // One cell more for the cell centres, and one for a range error that put a wall's hit in the cell before it.
     if (!touchesObstacle(robot_m))
         return robot_m;  // valid, or touching unknown space only: the planner takes it as it is
     const auto &checker = static_cast<const MapValidityChecker &>(*si_->getStateValidityChecker());
     const GridGeometry &grid = map_->geometry();
-    const double search_m = checker.robotRadius() - config_.robot_radius_m + grid.resolution();
+    const double search_m = checker.robotRadius() - config_.robot_radius_m + 2.0 * grid.resolution();
     std::optional<Position> nearest;
     forEachCellInDisk(grid, robot_m, search_m,
                       [&](const Index &cell)
                       {
                           const Position center = grid.centerOf(cell);
                           if ((!nearest || (center - robot_m).norm() < (*nearest - robot_m).norm()) &&
-                              grid.contains(cell) && checker.footprint().isFree(center))
+                              grid.contains(cell) && !touchesObstacle(center))
                               nearest = center;
                           return true;
                       });

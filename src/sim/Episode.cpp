@@ -9,6 +9,7 @@
 
 #include "EpisodeChecks.hpp"
 #include "TeamMaps.hpp"
+#include "TeamScanRound.hpp"
 #include "nbv/exploration/ClusterAssignment.hpp"
 #include "nbv/sim/SeenCells.hpp"
 
@@ -249,28 +250,17 @@ struct Episode::Loop
     /// own, the pooled map takes every scan, and the agents within range exchange their news.
     void scanAndIntegrate()
     {
-        for (std::size_t robot = 0; robot < agents.size(); ++robot)
+        if (isTeam())
         {
-            Agent &scanning = agents[robot];
-            const LaserScan scan = scanning.scan(world, isTeam() ? teammatesOf(robot, true) : std::vector<Teammate>{});
-            OccupancyMap &own = mapOf(robot);
-            scanning.localize(own, scan);
-            const std::vector<Index> &changed = own.insertScan(scanning.pose(), scan);
-            if (own_maps)
-            {
-                scanning.onMapUpdate(changed);
-                own_maps->noteChanges(robot, changed);
-                explored.update(map, map.insertScan(scanning.pose(), scan));
-            }
-            else
-            {
-                for (Agent &agent : agents)
-                    agent.onMapUpdate(changed);
-                explored.update(map, changed);
-            }
-            if (isTeam() && scans_integrated % kSeenEveryScans == 0)
-                seen[robot].add(scanning.pose(), scan);
+            std::vector<std::vector<Teammate>> teammates;
+            for (std::size_t robot = 0; robot < agents.size(); ++robot)
+                teammates.push_back(teammatesOf(robot, true));
+            TeamScanRound round(agents, world, teammates);
+            for (std::size_t robot = 0; robot < agents.size(); ++robot)
+                integrate(robot, round.take(robot));
         }
+        else
+            integrate(0, agents.front().scan(world));
         if (own_maps)
             exchangeMaps();
         ++scans_integrated;
@@ -279,6 +269,29 @@ struct Episode::Loop
             if (!threshold.reached && result.explored_area_m2 >= threshold.area_m2)
                 threshold =
                     ThresholdResult{threshold.label, threshold.area_m2, true, time_s, pathLength(), computation()};
+    }
+
+    /// Agent `robot`'s scan goes into its map (and, with maps of their own, into the pooled one).
+    void integrate(std::size_t robot, const LaserScan &scan)
+    {
+        Agent &scanning = agents[robot];
+        OccupancyMap &own = mapOf(robot);
+        scanning.localize(own, scan);
+        const std::vector<Index> &changed = own.insertScan(scanning.pose(), scan);
+        if (own_maps)
+        {
+            scanning.onMapUpdate(changed);
+            own_maps->noteChanges(robot, changed);
+            explored.update(map, map.insertScan(scanning.pose(), scan));
+        }
+        else
+        {
+            for (Agent &agent : agents)
+                agent.onMapUpdate(changed);
+            explored.update(map, changed);
+        }
+        if (isTeam() && scans_integrated % kSeenEveryScans == 0)
+            seen[robot].add(scanning.pose(), scan);
     }
 
     /// The agents within range of each other merge their maps.

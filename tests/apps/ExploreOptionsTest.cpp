@@ -80,6 +80,11 @@ TEST(ExploreOptions, RefusesBadNumbersNamingTheOption)
 {
     Explore::expectRefused({"--seed", "abc"}, "--seed expects a whole number of at least 0, got 'abc'");
     Explore::expectRefused({"--time-limit=1s"}, "--time-limit expects a number, got '1s'");
+    // Decimal only: std::stod alone would read these as 16, infinity and 5.
+    Explore::expectRefused({"--robots", "2", "--comm-range", "0x10"}, "--comm-range expects a number, got '0x10'");
+    Explore::expectRefused({"--time-limit", "inf"}, "--time-limit expects a number, got 'inf'");
+    Explore::expectRefused({"--time-limit", " 5"}, "--time-limit expects a number, got ' 5'");
+    EXPECT_EQ(Explore::parse({"--time-limit", "1.5e2"}).episode.time_limit_s, std::optional<double>(150.0));
 }
 
 TEST(ExploreOptions, RefusesValuesOutOfRange)
@@ -95,6 +100,9 @@ TEST(ExploreOptions, RefusesUnknownOptionsAndMissingValues)
     Explore::expectRefused({"--bogus", "3"}, "unknown option '--bogus'");
     Explore::expectRefused({"--bogus=3"}, "unknown option '--bogus'");
     Explore::expectRefused({"--seed"}, "--seed");
+    Explore::expectRefused({"--coordination", "--robots", "2"},
+                           "--coordination needs a value, got the option '--robots'");
+    Explore::expectRefused({"--robots", "2", "--start", "--quiet"}, "--start needs a value, got the option '--quiet'");
     Explore::expectRefused({"--param", "range"}, "--param expects NAME=VALUE");
 }
 
