@@ -99,7 +99,16 @@ std::optional<std::vector<Position>> AStarPlanner::plan(const Position &start_m,
     search.escape_clearance = std::min(
         footprint_.pathClearance(), std::max(footprint_.escapeClearance(), clearance_.clearance(search.start) - 1e-3));
     search_.begin();
-    const std::int32_t reached = expand(search);
+    std::int32_t reached = expand(search);
+    if (reached < 0 && search.escape_clearance > footprint_.escapeClearance())
+    {
+        // Boxed in by the path clearance: the robot stands in a gap that is narrower on its map than when it drove
+        // in (a range error, clutter seen closer, or a teammate's map merged in). It may leave through any cell
+        // near it that keeps the escape clearance, as a robot already closer to a wall than the path clearance may.
+        search.escape_clearance = footprint_.escapeClearance();
+        search_.begin();
+        reached = expand(search);
+    }
     if (reached < 0)
         return std::nullopt;
     return tracePath(search, reached);

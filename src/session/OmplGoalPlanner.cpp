@@ -5,6 +5,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 
@@ -12,6 +13,7 @@
 
 #include "nbv/common/Footprint.hpp"
 #include "nbv/common/GridDisk.hpp"
+#include "nbv/navigation/AStarPlanner.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
 #include "nbv_ompl/base/ExplorationSpace.hpp"
 #include "nbv_ompl/base/FrontierGoal.hpp"
@@ -48,6 +50,18 @@ std::map<std::string, std::string> parametersFor(const ob::Planner &planner, con
     for (const auto &[name, value] : config.parameters)
         parameters[name] = value;
     return parameters;
+}
+
+GoalDecision startRefused()
+{
+    // plannerStart() found no place for the planner's footprint next to the robot: it stands in a gap its map
+    // narrowed below the planner's clearance. Asking again from there gives the same answer.
+    GoalDecision decision;
+    decision.status = GoalDecision::Status::GaveUp;
+    decision.message =
+        "the planner refused the robot's position as a start: the robot stands closer to a wall "
+        "than the planner's clearance";
+    return decision;
 }
 
 }  // namespace
@@ -89,25 +103,59 @@ void OmplGoalPlanner::setUpFor(const OccupancyMap &map)
 Position OmplGoalPlanner::plannerStart(const Position &robot_m) const
 {
     // The planner checks states with the navigation radius, which is larger than the body, so a robot that brushed
-    // past a wall may stand where the planner would refuse the start. Start from the nearest valid cell centre within
-    // the difference instead: the episode uses only the view the path leads to, and navigation plans from the robot.
-    // One cell more for the cell centres, and one for a range error that put a wall's hit in the cell before it.
+    // past a wall, or stopped beside a speck of clutter, may stand where the planner would refuse the start. Start
+    // instead from the nearest cell centre the planner accepts that the body can reach from where it stands: the
+    // episode uses only the view the path leads to, and navigation plans from the robot, allowing the same narrow
+    // way out near its start.
     if (!touchesObstacle(robot_m))
         return robot_m;  // valid, or touching unknown space only: the planner takes it as it is
-    const auto &checker = static_cast<const MapValidityChecker &>(*si_->getStateValidityChecker());
-    const GridGeometry &grid = map_->geometry();
-    const double search_m = checker.robotRadius() - config_.robot_radius_m + 2.0 * grid.resolution();
     std::optional<Position> nearest;
-    forEachCellInDisk(grid, robot_m, search_m,
-                      [&](const Index &cell)
-                      {
-                          const Position center = grid.centerOf(cell);
-                          if ((!nearest || (center - robot_m).norm() < (*nearest - robot_m).norm()) &&
-                              grid.contains(cell) && !touchesObstacle(center))
-                              nearest = center;
-                          return true;
-                      });
+    for (const Index &cell : cellsTheBodyReaches(robot_m))
+    {
+        const Position center = map_->geometry().centerOf(cell);
+        if ((!nearest || (center - robot_m).norm() < (*nearest - robot_m).norm()) && !touchesObstacle(center))
+            nearest = center;
+    }
     return nearest.value_or(robot_m);
+}
+
+std::vector<Index> OmplGoalPlanner::cellsTheBodyReaches(const Position &robot_m) const
+{
+    // Breadth first over the 8 neighbours, through cells whose centre keeps the navigation's escape clearance from
+    // every known obstacle, within the navigation's escape radius (its defaults).
+    const GridGeometry &grid = map_->geometry();
+    const double clearance_m = Footprint(config_.robot_radius_m, grid.resolution()).escapeClearance();
+    const double radius_m = AStarConfig{}.escape_radius_m;
+    const auto body_fits = [&](const Index &cell)
+    {
+        return forEachCellInDisk(grid, grid.centerOf(cell), clearance_m,
+                                 [&](const Index &near)
+                                 { return grid.contains(near) && map_->state(near) != CellState::Occupied; });
+    };
+    const Index origin = grid.indexOf(robot_m);
+    const int half = static_cast<int>(std::ceil(radius_m / grid.resolution())) + 1;
+    std::vector<char> seen(static_cast<std::size_t>((2 * half + 1) * (2 * half + 1)), 0);
+    const auto first_visit = [&](const Index &cell)
+    {
+        const Index local = cell - origin + Index(half, half);
+        char &mark = seen[static_cast<std::size_t>(local.y() * (2 * half + 1) + local.x())];
+        if (mark != 0)
+            return false;
+        mark = 1;
+        return true;
+    };
+    std::vector<Index> reached = {origin};
+    first_visit(origin);
+    for (std::size_t next = 0; next < reached.size(); ++next)
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+            {
+                const Index cell = reached[next] + Index(dx, dy);
+                if ((grid.centerOf(cell) - robot_m).norm() <= radius_m && grid.contains(cell) && first_visit(cell) &&
+                    body_fits(cell))
+                    reached.push_back(cell);
+            }
+    return reached;
 }
 
 bool OmplGoalPlanner::touchesObstacle(const Position &position_m) const
@@ -144,6 +192,9 @@ GoalDecision OmplGoalPlanner::nextGoal(const OccupancyMap &map, const Pose2 &rob
         exploration->setTeammateGoals(teammate_goals_m_, teammate_radius_m_);
     }
     ++decisions_;
+    // The planner would refuse the start (and log an OMPL error at every decision of a robot resting there).
+    if (touchesObstacle(start_m))
+        return startRefused();
     const ob::PlannerStatus status = planner_->solve(ob::timedPlannerTerminationCondition(config_.time_limit_s));
 
     GoalDecision decision;
@@ -164,15 +215,7 @@ GoalDecision OmplGoalPlanner::nextGoal(const OccupancyMap &map, const Pose2 &rob
         return decision;
     }
     if (status == ob::PlannerStatus::INVALID_START)
-    {
-        // plannerStart() found no place for the planner's footprint next to the robot: it stands in a gap its map
-        // narrowed below the planner's clearance. Asking again from there gives the same answer.
-        decision.status = GoalDecision::Status::GaveUp;
-        decision.message =
-            "the planner refused the robot's position as a start: the robot stands closer to a wall "
-            "than the planner's clearance";
-        return decision;
-    }
+        return startRefused();  // a host's validity checker refused it
     const ob::PathPtr path = pdef->getSolutionPath();
     if (!status || !path)
         return decision;

@@ -74,6 +74,41 @@ TEST(AStarPlanner, ReportsAnUnreachableGoal)
     EXPECT_FALSE(planner.plan(Position(0.5, 0.5), Position(50.0, 0.5)).has_value());
 }
 
+TEST(AStarPlanner, LeavesAGapItsMapNowShowsNarrowerThanThePathClearanceAllRound)
+{
+    // A corridor of 0.05 m cells whose walls leave 0.225 m to the centres of its two middle rows: under the path
+    // clearance (0.24 m), over the escape clearance (0.21 m). The robot stands where a notch in the upper wall leaves
+    // 0.257 m, so its own cell is traversable and none around it is: it drove in when its map showed the gap wider.
+    // It leaves along the corridor, within the escape radius, into the room 0.45 m on.
+    constexpr int kWidth = 40, kHeight = 24;
+    std::vector<std::string> rows(kHeight, std::string(kWidth, '.'));
+    const auto wall = [&](int x, int y) { rows[kHeight - 1 - y][x] = '#'; };
+    for (int x = 0; x <= 12; ++x)
+        for (int y = 0; y < kHeight; ++y)
+            if (y <= 1 || y >= (x >= 4 && x <= 8 ? 13 : 12))
+                wall(x, y);
+    const nbv::OccupancyMap map = nbv_test::mapFromRows(rows, 0.05);
+    const ClearanceMap clearance(map, 1.0);
+    const nbv::Footprint footprint(0.2, 0.05);
+    const nbv::Index start(6, 7);
+    ASSERT_GE(clearance.clearance(start), footprint.pathClearance());
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+            if (dx != 0 || dy != 0)
+                ASSERT_LT(clearance.clearance(start + nbv::Index(dx, dy)), footprint.pathClearance()) << dx << dy;
+
+    const AStarPlanner planner(map, clearance, footprint);
+    const Position start_m = map.geometry().centerOf(start);
+    const auto path = planner.plan(start_m, Position(1.525, 0.625));
+    ASSERT_TRUE(path.has_value());
+    for (const Position &point : *path)
+    {
+        EXPECT_GE(clearance.clearanceAt(point), footprint.escapeClearance() - 1e-6) << point.transpose();
+        if ((point - start_m).norm() > AStarConfig{}.escape_radius_m + 0.05)
+            EXPECT_GE(clearance.clearanceAt(point), footprint.pathClearance() - 1e-6) << point.transpose();
+    }
+}
+
 TEST(AStarPlanner, RefusesSettingsThatCannotWorkTogether)
 {
     const nbv::OccupancyMap map = nbv_test::mapFromRows(roomWithDoor(), 0.1);

@@ -22,7 +22,9 @@ struct AStarConfig
     double goal_tolerance_m{0.3};
     /// Near the start the robot may be closer to a wall than the footprint's path clearance; it may leave
     /// through cells within this distance (m) of the start that are no closer to a wall than it is, and never closer
-    /// than the footprint's escape clearance.
+    /// than the footprint's escape clearance. When no path leaves that way (the robot stands in a gap its map now
+    /// shows narrower than the path clearance all round), any cell within this distance that keeps the escape
+    /// clearance will do.
     double escape_radius_m{0.5};
 };
 

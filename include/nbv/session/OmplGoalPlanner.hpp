@@ -74,6 +74,7 @@ public:
 private:
     void setUpFor(const OccupancyMap &map);
     Position plannerStart(const Position &robot_m) const;
+    std::vector<Index> cellsTheBodyReaches(const Position &robot_m) const;
     bool touchesObstacle(const Position &position_m) const;
 
     OmplPlannerConfig config_;
