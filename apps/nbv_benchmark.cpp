@@ -271,6 +271,8 @@ int run(const nbv_apps::BenchmarkOptions &options, const std::string &command_li
         nbv::writeLog(experiment, path);
         std::printf("%s: %zu planners, written to %s\n  %s\n", experiment.name.c_str(), experiment.planners.size(),
                     path.c_str(), describeSettings(maps[map].settings).c_str());
+        if (options.episode.start && maps[map].settings.start.source == nbv::SettingSource::Sidecar)
+            std::printf("  (--start was not used: a map's own start_pose wins, so that its trials compare)\n");
         printThresholdSummary(options, maps[map].config.thresholds, sweep.trials, map);
         printReferenceSummary(options, sweep.trials, map, sweep.references);
     }

@@ -245,8 +245,9 @@ def team_map_ratio(root, map_name, planner, robots, coordination, maps, threshol
 
 
 def team_speed(root, planner, robots):
-    """The real-time factor of one episode of a team (2026-12-25-teams/speed.txt: 1, 2 and 4 robots per planner)."""
-    path = os.path.join(root, RESULTS, "2026-12-25-teams", "speed.txt")
+    """The real-time factor of one episode of a team (2026-12-25-team-speed/speed.txt: 1, 2 and 4 robots per
+    planner)."""
+    path = os.path.join(root, RESULTS, "2026-12-25-team-speed", "speed.txt")
     runs = [
         (float(simulated), float(wall))
         for name, simulated, wall in re.findall(

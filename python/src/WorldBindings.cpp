@@ -229,13 +229,13 @@ std::size_t teamSizeFrom(const py::handle &robots, const char *caller)
 {
     const std::string expected =
         std::string(caller) + ": robots must be a whole number from 1 to " + std::to_string(nbv::kMaxTeamSize);
-    // A bool is an int to Python: robots=True would be a team of one.
-    if (py::isinstance<py::bool_>(robots) || !py::isinstance<py::int_>(robots))
+    // A bool is an int to Python: robots=True would be a team of one. Any other integer (numpy's too) will do.
+    if (py::isinstance<py::bool_>(robots) || PyIndex_Check(robots.ptr()) == 0)
         throw std::invalid_argument(expected + ", got " + py::repr(robots).cast<std::string>().substr(0, 80));
     long long count = 0;
     try
     {
-        count = robots.cast<long long>();
+        count = py::reinterpret_steal<py::int_>(PyNumber_Index(robots.ptr())).cast<long long>();
     }
     catch (const py::cast_error &)
     {

@@ -93,6 +93,7 @@ def test_run_episode_final_map_is_an_occupancy_grid(rooms_world):
         (dict(robots=True), ValueError, "robots must be a whole number from 1 to 64, got True"),
         (dict(robots=2.0), ValueError, "got 2.0"),
         (dict(robots=2**70), ValueError, "robots must be a whole number"),
+        (dict(robots=np.int64(65)), ValueError, "got 65"),
         (dict(robots=2, coordination="auction"), ValueError, "coordination"),
         (dict(robots=2, comm_range=-1.0), ValueError, "run_episode: comm_range must be 0"),
         (dict(robots=2, comm_range=float("inf")), ValueError, "finite positive number of metres, got inf"),
@@ -107,7 +108,10 @@ def test_run_episode_refuses_bad_settings_by_name(rooms_world, kwargs, error, me
 
 
 def test_run_episode_runs_a_team_on_one_map(rooms_world):
-    summary = nbv_explore.run_episode(rooms_world, planner="nearest_frontier", time_limit=20, robots=2, exact=True)
+    # Any integer will do for the team's size, numpy's too.
+    summary = nbv_explore.run_episode(
+        rooms_world, planner="nearest_frontier", time_limit=20, robots=np.int64(2), exact=True
+    )
     team = summary["team"]
     assert team["robots"] == 2 and team["coordination"] == "reduce_utility"
     assert len(team["per_robot"]) == 2 and len(summary["trajectories"]) == 2

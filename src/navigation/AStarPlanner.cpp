@@ -100,7 +100,7 @@ std::optional<std::vector<Position>> AStarPlanner::plan(const Position &start_m,
         footprint_.pathClearance(), std::max(footprint_.escapeClearance(), clearance_.clearance(search.start) - 1e-3));
     search_.begin();
     std::int32_t reached = expand(search);
-    if (reached < 0 && search.escape_clearance > footprint_.escapeClearance())
+    if (reached < 0 && search.escape_clearance > footprint_.escapeClearance() && boxedIn(search))
     {
         // Boxed in by the path clearance: the robot stands in a gap that is narrower on its map than when it drove
         // in (a range error, clutter seen closer, or a teammate's map merged in). It may leave through any cell
@@ -112,6 +112,16 @@ std::optional<std::vector<Position>> AStarPlanner::plan(const Position &start_m,
     if (reached < 0)
         return std::nullopt;
     return tracePath(search, reached);
+}
+
+bool AStarPlanner::boxedIn(const Search &search) const
+{
+    return std::none_of(kEightNeighbours.begin(), kEightNeighbours.end(),
+                        [&](const Index &step)
+                        {
+                            const Index next = search.start + step;
+                            return map_.geometry().contains(next) && search.passable(*this, next);
+                        });
 }
 
 std::int32_t AStarPlanner::expand(const Search &search) const

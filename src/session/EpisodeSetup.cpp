@@ -222,12 +222,18 @@ const char *toString(SettingSource source)
 
 EpisodeOverrides MapEpisodeSettings::asOverrides() const
 {
-    return EpisodeOverrides{
-        start.value,      time_limit_s.value,
-        thresholds.value, exact,
-        replan_period_s,  localization,
-        robots,           coordination,
-        comm_range_m,     start.source == SettingSource::CommandLine ? teammate_starts : std::vector<Pose2>{}};
+    // The map's own start is left to episodeConfigFor, which takes it with the map's start_poses for the team.
+    const bool given = start.source == SettingSource::CommandLine;
+    return EpisodeOverrides{given ? start.value : std::nullopt,
+                            time_limit_s.value,
+                            thresholds.value,
+                            exact,
+                            replan_period_s,
+                            localization,
+                            robots,
+                            coordination,
+                            comm_range_m,
+                            given ? teammate_starts : std::vector<Pose2>{}};
 }
 
 MapEpisodeSettings resolveMapSettings(const MapDefaults &map, const EpisodeOverrides &command_line)

@@ -5,7 +5,6 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 
-#include <cmath>
 #include <optional>
 #include <stdexcept>
 
@@ -13,7 +12,6 @@
 
 #include "nbv/common/Footprint.hpp"
 #include "nbv/common/GridDisk.hpp"
-#include "nbv/navigation/AStarPlanner.hpp"
 #include "nbv_ompl/PlannerRegistry.hpp"
 #include "nbv_ompl/base/ExplorationSpace.hpp"
 #include "nbv_ompl/base/FrontierGoal.hpp"
@@ -103,59 +101,24 @@ void OmplGoalPlanner::setUpFor(const OccupancyMap &map)
 Position OmplGoalPlanner::plannerStart(const Position &robot_m) const
 {
     // The planner checks states with the navigation radius, which is larger than the body, so a robot that brushed
-    // past a wall, or stopped beside a speck of clutter, may stand where the planner would refuse the start. Start
-    // instead from the nearest cell centre the planner accepts that the body can reach from where it stands: the
-    // episode uses only the view the path leads to, and navigation plans from the robot, allowing the same narrow
-    // way out near its start.
+    // past a wall may stand where the planner would refuse the start. Start from the nearest valid cell centre within
+    // the difference instead: the episode uses only the view the path leads to, and navigation plans from the robot.
     if (!touchesObstacle(robot_m))
         return robot_m;  // valid, or touching unknown space only: the planner takes it as it is
-    std::optional<Position> nearest;
-    for (const Index &cell : cellsTheBodyReaches(robot_m))
-    {
-        const Position center = map_->geometry().centerOf(cell);
-        if ((!nearest || (center - robot_m).norm() < (*nearest - robot_m).norm()) && !touchesObstacle(center))
-            nearest = center;
-    }
-    return nearest.value_or(robot_m);
-}
-
-std::vector<Index> OmplGoalPlanner::cellsTheBodyReaches(const Position &robot_m) const
-{
-    // Breadth first over the 8 neighbours, through cells whose centre keeps the navigation's escape clearance from
-    // every known obstacle, within the navigation's escape radius (its defaults).
+    const auto &checker = static_cast<const MapValidityChecker &>(*si_->getStateValidityChecker());
     const GridGeometry &grid = map_->geometry();
-    const double clearance_m = Footprint(config_.robot_radius_m, grid.resolution()).escapeClearance();
-    const double radius_m = AStarConfig{}.escape_radius_m;
-    const auto body_fits = [&](const Index &cell)
-    {
-        return forEachCellInDisk(grid, grid.centerOf(cell), clearance_m,
-                                 [&](const Index &near)
-                                 { return grid.contains(near) && map_->state(near) != CellState::Occupied; });
-    };
-    const Index origin = grid.indexOf(robot_m);
-    const int half = static_cast<int>(std::ceil(radius_m / grid.resolution())) + 1;
-    std::vector<char> seen(static_cast<std::size_t>((2 * half + 1) * (2 * half + 1)), 0);
-    const auto first_visit = [&](const Index &cell)
-    {
-        const Index local = cell - origin + Index(half, half);
-        char &mark = seen[static_cast<std::size_t>(local.y() * (2 * half + 1) + local.x())];
-        if (mark != 0)
-            return false;
-        mark = 1;
-        return true;
-    };
-    std::vector<Index> reached = {origin};
-    first_visit(origin);
-    for (std::size_t next = 0; next < reached.size(); ++next)
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx)
-            {
-                const Index cell = reached[next] + Index(dx, dy);
-                if ((grid.centerOf(cell) - robot_m).norm() <= radius_m && grid.contains(cell) && first_visit(cell) &&
-                    body_fits(cell))
-                    reached.push_back(cell);
-            }
-    return reached;
+    const double search_m = checker.robotRadius() - config_.robot_radius_m + grid.resolution();
+    std::optional<Position> nearest;
+    forEachCellInDisk(grid, robot_m, search_m,
+                      [&](const Index &cell)
+                      {
+                          const Position center = grid.centerOf(cell);
+                          if ((!nearest || (center - robot_m).norm() < (*nearest - robot_m).norm()) &&
+                              grid.contains(cell) && checker.footprint().isFree(center))
+                              nearest = center;
+                          return true;
+                      });
+    return nearest.value_or(robot_m);
 }
 
 bool OmplGoalPlanner::touchesObstacle(const Position &position_m) const

@@ -29,10 +29,20 @@ std::vector<std::uint8_t> reachableWorldCells(const World &world, const Index &s
 {
     const GridGeometry &grid = world.geometry();
     std::vector<std::uint8_t> marks(grid.cellCount(), kUnvisited);
+    // A robot may start closer to a wall than `robot_radius_m` (a planner's clearance, larger than its body), and in
+    // a cell whose centre is closer still: within that radius of the start, a cell with as much room as the start's
+    // own counts too, so that the region it leaves by is not cut off at its first step. The start always counts.
+    const Position start_m = grid.centerOf(start);
+    const double start_room_m = std::min(robot_radius_m, world.freeRadius(start_m));
+    const auto has_room = [&](const Index &cell)
+    {
+        const Position center = grid.centerOf(cell);
+        return !world.diskCollides(center, robot_radius_m) ||
+               ((center - start_m).norm() <= robot_radius_m && !world.diskCollides(center, start_room_m));
+    };
     floodFill(
         grid, start, kFourNeighbours, marks,
-        [&](const Index &cell)
-        { return !world.isWall(cell) && !world.diskCollides(grid.centerOf(cell), robot_radius_m); },
+        [&](const Index &cell) { return cell == start || (!world.isWall(cell) && has_room(cell)); },
         [](const Index &) { return true; });
     for (std::uint8_t &mark : marks)
         mark = mark == kReached ? 1 : 0;

@@ -119,6 +119,13 @@ TEST(TeamStarts, TheMapsStartPosesGoWithItsStartPose)
     const nbv::EpisodeConfig mapped = nbv::episodeConfigFor(world, 3, overrides);
     EXPECT_EQ(mapped.teammate_starts[0].y_m, 1.5);
     EXPECT_EQ(mapped.teammate_starts[0].yaw_rad, 1.0);
+    // nbv_benchmark's settings for the map (its own start wins) give the same starts.
+    const nbv::MapEpisodeSettings settings = nbv::resolveMapSettings(world.defaults, overrides);
+    ASSERT_EQ(settings.start.source, nbv::SettingSource::Sidecar);
+    const nbv::EpisodeConfig swept = nbv::episodeConfigFor(world, 3, settings.asOverrides());
+    ASSERT_EQ(swept.teammate_starts.size(), 1u);
+    EXPECT_EQ(swept.teammate_starts[0].y_m, 1.5);
+    EXPECT_EQ(swept.start.x_m, 0.5);
 }
 
 TEST(TeamStarts, AFirstStartInAWallIsRefusedAsSuch)

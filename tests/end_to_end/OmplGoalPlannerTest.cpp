@@ -122,27 +122,6 @@ TEST(OmplGoalPlanner, GivesUpWhereTheRobotStandsCloserToAWallThanThePlannersClea
     }
 }
 
-TEST(OmplGoalPlanner, StartsFromWhereTheBodyCanGetToWhenTheRobotStandsTooCloseToAWall)
-{
-    // A slot 0.46 m wide at 2 cm cells (the robot fits, the planner's 0.24 m does not) opening 0.3 m ahead of the
-    // robot into a room with unknown space at its far end. The planner starts from the first place past the slot's
-    // mouth that it accepts, and gives a goal.
-    std::vector<std::string> rows(60, std::string(100, '.'));
-    for (int row = 0; row < 60; ++row)
-        for (int column = 0; column < 100; ++column)
-            if (column >= 90)
-                rows[row][column] = '?';
-            else if (column < 40 && (row <= 18 || row >= 42))
-                rows[row][column] = '#';
-    const nbv::OccupancyMap map = nbv_test::mapFromRows(rows, 0.02);
-    for (const char *name : {"overshoot_rrt", "nearest_frontier"})
-    {
-        nbv::OmplGoalPlanner planner(nbv::OmplPlannerConfig{name, {}, 0.2, 1.0, 1, {}});
-        const nbv::GoalDecision decision = planner.nextGoal(map, nbv::Pose2{0.5, 0.6, 0.0});
-        EXPECT_EQ(decision.status, nbv::GoalDecision::Status::Goal) << name << ": " << decision.message;
-    }
-}
-
 TEST(OmplGoalPlanner, AFrontierViewLosesItsReasonWhenItsFrontierIsSeen)
 {
     // A room with unknown space along its right end: nearest_frontier's goal is a view of it, which holds until

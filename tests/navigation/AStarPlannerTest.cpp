@@ -95,7 +95,9 @@ TEST(AStarPlanner, LeavesAGapItsMapNowShowsNarrowerThanThePathClearanceAllRound)
     for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx)
             if (dx != 0 || dy != 0)
+            {
                 ASSERT_LT(clearance.clearance(start + nbv::Index(dx, dy)), footprint.pathClearance()) << dx << dy;
+            }
 
     const AStarPlanner planner(map, clearance, footprint);
     const Position start_m = map.geometry().centerOf(start);
@@ -105,7 +107,9 @@ TEST(AStarPlanner, LeavesAGapItsMapNowShowsNarrowerThanThePathClearanceAllRound)
     {
         EXPECT_GE(clearance.clearanceAt(point), footprint.escapeClearance() - 1e-6) << point.transpose();
         if ((point - start_m).norm() > AStarConfig{}.escape_radius_m + 0.05)
+        {
             EXPECT_GE(clearance.clearanceAt(point), footprint.pathClearance() - 1e-6) << point.transpose();
+        }
     }
 }
 

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "TestMaps.hpp"
@@ -49,6 +50,28 @@ TEST(ObservableArea, IsWhatTheRobotCanSeeFromWhereItCanDrive)
     EXPECT_TRUE(through_gap.isObservable(Index(30, 5)));   // in line with the gap
     EXPECT_FALSE(through_gap.isObservable(Index(23, 1)));  // behind the wall, out of sight from the left room
     EXPECT_LT(through_gap.cellCount(), everything.cellCount());
+}
+
+TEST(ReachableWorldCells, LeaveAStartCloserToAWallThanTheClearanceBy)
+{
+    // A 3 x 1 m room at 5 cm whose left wall ends at x = 0.15 m, and a clearance of 0.3 m. A robot of 0.2 m that
+    // stands 0.21 m from the wall, and every cell beside it, have less room than that: it still reaches the whole room
+    // (as from its middle), and beyond it only cells near its start.
+    std::vector<std::string> rows = nbv_test::filledRows(66, 24, '#');
+    for (int row = 2; row < 22; ++row)
+        for (int column = 3; column < 63; ++column)
+            rows[row][column] = '.';
+    const nbv::World world = nbv_test::worldFromRows(rows, 0.05);
+    const auto count = [&](const Position &start)
+    {
+        const std::vector<std::uint8_t> cells = nbv::reachableWorldCells(world, world.geometry().indexOf(start), 0.3);
+        return std::count(cells.begin(), cells.end(), 1);
+    };
+    const Position against_the_wall(0.36, 0.6);
+    ASSERT_FALSE(world.diskCollides(against_the_wall, 0.2));
+    const auto from_the_middle = count(Position(1.5, 0.6));
+    EXPECT_GE(count(against_the_wall), from_the_middle);
+    EXPECT_LE(count(against_the_wall), from_the_middle + 120);  // a disk of 0.3 m holds about 113 cells
 }
 
 TEST(ObservableArea, RefusesABadStartOrModel)

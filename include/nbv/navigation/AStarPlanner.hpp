@@ -22,9 +22,9 @@ struct AStarConfig
     double goal_tolerance_m{0.3};
     /// Near the start the robot may be closer to a wall than the footprint's path clearance; it may leave
     /// through cells within this distance (m) of the start that are no closer to a wall than it is, and never closer
-    /// than the footprint's escape clearance. When no path leaves that way (the robot stands in a gap its map now
-    /// shows narrower than the path clearance all round), any cell within this distance that keeps the escape
-    /// clearance will do.
+    /// than the footprint's escape clearance. When no cell next to the robot may be entered that way (it stands on a
+    /// cell of its own in a gap its map now shows narrower than the path clearance), any cell within this distance
+    /// that keeps the escape clearance will do.
     double escape_radius_m{0.5};
 };
 
@@ -52,6 +52,8 @@ private:
     /// What one search needs besides the buffers: its ends, the goal tolerance and the escape allowance.
     struct Search;
     double stepPenalty(const Index &cell) const;
+    /// Whether no cell next to the search's start may be entered: the robot stands on a cell of its own.
+    bool boxedIn(const Search &search) const;
     /// Runs the search; the reached cell (linear index), or -1.
     std::int32_t expand(const Search &search) const;
     /// Relaxes the step from `cell` to its neighbour `cell + step` (the open list gets the neighbour if it improved).

@@ -73,8 +73,8 @@ public:
 
 private:
     void setUpFor(const OccupancyMap &map);
+    /// Where the planner starts from for a robot at `robot_m`: there, or the nearest place it accepts next to it.
     Position plannerStart(const Position &robot_m) const;
-    std::vector<Index> cellsTheBodyReaches(const Position &robot_m) const;
     bool touchesObstacle(const Position &position_m) const;
 
     OmplPlannerConfig config_;
