@@ -121,6 +121,8 @@ nbv::SweepOptions optionsFrom(const py::handle &maps, const std::optional<std::v
         throw std::invalid_argument(
             "run_benchmark: comm_range must be 0 (one shared map) or a finite positive number of metres, got " +
             py::repr(py::float_(comm_range)).cast<std::string>());
+    if (comm_range > 0.0 && options.episode.robots == 1)
+        throw std::invalid_argument("run_benchmark: comm_range is for a team: give robots=2 or more");
     options.episode.comm_range_m = comm_range;
     options.reference = reference;
     options.parameters = parameters;

@@ -116,8 +116,14 @@ nbv::EpisodeSpec specFrom(const py::object &map, const std::string &planner, lon
             "run_episode: comm_range must be 0 (one shared map) or a finite positive number of "
             "metres, got " +
             py::repr(py::float_(comm_range)).cast<std::string>());
+    if (comm_range > 0.0 && spec.episode.robots == 1)
+        throw std::invalid_argument("run_episode: comm_range is for a team: give robots=2 or more");
     spec.episode.comm_range_m = comm_range;
     spec.charge_planning_time = charge_planning_time;
+    if (!(planner_time_limit > 0.0) || !std::isfinite(planner_time_limit))
+        throw std::invalid_argument(
+            "run_episode: planner_time_limit must be a finite positive number of seconds, got " +
+            py::repr(py::float_(planner_time_limit)).cast<std::string>());
     spec.planner_time_limit_s = planner_time_limit;
     spec.start_name = "start";
     return spec;

@@ -94,6 +94,8 @@ def test_run_episode_final_map_is_an_occupancy_grid(rooms_world):
         (dict(robots=2.0), ValueError, "got 2.0"),
         (dict(robots=2**70), ValueError, "robots must be a whole number"),
         (dict(robots=np.int64(65)), ValueError, "got 65"),
+        (dict(comm_range=10.0), ValueError, "run_episode: comm_range is for a team: give robots=2 or more"),
+        (dict(planner_time_limit=float("inf")), ValueError, "planner_time_limit must be a finite positive number"),
         (dict(robots=2, coordination="auction"), ValueError, "coordination"),
         (dict(robots=2, comm_range=-1.0), ValueError, "run_episode: comm_range must be 0"),
         (dict(robots=2, comm_range=float("inf")), ValueError, "finite positive number of metres, got inf"),
@@ -199,6 +201,7 @@ def test_run_benchmark_runs_teams(maze_world):
         (dict(robots=False), ValueError, "run_benchmark: robots must be a whole number from 1 to 64, got False"),
         (dict(robots=2, coordination="auction"), ValueError, "coordination"),
         (dict(robots=2, comm_range=float("nan")), ValueError, "comm_range"),
+        (dict(comm_range=10.0), ValueError, "run_benchmark: comm_range is for a team"),
         (dict(maps=[nbv_explore.world_from_array(np.zeros((20, 20), dtype=bool), 0.1)]), ValueError, "file"),
     ],
 )
