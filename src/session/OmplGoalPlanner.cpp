@@ -50,18 +50,6 @@ std::map<std::string, std::string> parametersFor(const ob::Planner &planner, con
     return parameters;
 }
 
-GoalDecision startRefused()
-{
-    // plannerStart() found no place for the planner's footprint next to the robot: it stands in a gap its map
-    // narrowed below the planner's clearance. Asking again from there gives the same answer.
-    GoalDecision decision;
-    decision.status = GoalDecision::Status::GaveUp;
-    decision.message =
-        "the planner refused the robot's position as a start: the robot stands closer to a wall "
-        "than the planner's clearance";
-    return decision;
-}
-
 }  // namespace
 
 OmplGoalPlanner::OmplGoalPlanner(const OmplPlannerConfig &config) : config_(config)
@@ -155,9 +143,6 @@ GoalDecision OmplGoalPlanner::nextGoal(const OccupancyMap &map, const Pose2 &rob
         exploration->setTeammateGoals(teammate_goals_m_, teammate_radius_m_);
     }
     ++decisions_;
-    // The planner would refuse the start (and log an OMPL error at every decision of a robot resting there).
-    if (touchesObstacle(start_m))
-        return startRefused();
     const ob::PlannerStatus status = planner_->solve(ob::timedPlannerTerminationCondition(config_.time_limit_s));
 
     GoalDecision decision;
@@ -178,7 +163,15 @@ GoalDecision OmplGoalPlanner::nextGoal(const OccupancyMap &map, const Pose2 &rob
         return decision;
     }
     if (status == ob::PlannerStatus::INVALID_START)
-        return startRefused();  // a host's validity checker refused it
+    {
+        // plannerStart() found no place for the planner's footprint next to the robot: it stands in a gap its map
+        // narrowed below the planner's clearance. Asking again from there gives the same answer.
+        decision.status = GoalDecision::Status::GaveUp;
+        decision.message =
+            "the planner refused the robot's position as a start: the robot stands closer to a wall "
+            "than the planner's clearance";
+        return decision;
+    }
     const ob::PathPtr path = pdef->getSolutionPath();
     if (!status || !path)
         return decision;

@@ -119,6 +119,8 @@ TEST(OmplGoalPlanner, GivesUpWhereTheRobotStandsCloserToAWallThanThePlannersClea
         EXPECT_EQ(decision.status, nbv::GoalDecision::Status::GaveUp) << name << ": " << decision.message;
         EXPECT_NE(decision.message.find("closer to a wall than the planner's clearance"), std::string::npos)
             << decision.message;
+        // The episode then looks for a way back along the trail, which asks the planner's own test.
+        EXPECT_FALSE(planner.frontierReachableFrom(map, nbv::Position(0.5, 0.3))) << name;
     }
 }
 
