@@ -29,16 +29,20 @@ std::vector<std::uint8_t> reachableWorldCells(const World &world, const Index &s
 {
     const GridGeometry &grid = world.geometry();
     std::vector<std::uint8_t> marks(grid.cellCount(), kUnvisited);
-    // A robot may start closer to a wall than `robot_radius_m` (a planner's clearance, larger than its body), and in
-    // a cell whose centre is closer still: within that radius of the start, a cell with as much room as the start's
-    // own counts too, so that the region it leaves by is not cut off at its first step. The start always counts.
+    // A robot may start closer to a wall than `robot_radius_m` (a planner's clearance, larger than its body), in a
+    // cell whose centre lacks that room: then, within that radius of the start, a cell with as much room as the
+    // start's own counts too, so that the region it leaves by is not cut off at its first step. The start always
+    // counts.
     const Position start_m = grid.centerOf(start);
+    const bool start_lacks_room = world.diskCollides(start_m, robot_radius_m);
     const double start_room_m = std::min(robot_radius_m, world.freeRadius(start_m));
     const auto has_room = [&](const Index &cell)
     {
         const Position center = grid.centerOf(cell);
-        return !world.diskCollides(center, robot_radius_m) ||
-               ((center - start_m).norm() <= robot_radius_m && !world.diskCollides(center, start_room_m));
+        if (!world.diskCollides(center, robot_radius_m))
+            return true;
+        return start_lacks_room && (center - start_m).norm() <= robot_radius_m &&
+               !world.diskCollides(center, start_room_m);
     };
     floodFill(
         grid, start, kFourNeighbours, marks,

@@ -28,8 +28,9 @@ struct ObservabilityModel
 };
 
 /// World cells where the robot's centre can be (1, else 0): those with room for a disk of `robot_radius_m`,
-/// 4-connected to the start. The start always counts, and so does a cell within `robot_radius_m` of it with as much
-/// room as the start's, so that a start close to a wall still has the region it leaves by.
+/// 4-connected to the start. The start always counts; when its cell lacks that room, so does a cell within
+/// `robot_radius_m` of it with as much room as the start's, so that a start close to a wall has the region it leaves
+/// by.
 std::vector<std::uint8_t> reachableWorldCells(const World &world, const Index &start, double robot_radius_m);
 
 /// The places the observable area looks from: the start's cell centre first, then the centres of the reachable cells
