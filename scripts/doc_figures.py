@@ -230,9 +230,9 @@ def team_ratio(root, planner, robots, coordination, threshold="360"):
     raise FigureError(f"2026-12-25-teams/table.md: no row for {planner}, {robots} robots, {coordination}")
 
 
-def team_map_ratio(root, map_name, planner, robots, coordination, maps, threshold):
-    """A team's median time to a threshold over one robot's, on a bundled map (2026-12-25-team-maps/MAP.md)."""
-    table = os.path.join(RESULTS, "2026-12-25-team-maps", f"{map_name}.md")
+def team_map_ratio(root, map_name, planner, robots, coordination, maps, threshold, folder="2026-12-25-team-maps"):
+    """A team's median time to a threshold over one robot's, on a bundled map (FOLDER/MAP.md)."""
+    table = os.path.join(RESULTS, folder, f"{map_name}.md")
     for row in markdown_table(os.path.join(root, table)):
         if (row["planner"], row["robots"], row["coordination"], row["maps"]) == (
             planner,
@@ -342,6 +342,20 @@ FIGURES = {
         for planner in planners
         for robots in (2, 4)
         for coordination, maps, label in teams
+    },
+    **{
+        f"teams-willow.tour_nbv.{robots}.reduce_utility.{label}": partial(
+            team_map_ratio,
+            map_name="willow-full",
+            planner="tour_nbv",
+            robots=robots,
+            coordination="reduce_utility",
+            maps=maps,
+            threshold="90pct",
+            folder="2026-12-25-willow-teams",
+        )
+        for robots in (2, 4)
+        for _, maps, label in TEAMS_WITH_ASSIGNMENT[:2]
     },
     **{
         f"teams.speed.{planner}.{robots}": partial(team_speed, planner=planner, robots=robots)
