@@ -230,7 +230,7 @@ def team_ratio(root, planner, robots, coordination, threshold="360"):
     raise FigureError(f"2026-12-25-teams/table.md: no row for {planner}, {robots} robots, {coordination}")
 
 
-def team_map_ratio(root, map_name, planner, robots, coordination, maps, threshold, folder="2026-12-25-team-maps"):
+def team_map_ratio(root, map_name, planner, robots, coordination, maps, threshold, folder):
     """A team's median time to a threshold over one robot's, on a bundled map (FOLDER/MAP.md)."""
     table = os.path.join(RESULTS, folder, f"{map_name}.md")
     for row in markdown_table(os.path.join(root, table)):
@@ -274,6 +274,9 @@ WAYBACK_WILLOW_LOG = "2026-12-24-wayback/willow/willow-full.log.gz"
 TREE_PLANNERS = ("overshoot_rrt", "rh_nbv")
 OLDER_PLANNERS = ("overshoot_rrt", "rh_nbv", "rrt_frontier", "nearest_frontier")
 
+# The folder of the teams on the bundled maps, and the planners it ran there.
+TEAM_MAPS = "2026-12-25-team-maps"
+THREE_PLANNERS = ("nearest_frontier", "tour_nbv", "overshoot_rrt")
 # The teams of benchmarks/results/2026-12-25-team-maps: (coordination, maps as its tables say, the figure's label).
 TEAMS_WITH_ASSIGNMENT = (
     ("reduce_utility", "shared", "shared"),
@@ -325,7 +328,7 @@ FIGURES = {
         for coordination in ("none", "reduce_utility")
     },
     **{
-        f"teams.{map_name}.{planner}.{robots}.{coordination}.{label}": partial(
+        f"{prefix}.{planner}.{robots}.{coordination}.{label}": partial(
             team_map_ratio,
             map_name=map_name,
             planner=planner,
@@ -333,29 +336,25 @@ FIGURES = {
             coordination=coordination,
             maps=maps,
             threshold=threshold,
+            folder=folder,
         )
-        for map_name, threshold, planners, teams in (
-            ("maze_20x20", "360", ("nearest_frontier", "tour_nbv", "overshoot_rrt"), TEAMS_WITH_ASSIGNMENT),
-            ("nav2_depot", "90pct", ("nearest_frontier", "tour_nbv", "overshoot_rrt"), TEAMS_WITH_ASSIGNMENT),
-            ("willow-full", "90pct", ("nearest_frontier", "tour_nbv"), TEAMS_WITH_ASSIGNMENT[:1]),
+        for prefix, folder, map_name, threshold, planners, teams in (
+            ("teams.maze_20x20", TEAM_MAPS, "maze_20x20", "360", THREE_PLANNERS, TEAMS_WITH_ASSIGNMENT),
+            ("teams.nav2_depot", TEAM_MAPS, "nav2_depot", "90pct", THREE_PLANNERS, TEAMS_WITH_ASSIGNMENT),
+            ("teams.willow-full", TEAM_MAPS, "willow-full", "90pct", THREE_PLANNERS[:2], TEAMS_WITH_ASSIGNMENT[:1]),
+            # Willow again with 0.7.1, and with maps merged within 10 m.
+            (
+                "teams-willow",
+                "2026-12-25-willow-teams",
+                "willow-full",
+                "90pct",
+                ("tour_nbv",),
+                TEAMS_WITH_ASSIGNMENT[:2],
+            ),
         )
         for planner in planners
         for robots in (2, 4)
         for coordination, maps, label in teams
-    },
-    **{
-        f"teams-willow.tour_nbv.{robots}.reduce_utility.{label}": partial(
-            team_map_ratio,
-            map_name="willow-full",
-            planner="tour_nbv",
-            robots=robots,
-            coordination="reduce_utility",
-            maps=maps,
-            threshold="90pct",
-            folder="2026-12-25-willow-teams",
-        )
-        for robots in (2, 4)
-        for _, maps, label in TEAMS_WITH_ASSIGNMENT[:2]
     },
     **{
         f"teams.speed.{planner}.{robots}": partial(team_speed, planner=planner, robots=robots)

@@ -1,14 +1,6 @@
 #!/bin/sh
 # The soak of teams with both of 0.7's additions at once, coordination by assignment and maps of their own merged
-# within 10 m, over 50 generated worlds (25 at 50 mm, 25 at 100 mm cells): nearest_frontier and tour_nbv, one trial
-# each, with 2 and with 4 robots, 600 s. Usage: soak.sh BIN (the installed tools' folder) SCRATCH, from here.
+# within 10 m: 2026-12-25-teams/soak.sh's 50 worlds, planners, teams and time limit, with those options.
+# Usage: soak.sh BIN (the installed tools' folder) SCRATCH, from here.
 set -e
-B=$1
-S=$2
-/usr/bin/python3 ../../../scripts/generate_worlds.py $S/worlds --count 50 --seed 11 --resolutions 0.05,0.1 -j 1
-maps=$(ls $S/worlds/*.yaml | grep -v exploration | paste -sd, -)
-for robots in 2 4; do
-    $B/nbv_benchmark --maps $maps --planners nearest_frontier,tour_nbv --trials 1 --robots $robots --time-limit 600 \
-        --coordination assignment --comm-range 10 -j 2 --quiet --no-reference --out $S/soak$robots
-done
-/usr/bin/python3 ../../python/soak_check.py $S/soak2 $S/soak4 | sed "s|$S/||" > soak.md
+sh ../2026-12-25-teams/soak.sh "$1" "$2" --coordination assignment --comm-range 10
