@@ -27,7 +27,7 @@ nbv_add_layer(
 nbv_add_layer(
     map SOURCES map/ClearanceMap.cpp map/FootprintChecker.cpp map/MapChangeTracker.cpp map/FootprintVerdicts.cpp
     map/GridAlignment.cpp map/MapsFromMemory.cpp map/OccupancyMap.cpp map/OctreeFile.cpp map/OctreeSlice.cpp
-    map/ScanMatcher.cpp map/SliceOctreeWriter.cpp PUBLIC_DEPS nbv_common octomap octomath fcl)
+    map/ScanMatcher.cpp map/ScanPointMap.cpp map/SliceOctreeWriter.cpp PUBLIC_DEPS nbv_common octomap octomath fcl)
 target_include_directories(nbv_map SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 
 nbv_add_layer(

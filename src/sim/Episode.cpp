@@ -276,7 +276,7 @@ struct Episode::Loop
     {
         Agent &scanning = agents[robot];
         OccupancyMap &own = mapOf(robot);
-        scanning.localize(own, scan);
+        scanning.localize(scan);
         const std::vector<Index> &changed = own.insertScan(scanning.pose(), scan);
         if (own_maps)
         {

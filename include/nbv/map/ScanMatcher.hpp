@@ -1,33 +1,53 @@
 #pragma once
 
+#include <cstddef>
 #include <optional>
 
 #include <Eigen/Core>
 
 #include "nbv/common/LaserScan.hpp"
 #include "nbv/common/Types.hpp"
-#include "nbv/map/OccupancyMap.hpp"
+#include "nbv/map/ScanPointMap.hpp"
 
 namespace nbv
 {
-/// How a scan is matched to the map.
+/// How a scan is matched to a ScanPointMap.
 struct ScanMatchingConfig
 {
-    int beam_stride{2};              ///< every n-th beam with a return is used
-    int iterations{10};              ///< Gauss-Newton steps
-    std::size_t min_points{30};      ///< fewer usable returns than this: no match
+    int beam_stride{1};  ///< every n-th beam with a return is used
+    int iterations{10};  ///< Gauss-Newton steps at most
+    /// Fewer returns near a wall line than this: no match. A scan facing ground it has not mapped yet (turned into a
+    /// new room, a hall whose walls lie beyond the laser's range) finds few lines; a handful pins it better than the
+    /// odometry alone, which drifts over the seconds such a view lasts.
+    std::size_t min_points{10};
+    /// A return further than this from its wall line is taken for something the map does not hold yet.
+    double outlier_distance_m{0.1};
+    /// The spread of a return's distance to its wall line (m): the range noise and the line's own error. Returns
+    /// off their line by more than this count for less (Huber's weight). It sets what a scan knows against what the
+    /// guess knows, and is larger than the range noise on purpose: the errors of neighbouring returns on one line
+    /// are not independent, and a line fitted at a wall's end can be a few degrees off.
+    double return_spread_m{0.03};
     double max_correction_m{0.15};   ///< a match that moves the guess further than this is refused
     double max_correction_rad{0.1};  ///< the same for the heading
-    /// Per point used, the weight of the guess (x, y in 1/m^2, yaw in 1/rad^2) against the map's wallness gradient
-    /// (about (1 / cell size)^2 per point at a wall): how much a match trusts the odometry's guess.
-    Eigen::Vector3d prior_weight{100.0, 100.0, 100.0};
 };
 
-/// Where a scan fits the map best near `guess`: the pose that maximises the map's occupancy, bilinearly interpolated,
-/// at the scan's end points, found by Gauss-Newton from the guess (the scan matcher of Hector SLAM, Kohlbrecher et al.,
-/// SSRR 2011, at one resolution). Nothing when the scan has too few returns on known map, when the steps do not
-/// settle, or when the match lies further from the guess than the config allows (the guess is then kept).
-std::optional<Pose2> matchScan(const OccupancyMap &map, const LaserScan &scan, const Pose2 &guess,
-                               const ScanMatchingConfig &config = {});
+/// A scan's pose found by matching, with how well it is known.
+struct ScanMatch
+{
+    Pose2 pose;  ///< where the scan fits
+    /// The inverse covariance of (x, y, yaw) after the match: what the guess knew plus what the scan's returns told.
+    /// Weak along a direction no wall pins (a long corridor), where the guess's own uncertainty carries over.
+    Eigen::Matrix3d information{Eigen::Matrix3d::Zero()};
+    std::size_t returns_used{0};  ///< returns that lay near a wall line
+};
+
+/// Where a scan fits the map best near `guess`: the pose that brings the scan's returns onto the wall lines of the
+/// map around them (point-to-line ICP, Censi's PL-ICP in kind, with Gauss-Newton steps and Huber weights), with the
+/// guess as a Gaussian prior of inverse covariance `guess_information` (x, y in 1/m^2, yaw in 1/rad^2): in a
+/// direction the walls do not pin, the guess stands, so that a few returns near a wall's end cannot drag the pose
+/// along a corridor. Nothing when too few returns land near a wall line or when the match lies further from the
+/// guess than the config allows.
+std::optional<ScanMatch> matchScan(const ScanPointMap &map, const LaserScan &scan, const Pose2 &guess,
+                                   const Eigen::Matrix3d &guess_information, const ScanMatchingConfig &config = {});
 
 }  // namespace nbv

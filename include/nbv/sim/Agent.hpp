@@ -127,8 +127,8 @@ public:
     /// A scan of `world` from the robot's true pose, without the beams that end on a teammate's body or behind one
     /// (hideTeammates; `teammates` at their true positions).
     LaserScan scan(const World &world, const std::vector<Teammate> &teammates = {});
-    /// Lets the localization correct the believed pose with `scan`, before it is integrated into `map`.
-    void localize(const OccupancyMap &map, const LaserScan &scan) { localization_.onScan(map, scan); }
+    /// Lets the localization correct the believed pose with `scan`, before it is integrated into the map.
+    void localize(const LaserScan &scan) { localization_.onScan(scan); }
     /// Tells navigation which cells of the map changed (by any robot's scan, or an initial map before the first).
     void onMapUpdate(const std::vector<Index> &changed_cells) { navigator_.onMapUpdate(changed_cells, pose()); }
 

@@ -5,17 +5,19 @@
 
 #include "nbv/common/LaserScan.hpp"
 #include "nbv/common/Types.hpp"
-#include "nbv/map/OccupancyMap.hpp"
 #include "nbv/map/ScanMatcher.hpp"
+#include "nbv/map/ScanPointMap.hpp"
 
 namespace nbv
 {
 /// Where the robot believes it is, which is where its map is built and from where it navigates.
 enum class LocalizationMode
 {
-    Exact,        ///< the true pose (the default, and every episode before version 0.5)
-    Odometry,     ///< the wheel odometry: the true motion with errors that grow with the distance driven
-    ScanMatching  ///< the odometry, corrected at every scan by matching the scan to the map (nbv::matchScan)
+    Exact,     ///< the true pose (the default, and every episode before version 0.5)
+    Odometry,  ///< the wheel odometry: the true motion with errors that grow with the distance driven
+    /// the odometry, corrected at every scan by matching the scan to the returns of the robot's earlier scans
+    /// (nbv::matchScan on a nbv::ScanPointMap built at the corrected poses)
+    ScanMatching
 };
 /// "exact", "odometry" or "scan-matching".
 const char *toString(LocalizationMode mode);
@@ -49,15 +51,22 @@ public:
     LocalizationMode mode() const { return mode_; }
     /// The robot moved (truly) from `before` to `after`: the belief moves by what its odometry measured.
     void onMotion(const Pose2 &before, const Pose2 &after);
-    /// A scan taken at the true pose, before it is integrated into `map`: with scan matching, the belief moves to
-    /// where the scan fits the map.
-    void onScan(const OccupancyMap &map, const LaserScan &scan);
+    /// A scan taken at the true pose, before it is integrated into the robot's map: with scan matching, the belief
+    /// moves to where the scan fits the returns of the earlier scans, and the scan's returns join them there.
+    void onScan(const LaserScan &scan);
+    /// The returns of the robot's scans that scan matching matches to (empty in the other modes).
+    const ScanPointMap &scanPoints() const { return scan_points_; }
+    /// How uncertain the believed pose is, as its covariance over (x, y, yaw) (m^2, rad^2): grown by the odometry's
+    /// noise model at every motion and shrunk by every scan match (kept with scan matching only; zero otherwise).
+    const Eigen::Matrix3d &covariance() const { return covariance_; }
 
 private:
     LocalizationMode mode_;
     OdometryNoise noise_;
     Pose2 pose_;
     std::mt19937 rng_;
+    ScanPointMap scan_points_;
+    Eigen::Matrix3d covariance_;
     ScanMatchingConfig matching_;
 };
 

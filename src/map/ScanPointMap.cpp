@@ -1,0 +1,161 @@
+#include "nbv/map/ScanPointMap.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+
+namespace nbv
+{
+namespace
+{
+std::int32_t voxelCoordinate(double metres, double voxel_size_m)
+{
+    return static_cast<std::int32_t>(std::floor(metres / voxel_size_m));
+}
+
+std::int32_t xOf(std::uint64_t key)
+{
+    return static_cast<std::int32_t>(static_cast<std::uint32_t>(key >> 32));
+}
+std::int32_t yOf(std::uint64_t key)
+{
+    return static_cast<std::int32_t>(static_cast<std::uint32_t>(key));
+}
+
+}  // namespace
+
+ScanPointMap::ScanPointMap(const ScanPointMapConfig &config) : config_(config)
+{
+    if (!(config.voxel_size_m > 0.0) || !std::isfinite(config.voxel_size_m))
+        throw std::invalid_argument("ScanPointMapConfig::voxel_size_m must be a positive number of metres");
+    if (config.scans_per_voxel < 1)
+        throw std::invalid_argument("ScanPointMapConfig::scans_per_voxel must be at least 1");
+    if (!(config.max_flatness > 0.0 && config.max_flatness <= 1.0))
+        throw std::invalid_argument("ScanPointMapConfig::max_flatness must lie in (0, 1]");
+}
+
+ScanPointMap::Key ScanPointMap::keyOf(std::int32_t x, std::int32_t y)
+{
+    return (static_cast<Key>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
+}
+
+ScanPointMap::Key ScanPointMap::voxelKeyOf(const Eigen::Vector2d &point_m) const
+{
+    return keyOf(voxelCoordinate(point_m.x(), config_.voxel_size_m),
+                 voxelCoordinate(point_m.y(), config_.voxel_size_m));
+}
+
+void ScanPointMap::insert(const Pose2 &pose, const LaserScan &scan)
+{
+    std::vector<Return> returns;
+    returns.reserve(scan.ranges_m.size());
+    forEachBeamDirection(scan.ranges_m.size(), pose.yaw_rad, scan.angle_min_rad, scan.angle_increment_rad,
+                         [&](std::size_t beam, const Position &direction)
+                         {
+                             if (!scan.isReturn(beam) || scan.ranges_m[beam] >= scan.range_max_m)
+                                 return;
+                             const Eigen::Vector2d point = pose.position() + scan.ranges_m[beam] * direction;
+                             if (point.allFinite())
+                                 returns.push_back(Return{point, direction});
+                         });
+    const std::size_t scan_number = ++scans_inserted_;
+    countScan(returns, scan_number);
+    for (const Return &seen : returns)
+        if (voxels_.at(voxelKeyOf(seen.point_m)).scans <= config_.scans_per_voxel)
+            add(seen);
+    refitStaleLines();
+}
+
+void ScanPointMap::countScan(const std::vector<Return> &returns, std::size_t scan)
+{
+    for (const Return &seen : returns)
+    {
+        const Key key = voxelKeyOf(seen.point_m);
+        for (std::int32_t dy = -1; dy <= 1; ++dy)
+            for (std::int32_t dx = -1; dx <= 1; ++dx)
+            {
+                Voxel &voxel = voxels_[keyOf(xOf(key) + dx, yOf(key) + dy)];
+                if (voxel.last_scan != scan)
+                {
+                    voxel.last_scan = scan;
+                    ++voxel.scans;
+                }
+            }
+    }
+}
+
+void ScanPointMap::add(const Return &seen)
+{
+    const Key key = voxelKeyOf(seen.point_m);
+    Voxel &voxel = voxels_[key];
+    ++voxel.count;
+    voxel.sum += seen.point_m;
+    voxel.sum_of_squares += seen.point_m * seen.point_m.transpose();
+    voxel.sum_of_views += seen.direction;
+    ++point_count_;
+    // Every voxel whose block holds this one must refit its line; the empty ones around a wall get an entry too, so
+    // that a point a few centimetres off the wall, across a voxel's edge, still finds the line.
+    for (std::int32_t dy = -1; dy <= 1; ++dy)
+        for (std::int32_t dx = -1; dx <= 1; ++dx)
+        {
+            const Key around = keyOf(xOf(key) + dx, yOf(key) + dy);
+            Voxel &neighbour = voxels_[around];
+            if (!neighbour.stale)
+            {
+                neighbour.stale = true;
+                stale_.push_back(around);
+            }
+        }
+}
+
+void ScanPointMap::refitStaleLines()
+{
+    for (const Key key : stale_)
+    {
+        Voxel &voxel = voxels_.at(key);
+        voxel.line = fitAround(key);
+        voxel.stale = false;
+    }
+    stale_.clear();
+}
+
+std::optional<WallLine> ScanPointMap::fitAround(Key key) const
+{
+    int count = 0;
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d sum_of_squares = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d sum_of_views = Eigen::Vector2d::Zero();
+    for (std::int32_t dy = -1; dy <= 1; ++dy)
+        for (std::int32_t dx = -1; dx <= 1; ++dx)
+        {
+            const auto found = voxels_.find(keyOf(xOf(key) + dx, yOf(key) + dy));
+            if (found == voxels_.end())
+                continue;
+            count += found->second.count;
+            sum += found->second.sum;
+            sum_of_squares += found->second.sum_of_squares;
+            sum_of_views += found->second.sum_of_views;
+        }
+    if (count < 3)
+        return std::nullopt;
+    const Eigen::Vector2d mean = sum / count;
+    const Eigen::Matrix2d covariance = sum_of_squares / count - mean * mean.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(covariance);
+    const Eigen::Vector2d spread = solver.eigenvalues();  // ascending
+    if (!(spread.y() > 0.0) || spread.x() > config_.max_flatness * spread.y())
+        return std::nullopt;
+    const Eigen::Vector2d normal = solver.eigenvectors().col(0);
+    return WallLine{mean, normal.dot(sum_of_views) > 0.0 ? Eigen::Vector2d(-normal) : normal};
+}
+
+std::optional<WallLine> ScanPointMap::lineAt(const Eigen::Vector2d &point_m) const
+{
+    if (!point_m.allFinite())
+        return std::nullopt;
+    const auto found = voxels_.find(voxelKeyOf(point_m));
+    return found == voxels_.end() ? std::nullopt : found->second.line;
+}
+
+}  // namespace nbv
