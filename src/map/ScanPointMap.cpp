@@ -143,7 +143,7 @@ std::optional<WallLine> ScanPointMap::fitAround(Key key) const
     const Eigen::Vector2d mean = sum / count;
     const Eigen::Matrix2d covariance = sum_of_squares / count - mean * mean.transpose();
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(covariance);
-    const Eigen::Vector2d spread = solver.eigenvalues();  // ascending
+    const Eigen::Vector2d &spread = solver.eigenvalues();  // ascending
     if (!(spread.y() > 0.0) || spread.x() > config_.max_flatness * spread.y())
         return std::nullopt;
     const Eigen::Vector2d normal = solver.eigenvectors().col(0);
