@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(nbv_explore VERSION 0.7.1 LANGUAGES C CXX)
+project(nbv_explore VERSION 0.8.0 LANGUAGES C CXX)
 
 # Release unless the user asks otherwise: the simulator and benchmarks are meaningless in Debug.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

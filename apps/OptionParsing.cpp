@@ -309,7 +309,7 @@ void addEpisodeOptions(CLI::App &app, nbv::EpisodeOverrides &episode, const Epis
         app, "--localization", episode.localization, nbv::localizationModeNamed,
         "where the robot believes it is, and so builds its map and navigates from: exact (its true pose), "
         "odometry (wheel odometry whose error grows with the distance driven) or scan-matching (the odometry "
-        "corrected by matching each scan to the map); collisions are with the true pose")
+        "corrected by matching each scan to the returns of its earlier ones); collisions are with the true pose")
         ->default_str("exact");
 }
 

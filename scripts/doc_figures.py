@@ -152,14 +152,17 @@ def reached(root, table, map_name, planners, with_total):
     return count_or_none(sum(int(n) for n, _ in counts), int(counts[0][1]) if with_total else None)
 
 
-def localization(root, mode, column, planners, places, unit):
-    """The range over planners of a column's mean in a localization mode's database ('%': the fraction in percent)."""
-    rows = query(
-        os.path.join(root, RESULTS, "2026-12-24-localization", f"{mode}.db"),
-        f"SELECT p.name, AVG(r.{column}) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id GROUP BY p.name",
-    )
+def localization(root, mode, column, planners, places, unit, of="mean"):
+    """The range over planners of a column's mean in a localization mode's benchmark log, or with of="max" the
+    largest trial of any of them ('%': the fraction in percent)."""
+    runs = ompl_runs(os.path.join(root, RESULTS, "2026-12-25-localization", mode, "maze_20x20.log"))
     scale = 100 if unit == " %" else 1
-    return span([f"{mean * scale:.{places}f}" for name, mean in rows if name in planners], unit)
+    values = []
+    for planner in planners:
+        column_values = [float(run[column.replace("_", " ")]) for run in runs[planner]]
+        value = max(column_values) if of == "max" else sum(column_values) / len(column_values)
+        values.append(f"{value * scale:.{places}f}")
+    return (max(values, key=float) + unit) if of == "max" else span(values, unit)
 
 
 def gave_up(root, log, planner, with_coverage):
@@ -370,16 +373,20 @@ FIGURES = {
     "localization.exact.occupied-precision": partial(
         localization, mode="exact", column="occupied_precision", planners=OLDER_PLANNERS, places=0, unit=" %"
     ),
-    "localization.scan-matching.rmse.nearest_frontier": partial(
+    "localization.scan-matching.rmse.all": partial(
+        localization, mode="scan-matching", column="pose_error_rmse", planners=OLDER_PLANNERS, places=2, unit=" m"
+    ),
+    "localization.scan-matching.rmse.worst": partial(
         localization,
         mode="scan-matching",
         column="pose_error_rmse",
-        planners=("nearest_frontier",),
+        planners=OLDER_PLANNERS,
         places=2,
         unit=" m",
+        of="max",
     ),
-    "localization.scan-matching.rmse.others": partial(
-        localization, mode="scan-matching", column="pose_error_rmse", planners=OLDER_PLANNERS[:3], places=2, unit=" m"
+    "localization.scan-matching.occupied-precision": partial(
+        localization, mode="scan-matching", column="occupied_precision", planners=OLDER_PLANNERS, places=0, unit=" %"
     ),
     "scan.fresh.floor": partial(scan_ratio, ours="OccupancyMapFresh", other="PlainGridFresh", places=2),
     "scan.steady.floor": partial(scan_ratio, ours="OccupancyMapSteady", other="PlainGridSteady", places=2),

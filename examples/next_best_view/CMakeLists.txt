@@ -3,7 +3,7 @@ cmake_minimum_required(VERSION 3.16)
 project(nbv_explore_next_best_view LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 
-find_package(nbv_explore 0.7 REQUIRED)
+find_package(nbv_explore 0.8 REQUIRED)
 
 add_executable(next_best_view next_best_view.cpp)
 target_link_libraries(next_best_view PRIVATE nbv_explore::ompl_plugins)

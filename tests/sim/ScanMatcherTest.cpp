@@ -146,6 +146,24 @@ TEST(ScanMatcher, DoesNotMatchAReturnToTheOtherFaceOfAThinWall)
     EXPECT_LT(moved_m, 0.01);
 }
 
+TEST(ScanMatcher, KeepsARobotStandingStillWhereItStands)
+{
+    // Noisy scans from one pose, the map growing from them: the belief must stay put. A map whose voxels kept their
+    // own first 4 returns kept those the noise threw across a wall's edge as readily as those on the wall, and the
+    // lines, and the robot with them, drifted off the walls by a good part of the noise (1.5 cm, measured by hand).
+    const nbv::World world = room();
+    nbv::LaserScanner laser(nbv::LaserConfig::hokuyoUst05lx(), 7);
+    const nbv::Pose2 standing{1.0, 2.0, -1.57};
+    nbv::Localization believed(nbv::LocalizationMode::ScanMatching, nbv::OdometryNoise{}, standing, 5);
+    double worst_m = 0.0;
+    for (int scan = 0; scan < 100; ++scan)
+    {
+        believed.onScan(laser.scan(world, standing));
+        worst_m = std::max(worst_m, std::hypot(believed.pose().x_m - standing.x_m, believed.pose().y_m - standing.y_m));
+    }
+    EXPECT_LT(worst_m, 0.004);
+}
+
 TEST(ScanPointMap, KeepsTheFirstReturnsOfAVoxelAndFitsNoLineAtACorner)
 {
     nbv::ScanPointMap map;

@@ -5,7 +5,7 @@ project(nbv_explore_cxx14_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 14)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(nbv_explore 0.7 REQUIRED)
+find_package(nbv_explore 0.8 REQUIRED)
 
 # The core alone (no OMPL), through the umbrella target.
 add_executable(bounded_map bounded_map.cpp)
