@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -17,8 +19,8 @@ std::vector<Eigen::Vector2d> returnsOf(const LaserScan &scan, int stride)
     for (std::size_t beam = 0; beam < scan.ranges_m.size(); beam += static_cast<std::size_t>(stride))
     {
         const double range = scan.ranges_m[beam];
-        if (!scan.isReturn(beam) || range >= scan.range_max_m)
-            continue;  // a dropout, no return, or a teammate
+        if (!scan.isReturn(beam) || !(range > 0.0) || range >= scan.range_max_m)
+            continue;  // a dropout, no return, a teammate, or no range at all
         const double angle = scan.beamAngle(beam);
         points.emplace_back(range * std::cos(angle), range * std::sin(angle));
     }
@@ -60,12 +62,40 @@ NormalEquations linearise(const ScanPointMap &map, const std::vector<Eigen::Vect
     return equations;
 }
 
+void requirePositive(double value, const char *field)
+{
+    if (!(value > 0.0) || !std::isfinite(value))
+        throw std::invalid_argument(std::string("ScanMatchingConfig::") + field + " must be a positive number");
+}
+
+/// Throws std::invalid_argument naming what of the config or the guess cannot be used.
+void checkInput(const ScanMatchingConfig &config, const Pose2 &guess, const Eigen::Matrix3d &guess_information)
+{
+    if (config.beam_stride < 1)
+        throw std::invalid_argument("ScanMatchingConfig::beam_stride must be at least 1");
+    if (config.iterations < 1)
+        throw std::invalid_argument("ScanMatchingConfig::iterations must be at least 1");
+    requirePositive(config.outlier_distance_m, "outlier_distance_m");
+    requirePositive(config.return_spread_m, "return_spread_m");
+    requirePositive(config.max_correction_m, "max_correction_m");
+    requirePositive(config.max_correction_rad, "max_correction_rad");
+    if (!std::isfinite(guess.x_m) || !std::isfinite(guess.y_m) || !std::isfinite(guess.yaw_rad))
+        throw std::invalid_argument("matchScan: the guess must be a finite pose");
+    const double scale = guess_information.cwiseAbs().maxCoeff();
+    if (!guess_information.allFinite() ||
+        (guess_information - guess_information.transpose()).cwiseAbs().maxCoeff() > 1e-9 * std::max(1.0, scale))
+        throw std::invalid_argument("matchScan: guess_information must be a finite symmetric matrix");
+    if (guess_information.diagonal().minCoeff() < 0.0)
+        throw std::invalid_argument("matchScan: guess_information must be positive semi-definite (a diagonal is < 0)");
+}
+
 }  // namespace
 
 std::optional<ScanMatch> matchScan(const ScanPointMap &map, const LaserScan &scan, const Pose2 &guess,
                                    const Eigen::Matrix3d &guess_information, const ScanMatchingConfig &config)
 {
-    const std::vector<Eigen::Vector2d> points = returnsOf(scan, std::max(1, config.beam_stride));
+    checkInput(config, guess, guess_information);
+    const std::vector<Eigen::Vector2d> points = returnsOf(scan, config.beam_stride);
     if (points.size() < config.min_points)
         return std::nullopt;
     const Eigen::Vector3d guess_vector(guess.x_m, guess.y_m, guess.yaw_rad);

@@ -26,10 +26,17 @@ std::int32_t yOf(std::uint64_t key)
 
 }  // namespace
 
+bool ScanPointMap::withinVoxelRange(const Eigen::Vector2d &point_m) const
+{
+    // Voxel coordinates are 32-bit: beyond about 2e9 voxels from the origin (100 000 km at 0.05 m) a point is refused.
+    const double limit = 2e9 * config_.voxel_size_m;
+    return point_m.allFinite() && std::abs(point_m.x()) < limit && std::abs(point_m.y()) < limit;
+}
+
 ScanPointMap::ScanPointMap(const ScanPointMapConfig &config) : config_(config)
 {
-    if (!(config.voxel_size_m > 0.0) || !std::isfinite(config.voxel_size_m))
-        throw std::invalid_argument("ScanPointMapConfig::voxel_size_m must be a positive number of metres");
+    if (!(config.voxel_size_m >= 1e-3) || !std::isfinite(config.voxel_size_m))
+        throw std::invalid_argument("ScanPointMapConfig::voxel_size_m must be a number of metres of at least 0.001");
     if (config.scans_per_voxel < 1)
         throw std::invalid_argument("ScanPointMapConfig::scans_per_voxel must be at least 1");
     if (!(config.max_flatness > 0.0 && config.max_flatness <= 1.0))
@@ -51,15 +58,16 @@ void ScanPointMap::insert(const Pose2 &pose, const LaserScan &scan)
 {
     std::vector<Return> returns;
     returns.reserve(scan.ranges_m.size());
-    forEachBeamDirection(scan.ranges_m.size(), pose.yaw_rad, scan.angle_min_rad, scan.angle_increment_rad,
-                         [&](std::size_t beam, const Position &direction)
-                         {
-                             if (!scan.isReturn(beam) || scan.ranges_m[beam] >= scan.range_max_m)
-                                 return;
-                             const Eigen::Vector2d point = pose.position() + scan.ranges_m[beam] * direction;
-                             if (point.allFinite())
-                                 returns.push_back(Return{point, direction});
-                         });
+    forEachBeamDirection(
+        scan.ranges_m.size(), pose.yaw_rad, scan.angle_min_rad, scan.angle_increment_rad,
+        [&](std::size_t beam, const Position &direction)
+        {
+            if (!scan.isReturn(beam) || !(scan.ranges_m[beam] > 0.0) || scan.ranges_m[beam] >= scan.range_max_m)
+                return;
+            const Eigen::Vector2d point = pose.position() + scan.ranges_m[beam] * direction;
+            if (withinVoxelRange(point))
+                returns.push_back(Return{point, direction});
+        });
     const std::size_t scan_number = ++scans_inserted_;
     countScan(returns, scan_number);
     for (const Return &seen : returns)
@@ -152,7 +160,7 @@ std::optional<WallLine> ScanPointMap::fitAround(Key key) const
 
 std::optional<WallLine> ScanPointMap::lineAt(const Eigen::Vector2d &point_m) const
 {
-    if (!point_m.allFinite())
+    if (!withinVoxelRange(point_m))
         return std::nullopt;
     const auto found = voxels_.find(voxelKeyOf(point_m));
     return found == voxels_.end() ? std::nullopt : found->second.line;

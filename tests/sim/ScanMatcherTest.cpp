@@ -189,10 +189,63 @@ TEST(ScanPointMap, KeepsTheFirstReturnsOfAVoxelAndFitsNoLineAtACorner)
     EXPECT_FALSE(map.lineAt(Eigen::Vector2d(1.0, 0.5)));    // open space, no return near
 }
 
+TEST(ScanMatcher, RefusesAConfigurationOrAGuessItCannotUse)
+{
+    const nbv::World world = room();
+    const nbv::ScanPointMap map = mappedRoom(world);
+    nbv::LaserScanner laser(nbv::LaserConfig{}.exact());
+    const nbv::Pose2 pose{2.6, 1.8, 0.4};
+    const nbv::LaserScan scan = laser.scan(world, pose);
+    const auto refused = [&](const nbv::ScanMatchingConfig &config, const nbv::Pose2 &guess,
+                             const Eigen::Matrix3d &information, const std::string &named)
+    {
+        try
+        {
+            nbv::matchScan(map, scan, guess, information, config);
+            ADD_FAILURE() << "accepted; expected a refusal naming " << named;
+        }
+        catch (const std::invalid_argument &error)
+        {
+            EXPECT_NE(std::string(error.what()).find(named), std::string::npos) << error.what();
+        }
+    };
+    nbv::ScanMatchingConfig config;
+    config.iterations = 0;
+    refused(config, pose, knownTo(0.01, 0.01), "iterations");
+    config = {};
+    config.beam_stride = 0;
+    refused(config, pose, knownTo(0.01, 0.01), "beam_stride");
+    config = {};
+    config.outlier_distance_m = std::nan("");
+    refused(config, pose, knownTo(0.01, 0.01), "outlier_distance_m");
+    refused({}, nbv::Pose2{std::nan(""), 1.8, 0.4}, knownTo(0.01, 0.01), "guess");
+    Eigen::Matrix3d lopsided = knownTo(0.01, 0.01);
+    lopsided(0, 1) = 5.0;
+    refused({}, pose, lopsided, "symmetric");
+    refused({}, pose, -knownTo(0.01, 0.01), "positive semi-definite");
+}
+
+TEST(ScanPointMap, TakesNoReturnFromARangeThatIsNotPositiveOrABeamPastAShorterClearsOnly)
+{
+    nbv::ScanPointMap map;
+    nbv::LaserScan scan;
+    scan.angle_min_rad = -1.0;
+    scan.angle_increment_rad = 0.01;
+    scan.ranges_m.assign(200, -1.0);
+    map.insert(nbv::Pose2{}, scan);
+    EXPECT_EQ(map.pointCount(), 0u);
+    scan.ranges_m.assign(200, 2.0);
+    scan.clears_only.assign(50, 1);  // shorter than the ranges: the beams past its end are returns
+    map.insert(nbv::Pose2{}, scan);
+    EXPECT_EQ(map.pointCount(), 150u);
+}
+
 TEST(ScanPointMap, RefusesAConfigurationThatCannotWork)
 {
     nbv::ScanPointMapConfig config;
     config.voxel_size_m = 0.0;
+    EXPECT_THROW(nbv::ScanPointMap{config}, std::invalid_argument);
+    config.voxel_size_m = 1e-12;  // its voxels' coordinates would overflow within metres
     EXPECT_THROW(nbv::ScanPointMap{config}, std::invalid_argument);
     config = {};
     config.scans_per_voxel = 0;

@@ -38,8 +38,9 @@ struct LaserScan
     {
         return std::isfinite(ranges_m[beam]) && ranges_m[beam] <= range_max_m && !clearsOnly(beam);
     }
-    /// True when the beam met something the map must not hold at its range (see clears_only).
-    bool clearsOnly(std::size_t beam) const { return !clears_only.empty() && clears_only[beam] != 0; }
+    /// True when the beam met something the map must not hold at its range (see clears_only; a beam past the end of
+    /// a shorter clears_only does not).
+    bool clearsOnly(std::size_t beam) const { return beam < clears_only.size() && clears_only[beam] != 0; }
     /// How far the beam saw free space: its range for a return or a beam that clears only, else range_max_m.
     double freeRange(std::size_t beam) const
     {

@@ -20,8 +20,11 @@ struct ScanMatchingConfig
     /// new room, a hall whose walls lie beyond the laser's range) finds few lines; a handful pins it better than the
     /// odometry alone, which drifts over the seconds such a view lasts.
     std::size_t min_points{10};
-    /// A return further than this from its wall line is taken for something the map does not hold yet.
-    double outlier_distance_m{0.1};
+    /// A return further than this from its wall line (five times the paper's laser's range noise) is taken for
+    /// something the map does not hold yet. Clutter lies closer than 0.1 m to a wall often enough that a wider gate
+    /// matched returns to the wrong line: on Willow a 7200 s episode of rrt_frontier drifted to 1.9 m RMSE with
+    /// 0.1 m, 0.18 m with 0.05 m.
+    double outlier_distance_m{0.05};
     /// The spread of a return's distance to its wall line (m): the range noise and the line's own error. Returns
     /// off their line by more than this count for less (Huber's weight). It sets what a scan knows against what the
     /// guess knows, and is larger than the range noise on purpose: the errors of neighbouring returns on one line
@@ -46,7 +49,8 @@ struct ScanMatch
 /// guess as a Gaussian prior of inverse covariance `guess_information` (x, y in 1/m^2, yaw in 1/rad^2): in a
 /// direction the walls do not pin, the guess stands, so that a few returns near a wall's end cannot drag the pose
 /// along a corridor. Nothing when too few returns land near a wall line or when the match lies further from the
-/// guess than the config allows.
+/// guess than the config allows. Throws std::invalid_argument, naming it, for a config field out of its range, a
+/// guess that is not finite, or a `guess_information` that is not finite, symmetric and positive semi-definite.
 std::optional<ScanMatch> matchScan(const ScanPointMap &map, const LaserScan &scan, const Pose2 &guess,
                                    const Eigen::Matrix3d &guess_information, const ScanMatchingConfig &config = {});
 

@@ -27,7 +27,7 @@ struct ScanPointMapConfig
     /// The side of a voxel. A wall line is fitted over a block of 3 x 3 voxels: 0.15 m of wall, short enough that
     /// the block around a corner or a wall's end is seen as one (and gives no line), long enough to hold a few
     /// returns of a scan from the laser's full range (a beam every 4.7 cm at 8 m for the paper's laser).
-    double voxel_size_m{0.05};
+    double voxel_size_m{0.05};  // at least 0.001
     /// A voxel takes the returns of the first this many scans that reach it or a voxel next to it, and ignores later
     /// ones, so that a part of the map, once seen, is not moved by the drift of later poses (KISS-ICP's voxel map keeps
     /// its first points for the same reason). A scan counts for the block around each return, never for the one voxel
@@ -78,6 +78,8 @@ private:
     using Key = std::uint64_t;
 
     Key voxelKeyOf(const Eigen::Vector2d &point_m) const;
+    /// Finite, and near enough the origin for the voxels' 32-bit coordinates.
+    bool withinVoxelRange(const Eigen::Vector2d &point_m) const;
     static Key keyOf(std::int32_t x, std::int32_t y);
     /// A return in the world frame and the unit direction of its beam.
     struct Return

@@ -56,8 +56,9 @@ public:
     void onScan(const LaserScan &scan);
     /// The returns of the robot's scans that scan matching matches to (empty in the other modes).
     const ScanPointMap &scanPoints() const { return scan_points_; }
-    /// How uncertain the believed pose is, as its covariance over (x, y, yaw) (m^2, rad^2): grown by the odometry's
-    /// noise model at every motion and shrunk by every scan match (kept with scan matching only; zero otherwise).
+    /// How uncertain the believed pose is, as its covariance over (x, y, yaw) (m^2, rad^2): 1e-6 on the diagonal at
+    /// the start (a millimetre, a milliradian), grown by the odometry's noise model at every motion and shrunk by
+    /// every scan match (kept with scan matching only; zero otherwise).
     const Eigen::Matrix3d &covariance() const { return covariance_; }
 
 private:
