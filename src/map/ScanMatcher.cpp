@@ -18,10 +18,9 @@ std::vector<Eigen::Vector2d> returnsOf(const LaserScan &scan, int stride)
     std::vector<Eigen::Vector2d> points;
     for (std::size_t beam = 0; beam < scan.ranges_m.size(); beam += static_cast<std::size_t>(stride))
     {
-        const double range = scan.ranges_m[beam];
-        if (!scan.isReturn(beam) || !(range > 0.0) || range >= scan.range_max_m)
+        if (!scan.isSurfacePoint(beam))
             continue;  // a dropout, no return, a teammate, or no range at all
-        const double angle = scan.beamAngle(beam);
+        const double range = scan.ranges_m[beam], angle = scan.beamAngle(beam);
         points.emplace_back(range * std::cos(angle), range * std::sin(angle));
     }
     return points;

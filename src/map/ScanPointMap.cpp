@@ -15,6 +15,12 @@ std::int32_t voxelCoordinate(double metres, double voxel_size_m)
     return static_cast<std::int32_t>(std::floor(metres / voxel_size_m));
 }
 
+/// A voxel's key: its two 32-bit coordinates in one word.
+std::uint64_t keyOf(std::int32_t x, std::int32_t y)
+{
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
+}
+
 std::int32_t xOf(std::uint64_t key)
 {
     return static_cast<std::int32_t>(static_cast<std::uint32_t>(key >> 32));
@@ -22,6 +28,15 @@ std::int32_t xOf(std::uint64_t key)
 std::int32_t yOf(std::uint64_t key)
 {
     return static_cast<std::int32_t>(static_cast<std::uint32_t>(key));
+}
+
+/// Calls `visit(key)` for the voxel of `key` and the 8 around it: the block a wall line is fitted over.
+template <typename Visitor>
+void forEachInBlock(std::uint64_t key, Visitor &&visit)
+{
+    for (std::int32_t dy = -1; dy <= 1; ++dy)
+        for (std::int32_t dx = -1; dx <= 1; ++dx)
+            visit(keyOf(xOf(key) + dx, yOf(key) + dy));
 }
 
 }  // namespace
@@ -43,11 +58,6 @@ ScanPointMap::ScanPointMap(const ScanPointMapConfig &config) : config_(config)
         throw std::invalid_argument("ScanPointMapConfig::max_flatness must lie in (0, 1]");
 }
 
-ScanPointMap::Key ScanPointMap::keyOf(std::int32_t x, std::int32_t y)
-{
-    return (static_cast<Key>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
-}
-
 ScanPointMap::Key ScanPointMap::voxelKeyOf(const Eigen::Vector2d &point_m) const
 {
     return keyOf(voxelCoordinate(point_m.x(), config_.voxel_size_m),
@@ -58,16 +68,15 @@ void ScanPointMap::insert(const Pose2 &pose, const LaserScan &scan)
 {
     std::vector<Return> returns;
     returns.reserve(scan.ranges_m.size());
-    forEachBeamDirection(
-        scan.ranges_m.size(), pose.yaw_rad, scan.angle_min_rad, scan.angle_increment_rad,
-        [&](std::size_t beam, const Position &direction)
-        {
-            if (!scan.isReturn(beam) || !(scan.ranges_m[beam] > 0.0) || scan.ranges_m[beam] >= scan.range_max_m)
-                return;
-            const Eigen::Vector2d point = pose.position() + scan.ranges_m[beam] * direction;
-            if (withinVoxelRange(point))
-                returns.push_back(Return{point, direction});
-        });
+    forEachBeamDirection(scan.ranges_m.size(), pose.yaw_rad, scan.angle_min_rad, scan.angle_increment_rad,
+                         [&](std::size_t beam, const Position &direction)
+                         {
+                             if (!scan.isSurfacePoint(beam))
+                                 return;
+                             const Eigen::Vector2d point = pose.position() + scan.ranges_m[beam] * direction;
+                             if (withinVoxelRange(point))
+                                 returns.push_back(Return{point, direction});
+                         });
     const std::size_t scan_number = ++scans_inserted_;
     countScan(returns, scan_number);
     for (const Return &seen : returns)
@@ -80,17 +89,16 @@ void ScanPointMap::countScan(const std::vector<Return> &returns, std::size_t sca
 {
     for (const Return &seen : returns)
     {
-        const Key key = voxelKeyOf(seen.point_m);
-        for (std::int32_t dy = -1; dy <= 1; ++dy)
-            for (std::int32_t dx = -1; dx <= 1; ++dx)
-            {
-                Voxel &voxel = voxels_[keyOf(xOf(key) + dx, yOf(key) + dy)];
-                if (voxel.last_scan != scan)
-                {
-                    voxel.last_scan = scan;
-                    ++voxel.scans;
-                }
-            }
+        forEachInBlock(voxelKeyOf(seen.point_m),
+                       [&](Key around)
+                       {
+                           Voxel &voxel = voxels_[around];
+                           if (voxel.last_scan != scan)
+                           {
+                               voxel.last_scan = scan;
+                               ++voxel.scans;
+                           }
+                       });
     }
 }
 
@@ -105,17 +113,16 @@ void ScanPointMap::add(const Return &seen)
     ++point_count_;
     // Every voxel whose block holds this one must refit its line; the empty ones around a wall get an entry too, so
     // that a point a few centimetres off the wall, across a voxel's edge, still finds the line.
-    for (std::int32_t dy = -1; dy <= 1; ++dy)
-        for (std::int32_t dx = -1; dx <= 1; ++dx)
-        {
-            const Key around = keyOf(xOf(key) + dx, yOf(key) + dy);
-            Voxel &neighbour = voxels_[around];
-            if (!neighbour.stale)
-            {
-                neighbour.stale = true;
-                stale_.push_back(around);
-            }
-        }
+    forEachInBlock(key,
+                   [&](Key around)
+                   {
+                       Voxel &neighbour = voxels_[around];
+                       if (!neighbour.stale)
+                       {
+                           neighbour.stale = true;
+                           stale_.push_back(around);
+                       }
+                   });
 }
 
 void ScanPointMap::refitStaleLines()
@@ -135,17 +142,17 @@ std::optional<WallLine> ScanPointMap::fitAround(Key key) const
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     Eigen::Matrix2d sum_of_squares = Eigen::Matrix2d::Zero();
     Eigen::Vector2d sum_of_views = Eigen::Vector2d::Zero();
-    for (std::int32_t dy = -1; dy <= 1; ++dy)
-        for (std::int32_t dx = -1; dx <= 1; ++dx)
-        {
-            const auto found = voxels_.find(keyOf(xOf(key) + dx, yOf(key) + dy));
-            if (found == voxels_.end())
-                continue;
-            count += found->second.count;
-            sum += found->second.sum;
-            sum_of_squares += found->second.sum_of_squares;
-            sum_of_views += found->second.sum_of_views;
-        }
+    forEachInBlock(key,
+                   [&](Key around)
+                   {
+                       const auto found = voxels_.find(around);
+                       if (found == voxels_.end())
+                           return;
+                       count += found->second.count;
+                       sum += found->second.sum;
+                       sum_of_squares += found->second.sum_of_squares;
+                       sum_of_views += found->second.sum_of_views;
+                   });
     if (count < 3)
         return std::nullopt;
     const Eigen::Vector2d mean = sum / count;

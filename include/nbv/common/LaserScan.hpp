@@ -38,6 +38,12 @@ struct LaserScan
     {
         return std::isfinite(ranges_m[beam]) && ranges_m[beam] <= range_max_m && !clearsOnly(beam);
     }
+    /// True when the beam gives a point on an obstacle: a return at a positive range short of range_max_m (what a
+    /// scan matcher can match; a return at exactly range_max_m may be the sensor's cap rather than a surface).
+    bool isSurfacePoint(std::size_t beam) const
+    {
+        return isReturn(beam) && ranges_m[beam] > 0.0 && ranges_m[beam] < range_max_m;
+    }
     /// True when the beam met something the map must not hold at its range (see clears_only; a beam past the end of
     /// a shorter clears_only does not).
     bool clearsOnly(std::size_t beam) const { return beam < clears_only.size() && clears_only[beam] != 0; }

@@ -80,7 +80,6 @@ private:
     Key voxelKeyOf(const Eigen::Vector2d &point_m) const;
     /// Finite, and near enough the origin for the voxels' 32-bit coordinates.
     bool withinVoxelRange(const Eigen::Vector2d &point_m) const;
-    static Key keyOf(std::int32_t x, std::int32_t y);
     /// A return in the world frame and the unit direction of its beam.
     struct Return
     {
